@@ -1,0 +1,16 @@
+//! # towfish-opt
+//!
+//! Towing-point and centre-of-gravity placement, pitch-control simulation and PID tuning for
+//! towed sonar vehicles, after Kim, Park, Kim & Choi, "Feasible Positions of Towing Point and
+//! Center of Gravity for Towfish Attitude Control", JOET 34(5), 2020. The physics is specified
+//! in `MODEL.md` (frames, signs, equations); each equation lives in one named function that
+//! cites it.
+//!
+//! Layers, lowest first: [`problem`] (files → validated SI [`model`]), [`statics`] (the static
+//! pitching-moment balance), [`placement`] (linear programs with clarabel).
+
+pub mod model;
+pub mod placement;
+pub mod problem;
+pub mod statics;
+pub mod units;

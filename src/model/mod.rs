@@ -1,0 +1,18 @@
+//! The physical model of one towfish: validated, SI, radians. Built from a problem file by
+//! [`crate::problem`]; consumed by the statics, placement and dynamics layers.
+
+mod condition;
+mod controller;
+mod design;
+mod elevators;
+mod tow;
+mod placement_spec;
+mod vehicle;
+
+pub use condition::{ForwardForceRule, OperatingCondition};
+pub use controller::{Actuator, Controller};
+pub use design::Design;
+pub use elevators::Elevators;
+pub use tow::Tow;
+pub use placement_spec::{Interval, PlacementSpec};
+pub use vehicle::{Vehicle, Water};

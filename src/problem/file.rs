@@ -1,0 +1,182 @@
+//! The problem file as written: TOML, SI units, angles in degrees, units in the key names.
+//! Every table rejects unknown keys. [`super::validate`] turns this into the validated
+//! [`super::Problem`].
+
+use serde::Deserialize;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProblemFile {
+    pub name: String,
+    #[serde(default)]
+    pub title: Option<String>,
+    pub vehicle: VehicleFile,
+    #[serde(default)]
+    pub water: WaterFile,
+    pub tow: TowFile,
+    pub elevators: ElevatorsFile,
+    pub controller: ControllerFile,
+    #[serde(default)]
+    pub actuator: ActuatorFile,
+    pub placement: PlacementFile,
+    #[serde(default)]
+    pub envelope: Vec<ConditionFile>,
+    #[serde(default)]
+    pub point: Vec<PointFile>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VehicleFile {
+    pub mass_kg: f64,
+    #[serde(default)]
+    pub length_m: Option<f64>,
+    #[serde(default)]
+    pub diameter_m: Option<f64>,
+    pub inertia_pitch_kgm2: f64,
+    pub added_mass_surge_kg: f64,
+    pub added_mass_heave_kg: f64,
+    pub added_mass_pitch_kgm2: f64,
+    pub damping_surge_kgps: f64,
+    pub damping_heave_kgps: f64,
+    pub damping_pitch_kgm2ps: f64,
+    pub quad_damping_surge_kgpm: f64,
+    pub quad_damping_heave_kgpm: f64,
+    pub quad_damping_pitch_kgm2: f64,
+    pub weight_n: f64,
+    pub buoyancy_n: f64,
+    #[serde(default)]
+    pub cg_x_m: f64,
+    #[serde(default)]
+    pub cg_z_m: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WaterFile {
+    #[serde(default = "default_density")]
+    pub density_kgpm3: f64,
+}
+
+impl Default for WaterFile {
+    fn default() -> Self {
+        Self { density_kgpm3: default_density() }
+    }
+}
+
+/// Sea water, kg/m³.
+pub const DEFAULT_DENSITY_KGPM3: f64 = 1025.0;
+
+fn default_density() -> f64 {
+    DEFAULT_DENSITY_KGPM3
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TowFile {
+    pub speed_mps: f64,
+    pub force_forward_n: f64,
+    pub force_up_n: f64,
+    #[serde(default)]
+    pub point_x_m: f64,
+    pub point_height_m: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ElevatorsFile {
+    #[serde(default = "default_count")]
+    pub count: i64,
+    pub area_m2: f64,
+    pub lift_slope_per_deg: f64,
+    pub drag_slope_per_deg: f64,
+    pub max_deflection_deg: f64,
+    pub lever_arm_m: f64,
+}
+
+fn default_count() -> i64 {
+    2
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControllerFile {
+    pub kp: f64,
+    pub kd: f64,
+    pub ki: f64,
+    #[serde(default)]
+    pub anti_windup: bool,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ActuatorFile {
+    #[serde(default)]
+    pub time_constant_s: Option<f64>,
+    #[serde(default)]
+    pub rate_limit_degps: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlacementFile {
+    #[serde(default)]
+    pub required_margin_nm: f64,
+    pub point_x_range_m: [f64; 2],
+    pub cg_x_range_m: [f64; 2],
+    #[serde(default)]
+    pub point_height_range_m: Option<[f64; 2]>,
+    #[serde(default)]
+    pub cg_z_range_m: Option<[f64; 2]>,
+    #[serde(default)]
+    pub preferred_point_x_m: Option<f64>,
+    #[serde(default)]
+    pub preferred_cg_x_m: Option<f64>,
+    #[serde(default)]
+    pub preferred_point_height_m: Option<f64>,
+    #[serde(default)]
+    pub preferred_cg_z_m: Option<f64>,
+    #[serde(default = "default_tolerance")]
+    pub margin_tolerance_nm: f64,
+}
+
+/// Default second-stage tolerance on the worst-case margin, N·m.
+pub const DEFAULT_MARGIN_TOLERANCE_NM: f64 = 1.0;
+
+fn default_tolerance() -> f64 {
+    DEFAULT_MARGIN_TOLERANCE_NM
+}
+
+#[derive(Debug, Clone, Copy, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ForwardRuleFile {
+    #[default]
+    SpeedSquared,
+    Constant,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConditionFile {
+    pub name: String,
+    #[serde(default)]
+    pub speed_mps: Option<f64>,
+    #[serde(default)]
+    pub force_forward_n: Option<f64>,
+    #[serde(default)]
+    pub force_forward_rule: ForwardRuleFile,
+    #[serde(default)]
+    pub force_up_n: Option<f64>,
+    #[serde(default)]
+    pub pitch_target_deg: f64,
+    #[serde(default)]
+    pub disturbance_nm: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointFile {
+    pub name: String,
+    pub point_x_m: f64,
+    pub cg_x_m: f64,
+}

@@ -1,0 +1,104 @@
+//! Problem files: parse (TOML, `deny_unknown_fields`), validate, and convert to the SI model.
+//! The paper's problem (`problems/kim2020.toml`) is compiled in and used when no file is given.
+
+mod file;
+mod validate;
+
+pub use file::{DEFAULT_DENSITY_KGPM3, DEFAULT_MARGIN_TOLERANCE_NM};
+pub use validate::{FieldError, forward_force_at};
+
+use crate::model::*;
+use std::path::Path;
+
+/// The paper's problem file, as shipped in `problems/kim2020.toml`.
+pub const KIM2020_TOML: &str = include_str!("../../problems/kim2020.toml");
+
+/// A named (r_cx, x_g) point to evaluate, such as the paper's Table 3 cases.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NamedPoint {
+    pub name: String,
+    /// r_cx, m.
+    pub r_cx: f64,
+    /// x_g, m.
+    pub x_g: f64,
+}
+
+/// A validated problem: one vehicle, its tow, elevators, controller, placement goals and
+/// operating envelope, all SI with angles in radians.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Problem {
+    pub name: String,
+    pub title: String,
+    pub vehicle: Vehicle,
+    pub water: Water,
+    pub tow: Tow,
+    pub elevators: Elevators,
+    pub controller: Controller,
+    pub actuator: Actuator,
+    pub placement: PlacementSpec,
+    pub envelope: Vec<OperatingCondition>,
+    pub points: Vec<NamedPoint>,
+}
+
+impl Problem {
+    /// The vehicle's own design point: towing point and CG as given in the file.
+    pub fn design(&self) -> Design {
+        Design { r_cx: self.tow.r_cx, x_g: self.vehicle.x_g, h_c: self.tow.h_c, z_g: self.vehicle.z_g }
+    }
+
+    /// A named point at the file's towing-point height and CG height.
+    pub fn design_at(&self, r_cx: f64, x_g: f64) -> Design {
+        Design { r_cx, x_g, ..self.design() }
+    }
+}
+
+/// Why a problem file was rejected. Every variant maps to exit code 2 at the CLI.
+#[derive(Debug, thiserror::Error)]
+pub enum ProblemError {
+    #[error("cannot read problem file {path}: {source}")]
+    Read { path: String, source: std::io::Error },
+    #[error("{source_name}:{line}:{column}: {message}{}", key.as_ref().map(|k| format!(" (at key `{k}`)")).unwrap_or_default())]
+    Syntax { source_name: String, line: usize, column: usize, key: Option<String>, message: String },
+    #[error("{source_name}: invalid problem:\n{}", errors.iter().map(|e| format!("  {e}")).collect::<Vec<_>>().join("\n"))]
+    Invalid { source_name: String, errors: Vec<FieldError> },
+}
+
+/// The built-in paper problem.
+pub fn kim2020() -> Problem {
+    parse(KIM2020_TOML, "kim2020.toml (built in)").expect("the built-in problem file is valid")
+}
+
+/// Read and validate a problem file.
+pub fn load(path: &Path) -> Result<Problem, ProblemError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|source| ProblemError::Read { path: path.display().to_string(), source })?;
+    parse(&text, &path.display().to_string())
+}
+
+/// Parse and validate problem-file text; `source_name` labels messages.
+pub fn parse(text: &str, source_name: &str) -> Result<Problem, ProblemError> {
+    let syntax = |e: toml::de::Error, key: Option<String>| {
+        let (line, column) = e.span().map_or((0, 0), |s| line_column(text, s.start));
+        ProblemError::Syntax {
+            source_name: source_name.to_string(),
+            line,
+            column,
+            key,
+            message: e.message().to_string(),
+        }
+    };
+    let de = toml::de::Deserializer::parse(text).map_err(|e| syntax(e, None))?;
+    let raw: file::ProblemFile = serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        syntax(e.into_inner(), (path != ".").then_some(path))
+    })?;
+    validate::validate(raw).map_err(|errors| ProblemError::Invalid { source_name: source_name.to_string(), errors })
+}
+
+/// 1-based line and column of a byte offset.
+fn line_column(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let column = before.rfind('\n').map_or(before.len(), |i| before.len() - i - 1) + 1;
+    (line, column)
+}
