@@ -9,6 +9,7 @@
 //! Layers, lowest first: [`problem`] (files → validated SI [`model`]), [`statics`] (the static
 //! pitching-moment balance), [`placement`] (linear programs with clarabel).
 
+pub mod analysis;
 pub mod model;
 pub mod placement;
 pub mod problem;

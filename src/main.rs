@@ -1,1 +1,24 @@
-fn main(){}
+//! `towfish-opt`: the command line. `main` only parses flags, dispatches and maps outcomes to
+//! exit codes; every analysis lives in the library.
+
+mod cli;
+
+use std::process::ExitCode;
+
+use clap::Parser;
+
+fn main() -> ExitCode {
+    let args = cli::Cli::parse();
+    match cli::run(args) {
+        Ok(outcome) => outcome.exit_code(),
+        Err(e) => {
+            eprintln!("towfish-opt: {e}");
+            let mut source = std::error::Error::source(&e);
+            while let Some(s) = source {
+                eprintln!("  caused by: {s}");
+                source = s.source();
+            }
+            e.exit_code()
+        }
+    }
+}

@@ -1,5 +1,5 @@
 /// The four placement quantities the static balance is linear in (MODEL.md section 3), m.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Design {
     /// r_cx: towing point forward of CB.
     pub r_cx: f64,

@@ -1,7 +1,7 @@
 use super::Design;
 
 /// A closed interval [lo, hi] of a placement variable, m.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Interval {
     pub lo: f64,
     pub hi: f64,

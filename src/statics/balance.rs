@@ -20,6 +20,8 @@ pub fn balance_coefficients(cond: &OperatingCondition, weight: f64) -> [f64; 4] 
 /// required elevator moment = coeffs·design + M_d, held iff |…| ≤ capacity.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Balance {
+    /// The operating condition's name.
+    pub name: String,
     /// See [`balance_coefficients`], N.
     pub coeffs: [f64; 4],
     /// M_d, N·m.
@@ -33,6 +35,7 @@ pub struct Balance {
 impl Balance {
     pub fn new(cond: &OperatingCondition, weight: f64, elevators: &Elevators, water: &Water) -> Self {
         Self {
+            name: cond.name.clone(),
             coeffs: balance_coefficients(cond, weight),
             disturbance: cond.disturbance,
             capacity: elevators.capacity(water.density, cond.speed),
@@ -43,6 +46,11 @@ impl Balance {
     /// The balances of every condition of a problem's envelope, in order.
     pub fn of_envelope(p: &Problem) -> Vec<Balance> {
         p.envelope.iter().map(|c| Balance::new(c, p.vehicle.weight, &p.elevators, &p.water)).collect()
+    }
+
+    /// The same condition with elevators of `factor` times the area (capacity scales with s).
+    pub fn with_area_factor(&self, factor: f64) -> Self {
+        Self { capacity: self.capacity * factor, moment_per_rad: self.moment_per_rad * factor, ..self.clone() }
     }
 
     /// M_trim(θ_d) of tow, weight and buoyancy about CO, N·m (MODEL.md section 3).

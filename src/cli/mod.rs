@@ -1,0 +1,98 @@
+//! Flags, dispatch, exit codes. No physics here.
+
+mod place;
+mod table;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+use towfish_opt::placement::PlacementError;
+use towfish_opt::problem::{self, Problem, ProblemError};
+
+/// Exit codes (documented in the README).
+pub mod exit {
+    /// The analysis ran and the design meets its requirements.
+    pub const OK: u8 = 0;
+    /// The analysis ran and the answer is negative: an infeasible envelope or a margin below
+    /// the required one.
+    pub const DESIGN_INFEASIBLE: u8 = 1;
+    /// Bad input: problem file (syntax, unknown or missing key, bad value) or flags.
+    pub const BAD_INPUT: u8 = 2;
+    /// A solver or integrator failed (a clarabel status other than solved, ...).
+    pub const SOLVER_FAILURE: u8 = 3;
+    /// An output file could not be written.
+    pub const OUTPUT_FAILURE: u8 = 4;
+}
+
+#[derive(Parser, Debug)]
+#[command(name = "towfish-opt", version, about = "Towing-point / CG placement, pitch-control simulation and PID tuning for towed sonar vehicles")]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Static moment balance: analytic limits, case table, max-margin placement, elevator size.
+    Place(place::PlaceArgs),
+}
+
+/// How a successful run ended.
+pub enum Outcome {
+    Ok,
+    DesignInfeasible,
+}
+
+impl Outcome {
+    pub fn exit_code(&self) -> ExitCode {
+        ExitCode::from(match self {
+            Outcome::Ok => exit::OK,
+            Outcome::DesignInfeasible => exit::DESIGN_INFEASIBLE,
+        })
+    }
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    #[error(transparent)]
+    Problem(#[from] ProblemError),
+    #[error("{flag} = {value}: {reason}")]
+    BadFlag { flag: &'static str, value: String, reason: String },
+    #[error(transparent)]
+    Placement(#[from] PlacementError),
+    #[error("cannot write {path}: {source}")]
+    Output { path: String, source: std::io::Error },
+}
+
+impl CliError {
+    pub fn exit_code(&self) -> ExitCode {
+        ExitCode::from(match self {
+            CliError::Problem(_) | CliError::BadFlag { .. } => exit::BAD_INPUT,
+            CliError::Placement(_) => exit::SOLVER_FAILURE,
+            CliError::Output { .. } => exit::OUTPUT_FAILURE,
+        })
+    }
+}
+
+/// The problem at `path`, or the built-in paper problem.
+fn load_problem(path: &Option<PathBuf>) -> Result<Problem, CliError> {
+    Ok(match path {
+        Some(p) => problem::load(p)?,
+        None => problem::kim2020(),
+    })
+}
+
+/// A finite flag value, or a message naming the flag.
+fn finite_flag(flag: &'static str, v: Option<f64>) -> Result<Option<f64>, CliError> {
+    match v {
+        Some(x) if !x.is_finite() => Err(CliError::BadFlag { flag, value: x.to_string(), reason: "must be a finite number".into() }),
+        other => Ok(other),
+    }
+}
+
+pub fn run(cli: Cli) -> Result<Outcome, CliError> {
+    match cli.command {
+        Command::Place(a) => place::run(a),
+    }
+}

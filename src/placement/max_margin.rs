@@ -1,0 +1,199 @@
+//! Max-margin placement: choose the free placement quantities inside their box to maximise the
+//! worst-case elevator moment margin over every operating condition (MODEL.md section 3),
+//!
+//! stage 1 (LP):  max t  s.t.  t ≤ M_e,max,k − (a_k·d + M_d,k),  t ≤ M_e,max,k + (a_k·d + M_d,k),
+//!                             d ∈ box,
+//!
+//! then, because the optimum is usually a whole segment, stage 2 (QP) makes it unique:
+//!
+//!                min Σ_i ((d_i − p_i)/w_i)²  s.t.  every margin ≥ t* − tol,  d ∈ box,
+//!
+//! the point nearest the preferred design p (distances scaled by the box widths w) among those
+//! within `tol` of the best margin (never below the required margin when t* reaches it).
+
+use super::convex::{ConvexProgram, Stage};
+use super::space::DesignSpace;
+use super::PlacementError;
+use crate::model::Design;
+use crate::statics::Balance;
+
+/// A condition "binds" when its margin at the stage-1 optimum is no more than this above the
+/// optimum t*, N·m: it is one of the conditions that hold the worst-case margin down.
+pub const BINDING_TOL_NM: f64 = 1e-3;
+
+/// The smallest second-stage tolerance, as a fraction of the largest capacity: keeps the QP's
+/// feasible set full-dimensional at the solver's accuracy (3 mN·m for the paper's vehicle).
+pub const MIN_STAGE2_TOL_REL: f64 = 1e-5;
+
+/// Whether an envelope can be held, and with the required margin.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PlacementStatus {
+    /// Every condition keeps at least the required margin.
+    Feasible,
+    /// Every condition can be held, but not all with the required margin.
+    BelowRequiredMargin,
+    /// No point of the box holds every condition (the best worst-case margin is negative).
+    Infeasible,
+}
+
+/// One condition's margin at a design.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct ConditionMargin {
+    pub condition: String,
+    /// M_e,max − |M_trim + M_d|, N·m.
+    pub margin_nm: f64,
+    /// The margin as elevator deflection left, deg.
+    pub margin_deg: f64,
+    /// δ_trim, deg.
+    pub trim_elevator_deg: f64,
+    /// Active at the stage-1 optimum: this condition limits the worst-case margin.
+    pub binding: bool,
+    /// The best margin this condition alone could have anywhere in the box, N·m.
+    pub best_alone_nm: f64,
+}
+
+/// The answer of [`max_margin`].
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct MaxMarginResult {
+    pub status: PlacementStatus,
+    /// The reported (second-stage) design.
+    pub design: Design,
+    /// Stage-1 optimum t*: the best worst-case margin over the box, N·m.
+    pub best_margin_nm: f64,
+    /// Worst-case margin at the reported design, N·m (≥ t* − tol).
+    pub worst_margin_nm: f64,
+    /// Smallest margin in degrees over the conditions at the reported design, deg.
+    pub worst_margin_deg: f64,
+    /// Conditions active at the stage-1 optimum (they limit the worst-case margin).
+    pub binding: Vec<String>,
+    /// Conditions that alone cannot reach the failed threshold (0 N·m when infeasible, the
+    /// required margin when below it) anywhere in the box.
+    pub unmeetable: Vec<String>,
+    pub margins: Vec<ConditionMargin>,
+    /// Some clarabel solve ended `AlmostSolved` (reduced accuracy).
+    pub reduced_accuracy: bool,
+}
+
+/// Maximise the worst-case margin of `balances` over `space`, then pick the point nearest
+/// `preferred` within `tolerance` N·m of the best; judge it against `required` N·m.
+pub fn max_margin(
+    balances: &[Balance],
+    space: &DesignSpace,
+    preferred: &Design,
+    tolerance: f64,
+    required: f64,
+) -> Result<MaxMarginResult, PlacementError> {
+    if balances.is_empty() {
+        return Err(PlacementError::EmptyEnvelope);
+    }
+    let nf = space.free.len();
+    let n = nf + 1;
+    let mut lp = ConvexProgram::new(n);
+    lp.q[nf] = -1.0;
+    for b in balances {
+        // Rows divided by the capacity so that every row is O(1).
+        let (a, c) = space.split(&b.coeffs);
+        let k = 1.0 / b.capacity;
+        let mut up: Vec<f64> = a.iter().map(|x| x * k).collect();
+        up.push(k);
+        lp.leq(up, (b.capacity - b.disturbance - c) * k);
+        let mut down: Vec<f64> = a.iter().map(|x| -x * k).collect();
+        down.push(k);
+        lp.leq(down, (b.capacity + b.disturbance + c) * k);
+    }
+    lp.rows.extend(space.box_rows(n));
+    let s1 = lp.solve(Stage::MaxMargin)?;
+    let t_star = s1.z[nf];
+    let stage1 = space.design(&s1.z[..nf]);
+    let mut reduced = s1.reduced_accuracy;
+
+    let min_tol = MIN_STAGE2_TOL_REL * balances.iter().map(|b| b.capacity).fold(0.0, f64::max);
+    let mut floor = t_star - tolerance.max(min_tol);
+    if t_star >= required {
+        floor = floor.max(required.min(t_star - min_tol));
+    }
+    let design = if nf == 0 {
+        space.design(&[])
+    } else {
+        let mut qp = ConvexProgram::new(nf);
+        for (k, y) in space.normalised(preferred).into_iter().enumerate() {
+            qp.p_diag[k] = 2.0;
+            qp.q[k] = -2.0 * y;
+        }
+        for b in balances {
+            let (a, c) = space.split(&b.coeffs);
+            let k = 1.0 / b.capacity;
+            qp.leq(a.iter().map(|x| x * k).collect(), (b.capacity - b.disturbance - c - floor) * k);
+            qp.leq(a.iter().map(|x| -x * k).collect(), (b.capacity + b.disturbance + c - floor) * k);
+        }
+        qp.rows.extend(space.box_rows(nf));
+        let s2 = qp.solve(Stage::NearestPreferred)?;
+        reduced |= s2.reduced_accuracy;
+        clamp_to_box(space, space.design(&s2.z))
+    };
+    Ok(judge(balances, space, &stage1, design, t_star, required, reduced))
+}
+
+/// Interior-point solutions can sit a hair outside the box; put them back on it.
+fn clamp_to_box(space: &DesignSpace, mut d: Design) -> Design {
+    for (var, r) in &space.free {
+        let v = var.get(&d).clamp(r.lo, r.hi);
+        var.set(&mut d, v);
+    }
+    d
+}
+
+/// Margins, binding set, status and unmeetable conditions at a design.
+fn judge(balances: &[Balance], space: &DesignSpace, stage1: &Design, design: Design, t_star: f64, required: f64, reduced: bool) -> MaxMarginResult {
+    let status = if t_star < 0.0 {
+        PlacementStatus::Infeasible
+    } else if t_star < required {
+        PlacementStatus::BelowRequiredMargin
+    } else {
+        PlacementStatus::Feasible
+    };
+    let threshold = match status {
+        PlacementStatus::Infeasible => 0.0,
+        _ => required,
+    };
+    let margins: Vec<ConditionMargin> = balances
+        .iter()
+        .map(|b| {
+            let m = b.margin(&design);
+            ConditionMargin {
+                condition: b.name.clone(),
+                margin_nm: m,
+                margin_deg: b.margin_angle(&design).to_degrees(),
+                trim_elevator_deg: b.trim_elevator_angle(&design).to_degrees(),
+                binding: b.margin(stage1) <= t_star + BINDING_TOL_NM,
+                best_alone_nm: best_alone(b, space),
+            }
+        })
+        .collect();
+    let worst_margin_nm = margins.iter().map(|m| m.margin_nm).fold(f64::INFINITY, f64::min);
+    let worst_margin_deg = margins.iter().map(|m| m.margin_deg).fold(f64::INFINITY, f64::min);
+    MaxMarginResult {
+        status,
+        design,
+        best_margin_nm: t_star,
+        worst_margin_nm,
+        worst_margin_deg,
+        binding: margins.iter().filter(|m| m.binding).map(|m| m.condition.clone()).collect(),
+        unmeetable: if status == PlacementStatus::Feasible {
+            Vec::new()
+        } else {
+            margins.iter().filter(|m| m.best_alone_nm < threshold).map(|m| m.condition.clone()).collect()
+        },
+        margins,
+        reduced_accuracy: reduced,
+    }
+}
+
+/// max over the box of M_e,max − |a·d + M_d| = M_e,max − min over the box of |a·d + M_d|,
+/// exactly, by interval arithmetic.
+pub fn best_alone(b: &Balance, space: &DesignSpace) -> f64 {
+    let r = space.range_of(&b.coeffs, b.disturbance);
+    let closest = if r.lo <= 0.0 && 0.0 <= r.hi { 0.0 } else { r.lo.abs().min(r.hi.abs()) };
+    b.capacity - closest
+}
