@@ -15,8 +15,14 @@ fn bench_place(c: &mut Criterion) {
             let p = black_box(&p);
             let balances = Balance::of_envelope(p);
             let space = DesignSpace::from_spec(&p.placement, p.design());
-            max_margin(&balances, &space, &p.placement.preferred, p.placement.margin_tolerance, p.placement.required_margin)
-                .expect("solved")
+            max_margin(
+                &balances,
+                &space,
+                &p.placement.preferred,
+                p.placement.margin_tolerance,
+                p.placement.required_margin,
+            )
+            .expect("solved")
         })
     });
 }

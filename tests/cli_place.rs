@@ -12,17 +12,29 @@ fn rejected(text: &str, key: &str, reason: &str) {
     assert_eq!(out.status.code(), Some(2), "exit code; stderr: {err}");
     assert!(err.contains(key), "message should name `{key}`: {err}");
     assert!(err.contains(reason), "message should say `{reason}`: {err}");
-    assert!(stdout(&out).is_empty(), "no output on bad input: {}", stdout(&out));
+    assert!(
+        stdout(&out).is_empty(),
+        "no output on bad input: {}",
+        stdout(&out)
+    );
 }
 
 #[test]
 fn negative_mass_is_rejected_naming_the_key() {
-    rejected(&kim2020_edited("mass_kg = 300.0", "mass_kg = -3"), "vehicle.mass_kg = -3", "must be > 0");
+    rejected(
+        &kim2020_edited("mass_kg = 300.0", "mass_kg = -3"),
+        "vehicle.mass_kg = -3",
+        "must be > 0",
+    );
 }
 
 #[test]
 fn nan_is_rejected_naming_the_key() {
-    rejected(&kim2020_edited("area_m2 = 0.025", "area_m2 = nan"), "elevators.area_m2 = NaN", "finite");
+    rejected(
+        &kim2020_edited("area_m2 = 0.025", "area_m2 = nan"),
+        "elevators.area_m2 = NaN",
+        "finite",
+    );
 }
 
 #[test]
@@ -36,12 +48,20 @@ fn unknown_key_is_rejected_with_its_line() {
 
 #[test]
 fn missing_key_is_rejected_naming_it() {
-    rejected(&kim2020_edited("lever_arm_m = 1.7 ", "# no lever arm "), "elevators", "missing field `lever_arm_m`");
+    rejected(
+        &kim2020_edited("lever_arm_m = 1.7 ", "# no lever arm "),
+        "elevators",
+        "missing field `lever_arm_m`",
+    );
 }
 
 #[test]
 fn wrong_type_is_rejected_naming_the_key() {
-    rejected(&kim2020_edited("speed_mps = 1.5 ", "speed_mps = \"fast\" "), "tow.speed_mps", "invalid type");
+    rejected(
+        &kim2020_edited("speed_mps = 1.5 ", "speed_mps = \"fast\" "),
+        "tow.speed_mps",
+        "invalid type",
+    );
 }
 
 #[test]
@@ -51,23 +71,61 @@ fn syntax_error_gives_line_and_column() {
     let out = cli(&["place", path.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
     let line = text.lines().position(|l| l.starts_with("[tow")).unwrap() + 1;
-    assert!(stderr(&out).contains(&format!(":{line}:")), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains(&format!(":{line}:")),
+        "{}",
+        stderr(&out)
+    );
 }
 
 #[test]
 fn impossible_envelope_values_are_rejected_naming_the_condition() {
-    rejected(&kim2020_edited("speed_mps = 1.2", "speed_mps = -1.2"), "envelope[1].speed_mps = -1.2", "must be > 0");
-    rejected(&kim2020_edited("pitch_target_deg = 3.0", "pitch_target_deg = 60.0"), "envelope[7].pitch_target_deg = 60", "(-45, 45)");
-    rejected(&kim2020_edited("name = \"slow\"", "name = \"nominal\""), "envelope[1].name", "duplicate");
-    rejected(&kim2020_edited("cg_x_range_m = [-0.08, 0.08]", "cg_x_range_m = [0.08, -0.08]"), "placement.cg_x_range_m", "lower end");
-    rejected(&kim2020_edited("preferred_cg_x_m = 0.03", "preferred_cg_x_m = 0.5"), "placement.preferred_cg_x_m = 0.5", "placement range");
-    let rule = kim2020_edited("name = \"fast\"", "name = \"fast\"\nforce_forward_rule = \"cubic\"");
-    rejected(&rule, "envelope[2].force_forward_rule", "unknown variant `cubic`");
+    rejected(
+        &kim2020_edited("speed_mps = 1.2", "speed_mps = -1.2"),
+        "envelope[1].speed_mps = -1.2",
+        "must be > 0",
+    );
+    rejected(
+        &kim2020_edited("pitch_target_deg = 3.0", "pitch_target_deg = 60.0"),
+        "envelope[7].pitch_target_deg = 60",
+        "(-45, 45)",
+    );
+    rejected(
+        &kim2020_edited("name = \"slow\"", "name = \"nominal\""),
+        "envelope[1].name",
+        "duplicate",
+    );
+    rejected(
+        &kim2020_edited(
+            "cg_x_range_m = [-0.08, 0.08]",
+            "cg_x_range_m = [0.08, -0.08]",
+        ),
+        "placement.cg_x_range_m",
+        "lower end",
+    );
+    rejected(
+        &kim2020_edited("preferred_cg_x_m = 0.03", "preferred_cg_x_m = 0.5"),
+        "placement.preferred_cg_x_m = 0.5",
+        "placement range",
+    );
+    let rule = kim2020_edited(
+        "name = \"fast\"",
+        "name = \"fast\"\nforce_forward_rule = \"cubic\"",
+    );
+    rejected(
+        &rule,
+        "envelope[2].force_forward_rule",
+        "unknown variant `cubic`",
+    );
 }
 
 #[test]
 fn every_bad_value_is_reported_at_once() {
-    let text = kim2020_edited("mass_kg = 300.0", "mass_kg = 0.0").replacen("buoyancy_n = 490.0", "buoyancy_n = -1.0", 1);
+    let text = kim2020_edited("mass_kg = 300.0", "mass_kg = 0.0").replacen(
+        "buoyancy_n = 490.0",
+        "buoyancy_n = -1.0",
+        1,
+    );
     rejected(&text, "vehicle.mass_kg = 0", "must be > 0");
     rejected(&text, "vehicle.buoyancy_n = -1", "must be >= 0");
 }
@@ -92,27 +150,56 @@ fn builtin_problem_places_with_exit_0_and_json_has_the_same_numbers() {
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let text = stdout(&out);
     assert!(text.contains("323.136"), "capacity in the table");
-    assert!(text.contains("[-0.12250, 0.14128]"), "r_cx limits in the table");
+    assert!(
+        text.contains("[-0.12250, 0.14128]"),
+        "r_cx limits in the table"
+    );
     let out = cli(&["place", "--json"]);
     assert_eq!(out.status.code(), Some(0));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON document");
     assert_eq!(v["max_margin"]["status"], "feasible");
-    assert_close("json capacity", v["conditions"][0]["capacity_nm"].as_f64().unwrap(), 323.136, 5e-4);
-    assert_close("json r_cx,max", v["conditions"][0]["rcx_at_cg_cb_m"]["hi"].as_f64().unwrap(), 0.14128, 5e-6);
-    let c = v["points"].as_array().unwrap().iter().find(|p| p["name"] == "c").unwrap();
+    assert_close(
+        "json capacity",
+        v["conditions"][0]["capacity_nm"].as_f64().unwrap(),
+        323.136,
+        5e-4,
+    );
+    assert_close(
+        "json r_cx,max",
+        v["conditions"][0]["rcx_at_cg_cb_m"]["hi"].as_f64().unwrap(),
+        0.14128,
+        5e-6,
+    );
+    let c = v["points"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["name"] == "c")
+        .unwrap();
     assert_eq!(c["case"], "c");
-    assert_close("json (c) margin", c["entries"][0]["margin_nm"].as_f64().unwrap(), 311.84, 5e-3);
+    assert_close(
+        "json (c) margin",
+        c["entries"][0]["margin_nm"].as_f64().unwrap(),
+        311.84,
+        5e-3,
+    );
 }
 
 #[test]
 fn infeasible_envelope_exits_1_and_names_the_condition() {
-    let text = format!("{}\n[[envelope]]\nname = \"storm\"\ndisturbance_nm = 1000.0\n", kim2020_edited("name = \"pitch_down\"", "name = \"pitch_down\""));
+    let text = format!(
+        "{}\n[[envelope]]\nname = \"storm\"\ndisturbance_nm = 1000.0\n",
+        kim2020_edited("name = \"pitch_down\"", "name = \"pitch_down\"")
+    );
     let (_dir, path) = temp_problem(&text);
     let out = cli(&["place", path.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
     let s = stdout(&out);
     assert!(s.contains("INFEASIBLE"), "{s}");
-    assert!(s.contains("cannot be met anywhere in the box: storm"), "{s}");
+    assert!(
+        s.contains("cannot be met anywhere in the box: storm"),
+        "{s}"
+    );
 }
 
 #[test]

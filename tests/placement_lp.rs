@@ -5,7 +5,9 @@ use common::*;
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use towfish_opt::model::{Design, Interval, OperatingCondition};
-use towfish_opt::placement::{DesignSpace, MIN_STAGE2_TOL_REL, PlacementStatus, max_margin, minimum_area};
+use towfish_opt::placement::{
+    DesignSpace, MIN_STAGE2_TOL_REL, PlacementStatus, max_margin, minimum_area,
+};
 use towfish_opt::problem::Problem;
 use towfish_opt::statics::Balance;
 
@@ -14,14 +16,28 @@ use towfish_opt::statics::Balance;
 fn margin_by_hand(p: &Problem, c: &OperatingCondition, d: &Design) -> f64 {
     let (s, co) = c.pitch_target.sin_cos();
     let w = p.vehicle.weight;
-    let m_trim = d.r_cx * (c.f_cz * co - c.f_cx * s) - d.h_c * (c.f_cx * co + c.f_cz * s) - d.x_g * w * co - d.z_g * w * s;
+    let m_trim = d.r_cx * (c.f_cz * co - c.f_cx * s)
+        - d.h_c * (c.f_cx * co + c.f_cz * s)
+        - d.x_g * w * co
+        - d.z_g * w * s;
     let e = &p.elevators;
-    let cap = e.count as f64 * e.lever_arm * 0.5 * p.water.density * e.area * c.speed * c.speed * e.lift_slope * e.delta_max;
+    let cap = e.count as f64
+        * e.lever_arm
+        * 0.5
+        * p.water.density
+        * e.area
+        * c.speed
+        * c.speed
+        * e.lift_slope
+        * e.delta_max;
     cap - (m_trim + c.disturbance).abs()
 }
 
 fn worst_by_hand(p: &Problem, d: &Design) -> f64 {
-    p.envelope.iter().map(|c| margin_by_hand(p, c, d)).fold(f64::INFINITY, f64::min)
+    p.envelope
+        .iter()
+        .map(|c| margin_by_hand(p, c, d))
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// A random variation of the paper's problem: tow forces, h_c, area, a random envelope of 1–6
@@ -50,7 +66,11 @@ fn random_problem(rng: &mut StdRng) -> Problem {
     let x0 = rng.random_range(-0.15..0.15);
     p.placement.r_cx = Interval::new(r0, r0 + rng.random_range(0.01..0.3));
     p.placement.x_g = Interval::new(x0, x0 + rng.random_range(0.01..0.2));
-    p.placement.preferred = Design { r_cx: rng.random_range(-0.3..0.3), x_g: rng.random_range(-0.2..0.2), ..p.design() };
+    p.placement.preferred = Design {
+        r_cx: rng.random_range(-0.3..0.3),
+        x_g: rng.random_range(-0.2..0.2),
+        ..p.design()
+    };
     p
 }
 
@@ -65,7 +85,10 @@ fn max_margin_lp_equals_grid_search_on_200_random_problems() {
         let tol = if trial % 2 == 0 { 0.0 } else { 2.0 };
         let res = max_margin(&balances, &space, &p.placement.preferred, tol, 0.0).expect("solved");
         let (rb, xb) = (p.placement.r_cx, p.placement.x_g);
-        let (hr, hx) = (rb.width() / (n_grid - 1) as f64, xb.width() / (n_grid - 1) as f64);
+        let (hr, hx) = (
+            rb.width() / (n_grid - 1) as f64,
+            xb.width() / (n_grid - 1) as f64,
+        );
         let mut grid_best = f64::NEG_INFINITY;
         for i in 0..n_grid {
             for j in 0..n_grid {
@@ -77,19 +100,45 @@ fn max_margin_lp_equals_grid_search_on_200_random_problems() {
         // |∂/∂r_cx| ≤ f_cz + f_cx and |∂/∂x_g| ≤ W.
         let lip = 0.5 * (hr * (p.tow.f_cz + p.tow.f_cx) + hx * p.vehicle.weight);
         let t = res.best_margin_nm;
-        assert!(grid_best <= t + 1e-6, "trial {trial}: grid {grid_best} beats LP {t}");
-        assert!(t - grid_best <= lip + 1e-6, "trial {trial}: LP {t} vs grid {grid_best}, resolution {lip}");
+        assert!(
+            grid_best <= t + 1e-6,
+            "trial {trial}: grid {grid_best} beats LP {t}"
+        );
+        assert!(
+            t - grid_best <= lip + 1e-6,
+            "trial {trial}: LP {t} vs grid {grid_best}, resolution {lip}"
+        );
         // The second-stage point is in the box, has the reported margin, within tol of t*.
         let d = res.design;
-        assert!(rb.lo - 1e-12 <= d.r_cx && d.r_cx <= rb.hi + 1e-12 && xb.lo - 1e-12 <= d.x_g && d.x_g <= xb.hi + 1e-12);
+        assert!(
+            rb.lo - 1e-12 <= d.r_cx
+                && d.r_cx <= rb.hi + 1e-12
+                && xb.lo - 1e-12 <= d.x_g
+                && d.x_g <= xb.hi + 1e-12
+        );
         let w = worst_by_hand(&p, &d);
-        assert_close(&format!("trial {trial}: reported worst margin"), res.worst_margin_nm, w, 1e-9);
+        assert_close(
+            &format!("trial {trial}: reported worst margin"),
+            res.worst_margin_nm,
+            w,
+            1e-9,
+        );
         let max_cap = balances.iter().map(|b| b.capacity).fold(0.0, f64::max);
         let tol = f64::max(tol, MIN_STAGE2_TOL_REL * max_cap);
-        assert!(w >= t - tol - 1e-5 && w <= t + 1e-5, "trial {trial}: point margin {w} not within {tol} of {t}");
-        let want_status = if t < 0.0 { PlacementStatus::Infeasible } else { PlacementStatus::Feasible };
+        assert!(
+            w >= t - tol - 1e-5 && w <= t + 1e-5,
+            "trial {trial}: point margin {w} not within {tol} of {t}"
+        );
+        let want_status = if t < 0.0 {
+            PlacementStatus::Infeasible
+        } else {
+            PlacementStatus::Feasible
+        };
         assert_eq!(res.status, want_status, "trial {trial}");
-        assert!(!res.binding.is_empty(), "trial {trial}: some condition binds");
+        assert!(
+            !res.binding.is_empty(),
+            "trial {trial}: some condition binds"
+        );
     }
 }
 
@@ -101,7 +150,11 @@ fn second_stage_picks_the_preferred_point_when_it_is_optimal() {
     p.envelope.truncate(1);
     let balances = Balance::of_envelope(&p);
     let space = DesignSpace::from_spec(&p.placement, p.design());
-    let on_line = Design { r_cx: 0.009388 + 1.2 * 0.02, x_g: 0.02, ..p.design() };
+    let on_line = Design {
+        r_cx: 0.009388 + 1.2 * 0.02,
+        x_g: 0.02,
+        ..p.design()
+    };
     let res = max_margin(&balances, &space, &on_line, 1e-3, 50.0).expect("solved");
     assert_eq!(res.status, PlacementStatus::Feasible);
     assert_close("best margin = capacity", res.best_margin_nm, 323.136, 1e-4);
@@ -117,10 +170,23 @@ fn kim2020_max_margin_point_and_its_binding_conditions() {
     assert_eq!(m.status, PlacementStatus::Feasible);
     // slow_dist_±: capacity at 1.2 m/s is 323.136 × 0.64 = 206.807 N·m; the best worst case
     // balances +50 and −50 around a trim moment of zero: 206.807 − 50 = 156.807.
-    assert_close("best worst-case margin", m.best_margin_nm, 206.807 - 50.0, 1e-3);
-    assert_eq!(m.binding, vec!["slow_dist_pos".to_string(), "slow_dist_neg".to_string()]);
+    assert_close(
+        "best worst-case margin",
+        m.best_margin_nm,
+        206.807 - 50.0,
+        1e-3,
+    );
+    assert_eq!(
+        m.binding,
+        vec!["slow_dist_pos".to_string(), "slow_dist_neg".to_string()]
+    );
     assert!(m.worst_margin_nm >= m.best_margin_nm - 1.0 - 1e-6);
-    assert_close("worst at the point", m.worst_margin_nm, worst_by_hand(&p, &m.design), 1e-9);
+    assert_close(
+        "worst at the point",
+        m.worst_margin_nm,
+        worst_by_hand(&p, &m.design),
+        1e-9,
+    );
 }
 
 #[test]
@@ -130,13 +196,31 @@ fn minimum_area_at_a_fixed_point_equals_the_closed_form() {
     let balances = Balance::of_envelope(&p);
     for (r, x) in [(0.05, 0.03), (-0.07, 0.04), (0.0, 0.0)] {
         let d = p.design_at(r, x);
-        let a = minimum_area(&balances, p.elevators.area, &DesignSpace::fixed(d), &d, 0.0, 50.0).expect("solved");
+        let a = minimum_area(
+            &balances,
+            p.elevators.area,
+            &DesignSpace::fixed(d),
+            &d,
+            0.0,
+            50.0,
+        )
+        .expect("solved");
         let want = balances
             .iter()
             .map(|b| (50.0 + b.required_moment(&d).abs()) / (b.capacity / p.elevators.area))
             .fold(0.0, f64::max);
-        assert_close(&format!("s_min at ({r}, {x})"), a.area_m2, want, want * 1e-6);
-        assert_close("margin with s_min (1 + 1e-4)", a.placement.worst_margin_nm, 50.0, 0.05);
+        assert_close(
+            &format!("s_min at ({r}, {x})"),
+            a.area_m2,
+            want,
+            want * 1e-6,
+        );
+        assert_close(
+            "margin with s_min (1 + 1e-4)",
+            a.placement.worst_margin_nm,
+            50.0,
+            0.05,
+        );
         assert!(a.placement.worst_margin_nm >= 50.0);
     }
 }
@@ -148,10 +232,25 @@ fn minimum_area_with_free_placement_is_no_larger_than_any_fixed_one_and_holds_th
     let free = &r.minimum_area;
     assert_eq!(free.placement.status, PlacementStatus::Feasible);
     // Placed with s_min × (1 + 1e-4), the margin is kept to within the solver's accuracy.
-    assert!(free.placement.worst_margin_nm >= 50.0 - 1e-6, "margin {}", free.placement.worst_margin_nm);
-    assert_close("margin at s_min", free.placement.worst_margin_nm, 50.0, 0.05);
+    assert!(
+        free.placement.worst_margin_nm >= 50.0 - 1e-6,
+        "margin {}",
+        free.placement.worst_margin_nm
+    );
+    assert_close(
+        "margin at s_min",
+        free.placement.worst_margin_nm,
+        50.0,
+        0.05,
+    );
     for f in &r.fixed_areas {
-        assert!(free.area_m2 <= f.minimum_area.area_m2 + 1e-9, "{}: {} < {}", f.name, f.minimum_area.area_m2, free.area_m2);
+        assert!(
+            free.area_m2 <= f.minimum_area.area_m2 + 1e-9,
+            "{}: {} < {}",
+            f.name,
+            f.minimum_area.area_m2,
+            free.area_m2
+        );
     }
     // The binding pair slow_dist_± needs 2·50 + 2·50 = 2 × 50 of margin around zero trim:
     // κ(1.2) s = 100 N·m with κ(1.2) = 206.807 / 0.025.
@@ -162,7 +261,14 @@ fn minimum_area_with_free_placement_is_no_larger_than_any_fixed_one_and_holds_th
 fn freeing_towing_point_height_and_cg_height_never_lowers_the_margin() {
     let mut p = kim2020();
     let balances = Balance::of_envelope(&p);
-    let two = max_margin(&balances, &DesignSpace::from_spec(&p.placement, p.design()), &p.placement.preferred, 0.0, 0.0).unwrap();
+    let two = max_margin(
+        &balances,
+        &DesignSpace::from_spec(&p.placement, p.design()),
+        &p.placement.preferred,
+        0.0,
+        0.0,
+    )
+    .unwrap();
     p.placement.h_c = Some(Interval::new(0.05, 0.3));
     p.placement.z_g = Some(Interval::new(0.0, 0.05));
     let space = DesignSpace::from_spec(&p.placement, p.design());
@@ -189,7 +295,12 @@ fn freeing_towing_point_height_and_cg_height_never_lowers_the_margin() {
         }
     }
     assert!(grid_best <= four.best_margin_nm + 1e-6);
-    assert_close("4-D worst margin at the point", four.worst_margin_nm, worst_by_hand(&p, &four.design), 1e-9);
+    assert_close(
+        "4-D worst margin at the point",
+        four.worst_margin_nm,
+        worst_by_hand(&p, &four.design),
+        1e-9,
+    );
 }
 
 #[test]
@@ -203,16 +314,26 @@ fn infeasible_envelope_gives_the_status_and_names_the_condition() {
         pitch_target: 0.0,
         disturbance: 1000.0,
     });
-    let r = towfish_opt::analysis::place(&p, None).expect("an infeasible envelope is an answer, not an error");
+    let r = towfish_opt::analysis::place(&p, None)
+        .expect("an infeasible envelope is an answer, not an error");
     let m = &r.max_margin;
     assert_eq!(m.status, PlacementStatus::Infeasible);
     assert!(m.best_margin_nm < 0.0);
     assert_eq!(m.unmeetable, vec!["storm".to_string()]);
-    assert!(m.binding.contains(&"storm".to_string()), "binding: {:?}", m.binding);
+    assert!(
+        m.binding.contains(&"storm".to_string()),
+        "binding: {:?}",
+        m.binding
+    );
     // The most negative trim moment in the box is −(2450·0.15 + 23 + 2940·0.08) = −625.7 N·m,
     // so |M + 1000| ≥ 374.3 > 323.136 everywhere: best alone = 323.136 − 374.3.
     let storm = m.margins.iter().find(|c| c.condition == "storm").unwrap();
-    assert_close("storm best alone", storm.best_alone_nm, 323.136 - (1000.0 - 625.7), 1e-3);
+    assert_close(
+        "storm best alone",
+        storm.best_alone_nm,
+        323.136 - (1000.0 - 625.7),
+        1e-3,
+    );
 }
 
 #[test]
@@ -220,12 +341,23 @@ fn jointly_infeasible_envelope_names_the_binding_pair() {
     // At 1.2 m/s the capacity is 206.807 N·m. ±250 N·m can each be trimmed somewhere in the
     // box, but no single placement holds both: the best worst case is 206.807 − 250.
     let mut p = kim2020();
-    let mk = |name: &str, md: f64| OperatingCondition { name: name.into(), speed: 1.2, f_cx: 73.6, f_cz: 2450.0, pitch_target: 0.0, disturbance: md };
+    let mk = |name: &str, md: f64| OperatingCondition {
+        name: name.into(),
+        speed: 1.2,
+        f_cx: 73.6,
+        f_cz: 2450.0,
+        pitch_target: 0.0,
+        disturbance: md,
+    };
     p.envelope = vec![mk("push", 250.0), mk("pull", -250.0)];
     let r = towfish_opt::analysis::place(&p, None).unwrap();
     let m = &r.max_margin;
     assert_eq!(m.status, PlacementStatus::Infeasible);
     assert_close("best margin", m.best_margin_nm, 206.807 - 250.0, 1e-3);
-    assert!(m.unmeetable.is_empty(), "each alone is meetable: {:?}", m.unmeetable);
+    assert!(
+        m.unmeetable.is_empty(),
+        "each alone is meetable: {:?}",
+        m.unmeetable
+    );
     assert_eq!(m.binding, vec!["push".to_string(), "pull".to_string()]);
 }

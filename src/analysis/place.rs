@@ -3,7 +3,10 @@
 use serde::Serialize;
 
 use crate::model::{Design, Interval};
-use crate::placement::{AreaResult, DesignSpace, MaxMarginResult, PlacementError, PlacementStatus, max_margin, minimum_area};
+use crate::placement::{
+    AreaResult, DesignSpace, MaxMarginResult, PlacementError, PlacementStatus, max_margin,
+    minimum_area,
+};
 use crate::problem::Problem;
 use crate::statics::{AnalyticLimits, Balance, analytic_limits, case_of};
 
@@ -114,13 +117,38 @@ pub fn place(p: &Problem, fixed: Option<Design>) -> Result<PlaceReport, Placemen
             }
         })
         .collect();
-    let mm = max_margin(&balances, &space, &spec.preferred, spec.margin_tolerance, spec.required_margin)?;
+    let mm = max_margin(
+        &balances,
+        &space,
+        &spec.preferred,
+        spec.margin_tolerance,
+        spec.required_margin,
+    )?;
     let area = p.elevators.area;
-    let min_area = minimum_area(&balances, area, &space, &spec.preferred, spec.margin_tolerance, spec.required_margin)?;
+    let min_area = minimum_area(
+        &balances,
+        area,
+        &space,
+        &spec.preferred,
+        spec.margin_tolerance,
+        spec.required_margin,
+    )?;
     let given = fixed.unwrap_or(base);
-    let mut fixed_areas = vec![fixed_area("given", given, &balances, area, spec.required_margin)?];
+    let mut fixed_areas = vec![fixed_area(
+        "given",
+        given,
+        &balances,
+        area,
+        spec.required_margin,
+    )?];
     for pt in &p.points {
-        fixed_areas.push(fixed_area(&pt.name, p.design_at(pt.r_cx, pt.x_g), &balances, area, spec.required_margin)?);
+        fixed_areas.push(fixed_area(
+            &pt.name,
+            p.design_at(pt.r_cx, pt.x_g),
+            &balances,
+            area,
+            spec.required_margin,
+        )?);
     }
     Ok(PlaceReport {
         problem: p.name.clone(),
@@ -137,9 +165,19 @@ pub fn place(p: &Problem, fixed: Option<Design>) -> Result<PlaceReport, Placemen
     })
 }
 
-fn fixed_area(name: &str, d: Design, balances: &[Balance], area: f64, required: f64) -> Result<FixedArea, PlacementError> {
+fn fixed_area(
+    name: &str,
+    d: Design,
+    balances: &[Balance],
+    area: f64,
+    required: f64,
+) -> Result<FixedArea, PlacementError> {
     let space = DesignSpace::fixed(d);
-    Ok(FixedArea { name: name.to_string(), design: d, minimum_area: minimum_area(balances, area, &space, &d, 0.0, required)? })
+    Ok(FixedArea {
+        name: name.to_string(),
+        design: d,
+        minimum_area: minimum_area(balances, area, &space, &d, 0.0, required)?,
+    })
 }
 
 /// A case-table entry of a design under one balance.
@@ -155,7 +193,11 @@ pub fn case_entry(b: &Balance, d: &Design) -> CaseEntry {
     }
 }
 
-fn summary(c: &crate::model::OperatingCondition, b: &Balance, l: AnalyticLimits) -> ConditionSummary {
+fn summary(
+    c: &crate::model::OperatingCondition,
+    b: &Balance,
+    l: AnalyticLimits,
+) -> ConditionSummary {
     ConditionSummary {
         name: c.name.clone(),
         speed_mps: c.speed,

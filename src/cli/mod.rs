@@ -26,7 +26,11 @@ pub mod exit {
 }
 
 #[derive(Parser, Debug)]
-#[command(name = "towfish-opt", version, about = "Towing-point / CG placement, pitch-control simulation and PID tuning for towed sonar vehicles")]
+#[command(
+    name = "towfish-opt",
+    version,
+    about = "Towing-point / CG placement, pitch-control simulation and PID tuning for towed sonar vehicles"
+)]
 pub struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -58,11 +62,18 @@ pub enum CliError {
     #[error(transparent)]
     Problem(#[from] ProblemError),
     #[error("{flag} = {value}: {reason}")]
-    BadFlag { flag: &'static str, value: String, reason: String },
+    BadFlag {
+        flag: &'static str,
+        value: String,
+        reason: String,
+    },
     #[error(transparent)]
     Placement(#[from] PlacementError),
     #[error("cannot write {path}: {source}")]
-    Output { path: String, source: std::io::Error },
+    Output {
+        path: String,
+        source: std::io::Error,
+    },
 }
 
 impl CliError {
@@ -86,7 +97,11 @@ fn load_problem(path: &Option<PathBuf>) -> Result<Problem, CliError> {
 /// A finite flag value, or a message naming the flag.
 fn finite_flag(flag: &'static str, v: Option<f64>) -> Result<Option<f64>, CliError> {
     match v {
-        Some(x) if !x.is_finite() => Err(CliError::BadFlag { flag, value: x.to_string(), reason: "must be a finite number".into() }),
+        Some(x) if !x.is_finite() => Err(CliError::BadFlag {
+            flag,
+            value: x.to_string(),
+            reason: "must be a finite number".into(),
+        }),
         other => Ok(other),
     }
 }

@@ -35,7 +35,10 @@ pub fn run(a: PlaceArgs) -> Result<Outcome, CliError> {
     }
     let report = place(&p, Some(fixed))?;
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&report).expect("a report serialises"));
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&report).expect("a report serialises")
+        );
     } else {
         print!("{}", render(&report));
     }
@@ -48,10 +51,21 @@ pub fn run(a: PlaceArgs) -> Result<Outcome, CliError> {
 fn render(r: &PlaceReport) -> String {
     let mut out = format!("Problem {} — {}\n\n", r.problem, r.title);
 
-    out.push_str("1. Elevator capacity and the paper's analytic limits (seed Eq. 7-9), per condition\n");
+    out.push_str(
+        "1. Elevator capacity and the paper's analytic limits (seed Eq. 7-9), per condition\n",
+    );
     let mut t = Table::new(&[
-        "condition", "u m/s", "f_cx N", "theta_d deg", "M_d N.m", "M_e,max N.m", "r_cx@CG=CB m", "x_g@r_cx=0 m", "r_cx@x_g,min m",
-        "r_cx@x_g,max m", "zero line r_cx m",
+        "condition",
+        "u m/s",
+        "f_cx N",
+        "theta_d deg",
+        "M_d N.m",
+        "M_e,max N.m",
+        "r_cx@CG=CB m",
+        "x_g@r_cx=0 m",
+        "r_cx@x_g,min m",
+        "r_cx@x_g,max m",
+        "zero line r_cx m",
     ]);
     let iv = |i: &towfish_opt::model::Interval| format!("[{:.5}, {:.5}]", i.lo, i.hi);
     for c in &r.conditions {
@@ -66,14 +80,28 @@ fn render(r: &PlaceReport) -> String {
             iv(&c.xg_at_rcx_zero_m),
             iv(&c.rcx_at_xg_min_m),
             iv(&c.rcx_at_xg_max_m),
-            format!("{:.6} + {:.4} x_g", c.zero_line_rcx_at_cg_cb_m, c.zero_line_slope),
+            format!(
+                "{:.6} + {:.4} x_g",
+                c.zero_line_rcx_at_cg_cb_m, c.zero_line_slope
+            ),
         ]);
     }
     out.push_str(&t.render());
 
     if !r.points.is_empty() {
         out.push_str("\n2. Case table (MODEL.md section 4): trim moment, trim elevator, margin\n");
-        let mut t = Table::new(&["point", "case", "r_cx m", "x_g m", "condition", "M_trim N.m", "delta_trim deg", "margin N.m", "margin deg", "holds"]);
+        let mut t = Table::new(&[
+            "point",
+            "case",
+            "r_cx m",
+            "x_g m",
+            "condition",
+            "M_trim N.m",
+            "delta_trim deg",
+            "margin N.m",
+            "margin deg",
+            "holds",
+        ]);
         for pt in &r.points {
             for e in &pt.entries {
                 t.row(vec![
@@ -103,7 +131,16 @@ fn render(r: &PlaceReport) -> String {
         "\n4. Smallest elevator keeping {} N.m at every condition (current area {} m^2 each)\n",
         r.required_margin_nm, r.elevator_area_m2
     ));
-    let mut t = Table::new(&["placement", "r_cx m", "x_g m", "h_c m", "z_g m", "area m^2", "x current", "worst margin N.m"]);
+    let mut t = Table::new(&[
+        "placement",
+        "r_cx m",
+        "x_g m",
+        "h_c m",
+        "z_g m",
+        "area m^2",
+        "x current",
+        "worst margin N.m",
+    ]);
     let mut row = |name: &str, a: &towfish_opt::placement::AreaResult| {
         let d = a.placement.design;
         t.row(vec![
@@ -143,12 +180,22 @@ fn render_placement(m: &MaxMarginResult, required: f64) -> String {
         m.binding.join(", "),
     );
     if !m.unmeetable.is_empty() {
-        out.push_str(&format!("cannot be met anywhere in the box: {}\n", m.unmeetable.join(", ")));
+        out.push_str(&format!(
+            "cannot be met anywhere in the box: {}\n",
+            m.unmeetable.join(", ")
+        ));
     }
     if m.reduced_accuracy {
         out.push_str("note: clarabel reported reduced accuracy (AlmostSolved)\n");
     }
-    let mut t = Table::new(&["condition", "margin N.m", "margin deg", "delta_trim deg", "best alone N.m", "binding"]);
+    let mut t = Table::new(&[
+        "condition",
+        "margin N.m",
+        "margin deg",
+        "delta_trim deg",
+        "best alone N.m",
+        "binding",
+    ]);
     for c in &m.margins {
         t.row(vec![
             c.condition.clone(),
@@ -166,7 +213,9 @@ fn render_placement(m: &MaxMarginResult, required: f64) -> String {
 fn status_text(s: PlacementStatus) -> &'static str {
     match s {
         PlacementStatus::Feasible => "feasible (every condition keeps the required margin)",
-        PlacementStatus::BelowRequiredMargin => "BELOW REQUIRED MARGIN (every condition can be held, not all with the margin)",
+        PlacementStatus::BelowRequiredMargin => {
+            "BELOW REQUIRED MARGIN (every condition can be held, not all with the margin)"
+        }
         PlacementStatus::Infeasible => "INFEASIBLE (no placement in the box holds every condition)",
     }
 }

@@ -24,7 +24,10 @@ impl Elevators {
     /// Pitching moment of the elevators per radian of δ at speed u, N·m/rad:
     /// n · l_e · C₀ · C_L,δ (MODEL.md section 3, n = 2 in the paper).
     pub fn moment_per_rad(&self, density: f64, speed: f64) -> f64 {
-        f64::from(self.count) * self.lever_arm * self.dynamic_force(density, speed) * self.lift_slope
+        f64::from(self.count)
+            * self.lever_arm
+            * self.dynamic_force(density, speed)
+            * self.lift_slope
     }
 
     /// Elevator capacity M_e,max = n l_e C₀ C_L,δ δ_max, N·m (MODEL.md section 3).

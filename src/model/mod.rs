@@ -5,14 +5,14 @@ mod condition;
 mod controller;
 mod design;
 mod elevators;
-mod tow;
 mod placement_spec;
+mod tow;
 mod vehicle;
 
 pub use condition::{ForwardForceRule, OperatingCondition};
 pub use controller::{Actuator, Controller};
 pub use design::Design;
 pub use elevators::Elevators;
-pub use tow::Tow;
 pub use placement_spec::{Interval, PlacementSpec};
+pub use tow::Tow;
 pub use vehicle::{Vehicle, Water};

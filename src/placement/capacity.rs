@@ -7,10 +7,10 @@
 //!
 //! With every placement quantity fixed it answers the same question for a given placement.
 
+use super::PlacementError;
 use super::convex::{ConvexProgram, Stage};
 use super::max_margin::{MaxMarginResult, max_margin};
 use super::space::DesignSpace;
-use super::PlacementError;
 use crate::model::Design;
 use crate::statics::Balance;
 
@@ -67,8 +67,16 @@ pub fn minimum_area(
     let sol = lp.solve(Stage::MinimumArea)?;
     let area_min = sol.z[nf].max(0.0) * area;
     let placement_area = area_min * (1.0 + AREA_SLACK);
-    let resized: Vec<Balance> = balances.iter().map(|b| b.with_area_factor(placement_area / area)).collect();
+    let resized: Vec<Balance> = balances
+        .iter()
+        .map(|b| b.with_area_factor(placement_area / area))
+        .collect();
     let mut placement = max_margin(&resized, space, preferred, tolerance, required)?;
     placement.reduced_accuracy |= sol.reduced_accuracy;
-    Ok(AreaResult { area_m2: area_min, area_ratio: area_min / area, placement_area_m2: placement_area, placement })
+    Ok(AreaResult {
+        area_m2: area_min,
+        area_ratio: area_min / area,
+        placement_area_m2: placement_area,
+        placement,
+    })
 }

@@ -6,7 +6,9 @@
 //! through [`ConvexProgram::solve`], so each reports clarabel's status the same way.
 
 use clarabel::algebra::CscMatrix;
-use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus};
+use clarabel::solver::{
+    DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus,
+};
 
 use super::PlacementError;
 
@@ -52,7 +54,11 @@ pub struct ConvexSolution {
 
 impl ConvexProgram {
     pub fn new(n: usize) -> Self {
-        Self { p_diag: vec![0.0; n], q: vec![0.0; n], rows: Vec::new() }
+        Self {
+            p_diag: vec![0.0; n],
+            q: vec![0.0; n],
+            rows: Vec::new(),
+        }
     }
 
     pub fn leq(&mut self, a: Vec<f64>, b: f64) {
@@ -85,8 +91,13 @@ impl ConvexProgram {
             .verbose(false)
             .build()
             .expect("clarabel's default settings are valid");
-        let mut solver = DefaultSolver::new(&p, &self.q, &a, &b, &cones, settings)
-            .map_err(|e| PlacementError::Setup { stage, message: e.to_string() })?;
+        let mut solver =
+            DefaultSolver::new(&p, &self.q, &a, &b, &cones, settings).map_err(|e| {
+                PlacementError::Setup {
+                    stage,
+                    message: e.to_string(),
+                }
+            })?;
         solver.solve();
         let sol = &solver.solution;
         match sol.status {
@@ -95,7 +106,10 @@ impl ConvexProgram {
                 reduced_accuracy: sol.status == SolverStatus::AlmostSolved,
                 iterations: sol.iterations,
             }),
-            status => Err(PlacementError::Solver { stage, status: format!("{status:?}") }),
+            status => Err(PlacementError::Solver {
+                stage,
+                status: format!("{status:?}"),
+            }),
         }
     }
 }

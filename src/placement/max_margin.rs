@@ -11,9 +11,9 @@
 //! the point nearest the preferred design p (distances scaled by the box widths w) among those
 //! within `tol` of the best margin (never below the required margin when t* reaches it).
 
+use super::PlacementError;
 use super::convex::{ConvexProgram, Stage};
 use super::space::DesignSpace;
-use super::PlacementError;
 use crate::model::Design;
 use crate::statics::Balance;
 
@@ -124,15 +124,23 @@ pub fn max_margin(
         for b in balances {
             let (a, c) = space.split(&b.coeffs);
             let k = 1.0 / b.capacity;
-            qp.leq(a.iter().map(|x| x * k).collect(), (b.capacity - b.disturbance - c - floor) * k);
-            qp.leq(a.iter().map(|x| -x * k).collect(), (b.capacity + b.disturbance + c - floor) * k);
+            qp.leq(
+                a.iter().map(|x| x * k).collect(),
+                (b.capacity - b.disturbance - c - floor) * k,
+            );
+            qp.leq(
+                a.iter().map(|x| -x * k).collect(),
+                (b.capacity + b.disturbance + c - floor) * k,
+            );
         }
         qp.rows.extend(space.box_rows(nf));
         let s2 = qp.solve(Stage::NearestPreferred)?;
         reduced |= s2.reduced_accuracy;
         clamp_to_box(space, space.design(&s2.z))
     };
-    Ok(judge(balances, space, &stage1, design, t_star, required, reduced))
+    Ok(judge(
+        balances, space, &stage1, design, t_star, required, reduced,
+    ))
 }
 
 /// Interior-point solutions can sit a hair outside the box; put them back on it.
@@ -145,7 +153,15 @@ fn clamp_to_box(space: &DesignSpace, mut d: Design) -> Design {
 }
 
 /// Margins, binding set, status and unmeetable conditions at a design.
-fn judge(balances: &[Balance], space: &DesignSpace, stage1: &Design, design: Design, t_star: f64, required: f64, reduced: bool) -> MaxMarginResult {
+fn judge(
+    balances: &[Balance],
+    space: &DesignSpace,
+    stage1: &Design,
+    design: Design,
+    t_star: f64,
+    required: f64,
+    reduced: bool,
+) -> MaxMarginResult {
     let status = if t_star < 0.0 {
         PlacementStatus::Infeasible
     } else if t_star < required {
@@ -171,19 +187,33 @@ fn judge(balances: &[Balance], space: &DesignSpace, stage1: &Design, design: Des
             }
         })
         .collect();
-    let worst_margin_nm = margins.iter().map(|m| m.margin_nm).fold(f64::INFINITY, f64::min);
-    let worst_margin_deg = margins.iter().map(|m| m.margin_deg).fold(f64::INFINITY, f64::min);
+    let worst_margin_nm = margins
+        .iter()
+        .map(|m| m.margin_nm)
+        .fold(f64::INFINITY, f64::min);
+    let worst_margin_deg = margins
+        .iter()
+        .map(|m| m.margin_deg)
+        .fold(f64::INFINITY, f64::min);
     MaxMarginResult {
         status,
         design,
         best_margin_nm: t_star,
         worst_margin_nm,
         worst_margin_deg,
-        binding: margins.iter().filter(|m| m.binding).map(|m| m.condition.clone()).collect(),
+        binding: margins
+            .iter()
+            .filter(|m| m.binding)
+            .map(|m| m.condition.clone())
+            .collect(),
         unmeetable: if status == PlacementStatus::Feasible {
             Vec::new()
         } else {
-            margins.iter().filter(|m| m.best_alone_nm < threshold).map(|m| m.condition.clone()).collect()
+            margins
+                .iter()
+                .filter(|m| m.best_alone_nm < threshold)
+                .map(|m| m.condition.clone())
+                .collect()
         },
         margins,
         reduced_accuracy: reduced,
@@ -194,6 +224,10 @@ fn judge(balances: &[Balance], space: &DesignSpace, stage1: &Design, design: Des
 /// exactly, by interval arithmetic.
 pub fn best_alone(b: &Balance, space: &DesignSpace) -> f64 {
     let r = space.range_of(&b.coeffs, b.disturbance);
-    let closest = if r.lo <= 0.0 && 0.0 <= r.hi { 0.0 } else { r.lo.abs().min(r.hi.abs()) };
+    let closest = if r.lo <= 0.0 && 0.0 <= r.hi {
+        0.0
+    } else {
+        r.lo.abs().min(r.hi.abs())
+    };
     b.capacity - closest
 }

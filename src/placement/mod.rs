@@ -10,7 +10,10 @@ mod space;
 
 pub use capacity::{AREA_SLACK, AreaResult, minimum_area};
 pub use convex::{ConvexProgram, ConvexSolution, Stage};
-pub use max_margin::{BINDING_TOL_NM, MIN_STAGE2_TOL_REL, ConditionMargin, MaxMarginResult, PlacementStatus, best_alone, max_margin};
+pub use max_margin::{
+    BINDING_TOL_NM, ConditionMargin, MIN_STAGE2_TOL_REL, MaxMarginResult, PlacementStatus,
+    best_alone, max_margin,
+};
 pub use space::{DesignSpace, Var};
 
 /// A convex program could not be solved.

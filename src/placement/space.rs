@@ -52,7 +52,10 @@ impl DesignSpace {
     /// The placement box of a problem: r_cx and x_g always, h_c and z_g when given ranges.
     /// Zero-width ranges are fixed at their value.
     pub fn from_spec(spec: &PlacementSpec, base: Design) -> Self {
-        let mut s = Self { base, free: Vec::new() };
+        let mut s = Self {
+            base,
+            free: Vec::new(),
+        };
         let ranges = [Some(spec.r_cx), Some(spec.x_g), spec.h_c, spec.z_g];
         for (var, range) in Var::ALL.into_iter().zip(ranges) {
             if let Some(r) = range {
@@ -68,7 +71,10 @@ impl DesignSpace {
 
     /// Everything fixed at one design.
     pub fn fixed(design: Design) -> Self {
-        Self { base: design, free: Vec::new() }
+        Self {
+            base: design,
+            free: Vec::new(),
+        }
     }
 
     /// The design at normalised coordinates y ∈ [0, 1]ⁿ: d_k = lo_k + w_k y_k. Programs work
@@ -83,15 +89,25 @@ impl DesignSpace {
 
     /// A design's normalised coordinates (see [`DesignSpace::design`]).
     pub fn normalised(&self, d: &Design) -> Vec<f64> {
-        self.free.iter().map(|(var, r)| (var.get(d) - r.lo) / r.width()).collect()
+        self.free
+            .iter()
+            .map(|(var, r)| (var.get(d) - r.lo) / r.width())
+            .collect()
     }
 
     /// Split coeffs·design into a·y + constant: a in normalised coordinates, the constant
     /// from the fixed quantities and the lower ends of the free ones.
     pub fn split(&self, coeffs: &[f64; 4]) -> (Vec<f64>, f64) {
-        let free: Vec<f64> = self.free.iter().map(|(v, r)| coeffs[v.index()] * r.width()).collect();
+        let free: Vec<f64> = self
+            .free
+            .iter()
+            .map(|(v, r)| coeffs[v.index()] * r.width())
+            .collect();
         let design_at_lo = self.design(&vec![0.0; self.free.len()]);
-        let constant = Var::ALL.iter().map(|v| coeffs[v.index()] * v.get(&design_at_lo)).sum();
+        let constant = Var::ALL
+            .iter()
+            .map(|v| coeffs[v.index()] * v.get(&design_at_lo))
+            .sum();
         (free, constant)
     }
 

@@ -60,7 +60,9 @@ pub struct WaterFile {
 
 impl Default for WaterFile {
     fn default() -> Self {
-        Self { density_kgpm3: default_density() }
+        Self {
+            density_kgpm3: default_density(),
+        }
     }
 }
 

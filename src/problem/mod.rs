@@ -43,12 +43,21 @@ pub struct Problem {
 impl Problem {
     /// The vehicle's own design point: towing point and CG as given in the file.
     pub fn design(&self) -> Design {
-        Design { r_cx: self.tow.r_cx, x_g: self.vehicle.x_g, h_c: self.tow.h_c, z_g: self.vehicle.z_g }
+        Design {
+            r_cx: self.tow.r_cx,
+            x_g: self.vehicle.x_g,
+            h_c: self.tow.h_c,
+            z_g: self.vehicle.z_g,
+        }
     }
 
     /// A named point at the file's towing-point height and CG height.
     pub fn design_at(&self, r_cx: f64, x_g: f64) -> Design {
-        Design { r_cx, x_g, ..self.design() }
+        Design {
+            r_cx,
+            x_g,
+            ..self.design()
+        }
     }
 }
 
@@ -56,11 +65,23 @@ impl Problem {
 #[derive(Debug, thiserror::Error)]
 pub enum ProblemError {
     #[error("cannot read problem file {path}: {source}")]
-    Read { path: String, source: std::io::Error },
+    Read {
+        path: String,
+        source: std::io::Error,
+    },
     #[error("{source_name}:{line}:{column}: {message}{}", key.as_ref().map(|k| format!(" (at key `{k}`)")).unwrap_or_default())]
-    Syntax { source_name: String, line: usize, column: usize, key: Option<String>, message: String },
+    Syntax {
+        source_name: String,
+        line: usize,
+        column: usize,
+        key: Option<String>,
+        message: String,
+    },
     #[error("{source_name}: invalid problem:\n{}", errors.iter().map(|e| format!("  {e}")).collect::<Vec<_>>().join("\n"))]
-    Invalid { source_name: String, errors: Vec<FieldError> },
+    Invalid {
+        source_name: String,
+        errors: Vec<FieldError>,
+    },
 }
 
 /// The built-in paper problem.
@@ -70,8 +91,10 @@ pub fn kim2020() -> Problem {
 
 /// Read and validate a problem file.
 pub fn load(path: &Path) -> Result<Problem, ProblemError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|source| ProblemError::Read { path: path.display().to_string(), source })?;
+    let text = std::fs::read_to_string(path).map_err(|source| ProblemError::Read {
+        path: path.display().to_string(),
+        source,
+    })?;
     parse(&text, &path.display().to_string())
 }
 
@@ -92,13 +115,19 @@ pub fn parse(text: &str, source_name: &str) -> Result<Problem, ProblemError> {
         let path = e.path().to_string();
         syntax(e.into_inner(), (path != ".").then_some(path))
     })?;
-    validate::validate(raw).map_err(|errors| ProblemError::Invalid { source_name: source_name.to_string(), errors })
+    validate::validate(raw).map_err(|errors| ProblemError::Invalid {
+        source_name: source_name.to_string(),
+        errors,
+    })
 }
 
 /// 1-based line and column of a byte offset.
 fn line_column(text: &str, offset: usize) -> (usize, usize) {
     let before = &text[..offset.min(text.len())];
     let line = before.matches('\n').count() + 1;
-    let column = before.rfind('\n').map_or(before.len(), |i| before.len() - i - 1) + 1;
+    let column = before
+        .rfind('\n')
+        .map_or(before.len(), |i| before.len() - i - 1)
+        + 1;
     (line, column)
 }

@@ -28,7 +28,11 @@ struct Checker {
 
 impl Checker {
     fn fail(&mut self, key: impl Into<String>, value: impl std::fmt::Display, reason: &str) {
-        self.errors.push(FieldError { key: key.into(), value: value.to_string(), reason: reason.into() });
+        self.errors.push(FieldError {
+            key: key.into(),
+            value: value.to_string(),
+            reason: reason.into(),
+        });
     }
 
     /// Finite, and satisfying `ok`; returns the value for chaining.
@@ -55,14 +59,23 @@ impl Checker {
 
     /// Hydrodynamic derivatives are negative by convention (added mass, damping).
     fn non_positive(&mut self, key: &str, v: f64) -> f64 {
-        self.check(key, v, |x| x <= 0.0, "must be <= 0 (SNAME sign convention: it opposes motion)")
+        self.check(
+            key,
+            v,
+            |x| x <= 0.0,
+            "must be <= 0 (SNAME sign convention: it opposes motion)",
+        )
     }
 
     fn interval(&mut self, key: &str, r: [f64; 2]) -> Interval {
         self.finite(&format!("{key}[0]"), r[0]);
         self.finite(&format!("{key}[1]"), r[1]);
         if r[0].is_finite() && r[1].is_finite() && r[0] > r[1] {
-            self.fail(key, format!("[{}, {}]", r[0], r[1]), "lower end must not exceed upper end");
+            self.fail(
+                key,
+                format!("[{}, {}]", r[0], r[1]),
+                "lower end must not exceed upper end",
+            );
         }
         Interval::new(r[0], r[1])
     }
@@ -78,8 +91,12 @@ pub fn validate(f: ProblemFile) -> Result<Problem, Vec<FieldError>> {
     let v = &f.vehicle;
     let vehicle = Vehicle {
         mass: c.positive("vehicle.mass_kg", v.mass_kg),
-        length: v.length_m.map_or(0.0, |x| c.positive("vehicle.length_m", x)),
-        diameter: v.diameter_m.map_or(0.0, |x| c.positive("vehicle.diameter_m", x)),
+        length: v
+            .length_m
+            .map_or(0.0, |x| c.positive("vehicle.length_m", x)),
+        diameter: v
+            .diameter_m
+            .map_or(0.0, |x| c.positive("vehicle.diameter_m", x)),
         inertia_y: c.positive("vehicle.inertia_pitch_kgm2", v.inertia_pitch_kgm2),
         x_udot: c.non_positive("vehicle.added_mass_surge_kg", v.added_mass_surge_kg),
         z_wdot: c.non_positive("vehicle.added_mass_heave_kg", v.added_mass_heave_kg),
@@ -99,10 +116,16 @@ pub fn validate(f: ProblemFile) -> Result<Problem, Vec<FieldError>> {
         // W = m g with g between the poles' and the equator's values (±1 %).
         let g = v.weight_n / v.mass_kg;
         if !(9.7..=9.9).contains(&g) {
-            c.fail("vehicle.weight_n", v.weight_n, "must equal mass_kg x g (g = 9.7..9.9 m/s^2)");
+            c.fail(
+                "vehicle.weight_n",
+                v.weight_n,
+                "must equal mass_kg x g (g = 9.7..9.9 m/s^2)",
+            );
         }
     }
-    let water = Water { density: c.positive("water.density_kgpm3", f.water.density_kgpm3) };
+    let water = Water {
+        density: c.positive("water.density_kgpm3", f.water.density_kgpm3),
+    };
 
     let t = &f.tow;
     let tow = Tow {
@@ -117,12 +140,21 @@ pub fn validate(f: ProblemFile) -> Result<Problem, Vec<FieldError>> {
     if e.count < 1 {
         c.fail("elevators.count", e.count, "must be >= 1");
     }
-    let max_defl = c.check("elevators.max_deflection_deg", e.max_deflection_deg, |x| x > 0.0 && x <= 90.0, "must be in (0, 90]");
+    let max_defl = c.check(
+        "elevators.max_deflection_deg",
+        e.max_deflection_deg,
+        |x| x > 0.0 && x <= 90.0,
+        "must be in (0, 90]",
+    );
     let elevators = Elevators {
         count: e.count.clamp(1, u32::MAX as i64) as u32,
         area: c.positive("elevators.area_m2", e.area_m2),
-        lift_slope: per_deg_to_per_rad(c.positive("elevators.lift_slope_per_deg", e.lift_slope_per_deg)),
-        drag_slope: per_deg_to_per_rad(c.non_negative("elevators.drag_slope_per_deg", e.drag_slope_per_deg)),
+        lift_slope: per_deg_to_per_rad(
+            c.positive("elevators.lift_slope_per_deg", e.lift_slope_per_deg),
+        ),
+        drag_slope: per_deg_to_per_rad(
+            c.non_negative("elevators.drag_slope_per_deg", e.drag_slope_per_deg),
+        ),
         delta_max: deg_to_rad(max_defl),
         lever_arm: c.positive("elevators.lever_arm_m", e.lever_arm_m),
     };
@@ -135,8 +167,14 @@ pub fn validate(f: ProblemFile) -> Result<Problem, Vec<FieldError>> {
         anti_windup: k.anti_windup,
     };
     let actuator = Actuator {
-        time_constant: f.actuator.time_constant_s.map(|x| c.positive("actuator.time_constant_s", x)),
-        rate_limit: f.actuator.rate_limit_degps.map(|x| deg_to_rad(c.positive("actuator.rate_limit_degps", x))),
+        time_constant: f
+            .actuator
+            .time_constant_s
+            .map(|x| c.positive("actuator.time_constant_s", x)),
+        rate_limit: f
+            .actuator
+            .rate_limit_degps
+            .map(|x| deg_to_rad(c.positive("actuator.rate_limit_degps", x))),
     };
 
     let placement = validate_placement(&mut c, &f.placement, &tow, &vehicle);
@@ -149,7 +187,11 @@ pub fn validate(f: ProblemFile) -> Result<Problem, Vec<FieldError>> {
             c.fail(format!("{key}.name"), "\"\"", "must not be empty");
         }
         if f.point[..i].iter().any(|q| q.name == p.name) {
-            c.fail(format!("{key}.name"), format!("{:?}", p.name), "duplicate point name");
+            c.fail(
+                format!("{key}.name"),
+                format!("{:?}", p.name),
+                "duplicate point name",
+            );
         }
         points.push(NamedPoint {
             name: p.name.clone(),
@@ -176,31 +218,76 @@ pub fn validate(f: ProblemFile) -> Result<Problem, Vec<FieldError>> {
     })
 }
 
-fn validate_placement(c: &mut Checker, p: &PlacementFile, tow: &Tow, vehicle: &Vehicle) -> PlacementSpec {
+fn validate_placement(
+    c: &mut Checker,
+    p: &PlacementFile,
+    tow: &Tow,
+    vehicle: &Vehicle,
+) -> PlacementSpec {
     let r_cx = c.interval("placement.point_x_range_m", p.point_x_range_m);
     let x_g = c.interval("placement.cg_x_range_m", p.cg_x_range_m);
-    let h_c = p.point_height_range_m.map(|r| c.interval("placement.point_height_range_m", r));
-    let z_g = p.cg_z_range_m.map(|r| c.interval("placement.cg_z_range_m", r));
-    let pick = |c: &mut Checker, key: &str, given: Option<f64>, range: Option<Interval>, fixed: f64| match (given, range) {
+    let h_c = p
+        .point_height_range_m
+        .map(|r| c.interval("placement.point_height_range_m", r));
+    let z_g = p
+        .cg_z_range_m
+        .map(|r| c.interval("placement.cg_z_range_m", r));
+    let pick = |c: &mut Checker,
+                key: &str,
+                given: Option<f64>,
+                range: Option<Interval>,
+                fixed: f64| match (given, range) {
         (Some(v), Some(r)) => {
             let v = c.finite(key, v);
             if v.is_finite() && !r.contains(v) {
-                c.fail(key, v, &format!("must lie in its placement range [{}, {}]", r.lo, r.hi));
+                c.fail(
+                    key,
+                    v,
+                    &format!("must lie in its placement range [{}, {}]", r.lo, r.hi),
+                );
             }
             v
         }
         (Some(v), None) => {
-            c.fail(key, v, "has no placement range to lie in (set the matching *_range_m)");
+            c.fail(
+                key,
+                v,
+                "has no placement range to lie in (set the matching *_range_m)",
+            );
             fixed
         }
         (None, Some(r)) => r.centre(),
         (None, None) => fixed,
     };
     let preferred = Design {
-        r_cx: pick(c, "placement.preferred_point_x_m", p.preferred_point_x_m, Some(r_cx), tow.r_cx),
-        x_g: pick(c, "placement.preferred_cg_x_m", p.preferred_cg_x_m, Some(x_g), vehicle.x_g),
-        h_c: pick(c, "placement.preferred_point_height_m", p.preferred_point_height_m, h_c, tow.h_c),
-        z_g: pick(c, "placement.preferred_cg_z_m", p.preferred_cg_z_m, z_g, vehicle.z_g),
+        r_cx: pick(
+            c,
+            "placement.preferred_point_x_m",
+            p.preferred_point_x_m,
+            Some(r_cx),
+            tow.r_cx,
+        ),
+        x_g: pick(
+            c,
+            "placement.preferred_cg_x_m",
+            p.preferred_cg_x_m,
+            Some(x_g),
+            vehicle.x_g,
+        ),
+        h_c: pick(
+            c,
+            "placement.preferred_point_height_m",
+            p.preferred_point_height_m,
+            h_c,
+            tow.h_c,
+        ),
+        z_g: pick(
+            c,
+            "placement.preferred_cg_z_m",
+            p.preferred_cg_z_m,
+            z_g,
+            vehicle.z_g,
+        ),
     };
     PlacementSpec {
         required_margin: c.non_negative("placement.required_margin_nm", p.required_margin_nm),
@@ -213,7 +300,11 @@ fn validate_placement(c: &mut Checker, p: &PlacementFile, tow: &Tow, vehicle: &V
     }
 }
 
-fn validate_envelope(c: &mut Checker, conds: &[ConditionFile], tow: &Tow) -> Vec<OperatingCondition> {
+fn validate_envelope(
+    c: &mut Checker,
+    conds: &[ConditionFile],
+    tow: &Tow,
+) -> Vec<OperatingCondition> {
     if conds.is_empty() {
         return vec![OperatingCondition {
             name: "nominal".into(),
@@ -231,9 +322,15 @@ fn validate_envelope(c: &mut Checker, conds: &[ConditionFile], tow: &Tow) -> Vec
             c.fail(format!("{key}.name"), "\"\"", "must not be empty");
         }
         if conds[..i].iter().any(|q| q.name == k.name) {
-            c.fail(format!("{key}.name"), format!("{:?}", k.name), "duplicate condition name");
+            c.fail(
+                format!("{key}.name"),
+                format!("{:?}", k.name),
+                "duplicate condition name",
+            );
         }
-        let speed = k.speed_mps.map_or(tow.speed, |u| c.positive(&format!("{key}.speed_mps"), u));
+        let speed = k
+            .speed_mps
+            .map_or(tow.speed, |u| c.positive(&format!("{key}.speed_mps"), u));
         let rule = match k.force_forward_rule {
             ForwardRuleFile::SpeedSquared => ForwardForceRule::SpeedSquared,
             ForwardRuleFile::Constant => ForwardForceRule::Constant,
@@ -242,8 +339,15 @@ fn validate_envelope(c: &mut Checker, conds: &[ConditionFile], tow: &Tow) -> Vec
             Some(f) => c.non_negative(&format!("{key}.force_forward_n"), f),
             None => forward_force_at(rule, tow, speed),
         };
-        let f_cz = k.force_up_n.map_or(tow.f_cz, |f| c.positive(&format!("{key}.force_up_n"), f));
-        let pitch = c.check(&format!("{key}.pitch_target_deg"), k.pitch_target_deg, |x| x.abs() < 45.0, "must be within (-45, 45)");
+        let f_cz = k
+            .force_up_n
+            .map_or(tow.f_cz, |f| c.positive(&format!("{key}.force_up_n"), f));
+        let pitch = c.check(
+            &format!("{key}.pitch_target_deg"),
+            k.pitch_target_deg,
+            |x| x.abs() < 45.0,
+            "must be within (-45, 45)",
+        );
         out.push(OperatingCondition {
             name: k.name.clone(),
             speed,

@@ -33,7 +33,12 @@ pub struct Balance {
 }
 
 impl Balance {
-    pub fn new(cond: &OperatingCondition, weight: f64, elevators: &Elevators, water: &Water) -> Self {
+    pub fn new(
+        cond: &OperatingCondition,
+        weight: f64,
+        elevators: &Elevators,
+        water: &Water,
+    ) -> Self {
         Self {
             name: cond.name.clone(),
             coeffs: balance_coefficients(cond, weight),
@@ -45,12 +50,19 @@ impl Balance {
 
     /// The balances of every condition of a problem's envelope, in order.
     pub fn of_envelope(p: &Problem) -> Vec<Balance> {
-        p.envelope.iter().map(|c| Balance::new(c, p.vehicle.weight, &p.elevators, &p.water)).collect()
+        p.envelope
+            .iter()
+            .map(|c| Balance::new(c, p.vehicle.weight, &p.elevators, &p.water))
+            .collect()
     }
 
     /// The same condition with elevators of `factor` times the area (capacity scales with s).
     pub fn with_area_factor(&self, factor: f64) -> Self {
-        Self { capacity: self.capacity * factor, moment_per_rad: self.moment_per_rad * factor, ..self.clone() }
+        Self {
+            capacity: self.capacity * factor,
+            moment_per_rad: self.moment_per_rad * factor,
+            ..self.clone()
+        }
     }
 
     /// M_trim(θ_d) of tow, weight and buoyancy about CO, N·m (MODEL.md section 3).

@@ -5,7 +5,11 @@ use crate::model::{Design, Interval};
 /// back with lo > hi; a = 0 gives the whole line or nothing.
 pub fn band_interval(a: f64, k: f64, cap: f64) -> Interval {
     if a == 0.0 {
-        return if k.abs() <= cap { Interval::new(f64::NEG_INFINITY, f64::INFINITY) } else { Interval::new(1.0, -1.0) };
+        return if k.abs() <= cap {
+            Interval::new(f64::NEG_INFINITY, f64::INFINITY)
+        } else {
+            Interval::new(1.0, -1.0)
+        };
     }
     let (x1, x2) = ((-cap - k) / a, (cap - k) / a);
     Interval::new(x1.min(x2), x1.max(x2))
@@ -34,7 +38,11 @@ pub struct AnalyticLimits {
 /// Analytic limits of one balance at the design's h_c and z_g.
 pub fn analytic_limits(b: &Balance, base: &Design) -> AnalyticLimits {
     let [a_r, a_x, _, _] = b.coeffs;
-    let k = b.required_moment(&Design { r_cx: 0.0, x_g: 0.0, ..*base });
+    let k = b.required_moment(&Design {
+        r_cx: 0.0,
+        x_g: 0.0,
+        ..*base
+    });
     let xg = band_interval(a_x, k, b.capacity);
     AnalyticLimits {
         capacity: b.capacity,

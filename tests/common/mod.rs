@@ -13,7 +13,10 @@ pub fn kim2020() -> Problem {
 
 /// The paper's problem file text with one substring replaced (must occur).
 pub fn kim2020_edited(from: &str, to: &str) -> String {
-    assert!(KIM2020_TOML.contains(from), "fixture edit: {from:?} not in kim2020.toml");
+    assert!(
+        KIM2020_TOML.contains(from),
+        "fixture edit: {from:?} not in kim2020.toml"
+    );
     KIM2020_TOML.replacen(from, to, 1)
 }
 
@@ -27,7 +30,10 @@ pub fn temp_problem(text: &str) -> (tempfile::TempDir, PathBuf) {
 
 /// Run the built binary.
 pub fn cli(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_towfish-opt")).args(args).output().expect("run towfish-opt")
+    Command::new(env!("CARGO_BIN_EXE_towfish-opt"))
+        .args(args)
+        .output()
+        .expect("run towfish-opt")
 }
 
 pub fn stderr(o: &Output) -> String {
@@ -41,5 +47,8 @@ pub fn stdout(o: &Output) -> String {
 /// |a − b| ≤ tol, with a message.
 #[track_caller]
 pub fn assert_close(what: &str, got: f64, want: f64, tol: f64) {
-    assert!((got - want).abs() <= tol, "{what}: got {got}, want {want} ± {tol}");
+    assert!(
+        (got - want).abs() <= tol,
+        "{what}: got {got}, want {want} ± {tol}"
+    );
 }
