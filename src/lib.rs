@@ -10,6 +10,7 @@
 //! pitching-moment balance), [`placement`] (linear programs with clarabel).
 
 pub mod analysis;
+pub mod atomic;
 pub mod model;
 pub mod placement;
 pub mod problem;
