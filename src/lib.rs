@@ -7,8 +7,10 @@
 //! cites it.
 //!
 //! Layers, lowest first: [`problem`] (files → validated SI [`model`]), [`statics`] (the static
-//! pitching-moment balance), [`placement`] (linear programs with clarabel).
+//! pitching-moment balance), [`placement`] (linear programs with clarabel), [`dynamics`]
+//! (closed-loop pitch simulation, metrics and stability).
 
+pub mod dynamics;
 pub mod model;
 pub mod placement;
 pub mod problem;

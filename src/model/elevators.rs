@@ -21,6 +21,18 @@ impl Elevators {
         0.5 * density * self.area * speed * speed
     }
 
+    /// Normal force of all elevators per radian of δ at speed u, N/rad: n · C₀ · C_L,δ
+    /// (MODEL.md section 5, τ_e heave row).
+    pub fn lift_per_rad(&self, density: f64, speed: f64) -> f64 {
+        f64::from(self.count) * self.dynamic_force(density, speed) * self.lift_slope
+    }
+
+    /// Drag of all elevators per radian of |δ| at speed u, N/rad: n · C₀ · C_D,δ
+    /// (MODEL.md section 5, τ_e surge row).
+    pub fn drag_per_rad(&self, density: f64, speed: f64) -> f64 {
+        f64::from(self.count) * self.dynamic_force(density, speed) * self.drag_slope
+    }
+
     /// Pitching moment of the elevators per radian of δ at speed u, N·m/rad:
     /// n · l_e · C₀ · C_L,δ (MODEL.md section 3, n = 2 in the paper).
     pub fn moment_per_rad(&self, density: f64, speed: f64) -> f64 {

@@ -1,0 +1,146 @@
+//! The closed-loop right-hand side: plant (MODEL.md section 5) + PID (seed Eq. 11) + actuator.
+
+use super::control::{ActuatorLaw, integral_rate, pid_command, saturate};
+use super::error::SimError;
+use super::mode::TranslationMode;
+use super::setup::SimSetup;
+use super::state::{StateVector, idx};
+use super::terms::*;
+use super::trajectory::Sample;
+use crate::model::{Controller, Design, Elevators, Vehicle};
+use nalgebra::{Matrix3, Vector3};
+
+/// Everything the right-hand side needs, resolved once per run.
+#[derive(Debug, Clone)]
+pub struct ClosedLoop {
+    vehicle: Vehicle,
+    design: Design,
+    elevators: Elevators,
+    density: f64,
+    /// u₀, m/s.
+    pub(crate) speed: f64,
+    f_cx: f64,
+    f_cz: f64,
+    pub(crate) theta_d: f64,
+    pub(crate) controller: Controller,
+    pub(crate) actuator: ActuatorLaw,
+    pub(crate) mode: TranslationMode,
+    /// M restricted to the free rows and inverted (zeros elsewhere).
+    m_inv: Matrix3<f64>,
+}
+
+impl ClosedLoop {
+    pub fn new(s: &SimSetup) -> Result<Self, SimError> {
+        let m_inv = s
+            .mode
+            .projected_inverse_mass(&s.vehicle, &s.design)
+            .ok_or(SimError::SingularMassMatrix { mode: s.mode })?;
+        Ok(Self {
+            vehicle: s.vehicle.clone(),
+            design: s.design,
+            elevators: s.elevators.clone(),
+            density: s.water.density,
+            speed: s.speed,
+            f_cx: s.f_cx,
+            f_cz: s.f_cz,
+            theta_d: s.pitch_target,
+            controller: s.controller.clone(),
+            actuator: ActuatorLaw::from_model(&s.actuator)?,
+            mode: s.mode,
+            m_inv,
+        })
+    }
+
+    /// δ_max, rad.
+    pub fn delta_max(&self) -> f64 {
+        self.elevators.delta_max
+    }
+
+    /// τ − C_RB(ν)ν − C_A(ν)ν − D(ν)ν at ν, θ, elevator angle δ and disturbance M_d
+    /// (MODEL.md section 5). C₀ uses the current u in free mode and u₀ otherwise.
+    pub fn generalized_force(
+        &self,
+        nu: &Vector3<f64>,
+        theta: f64,
+        delta: f64,
+        m_d: f64,
+    ) -> Vector3<f64> {
+        let (v, d) = (&self.vehicle, &self.design);
+        let u_c0 = if self.mode.surge_free() {
+            nu.x
+        } else {
+            self.speed
+        };
+        let tau = restoring(v, d, theta)
+            + tow_wrench(self.f_cx, self.f_cz, d, theta)
+            + elevator_wrench(&self.elevators, self.density, u_c0, delta)
+            + disturbance_wrench(m_d);
+        tau - coriolis_rigid(v, d, nu) - coriolis_added(v, nu) - damping(v, nu)
+    }
+
+    /// (actual δ, raw command δ_cmd) at state `x`, rad.
+    pub fn elevator(&self, x: &StateVector) -> (f64, f64) {
+        let raw = pid_command(
+            &self.controller,
+            self.theta_d,
+            x[idx::THETA],
+            x[idx::Q],
+            x[idx::E_I],
+        );
+        let delta = if self.actuator.has_state() {
+            x[idx::DELTA]
+        } else {
+            saturate(raw, self.delta_max())
+        };
+        (delta, raw)
+    }
+
+    /// ẋ of the closed loop under disturbance moment `m_d`, N·m.
+    pub fn derivative(&self, x: &StateVector, m_d: f64) -> StateVector {
+        let (delta, raw) = self.elevator(x);
+        let nu = Vector3::new(x[idx::U], x[idx::W], x[idx::Q]);
+        let nu_dot = self.m_inv * self.generalized_force(&nu, x[idx::THETA], delta, m_d);
+        let error = self.theta_d - x[idx::THETA];
+        let target = saturate(raw, self.delta_max());
+        StateVector::from([
+            nu_dot.x,
+            nu_dot.y,
+            nu_dot.z,
+            x[idx::Q],
+            integral_rate(&self.controller, error, raw, self.delta_max()),
+            self.actuator.rate(target, x[idx::DELTA]),
+        ])
+    }
+
+    /// The recorded quantities at time `t`.
+    pub fn sample(&self, t: f64, x: &StateVector, m_d: f64) -> Sample {
+        let (delta, delta_cmd) = self.elevator(x);
+        Sample {
+            t,
+            u: x[idx::U],
+            w: x[idx::W],
+            q: x[idx::Q],
+            theta: x[idx::THETA],
+            delta,
+            delta_cmd,
+            e_i: x[idx::E_I],
+            disturbance: m_d,
+        }
+    }
+
+    /// Indices of the integrated states for this mode and actuator (held components dropped).
+    pub fn active_states(&self) -> Vec<usize> {
+        let mut v = Vec::with_capacity(6);
+        if self.mode.surge_free() {
+            v.push(idx::U);
+        }
+        if self.mode.heave_free() {
+            v.push(idx::W);
+        }
+        v.extend([idx::Q, idx::THETA, idx::E_I]);
+        if self.actuator.has_state() {
+            v.push(idx::DELTA);
+        }
+        v
+    }
+}

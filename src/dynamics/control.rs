@@ -1,0 +1,100 @@
+//! The pitch PID of seed Eq. 11 and the elevator actuator (MODEL.md section 5).
+
+use super::error::SimError;
+use crate::model::{Actuator, Controller};
+
+/// Raw PID command δ_cmd = K_p(θ_d − θ) − K_d q + K_i e_I, rad, before saturation (seed
+/// Eq. 11; the gains are angle ratios, so the paper's numbers hold in radians).
+pub fn pid_command(c: &Controller, theta_d: f64, theta: f64, q: f64, e_i: f64) -> f64 {
+    c.kp * (theta_d - theta) - c.kd * q + c.ki * e_i
+}
+
+/// sat(x) = clamp to ±δ_max (MODEL.md section 5). NaN stays NaN.
+pub fn saturate(x: f64, delta_max: f64) -> f64 {
+    if x > delta_max {
+        delta_max
+    } else if x < -delta_max {
+        -delta_max
+    } else {
+        x
+    }
+}
+
+/// ė_I = θ_d − θ (seed Eq. 11). With anti-windup (clamping): 0 while the raw command is
+/// beyond ±δ_max and integrating the error would push it further out (K_i e has the command's
+/// sign).
+pub fn integral_rate(c: &Controller, error: f64, raw_command: f64, delta_max: f64) -> f64 {
+    if c.anti_windup && raw_command.abs() > delta_max && c.ki * error * raw_command > 0.0 {
+        0.0
+    } else {
+        error
+    }
+}
+
+/// The elevator actuator law (MODEL.md section 5).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ActuatorLaw {
+    /// The paper's: δ = sat(δ_cmd), no state.
+    Ideal,
+    /// δ̇ = (sat(δ_cmd) − δ)/T_a, then clipped to ±δ̇_max when a rate limit is given.
+    Lag {
+        /// T_a, s.
+        time_constant: f64,
+        /// δ̇_max, rad/s.
+        rate_limit: Option<f64>,
+    },
+}
+
+impl ActuatorLaw {
+    /// From the model's actuator. A rate limit without a time constant is rejected: a pure
+    /// rate limiter has no well-defined ODE right-hand side (give a small T_a instead).
+    pub fn from_model(a: &Actuator) -> Result<Self, SimError> {
+        match (a.time_constant, a.rate_limit) {
+            (None, None) => Ok(ActuatorLaw::Ideal),
+            (None, Some(rate_limit)) => Err(SimError::RateLimitWithoutLag { rate_limit }),
+            (Some(time_constant), rate_limit) => {
+                if !(time_constant.is_finite() && time_constant > 0.0) {
+                    return Err(SimError::InvalidSetup {
+                        field: "actuator.time_constant",
+                        value: time_constant,
+                        reason: "must be finite and > 0",
+                    });
+                }
+                if let Some(r) = rate_limit.filter(|r| !(r.is_finite() && *r > 0.0)) {
+                    return Err(SimError::InvalidSetup {
+                        field: "actuator.rate_limit",
+                        value: r,
+                        reason: "must be finite and > 0",
+                    });
+                }
+                Ok(ActuatorLaw::Lag {
+                    time_constant,
+                    rate_limit,
+                })
+            }
+        }
+    }
+
+    /// Whether δ is a state of the closed loop.
+    pub fn has_state(&self) -> bool {
+        matches!(self, ActuatorLaw::Lag { .. })
+    }
+
+    /// δ̇ for the lag actuator at commanded (saturated) angle `target` and actual `delta`,
+    /// rad/s (MODEL.md section 5); 0 for the ideal actuator.
+    pub fn rate(&self, target: f64, delta: f64) -> f64 {
+        match *self {
+            ActuatorLaw::Ideal => 0.0,
+            ActuatorLaw::Lag {
+                time_constant,
+                rate_limit,
+            } => {
+                let r = (target - delta) / time_constant;
+                match rate_limit {
+                    Some(lim) => saturate(r, lim),
+                    None => r,
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,29 @@
+//! Why a simulation or an analysis could not be done.
+
+use super::state::State;
+
+/// Errors of the dynamics layer. Bad input is an error; an unsettled run is not (see
+/// [`super::Settling`]).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SimError {
+    #[error("invalid simulation setup: {field} = {value}: {reason}")]
+    InvalidSetup {
+        field: &'static str,
+        value: f64,
+        reason: &'static str,
+    },
+    #[error("actuator rate limit {rate_limit} rad/s given without a time constant T_a")]
+    RateLimitWithoutLag { rate_limit: f64 },
+    #[error("the free block of the mass matrix is singular in {mode:?} mode")]
+    SingularMassMatrix { mode: super::TranslationMode },
+    #[error("non-finite state at t = {time} s: {state:?}")]
+    NonFinite { time: f64, state: State },
+    #[error("trim needs an integral gain (K_i = {ki}): e_I = δ_trim / K_i")]
+    TrimWithoutIntegral { ki: f64 },
+    #[error("trim infeasible: |δ_trim| = {delta_trim} rad exceeds δ_max = {delta_max} rad")]
+    TrimInfeasible { delta_trim: f64, delta_max: f64 },
+    #[error("trim did not converge in {iterations} Newton iterations (residual {residual})")]
+    TrimNotConverged { iterations: usize, residual: f64 },
+    #[error("linearisation failed: {reason}")]
+    Linearisation { reason: String },
+}

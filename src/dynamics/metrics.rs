@@ -1,0 +1,182 @@
+//! Closed-loop performance metrics (MODEL.md section 6), computed online from the samples.
+
+use super::disturbance::last_start;
+use super::setup::SimSetup;
+use super::trajectory::{Observer, Sample, Trajectory};
+
+/// What to measure.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MetricsSpec {
+    /// Settling band on |θ − θ_d|, rad (default 0.1°).
+    pub band: f64,
+    /// Settling is measured from this time, s; `None`: the start of the last disturbance step
+    /// (0 when there is none).
+    pub from: Option<f64>,
+    /// Length of the final window for [`Metrics::tail_max_deviation`], s (default 10 s).
+    pub tail: f64,
+}
+
+impl Default for MetricsSpec {
+    fn default() -> Self {
+        Self {
+            band: 0.1f64.to_radians(),
+            from: None,
+            tail: 10.0,
+        }
+    }
+}
+
+/// Whether θ settled into the band (MODEL.md section 6).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Settling {
+    /// Earliest sample time t_s ≥ t_from after which |θ − θ_d| ≤ band to the horizon, s.
+    Settled { time: f64 },
+    /// Not settled within the horizon. `last_outside`: the last sample time outside the band, s;
+    /// `tail_max_deviation`: max |θ − θ_d| over the final window, rad.
+    NotSettled {
+        last_outside: f64,
+        tail_max_deviation: f64,
+    },
+}
+
+/// The metrics of one run. Angles in rad, times in s.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Metrics {
+    pub settling: Settling,
+    /// t_from of the settling measure, s.
+    pub from: f64,
+    /// Last sample time, s.
+    pub horizon: f64,
+    /// Settling band, rad.
+    pub band: f64,
+    /// max |θ − θ_d| for t ≥ t_from, rad.
+    pub peak_deviation: f64,
+    /// max |θ − θ_d| over the final `tail` seconds, rad.
+    pub tail_max_deviation: f64,
+    /// ∫|θ − θ_d| dt over the whole run (trapezoidal on the steps), rad·s.
+    pub iae: f64,
+    /// Time during which the raw command is beyond ±δ_max, s.
+    pub saturated_time: f64,
+    /// θ at the horizon, rad.
+    pub final_pitch: f64,
+    /// Actual δ at the horizon, rad.
+    pub final_elevator: f64,
+}
+
+impl Metrics {
+    /// The settling time, if settled.
+    pub fn settling_time(&self) -> Option<f64> {
+        match self.settling {
+            Settling::Settled { time } => Some(time),
+            Settling::NotSettled { .. } => None,
+        }
+    }
+
+    /// A total order for a tuner: t_s − t_from when settled; otherwise (horizon − t_from) ·
+    /// (1 + tail deviation / band), always worse than any settled run.
+    pub fn settling_cost(&self) -> f64 {
+        let span = (self.horizon - self.from).max(0.0);
+        match self.settling {
+            Settling::Settled { time } => time - self.from,
+            Settling::NotSettled {
+                tail_max_deviation, ..
+            } => span * (1.0 + tail_max_deviation / self.band),
+        }
+    }
+}
+
+/// Builds [`Metrics`] from the samples as they arrive (an [`Observer`]).
+#[derive(Debug, Clone)]
+pub struct MetricsAccumulator {
+    spec: MetricsSpec,
+    theta_d: f64,
+    delta_max: f64,
+    from: f64,
+    tail_start: f64,
+    candidate: Option<f64>,
+    last_outside: Option<f64>,
+    peak: f64,
+    tail_max: f64,
+    iae: f64,
+    saturated: f64,
+    prev: Option<Sample>,
+}
+
+impl MetricsAccumulator {
+    pub fn new(setup: &SimSetup, spec: &MetricsSpec) -> Self {
+        Self {
+            spec: *spec,
+            theta_d: setup.pitch_target,
+            delta_max: setup.elevators.delta_max,
+            from: spec.from.unwrap_or_else(|| last_start(&setup.disturbances)),
+            tail_start: setup.horizon - spec.tail,
+            candidate: None,
+            last_outside: None,
+            peak: 0.0,
+            tail_max: 0.0,
+            iae: 0.0,
+            saturated: 0.0,
+            prev: None,
+        }
+    }
+
+    /// The metrics of the samples seen so far (the last one is the horizon).
+    pub fn finish(&self) -> Metrics {
+        let last = self.prev.unwrap_or_default();
+        let settled = self.candidate.filter(|&t| t < last.t);
+        let settling = match settled {
+            Some(time) => Settling::Settled { time },
+            None => Settling::NotSettled {
+                last_outside: self.last_outside.unwrap_or(last.t),
+                tail_max_deviation: self.tail_max,
+            },
+        };
+        Metrics {
+            settling,
+            from: self.from,
+            horizon: last.t,
+            band: self.spec.band,
+            peak_deviation: self.peak,
+            tail_max_deviation: self.tail_max,
+            iae: self.iae,
+            saturated_time: self.saturated,
+            final_pitch: last.theta,
+            final_elevator: last.delta,
+        }
+    }
+}
+
+impl Observer for MetricsAccumulator {
+    fn observe(&mut self, _k: usize, s: &Sample) {
+        let dev = (s.theta - self.theta_d).abs();
+        if let Some(p) = self.prev {
+            let h = s.t - p.t;
+            self.iae += 0.5 * h * (dev + (p.theta - self.theta_d).abs());
+            if p.delta_cmd.abs() > self.delta_max {
+                self.saturated += h;
+            }
+        }
+        if s.t >= self.from {
+            self.peak = self.peak.max(dev);
+            if dev > self.spec.band {
+                self.candidate = None;
+                self.last_outside = Some(s.t);
+            } else if self.candidate.is_none() {
+                self.candidate = Some(s.t);
+            }
+        }
+        if s.t >= self.tail_start {
+            self.tail_max = self.tail_max.max(dev);
+        }
+        self.prev = Some(*s);
+    }
+}
+
+/// The metrics of a stored trajectory (exact when it holds every step).
+pub fn evaluate(trajectory: &Trajectory, setup: &SimSetup, spec: &MetricsSpec) -> Metrics {
+    let mut acc = MetricsAccumulator::new(setup, spec);
+    for (k, s) in trajectory.samples.iter().enumerate() {
+        acc.observe(k, s);
+    }
+    acc.finish()
+}

@@ -1,0 +1,36 @@
+//! Closed-loop pitch dynamics of the towfish: the surge–heave–pitch equations of MODEL.md
+//! section 5 (seed Eq. 1) under the PID of seed Eq. 11, integrated with fixed-step RK4, with
+//! the metrics of MODEL.md section 6 and a linear stability analysis.
+//!
+//! M ν̇ = g(θ) + τ_tow(θ) + τ_e(δ, u) + τ_d(t) − C_RB(ν)ν − C_A(ν)ν − D(ν)ν, θ̇ = q,
+//! δ_cmd = K_p(θ_d − θ) − K_d q + K_i e_I, ė_I = θ_d − θ, δ = sat(δ_cmd) (or a lag).
+//!
+//! Entry points: build a [`SimSetup`], then [`simulate`] (stored [`Trajectory`]),
+//! [`simulate_metrics`] (metrics only, no storage), [`analyse_stability`].
+
+mod closed_loop;
+mod control;
+mod disturbance;
+mod error;
+mod integrate;
+mod metrics;
+mod mode;
+mod setup;
+mod stability;
+mod state;
+pub mod terms;
+mod trajectory;
+mod trim;
+
+pub use closed_loop::ClosedLoop;
+pub use control::{ActuatorLaw, integral_rate, pid_command, saturate};
+pub use disturbance::{DisturbanceStep, disturbance_at};
+pub use error::SimError;
+pub use integrate::{initial_vector, rk4_step, simulate, simulate_metrics, simulate_with};
+pub use metrics::{Metrics, MetricsAccumulator, MetricsSpec, Settling, evaluate};
+pub use mode::TranslationMode;
+pub use setup::{Grid, InitialState, SimSetup};
+pub use stability::{Eigenmode, Stability, analyse_stability, analyse_stability_at};
+pub use state::{State, StateVector, idx};
+pub use trajectory::{Observer, Recorder, Sample, Trajectory};
+pub use trim::trim_state;

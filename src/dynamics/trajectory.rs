@@ -1,0 +1,87 @@
+//! What a run records: one [`Sample`] per stored step.
+
+/// The closed loop at one instant. SI, radians.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Sample {
+    /// t, s.
+    pub t: f64,
+    /// u, m/s.
+    pub u: f64,
+    /// w, m/s.
+    pub w: f64,
+    /// q, rad/s.
+    pub q: f64,
+    /// θ, rad.
+    pub theta: f64,
+    /// Actual elevator angle δ, rad.
+    pub delta: f64,
+    /// Raw PID command δ_cmd before saturation, rad.
+    pub delta_cmd: f64,
+    /// PID integral e_I, rad·s.
+    pub e_i: f64,
+    /// Disturbance moment M_d(t), N·m.
+    pub disturbance: f64,
+}
+
+/// Receives the sample at every grid step `k` (t = k·dt), including k = 0.
+pub trait Observer {
+    fn observe(&mut self, k: usize, s: &Sample);
+}
+
+impl<A: Observer, B: Observer> Observer for (A, B) {
+    fn observe(&mut self, k: usize, s: &Sample) {
+        self.0.observe(k, s);
+        self.1.observe(k, s);
+    }
+}
+
+/// A stored time series.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Trajectory {
+    pub samples: Vec<Sample>,
+}
+
+impl Trajectory {
+    /// The stored sample nearest to time `t`.
+    pub fn at(&self, t: f64) -> Option<&Sample> {
+        let i = self.samples.partition_point(|s| s.t < t);
+        let after = self.samples.get(i);
+        let before = i.checked_sub(1).and_then(|j| self.samples.get(j));
+        match (before, after) {
+            (Some(b), Some(a)) => Some(if t - b.t <= a.t - t { b } else { a }),
+            (b, a) => b.or(a),
+        }
+    }
+
+    /// The last sample.
+    pub fn last(&self) -> Option<&Sample> {
+        self.samples.last()
+    }
+}
+
+/// Stores every `stride`-th step into a preallocated [`Trajectory`].
+#[derive(Debug, Clone)]
+pub struct Recorder {
+    stride: usize,
+    pub trajectory: Trajectory,
+}
+
+impl Recorder {
+    pub fn new(steps: usize, stride: usize) -> Self {
+        let stride = stride.max(1);
+        Self {
+            stride,
+            trajectory: Trajectory {
+                samples: Vec::with_capacity(steps / stride + 1),
+            },
+        }
+    }
+}
+
+impl Observer for Recorder {
+    fn observe(&mut self, k: usize, s: &Sample) {
+        if k % self.stride == 0 {
+            self.trajectory.samples.push(*s);
+        }
+    }
+}
