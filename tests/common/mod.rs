@@ -1,0 +1,98 @@
+//! Fixtures shared by the dynamics tests and the bench: the paper's problem, its Table 3
+//! designs, and the reference trajectories of MODEL.md ("reference/", copied to tests/data).
+#![allow(dead_code)]
+
+use towfish_opt::dynamics::{SimSetup, Trajectory};
+use towfish_opt::model::{Actuator, Controller};
+use towfish_opt::problem::{Problem, kim2020};
+
+/// The built-in paper problem.
+pub fn paper() -> Problem {
+    kim2020()
+}
+
+/// Held mode, paper gains, zero initial state, 60 s at 0.01 s, at (r_cx, x_g) in m.
+pub fn setup_at(r_cx: f64, x_g: f64) -> SimSetup {
+    let p = paper();
+    SimSetup::nominal(&p, p.design_at(r_cx, x_g))
+}
+
+/// Table 3 (c): r_cx = 0.05 m, x_g = 0.03 m.
+pub fn case_c() -> SimSetup {
+    setup_at(0.05, 0.03)
+}
+
+/// Table 3 (f): r_cx = 0.08 m, x_g = −0.04 m.
+pub fn case_f() -> SimSetup {
+    setup_at(0.08, -0.04)
+}
+
+/// MODEL.md section 7: r_cx,max at CG = CB.
+pub const RCX_MAX: f64 = 0.14128;
+
+/// The setup of each reference file (MODEL.md, end), sampled like the file.
+pub fn reference_setup(name: &str) -> SimSetup {
+    let s = match name {
+        "c_dist50" => case_c().with_disturbance(50.0, 0.0),
+        "f_dist50" => case_f().with_disturbance(50.0, 0.0),
+        "a_rcxmax" => setup_at(RCX_MAX, 0.0),
+        "f_dist50_long" => case_f().with_disturbance(50.0, 0.0).with_horizon(1500.0),
+        "c_dist50_heave" => case_c()
+            .with_disturbance(50.0, 0.0)
+            .with_mode(towfish_opt::dynamics::TranslationMode::Heave),
+        "h_free" => setup_at(-0.04, -0.03).with_mode(towfish_opt::dynamics::TranslationMode::Free),
+        "c_actuator" => case_c()
+            .with_disturbance(50.0, 5.0)
+            .with_controller(Controller {
+                kp: 20.0,
+                kd: 6.0,
+                ki: 0.5,
+                anti_windup: false,
+            })
+            .with_actuator(Actuator {
+                time_constant: Some(0.05),
+                rate_limit: Some(20f64.to_radians()),
+            }),
+        other => panic!("no reference setup {other}"),
+    };
+    let interval = if name == "f_dist50_long" { 1.0 } else { 0.1 };
+    s.with_output_interval(interval)
+}
+
+/// One reference row: t_s, u_mps, w_mps, q_degps, theta_deg, delta_deg.
+pub type Row = [f64; 6];
+
+/// Reads `tests/data/<name>.csv`.
+pub fn reference(name: &str) -> Vec<Row> {
+    let path = format!("{}/tests/data/{name}.csv", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    text.lines()
+        .skip(1)
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| {
+            let v: Vec<f64> = l.split(',').map(|x| x.trim().parse().unwrap()).collect();
+            [v[0], v[1], v[2], v[3], v[4], v[5]]
+        })
+        .collect()
+}
+
+/// Largest differences against a reference at matching times:
+/// (|Δu| m/s, |Δw| m/s, |Δq| deg/s, |Δθ| deg, |Δδ| deg).
+pub fn max_errors(traj: &Trajectory, rows: &[Row]) -> [f64; 5] {
+    assert_eq!(traj.samples.len(), rows.len(), "sample count");
+    let mut e = [0.0f64; 5];
+    for (s, r) in traj.samples.iter().zip(rows) {
+        assert!((s.t - r[0]).abs() < 1e-9, "time {} vs {}", s.t, r[0]);
+        let d = [
+            s.u - r[1],
+            s.w - r[2],
+            s.q.to_degrees() - r[3],
+            s.theta.to_degrees() - r[4],
+            s.delta.to_degrees() - r[5],
+        ];
+        for (ei, di) in e.iter_mut().zip(d) {
+            *ei = ei.max(di.abs());
+        }
+    }
+    e
+}
