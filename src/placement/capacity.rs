@@ -2,8 +2,10 @@
 //! some placement in the box keeps a required margin M_req at every condition. Capacity is
 //! linear in s (M_e,max,k = κ_k s, MODEL.md section 3), so this is the LP
 //!
+//! ```text
 //!   min s  s.t.  κ_k s − (a_k·d + M_d,k) ≥ M_req,  κ_k s + (a_k·d + M_d,k) ≥ M_req,
 //!                s ≥ 0,  d ∈ box.
+//! ```
 //!
 //! With every placement quantity fixed it answers the same question for a given placement.
 

@@ -1,12 +1,16 @@
 //! Max-margin placement: choose the free placement quantities inside their box to maximise the
 //! worst-case elevator moment margin over every operating condition (MODEL.md section 3),
 //!
+//! ```text
 //! stage 1 (LP):  max t  s.t.  t ≤ M_e,max,k − (a_k·d + M_d,k),  t ≤ M_e,max,k + (a_k·d + M_d,k),
 //!                             d ∈ box,
+//! ```
 //!
 //! then, because the optimum is usually a whole segment, stage 2 (QP) makes it unique:
 //!
+//! ```text
 //!                min Σ_i ((d_i − p_i)/w_i)²  s.t.  every margin ≥ t* − tol,  d ∈ box,
+//! ```
 //!
 //! the point nearest the preferred design p (distances scaled by the box widths w) among those
 //! within `tol` of the best margin (never below the required margin when t* reaches it).
