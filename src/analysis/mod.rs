@@ -2,6 +2,13 @@
 //! tables or JSON (and the report renders). Field names carry their units; degrees appear
 //! only here and above.
 
+mod csv;
 mod place;
+mod simulate;
 
+pub use csv::{CSV_HEADER, trajectories_csv};
 pub use place::{CaseEntry, ConditionSummary, FixedArea, PlaceReport, PointCases, place};
+pub use simulate::{
+    MetricsSummary, ModeSummary, RunOptions, ScenarioRun, StabilitySummary, run_scenario,
+    run_scenarios, setup_of,
+};

@@ -1,6 +1,7 @@
 //! Flags, dispatch, exit codes. No physics here.
 
 mod place;
+mod simulate;
 mod table;
 
 use std::path::PathBuf;
@@ -40,6 +41,8 @@ pub struct Cli {
 enum Command {
     /// Static moment balance: analytic limits, case table, max-margin placement, elevator size.
     Place(place::PlaceArgs),
+    /// Closed-loop pitch dynamics with PID control: the problem's scenarios, metrics, stability.
+    Simulate(simulate::SimulateArgs),
 }
 
 /// How a successful run ended.
@@ -69,6 +72,11 @@ pub enum CliError {
     },
     #[error(transparent)]
     Placement(#[from] PlacementError),
+    #[error("scenario {scenario}: {source}")]
+    Simulation {
+        scenario: String,
+        source: towfish_opt::dynamics::SimError,
+    },
     #[error("cannot write {path}: {source}")]
     Output {
         path: String,
@@ -81,6 +89,14 @@ impl CliError {
         ExitCode::from(match self {
             CliError::Problem(_) | CliError::BadFlag { .. } => exit::BAD_INPUT,
             CliError::Placement(_) => exit::SOLVER_FAILURE,
+            CliError::Simulation { source, .. } if simulate::is_bad_setup(source) => {
+                exit::BAD_INPUT
+            }
+            CliError::Simulation {
+                source: towfish_opt::dynamics::SimError::TrimInfeasible { .. },
+                ..
+            } => exit::DESIGN_INFEASIBLE,
+            CliError::Simulation { .. } => exit::SOLVER_FAILURE,
             CliError::Output { .. } => exit::OUTPUT_FAILURE,
         })
     }
@@ -109,5 +125,6 @@ fn finite_flag(flag: &'static str, v: Option<f64>) -> Result<Option<f64>, CliErr
 pub fn run(cli: Cli) -> Result<Outcome, CliError> {
     match cli.command {
         Command::Place(a) => place::run(a),
+        Command::Simulate(a) => simulate::run(a),
     }
 }

@@ -1,13 +1,6 @@
 //! Disturbance moments: a sum of pitching-moment steps (MODEL.md section 5, seed Sec. 4.4).
 
-/// A pitching-moment step of `magnitude` N·m (nose-up positive) acting from `start` s on.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct DisturbanceStep {
-    /// M_d, N·m.
-    pub magnitude: f64,
-    /// t_d, s.
-    pub start: f64,
-}
+pub use crate::model::DisturbanceStep;
 
 /// M_d(t) = Σ magnitude over the steps with start ≤ t, N·m.
 pub fn disturbance_at(steps: &[DisturbanceStep], t: f64) -> f64 {

@@ -4,30 +4,9 @@ use super::terms::mass_matrix;
 use crate::model::{Design, Vehicle};
 use nalgebra::{Matrix2, Matrix3};
 
-/// Translation mode of the equations of motion (MODEL.md section 5).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum TranslationMode {
-    /// The paper's stabilised tow: u ≡ u₀, w ≡ 0, only the pitch row is integrated,
-    /// (I_y − M_q̇) q̇ = τ_M − C_RB,M − D_M. Its equilibria are the static balance of section 3.
-    #[default]
-    Held,
-    /// u ≡ u₀; heave and pitch free (lower-right 2×2 block of M).
-    Heave,
-    /// Surge, heave and pitch all free (full M); C₀ uses the current u.
-    Free,
-}
+pub use crate::model::TranslationMode;
 
 impl TranslationMode {
-    /// Whether surge (u) is integrated.
-    pub fn surge_free(self) -> bool {
-        matches!(self, TranslationMode::Free)
-    }
-
-    /// Whether heave (w) is integrated.
-    pub fn heave_free(self) -> bool {
-        !matches!(self, TranslationMode::Held)
-    }
-
     /// The inverse of the mass matrix restricted to the free rows, padded with zeros: ν̇ =
     /// M_mode⁻¹ (τ − Cν − Dν) leaves the held components exactly constant. `None` if the free
     /// block of M is singular.

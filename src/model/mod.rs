@@ -6,6 +6,7 @@ mod controller;
 mod design;
 mod elevators;
 mod placement_spec;
+mod scenario;
 mod tow;
 mod vehicle;
 
@@ -14,5 +15,6 @@ pub use controller::{Actuator, Controller};
 pub use design::Design;
 pub use elevators::Elevators;
 pub use placement_spec::{Interval, PlacementSpec};
+pub use scenario::{DisturbanceStep, ScenarioSpec, SimulationDefaults, TranslationMode};
 pub use tow::Tow;
 pub use vehicle::{Vehicle, Water};

@@ -23,6 +23,10 @@ pub struct ProblemFile {
     pub envelope: Vec<ConditionFile>,
     #[serde(default)]
     pub point: Vec<PointFile>,
+    #[serde(default)]
+    pub simulation: SimulationFile,
+    #[serde(default)]
+    pub scenario: Vec<ScenarioFile>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -181,4 +185,101 @@ pub struct PointFile {
     pub name: String,
     pub point_x_m: f64,
     pub cg_x_m: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimulationFile {
+    #[serde(default = "default_dt")]
+    pub dt_s: f64,
+    #[serde(default = "default_horizon")]
+    pub horizon_s: f64,
+    #[serde(default = "default_band")]
+    pub band_deg: f64,
+}
+
+impl Default for SimulationFile {
+    fn default() -> Self {
+        Self {
+            dt_s: default_dt(),
+            horizon_s: default_horizon(),
+            band_deg: default_band(),
+        }
+    }
+}
+
+/// Default RK4 step, s.
+pub const DEFAULT_DT_S: f64 = 0.01;
+/// Default scenario horizon, s.
+pub const DEFAULT_HORIZON_S: f64 = 60.0;
+/// Default settling band, deg.
+pub const DEFAULT_BAND_DEG: f64 = 0.1;
+
+fn default_dt() -> f64 {
+    DEFAULT_DT_S
+}
+
+fn default_horizon() -> f64 {
+    DEFAULT_HORIZON_S
+}
+
+fn default_band() -> f64 {
+    DEFAULT_BAND_DEG
+}
+
+#[derive(Debug, Clone, Copy, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ModeFile {
+    #[default]
+    Held,
+    Heave,
+    Free,
+}
+
+#[derive(Debug, Clone, Copy, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum InitialFile {
+    #[default]
+    Zero,
+    Trim,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StepFile {
+    pub moment_nm: f64,
+    #[serde(default)]
+    pub start_s: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioFile {
+    pub name: String,
+    #[serde(default)]
+    pub description: Option<String>,
+    #[serde(default)]
+    pub point_x_m: Option<f64>,
+    #[serde(default)]
+    pub cg_x_m: Option<f64>,
+    #[serde(default)]
+    pub condition: Option<String>,
+    #[serde(default)]
+    pub mode: ModeFile,
+    #[serde(default)]
+    pub initial: InitialFile,
+    #[serde(default)]
+    pub disturbances: Option<Vec<StepFile>>,
+    #[serde(default)]
+    pub horizon_s: Option<f64>,
+    #[serde(default)]
+    pub kp: Option<f64>,
+    #[serde(default)]
+    pub kd: Option<f64>,
+    #[serde(default)]
+    pub ki: Option<f64>,
+    #[serde(default)]
+    pub anti_windup: Option<bool>,
+    #[serde(default)]
+    pub actuator: Option<ActuatorFile>,
 }

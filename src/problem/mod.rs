@@ -2,9 +2,13 @@
 //! The paper's problem (`problems/kim2020.toml`) is compiled in and used when no file is given.
 
 mod file;
+mod scenario;
 mod validate;
 
-pub use file::{DEFAULT_DENSITY_KGPM3, DEFAULT_MARGIN_TOLERANCE_NM};
+pub use file::{
+    DEFAULT_BAND_DEG, DEFAULT_DENSITY_KGPM3, DEFAULT_DT_S, DEFAULT_HORIZON_S,
+    DEFAULT_MARGIN_TOLERANCE_NM,
+};
 pub use validate::{FieldError, forward_force_at};
 
 use crate::model::*;
@@ -38,6 +42,8 @@ pub struct Problem {
     pub placement: PlacementSpec,
     pub envelope: Vec<OperatingCondition>,
     pub points: Vec<NamedPoint>,
+    pub simulation: SimulationDefaults,
+    pub scenarios: Vec<ScenarioSpec>,
 }
 
 impl Problem {
@@ -49,6 +55,39 @@ impl Problem {
             h_c: self.tow.h_c,
             z_g: self.vehicle.z_g,
         }
+    }
+
+    /// A scenario at the problem's own design and first envelope condition, with the file's
+    /// controller, actuator and simulation defaults: what `simulate` runs when the file names
+    /// no scenario.
+    pub fn default_scenario(&self) -> ScenarioSpec {
+        let condition = self.envelope[0].clone();
+        let disturbances = if condition.disturbance != 0.0 {
+            vec![DisturbanceStep {
+                magnitude: condition.disturbance,
+                start: 0.0,
+            }]
+        } else {
+            Vec::new()
+        };
+        ScenarioSpec {
+            name: "default".into(),
+            description: "the problem's design at its first operating condition".into(),
+            design: self.design(),
+            condition,
+            mode: TranslationMode::Held,
+            disturbances,
+            initial_trim: false,
+            horizon: self.simulation.horizon,
+            dt: self.simulation.dt,
+            controller: self.controller.clone(),
+            actuator: self.actuator.clone(),
+        }
+    }
+
+    /// The scenario named `name`.
+    pub fn scenario(&self, name: &str) -> Option<&ScenarioSpec> {
+        self.scenarios.iter().find(|s| s.name == name)
     }
 
     /// A named point at the file's towing-point height and CG height.

@@ -22,12 +22,17 @@ impl std::fmt::Display for FieldError {
 
 /// Collects every problem with the values of a file, so one run reports them all.
 #[derive(Default)]
-struct Checker {
+pub(super) struct Checker {
     errors: Vec<FieldError>,
 }
 
 impl Checker {
-    fn fail(&mut self, key: impl Into<String>, value: impl std::fmt::Display, reason: &str) {
+    pub(super) fn fail(
+        &mut self,
+        key: impl Into<String>,
+        value: impl std::fmt::Display,
+        reason: &str,
+    ) {
         self.errors.push(FieldError {
             key: key.into(),
             value: value.to_string(),
@@ -36,7 +41,13 @@ impl Checker {
     }
 
     /// Finite, and satisfying `ok`; returns the value for chaining.
-    fn check(&mut self, key: &str, v: f64, ok: impl Fn(f64) -> bool, reason: &str) -> f64 {
+    pub(super) fn check(
+        &mut self,
+        key: &str,
+        v: f64,
+        ok: impl Fn(f64) -> bool,
+        reason: &str,
+    ) -> f64 {
         if !v.is_finite() {
             self.fail(key, v, "must be a finite number");
         } else if !ok(v) {
@@ -45,20 +56,20 @@ impl Checker {
         v
     }
 
-    fn finite(&mut self, key: &str, v: f64) -> f64 {
+    pub(super) fn finite(&mut self, key: &str, v: f64) -> f64 {
         self.check(key, v, |_| true, "")
     }
 
-    fn positive(&mut self, key: &str, v: f64) -> f64 {
+    pub(super) fn positive(&mut self, key: &str, v: f64) -> f64 {
         self.check(key, v, |x| x > 0.0, "must be > 0")
     }
 
-    fn non_negative(&mut self, key: &str, v: f64) -> f64 {
+    pub(super) fn non_negative(&mut self, key: &str, v: f64) -> f64 {
         self.check(key, v, |x| x >= 0.0, "must be >= 0")
     }
 
     /// Hydrodynamic derivatives are negative by convention (added mass, damping).
-    fn non_positive(&mut self, key: &str, v: f64) -> f64 {
+    pub(super) fn non_positive(&mut self, key: &str, v: f64) -> f64 {
         self.check(
             key,
             v,
@@ -67,7 +78,7 @@ impl Checker {
         )
     }
 
-    fn interval(&mut self, key: &str, r: [f64; 2]) -> Interval {
+    pub(super) fn interval(&mut self, key: &str, r: [f64; 2]) -> Interval {
         self.finite(&format!("{key}[0]"), r[0]);
         self.finite(&format!("{key}[1]"), r[1]);
         if r[0].is_finite() && r[1].is_finite() && r[0] > r[1] {
@@ -200,6 +211,26 @@ pub fn validate(f: ProblemFile) -> Result<Problem, Vec<FieldError>> {
         });
     }
 
+    let simulation = SimulationDefaults {
+        dt: c.positive("simulation.dt_s", f.simulation.dt_s),
+        horizon: c.positive("simulation.horizon_s", f.simulation.horizon_s),
+        band: deg_to_rad(c.positive("simulation.band_deg", f.simulation.band_deg)),
+    };
+    let base = Design {
+        r_cx: tow.r_cx,
+        x_g: vehicle.x_g,
+        h_c: tow.h_c,
+        z_g: vehicle.z_g,
+    };
+    let ctx = super::scenario::Context {
+        envelope: &envelope,
+        controller: &controller,
+        actuator: &actuator,
+        simulation: &simulation,
+        base,
+    };
+    let scenarios = super::scenario::validate_scenarios(&mut c, &f.scenario, &ctx);
+
     if !c.errors.is_empty() {
         return Err(c.errors);
     }
@@ -215,7 +246,21 @@ pub fn validate(f: ProblemFile) -> Result<Problem, Vec<FieldError>> {
         placement,
         envelope,
         points,
+        simulation,
+        scenarios,
     })
+}
+
+/// An actuator table (`[actuator]` or a scenario's `actuator = {..}`).
+pub(super) fn validate_actuator(c: &mut Checker, key: &str, a: &ActuatorFile) -> Actuator {
+    Actuator {
+        time_constant: a
+            .time_constant_s
+            .map(|x| c.positive(&format!("{key}.time_constant_s"), x)),
+        rate_limit: a
+            .rate_limit_degps
+            .map(|x| deg_to_rad(c.positive(&format!("{key}.rate_limit_degps"), x))),
+    }
 }
 
 fn validate_placement(

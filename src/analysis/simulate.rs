@@ -1,0 +1,194 @@
+//! `simulate`: run a problem's scenarios (in parallel, output in the problem's order) and
+//! summarise each with the metrics of MODEL.md section 6 and its linear stability.
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use crate::dynamics::{
+    InitialState, Metrics, MetricsAccumulator, MetricsSpec, Recorder, SimError, SimSetup,
+    Stability, Trajectory, analyse_stability_at, disturbance_at, simulate_with,
+};
+use crate::model::ScenarioSpec;
+use crate::problem::Problem;
+
+/// The simulation set-up of a scenario of `p`.
+pub fn setup_of(p: &Problem, s: &ScenarioSpec) -> SimSetup {
+    let mut setup = SimSetup::new(p, &s.condition, s.design);
+    setup.disturbances = s.disturbances.clone();
+    setup.mode = s.mode;
+    setup.initial = if s.initial_trim {
+        InitialState::Trim
+    } else {
+        InitialState::Zero
+    };
+    setup.horizon = s.horizon;
+    setup.dt = s.dt;
+    setup.controller = s.controller.clone();
+    setup.actuator = s.actuator.clone();
+    setup
+}
+
+/// One eigenmode for reports: λ = re + i·im.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModeSummary {
+    pub re_per_s: f64,
+    pub im_rad_per_s: f64,
+    pub damping_ratio: f64,
+    pub natural_frequency_rad_per_s: f64,
+}
+
+/// Linear stability about the scenario's final equilibrium (trim under the summed
+/// disturbance), or why there is none.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "status", rename_all = "snake_case")]
+pub enum StabilitySummary {
+    Linearised {
+        stable: bool,
+        /// −max Re λ, 1/s.
+        decay_rate_per_s: f64,
+        slowest: ModeSummary,
+        least_damped: ModeSummary,
+    },
+    /// No unsaturated trim to linearise about (the elevators cannot hold the target).
+    NoTrim { reason: String },
+}
+
+impl StabilitySummary {
+    pub fn of(result: Result<Stability, SimError>) -> Self {
+        let mode = |m: &crate::dynamics::Eigenmode| ModeSummary {
+            re_per_s: m.re,
+            im_rad_per_s: m.im,
+            damping_ratio: m.damping_ratio,
+            natural_frequency_rad_per_s: m.natural_frequency,
+        };
+        match result {
+            Ok(s) => StabilitySummary::Linearised {
+                stable: s.stable,
+                decay_rate_per_s: s.decay_rate,
+                slowest: mode(&s.slowest),
+                least_damped: mode(&s.least_damped),
+            },
+            Err(e) => StabilitySummary::NoTrim {
+                reason: e.to_string(),
+            },
+        }
+    }
+}
+
+/// The metrics of one run, in report units.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MetricsSummary {
+    /// t_s − t_d, s; `None` when θ did not settle within the horizon.
+    pub settling_time_s: Option<f64>,
+    pub band_deg: f64,
+    /// Where settling is measured from (the last disturbance step), s.
+    pub measured_from_s: f64,
+    pub peak_deviation_deg: f64,
+    /// max |θ − θ_d| over the final 10 s, deg.
+    pub tail_max_deviation_deg: f64,
+    pub final_pitch_deg: f64,
+    pub iae_deg_s: f64,
+    pub saturated_time_s: f64,
+    pub final_elevator_deg: f64,
+}
+
+impl MetricsSummary {
+    pub fn of(m: &Metrics) -> Self {
+        Self {
+            settling_time_s: m.settling_time().map(|t| t - m.from),
+            band_deg: m.band.to_degrees(),
+            measured_from_s: m.from,
+            peak_deviation_deg: m.peak_deviation.to_degrees(),
+            tail_max_deviation_deg: m.tail_max_deviation.to_degrees(),
+            final_pitch_deg: m.final_pitch.to_degrees(),
+            iae_deg_s: m.iae.to_degrees(),
+            saturated_time_s: m.saturated_time,
+            final_elevator_deg: m.final_elevator.to_degrees(),
+        }
+    }
+}
+
+/// One scenario's answer.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ScenarioRun {
+    pub name: String,
+    pub description: String,
+    pub mode: &'static str,
+    pub condition: String,
+    pub r_cx_m: f64,
+    pub x_g_m: f64,
+    pub kp: f64,
+    pub kd: f64,
+    pub ki: f64,
+    pub horizon_s: f64,
+    pub metrics: MetricsSummary,
+    pub stability: StabilitySummary,
+    /// Stored samples (every `sample_interval` s) when asked for; not serialised.
+    #[serde(skip)]
+    pub trajectory: Option<Trajectory>,
+}
+
+/// What to compute for each scenario.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunOptions {
+    /// Settling band, rad.
+    pub band: f64,
+    /// Keep the time series, sampled at this interval (s; a whole number of steps).
+    pub sample_interval: Option<f64>,
+}
+
+/// Run one scenario: simulate (metrics, and the trajectory if asked), then linearise.
+pub fn run_scenario(
+    p: &Problem,
+    s: &ScenarioSpec,
+    opts: &RunOptions,
+) -> Result<ScenarioRun, SimError> {
+    let mut setup = setup_of(p, s);
+    let spec = MetricsSpec {
+        band: opts.band,
+        ..MetricsSpec::default()
+    };
+    let metrics = MetricsAccumulator::new(&setup, &spec);
+    let (m, trajectory) = match opts.sample_interval {
+        Some(interval) => {
+            setup.output_interval = Some(interval);
+            let grid = setup.grid()?;
+            let mut both = (metrics, Recorder::new(grid.steps, grid.stride));
+            simulate_with(&setup, &mut both)?;
+            (both.0.finish(), Some(both.1.trajectory))
+        }
+        None => {
+            let mut metrics = metrics;
+            simulate_with(&setup, &mut metrics)?;
+            (metrics.finish(), None)
+        }
+    };
+    let final_md = disturbance_at(&setup.disturbances, f64::INFINITY);
+    Ok(ScenarioRun {
+        name: s.name.clone(),
+        description: s.description.clone(),
+        mode: s.mode.name(),
+        condition: s.condition.name.clone(),
+        r_cx_m: s.design.r_cx,
+        x_g_m: s.design.x_g,
+        kp: s.controller.kp,
+        kd: s.controller.kd,
+        ki: s.controller.ki,
+        horizon_s: s.horizon,
+        metrics: MetricsSummary::of(&m),
+        stability: StabilitySummary::of(analyse_stability_at(&setup, final_md)),
+        trajectory,
+    })
+}
+
+/// Run scenarios in parallel (rayon); results in the order given, each its own `Result`.
+pub fn run_scenarios(
+    p: &Problem,
+    scenarios: &[ScenarioSpec],
+    opts: &RunOptions,
+) -> Vec<Result<ScenarioRun, SimError>> {
+    scenarios
+        .par_iter()
+        .map(|s| run_scenario(p, s, opts))
+        .collect()
+}

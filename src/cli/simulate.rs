@@ -1,0 +1,315 @@
+//! `towfish-opt simulate`: run scenarios, print the summary table or JSON, optionally a CSV.
+
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+use towfish_opt::analysis::{
+    RunOptions, ScenarioRun, StabilitySummary, run_scenarios, trajectories_csv,
+};
+use towfish_opt::atomic::write_atomic;
+use towfish_opt::dynamics::SimError;
+use towfish_opt::model::{DisturbanceStep, ScenarioSpec, TranslationMode};
+use towfish_opt::problem::Problem;
+
+use super::table::{Table, f};
+use super::{CliError, Outcome, load_problem};
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum ModeArg {
+    Held,
+    Heave,
+    Free,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum InitialArg {
+    Zero,
+    Trim,
+}
+
+#[derive(Args, Debug)]
+pub struct SimulateArgs {
+    /// Problem file (TOML); the built-in paper problem (kim2020) when omitted.
+    problem: Option<PathBuf>,
+    /// Scenario to run (repeatable); all of the problem's scenarios when omitted.
+    #[arg(long = "scenario", value_name = "NAME")]
+    scenarios: Vec<String>,
+    /// Towing point r_cx, m forward of CB.
+    #[arg(long, allow_negative_numbers = true)]
+    rcx: Option<f64>,
+    /// CG x_g, m forward of CB.
+    #[arg(long, allow_negative_numbers = true)]
+    xg: Option<f64>,
+    /// Translation mode.
+    #[arg(long, value_enum)]
+    mode: Option<ModeArg>,
+    /// Initial state.
+    #[arg(long, value_enum)]
+    initial: Option<InitialArg>,
+    /// Pitching-moment step MOMENT_NM@START_S, e.g. 50@0 (repeatable; replaces the scenario's).
+    #[arg(
+        long = "disturbance",
+        value_name = "NM@S",
+        allow_negative_numbers = true
+    )]
+    disturbances: Vec<String>,
+    /// Proportional gain K_p, deg/deg.
+    #[arg(long)]
+    kp: Option<f64>,
+    /// Derivative gain K_d, deg/(deg/s).
+    #[arg(long)]
+    kd: Option<f64>,
+    /// Integral gain K_i, deg/(deg s).
+    #[arg(long)]
+    ki: Option<f64>,
+    /// Clamp the integrator while the elevator command is saturated.
+    #[arg(long)]
+    anti_windup: bool,
+    /// Actuator first-order lag T_a, s.
+    #[arg(long, value_name = "S")]
+    time_constant: Option<f64>,
+    /// Actuator rate limit, deg/s (needs --time-constant or an actuator lag in the file).
+    #[arg(long, value_name = "DEG_PER_S")]
+    rate_limit: Option<f64>,
+    /// Horizon, s.
+    #[arg(long, value_name = "S")]
+    horizon: Option<f64>,
+    /// RK4 step, s.
+    #[arg(long, value_name = "S")]
+    dt: Option<f64>,
+    /// Settling band on |theta - theta_d|, deg (default: the file's simulation.band_deg).
+    #[arg(long, value_name = "DEG")]
+    band: Option<f64>,
+    /// Print one JSON document instead of the table.
+    #[arg(long)]
+    json: bool,
+    /// Write the time series of every run to FILE (CSV, units in the header).
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
+    /// Sample interval of the CSV, s (a whole number of steps).
+    #[arg(long, value_name = "S", default_value_t = 0.1)]
+    csv_interval: f64,
+}
+
+fn bad(flag: &'static str, value: impl ToString, reason: &str) -> CliError {
+    CliError::BadFlag {
+        flag,
+        value: value.to_string(),
+        reason: reason.into(),
+    }
+}
+
+/// A flag that must be finite and > 0 (or ≥ 0 with `allow_zero`).
+fn checked(flag: &'static str, v: Option<f64>, allow_zero: bool) -> Result<Option<f64>, CliError> {
+    match v {
+        Some(x) if !x.is_finite() => Err(bad(flag, x, "must be a finite number")),
+        Some(x) if x < 0.0 || (!allow_zero && x == 0.0) => Err(bad(
+            flag,
+            x,
+            if allow_zero {
+                "must be >= 0"
+            } else {
+                "must be > 0"
+            },
+        )),
+        other => Ok(other),
+    }
+}
+
+fn parse_step(text: &str) -> Result<DisturbanceStep, CliError> {
+    let (m, t) = text.split_once('@').unwrap_or((text, "0"));
+    let (Ok(magnitude), Ok(start)) = (m.trim().parse::<f64>(), t.trim().parse::<f64>()) else {
+        return Err(bad(
+            "--disturbance",
+            text,
+            "expected MOMENT_NM@START_S, e.g. 50@0",
+        ));
+    };
+    if !magnitude.is_finite() || !start.is_finite() || start < 0.0 {
+        return Err(bad(
+            "--disturbance",
+            text,
+            "moment must be finite and start finite and >= 0",
+        ));
+    }
+    Ok(DisturbanceStep { magnitude, start })
+}
+
+/// The scenarios to run with the flags' overrides applied.
+fn scenarios(p: &Problem, a: &SimulateArgs) -> Result<Vec<ScenarioSpec>, CliError> {
+    let mut list: Vec<ScenarioSpec> = if a.scenarios.is_empty() {
+        if p.scenarios.is_empty() {
+            vec![p.default_scenario()]
+        } else {
+            p.scenarios.clone()
+        }
+    } else {
+        a.scenarios
+            .iter()
+            .map(|name| {
+                p.scenario(name).cloned().ok_or_else(|| {
+                    let known: Vec<&str> = p.scenarios.iter().map(|s| s.name.as_str()).collect();
+                    bad(
+                        "--scenario",
+                        name,
+                        &format!("no such scenario (known: {})", known.join(", ")),
+                    )
+                })
+            })
+            .collect::<Result<_, _>>()?
+    };
+    let rcx = super::finite_flag("--rcx", a.rcx)?;
+    let xg = super::finite_flag("--xg", a.xg)?;
+    let (kp, kd, ki) = (
+        checked("--kp", a.kp, true)?,
+        checked("--kd", a.kd, true)?,
+        checked("--ki", a.ki, true)?,
+    );
+    let horizon = checked("--horizon", a.horizon, false)?;
+    let dt = checked("--dt", a.dt, false)?;
+    let ta = checked("--time-constant", a.time_constant, false)?;
+    let rate = checked("--rate-limit", a.rate_limit, false)?;
+    let steps = a
+        .disturbances
+        .iter()
+        .map(|s| parse_step(s))
+        .collect::<Result<Vec<_>, _>>()?;
+    for s in &mut list {
+        if let Some(v) = rcx {
+            s.design.r_cx = v;
+        }
+        if let Some(v) = xg {
+            s.design.x_g = v;
+        }
+        if let Some(m) = a.mode {
+            s.mode = match m {
+                ModeArg::Held => TranslationMode::Held,
+                ModeArg::Heave => TranslationMode::Heave,
+                ModeArg::Free => TranslationMode::Free,
+            };
+        }
+        if let Some(i) = a.initial {
+            s.initial_trim = matches!(i, InitialArg::Trim);
+        }
+        if !steps.is_empty() {
+            s.disturbances = steps.clone();
+        }
+        s.controller.kp = kp.unwrap_or(s.controller.kp);
+        s.controller.kd = kd.unwrap_or(s.controller.kd);
+        s.controller.ki = ki.unwrap_or(s.controller.ki);
+        s.controller.anti_windup |= a.anti_windup;
+        if ta.is_some() {
+            s.actuator.time_constant = ta;
+        }
+        if let Some(r) = rate {
+            s.actuator.rate_limit = Some(r.to_radians());
+        }
+        s.horizon = horizon.unwrap_or(s.horizon);
+        s.dt = dt.unwrap_or(s.dt);
+    }
+    Ok(list)
+}
+
+pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
+    let p = load_problem(&a.problem)?;
+    let list = scenarios(&p, &a)?;
+    let band = checked("--band", a.band, false)?.map_or(p.simulation.band, f64::to_radians);
+    let interval = checked("--csv-interval", Some(a.csv_interval), false)?;
+    let opts = RunOptions {
+        band,
+        sample_interval: a.csv.as_ref().and(interval),
+    };
+    let runs: Vec<ScenarioRun> = run_scenarios(&p, &list, &opts)
+        .into_iter()
+        .zip(&list)
+        .map(|(r, s)| {
+            r.map_err(|source| CliError::Simulation {
+                scenario: s.name.clone(),
+                source,
+            })
+        })
+        .collect::<Result<_, _>>()?;
+    if let Some(path) = &a.csv {
+        write_atomic(path, trajectories_csv(&runs).as_bytes()).map_err(|source| {
+            CliError::Output {
+                path: path.display().to_string(),
+                source,
+            }
+        })?;
+    }
+    if a.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&runs).expect("runs serialise")
+        );
+    } else {
+        print!("{}", render(&runs));
+    }
+    Ok(Outcome::Ok)
+}
+
+fn render(runs: &[ScenarioRun]) -> String {
+    let mut t = Table::new(&[
+        "scenario",
+        "mode",
+        "r_cx m",
+        "x_g m",
+        "t_s s",
+        "peak deg",
+        "final theta deg",
+        "IAE deg.s",
+        "sat s",
+        "final delta deg",
+        "linear stability",
+    ]);
+    for r in runs {
+        let m = &r.metrics;
+        t.row(vec![
+            r.name.clone(),
+            r.mode.to_string(),
+            f(r.r_cx_m, 5),
+            f(r.x_g_m, 4),
+            m.settling_time_s
+                .map_or_else(|| format!("not in {:.0}", r.horizon_s), |t| f(t, 2)),
+            f(m.peak_deviation_deg, 3),
+            f(m.final_pitch_deg, 4),
+            f(m.iae_deg_s, 2),
+            f(m.saturated_time_s, 1),
+            f(m.final_elevator_deg, 3),
+            stability_text(&r.stability),
+        ]);
+    }
+    let band = runs.first().map_or(0.1, |r| r.metrics.band_deg);
+    format!(
+        "Settling time t_s: after the last disturbance step, into |theta - theta_d| <= {band} deg for the rest of the horizon.\n{}",
+        t.render()
+    )
+}
+
+fn stability_text(s: &StabilitySummary) -> String {
+    match s {
+        StabilitySummary::Linearised {
+            stable,
+            decay_rate_per_s,
+            least_damped,
+            ..
+        } => format!(
+            "{} (decay {:.4}/s, min zeta {:.3} at {:.3} rad/s)",
+            if *stable { "stable" } else { "UNSTABLE" },
+            decay_rate_per_s,
+            least_damped.damping_ratio,
+            least_damped.natural_frequency_rad_per_s
+        ),
+        StabilitySummary::NoTrim { .. } => "no unsaturated trim".into(),
+    }
+}
+
+/// Exit code class of a simulation error.
+pub fn is_bad_setup(e: &SimError) -> bool {
+    matches!(
+        e,
+        SimError::InvalidSetup { .. }
+            | SimError::RateLimitWithoutLag { .. }
+            | SimError::TrimWithoutIntegral { .. }
+    )
+}

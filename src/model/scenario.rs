@@ -1,0 +1,77 @@
+use super::{Actuator, Controller, Design, OperatingCondition};
+
+/// Translation mode of the equations of motion (MODEL.md section 5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TranslationMode {
+    /// The paper's stabilised tow: u ≡ u₀, w ≡ 0, only the pitch row is integrated,
+    /// (I_y − M_q̇) q̇ = τ_M − C_RB,M − D_M. Its equilibria are the static balance of section 3.
+    #[default]
+    Held,
+    /// u ≡ u₀; heave and pitch free (lower-right 2×2 block of M).
+    Heave,
+    /// Surge, heave and pitch all free (full M); C₀ uses the current u.
+    Free,
+}
+
+impl TranslationMode {
+    /// Whether surge (u) is integrated.
+    pub fn surge_free(self) -> bool {
+        matches!(self, TranslationMode::Free)
+    }
+
+    /// Whether heave (w) is integrated.
+    pub fn heave_free(self) -> bool {
+        !matches!(self, TranslationMode::Held)
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            TranslationMode::Held => "held",
+            TranslationMode::Heave => "heave",
+            TranslationMode::Free => "free",
+        }
+    }
+}
+
+/// A pitching-moment step of `magnitude` N·m (nose-up positive) acting from `start` s on.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct DisturbanceStep {
+    /// M_d, N·m.
+    pub magnitude: f64,
+    /// t_d, s.
+    pub start: f64,
+}
+
+/// Simulation defaults of a problem (`[simulation]`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimulationDefaults {
+    /// Fixed RK4 step, s.
+    pub dt: f64,
+    /// Horizon of a scenario that gives none, s.
+    pub horizon: f64,
+    /// Settling band on |θ − θ_d|, rad.
+    pub band: f64,
+}
+
+/// A named closed-loop scenario of a problem file (`[[scenario]]`), resolved to SI.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScenarioSpec {
+    pub name: String,
+    pub description: String,
+    /// Towing point and CG (h_c, z_g from the problem unless given).
+    pub design: Design,
+    /// The operating condition it runs at (speed, tow force, pitch target).
+    pub condition: OperatingCondition,
+    pub mode: TranslationMode,
+    /// Pitching-moment steps.
+    pub disturbances: Vec<DisturbanceStep>,
+    /// Start from trim (true) or from the paper's zero state.
+    pub initial_trim: bool,
+    /// s.
+    pub horizon: f64,
+    /// s.
+    pub dt: f64,
+    pub controller: Controller,
+    pub actuator: Actuator,
+}

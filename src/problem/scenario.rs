@@ -1,0 +1,140 @@
+//! Validation of `[[scenario]]` entries: closed-loop runs named in the problem file.
+
+use super::file::{InitialFile, ModeFile, ScenarioFile};
+use super::validate::{Checker, validate_actuator};
+use crate::model::*;
+
+/// What a scenario inherits from the rest of the problem.
+pub(super) struct Context<'a> {
+    pub envelope: &'a [OperatingCondition],
+    pub controller: &'a Controller,
+    pub actuator: &'a Actuator,
+    pub simulation: &'a SimulationDefaults,
+    pub base: Design,
+}
+
+/// Scenarios resolved against the envelope and defaults: unset position keys take the
+/// problem's design, unset `condition` the first envelope condition, unset `disturbances` the
+/// condition's disturbance as a step at t = 0, unset gains and actuator the problem's.
+pub(super) fn validate_scenarios(
+    c: &mut Checker,
+    scenarios: &[ScenarioFile],
+    ctx: &Context,
+) -> Vec<ScenarioSpec> {
+    let mut out = Vec::with_capacity(scenarios.len());
+    for (i, s) in scenarios.iter().enumerate() {
+        let key = format!("scenario[{i}]");
+        if s.name.trim().is_empty() {
+            c.fail(format!("{key}.name"), "\"\"", "must not be empty");
+        }
+        if scenarios[..i].iter().any(|q| q.name == s.name) {
+            c.fail(
+                format!("{key}.name"),
+                format!("{:?}", s.name),
+                "duplicate scenario name",
+            );
+        }
+        let condition = match &s.condition {
+            None => ctx.envelope[0].clone(),
+            Some(name) => match ctx.envelope.iter().find(|k| &k.name == name) {
+                Some(k) => k.clone(),
+                None => {
+                    c.fail(
+                        format!("{key}.condition"),
+                        format!("{name:?}"),
+                        "names no [[envelope]] condition",
+                    );
+                    ctx.envelope[0].clone()
+                }
+            },
+        };
+        let design = Design {
+            r_cx: s
+                .point_x_m
+                .map_or(ctx.base.r_cx, |v| c.finite(&format!("{key}.point_x_m"), v)),
+            x_g: s
+                .cg_x_m
+                .map_or(ctx.base.x_g, |v| c.finite(&format!("{key}.cg_x_m"), v)),
+            ..ctx.base
+        };
+        let dt = ctx.simulation.dt;
+        let horizon = s.horizon_s.map_or(ctx.simulation.horizon, |v| {
+            c.positive(&format!("{key}.horizon_s"), v)
+        });
+        if horizon.is_finite()
+            && dt > 0.0
+            && ((horizon / dt).round() * dt - horizon).abs() > 1e-9 * horizon
+        {
+            c.fail(
+                format!("{key}.horizon_s"),
+                horizon,
+                &format!("must be a whole number of steps of simulation.dt_s = {dt}"),
+            );
+        }
+        let disturbances = match &s.disturbances {
+            None if condition.disturbance != 0.0 => vec![DisturbanceStep {
+                magnitude: condition.disturbance,
+                start: 0.0,
+            }],
+            None => Vec::new(),
+            Some(steps) => steps
+                .iter()
+                .enumerate()
+                .map(|(j, d)| {
+                    let dk = format!("{key}.disturbances[{j}]");
+                    DisturbanceStep {
+                        magnitude: c.finite(&format!("{dk}.moment_nm"), d.moment_nm),
+                        start: c.check(
+                            &format!("{dk}.start_s"),
+                            d.start_s,
+                            |t| t >= 0.0 && t < horizon,
+                            "must be in [0, horizon_s)",
+                        ),
+                    }
+                })
+                .collect(),
+        };
+        let controller = Controller {
+            kp: s.kp.map_or(ctx.controller.kp, |v| {
+                c.non_negative(&format!("{key}.kp"), v)
+            }),
+            kd: s.kd.map_or(ctx.controller.kd, |v| {
+                c.non_negative(&format!("{key}.kd"), v)
+            }),
+            ki: s.ki.map_or(ctx.controller.ki, |v| {
+                c.non_negative(&format!("{key}.ki"), v)
+            }),
+            anti_windup: s.anti_windup.unwrap_or(ctx.controller.anti_windup),
+        };
+        let actuator = s.actuator.as_ref().map_or_else(
+            || ctx.actuator.clone(),
+            |a| validate_actuator(c, &format!("{key}.actuator"), a),
+        );
+        let initial_trim = matches!(s.initial, InitialFile::Trim);
+        if initial_trim && controller.ki == 0.0 {
+            c.fail(
+                format!("{key}.initial"),
+                "\"trim\"",
+                "needs ki > 0 (the integrator holds the trim elevator angle)",
+            );
+        }
+        out.push(ScenarioSpec {
+            name: s.name.clone(),
+            description: s.description.clone().unwrap_or_default(),
+            design,
+            condition,
+            mode: match s.mode {
+                ModeFile::Held => TranslationMode::Held,
+                ModeFile::Heave => TranslationMode::Heave,
+                ModeFile::Free => TranslationMode::Free,
+            },
+            disturbances,
+            initial_trim,
+            horizon,
+            dt,
+            controller,
+            actuator,
+        });
+    }
+    out
+}
