@@ -47,11 +47,7 @@ pub struct SimulateArgs {
     #[arg(long, value_enum)]
     initial: Option<InitialArg>,
     /// Pitching-moment step MOMENT_NM@START_S, e.g. 50@0 (repeatable; replaces the scenario's).
-    #[arg(
-        long = "disturbance",
-        value_name = "NM@S",
-        allow_negative_numbers = true
-    )]
+    #[arg(long = "disturbance", value_name = "NM@S", allow_hyphen_values = true)]
     disturbances: Vec<String>,
     /// Proportional gain K_p, deg/deg.
     #[arg(long)]

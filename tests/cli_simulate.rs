@@ -1,0 +1,253 @@
+//! `towfish-opt simulate`: the problem file's scenarios are the reference set-ups, the table /
+//! JSON / CSV outputs, flags, exit codes and determinism.
+
+mod common;
+use common::*;
+use towfish_opt::analysis::setup_of;
+use towfish_opt::dynamics::simulate;
+
+/// Every kim2020 scenario named like a reference file reproduces it over the reference's span.
+#[test]
+fn kim2020_scenarios_named_like_references_reproduce_them() {
+    let p = kim2020();
+    for name in [
+        "c_dist50",
+        "f_dist50",
+        "a_rcxmax",
+        "f_dist50_long",
+        "c_dist50_heave",
+        "h_free",
+        "c_actuator",
+    ] {
+        let spec = p
+            .scenario(name)
+            .unwrap_or_else(|| panic!("kim2020 has scenario {name}"));
+        let rows = reference(name);
+        let span = rows.last().unwrap()[0];
+        let interval = rows[1][0] - rows[0][0];
+        let setup = setup_of(&p, spec)
+            .with_horizon(span)
+            .with_output_interval(interval);
+        let e = max_errors(&simulate(&setup).expect("runs"), &rows);
+        let (theta_tol, delta_tol) = if name == "c_actuator" {
+            (5e-3, 5e-3)
+        } else {
+            (1e-5, 1e-4)
+        };
+        assert!(
+            e[3] <= theta_tol && e[4] <= delta_tol,
+            "{name}: |dtheta| {} deg, |ddelta| {} deg",
+            e[3],
+            e[4]
+        );
+    }
+}
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let out = cli(args);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    serde_json::from_slice(&out.stdout).expect("JSON")
+}
+
+#[test]
+fn c_dist50_holds_zero_with_elevator_near_minus_5_7_deg() {
+    let v = json(&["simulate", "--scenario", "c_dist50", "--json"]);
+    let r = &v[0];
+    assert_eq!(r["name"], "c_dist50");
+    assert_close(
+        "final delta",
+        r["metrics"]["final_elevator_deg"].as_f64().unwrap(),
+        -5.67,
+        0.05,
+    );
+    assert!(r["metrics"]["final_pitch_deg"].as_f64().unwrap().abs() < 0.05);
+    assert_eq!(r["stability"]["status"], "linearised");
+    assert_eq!(r["stability"]["stable"], true);
+}
+
+#[test]
+fn f_dist50_long_sticks_at_1_985_deg_and_has_no_trim() {
+    let v = json(&["simulate", "--scenario", "f_dist50_long", "--json"]);
+    let m = &v[0]["metrics"];
+    assert_close(
+        "final theta",
+        m["final_pitch_deg"].as_f64().unwrap(),
+        1.985,
+        1e-3,
+    );
+    assert_close(
+        "final delta",
+        m["final_elevator_deg"].as_f64().unwrap(),
+        -30.0,
+        1e-9,
+    );
+    assert!(
+        m["settling_time_s"].is_null(),
+        "not settled is reported as such"
+    );
+    assert!(m["saturated_time_s"].as_f64().unwrap() > 900.0);
+    assert_eq!(v[0]["stability"]["status"], "no_trim");
+}
+
+#[test]
+fn flags_override_the_scenario() {
+    let v = json(&[
+        "simulate",
+        "--scenario",
+        "c_dist50",
+        "--rcx",
+        "0.05",
+        "--xg",
+        "0.03",
+        "--disturbance",
+        "-50@2",
+        "--kp",
+        "20",
+        "--kd",
+        "6",
+        "--ki",
+        "0.5",
+        "--horizon",
+        "120",
+        "--json",
+    ]);
+    let r = &v[0];
+    assert_close("kp", r["kp"].as_f64().unwrap(), 20.0, 0.0);
+    assert_close("horizon", r["horizon_s"].as_f64().unwrap(), 120.0, 0.0);
+    assert_close(
+        "measured from the step",
+        r["metrics"]["measured_from_s"].as_f64().unwrap(),
+        2.0,
+        1e-12,
+    );
+    // −50 N·m plus the trim moment 11.30 needs δ = +(50 − 11.30)/(323.136/30) = +3.59°.
+    assert_close(
+        "final delta",
+        r["metrics"]["final_elevator_deg"].as_f64().unwrap(),
+        (50.0 - 11.30) / (323.136 / 30.0),
+        0.02,
+    );
+}
+
+#[test]
+fn csv_has_units_in_the_header_and_matches_the_reference() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("c.csv");
+    let out = cli(&[
+        "simulate",
+        "--scenario",
+        "c_dist50",
+        "--horizon",
+        "60",
+        "--csv",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = std::fs::read_to_string(&path).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next().unwrap(), towfish_opt::analysis::CSV_HEADER);
+    let rows = reference("c_dist50");
+    let ours: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').skip(1).map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(ours.len(), rows.len());
+    for (a, b) in ours.iter().zip(&rows) {
+        assert_close("t", a[0], b[0], 1e-9);
+        assert_close("theta", a[4], b[4], 1e-5);
+        assert_close("delta", a[5], b[5], 1e-4);
+    }
+}
+
+#[test]
+fn unwritable_csv_exits_4_and_leaves_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("missing-dir").join("c.csv");
+    let out = cli(&[
+        "simulate",
+        "--scenario",
+        "c",
+        "--csv",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(4), "{}", stderr(&out));
+    assert!(stdout(&out).is_empty());
+    assert!(!path.exists());
+}
+
+#[test]
+fn bad_flags_exit_2_naming_the_flag() {
+    for (args, needle) in [
+        (
+            vec!["simulate", "--scenario", "nope"],
+            "--scenario = nope: no such scenario",
+        ),
+        (
+            vec!["simulate", "--disturbance", "fifty"],
+            "--disturbance = fifty",
+        ),
+        (vec!["simulate", "--dt", "0"], "--dt = 0: must be > 0"),
+        (vec!["simulate", "--kp", "NaN"], "--kp = NaN"),
+        (
+            vec!["simulate", "--scenario", "c", "--horizon", "10.005"],
+            "horizon",
+        ),
+        (
+            vec!["simulate", "--scenario", "c", "--rate-limit", "20"],
+            "rate limit",
+        ),
+    ] {
+        let out = cli(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
+        assert!(stderr(&out).contains(needle), "{args:?}: {}", stderr(&out));
+        assert!(stdout(&out).is_empty());
+    }
+}
+
+#[test]
+fn bad_scenario_keys_exit_2_naming_the_key() {
+    let base = kim2020_edited(
+        "name = \"a_rcx002\"",
+        "name = \"a_rcx002\"\ncondition = \"windy\"",
+    );
+    let (_d, path) = temp_problem(&base);
+    let out = cli(&["simulate", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("scenario[1].condition = \"windy\": names no [[envelope]] condition"),
+        "{}",
+        stderr(&out)
+    );
+    let text = kim2020_edited("mode = \"heave\"", "mode = \"sideways\"");
+    let (_d, path) = temp_problem(&text);
+    let out = cli(&["simulate", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("scenario[11].mode"),
+        "{}",
+        stderr(&out)
+    );
+    let text = kim2020_edited("start_s = 5.0", "start_s = 90.0");
+    let (_d, path) = temp_problem(&text);
+    let out = cli(&["simulate", path.to_str().unwrap()]);
+    assert!(
+        stderr(&out)
+            .contains("scenario[13].disturbances[0].start_s = 90: must be in [0, horizon_s)"),
+        "{}",
+        stderr(&out)
+    );
+}
+
+#[test]
+fn output_is_the_same_whatever_the_thread_count() {
+    let run = |threads: &str| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_towfish-opt"))
+            .args(["simulate", "--json"])
+            .env("RAYON_NUM_THREADS", threads)
+            .output()
+            .unwrap()
+            .stdout
+    };
+    let one = run("1");
+    assert!(!one.is_empty());
+    assert_eq!(one, run("2"));
+}
