@@ -71,8 +71,9 @@ impl ClosedLoop {
         } else {
             self.speed
         };
-        let tau = restoring(v, d, theta)
-            + tow_wrench(self.f_cx, self.f_cz, d, theta)
+        let sc = theta.sin_cos();
+        let tau = restoring(v, d, sc)
+            + tow_wrench(self.f_cx, self.f_cz, d, sc)
             + elevator_wrench(&self.elevators, self.density, u_c0, delta)
             + disturbance_wrench(m_d);
         tau - coriolis_rigid(v, d, nu) - coriolis_added(v, nu) - damping(v, nu)

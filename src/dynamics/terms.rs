@@ -53,9 +53,8 @@ pub fn damping(v: &Vehicle, nu: &Vector3<f64>) -> Vector3<f64> {
 }
 
 /// Restoring forces with CO = CB: g(θ) = (−(W−B) sθ, (W−B) cθ, −z_g W sθ − x_g W cθ),
-/// N / N·m (MODEL.md section 5).
-pub fn restoring(v: &Vehicle, d: &Design, theta: f64) -> Vector3<f64> {
-    let (s, c) = theta.sin_cos();
+/// N / N·m (MODEL.md section 5). `(s, c)` = (sin θ, cos θ).
+pub fn restoring(v: &Vehicle, d: &Design, (s, c): (f64, f64)) -> Vector3<f64> {
     let net = v.net_weight();
     Vector3::new(
         -net * s,
@@ -66,15 +65,16 @@ pub fn restoring(v: &Vehicle, d: &Design, theta: f64) -> Vector3<f64> {
 
 /// The earth-fixed tow force (f_cx forward, f_cz upward) in body axes at pitch θ:
 /// F_x = f_cx cθ + f_cz sθ, F_z = f_cx sθ − f_cz cθ, N (MODEL.md sections 1 and 5).
-pub fn tow_force_body(f_cx: f64, f_cz: f64, theta: f64) -> (f64, f64) {
-    let (s, c) = theta.sin_cos();
+/// `(s, c)` = (sin θ, cos θ).
+pub fn tow_force_body(f_cx: f64, f_cz: f64, (s, c): (f64, f64)) -> (f64, f64) {
     (f_cx * c + f_cz * s, f_cx * s - f_cz * c)
 }
 
 /// Tow wrench τ_tow = (F_x, F_z, −h_c F_x − r_cx F_z): the body-axis tow force applied at the
 /// towing point (r_cx, −h_c), N / N·m (MODEL.md section 5; moment rule of section 1).
-pub fn tow_wrench(f_cx: f64, f_cz: f64, d: &Design, theta: f64) -> Vector3<f64> {
-    let (fx, fz) = tow_force_body(f_cx, f_cz, theta);
+/// `(s, c)` = (sin θ, cos θ).
+pub fn tow_wrench(f_cx: f64, f_cz: f64, d: &Design, sc: (f64, f64)) -> Vector3<f64> {
+    let (fx, fz) = tow_force_body(f_cx, f_cz, sc);
     Vector3::new(fx, fz, -d.h_c * fx - d.r_cx * fz)
 }
 
