@@ -53,3 +53,28 @@ fn free_mode_matches_reference_h_free() {
 fn lag_actuator_matches_reference_c_actuator() {
     check("c_actuator", 5e-3, 5e-3);
 }
+
+#[test]
+fn adaptive_dormand_prince_matches_every_reference_more_tightly() {
+    use towfish_opt::dynamics::Integrator;
+    let dopri = Integrator::DormandPrince {
+        rtol: 1e-11,
+        atol: 1e-12,
+    };
+    for name in [
+        "c_dist50",
+        "f_dist50",
+        "a_rcxmax",
+        "c_dist50_heave",
+        "h_free",
+        "c_actuator",
+    ] {
+        let traj = simulate(&reference_setup(name).with_integrator(dopri)).expect("runs");
+        let e = max_errors(&traj, &reference(name));
+        println!(
+            "{name} (Dormand-Prince): max |dtheta| {:.3e} deg, |ddelta| {:.3e} deg",
+            e[3], e[4]
+        );
+        assert!(e[3] <= 1e-8 && e[4] <= 1e-7, "{name}: {e:?}");
+    }
+}

@@ -18,6 +18,8 @@ pub enum SimError {
     SingularMassMatrix { mode: super::TranslationMode },
     #[error("non-finite state at t = {time} s: {state:?}")]
     NonFinite { time: f64, state: State },
+    #[error("adaptive step size fell to {step} s at t = {time} s")]
+    StepSizeTooSmall { time: f64, step: f64 },
     #[error("trim needs an integral gain (K_i = {ki}): e_I = δ_trim / K_i")]
     TrimWithoutIntegral { ki: f64 },
     #[error("trim infeasible: |δ_trim| = {delta_trim} rad exceeds δ_max = {delta_max} rad")]

@@ -1,10 +1,12 @@
-//! Fixed-step classical RK4 that lands exactly on disturbance step times.
+//! The time loop: fixed-step classical RK4 (or the adaptive Dormand–Prince of [`super::dopri`])
+//! over the grid, landing exactly on disturbance step times.
 
 use super::closed_loop::ClosedLoop;
 use super::disturbance::{disturbance_at, next_break};
+use super::dopri::Adaptive;
 use super::error::SimError;
 use super::metrics::{Metrics, MetricsAccumulator, MetricsSpec};
-use super::setup::{InitialState, SimSetup};
+use super::setup::{InitialState, Integrator, SimSetup};
 use super::state::{State, StateVector, idx};
 use super::trajectory::{Observer, Recorder, Trajectory};
 use super::trim::trim_vector;
@@ -45,15 +47,27 @@ pub fn simulate_with<O: Observer>(setup: &SimSetup, observer: &mut O) -> Result<
     let sys = ClosedLoop::new(setup)?;
     let steps = setup.disturbances.as_slice();
     let mut x = initial_vector(setup, &sys)?;
+    let mut adaptive = match setup.integrator {
+        Integrator::Rk4 => None,
+        Integrator::DormandPrince { rtol, atol } => Some(Adaptive {
+            rtol,
+            atol,
+            h: grid.dt,
+        }),
+    };
+    let mut advance = |x: StateVector, t0: f64, t1: f64| match adaptive.as_mut() {
+        None => Ok(rk4_step(&sys, &x, t1 - t0, disturbance_at(steps, t0))),
+        Some(a) => a.advance(&sys, x, t0, t1, disturbance_at(steps, t0)),
+    };
     observer.observe(0, &sys.sample(0.0, &x, disturbance_at(steps, 0.0)));
     for k in 0..grid.steps {
         let t_end = (k + 1) as f64 * grid.dt;
         let mut t = k as f64 * grid.dt;
         while let Some(t_break) = next_break(steps, t, t_end) {
-            x = rk4_step(&sys, &x, t_break - t, disturbance_at(steps, t));
+            x = advance(x, t, t_break)?;
             t = t_break;
         }
-        x = rk4_step(&sys, &x, t_end - t, disturbance_at(steps, t));
+        x = advance(x, t, t_end)?;
         if !x.iter().all(|v| v.is_finite()) {
             return Err(SimError::NonFinite {
                 time: t_end,

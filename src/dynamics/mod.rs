@@ -11,6 +11,7 @@
 mod closed_loop;
 mod control;
 mod disturbance;
+mod dopri;
 mod error;
 mod integrate;
 mod metrics;
@@ -29,7 +30,7 @@ pub use error::SimError;
 pub use integrate::{initial_vector, rk4_step, simulate, simulate_metrics, simulate_with};
 pub use metrics::{Metrics, MetricsAccumulator, MetricsSpec, Settling, evaluate};
 pub use mode::TranslationMode;
-pub use setup::{Grid, InitialState, SimSetup};
+pub use setup::{Grid, InitialState, Integrator, SimSetup};
 pub use stability::{Eigenmode, Stability, analyse_stability, analyse_stability_at};
 pub use state::{State, StateVector, idx};
 pub use trajectory::{Observer, Recorder, Sample, Trajectory};

@@ -21,6 +21,17 @@ pub enum InitialState {
     Given(State),
 }
 
+/// How the equations are integrated between grid times.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Integrator {
+    /// Classical RK4, one step per `dt` (split at disturbance starts). The default.
+    #[default]
+    Rk4,
+    /// Dormand–Prince 5(4) with error control (relative `rtol`, absolute `atol` on every
+    /// state component), landing on every grid time and disturbance start.
+    DormandPrince { rtol: f64, atol: f64 },
+}
+
 /// A simulation setup. The vehicle's own `x_g`, `z_g` are ignored: `design` decides them.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimSetup {
@@ -45,8 +56,9 @@ pub struct SimSetup {
     pub initial: InitialState,
     /// Simulated time, s (a whole number of steps).
     pub horizon: f64,
-    /// Fixed RK4 step, s.
+    /// Grid step, s: the RK4 step, and where the adaptive integrator lands and samples.
     pub dt: f64,
+    pub integrator: Integrator,
     /// Interval at which [`super::simulate`] stores samples, s (a whole number of steps);
     /// `None` stores every step.
     pub output_interval: Option<f64>,
@@ -93,6 +105,7 @@ impl SimSetup {
             initial: InitialState::Zero,
             horizon: Self::DEFAULT_HORIZON,
             dt: Self::DEFAULT_DT,
+            integrator: Integrator::Rk4,
             output_interval: None,
         }
     }
@@ -125,6 +138,11 @@ impl SimSetup {
 
     pub fn with_dt(mut self, dt: f64) -> Self {
         self.dt = dt;
+        self
+    }
+
+    pub fn with_integrator(mut self, integrator: Integrator) -> Self {
+        self.integrator = integrator;
         self
     }
 
@@ -190,6 +208,20 @@ impl SimSetup {
             .find(|s| !(s.magnitude.is_finite() && s.start.is_finite()))
         {
             return bad("disturbances", s.magnitude + s.start, "must be finite");
+        }
+        if let Integrator::DormandPrince { rtol, atol } = self.integrator {
+            if !(rtol.is_finite()
+                && atol.is_finite()
+                && rtol >= 0.0
+                && atol >= 0.0
+                && rtol + atol > 0.0)
+            {
+                return bad(
+                    "integrator tolerance",
+                    rtol.min(atol),
+                    "rtol, atol must be finite, >= 0, not both 0",
+                );
+            }
         }
         let Some(steps) = whole_multiple(self.horizon, self.dt) else {
             return bad(

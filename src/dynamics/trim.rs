@@ -36,7 +36,7 @@ pub(crate) fn trim_vector(
         TranslationMode::Heave | TranslationMode::Free => newton(sys, z0, m_d)?,
     };
     let delta_max = setup.elevators.delta_max;
-    if !(z.z.abs() <= delta_max) {
+    if z.z.is_nan() || z.z.abs() > delta_max {
         return Err(SimError::TrimInfeasible {
             delta_trim: z.z.abs(),
             delta_max,
