@@ -1,4 +1,4 @@
-//! The time loop: fixed-step classical RK4 (or the adaptive Dormand–Prince of [`super::dopri`])
+//! The time loop: fixed-step classical RK4 (or the adaptive Dormand–Prince 5(4) of `dopri.rs`)
 //! over the grid, landing exactly on disturbance step times.
 
 use super::closed_loop::ClosedLoop;
