@@ -202,12 +202,13 @@ impl SimSetup {
                 return bad(field, v, "must be finite");
             }
         }
-        if let Some(s) = self
-            .disturbances
-            .iter()
-            .find(|s| !(s.magnitude.is_finite() && s.start.is_finite()))
-        {
-            return bad("disturbances", s.magnitude + s.start, "must be finite");
+        for s in &self.disturbances {
+            if !s.magnitude.is_finite() {
+                return bad("disturbances.magnitude", s.magnitude, "must be finite");
+            }
+            if !s.start.is_finite() {
+                return bad("disturbances.start", s.start, "must be finite");
+            }
         }
         if let Integrator::DormandPrince { rtol, atol } = self.integrator {
             if !(rtol.is_finite()
