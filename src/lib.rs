@@ -11,6 +11,7 @@
 
 pub mod analysis;
 pub mod atomic;
+pub mod figures;
 pub mod model;
 pub mod placement;
 pub mod problem;

@@ -1,0 +1,25 @@
+//! Figures as SVG text: the feasible-region map of the static balance (seed Fig. 5), pitch and
+//! elevator time series (seed Figs. 6–8) and tuner convergence.
+//!
+//! Every figure renders to a `String` through plotters' SVG backend, needs no system fonts
+//! (text is written as SVG `<text>` with a font-family name), and is deterministic: the same
+//! input gives the same bytes. Each figure has a caption function for the report.
+
+mod convergence;
+mod error;
+pub mod geometry;
+mod region;
+mod series;
+mod style;
+mod time_series;
+
+pub use convergence::{YScale, convergence, convergence_caption};
+pub use error::FigureError;
+pub use region::{
+    RegionMapOptions, nominal_index, region_map, region_map_caption, region_map_with,
+};
+pub use series::{LineStyle, Series, decimate};
+pub use style::{HEIGHT, WIDTH};
+pub use time_series::{
+    pitch_and_elevator, pitch_and_elevator_caption, time_series, time_series_caption,
+};

@@ -1,0 +1,177 @@
+//! Line figures against time: one panel, or pitch above elevator on a shared time axis.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::series::{bounds, validate};
+use super::style::{DESC_SIZE, FONT, HEIGHT, TICK_SIZE, TITLE_SIZE, WIDTH, colour, tick_label};
+use super::{FigureError, LineStyle, Series, decimate};
+
+/// Height of the two-panel figure, px.
+const TWO_PANEL_HEIGHT: u32 = 640;
+/// Width reserved for y tick labels and description, px.
+const Y_LABEL_AREA: u32 = 70;
+
+/// What one panel draws.
+struct Panel<'a> {
+    title: Option<&'a str>,
+    x_desc: Option<&'a str>,
+    y_desc: &'a str,
+    x_range: (f64, f64),
+    series: &'a [Series],
+}
+
+/// Draw one line panel into `area`. Series are decimated to the panel's pixel width.
+fn draw_panel(area: &DrawingArea<SVGBackend, Shift>, panel: &Panel) -> Result<(), FigureError> {
+    let (_, y_range) = bounds(panel.series);
+    let (x0, x1) = panel.x_range;
+    let mut builder = ChartBuilder::on(area);
+    builder
+        .margin(12)
+        .margin_right(24)
+        .x_label_area_size(if panel.x_desc.is_some() { 45 } else { 20 })
+        .y_label_area_size(Y_LABEL_AREA);
+    if let Some(t) = panel.title {
+        builder.caption(t, (FONT, TITLE_SIZE));
+    }
+    let mut chart = builder
+        .build_cartesian_2d(x0..x1, y_range.0..y_range.1)
+        .map_err(FigureError::draw)?;
+    let x_step = (x1 - x0) / 10.0;
+    let y_step = (y_range.1 - y_range.0) / 8.0;
+    let x_fmt = |v: &f64| tick_label(*v, x_step);
+    let y_fmt = |v: &f64| tick_label(*v, y_step);
+    let mut mesh = chart.configure_mesh();
+    mesh.x_labels(10)
+        .y_labels(8)
+        .label_style((FONT, TICK_SIZE))
+        .axis_desc_style((FONT, DESC_SIZE))
+        .light_line_style(RGBColor(235, 235, 235))
+        .bold_line_style(RGBColor(215, 215, 215))
+        .x_label_formatter(&x_fmt)
+        .y_label_formatter(&y_fmt)
+        .y_desc(panel.y_desc);
+    if let Some(d) = panel.x_desc {
+        mesh.x_desc(d);
+    }
+    mesh.draw().map_err(FigureError::draw)?;
+    let columns = chart.plotting_area().dim_in_pixel().0 as usize;
+    for (i, s) in panel.series.iter().enumerate() {
+        let style = ShapeStyle::from(colour(i)).stroke_width(2);
+        let pts = decimate(&s.points, columns);
+        let anno = match s.style {
+            LineStyle::Solid => chart.draw_series(LineSeries::new(pts, style)),
+            LineStyle::Dashed => chart.draw_series(DashedLineSeries::new(pts, 8, 5, style)),
+        }
+        .map_err(FigureError::draw)?;
+        let dashed = s.style == LineStyle::Dashed;
+        anno.label(s.label.as_str()).legend(move |(x, y)| {
+            if dashed {
+                PathElement::new(vec![(x, y), (x + 8, y)], style)
+            } else {
+                PathElement::new(vec![(x, y), (x + 20, y)], style)
+            }
+        });
+    }
+    if panel.series.len() > 1 || panel.series.iter().any(|s| !s.label.is_empty()) {
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(RGBColor(160, 160, 160))
+            .label_font((FONT, TICK_SIZE))
+            .draw()
+            .map_err(FigureError::draw)?;
+    }
+    Ok(())
+}
+
+/// One panel of lines against time, 800×500 px: `series` over t [s], y axis described by
+/// `y_label` (give its unit, e.g. "θ [deg]"). Long series are decimated to the pixel width
+/// (min/max per column), so 150 000 points stay a small file with the same look.
+pub fn time_series(title: &str, y_label: &str, series: &[Series]) -> Result<String, FigureError> {
+    validate(title, series)?;
+    let (x_range, _) = bounds(series);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (WIDTH, HEIGHT)).into_drawing_area();
+        root.fill(&WHITE).map_err(FigureError::draw)?;
+        let panel = Panel {
+            title: Some(title),
+            x_desc: Some("t [s]"),
+            y_desc: y_label,
+            x_range,
+            series,
+        };
+        draw_panel(&root, &panel)?;
+        root.present().map_err(FigureError::draw)?;
+    }
+    Ok(svg)
+}
+
+/// Caption for [`time_series`].
+pub fn time_series_caption(title: &str, y_label: &str, series: &[Series]) -> String {
+    format!(
+        "{title}: {y_label} against time t [s] for {}. Compare the peak deviation, how fast each \
+         line settles and where it ends.",
+        list(series)
+    )
+}
+
+/// Two panels on a shared time axis, 800×640 px, as seed Figs. 6–8 pair them: pitch angle
+/// θ [deg] above, synchronous elevator angle δ_s [deg] below. Series with the same index in the
+/// two lists share a colour (pass them in the same order). The reader should look at how θ
+/// returns to the target, and whether δ_s stays inside ±δ_max or rides the limit.
+pub fn pitch_and_elevator(
+    title: &str,
+    theta: &[Series],
+    delta: &[Series],
+) -> Result<String, FigureError> {
+    validate(title, theta)?;
+    validate(title, delta)?;
+    let all: Vec<Series> = theta.iter().chain(delta).cloned().collect();
+    let (x_range, _) = bounds(&all);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (WIDTH, TWO_PANEL_HEIGHT)).into_drawing_area();
+        root.fill(&WHITE).map_err(FigureError::draw)?;
+        let (top, bottom) = root.split_vertically(TWO_PANEL_HEIGHT / 2 + 10);
+        draw_panel(
+            &top,
+            &Panel {
+                title: Some(title),
+                x_desc: None,
+                y_desc: "pitch angle θ [deg]",
+                x_range,
+                series: theta,
+            },
+        )?;
+        draw_panel(
+            &bottom,
+            &Panel {
+                title: None,
+                x_desc: Some("t [s]"),
+                y_desc: "elevator angle δ_s [deg]",
+                x_range,
+                series: delta,
+            },
+        )?;
+        root.present().map_err(FigureError::draw)?;
+    }
+    Ok(svg)
+}
+
+/// Caption for [`pitch_and_elevator`].
+pub fn pitch_and_elevator_caption(title: &str, theta: &[Series]) -> String {
+    format!(
+        "{title}: pitch angle θ [deg] (top) and synchronous elevator angle δ_s [deg] (bottom) \
+         against time t [s] for {}. Look at how θ returns to the target and whether δ_s stays \
+         inside ±δ_max or rides the limit.",
+        list(theta)
+    )
+}
+
+fn list(series: &[Series]) -> String {
+    let names: Vec<&str> = series.iter().map(|s| s.label.as_str()).collect();
+    names.join(", ")
+}
