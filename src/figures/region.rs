@@ -192,24 +192,20 @@ fn draw_plot(
         .map_err(err)?;
 
     let best = report.max_margin.best_margin_nm;
-    for &level in levels.iter().filter(|&&l| l < best) {
+    for (i, &level) in levels.iter().filter(|&&l| l < best).enumerate() {
         let poly = level_polygon(planes, level, view);
         let style = ShapeStyle::from(CONTOUR).stroke_width(2);
         for (p, q) in contour_edges(&poly, view) {
             chart.draw_series(line(p, q, style)).map_err(err)?;
         }
-        // Label where the contour's right-hand edge meets the top of the frame.
-        if let Some(p) = poly
-            .iter()
-            .copied()
-            .filter(|p| (p.1 - view.x_g.1).abs() < 1e-12)
-            .max_by(|a, b| a.0.partial_cmp(&b.0).unwrap())
-        {
+        // Label each contour on its right-hand edge, staggered in height so labels of
+        // neighbouring levels do not collide.
+        if let Some(p) = label_point(&poly, view, i) {
             chart
                 .draw_series([EmptyElement::at(p)
                     + Text::new(
                         format!("{level:.0}"),
-                        (3, 2),
+                        (4, -14),
                         TextStyle::from((FONT, 12)).color(&CONTOUR),
                     )])
                 .map_err(err)?;
@@ -258,6 +254,10 @@ fn draw_plot(
             .map_err(err)?;
     }
 
+    let d = report.max_margin.design;
+    chart
+        .draw_series([EmptyElement::at((d.r_cx, d.x_g)) + star(9, RGBColor(200, 0, 0))])
+        .map_err(err)?;
     for pt in &report.points {
         let label = if pt.name == pt.case {
             format!("({})", pt.case)
@@ -270,11 +270,26 @@ fn draw_plot(
                 + Text::new(label, (6, -16), (FONT, 14))])
             .map_err(err)?;
     }
-    let d = report.max_margin.design;
-    chart
-        .draw_series([EmptyElement::at((d.r_cx, d.x_g)) + star(9, RGBColor(200, 0, 0))])
-        .map_err(err)?;
     Ok(())
+}
+
+/// Where to label the `i`-th contour: on the edge of its polygon furthest in +r_cx, at the
+/// height 6 % + 6 %·i of the view from its bottom (clamped to that edge).
+fn label_point(poly: &[Pt], view: &View, i: usize) -> Option<Pt> {
+    let (p, q) = contour_edges(poly, view).into_iter().max_by(|a, b| {
+        let (ma, mb) = (a.0.0 + a.1.0, b.0.0 + b.1.0);
+        ma.partial_cmp(&mb).unwrap_or(std::cmp::Ordering::Equal)
+    })?;
+    let (x0, x1) = view.x_g;
+    let y = x0 + (0.06 + 0.06 * i as f64) * (x1 - x0);
+    let (lo, hi) = (p.1.min(q.1), p.1.max(q.1));
+    let y = y.clamp(lo, hi);
+    let t = if q.1 != p.1 {
+        (y - p.1) / (q.1 - p.1)
+    } else {
+        0.0
+    };
+    Some((p.0 + t * (q.0 - p.0), y))
 }
 
 /// A hollow diamond of half-diagonal `r` px.

@@ -52,3 +52,16 @@ pub fn tick_label(v: f64, step: f64) -> String {
         s
     }
 }
+
+/// Opacity that marks a path to be dashed by [`apply_dashes`]. plotters draws dashes as one
+/// SVG element per dash, which for a long, dense series makes files of megabytes; instead the
+/// series is drawn as one polyline with this opacity and turned into an SVG dash pattern.
+pub const DASH_ALPHA: f64 = 0.999;
+
+/// Replace every path drawn with [`DASH_ALPHA`] by an opaque dashed one (`stroke-dasharray`).
+pub fn apply_dashes(svg: String) -> String {
+    svg.replace(
+        &format!("opacity=\"{DASH_ALPHA}\""),
+        "opacity=\"1\" stroke-dasharray=\"8 5\"",
+    )
+}

@@ -4,7 +4,10 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::series::{bounds, validate};
-use super::style::{DESC_SIZE, FONT, HEIGHT, TICK_SIZE, TITLE_SIZE, WIDTH, colour, tick_label};
+use super::style::{
+    DASH_ALPHA, DESC_SIZE, FONT, HEIGHT, TICK_SIZE, TITLE_SIZE, WIDTH, apply_dashes, colour,
+    tick_label,
+};
 use super::{FigureError, LineStyle, Series, decimate};
 
 /// Height of the two-panel figure, px.
@@ -57,21 +60,17 @@ fn draw_panel(area: &DrawingArea<SVGBackend, Shift>, panel: &Panel) -> Result<()
     mesh.draw().map_err(FigureError::draw)?;
     let columns = chart.plotting_area().dim_in_pixel().0 as usize;
     for (i, s) in panel.series.iter().enumerate() {
-        let style = ShapeStyle::from(colour(i)).stroke_width(2);
+        let c = match s.style {
+            LineStyle::Solid => colour(i).to_rgba(),
+            LineStyle::Dashed => colour(i).mix(DASH_ALPHA),
+        };
+        let style = ShapeStyle::from(c).stroke_width(2);
         let pts = decimate(&s.points, columns);
-        let anno = match s.style {
-            LineStyle::Solid => chart.draw_series(LineSeries::new(pts, style)),
-            LineStyle::Dashed => chart.draw_series(DashedLineSeries::new(pts, 8, 5, style)),
-        }
-        .map_err(FigureError::draw)?;
-        let dashed = s.style == LineStyle::Dashed;
-        anno.label(s.label.as_str()).legend(move |(x, y)| {
-            if dashed {
-                PathElement::new(vec![(x, y), (x + 8, y)], style)
-            } else {
-                PathElement::new(vec![(x, y), (x + 20, y)], style)
-            }
-        });
+        chart
+            .draw_series(LineSeries::new(pts, style))
+            .map_err(FigureError::draw)?
+            .label(s.label.as_str())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 21, y)], style));
     }
     if panel.series.len() > 1 || panel.series.iter().any(|s| !s.label.is_empty()) {
         chart
@@ -88,7 +87,8 @@ fn draw_panel(area: &DrawingArea<SVGBackend, Shift>, panel: &Panel) -> Result<()
 
 /// One panel of lines against time, 800×500 px: `series` over t [s], y axis described by
 /// `y_label` (give its unit, e.g. "θ [deg]"). Long series are decimated to the pixel width
-/// (min/max per column), so 150 000 points stay a small file with the same look.
+/// (min/max per column), so 150 000 points stay a small file with the same look. Dashed
+/// series are drawn with an SVG dash pattern.
 pub fn time_series(title: &str, y_label: &str, series: &[Series]) -> Result<String, FigureError> {
     validate(title, series)?;
     let (x_range, _) = bounds(series);
@@ -106,7 +106,7 @@ pub fn time_series(title: &str, y_label: &str, series: &[Series]) -> Result<Stri
         draw_panel(&root, &panel)?;
         root.present().map_err(FigureError::draw)?;
     }
-    Ok(svg)
+    Ok(apply_dashes(svg))
 }
 
 /// Caption for [`time_series`].
@@ -158,7 +158,7 @@ pub fn pitch_and_elevator(
         )?;
         root.present().map_err(FigureError::draw)?;
     }
-    Ok(svg)
+    Ok(apply_dashes(svg))
 }
 
 /// Caption for [`pitch_and_elevator`].
