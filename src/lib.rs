@@ -13,6 +13,7 @@
 pub mod analysis;
 pub mod atomic;
 pub mod dynamics;
+pub mod figures;
 pub mod model;
 pub mod placement;
 pub mod problem;
