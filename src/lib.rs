@@ -18,4 +18,5 @@ pub mod model;
 pub mod placement;
 pub mod problem;
 pub mod statics;
+pub mod tuning;
 pub mod units;

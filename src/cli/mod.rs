@@ -3,6 +3,7 @@
 mod place;
 mod simulate;
 mod table;
+mod tune;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -43,6 +44,8 @@ enum Command {
     Place(place::PlaceArgs),
     /// Closed-loop pitch dynamics with PID control: the problem's scenarios, metrics, stability.
     Simulate(simulate::SimulateArgs),
+    /// Robust PID gains minimising the worst-case settling time after a pitching disturbance.
+    TuneGains(tune::TuneArgs),
 }
 
 /// How a successful run ended.
@@ -77,6 +80,10 @@ pub enum CliError {
         scenario: String,
         source: towfish_opt::dynamics::SimError,
     },
+    #[error("the problem has no [tuning] section: tune-gains needs gain bounds and a scenario set")]
+    NoTuning,
+    #[error(transparent)]
+    Tune(#[from] towfish_opt::tuning::TuneError),
     #[error("cannot write {path}: {source}")]
     Output {
         path: String,
@@ -87,7 +94,15 @@ pub enum CliError {
 impl CliError {
     pub fn exit_code(&self) -> ExitCode {
         ExitCode::from(match self {
-            CliError::Problem(_) | CliError::BadFlag { .. } => exit::BAD_INPUT,
+            CliError::Problem(_) | CliError::BadFlag { .. } | CliError::NoTuning => exit::BAD_INPUT,
+            CliError::Tune(towfish_opt::tuning::TuneError::StaticallyInfeasible { .. }) => {
+                exit::DESIGN_INFEASIBLE
+            }
+            CliError::Tune(
+                towfish_opt::tuning::TuneError::Simulation { .. }
+                | towfish_opt::tuning::TuneError::Search { .. },
+            ) => exit::SOLVER_FAILURE,
+            CliError::Tune(_) => exit::BAD_INPUT,
             CliError::Placement(_) => exit::SOLVER_FAILURE,
             CliError::Simulation { source, .. } if simulate::is_bad_setup(source) => {
                 exit::BAD_INPUT
@@ -126,5 +141,6 @@ pub fn run(cli: Cli) -> Result<Outcome, CliError> {
     match cli.command {
         Command::Place(a) => place::run(a),
         Command::Simulate(a) => simulate::run(a),
+        Command::TuneGains(a) => tune::run(a),
     }
 }

@@ -40,7 +40,8 @@ pub fn initial_vector(setup: &SimSetup, sys: &ClosedLoop) -> Result<StateVector,
     Ok(x)
 }
 
-/// Runs the setup, handing the sample at every grid step to `observer`. Allocation-free per
+/// Runs the setup, handing the sample at every grid step to `observer`, until the horizon or
+/// until the observer no longer wants to [`Observer::keep_going`]. Allocation-free per
 /// step. A non-finite state stops the run with [`SimError::NonFinite`].
 pub fn simulate_with<O: Observer>(setup: &SimSetup, observer: &mut O) -> Result<(), SimError> {
     let grid = setup.grid()?;
@@ -75,6 +76,9 @@ pub fn simulate_with<O: Observer>(setup: &SimSetup, observer: &mut O) -> Result<
             });
         }
         observer.observe(k + 1, &sys.sample(t_end, &x, disturbance_at(steps, t_end)));
+        if !observer.keep_going() {
+            break;
+        }
     }
     Ok(())
 }

@@ -25,7 +25,7 @@ mod trim;
 
 pub use closed_loop::ClosedLoop;
 pub use control::{ActuatorLaw, integral_rate, pid_command, saturate};
-pub use disturbance::{DisturbanceStep, disturbance_at};
+pub use disturbance::{DisturbanceStep, disturbance_at, last_start};
 pub use error::SimError;
 pub use integrate::{initial_vector, rk4_step, simulate, simulate_metrics, simulate_with};
 pub use metrics::{Metrics, MetricsAccumulator, MetricsSpec, Settling, evaluate};

@@ -26,12 +26,22 @@ pub struct Sample {
 /// Receives the sample at every grid step `k` (t = k·dt), including k = 0.
 pub trait Observer {
     fn observe(&mut self, k: usize, s: &Sample);
+
+    /// Whether the run should go on; checked after every step. An observer that has seen
+    /// enough (a tuner that knows the run is already worse than its bar) ends the run early.
+    fn keep_going(&self) -> bool {
+        true
+    }
 }
 
 impl<A: Observer, B: Observer> Observer for (A, B) {
     fn observe(&mut self, k: usize, s: &Sample) {
         self.0.observe(k, s);
         self.1.observe(k, s);
+    }
+
+    fn keep_going(&self) -> bool {
+        self.0.keep_going() && self.1.keep_going()
     }
 }
 

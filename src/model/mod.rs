@@ -8,6 +8,7 @@ mod elevators;
 mod placement_spec;
 mod scenario;
 mod tow;
+mod tuning_spec;
 mod vehicle;
 
 pub use condition::{ForwardForceRule, OperatingCondition};
@@ -17,4 +18,5 @@ pub use elevators::Elevators;
 pub use placement_spec::{Interval, PlacementSpec};
 pub use scenario::{DisturbanceStep, ScenarioSpec, SimulationDefaults, TranslationMode};
 pub use tow::Tow;
+pub use tuning_spec::{ActuatorVariant, TuningSpec};
 pub use vehicle::{Vehicle, Water};

@@ -27,6 +27,8 @@ pub struct ProblemFile {
     pub simulation: SimulationFile,
     #[serde(default)]
     pub scenario: Vec<ScenarioFile>,
+    #[serde(default)]
+    pub tuning: Option<TuningFile>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -282,4 +284,79 @@ pub struct ScenarioFile {
     pub anti_windup: Option<bool>,
     #[serde(default)]
     pub actuator: Option<ActuatorFile>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ActuatorVariantFile {
+    pub name: String,
+    #[serde(default)]
+    pub time_constant_s: Option<f64>,
+    #[serde(default)]
+    pub rate_limit_degps: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TuningFile {
+    pub kp_range: [f64; 2],
+    pub kd_range: [f64; 2],
+    pub ki_range: [f64; 2],
+    #[serde(default = "default_min_damping")]
+    pub min_damping_ratio: f64,
+    #[serde(default = "default_tuning_disturbances")]
+    pub disturbances_nm: Vec<f64>,
+    #[serde(default = "default_true")]
+    pub include_max_margin: bool,
+    #[serde(default)]
+    pub points: Vec<String>,
+    #[serde(default)]
+    pub conditions: Vec<String>,
+    #[serde(default)]
+    pub actuator: Vec<ActuatorVariantFile>,
+    #[serde(default)]
+    pub mode: ModeFile,
+    #[serde(default)]
+    pub horizon_s: Option<f64>,
+    #[serde(default)]
+    pub band_deg: Option<f64>,
+    #[serde(default = "default_particles")]
+    pub particles: i64,
+    #[serde(default = "default_iterations")]
+    pub iterations: i64,
+    #[serde(default = "default_polish")]
+    pub polish_iterations: i64,
+    #[serde(default = "default_seed")]
+    pub seed: i64,
+}
+
+/// Default minimum damping ratio of the tuned loop.
+pub const DEFAULT_MIN_DAMPING: f64 = 0.3;
+
+fn default_min_damping() -> f64 {
+    DEFAULT_MIN_DAMPING
+}
+
+fn default_tuning_disturbances() -> Vec<f64> {
+    vec![50.0, -50.0]
+}
+
+fn default_true() -> bool {
+    true
+}
+
+fn default_particles() -> i64 {
+    24
+}
+
+fn default_iterations() -> i64 {
+    25
+}
+
+fn default_polish() -> i64 {
+    40
+}
+
+fn default_seed() -> i64 {
+    1
 }

@@ -1,10 +1,13 @@
 //! Problem files: parse (TOML, `deny_unknown_fields`), validate, and convert to the SI model.
 //! The paper's problem (`problems/kim2020.toml`) is compiled in and used when no file is given.
 
+mod edit;
 mod file;
 mod scenario;
+mod tuning;
 mod validate;
 
+pub use edit::with_gains;
 pub use file::{
     DEFAULT_BAND_DEG, DEFAULT_DENSITY_KGPM3, DEFAULT_DT_S, DEFAULT_HORIZON_S,
     DEFAULT_MARGIN_TOLERANCE_NM,
@@ -44,6 +47,8 @@ pub struct Problem {
     pub points: Vec<NamedPoint>,
     pub simulation: SimulationDefaults,
     pub scenarios: Vec<ScenarioSpec>,
+    /// `[tuning]`, when the file has one.
+    pub tuning: Option<TuningSpec>,
 }
 
 impl Problem {

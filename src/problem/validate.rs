@@ -230,6 +230,10 @@ pub fn validate(f: ProblemFile) -> Result<Problem, Vec<FieldError>> {
         base,
     };
     let scenarios = super::scenario::validate_scenarios(&mut c, &f.scenario, &ctx);
+    let tuning = f
+        .tuning
+        .as_ref()
+        .map(|t| super::tuning::validate_tuning(&mut c, t, &envelope, &points, &simulation));
 
     if !c.errors.is_empty() {
         return Err(c.errors);
@@ -248,6 +252,7 @@ pub fn validate(f: ProblemFile) -> Result<Problem, Vec<FieldError>> {
         points,
         simulation,
         scenarios,
+        tuning,
     })
 }
 

@@ -1,0 +1,185 @@
+//! `towfish-opt tune-gains`: robust settling-time-optimal PID gains.
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+
+use clap::Args;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use towfish_opt::analysis::place;
+use towfish_opt::atomic::write_atomic;
+use towfish_opt::problem::{KIM2020_TOML, with_gains};
+use towfish_opt::tuning::{GainsReport, Progress, TuneReport, tune};
+
+use super::table::{Table, f};
+use super::{CliError, Outcome, load_problem};
+
+#[derive(Args, Debug)]
+pub struct TuneArgs {
+    /// Problem file (TOML); the built-in paper problem (kim2020) when omitted.
+    problem: Option<PathBuf>,
+    /// Seed of the particle swarm (default: the file's tuning.seed).
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Worker threads (default: all cores). The result is the same for any number.
+    #[arg(long)]
+    threads: Option<usize>,
+    /// No progress bar.
+    #[arg(long)]
+    quiet: bool,
+    /// Print one JSON document instead of tables.
+    #[arg(long)]
+    json: bool,
+    /// Write a copy of the problem file with the tuned gains in [controller] to FILE.
+    #[arg(long, value_name = "FILE")]
+    write_gains: Option<PathBuf>,
+}
+
+/// An indicatif bar on stderr, fed by the search's progress.
+struct Bar(ProgressBar);
+
+impl Progress for Bar {
+    fn step(&self, phase: &'static str, _step: u64, best: f64) {
+        self.0.inc(1);
+        self.0
+            .set_message(format!("{phase}: best worst-case cost {best:.3}"));
+    }
+}
+
+pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
+    let p = load_problem(&a.problem)?;
+    if let (Some(out), Some(input)) = (&a.write_gains, &a.problem)
+        && std::fs::canonicalize(out)
+            .ok()
+            .is_some_and(|o| std::fs::canonicalize(input).is_ok_and(|i| i == o))
+    {
+        return Err(CliError::BadFlag {
+            flag: "--write-gains",
+            value: out.display().to_string(),
+            reason: "must name a new file, not the problem file itself".into(),
+        });
+    }
+    if a.threads == Some(0) {
+        return Err(CliError::BadFlag {
+            flag: "--threads",
+            value: "0".into(),
+            reason: "must be >= 1".into(),
+        });
+    }
+    let spec = p.tuning.as_ref().ok_or(CliError::NoTuning)?;
+    let steps = spec.iterations + 1 + spec.polish_iterations * 2;
+    let bar = ProgressBar::with_draw_target(
+        Some(steps),
+        if a.quiet || !std::io::stderr().is_terminal() {
+            ProgressDrawTarget::hidden()
+        } else {
+            ProgressDrawTarget::stderr()
+        },
+    );
+    bar.set_style(
+        ProgressStyle::with_template(
+            "{spinner} tune-gains [{bar:30}] {pos}/{len} {msg} ({elapsed})",
+        )
+        .expect("template")
+        .progress_chars("=> "),
+    );
+    let progress = Bar(bar);
+    let placed = place(&p, None)?;
+    let mut builder = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = a.threads {
+        builder = builder.num_threads(n);
+    }
+    let pool = builder.build().map_err(|e| CliError::BadFlag {
+        flag: "--threads",
+        value: format!("{:?}", a.threads),
+        reason: e.to_string(),
+    })?;
+    let report = pool.install(|| tune(&p, Some(placed.max_margin.design), a.seed, &progress))?;
+    progress.0.finish_and_clear();
+    if let Some(out) = &a.write_gains {
+        let text = match &a.problem {
+            Some(path) => std::fs::read_to_string(path).map_err(|source| CliError::Output {
+                path: path.display().to_string(),
+                source,
+            })?,
+            None => KIM2020_TOML.to_string(),
+        };
+        let t = &report.tuned;
+        let edited = with_gains(&text, t.kp, t.kd, t.ki).map_err(|e| CliError::BadFlag {
+            flag: "--write-gains",
+            value: out.display().to_string(),
+            reason: e,
+        })?;
+        write_atomic(out, edited.as_bytes()).map_err(|source| CliError::Output {
+            path: out.display().to_string(),
+            source,
+        })?;
+    }
+    if a.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&report).expect("a report serialises")
+        );
+    } else {
+        print!("{}", render(&report));
+    }
+    Ok(if report.tuned.worst_settling_time_s.is_some() {
+        Outcome::Ok
+    } else {
+        Outcome::DesignInfeasible
+    })
+}
+
+fn render(r: &TuneReport) -> String {
+    let t = &r.tuned;
+    let mut out = format!(
+        "Tuned gains: K_p = {:.4}, K_d = {:.4}, K_i = {:.4} (seed {}, {} scenarios, {} candidates, {} simulations)\n",
+        t.kp, t.kd, t.ki, r.seed, r.scenario_count, r.evaluations, r.simulations
+    );
+    out.push_str(&format!(
+        "worst-case settling time: tuned {}, paper ({}, {}, {}) {}\n\n",
+        worst(t),
+        r.paper.kp,
+        r.paper.kd,
+        r.paper.ki,
+        worst(&r.paper)
+    ));
+    let mut table = Table::new(&[
+        "scenario",
+        "paper t_s s",
+        "paper peak deg",
+        "paper sat s",
+        "paper zeta",
+        "tuned t_s s",
+        "tuned peak deg",
+        "tuned sat s",
+        "tuned zeta",
+    ]);
+    for (a, b) in r.paper.scenarios.iter().zip(&t.scenarios) {
+        let ts = |x: Option<f64>| x.map_or("not settled".into(), |v| f(v, 3));
+        let z = |x: Option<f64>| x.map_or("-".into(), |v| f(v, 3));
+        table.row(vec![
+            a.scenario.clone(),
+            ts(a.settling_time_s),
+            f(a.peak_deviation_deg, 3),
+            f(a.saturated_time_s, 2),
+            z(a.damping_ratio),
+            ts(b.settling_time_s),
+            f(b.peak_deviation_deg, 3),
+            f(b.saturated_time_s, 2),
+            z(b.damping_ratio),
+        ]);
+    }
+    out.push_str(&table.render());
+    out
+}
+
+fn worst(g: &GainsReport) -> String {
+    match g.worst_settling_time_s {
+        Some(t) => format!("{t:.3} s"),
+        None => format!(
+            "not settled ({} of {} settle)",
+            g.settled,
+            g.scenarios.len()
+        ),
+    }
+}

@@ -1,0 +1,27 @@
+//! Edits of problem-file text that keep the user's comments and layout (toml_edit).
+
+/// The problem-file text with `[controller]` gains replaced by K_p, K_d, K_i. The result is
+/// parsed and validated again before it is returned, so it is always a valid problem file.
+pub fn with_gains(text: &str, kp: f64, kd: f64, ki: f64) -> Result<String, String> {
+    let mut doc: toml_edit::DocumentMut = text
+        .parse()
+        .map_err(|e: toml_edit::TomlError| e.to_string())?;
+    let controller = doc
+        .get_mut("controller")
+        .and_then(|c| c.as_table_like_mut())
+        .ok_or("the file has no [controller] table")?;
+    for (key, v) in [("kp", kp), ("kd", kd), ("ki", ki)] {
+        let old = controller
+            .get_mut(key)
+            .ok_or_else(|| format!("[controller] has no `{key}`"))?;
+        let decor = old.as_value().map(|v| v.decor().clone());
+        let mut value = toml_edit::Value::from(v);
+        if let Some(d) = decor {
+            *value.decor_mut() = d;
+        }
+        *old = toml_edit::Item::Value(value);
+    }
+    let out = doc.to_string();
+    super::parse(&out, "edited problem").map_err(|e| e.to_string())?;
+    Ok(out)
+}

@@ -1,0 +1,163 @@
+//! `tune-gains`: PID gains that minimise the worst-case settling time after a pitching
+//! disturbance over a robust scenario set (MODEL.md section 6), found with argmin
+//! (ParticleSwarm, then NelderMead) and evaluated in parallel with rayon.
+
+mod cost;
+mod scenarios;
+mod search;
+
+pub use cost::{
+    Evaluation, Gains, INFEASIBLE, OSCILLATION_SWINGS, bound_violation, controller_with, evaluate,
+    scenario_cost, stability_violation,
+};
+pub use scenarios::{TuneScenario, tuning_scenarios};
+pub use search::{Progress, SearchOutcome, Silent, search};
+
+use serde::Serialize;
+
+use crate::dynamics::{SimError, analyse_stability_at, disturbance_at};
+use crate::model::Controller;
+use crate::problem::Problem;
+
+/// Why a tune could not be done. Statically infeasible scenarios are refused here.
+#[derive(Debug, thiserror::Error)]
+pub enum TuneError {
+    #[error("the problem has no [tuning] section")]
+    NoSpec,
+    #[error(
+        "scenario {scenario} is statically infeasible (elevator margin {margin_nm:.2} N·m < 0): no gains can hold it; remove it from [tuning]"
+    )]
+    StaticallyInfeasible { scenario: String, margin_nm: f64 },
+    #[error("tuning.points names no [[point]] {name:?}")]
+    UnknownPoint { name: String },
+    #[error("tuning.conditions names no [[envelope]] condition {name:?}")]
+    UnknownCondition { name: String },
+    #[error("tuning.include_max_margin is set but no max-margin placement was given")]
+    MissingMaxMargin,
+    #[error("the gain search failed: {message}")]
+    Search { message: String },
+    #[error("simulating {scenario}: {source}")]
+    Simulation { scenario: String, source: SimError },
+}
+
+/// One scenario's performance under one gain set.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ScenarioPerformance {
+    pub scenario: String,
+    /// t_s − t_d, s; `None` if not settled within the horizon.
+    pub settling_time_s: Option<f64>,
+    pub peak_deviation_deg: f64,
+    pub saturated_time_s: f64,
+    /// Least damping ratio of the linearised loop about the final trim (`None`: no trim).
+    pub damping_ratio: Option<f64>,
+    pub stable: Option<bool>,
+}
+
+/// A gain set's performance over the whole scenario set.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GainsReport {
+    pub kp: f64,
+    pub kd: f64,
+    pub ki: f64,
+    /// Worst-case cost (settling time when every scenario settles), s.
+    pub worst_cost: f64,
+    /// Worst settling time, s; `None` unless every scenario settles.
+    pub worst_settling_time_s: Option<f64>,
+    pub settled: usize,
+    pub scenarios: Vec<ScenarioPerformance>,
+}
+
+/// The answer of [`tune`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TuneReport {
+    pub seed: u64,
+    pub scenario_count: usize,
+    pub paper: GainsReport,
+    pub tuned: GainsReport,
+    /// Simulations the search ran (pruned ones included).
+    pub simulations: u64,
+    /// Candidate gain sets evaluated.
+    pub evaluations: u64,
+    /// (evaluations, best cost) after each swarm iteration and polish step.
+    pub convergence: Vec<(u64, f64)>,
+}
+
+/// Full evaluation (no early stopping) of a gain set over the scenarios.
+pub fn gains_report(
+    scenarios: &[TuneScenario],
+    base: &Controller,
+    g: &Gains,
+    band: f64,
+) -> Result<GainsReport, TuneError> {
+    let controller = controller_with(base, g);
+    let mut rows = Vec::with_capacity(scenarios.len());
+    let mut worst_cost = f64::NEG_INFINITY;
+    for s in scenarios {
+        let (cost, m) = scenario_cost(s, &controller, band, f64::INFINITY).map_err(|source| {
+            TuneError::Simulation {
+                scenario: s.name.clone(),
+                source,
+            }
+        })?;
+        let m = m.expect("never pruned against an infinite bar");
+        worst_cost = worst_cost.max(cost);
+        let mut setup = s.setup.clone();
+        setup.controller = controller.clone();
+        let st =
+            analyse_stability_at(&setup, disturbance_at(&setup.disturbances, f64::INFINITY)).ok();
+        rows.push(ScenarioPerformance {
+            scenario: s.name.clone(),
+            settling_time_s: m.settling_time().map(|t| t - m.from),
+            peak_deviation_deg: m.peak_deviation.to_degrees(),
+            saturated_time_s: m.saturated_time,
+            damping_ratio: st.as_ref().map(|s| s.least_damped.damping_ratio),
+            stable: st.as_ref().map(|s| s.stable),
+        });
+    }
+    let settled = rows.iter().filter(|r| r.settling_time_s.is_some()).count();
+    let worst_settling_time_s = if settled == rows.len() {
+        rows.iter()
+            .filter_map(|r| r.settling_time_s)
+            .reduce(f64::max)
+    } else {
+        None
+    };
+    Ok(GainsReport {
+        kp: g[0],
+        kd: g[1],
+        ki: g[2],
+        worst_cost,
+        worst_settling_time_s,
+        settled,
+        scenarios: rows,
+    })
+}
+
+/// Tune the problem's gains: build the scenario set (refusing statically infeasible ones),
+/// search, and report the paper's and the tuned gains side by side. Runs in the current rayon
+/// pool; `seed` overrides the file's.
+pub fn tune(
+    p: &Problem,
+    max_margin: Option<crate::model::Design>,
+    seed: Option<u64>,
+    progress: &dyn Progress,
+) -> Result<TuneReport, TuneError> {
+    let mut spec = p.tuning.clone().ok_or(TuneError::NoSpec)?;
+    if let Some(s) = seed {
+        spec.seed = s;
+    }
+    let scenarios = tuning_scenarios(p, &spec, max_margin)?;
+    let base = p.controller.clone();
+    let found = search(&scenarios, &spec, &base, progress)?;
+    let paper = gains_report(&scenarios, &base, &[base.kp, base.kd, base.ki], spec.band)?;
+    let tuned = gains_report(&scenarios, &base, &found.gains, spec.band)?;
+    Ok(TuneReport {
+        seed: spec.seed,
+        scenario_count: scenarios.len(),
+        paper,
+        tuned,
+        simulations: found.simulations,
+        evaluations: found.evaluations,
+        convergence: found.history,
+    })
+}

@@ -1,0 +1,78 @@
+//! The robust scenario set of `tune-gains`: designs × conditions × disturbances × actuators,
+//! each from trim with the disturbance step at t = 0 (MODEL.md sections 5–6).
+
+use crate::dynamics::{DisturbanceStep, InitialState, SimSetup};
+use crate::model::{Design, TuningSpec};
+use crate::problem::Problem;
+use crate::statics::Balance;
+
+use super::TuneError;
+
+/// One scenario the gains must settle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TuneScenario {
+    /// `design/condition/disturbance/actuator`, e.g. `c/slow/+50/realistic`.
+    pub name: String,
+    pub setup: SimSetup,
+}
+
+/// Build the scenario set; `max_margin` is the placement of `place` (used when the spec
+/// includes it). A scenario whose design cannot statically hold its disturbance (margin < 0,
+/// MODEL.md section 3) is refused: no gains can settle it.
+pub fn tuning_scenarios(
+    p: &Problem,
+    spec: &TuningSpec,
+    max_margin: Option<Design>,
+) -> Result<Vec<TuneScenario>, TuneError> {
+    let mut designs: Vec<(String, Design)> = Vec::new();
+    if spec.include_max_margin {
+        let d = max_margin.ok_or(TuneError::MissingMaxMargin)?;
+        designs.push(("max_margin".into(), d));
+    }
+    for name in &spec.points {
+        let pt = p
+            .points
+            .iter()
+            .find(|q| &q.name == name)
+            .ok_or_else(|| TuneError::UnknownPoint { name: name.clone() })?;
+        designs.push((name.clone(), p.design_at(pt.r_cx, pt.x_g)));
+    }
+    let mut out = Vec::new();
+    for (dname, design) in &designs {
+        for cname in &spec.conditions {
+            let cond = p
+                .envelope
+                .iter()
+                .find(|k| &k.name == cname)
+                .ok_or_else(|| TuneError::UnknownCondition {
+                    name: cname.clone(),
+                })?;
+            for &m_d in &spec.disturbances {
+                for variant in &spec.actuators {
+                    let name = format!("{dname}/{cname}/{m_d:+}/{}", variant.name);
+                    let mut balance_cond = cond.clone();
+                    balance_cond.disturbance = m_d;
+                    let b = Balance::new(&balance_cond, p.vehicle.weight, &p.elevators, &p.water);
+                    let margin = b.margin(design);
+                    if margin < 0.0 {
+                        return Err(TuneError::StaticallyInfeasible {
+                            scenario: name,
+                            margin_nm: margin,
+                        });
+                    }
+                    let mut setup = SimSetup::new(p, cond, *design);
+                    setup.disturbances = vec![DisturbanceStep {
+                        magnitude: m_d,
+                        start: 0.0,
+                    }];
+                    setup.initial = InitialState::Trim;
+                    setup.mode = spec.mode;
+                    setup.horizon = spec.horizon;
+                    setup.actuator = variant.actuator.clone();
+                    out.push(TuneScenario { name, setup });
+                }
+            }
+        }
+    }
+    Ok(out)
+}

@@ -1,0 +1,228 @@
+//! `tune-gains`: robust settling-time-optimal gains (issue 4).
+
+mod common;
+use common::*;
+use std::sync::OnceLock;
+use towfish_opt::analysis::place;
+use towfish_opt::tuning::{
+    INFEASIBLE, Silent, TuneError, TuneReport, evaluate, scenario_cost, tune, tuning_scenarios,
+};
+
+/// The default tune of kim2020, on a 2-thread pool.
+fn tuned() -> &'static TuneReport {
+    static R: OnceLock<TuneReport> = OnceLock::new();
+    R.get_or_init(|| run_tune(2))
+}
+
+fn run_tune(threads: usize) -> TuneReport {
+    let p = kim2020();
+    let mm = place(&p, None).unwrap().max_margin.design;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    pool.install(|| tune(&p, Some(mm), None, &Silent))
+        .expect("tune")
+}
+
+#[test]
+fn tuned_gains_settle_every_default_scenario_under_5_s_and_the_papers_settle_none() {
+    let r = tuned();
+    assert_eq!(
+        r.scenario_count, 24,
+        "3 designs x 2 speeds x 2 signs x 2 actuators"
+    );
+    assert_eq!(r.tuned.settled, 24);
+    let worst = r.tuned.worst_settling_time_s.expect("all settled");
+    assert!(worst < 5.0, "worst-case settling time {worst} s");
+    assert_eq!(
+        r.paper.settled, 0,
+        "K_i = 0.01 is far too slow for 0.1 deg in 60 s"
+    );
+    assert!(r.paper.worst_settling_time_s.is_none());
+    assert!(r.paper.worst_cost > r.tuned.worst_cost);
+}
+
+#[test]
+fn tuned_gains_respect_the_bounds_and_the_damping_constraint() {
+    let r = tuned();
+    let spec = kim2020().tuning.unwrap();
+    for (g, b) in [
+        (r.tuned.kp, spec.kp),
+        (r.tuned.kd, spec.kd),
+        (r.tuned.ki, spec.ki),
+    ] {
+        assert!(b.lo <= g && g <= b.hi, "{g} outside [{}, {}]", b.lo, b.hi);
+    }
+    for s in &r.tuned.scenarios {
+        assert_eq!(s.stable, Some(true), "{}", s.scenario);
+        let z = s.damping_ratio.unwrap();
+        assert!(
+            z >= spec.min_damping_ratio - 1e-12,
+            "{}: zeta {z}",
+            s.scenario
+        );
+    }
+}
+
+#[test]
+fn same_seed_gives_the_same_gains_bit_for_bit_with_1_and_2_threads() {
+    let one = run_tune(1);
+    let two = tuned();
+    assert_eq!(one.tuned.kp.to_bits(), two.tuned.kp.to_bits());
+    assert_eq!(one.tuned.kd.to_bits(), two.tuned.kd.to_bits());
+    assert_eq!(one.tuned.ki.to_bits(), two.tuned.ki.to_bits());
+    assert_eq!(one.simulations, two.simulations);
+    assert_eq!(one.convergence, two.convergence);
+}
+
+#[test]
+fn cost_ranks_unsettled_runs_after_settled_ones_and_orders_them() {
+    let p = kim2020();
+    let spec = p.tuning.clone().unwrap();
+    let s = &tuning_scenarios(&p, &spec, Some(p.design_at(0.05, 0.03))).unwrap()[0];
+    let ctl = |kp, kd, ki| towfish_opt::model::Controller {
+        kp,
+        kd,
+        ki,
+        anti_windup: false,
+    };
+    let band = 0.1f64.to_radians();
+    let (settled, m) = scenario_cost(s, &ctl(10.0, 3.0, 10.0), band, f64::INFINITY).unwrap();
+    assert!(m.unwrap().settling_time().is_some());
+    let (slow, m_slow) = scenario_cost(s, &ctl(3.0, 5.0, 0.01), band, f64::INFINITY).unwrap();
+    let (slower, m_slower) = scenario_cost(s, &ctl(3.0, 5.0, 0.002), band, f64::INFINITY).unwrap();
+    assert!(
+        m_slow.unwrap().settling_time().is_none() && m_slower.unwrap().settling_time().is_none()
+    );
+    // Unsettled: (horizon − t_d)(1 + tail deviation / band) > 60 s > any settled cost.
+    assert!(
+        settled < 5.0 && slow > 60.0 && slower > 60.0,
+        "{settled} {slow} {slower}"
+    );
+    assert!(
+        slower > slow,
+        "the run ending further from settled ranks worse: {slower} vs {slow}"
+    );
+    // Early stopping returns a lower bound above the bar, never below it.
+    let (pruned, none) = scenario_cost(s, &ctl(3.0, 5.0, 0.01), band, 2.0).unwrap();
+    assert!(none.is_none() && pruned > 2.0 && pruned <= slow);
+}
+
+#[test]
+fn constraint_violations_are_infeasible_not_a_tie() {
+    let p = kim2020();
+    let spec = p.tuning.clone().unwrap();
+    let sc = tuning_scenarios(&p, &spec, Some(p.design_at(0.05, 0.03))).unwrap();
+    let base = p.controller.clone();
+    // Out of the box: worse than any in-box gains.
+    let out = evaluate(&sc, &spec, &base, &[100.0, 3.0, 1.0], f64::INFINITY, 0);
+    assert!(out.cost >= 2.0 * INFEASIBLE);
+    // No derivative action, stiff integral: lightly damped (zeta < 0.3) → infeasible.
+    let weak = evaluate(&sc, &spec, &base, &[1.0, 0.0, 10.0], f64::INFINITY, 0);
+    assert!(
+        weak.cost >= INFEASIBLE && weak.cost < 2.0 * INFEASIBLE,
+        "cost {}",
+        weak.cost
+    );
+    // The paper's gains are feasible (stable, overdamped) but settle nowhere.
+    let paper = evaluate(&sc, &spec, &base, &[3.0, 5.0, 0.01], f64::INFINITY, 0);
+    assert!(paper.feasible() && paper.cost > 60.0);
+    assert!(weak.cost > paper.cost);
+}
+
+#[test]
+fn statically_infeasible_scenarios_are_refused() {
+    let mut p = kim2020();
+    let spec = p.tuning.as_mut().unwrap();
+    spec.points.push("f".into());
+    let err = tuning_scenarios(&p, p.tuning.as_ref().unwrap(), None).unwrap_err();
+    // include_max_margin needs the placement: given none, that is said first.
+    assert!(matches!(err, TuneError::MissingMaxMargin));
+    let err =
+        tuning_scenarios(&p, p.tuning.as_ref().unwrap(), Some(p.design_at(0.0, 0.0))).unwrap_err();
+    match err {
+        TuneError::StaticallyInfeasible {
+            scenario,
+            margin_nm,
+        } => {
+            assert!(scenario.starts_with("f/slow/"), "{scenario}");
+            assert!(margin_nm < 0.0);
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn cli_refuses_an_infeasible_scenario_set_with_exit_1() {
+    let text = kim2020_edited("points = [\"c\", \"h\"]", "points = [\"c\", \"h\", \"f\"]");
+    let (_d, path) = temp_problem(&text);
+    let out = cli(&["tune-gains", path.to_str().unwrap(), "--quiet"]);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("statically infeasible"),
+        "{}",
+        stderr(&out)
+    );
+    assert!(stdout(&out).is_empty());
+}
+
+#[test]
+fn cli_write_gains_writes_a_valid_copy_and_never_the_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let out_path = dir.path().join("tuned.toml");
+    let out = cli(&[
+        "tune-gains",
+        "--quiet",
+        "--json",
+        "--write-gains",
+        out_path.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let written = towfish_opt::problem::load(&out_path).expect("a valid problem file");
+    assert_eq!(written.controller.kp, v["tuned"]["kp"].as_f64().unwrap());
+    assert_eq!(written.controller.ki, v["tuned"]["ki"].as_f64().unwrap());
+    let text = std::fs::read_to_string(&out_path).unwrap();
+    assert!(
+        text.contains("# deg of elevator per deg of pitch error"),
+        "comments kept"
+    );
+    // Pointing --write-gains at the problem file itself is refused before any work.
+    let (_d, input) = temp_problem(towfish_opt::problem::KIM2020_TOML);
+    let before = std::fs::read(&input).unwrap();
+    let out = cli(&[
+        "tune-gains",
+        input.to_str().unwrap(),
+        "--quiet",
+        "--write-gains",
+        input.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("--write-gains"));
+    assert_eq!(std::fs::read(&input).unwrap(), before);
+}
+
+#[test]
+fn a_sustained_oscillation_is_infeasible_even_when_the_linear_loop_is_stable() {
+    // K_p 60, K_d 5, K_i 5 with the 20 deg/s rate-limited actuator: the linearised loop is
+    // stable (zeta ≈ 0.15) but the rate limit drives a large limit cycle.
+    let p = kim2020();
+    let spec = p.tuning.clone().unwrap();
+    let sc = tuning_scenarios(&p, &spec, Some(p.design_at(0.05, 0.03))).unwrap();
+    let s = &sc[1];
+    assert!(s.name.ends_with("/realistic"), "{}", s.name);
+    let ctl = towfish_opt::model::Controller {
+        kp: 60.0,
+        kd: 5.0,
+        ki: 5.0,
+        anti_windup: false,
+    };
+    assert!(
+        towfish_opt::tuning::stability_violation(s, &ctl, 0.0) == 0.0,
+        "linearly stable"
+    );
+    let (cost, m) = scenario_cost(s, &ctl, 0.1f64.to_radians(), f64::INFINITY).unwrap();
+    assert!(m.unwrap().settling_time().is_none());
+    assert!(cost >= INFEASIBLE, "oscillation ranked infeasible: {cost}");
+}
