@@ -17,6 +17,7 @@ pub mod figures;
 pub mod model;
 pub mod placement;
 pub mod problem;
+pub mod report;
 pub mod statics;
 pub mod tuning;
 pub mod units;

@@ -1,6 +1,7 @@
 //! Flags, dispatch, exit codes. No physics here.
 
 mod place;
+mod report;
 mod simulate;
 mod table;
 mod tune;
@@ -46,6 +47,8 @@ enum Command {
     Simulate(simulate::SimulateArgs),
     /// Robust PID gains minimising the worst-case settling time after a pitching disturbance.
     TuneGains(tune::TuneArgs),
+    /// The design report (HTML and Markdown with SVG figures) from placement, scenarios and tuning.
+    Report(report::ReportArgs),
 }
 
 /// How a successful run ended.
@@ -84,6 +87,8 @@ pub enum CliError {
     NoTuning,
     #[error(transparent)]
     Tune(#[from] towfish_opt::tuning::TuneError),
+    #[error(transparent)]
+    Report(#[from] towfish_opt::report::ReportError),
     #[error("cannot write {path}: {source}")]
     Output {
         path: String,
@@ -113,6 +118,14 @@ impl CliError {
             } => exit::DESIGN_INFEASIBLE,
             CliError::Simulation { .. } => exit::SOLVER_FAILURE,
             CliError::Output { .. } => exit::OUTPUT_FAILURE,
+            CliError::Report(towfish_opt::report::ReportError::ForeignDirectory { .. }) => {
+                exit::BAD_INPUT
+            }
+            CliError::Report(towfish_opt::report::ReportError::Io(_)) => exit::OUTPUT_FAILURE,
+            CliError::Report(towfish_opt::report::ReportError::Tune(
+                towfish_opt::tuning::TuneError::StaticallyInfeasible { .. },
+            )) => exit::DESIGN_INFEASIBLE,
+            CliError::Report(_) => exit::SOLVER_FAILURE,
         })
     }
 }
@@ -122,6 +135,26 @@ fn load_problem(path: &Option<PathBuf>) -> Result<Problem, CliError> {
     Ok(match path {
         Some(p) => problem::load(p)?,
         None => problem::kim2020(),
+    })
+}
+
+/// A rayon pool of `threads` workers (all cores when `None`).
+fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, CliError> {
+    if threads == Some(0) {
+        return Err(CliError::BadFlag {
+            flag: "--threads",
+            value: "0".into(),
+            reason: "must be >= 1".into(),
+        });
+    }
+    let mut builder = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = threads {
+        builder = builder.num_threads(n);
+    }
+    builder.build().map_err(|e| CliError::BadFlag {
+        flag: "--threads",
+        value: format!("{threads:?}"),
+        reason: e.to_string(),
     })
 }
 
@@ -142,5 +175,6 @@ pub fn run(cli: Cli) -> Result<Outcome, CliError> {
         Command::Place(a) => place::run(a),
         Command::Simulate(a) => simulate::run(a),
         Command::TuneGains(a) => tune::run(a),
+        Command::Report(a) => report::run(a),
     }
 }

@@ -58,13 +58,6 @@ pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
             reason: "must name a new file, not the problem file itself".into(),
         });
     }
-    if a.threads == Some(0) {
-        return Err(CliError::BadFlag {
-            flag: "--threads",
-            value: "0".into(),
-            reason: "must be >= 1".into(),
-        });
-    }
     let spec = p.tuning.as_ref().ok_or(CliError::NoTuning)?;
     let steps = spec.iterations + 1 + spec.polish_iterations * 2;
     let bar = ProgressBar::with_draw_target(
@@ -84,15 +77,7 @@ pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
     );
     let progress = Bar(bar);
     let placed = place(&p, None)?;
-    let mut builder = rayon::ThreadPoolBuilder::new();
-    if let Some(n) = a.threads {
-        builder = builder.num_threads(n);
-    }
-    let pool = builder.build().map_err(|e| CliError::BadFlag {
-        flag: "--threads",
-        value: format!("{:?}", a.threads),
-        reason: e.to_string(),
-    })?;
+    let pool = super::thread_pool(a.threads)?;
     let report = pool.install(|| tune(&p, Some(placed.max_margin.design), a.seed, &progress))?;
     progress.0.finish_and_clear();
     if let Some(out) = &a.write_gains {

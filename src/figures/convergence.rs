@@ -32,10 +32,10 @@ pub fn best_so_far_steps(points: &[(usize, f64)]) -> Vec<(f64, f64)> {
     out
 }
 
-/// Best cost against iteration, 800×500 px: the running minimum of the costs in `points`
-/// (iteration, cost) as a step line, on a linear or log cost axis described by `y_label` (give
-/// its unit). The reader should look at where the curve flattens: iterations past that point
-/// bought little.
+/// Best cost against progress, 800×500 px: the running minimum of the costs in `points`
+/// (step, cost) as a step line, on a linear or log cost axis described by `y_label` (give
+/// its unit); the steps are described by [`CONVERGENCE_X_LABEL`] (candidates evaluated). The
+/// reader should look at where the curve flattens: work past that point bought little.
 pub fn convergence(
     points: &[(usize, f64)],
     y_label: &str,
@@ -128,7 +128,7 @@ where
         .bold_line_style(RGBColor(215, 215, 215))
         .x_label_formatter(&x_fmt)
         .y_label_formatter(y_fmt)
-        .x_desc("iteration")
+        .x_desc(CONVERGENCE_X_LABEL)
         .y_desc(y_label)
         .draw()
         .map_err(FigureError::draw)?;
@@ -141,10 +141,13 @@ where
     Ok(())
 }
 
+/// What the steps of a convergence figure count.
+pub const CONVERGENCE_X_LABEL: &str = "candidates evaluated";
+
 /// Caption for [`convergence`].
 pub fn convergence_caption(y_label: &str) -> String {
     format!(
-        "Best cost so far, {y_label}, against tuner iteration. Where the step line flattens, \
-         further iterations bought little."
+        "Best cost so far, {y_label}, against the number of candidates evaluated. Where the step \
+         line flattens, further search bought little."
     )
 }

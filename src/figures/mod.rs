@@ -13,7 +13,7 @@ mod series;
 mod style;
 mod time_series;
 
-pub use convergence::{YScale, convergence, convergence_caption};
+pub use convergence::{CONVERGENCE_X_LABEL, YScale, convergence, convergence_caption};
 pub use error::FigureError;
 pub use region::{
     RegionMapOptions, nominal_index, region_map, region_map_caption, region_map_with,

@@ -74,4 +74,6 @@ pub struct ScenarioSpec {
     pub dt: f64,
     pub controller: Controller,
     pub actuator: Actuator,
+    /// Titles of the report figures this scenario is drawn in.
+    pub figures: Vec<String>,
 }

@@ -284,6 +284,8 @@ pub struct ScenarioFile {
     pub anti_windup: Option<bool>,
     #[serde(default)]
     pub actuator: Option<ActuatorFile>,
+    #[serde(default)]
+    pub figures: Vec<String>,
 }
 
 #[derive(Debug, Deserialize)]

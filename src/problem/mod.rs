@@ -87,6 +87,7 @@ impl Problem {
             dt: self.simulation.dt,
             controller: self.controller.clone(),
             actuator: self.actuator.clone(),
+            figures: Vec::new(),
         }
     }
 

@@ -134,6 +134,7 @@ pub(super) fn validate_scenarios(
             dt,
             controller,
             actuator,
+            figures: s.figures.clone(),
         });
     }
     out

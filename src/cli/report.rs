@@ -1,0 +1,49 @@
+//! `towfish-opt report`: the whole design report into a directory.
+
+use std::path::PathBuf;
+
+use clap::Args;
+use towfish_opt::problem::KIM2020_TOML;
+use towfish_opt::report::{generate, write};
+use towfish_opt::tuning::Silent;
+
+use super::{CliError, Outcome, load_problem};
+
+#[derive(Args, Debug)]
+pub struct ReportArgs {
+    /// Problem file (TOML); the built-in paper problem (kim2020) when omitted.
+    problem: Option<PathBuf>,
+    /// Output directory (default: results/<problem name>/). Replaced atomically; refused if it
+    /// holds files a report does not write.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Seed of the gain tuning (default: the file's tuning.seed).
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Worker threads (default: all cores). The report is the same for any number.
+    #[arg(long)]
+    threads: Option<usize>,
+}
+
+pub fn run(a: ReportArgs) -> Result<Outcome, CliError> {
+    let p = load_problem(&a.problem)?;
+    let source = match &a.problem {
+        Some(path) => std::fs::read_to_string(path).map_err(|source| CliError::Output {
+            path: path.display().to_string(),
+            source,
+        })?,
+        None => KIM2020_TOML.to_string(),
+    };
+    let pool = super::thread_pool(a.threads)?;
+    let report = pool.install(|| generate(&p, &source, a.seed, &Silent))?;
+    let dir = a
+        .out
+        .unwrap_or_else(|| PathBuf::from("results").join(&p.name));
+    write(&report, &dir)?;
+    println!(
+        "wrote {}/report.html, report.md, summary.json and {} figures",
+        dir.display(),
+        report.document.figures().len()
+    );
+    Ok(Outcome::Ok)
+}

@@ -1,0 +1,156 @@
+//! Report section of the closed-loop scenarios: metrics, stability and the paper's figures.
+
+use super::ReportError;
+use super::document::Document;
+use super::fmt::{f, ts};
+use crate::analysis::{ScenarioRun, StabilitySummary};
+use crate::figures::{Series, pitch_and_elevator, pitch_and_elevator_caption};
+use crate::problem::Problem;
+
+/// θ and δ series of a run, in degrees, up to `t_end` s.
+pub fn series_of(label: &str, run: &ScenarioRun, t_end: f64) -> (Series, Series) {
+    let samples = run.trajectory.as_ref().map_or(&[][..], |t| &t.samples[..]);
+    let within = samples.iter().filter(|s| s.t <= t_end + 1e-9);
+    let theta = within
+        .clone()
+        .map(|s| (s.t, s.theta.to_degrees()))
+        .collect();
+    let delta = within.map(|s| (s.t, s.delta.to_degrees())).collect();
+    (Series::solid(label, theta), Series::solid(label, delta))
+}
+
+pub fn scenarios_section(
+    doc: &mut Document,
+    p: &Problem,
+    runs: &[ScenarioRun],
+) -> Result<(), ReportError> {
+    if runs.is_empty() {
+        return Ok(());
+    }
+    doc.heading(1, "Closed-loop scenarios");
+    doc.para(format!(
+        "The nonlinear surge–heave–pitch equations of MODEL.md §5 with the PID of seed Eq. 11, elevator saturation at ±{:.0}° \
+         and the actuator of each scenario, integrated with fixed-step RK4. Settling time: after the last disturbance step, into \
+         |θ − θ_d| ≤ {:.2}° for the rest of the horizon (MODEL.md §6). Stability: eigenvalues of the closed loop linearised about \
+         the scenario's final trim.",
+        p.elevators.delta_max.to_degrees(),
+        p.simulation.band.to_degrees()
+    ));
+    let rows = runs
+        .iter()
+        .map(|r| {
+            let m = &r.metrics;
+            vec![
+                r.name.clone(),
+                r.mode.to_string(),
+                f(r.r_cx_m, 5),
+                f(r.x_g_m, 3),
+                f(r.horizon_s, 0),
+                ts(m.settling_time_s),
+                f(m.peak_deviation_deg, 3),
+                f(m.final_pitch_deg, 4),
+                f(m.saturated_time_s, 1),
+                f(m.final_elevator_deg, 2),
+                stability_text(&r.stability),
+            ]
+        })
+        .collect();
+    doc.table(
+        &[
+            "scenario",
+            "mode",
+            "r_cx [m]",
+            "x_g [m]",
+            "horizon [s]",
+            "t_s [s]",
+            "peak [deg]",
+            "final θ [deg]",
+            "saturated [s]",
+            "final δ [deg]",
+            "linear stability",
+        ],
+        rows,
+    );
+    let limit = p.elevators.delta_max.to_degrees();
+    let near: Vec<String> = runs
+        .iter()
+        .filter(|r| r.metrics.final_elevator_deg.abs() >= 0.85 * limit)
+        .map(|r| format!("`{}` ({:.1}°)", r.name, r.metrics.final_elevator_deg))
+        .collect();
+    let settled: Vec<&str> = runs
+        .iter()
+        .filter(|r| r.metrics.settling_time_s.is_some())
+        .map(|r| r.name.as_str())
+        .collect();
+    doc.para(format!(
+        "**Conclusion.** {} of {} scenarios settle within their horizon{}. {}",
+        settled.len(),
+        runs.len(),
+        if settled.is_empty() { String::new() } else { format!(" ({})", settled.join(", ")) },
+        if near.is_empty() {
+            "No scenario ends within 15 % of the elevator limit.".to_string()
+        } else {
+            format!("Ending within 15 % of the ±{limit:.0}° limit, with little left for a disturbance: {}.", near.join(", "))
+        }
+    ));
+    let mut titles: Vec<&str> = Vec::new();
+    for s in &p.scenarios {
+        for t in &s.figures {
+            if !titles.contains(&t.as_str()) {
+                titles.push(t);
+            }
+        }
+    }
+    for (i, title) in titles.iter().enumerate() {
+        let members: Vec<&ScenarioRun> = runs
+            .iter()
+            .filter(|r| {
+                p.scenario(&r.name)
+                    .is_some_and(|s| s.figures.iter().any(|t| t == title))
+            })
+            .collect();
+        if members.is_empty() {
+            continue;
+        }
+        let t_end = members
+            .iter()
+            .map(|r| r.horizon_s)
+            .fold(f64::INFINITY, f64::min);
+        let (theta, delta): (Vec<Series>, Vec<Series>) = members
+            .iter()
+            .map(|r| series_of(&label_of(r), r, t_end))
+            .unzip();
+        let svg = pitch_and_elevator(title, &theta, &delta)?;
+        doc.figure(
+            format!("scenarios_{}.svg", i + 1),
+            svg,
+            pitch_and_elevator_caption(title, &theta),
+        );
+    }
+    Ok(())
+}
+
+fn label_of(r: &ScenarioRun) -> String {
+    if r.mode == "held" {
+        r.name.clone()
+    } else {
+        format!("{} ({})", r.name, r.mode)
+    }
+}
+
+pub fn stability_text(s: &StabilitySummary) -> String {
+    match s {
+        StabilitySummary::Linearised {
+            stable,
+            decay_rate_per_s,
+            least_damped,
+            ..
+        } => format!(
+            "{}, decay {:.4}/s, ζ_min {:.2}",
+            if *stable { "stable" } else { "UNSTABLE" },
+            decay_rate_per_s,
+            least_damped.damping_ratio
+        ),
+        StabilitySummary::NoTrim { .. } => "no unsaturated trim".into(),
+    }
+}

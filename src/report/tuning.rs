@@ -1,0 +1,174 @@
+//! Report section of the gain tuning: before/after table, responses, convergence.
+
+use super::ReportError;
+use super::document::Document;
+use super::fmt::{f, ts};
+use crate::dynamics::{SimError, simulate};
+use crate::figures::{
+    Series, YScale, convergence, convergence_caption, pitch_and_elevator,
+    pitch_and_elevator_caption,
+};
+use crate::tuning::{TuneReport, TuneScenario, controller_with};
+
+/// Time span of the response figure, s.
+const RESPONSE_SPAN_S: f64 = 20.0;
+
+pub fn tuning_section(
+    doc: &mut Document,
+    t: &TuneReport,
+    scenarios: &[TuneScenario],
+) -> Result<(), ReportError> {
+    doc.heading(1, "PID gains tuned for settling time");
+    doc.para(format!(
+        "argmin's particle swarm (seed {}) then Nelder–Mead minimise the worst settling time over {} scenarios, each from trim \
+         with the disturbance step at t = 0; gains whose linearised loop is unstable or damped less than the minimum, or that \
+         oscillate, are infeasible. {} candidate gain sets, {} simulations.",
+        t.seed, t.scenario_count, t.evaluations, t.simulations
+    ));
+    doc.table(
+        &[
+            "gains",
+            "K_p [deg/deg]",
+            "K_d [deg/(deg/s)]",
+            "K_i [deg/(deg·s)]",
+            "settled",
+            "worst t_s [s]",
+        ],
+        [("paper", &t.paper), ("tuned", &t.tuned)]
+            .iter()
+            .map(|(n, g)| {
+                vec![
+                    n.to_string(),
+                    f(g.kp, 4),
+                    f(g.kd, 4),
+                    f(g.ki, 4),
+                    format!("{} of {}", g.settled, g.scenarios.len()),
+                    ts(g.worst_settling_time_s),
+                ]
+            })
+            .collect(),
+    );
+    let rows = t
+        .paper
+        .scenarios
+        .iter()
+        .zip(&t.tuned.scenarios)
+        .map(|(a, b)| {
+            let z = |x: Option<f64>| x.map_or("-".into(), |v| f(v, 3));
+            vec![
+                a.scenario.clone(),
+                ts(a.settling_time_s),
+                f(a.peak_deviation_deg, 3),
+                f(a.saturated_time_s, 2),
+                z(a.damping_ratio),
+                ts(b.settling_time_s),
+                f(b.peak_deviation_deg, 3),
+                f(b.saturated_time_s, 2),
+                z(b.damping_ratio),
+            ]
+        })
+        .collect();
+    doc.table(
+        &[
+            "scenario",
+            "paper t_s [s]",
+            "paper peak [deg]",
+            "paper saturated [s]",
+            "paper ζ",
+            "tuned t_s [s]",
+            "tuned peak [deg]",
+            "tuned saturated [s]",
+            "tuned ζ",
+        ],
+        rows,
+    );
+    let worst = t.tuned.scenarios.iter().max_by(|a, b| {
+        a.settling_time_s
+            .unwrap_or(f64::INFINITY)
+            .total_cmp(&b.settling_time_s.unwrap_or(f64::INFINITY))
+    });
+    doc.para(format!(
+        "**Conclusion.** The paper's gains settle {} of {} scenarios to the band within the horizon (their K_i = {} makes the \
+         integral far too slow); the tuned gains settle {} of {}, the slowest in {} s ({}).",
+        t.paper.settled,
+        t.paper.scenarios.len(),
+        t.paper.ki,
+        t.tuned.settled,
+        t.tuned.scenarios.len(),
+        ts(t.tuned.worst_settling_time_s),
+        worst.map_or("-", |w| w.scenario.as_str())
+    ));
+    response_figure(doc, t, scenarios)?;
+    let points: Vec<(usize, f64)> = t
+        .convergence
+        .iter()
+        .map(|&(n, c)| (n as usize, c))
+        .collect();
+    let label = "best worst-case settling time [s]";
+    doc.figure(
+        "tuning_convergence.svg",
+        convergence(&points, label, YScale::Linear)?,
+        convergence_caption(label),
+    );
+    Ok(())
+}
+
+/// The paper's and the tuned gains after the disturbance in the first scenario of each
+/// actuator variant at the first design, condition and disturbance.
+fn response_figure(
+    doc: &mut Document,
+    t: &TuneReport,
+    scenarios: &[TuneScenario],
+) -> Result<(), ReportError> {
+    let Some(first) = scenarios.first() else {
+        return Ok(());
+    };
+    let prefix = first
+        .name
+        .rsplit_once('/')
+        .map_or(first.name.as_str(), |(a, _)| a);
+    let picked: Vec<&TuneScenario> = scenarios
+        .iter()
+        .filter(|s| s.name.starts_with(prefix))
+        .collect();
+    let (mut theta, mut delta) = (Vec::new(), Vec::new());
+    for (gname, g, dashed) in [("paper", &t.paper, true), ("tuned", &t.tuned, false)] {
+        for s in &picked {
+            let mut setup = s.setup.clone().with_horizon(RESPONSE_SPAN_S);
+            setup.controller = controller_with(&s.setup.controller, &[g.kp, g.kd, g.ki]);
+            let traj = simulate(&setup).map_err(|source: SimError| ReportError::Simulation {
+                scenario: s.name.clone(),
+                source,
+            })?;
+            let label = format!(
+                "{gname} gains, {} actuator",
+                s.name.rsplit('/').next().unwrap_or("")
+            );
+            let th = traj
+                .samples
+                .iter()
+                .map(|x| (x.t, x.theta.to_degrees()))
+                .collect();
+            let de = traj
+                .samples
+                .iter()
+                .map(|x| (x.t, x.delta.to_degrees()))
+                .collect();
+            let (a, b) = if dashed {
+                (Series::dashed(&label, th), Series::dashed(&label, de))
+            } else {
+                (Series::solid(&label, th), Series::solid(&label, de))
+            };
+            theta.push(a);
+            delta.push(b);
+        }
+    }
+    let title = format!("Response to the disturbance: {prefix}");
+    let svg = pitch_and_elevator(&title, &theta, &delta)?;
+    doc.figure(
+        "tuning_response.svg",
+        svg,
+        pitch_and_elevator_caption(&title, &theta),
+    );
+    Ok(())
+}

@@ -1,0 +1,204 @@
+//! `towfish-opt report`: the committed results/kim2020 are what the code produces now, the
+//! report is self-contained, and a failed or refused run leaves the previous report intact.
+
+mod common;
+use common::*;
+use serde_json::Value;
+
+/// Every number in `want` equals the one at the same place in `got` (relative 1e-7, absolute
+/// 1e-9); every string and key matches except the tool version.
+fn same_numbers(path: &str, got: &Value, want: &Value, diffs: &mut Vec<String>) {
+    match (got, want) {
+        (Value::Number(a), Value::Number(b)) => {
+            let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());
+            if (a - b).abs() > 1e-9 + 1e-7 * b.abs() {
+                diffs.push(format!("{path}: now {a}, committed {b}"));
+            }
+        }
+        (Value::Object(a), Value::Object(b)) => {
+            for (k, vb) in b {
+                if k == "tool_version" {
+                    continue;
+                }
+                match a.get(k) {
+                    Some(va) => same_numbers(&format!("{path}.{k}"), va, vb, diffs),
+                    None => diffs.push(format!("{path}.{k}: missing now")),
+                }
+            }
+            for k in a.keys().filter(|k| !b.contains_key(*k)) {
+                diffs.push(format!("{path}.{k}: new, not in the committed summary"));
+            }
+        }
+        (Value::Array(a), Value::Array(b)) => {
+            if a.len() != b.len() {
+                diffs.push(format!(
+                    "{path}: {} entries now, {} committed",
+                    a.len(),
+                    b.len()
+                ));
+            }
+            for (i, (x, y)) in a.iter().zip(b).enumerate() {
+                same_numbers(&format!("{path}[{i}]"), x, y, diffs);
+            }
+        }
+        (a, b) if a != b => diffs.push(format!("{path}: now {a}, committed {b}")),
+        _ => {}
+    }
+}
+
+fn committed(file: &str) -> String {
+    let path = format!("{}/results/kim2020/{file}", env!("CARGO_MANIFEST_DIR"));
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+#[test]
+fn committed_kim2020_results_are_not_stale() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("kim2020");
+    let run = cli(&["report", "--out", out.to_str().unwrap()]);
+    assert_eq!(run.status.code(), Some(0), "{}", stderr(&run));
+    let now: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let then: Value = serde_json::from_str(&committed("summary.json")).unwrap();
+    let mut diffs = Vec::new();
+    same_numbers("summary", &now, &then, &mut diffs);
+    assert!(
+        diffs.is_empty(),
+        "results/kim2020 is stale; regenerate it with `cargo run --release -- report`:\n{}",
+        diffs.join("\n")
+    );
+    // Key numbers of MODEL.md section 7 are in the committed report as written.
+    let md = committed("report.md");
+    for needle in [
+        "323.136",
+        "[-0.12250, 0.14128]",
+        "[-0.11773, 0.10209]",
+        "311.84",
+        "-17.46",
+        "1.9848",
+    ] {
+        assert!(md.contains(needle), "report.md lacks {needle}");
+    }
+    // The same figures, same names.
+    let figs = |d: &std::path::Path| {
+        let mut v: Vec<String> = std::fs::read_dir(d.join("figures"))
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into())
+            .collect();
+        v.sort();
+        v
+    };
+    assert_eq!(
+        figs(&out),
+        figs(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("results/kim2020"))
+    );
+}
+
+#[test]
+fn html_is_self_contained_and_md_links_its_figures() {
+    let html = committed("report.html");
+    assert!(html.starts_with("<!DOCTYPE html>"));
+    assert!(
+        !html.contains("src=\"http") && !html.contains("href=\"http") && !html.contains("<link"),
+        "no external assets"
+    );
+    let md = committed("report.md");
+    let figures: Vec<&str> = md.lines().filter(|l| l.starts_with("![Figure")).collect();
+    assert_eq!(
+        html.matches("<svg").count(),
+        figures.len(),
+        "every figure inline in the HTML"
+    );
+    assert!(
+        figures.len() >= 7,
+        "region map, scenario figures, tuning response and convergence"
+    );
+    for l in figures {
+        let file = l.split("](").nth(1).unwrap().trim_end_matches(')');
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("results/kim2020")
+            .join(file);
+        assert!(path.exists(), "{file} is beside report.md");
+        let svg = std::fs::read_to_string(&path).unwrap();
+        assert!(
+            svg.contains("[m]") || svg.contains("[deg]") || svg.contains("[s]"),
+            "{file}: axis labels with units"
+        );
+    }
+    for caption in md.lines().filter(|l| l.starts_with("*Figure")) {
+        assert!(
+            caption.len() > 80,
+            "a caption that says what to look at: {caption}"
+        );
+    }
+}
+
+#[test]
+fn a_directory_with_foreign_files_is_refused_and_left_alone() {
+    let dir = tempfile::tempdir().unwrap();
+    let mine = dir.path().join("notes.txt");
+    std::fs::write(&mine, "mine").unwrap();
+    let run = cli(&["report", "--out", dir.path().to_str().unwrap()]);
+    assert_eq!(run.status.code(), Some(2), "{}", stderr(&run));
+    assert!(stderr(&run).contains("notes.txt"));
+    assert_eq!(std::fs::read_to_string(&mine).unwrap(), "mine");
+    assert!(!dir.path().join("report.html").exists());
+}
+
+#[test]
+fn a_failed_run_leaves_the_previous_report_intact() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r");
+    assert_eq!(
+        cli(&["report", "--out", out.to_str().unwrap()])
+            .status
+            .code(),
+        Some(0)
+    );
+    let before = std::fs::read(out.join("summary.json")).unwrap();
+    // A tuning set with a statically infeasible scenario fails after the placement ran.
+    let text = kim2020_edited("points = [\"c\", \"h\"]", "points = [\"c\", \"h\", \"f\"]");
+    let (_d, path) = temp_problem(&text);
+    let run = cli(&[
+        "report",
+        path.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(run.status.code(), Some(1), "{}", stderr(&run));
+    assert_eq!(std::fs::read(out.join("summary.json")).unwrap(), before);
+    let leftovers: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(
+        leftovers.len(),
+        1,
+        "no temporary directories left: {leftovers:?}"
+    );
+}
+
+#[test]
+fn the_report_is_the_same_whatever_the_thread_count() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (dir.path().join("a"), dir.path().join("b"));
+    assert_eq!(
+        cli(&["report", "--threads", "1", "--out", a.to_str().unwrap()])
+            .status
+            .code(),
+        Some(0)
+    );
+    assert_eq!(
+        cli(&["report", "--threads", "2", "--out", b.to_str().unwrap()])
+            .status
+            .code(),
+        Some(0)
+    );
+    for f in ["report.md", "report.html", "summary.json"] {
+        assert_eq!(
+            std::fs::read(a.join(f)).unwrap(),
+            std::fs::read(b.join(f)).unwrap(),
+            "{f}"
+        );
+    }
+}
