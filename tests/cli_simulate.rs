@@ -251,3 +251,35 @@ fn output_is_the_same_whatever_the_thread_count() {
     assert!(!one.is_empty());
     assert_eq!(one, run("2"));
 }
+
+#[test]
+fn adaptive_integrator_flag_matches_the_reference_closer_than_rk4() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("dp.csv");
+    let out = cli(&[
+        "simulate",
+        "--scenario",
+        "f_dist50",
+        "--rtol",
+        "1e-11",
+        "--csv",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = std::fs::read_to_string(&path).unwrap();
+    let rows = reference("f_dist50");
+    let mut max_theta: f64 = 0.0;
+    for (line, r) in text.lines().skip(1).zip(&rows) {
+        let v: Vec<f64> = line
+            .split(',')
+            .skip(1)
+            .map(|x| x.parse().unwrap())
+            .collect();
+        max_theta = max_theta.max((v[4] - r[4]).abs());
+    }
+    // RK4 at 0.01 s is within 2e-6 deg here (saturation switches inside steps); the adaptive
+    // pair lands on the reference's rounding.
+    assert!(max_theta < 1e-7, "max |dtheta| {max_theta} deg");
+    let bad = cli(&["simulate", "--rtol", "-1"]);
+    assert_eq!(bad.status.code(), Some(2));
+}

@@ -5,8 +5,8 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::dynamics::{
-    InitialState, Metrics, MetricsAccumulator, MetricsSpec, Recorder, SimError, SimSetup,
-    Stability, Trajectory, analyse_stability_at, disturbance_at, simulate_with,
+    InitialState, Integrator, Metrics, MetricsAccumulator, MetricsSpec, Recorder, SimError,
+    SimSetup, Stability, Trajectory, analyse_stability_at, disturbance_at, simulate_with,
 };
 use crate::model::ScenarioSpec;
 use crate::problem::Problem;
@@ -135,6 +135,8 @@ pub struct RunOptions {
     pub band: f64,
     /// Keep the time series, sampled at this interval (s; a whole number of steps).
     pub sample_interval: Option<f64>,
+    /// The integrator (fixed-step RK4 unless asked otherwise).
+    pub integrator: Integrator,
 }
 
 /// Run one scenario: simulate (metrics, and the trajectory if asked), then linearise.
@@ -144,6 +146,7 @@ pub fn run_scenario(
     opts: &RunOptions,
 ) -> Result<ScenarioRun, SimError> {
     let mut setup = setup_of(p, s);
+    setup.integrator = opts.integrator;
     let spec = MetricsSpec {
         band: opts.band,
         ..MetricsSpec::default()

@@ -7,7 +7,7 @@ use towfish_opt::analysis::{
     RunOptions, ScenarioRun, StabilitySummary, run_scenarios, trajectories_csv,
 };
 use towfish_opt::atomic::write_atomic;
-use towfish_opt::dynamics::SimError;
+use towfish_opt::dynamics::{Integrator, SimError};
 use towfish_opt::model::{DisturbanceStep, ScenarioSpec, TranslationMode};
 use towfish_opt::problem::Problem;
 
@@ -76,6 +76,10 @@ pub struct SimulateArgs {
     /// Settling band on |theta - theta_d|, deg (default: the file's simulation.band_deg).
     #[arg(long, value_name = "DEG")]
     band: Option<f64>,
+    /// Integrate with the adaptive Dormand–Prince 5(4) pair at this relative tolerance
+    /// (absolute tolerance 1e-3 of it) instead of fixed-step RK4; samples stay on the dt grid.
+    #[arg(long, value_name = "RTOL")]
+    rtol: Option<f64>,
     /// Print one JSON document instead of the table.
     #[arg(long)]
     json: bool,
@@ -211,9 +215,17 @@ pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
     let list = scenarios(&p, &a)?;
     let band = checked("--band", a.band, false)?.map_or(p.simulation.band, f64::to_radians);
     let interval = checked("--csv-interval", Some(a.csv_interval), false)?;
+    let integrator = match checked("--rtol", a.rtol, false)? {
+        Some(rtol) => Integrator::DormandPrince {
+            rtol,
+            atol: rtol * 1e-3,
+        },
+        None => Integrator::Rk4,
+    };
     let opts = RunOptions {
         band,
         sample_interval: a.csv.as_ref().and(interval),
+        integrator,
     };
     let runs: Vec<ScenarioRun> = run_scenarios(&p, &list, &opts)
         .into_iter()

@@ -85,6 +85,7 @@ pub fn generate(
     let opts = RunOptions {
         band: p.simulation.band,
         sample_interval: Some(SAMPLE_INTERVAL_S),
+        integrator: Default::default(),
     };
     let runs: Vec<ScenarioRun> = run_scenarios(p, &p.scenarios, &opts)
         .into_iter()
