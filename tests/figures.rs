@@ -193,7 +193,7 @@ fn convergence_draws_linear_and_log() {
     for scale in [YScale::Linear, YScale::Log] {
         let svg = convergence(&pts, "best cost [deg·s]", scale).unwrap();
         assert_svg(&svg);
-        assert!(svg.contains("iteration") && svg.contains("best cost [deg·s]"));
+        assert!(svg.contains("candidates evaluated") && svg.contains("best cost [deg·s]"));
     }
     assert!(convergence(&[(0, -1.0)], "c", YScale::Log).is_err());
 }

@@ -6,8 +6,9 @@ use clap::Args;
 use towfish_opt::analysis::{PlaceReport, place};
 use towfish_opt::placement::{MaxMarginResult, PlacementStatus};
 
-use super::table::{Table, f};
+use super::table::Table;
 use super::{CliError, Outcome, finite_flag, load_problem};
+use towfish_opt::report::tables;
 
 #[derive(Args, Debug)]
 pub struct PlaceArgs {
@@ -54,70 +55,12 @@ fn render(r: &PlaceReport) -> String {
     out.push_str(
         "1. Elevator capacity and the paper's analytic limits (seed Eq. 7-9), per condition\n",
     );
-    let mut t = Table::new(&[
-        "condition",
-        "u m/s",
-        "f_cx N",
-        "theta_d deg",
-        "M_d N.m",
-        "M_e,max N.m",
-        "r_cx@CG=CB m",
-        "x_g@r_cx=0 m",
-        "r_cx@x_g,min m",
-        "r_cx@x_g,max m",
-        "zero line r_cx m",
-    ]);
-    let iv = |i: &towfish_opt::model::Interval| format!("[{:.5}, {:.5}]", i.lo, i.hi);
-    for c in &r.conditions {
-        t.row(vec![
-            c.name.clone(),
-            f(c.speed_mps, 2),
-            f(c.force_forward_n, 1),
-            f(c.pitch_target_deg, 1),
-            f(c.disturbance_nm, 1),
-            f(c.capacity_nm, 3),
-            iv(&c.rcx_at_cg_cb_m),
-            iv(&c.xg_at_rcx_zero_m),
-            iv(&c.rcx_at_xg_min_m),
-            iv(&c.rcx_at_xg_max_m),
-            format!(
-                "{:.6} + {:.4} x_g",
-                c.zero_line_rcx_at_cg_cb_m, c.zero_line_slope
-            ),
-        ]);
-    }
+    let t = Table::from_data(tables::limits_table(r));
     out.push_str(&t.render());
 
     if !r.points.is_empty() {
         out.push_str("\n2. Case table (MODEL.md section 4): trim moment, trim elevator, margin\n");
-        let mut t = Table::new(&[
-            "point",
-            "case",
-            "r_cx m",
-            "x_g m",
-            "condition",
-            "M_trim N.m",
-            "delta_trim deg",
-            "margin N.m",
-            "margin deg",
-            "holds",
-        ]);
-        for pt in &r.points {
-            for e in &pt.entries {
-                t.row(vec![
-                    pt.name.clone(),
-                    format!("({})", pt.case),
-                    f(pt.r_cx_m, 4),
-                    f(pt.x_g_m, 4),
-                    e.condition.clone(),
-                    f(e.trim_moment_nm, 2),
-                    f(e.trim_elevator_deg, 2),
-                    f(e.margin_nm, 2),
-                    f(e.margin_deg, 2),
-                    if e.holds { "yes".into() } else { "NO".into() },
-                ]);
-            }
-        }
+        let t = Table::from_data(tables::case_table(r));
         out.push_str(&t.render());
     }
 
@@ -131,33 +74,7 @@ fn render(r: &PlaceReport) -> String {
         "\n4. Smallest elevator keeping {} N.m at every condition (current area {} m^2 each)\n",
         r.required_margin_nm, r.elevator_area_m2
     ));
-    let mut t = Table::new(&[
-        "placement",
-        "r_cx m",
-        "x_g m",
-        "h_c m",
-        "z_g m",
-        "area m^2",
-        "x current",
-        "worst margin N.m",
-    ]);
-    let mut row = |name: &str, a: &towfish_opt::placement::AreaResult| {
-        let d = a.placement.design;
-        t.row(vec![
-            name.to_string(),
-            f(d.r_cx, 5),
-            f(d.x_g, 5),
-            f(d.h_c, 4),
-            f(d.z_g, 4),
-            f(a.area_m2, 6),
-            f(a.area_ratio, 3),
-            f(a.placement.worst_margin_nm, 2),
-        ]);
-    };
-    row("free in box", &r.minimum_area);
-    for fa in &r.fixed_areas {
-        row(&format!("fixed: {}", fa.name), &fa.minimum_area);
-    }
+    let t = Table::from_data(tables::area_table(r));
     out.push_str(&t.render());
     out
 }
@@ -188,24 +105,7 @@ fn render_placement(m: &MaxMarginResult, required: f64) -> String {
     if m.reduced_accuracy {
         out.push_str("note: clarabel reported reduced accuracy (AlmostSolved)\n");
     }
-    let mut t = Table::new(&[
-        "condition",
-        "margin N.m",
-        "margin deg",
-        "delta_trim deg",
-        "best alone N.m",
-        "binding",
-    ]);
-    for c in &m.margins {
-        t.row(vec![
-            c.condition.clone(),
-            f(c.margin_nm, 2),
-            f(c.margin_deg, 2),
-            f(c.trim_elevator_deg, 2),
-            f(c.best_alone_nm, 2),
-            if c.binding { "*".into() } else { String::new() },
-        ]);
-    }
+    let t = Table::from_data(tables::margins_table(m));
     out.push_str(&t.render());
     out
 }

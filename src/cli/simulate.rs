@@ -3,16 +3,15 @@
 use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
-use towfish_opt::analysis::{
-    RunOptions, ScenarioRun, StabilitySummary, run_scenarios, trajectories_csv,
-};
+use towfish_opt::analysis::{RunOptions, ScenarioRun, run_scenarios, trajectories_csv};
 use towfish_opt::atomic::write_atomic;
 use towfish_opt::dynamics::{Integrator, SimError};
 use towfish_opt::model::{DisturbanceStep, ScenarioSpec, TranslationMode};
 use towfish_opt::problem::Problem;
 
-use super::table::{Table, f};
+use super::table::Table;
 use super::{CliError, Outcome, load_problem};
+use towfish_opt::report::tables;
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
 enum ModeArg {
@@ -257,59 +256,12 @@ pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
 }
 
 fn render(runs: &[ScenarioRun]) -> String {
-    let mut t = Table::new(&[
-        "scenario",
-        "mode",
-        "r_cx m",
-        "x_g m",
-        "t_s s",
-        "peak deg",
-        "final theta deg",
-        "IAE deg.s",
-        "sat s",
-        "final delta deg",
-        "linear stability",
-    ]);
-    for r in runs {
-        let m = &r.metrics;
-        t.row(vec![
-            r.name.clone(),
-            r.mode.to_string(),
-            f(r.r_cx_m, 5),
-            f(r.x_g_m, 4),
-            m.settling_time_s
-                .map_or_else(|| format!("not in {:.0}", r.horizon_s), |t| f(t, 2)),
-            f(m.peak_deviation_deg, 3),
-            f(m.final_pitch_deg, 4),
-            f(m.iae_deg_s, 2),
-            f(m.saturated_time_s, 1),
-            f(m.final_elevator_deg, 3),
-            stability_text(&r.stability),
-        ]);
-    }
+    let t = Table::from_data(tables::scenarios_table(runs));
     let band = runs.first().map_or(0.1, |r| r.metrics.band_deg);
     format!(
         "Settling time t_s: after the last disturbance step, into |theta - theta_d| <= {band} deg for the rest of the horizon.\n{}",
         t.render()
     )
-}
-
-fn stability_text(s: &StabilitySummary) -> String {
-    match s {
-        StabilitySummary::Linearised {
-            stable,
-            decay_rate_per_s,
-            least_damped,
-            ..
-        } => format!(
-            "{} (decay {:.4}/s, min zeta {:.3} at {:.3} rad/s)",
-            if *stable { "stable" } else { "UNSTABLE" },
-            decay_rate_per_s,
-            least_damped.damping_ratio,
-            least_damped.natural_frequency_rad_per_s
-        ),
-        StabilitySummary::NoTrim { .. } => "no unsaturated trim".into(),
-    }
 }
 
 /// Exit code class of a simulation error.

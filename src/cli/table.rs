@@ -7,15 +7,12 @@ pub struct Table {
 }
 
 impl Table {
-    pub fn new(header: &[&str]) -> Self {
+    /// A table with the shared header and rows of [`towfish_opt::report::tables`].
+    pub fn from_data(t: towfish_opt::report::tables::TableData) -> Self {
         Self {
-            header: header.iter().map(|s| s.to_string()).collect(),
-            rows: Vec::new(),
+            header: t.header.iter().map(|s| s.to_string()).collect(),
+            rows: t.rows,
         }
-    }
-
-    pub fn row(&mut self, cells: Vec<String>) {
-        self.rows.push(cells);
     }
 
     pub fn render(&self) -> String {
@@ -55,9 +52,4 @@ impl Table {
         }
         out
     }
-}
-
-/// A number with fixed decimals.
-pub fn f(x: f64, decimals: usize) -> String {
-    format!("{x:.decimals$}")
 }

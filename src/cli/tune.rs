@@ -10,8 +10,9 @@ use towfish_opt::atomic::write_atomic;
 use towfish_opt::problem::{KIM2020_TOML, with_gains};
 use towfish_opt::tuning::{GainsReport, Progress, TuneReport, tune};
 
-use super::table::{Table, f};
+use super::table::Table;
 use super::{CliError, Outcome, load_problem};
+use towfish_opt::report::tables;
 
 #[derive(Args, Debug)]
 pub struct TuneArgs {
@@ -128,32 +129,7 @@ fn render(r: &TuneReport) -> String {
         r.paper.ki,
         worst(&r.paper)
     ));
-    let mut table = Table::new(&[
-        "scenario",
-        "paper t_s s",
-        "paper peak deg",
-        "paper sat s",
-        "paper zeta",
-        "tuned t_s s",
-        "tuned peak deg",
-        "tuned sat s",
-        "tuned zeta",
-    ]);
-    for (a, b) in r.paper.scenarios.iter().zip(&t.scenarios) {
-        let ts = |x: Option<f64>| x.map_or("not settled".into(), |v| f(v, 3));
-        let z = |x: Option<f64>| x.map_or("-".into(), |v| f(v, 3));
-        table.row(vec![
-            a.scenario.clone(),
-            ts(a.settling_time_s),
-            f(a.peak_deviation_deg, 3),
-            f(a.saturated_time_s, 2),
-            z(a.damping_ratio),
-            ts(b.settling_time_s),
-            f(b.peak_deviation_deg, 3),
-            f(b.saturated_time_s, 2),
-            z(b.damping_ratio),
-        ]);
-    }
+    let table = Table::from_data(tables::tuning_table(r));
     out.push_str(&table.render());
     out
 }

@@ -55,6 +55,13 @@ impl Document {
         });
     }
 
+    pub fn table_data(&mut self, t: super::tables::TableData) {
+        self.blocks.push(Block::Table {
+            header: t.header.iter().map(|s| s.to_string()).collect(),
+            rows: t.rows,
+        });
+    }
+
     pub fn figure(&mut self, file: impl Into<String>, svg: String, caption: impl Into<String>) {
         self.blocks.push(Block::Figure {
             file: file.into(),

@@ -2,8 +2,8 @@
 
 use super::ReportError;
 use super::document::Document;
-use super::fmt::{f, ts};
-use crate::analysis::{ScenarioRun, StabilitySummary};
+use super::tables;
+use crate::analysis::ScenarioRun;
 use crate::figures::{Series, pitch_and_elevator, pitch_and_elevator_caption};
 use crate::problem::Problem;
 
@@ -36,41 +36,7 @@ pub fn scenarios_section(
         p.elevators.delta_max.to_degrees(),
         p.simulation.band.to_degrees()
     ));
-    let rows = runs
-        .iter()
-        .map(|r| {
-            let m = &r.metrics;
-            vec![
-                r.name.clone(),
-                r.mode.to_string(),
-                f(r.r_cx_m, 5),
-                f(r.x_g_m, 3),
-                f(r.horizon_s, 0),
-                ts(m.settling_time_s),
-                f(m.peak_deviation_deg, 3),
-                f(m.final_pitch_deg, 4),
-                f(m.saturated_time_s, 1),
-                f(m.final_elevator_deg, 2),
-                stability_text(&r.stability),
-            ]
-        })
-        .collect();
-    doc.table(
-        &[
-            "scenario",
-            "mode",
-            "r_cx [m]",
-            "x_g [m]",
-            "horizon [s]",
-            "t_s [s]",
-            "peak [deg]",
-            "final θ [deg]",
-            "saturated [s]",
-            "final δ [deg]",
-            "linear stability",
-        ],
-        rows,
-    );
+    doc.table_data(tables::scenarios_table(runs));
     let limit = p.elevators.delta_max.to_degrees();
     let near: Vec<String> = runs
         .iter()
@@ -135,22 +101,5 @@ fn label_of(r: &ScenarioRun) -> String {
         r.name.clone()
     } else {
         format!("{} ({})", r.name, r.mode)
-    }
-}
-
-pub fn stability_text(s: &StabilitySummary) -> String {
-    match s {
-        StabilitySummary::Linearised {
-            stable,
-            decay_rate_per_s,
-            least_damped,
-            ..
-        } => format!(
-            "{}, decay {:.4}/s, ζ_min {:.2}",
-            if *stable { "stable" } else { "UNSTABLE" },
-            decay_rate_per_s,
-            least_damped.damping_ratio
-        ),
-        StabilitySummary::NoTrim { .. } => "no unsaturated trim".into(),
     }
 }

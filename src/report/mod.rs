@@ -8,6 +8,7 @@ mod dynamics;
 mod fmt;
 mod inputs;
 mod statics;
+pub mod tables;
 mod tuning;
 
 pub use document::{Block, Document};

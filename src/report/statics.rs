@@ -3,7 +3,8 @@
 
 use super::ReportError;
 use super::document::Document;
-use super::fmt::{f, iv};
+use super::fmt::f;
+use super::tables;
 use crate::analysis::PlaceReport;
 use crate::figures::{region_map, region_map_caption};
 use crate::placement::PlacementStatus;
@@ -16,44 +17,7 @@ pub fn limits_section(doc: &mut Document, r: &PlaceReport) {
          condition's speed, tow force, pitch target and disturbance (MODEL.md §3): the towing-point range with CG = CB, the \
          CG range with the towing point over CB, the towing-point ranges at those CG limits, and the zero-elevator line.",
     );
-    let rows = r
-        .conditions
-        .iter()
-        .map(|c| {
-            vec![
-                c.name.clone(),
-                f(c.speed_mps, 2),
-                f(c.force_forward_n, 1),
-                f(c.pitch_target_deg, 1),
-                f(c.disturbance_nm, 1),
-                f(c.capacity_nm, 3),
-                iv(&c.rcx_at_cg_cb_m),
-                iv(&c.xg_at_rcx_zero_m),
-                iv(&c.rcx_at_xg_min_m),
-                iv(&c.rcx_at_xg_max_m),
-                format!(
-                    "{:.6} + {:.4}·x_g",
-                    c.zero_line_rcx_at_cg_cb_m, c.zero_line_slope
-                ),
-            ]
-        })
-        .collect();
-    doc.table(
-        &[
-            "condition",
-            "u [m/s]",
-            "f_cx [N]",
-            "θ_d [deg]",
-            "M_d [N·m]",
-            "M_e,max [N·m]",
-            "r_cx at CG = CB [m]",
-            "x_g at r_cx = 0 [m]",
-            "r_cx at x_g,min [m]",
-            "r_cx at x_g,max [m]",
-            "zero-elevator r_cx [m]",
-        ],
-        rows,
-    );
+    doc.table_data(tables::limits_table(r));
     if let Some(n) = r.conditions.first() {
         let weakest = r
             .conditions
@@ -84,34 +48,7 @@ pub fn case_section(doc: &mut Document, p: &Problem, r: &PlaceReport) {
     }
     doc.heading(1, "The named points and the eight cases");
     doc.para("Case letters as MODEL.md §4 reads seed Fig. 3. Margin = M_e,max − |M_trim + M_d|; negative means the elevators cannot hold the condition there.");
-    let mut rows = Vec::new();
-    for pt in &r.points {
-        for e in &pt.entries {
-            rows.push(vec![
-                format!("{} ({})", pt.name, pt.case),
-                f(pt.r_cx_m, 3),
-                f(pt.x_g_m, 3),
-                e.condition.clone(),
-                f(e.trim_moment_nm, 2),
-                f(e.trim_elevator_deg, 2),
-                f(e.margin_nm, 2),
-                f(e.margin_deg, 2),
-            ]);
-        }
-    }
-    doc.table(
-        &[
-            "point",
-            "r_cx [m]",
-            "x_g [m]",
-            "condition",
-            "M_trim [N·m]",
-            "δ_trim [deg]",
-            "margin [N·m]",
-            "margin [deg]",
-        ],
-        rows,
-    );
+    doc.table_data(tables::case_table(r));
     let req = p.placement.required_margin;
     let mut lines = Vec::new();
     for pt in &r.points {
@@ -193,27 +130,7 @@ pub fn placement_section(doc: &mut Document, p: &Problem, r: &PlaceReport) {
             m.binding.join(", "),
         ]],
     );
-    doc.table(
-        &[
-            "condition",
-            "margin [N·m]",
-            "margin [deg]",
-            "δ_trim [deg]",
-            "best alone [N·m]",
-        ],
-        m.margins
-            .iter()
-            .map(|c| {
-                vec![
-                    c.condition.clone(),
-                    f(c.margin_nm, 2),
-                    f(c.margin_deg, 2),
-                    f(c.trim_elevator_deg, 2),
-                    f(c.best_alone_nm, 2),
-                ]
-            })
-            .collect(),
-    );
+    doc.table_data(tables::margins_table(m));
     let verdict = match m.status {
         PlacementStatus::Feasible => format!(
             "keeps every condition above the required {} N·m",
@@ -236,26 +153,7 @@ pub fn placement_section(doc: &mut Document, p: &Problem, r: &PlaceReport) {
     ));
 
     doc.heading(2, "Smallest elevator");
-    let mut rows = vec![area_row("free in the box", &r.minimum_area)];
-    for fa in &r.fixed_areas {
-        let name = if fa.name == "given" {
-            "fixed at the file's design".to_string()
-        } else {
-            format!("fixed at {}", fa.name)
-        };
-        rows.push(area_row(&name, &fa.minimum_area));
-    }
-    doc.table(
-        &[
-            "placement",
-            "r_cx [m]",
-            "x_g [m]",
-            "area each [m²]",
-            "× current",
-            "worst margin [N·m]",
-        ],
-        rows,
-    );
+    doc.table_data(tables::area_table(r));
     doc.para(format!(
         "**Conclusion.** With the placement free in the box, elevators of {:.4} m² each ({:.0} % of the current {:.4} m²) still keep \
          {} N·m at every condition. {}",
@@ -270,18 +168,6 @@ pub fn placement_section(doc: &mut Document, p: &Problem, r: &PlaceReport) {
             .collect::<Vec<_>>()
             .join(" ")
     ));
-}
-
-fn area_row(name: &str, a: &crate::placement::AreaResult) -> Vec<String> {
-    let d = a.placement.design;
-    vec![
-        name.to_string(),
-        f(d.r_cx, 5),
-        f(d.x_g, 5),
-        f(a.area_m2, 6),
-        f(a.area_ratio, 3),
-        f(a.placement.worst_margin_nm, 2),
-    ]
 }
 
 pub fn status_text(s: PlacementStatus) -> &'static str {

@@ -48,40 +48,7 @@ pub fn tuning_section(
             })
             .collect(),
     );
-    let rows = t
-        .paper
-        .scenarios
-        .iter()
-        .zip(&t.tuned.scenarios)
-        .map(|(a, b)| {
-            let z = |x: Option<f64>| x.map_or("-".into(), |v| f(v, 3));
-            vec![
-                a.scenario.clone(),
-                ts(a.settling_time_s),
-                f(a.peak_deviation_deg, 3),
-                f(a.saturated_time_s, 2),
-                z(a.damping_ratio),
-                ts(b.settling_time_s),
-                f(b.peak_deviation_deg, 3),
-                f(b.saturated_time_s, 2),
-                z(b.damping_ratio),
-            ]
-        })
-        .collect();
-    doc.table(
-        &[
-            "scenario",
-            "paper t_s [s]",
-            "paper peak [deg]",
-            "paper saturated [s]",
-            "paper ζ",
-            "tuned t_s [s]",
-            "tuned peak [deg]",
-            "tuned saturated [s]",
-            "tuned ζ",
-        ],
-        rows,
-    );
+    doc.table_data(super::tables::tuning_table(t));
     let worst = t.tuned.scenarios.iter().max_by(|a, b| {
         a.settling_time_s
             .unwrap_or(f64::INFINITY)

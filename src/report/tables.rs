@@ -1,0 +1,252 @@
+//! The tables every output shares — the CLI's terminal tables and the report's — built once
+//! from the analyses' results, so the two can never disagree.
+
+use super::fmt::{f, iv, ts};
+use crate::analysis::{PlaceReport, ScenarioRun, StabilitySummary};
+use crate::placement::{AreaResult, MaxMarginResult};
+use crate::tuning::TuneReport;
+
+/// A header and rows of cells.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TableData {
+    pub header: Vec<&'static str>,
+    pub rows: Vec<Vec<String>>,
+}
+
+/// Capacity and analytic limits per condition (seed Eq. 7–9, MODEL.md §3).
+pub fn limits_table(r: &PlaceReport) -> TableData {
+    TableData {
+        header: vec![
+            "condition",
+            "u [m/s]",
+            "f_cx [N]",
+            "θ_d [deg]",
+            "M_d [N·m]",
+            "M_e,max [N·m]",
+            "r_cx at CG = CB [m]",
+            "x_g at r_cx = 0 [m]",
+            "r_cx at x_g,min [m]",
+            "r_cx at x_g,max [m]",
+            "zero-elevator r_cx [m]",
+        ],
+        rows: r
+            .conditions
+            .iter()
+            .map(|c| {
+                vec![
+                    c.name.clone(),
+                    f(c.speed_mps, 2),
+                    f(c.force_forward_n, 1),
+                    f(c.pitch_target_deg, 1),
+                    f(c.disturbance_nm, 1),
+                    f(c.capacity_nm, 3),
+                    iv(&c.rcx_at_cg_cb_m),
+                    iv(&c.xg_at_rcx_zero_m),
+                    iv(&c.rcx_at_xg_min_m),
+                    iv(&c.rcx_at_xg_max_m),
+                    format!(
+                        "{:.6} + {:.4}·x_g",
+                        c.zero_line_rcx_at_cg_cb_m, c.zero_line_slope
+                    ),
+                ]
+            })
+            .collect(),
+    }
+}
+
+/// The named points under every condition (MODEL.md §4).
+pub fn case_table(r: &PlaceReport) -> TableData {
+    let mut rows = Vec::new();
+    for pt in &r.points {
+        for e in &pt.entries {
+            rows.push(vec![
+                format!("{} ({})", pt.name, pt.case),
+                f(pt.r_cx_m, 4),
+                f(pt.x_g_m, 4),
+                e.condition.clone(),
+                f(e.trim_moment_nm, 2),
+                f(e.trim_elevator_deg, 2),
+                f(e.margin_nm, 2),
+                f(e.margin_deg, 2),
+                if e.holds { "yes".into() } else { "NO".into() },
+            ]);
+        }
+    }
+    TableData {
+        header: vec![
+            "point (case)",
+            "r_cx [m]",
+            "x_g [m]",
+            "condition",
+            "M_trim [N·m]",
+            "δ_trim [deg]",
+            "margin [N·m]",
+            "margin [deg]",
+            "holds",
+        ],
+        rows,
+    }
+}
+
+/// Each condition's margin at the max-margin point.
+pub fn margins_table(m: &MaxMarginResult) -> TableData {
+    TableData {
+        header: vec![
+            "condition",
+            "margin [N·m]",
+            "margin [deg]",
+            "δ_trim [deg]",
+            "best alone [N·m]",
+            "binding",
+        ],
+        rows: m
+            .margins
+            .iter()
+            .map(|c| {
+                vec![
+                    c.condition.clone(),
+                    f(c.margin_nm, 2),
+                    f(c.margin_deg, 2),
+                    f(c.trim_elevator_deg, 2),
+                    f(c.best_alone_nm, 2),
+                    if c.binding { "*".into() } else { String::new() },
+                ]
+            })
+            .collect(),
+    }
+}
+
+/// The smallest elevator: free in the box, then at each fixed placement.
+pub fn area_table(r: &PlaceReport) -> TableData {
+    let row = |name: String, a: &AreaResult| {
+        let d = a.placement.design;
+        vec![
+            name,
+            f(d.r_cx, 5),
+            f(d.x_g, 5),
+            f(d.h_c, 4),
+            f(d.z_g, 4),
+            f(a.area_m2, 6),
+            f(a.area_ratio, 3),
+            f(a.placement.worst_margin_nm, 2),
+        ]
+    };
+    let mut rows = vec![row("free in the box".into(), &r.minimum_area)];
+    for fa in &r.fixed_areas {
+        let name = if fa.name == "given" {
+            "fixed at the file's design".to_string()
+        } else {
+            format!("fixed at {}", fa.name)
+        };
+        rows.push(row(name, &fa.minimum_area));
+    }
+    TableData {
+        header: vec![
+            "placement",
+            "r_cx [m]",
+            "x_g [m]",
+            "h_c [m]",
+            "z_g [m]",
+            "area each [m²]",
+            "× current",
+            "worst margin [N·m]",
+        ],
+        rows,
+    }
+}
+
+/// Per-scenario metrics and linear stability (MODEL.md §6).
+pub fn scenarios_table(runs: &[ScenarioRun]) -> TableData {
+    TableData {
+        header: vec![
+            "scenario",
+            "mode",
+            "r_cx [m]",
+            "x_g [m]",
+            "horizon [s]",
+            "t_s [s]",
+            "peak [deg]",
+            "final θ [deg]",
+            "IAE [deg·s]",
+            "saturated [s]",
+            "final δ [deg]",
+            "linear stability",
+        ],
+        rows: runs
+            .iter()
+            .map(|r| {
+                let m = &r.metrics;
+                vec![
+                    r.name.clone(),
+                    r.mode.to_string(),
+                    f(r.r_cx_m, 5),
+                    f(r.x_g_m, 3),
+                    f(r.horizon_s, 0),
+                    ts(m.settling_time_s),
+                    f(m.peak_deviation_deg, 3),
+                    f(m.final_pitch_deg, 4),
+                    f(m.iae_deg_s, 2),
+                    f(m.saturated_time_s, 1),
+                    f(m.final_elevator_deg, 2),
+                    stability_text(&r.stability),
+                ]
+            })
+            .collect(),
+    }
+}
+
+/// One line on a linearised closed loop.
+pub fn stability_text(s: &StabilitySummary) -> String {
+    match s {
+        StabilitySummary::Linearised {
+            stable,
+            decay_rate_per_s,
+            least_damped,
+            ..
+        } => format!(
+            "{}, decay {:.4}/s, ζ_min {:.3} at {:.3} rad/s",
+            if *stable { "stable" } else { "UNSTABLE" },
+            decay_rate_per_s,
+            least_damped.damping_ratio,
+            least_damped.natural_frequency_rad_per_s
+        ),
+        StabilitySummary::NoTrim { .. } => "no unsaturated trim".into(),
+    }
+}
+
+/// The paper's and the tuned gains, scenario by scenario.
+pub fn tuning_table(t: &TuneReport) -> TableData {
+    let z = |x: Option<f64>| x.map_or("-".into(), |v| f(v, 3));
+    TableData {
+        header: vec![
+            "scenario",
+            "paper t_s [s]",
+            "paper peak [deg]",
+            "paper saturated [s]",
+            "paper ζ",
+            "tuned t_s [s]",
+            "tuned peak [deg]",
+            "tuned saturated [s]",
+            "tuned ζ",
+        ],
+        rows: t
+            .paper
+            .scenarios
+            .iter()
+            .zip(&t.tuned.scenarios)
+            .map(|(a, b)| {
+                vec![
+                    a.scenario.clone(),
+                    ts(a.settling_time_s),
+                    f(a.peak_deviation_deg, 3),
+                    f(a.saturated_time_s, 2),
+                    z(a.damping_ratio),
+                    ts(b.settling_time_s),
+                    f(b.peak_deviation_deg, 3),
+                    f(b.saturated_time_s, 2),
+                    z(b.damping_ratio),
+                ]
+            })
+            .collect(),
+    }
+}
