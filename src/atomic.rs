@@ -5,15 +5,28 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-/// Write `bytes` to `path` atomically (temporary file beside it, then rename).
+/// Write `bytes` to `path` atomically: a new temporary file beside it (created exclusively),
+/// flushed, given the permissions of the file it replaces, renamed over it, and the directory
+/// synced. A symbolic link at `path` is followed: its target is replaced, the link is kept.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let dir = parent_dir(path);
-    let tmp = temp_name(&dir, path);
+    let target = match std::fs::symlink_metadata(path) {
+        Ok(m) if m.file_type().is_symlink() => std::fs::canonicalize(path)?,
+        _ => path.to_path_buf(),
+    };
+    let dir = parent_dir(&target);
+    let tmp = temp_name(&dir, &target);
     let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
+        let mut f = std::fs::OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(&tmp)?;
         f.write_all(bytes)?;
+        if let Ok(old) = std::fs::metadata(&target) {
+            f.set_permissions(old.permissions())?;
+        }
         f.sync_all()?;
-        std::fs::rename(&tmp, path)
+        std::fs::rename(&tmp, &target)?;
+        sync_dir(&dir)
     })();
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);
@@ -21,10 +34,19 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     result
 }
 
-/// Replace directory `dest` by a directory filled by `fill`, atomically from a reader's point
-/// of view: `fill` writes into a fresh temporary directory beside `dest`; only when it succeeds
-/// is the old `dest` moved aside and the new one renamed into place. On failure the previous
-/// `dest` is left as it was.
+/// Make a rename in `dir` durable (a no-op where directories cannot be opened).
+fn sync_dir(dir: &Path) -> std::io::Result<()> {
+    match std::fs::File::open(dir) {
+        Ok(d) => d.sync_all().or(Ok(())),
+        Err(_) => Ok(()),
+    }
+}
+
+/// Replace directory `dest` by a directory filled by `fill`: `fill` writes into a fresh
+/// temporary directory beside `dest`; only when it succeeds is the old `dest` moved aside and
+/// the new one renamed into place (two renames: for the instant between them `dest` is absent,
+/// but no reader ever sees a half-written one). On failure the previous `dest` is left as it
+/// was.
 pub fn replace_dir<E>(dest: &Path, fill: impl FnOnce(&Path) -> Result<(), E>) -> Result<(), E>
 where
     E: From<std::io::Error>,

@@ -12,12 +12,8 @@ fn main() -> ExitCode {
     match cli::run(args) {
         Ok(outcome) => outcome.exit_code(),
         Err(e) => {
+            // Every message already carries its cause (file, key, value, reason).
             eprintln!("towfish-opt: {e}");
-            let mut source = std::error::Error::source(&e);
-            while let Some(s) = source {
-                eprintln!("  caused by: {s}");
-                source = s.source();
-            }
             e.exit_code()
         }
     }

@@ -208,3 +208,38 @@ fn same_input_gives_the_same_bytes() {
     let b = cli(&["place", "--json"]);
     assert_eq!(a.stdout, b.stdout);
 }
+
+#[test]
+fn an_empty_envelope_list_is_bad_input() {
+    // Drop every [[envelope]] table, then say `envelope = []` at the top level.
+    let mut kept = String::new();
+    let mut skip = false;
+    for line in towfish_opt::problem::KIM2020_TOML.lines() {
+        if line.starts_with("[[envelope]]") {
+            skip = true;
+            continue;
+        }
+        if skip && line.starts_with('[') {
+            skip = false;
+        }
+        if !skip {
+            kept.push_str(line);
+            kept.push('\n');
+        }
+    }
+    let kept = kept.replacen("name = \"kim2020\"", "name = \"kim2020\"\nenvelope = []", 1);
+    rejected(&kept, "envelope = []", "at least one condition");
+}
+
+#[test]
+fn huge_disturbances_are_an_infeasible_answer_not_a_solver_failure() {
+    for d in ["1e12", "-1e15"] {
+        let (_d, path) = temp_problem(&kim2020_edited(
+            "disturbance_nm = 50.0\n",
+            &format!("disturbance_nm = {d}\n"),
+        ));
+        let out = cli(&["place", path.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(1), "{d}: {}", stderr(&out));
+        assert!(stdout(&out).contains("INFEASIBLE"), "{d}");
+    }
+}

@@ -283,3 +283,36 @@ fn adaptive_integrator_flag_matches_the_reference_closer_than_rk4() {
     let bad = cli(&["simulate", "--rtol", "-1"]);
     assert_eq!(bad.status.code(), Some(2));
 }
+
+#[test]
+fn gains_too_stiff_for_the_step_are_flagged_and_huge_horizons_refused() {
+    let out = cli(&[
+        "simulate",
+        "--scenario",
+        "c",
+        "--kp",
+        "1e6",
+        "--horizon",
+        "10",
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(
+        stdout(&out).contains("TOO STIFF for dt"),
+        "{}",
+        stdout(&out)
+    );
+    let out = cli(&[
+        "simulate",
+        "--scenario",
+        "c",
+        "--horizon",
+        "1e11",
+        "--dt",
+        "1",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("--horizon"));
+    let out = cli(&["simulate", "--scenario", "c", "--disturbance", "50@2000"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("starts at or after the horizon"));
+}

@@ -6,7 +6,7 @@ use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use towfish_opt::model::{Design, Interval, OperatingCondition};
 use towfish_opt::placement::{
-    DesignSpace, MIN_STAGE2_TOL_REL, PlacementStatus, max_margin, minimum_area,
+    DesignSpace, MIN_STAGE2_TOL_REL, PlacementStatus, max_margin, minimum_area, moment_scale,
 };
 use towfish_opt::problem::Problem;
 use towfish_opt::statics::Balance;
@@ -100,8 +100,9 @@ fn max_margin_lp_equals_grid_search_on_200_random_problems() {
         // |∂/∂r_cx| ≤ f_cz + f_cx and |∂/∂x_g| ≤ W.
         let lip = 0.5 * (hr * (p.tow.f_cz + p.tow.f_cx) + hx * p.vehicle.weight);
         let t = res.best_margin_nm;
+        // The interior-point optimum is accurate to about 1e-8 relative.
         assert!(
-            grid_best <= t + 1e-6,
+            grid_best <= t + 1e-6 + 1e-8 * t.abs(),
             "trial {trial}: grid {grid_best} beats LP {t}"
         );
         assert!(
@@ -123,8 +124,7 @@ fn max_margin_lp_equals_grid_search_on_200_random_problems() {
             w,
             1e-9,
         );
-        let max_cap = balances.iter().map(|b| b.capacity).fold(0.0, f64::max);
-        let tol = f64::max(tol, MIN_STAGE2_TOL_REL * max_cap);
+        let tol = f64::max(tol, MIN_STAGE2_TOL_REL * moment_scale(&balances, &space));
         assert!(
             w >= t - tol - 1e-5 && w <= t + 1e-5,
             "trial {trial}: point margin {w} not within {tol} of {t}"

@@ -5,7 +5,8 @@ use common::*;
 use std::sync::OnceLock;
 use towfish_opt::analysis::place;
 use towfish_opt::tuning::{
-    INFEASIBLE, Silent, TuneError, TuneReport, evaluate, scenario_cost, tune, tuning_scenarios,
+    INFEASIBLE, Silent, TuneError, TuneReport, evaluate, infeasible_cost, scenario_cost, tune,
+    tuning_scenarios,
 };
 
 /// The default tune of kim2020, on a 2-thread pool.
@@ -117,11 +118,11 @@ fn constraint_violations_are_infeasible_not_a_tie() {
     let base = p.controller.clone();
     // Out of the box: worse than any in-box gains.
     let out = evaluate(&sc, &spec, &base, &[100.0, 3.0, 1.0], f64::INFINITY, 0);
-    assert!(out.cost >= 2.0 * INFEASIBLE);
+    assert!(out.cost >= infeasible_cost(1, 0.0));
     // No derivative action, stiff integral: lightly damped (zeta < 0.3) → infeasible.
     let weak = evaluate(&sc, &spec, &base, &[1.0, 0.0, 10.0], f64::INFINITY, 0);
     assert!(
-        weak.cost >= INFEASIBLE && weak.cost < 2.0 * INFEASIBLE,
+        weak.cost >= INFEASIBLE && weak.cost < infeasible_cost(1, 0.0),
         "cost {}",
         weak.cost
     );
@@ -145,6 +146,7 @@ fn statically_infeasible_scenarios_are_refused() {
         TuneError::StaticallyInfeasible {
             scenario,
             margin_nm,
+            ..
         } => {
             assert!(scenario.starts_with("f/slow/"), "{scenario}");
             assert!(margin_nm < 0.0);
@@ -225,4 +227,61 @@ fn a_sustained_oscillation_is_infeasible_even_when_the_linear_loop_is_stable() {
     let (cost, m) = scenario_cost(s, &ctl, 0.1f64.to_radians(), f64::INFINITY).unwrap();
     assert!(m.unwrap().settling_time().is_none());
     assert!(cost >= INFEASIBLE, "oscillation ranked infeasible: {cost}");
+}
+
+#[test]
+fn a_scenario_whose_starting_trim_is_infeasible_is_refused() {
+    // At 2.0 m/s, (0.15, -0.093) needs 600.03 N·m of trim against a 574.46 N·m capacity,
+    // although with the -50 N·m disturbance only 550 N·m: the run could never start from trim.
+    let mut p = kim2020();
+    p.points.push(towfish_opt::problem::NamedPoint {
+        name: "z".into(),
+        r_cx: 0.15,
+        x_g: -0.093,
+    });
+    let spec = p.tuning.as_mut().unwrap();
+    spec.points = vec!["z".into()];
+    spec.include_max_margin = false;
+    spec.conditions = vec!["fast".into()];
+    spec.disturbances = vec![-50.0];
+    match tuning_scenarios(&p, p.tuning.as_ref().unwrap(), None).unwrap_err() {
+        TuneError::StaticallyInfeasible {
+            scenario,
+            what,
+            margin_nm,
+        } => {
+            assert_eq!(scenario, "z/fast/-50/ideal");
+            assert_eq!(what, "the trim it starts from");
+            assert_close(
+                "trim margin",
+                margin_nm,
+                574.464 - (2450.0 * 0.15 - 0.2 * 115.0 * (2.0f64 / 1.5).powi(2) + 2940.0 * 0.093),
+                1e-6,
+            );
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn a_tuning_horizon_off_the_step_grid_is_bad_input() {
+    let text = kim2020_edited("seed = 2020", "seed = 2020\nhorizon_s = 60.005");
+    let (_d, path) = temp_problem(&text);
+    let out = cli(&["tune-gains", path.to_str().unwrap(), "--quiet"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("tuning.horizon_s = 60.005: must be a whole number of steps"),
+        "{}",
+        stderr(&out)
+    );
+}
+
+#[test]
+fn infeasible_and_unsettled_costs_never_meet() {
+    use towfish_opt::tuning::{UNSETTLED_MAX, infeasible_cost};
+    assert!(UNSETTLED_MAX < INFEASIBLE);
+    // Small violations stay distinct from each other and above every feasible cost.
+    assert!(infeasible_cost(0, 1e-9) > infeasible_cost(0, 0.0));
+    assert!(infeasible_cost(0, 0.0) > UNSETTLED_MAX);
+    assert!(infeasible_cost(0, f64::INFINITY) < infeasible_cost(1, 0.0));
 }

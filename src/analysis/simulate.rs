@@ -28,6 +28,9 @@ pub fn setup_of(p: &Problem, s: &ScenarioSpec) -> SimSetup {
     setup
 }
 
+/// |λ|·dt above which a fixed-step RK4 run is flagged as too stiff for its step.
+pub const STIFF_STEP: f64 = 2.5;
+
 /// One eigenmode for reports: λ = re + i·im.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ModeSummary {
@@ -48,13 +51,17 @@ pub enum StabilitySummary {
         decay_rate_per_s: f64,
         slowest: ModeSummary,
         least_damped: ModeSummary,
+        /// max |λ|·dt: fixed-step RK4 is unstable on a mode beyond about 2.8, and inaccurate
+        /// well before; above [`STIFF_STEP`] the run's numbers are not to be trusted.
+        max_eigenvalue_times_dt: f64,
     },
     /// No unsaturated trim to linearise about (the elevators cannot hold the target).
     NoTrim { reason: String },
 }
 
 impl StabilitySummary {
-    pub fn of(result: Result<Stability, SimError>) -> Self {
+    /// From a linearisation of a run integrated with step `dt` s.
+    pub fn of(result: Result<Stability, SimError>, dt: f64) -> Self {
         let mode = |m: &crate::dynamics::Eigenmode| ModeSummary {
             re_per_s: m.re,
             im_rad_per_s: m.im,
@@ -67,6 +74,12 @@ impl StabilitySummary {
                 decay_rate_per_s: s.decay_rate,
                 slowest: mode(&s.slowest),
                 least_damped: mode(&s.least_damped),
+                max_eigenvalue_times_dt: s
+                    .modes
+                    .iter()
+                    .map(|m| m.natural_frequency)
+                    .fold(0.0, f64::max)
+                    * dt,
             },
             Err(e) => StabilitySummary::NoTrim {
                 reason: e.to_string(),
@@ -179,7 +192,7 @@ pub fn run_scenario(
         ki: s.controller.ki,
         horizon_s: s.horizon,
         metrics: MetricsSummary::of(&m),
-        stability: StabilitySummary::of(analyse_stability_at(&setup, final_md)),
+        stability: StabilitySummary::of(analyse_stability_at(&setup, final_md), setup.dt),
         trajectory,
     })
 }

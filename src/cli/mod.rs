@@ -98,35 +98,46 @@ pub enum CliError {
 
 impl CliError {
     pub fn exit_code(&self) -> ExitCode {
+        use towfish_opt::report::ReportError;
         ExitCode::from(match self {
             CliError::Problem(_) | CliError::BadFlag { .. } | CliError::NoTuning => exit::BAD_INPUT,
-            CliError::Tune(towfish_opt::tuning::TuneError::StaticallyInfeasible { .. }) => {
-                exit::DESIGN_INFEASIBLE
+            CliError::Tune(e) | CliError::Report(ReportError::Tune(e)) => tune_exit(e),
+            CliError::Placement(_) | CliError::Report(ReportError::Placement(_)) => {
+                exit::SOLVER_FAILURE
             }
-            CliError::Tune(
-                towfish_opt::tuning::TuneError::Simulation { .. }
-                | towfish_opt::tuning::TuneError::Search { .. },
-            ) => exit::SOLVER_FAILURE,
-            CliError::Tune(_) => exit::BAD_INPUT,
-            CliError::Placement(_) => exit::SOLVER_FAILURE,
-            CliError::Simulation { source, .. } if simulate::is_bad_setup(source) => {
-                exit::BAD_INPUT
-            }
-            CliError::Simulation {
-                source: towfish_opt::dynamics::SimError::TrimInfeasible { .. },
-                ..
-            } => exit::DESIGN_INFEASIBLE,
-            CliError::Simulation { .. } => exit::SOLVER_FAILURE,
-            CliError::Output { .. } => exit::OUTPUT_FAILURE,
-            CliError::Report(towfish_opt::report::ReportError::ForeignDirectory { .. }) => {
-                exit::BAD_INPUT
-            }
-            CliError::Report(towfish_opt::report::ReportError::Io(_)) => exit::OUTPUT_FAILURE,
-            CliError::Report(towfish_opt::report::ReportError::Tune(
-                towfish_opt::tuning::TuneError::StaticallyInfeasible { .. },
-            )) => exit::DESIGN_INFEASIBLE,
-            CliError::Report(_) => exit::SOLVER_FAILURE,
+            CliError::Simulation { source, .. }
+            | CliError::Report(ReportError::Simulation { source, .. }) => sim_exit(source),
+            CliError::Output { .. } | CliError::Report(ReportError::Io(_)) => exit::OUTPUT_FAILURE,
+            CliError::Report(ReportError::ForeignDirectory { .. }) => exit::BAD_INPUT,
+            CliError::Report(ReportError::Figure(_)) => exit::SOLVER_FAILURE,
         })
+    }
+}
+
+/// Exit code of a simulation error: bad set-up is bad input, an infeasible trim a negative
+/// answer, anything else (a non-finite state, ...) a failure.
+fn sim_exit(e: &towfish_opt::dynamics::SimError) -> u8 {
+    use towfish_opt::dynamics::SimError;
+    match e {
+        SimError::InvalidSetup { .. }
+        | SimError::RateLimitWithoutLag { .. }
+        | SimError::TrimWithoutIntegral { .. } => exit::BAD_INPUT,
+        SimError::TrimInfeasible { .. } => exit::DESIGN_INFEASIBLE,
+        _ => exit::SOLVER_FAILURE,
+    }
+}
+
+/// Exit code of a tuning error.
+fn tune_exit(e: &towfish_opt::tuning::TuneError) -> u8 {
+    use towfish_opt::tuning::TuneError;
+    match e {
+        TuneError::StaticallyInfeasible { .. } => exit::DESIGN_INFEASIBLE,
+        TuneError::Simulation { source, .. } => sim_exit(source),
+        TuneError::Search { .. } | TuneError::Placement(_) => exit::SOLVER_FAILURE,
+        TuneError::NoSpec
+        | TuneError::UnknownPoint { .. }
+        | TuneError::UnknownCondition { .. }
+        | TuneError::MissingMaxMargin => exit::BAD_INPUT,
     }
 }
 

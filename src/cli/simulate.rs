@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use clap::{Args, ValueEnum};
 use towfish_opt::analysis::{RunOptions, ScenarioRun, run_scenarios, trajectories_csv};
 use towfish_opt::atomic::write_atomic;
-use towfish_opt::dynamics::{Integrator, SimError};
+use towfish_opt::dynamics::Integrator;
 use towfish_opt::model::{DisturbanceStep, ScenarioSpec, TranslationMode};
 use towfish_opt::problem::Problem;
 
@@ -206,7 +206,59 @@ fn scenarios(p: &Problem, a: &SimulateArgs) -> Result<Vec<ScenarioSpec>, CliErro
         s.horizon = horizon.unwrap_or(s.horizon);
         s.dt = dt.unwrap_or(s.dt);
     }
+    for s in &list {
+        check_grid(s, a.csv.as_ref().map(|_| a.csv_interval))?;
+    }
     Ok(list)
+}
+
+/// After the overrides: the horizon is a whole number of steps (at most `MAX_STEPS`), every
+/// disturbance starts inside it, and the CSV interval is a whole number of steps. Names the
+/// flags (the file's own values were checked when it was read).
+fn check_grid(s: &ScenarioSpec, csv_interval: Option<f64>) -> Result<(), CliError> {
+    let whole = |x: f64| ((x / s.dt).round() * s.dt - x).abs() <= 1e-9 * x.max(s.dt);
+    if !whole(s.horizon) {
+        return Err(bad(
+            "--horizon",
+            s.horizon,
+            &format!(
+                "scenario {}: must be a whole number of steps of dt = {} s",
+                s.name, s.dt
+            ),
+        ));
+    }
+    if s.horizon / s.dt > towfish_opt::model::MAX_STEPS as f64 {
+        return Err(bad(
+            "--horizon",
+            s.horizon,
+            &format!(
+                "scenario {}: needs more than {} steps of dt = {} s",
+                s.name,
+                towfish_opt::model::MAX_STEPS,
+                s.dt
+            ),
+        ));
+    }
+    if let Some(d) = s.disturbances.iter().find(|d| d.start >= s.horizon) {
+        return Err(bad(
+            "--disturbance or --horizon",
+            format!("{}@{}", d.magnitude, d.start),
+            &format!(
+                "scenario {}: starts at or after the horizon {} s",
+                s.name, s.horizon
+            ),
+        ));
+    }
+    if let Some(i) = csv_interval
+        && (!whole(i) || i < s.dt)
+    {
+        return Err(bad(
+            "--csv-interval",
+            i,
+            &format!("must be a whole number (>= 1) of steps of dt = {} s", s.dt),
+        ));
+    }
+    Ok(())
 }
 
 pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
@@ -261,15 +313,5 @@ fn render(runs: &[ScenarioRun]) -> String {
     format!(
         "Settling time t_s: after the last disturbance step, into |theta - theta_d| <= {band} deg for the rest of the horizon.\n{}",
         t.render()
-    )
-}
-
-/// Exit code class of a simulation error.
-pub fn is_bad_setup(e: &SimError) -> bool {
-    matches!(
-        e,
-        SimError::InvalidSetup { .. }
-            | SimError::RateLimitWithoutLag { .. }
-            | SimError::TrimWithoutIntegral { .. }
     )
 }

@@ -5,10 +5,9 @@ use std::path::PathBuf;
 
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use towfish_opt::analysis::place;
 use towfish_opt::atomic::write_atomic;
 use towfish_opt::problem::{KIM2020_TOML, with_gains};
-use towfish_opt::tuning::{GainsReport, Progress, TuneReport, tune};
+use towfish_opt::tuning::{GainsReport, Progress, TuneReport, tune_problem};
 
 use super::table::Table;
 use super::{CliError, Outcome, load_problem};
@@ -77,9 +76,8 @@ pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
         .progress_chars("=> "),
     );
     let progress = Bar(bar);
-    let placed = place(&p, None)?;
     let pool = super::thread_pool(a.threads)?;
-    let report = pool.install(|| tune(&p, Some(placed.max_margin.design), a.seed, &progress))?;
+    let report = pool.install(|| tune_problem(&p, a.seed, &progress))?;
     progress.0.finish_and_clear();
     if let Some(out) = &a.write_gains {
         let text = match &a.problem {

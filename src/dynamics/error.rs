@@ -12,7 +12,7 @@ pub enum SimError {
         value: f64,
         reason: &'static str,
     },
-    #[error("actuator rate limit {rate_limit} rad/s given without a time constant T_a")]
+    #[error("actuator rate limit {:.3} deg/s given without a time constant T_a (give the actuator a lag)", rate_limit.to_degrees())]
     RateLimitWithoutLag { rate_limit: f64 },
     #[error("the free block of the mass matrix is singular in {mode:?} mode")]
     SingularMassMatrix { mode: super::TranslationMode },
@@ -22,7 +22,7 @@ pub enum SimError {
     StepSizeTooSmall { time: f64, step: f64 },
     #[error("trim needs an integral gain (K_i = {ki}): e_I = δ_trim / K_i")]
     TrimWithoutIntegral { ki: f64 },
-    #[error("trim infeasible: |δ_trim| = {delta_trim} rad exceeds δ_max = {delta_max} rad")]
+    #[error("trim infeasible: the elevators would need |δ_trim| = {:.3} deg, beyond δ_max = {:.3} deg", delta_trim.abs().to_degrees(), delta_max.to_degrees())]
     TrimInfeasible { delta_trim: f64, delta_max: f64 },
     #[error("trim did not converge in {iterations} Newton iterations (residual {residual})")]
     TrimNotConverged { iterations: usize, residual: f64 },

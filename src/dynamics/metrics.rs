@@ -146,6 +146,26 @@ impl MetricsAccumulator {
     }
 }
 
+impl MetricsAccumulator {
+    /// When θ entered the band on the way to sample `s` (|θ − θ_d| = `dev` ≤ band there): the
+    /// crossing interpolated linearly from the previous sample when that one was outside, so
+    /// that the settling time of MODEL.md section 6 is continuous in the gains rather than
+    /// quantised to dt; otherwise the sample's own time.
+    fn band_entry(&self, s: &Sample, dev: f64) -> f64 {
+        match self.prev {
+            Some(p) if p.t >= self.from => {
+                let dev_p = (p.theta - self.theta_d).abs();
+                if dev_p > self.spec.band && dev_p > dev {
+                    (p.t + (s.t - p.t) * (dev_p - self.spec.band) / (dev_p - dev)).max(self.from)
+                } else {
+                    s.t
+                }
+            }
+            _ => s.t,
+        }
+    }
+}
+
 impl Observer for MetricsAccumulator {
     fn observe(&mut self, _k: usize, s: &Sample) {
         let dev = (s.theta - self.theta_d).abs();
@@ -162,7 +182,7 @@ impl Observer for MetricsAccumulator {
                 self.candidate = None;
                 self.last_outside = Some(s.t);
             } else if self.candidate.is_none() {
-                self.candidate = Some(s.t);
+                self.candidate = Some(self.band_entry(s, dev));
             }
         }
         if s.t >= self.tail_start {

@@ -231,6 +231,13 @@ impl SimSetup {
                 "must be a whole number of steps dt",
             );
         };
+        if steps > crate::model::MAX_STEPS {
+            return bad(
+                "horizon",
+                self.horizon,
+                "needs more than MAX_STEPS = 2e8 steps of dt",
+            );
+        }
         let stride = match self.output_interval {
             None => 1,
             Some(i) => match whole_multiple(i, self.dt) {

@@ -16,7 +16,7 @@ pub use controller::{Actuator, Controller};
 pub use design::Design;
 pub use elevators::Elevators;
 pub use placement_spec::{Interval, PlacementSpec};
-pub use scenario::{DisturbanceStep, ScenarioSpec, SimulationDefaults, TranslationMode};
+pub use scenario::{DisturbanceStep, MAX_STEPS, ScenarioSpec, SimulationDefaults, TranslationMode};
 pub use tow::Tow;
 pub use tuning_spec::{ActuatorVariant, TuningSpec};
 pub use vehicle::{Vehicle, Water};

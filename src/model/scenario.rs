@@ -43,6 +43,10 @@ pub struct DisturbanceStep {
     pub start: f64,
 }
 
+/// The most integration steps one run may take (2 × 10⁸, e.g. 23 days at 0.01 s): a bound on
+/// time and, with a stored trajectory, on memory.
+pub const MAX_STEPS: usize = 200_000_000;
+
 /// Simulation defaults of a problem (`[simulation]`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimulationDefaults {

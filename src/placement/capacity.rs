@@ -49,26 +49,37 @@ pub fn minimum_area(
     }
     let nf = space.free.len();
     let n = nf + 1;
+    // The area variable is σ with s = area·scale·σ: `scale` bounds the answer (every placement
+    // in the box needs at most that many times the current area), so σ ∈ [0, 1] whatever the
+    // magnitudes. Rows are normalised by the solver wrapper.
+    let scale = balances
+        .iter()
+        .map(|b| {
+            let r = space.range_of(&b.coeffs, b.disturbance);
+            (required + r.lo.abs().max(r.hi.abs())) / b.capacity
+        })
+        .fold(f64::MIN_POSITIVE, f64::max);
     let mut lp = ConvexProgram::new(n);
     lp.q[nf] = 1.0;
-    // The area variable is s/area (1 = the current elevators); rows divided by the capacity.
     for b in balances {
         let (a, c) = space.split(&b.coeffs);
-        let k = 1.0 / b.capacity;
-        let mut up: Vec<f64> = a.iter().map(|x| x * k).collect();
-        up.push(-1.0);
-        lp.leq(up, (-required - b.disturbance - c) * k);
-        let mut down: Vec<f64> = a.iter().map(|x| -x * k).collect();
-        down.push(-1.0);
-        lp.leq(down, (-required + b.disturbance + c) * k);
+        let kappa = b.capacity * scale;
+        let mut up = a.clone();
+        up.push(-kappa);
+        lp.leq(up, -required - b.disturbance - c);
+        let mut down: Vec<f64> = a.iter().map(|x| -x).collect();
+        down.push(-kappa);
+        lp.leq(down, -required + b.disturbance + c);
     }
     let mut nonneg = vec![0.0; n];
     nonneg[nf] = -1.0;
     lp.leq(nonneg, 0.0);
     lp.rows.extend(space.box_rows(n));
     let sol = lp.solve(Stage::MinimumArea)?;
-    let area_min = sol.z[nf].max(0.0) * area;
-    let placement_area = area_min * (1.0 + AREA_SLACK);
+    let area_min = sol.z[nf].max(0.0) * scale * area;
+    // (A zero minimum — the required margin is 0 and a zero-moment point is in the box — is
+    // placed with a token area so that margins in degrees stay defined.)
+    let placement_area = area_min.max(1e-9 * area) * (1.0 + AREA_SLACK);
     let resized: Vec<Balance> = balances
         .iter()
         .map(|b| b.with_area_factor(placement_area / area))

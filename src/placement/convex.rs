@@ -71,13 +71,25 @@ impl ConvexProgram {
     pub fn solve(&self, stage: Stage) -> Result<ConvexSolution, PlacementError> {
         let n = self.q.len();
         let m = self.rows.len();
+        // Each row divided by its largest entry (right-hand side included): the same
+        // feasible set, well scaled whatever the magnitudes of disturbances and capacities.
+        let scale: Vec<f64> = self
+            .rows
+            .iter()
+            .map(|(a, b)| {
+                1.0 / a
+                    .iter()
+                    .fold(b.abs(), |m, v| m.max(v.abs()))
+                    .max(f64::MIN_POSITIVE)
+            })
+            .collect();
         let (mut ri, mut ci, mut vi) = (Vec::new(), Vec::new(), Vec::new());
         for (i, (a, _)) in self.rows.iter().enumerate() {
             for (j, &v) in a.iter().enumerate() {
                 if v != 0.0 {
                     ri.push(i);
                     ci.push(j);
-                    vi.push(v);
+                    vi.push(v * scale[i]);
                 }
             }
         }
@@ -85,7 +97,12 @@ impl ConvexProgram {
         let diag: Vec<usize> = (0..n).filter(|&j| self.p_diag[j] != 0.0).collect();
         let pv: Vec<f64> = diag.iter().map(|&j| self.p_diag[j]).collect();
         let p = CscMatrix::new_from_triplets(n, n, diag.clone(), diag, pv);
-        let b: Vec<f64> = self.rows.iter().map(|(_, b)| *b).collect();
+        let b: Vec<f64> = self
+            .rows
+            .iter()
+            .zip(&scale)
+            .map(|((_, b), k)| b * k)
+            .collect();
         let cones = [NonnegativeConeT(m)];
         let settings = DefaultSettingsBuilder::default()
             .verbose(false)

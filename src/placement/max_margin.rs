@@ -21,12 +21,14 @@ use super::space::DesignSpace;
 use crate::model::Design;
 use crate::statics::Balance;
 
-/// A condition "binds" when its margin at the stage-1 optimum is no more than this above the
-/// optimum t*, N·m: it is one of the conditions that hold the worst-case margin down.
-pub const BINDING_TOL_NM: f64 = 1e-3;
+/// A condition "binds" when its margin at the stage-1 optimum is no more than this fraction of
+/// the largest capacity above the optimum t*: it is one of the conditions that hold the
+/// worst-case margin down.
+pub const BINDING_TOL_REL: f64 = 1e-6;
 
-/// The smallest second-stage tolerance, as a fraction of the largest capacity: keeps the QP's
-/// feasible set full-dimensional at the solver's accuracy (3 mN·m for the paper's vehicle).
+/// The smallest second-stage tolerance, as a fraction of the largest moment in play (capacity,
+/// disturbance, or the trim moment's range over the box): keeps the QP's feasible set
+/// full-dimensional at the solver's accuracy (7 mN·m for the paper's vehicle).
 pub const MIN_STAGE2_TOL_REL: f64 = 1e-5;
 
 /// Whether an envelope can be held, and with the required margin.
@@ -93,32 +95,35 @@ pub fn max_margin(
     }
     let nf = space.free.len();
     let n = nf + 1;
+    // The margin variable is t = scale·τ, scale the largest moment in play, so that τ is O(1)
+    // however large the capacities or disturbances (rows are normalised by the solver wrapper).
+    let scale = moment_scale(balances, space);
     let mut lp = ConvexProgram::new(n);
     lp.q[nf] = -1.0;
     for b in balances {
-        // Rows divided by the capacity so that every row is O(1).
         let (a, c) = space.split(&b.coeffs);
-        let k = 1.0 / b.capacity;
-        let mut up: Vec<f64> = a.iter().map(|x| x * k).collect();
-        up.push(k);
-        lp.leq(up, (b.capacity - b.disturbance - c) * k);
-        let mut down: Vec<f64> = a.iter().map(|x| -x * k).collect();
-        down.push(k);
-        lp.leq(down, (b.capacity + b.disturbance + c) * k);
+        let mut up = a.clone();
+        up.push(scale);
+        lp.leq(up, b.capacity - b.disturbance - c);
+        let mut down: Vec<f64> = a.iter().map(|x| -x).collect();
+        down.push(scale);
+        lp.leq(down, b.capacity + b.disturbance + c);
     }
     lp.rows.extend(space.box_rows(n));
     let s1 = lp.solve(Stage::MaxMargin)?;
-    let t_star = s1.z[nf];
+    let t_star = s1.z[nf] * scale;
     let stage1 = space.design(&s1.z[..nf]);
     let mut reduced = s1.reduced_accuracy;
 
-    let min_tol = MIN_STAGE2_TOL_REL * balances.iter().map(|b| b.capacity).fold(0.0, f64::max);
+    let min_tol = MIN_STAGE2_TOL_REL * scale;
     let mut floor = t_star - tolerance.max(min_tol);
     if t_star >= required {
-        floor = floor.max(required.min(t_star - min_tol));
+        floor = floor.max(required);
     }
-    let design = if nf == 0 {
-        space.design(&[])
+    // A stage-2 set thinner than the solver's accuracy (the best margin just reaches the
+    // required one): the stage-1 point is the answer.
+    let design = if nf == 0 || t_star - floor < 0.5 * min_tol {
+        clamp_to_box(space, stage1)
     } else {
         let mut qp = ConvexProgram::new(nf);
         for (k, y) in space.normalised(preferred).into_iter().enumerate() {
@@ -127,14 +132,10 @@ pub fn max_margin(
         }
         for b in balances {
             let (a, c) = space.split(&b.coeffs);
-            let k = 1.0 / b.capacity;
+            qp.leq(a.clone(), b.capacity - b.disturbance - c - floor);
             qp.leq(
-                a.iter().map(|x| x * k).collect(),
-                (b.capacity - b.disturbance - c - floor) * k,
-            );
-            qp.leq(
-                a.iter().map(|x| -x * k).collect(),
-                (b.capacity + b.disturbance + c - floor) * k,
+                a.iter().map(|x| -x).collect(),
+                b.capacity + b.disturbance + c - floor,
             );
         }
         qp.rows.extend(space.box_rows(nf));
@@ -145,6 +146,22 @@ pub fn max_margin(
     Ok(judge(
         balances, space, &stage1, design, t_star, required, reduced,
     ))
+}
+
+/// The largest moment in play over the box: capacity, disturbance plus fixed trim moment, or
+/// a free quantity's full swing, N·m. Scales the margin variable and the second-stage
+/// tolerance.
+pub fn moment_scale(balances: &[Balance], space: &DesignSpace) -> f64 {
+    balances
+        .iter()
+        .map(|b| {
+            let (a, c) = space.split(&b.coeffs);
+            a.iter()
+                .fold(b.capacity.max((b.disturbance + c).abs()), |m, x| {
+                    m.max(x.abs())
+                })
+        })
+        .fold(0.0, f64::max)
 }
 
 /// Interior-point solutions can sit a hair outside the box; put them back on it.
@@ -177,6 +194,7 @@ fn judge(
         PlacementStatus::Infeasible => 0.0,
         _ => required,
     };
+    let binding_tol = BINDING_TOL_REL * balances.iter().map(|b| b.capacity).fold(0.0, f64::max);
     let margins: Vec<ConditionMargin> = balances
         .iter()
         .map(|b| {
@@ -186,7 +204,7 @@ fn judge(
                 margin_nm: m,
                 margin_deg: b.margin_angle(&design).to_degrees(),
                 trim_elevator_deg: b.trim_elevator_angle(&design).to_degrees(),
-                binding: b.margin(stage1) <= t_star + BINDING_TOL_NM,
+                binding: b.margin(stage1) <= t_star + binding_tol,
                 best_alone_nm: best_alone(b, space),
             }
         })

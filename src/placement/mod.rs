@@ -11,8 +11,8 @@ mod space;
 pub use capacity::{AREA_SLACK, AreaResult, minimum_area};
 pub use convex::{ConvexProgram, ConvexSolution, Stage};
 pub use max_margin::{
-    BINDING_TOL_NM, ConditionMargin, MIN_STAGE2_TOL_REL, MaxMarginResult, PlacementStatus,
-    best_alone, max_margin,
+    BINDING_TOL_REL, ConditionMargin, MIN_STAGE2_TOL_REL, MaxMarginResult, PlacementStatus,
+    best_alone, max_margin, moment_scale,
 };
 pub use space::{DesignSpace, Var};
 

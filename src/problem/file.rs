@@ -20,7 +20,7 @@ pub struct ProblemFile {
     pub actuator: ActuatorFile,
     pub placement: PlacementFile,
     #[serde(default)]
-    pub envelope: Vec<ConditionFile>,
+    pub envelope: Option<Vec<ConditionFile>>,
     #[serde(default)]
     pub point: Vec<PointFile>,
     #[serde(default)]

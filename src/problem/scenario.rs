@@ -61,16 +61,7 @@ pub(super) fn validate_scenarios(
         let horizon = s.horizon_s.map_or(ctx.simulation.horizon, |v| {
             c.positive(&format!("{key}.horizon_s"), v)
         });
-        if horizon.is_finite()
-            && dt > 0.0
-            && ((horizon / dt).round() * dt - horizon).abs() > 1e-9 * horizon
-        {
-            c.fail(
-                format!("{key}.horizon_s"),
-                horizon,
-                &format!("must be a whole number of steps of simulation.dt_s = {dt}"),
-            );
-        }
+        c.whole_steps(&format!("{key}.horizon_s"), horizon, dt);
         let disturbances = match &s.disturbances {
             None if condition.disturbance != 0.0 => vec![DisturbanceStep {
                 magnitude: condition.disturbance,

@@ -112,6 +112,10 @@ pub(super) fn validate_tuning(
         }
         v.max(min) as u64
     };
+    let horizon = t
+        .horizon_s
+        .map_or(sim.horizon, |h| c.positive("tuning.horizon_s", h));
+    c.whole_steps("tuning.horizon_s", horizon, sim.dt);
     TuningSpec {
         kp,
         kd,
@@ -131,9 +135,7 @@ pub(super) fn validate_tuning(
             ModeFile::Heave => TranslationMode::Heave,
             ModeFile::Free => TranslationMode::Free,
         },
-        horizon: t
-            .horizon_s
-            .map_or(sim.horizon, |h| c.positive("tuning.horizon_s", h)),
+        horizon,
         band: t
             .band_deg
             .map_or(sim.band, |b| c.positive("tuning.band_deg", b).to_radians()),

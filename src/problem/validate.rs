@@ -78,6 +78,30 @@ impl Checker {
         )
     }
 
+    /// A horizon that is a whole number of RK4 steps `dt` (and at most [`MAX_STEPS`] of them).
+    pub(super) fn whole_steps(&mut self, key: &str, horizon: f64, dt: f64) {
+        if !(horizon.is_finite() && dt.is_finite() && dt > 0.0) {
+            return;
+        }
+        let n = (horizon / dt).round();
+        if (n * dt - horizon).abs() > 1e-9 * horizon {
+            self.fail(
+                key,
+                horizon,
+                &format!("must be a whole number of steps of simulation.dt_s = {dt}"),
+            );
+        } else if n > crate::model::MAX_STEPS as f64 {
+            self.fail(
+                key,
+                horizon,
+                &format!(
+                    "needs {n:.0} steps of {dt} s; at most {} are allowed",
+                    crate::model::MAX_STEPS
+                ),
+            );
+        }
+    }
+
     pub(super) fn interval(&mut self, key: &str, r: [f64; 2]) -> Interval {
         self.finite(&format!("{key}[0]"), r[0]);
         self.finite(&format!("{key}[1]"), r[1]);
@@ -189,7 +213,7 @@ pub fn validate(f: ProblemFile) -> Result<Problem, Vec<FieldError>> {
     };
 
     let placement = validate_placement(&mut c, &f.placement, &tow, &vehicle);
-    let envelope = validate_envelope(&mut c, &f.envelope, &tow);
+    let envelope = validate_envelope(&mut c, f.envelope.as_deref(), &tow);
 
     let mut points = Vec::with_capacity(f.point.len());
     for (i, p) in f.point.iter().enumerate() {
@@ -289,7 +313,7 @@ fn validate_placement(
                 fixed: f64| match (given, range) {
         (Some(v), Some(r)) => {
             let v = c.finite(key, v);
-            if v.is_finite() && !r.contains(v) {
+            if v.is_finite() && r.lo <= r.hi && !r.contains(v) {
                 c.fail(
                     key,
                     v,
@@ -352,18 +376,27 @@ fn validate_placement(
 
 fn validate_envelope(
     c: &mut Checker,
-    conds: &[ConditionFile],
+    conds: Option<&[ConditionFile]>,
     tow: &Tow,
 ) -> Vec<OperatingCondition> {
+    let nominal = || OperatingCondition {
+        name: "nominal".into(),
+        speed: tow.speed,
+        f_cx: tow.f_cx,
+        f_cz: tow.f_cz,
+        pitch_target: 0.0,
+        disturbance: 0.0,
+    };
+    let Some(conds) = conds else {
+        return vec![nominal()];
+    };
     if conds.is_empty() {
-        return vec![OperatingCondition {
-            name: "nominal".into(),
-            speed: tow.speed,
-            f_cx: tow.f_cx,
-            f_cz: tow.f_cz,
-            pitch_target: 0.0,
-            disturbance: 0.0,
-        }];
+        c.fail(
+            "envelope",
+            "[]",
+            "must list at least one condition (leave it out for the nominal tow alone)",
+        );
+        return vec![nominal()];
     }
     let mut out = Vec::with_capacity(conds.len());
     for (i, k) in conds.iter().enumerate() {

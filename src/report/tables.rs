@@ -2,7 +2,7 @@
 //! from the analyses' results, so the two can never disagree.
 
 use super::fmt::{f, iv, ts};
-use crate::analysis::{PlaceReport, ScenarioRun, StabilitySummary};
+use crate::analysis::{PlaceReport, STIFF_STEP, ScenarioRun, StabilitySummary};
 use crate::placement::{AreaResult, MaxMarginResult};
 use crate::tuning::TuneReport;
 
@@ -202,14 +202,23 @@ pub fn stability_text(s: &StabilitySummary) -> String {
             stable,
             decay_rate_per_s,
             least_damped,
+            max_eigenvalue_times_dt,
             ..
-        } => format!(
-            "{}, decay {:.4}/s, ζ_min {:.3} at {:.3} rad/s",
-            if *stable { "stable" } else { "UNSTABLE" },
-            decay_rate_per_s,
-            least_damped.damping_ratio,
-            least_damped.natural_frequency_rad_per_s
-        ),
+        } => {
+            let mut t = format!(
+                "{}, decay {:.4}/s, ζ_min {:.3} at {:.3} rad/s",
+                if *stable { "stable" } else { "UNSTABLE" },
+                decay_rate_per_s,
+                least_damped.damping_ratio,
+                least_damped.natural_frequency_rad_per_s
+            );
+            if *max_eigenvalue_times_dt > STIFF_STEP {
+                t.push_str(&format!(
+                    "; TOO STIFF for dt (|λ|·dt = {max_eigenvalue_times_dt:.1}): reduce --dt"
+                ));
+            }
+            t
+        }
         StabilitySummary::NoTrim { .. } => "no unsaturated trim".into(),
     }
 }

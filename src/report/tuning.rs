@@ -66,17 +66,21 @@ pub fn tuning_section(
         worst.map_or("-", |w| w.scenario.as_str())
     ));
     response_figure(doc, t, scenarios)?;
+    // Feasible costs only: the first swarm iteration may have found none.
     let points: Vec<(usize, f64)> = t
         .convergence
         .iter()
+        .filter(|p| p.1 < crate::tuning::INFEASIBLE)
         .map(|&(n, c)| (n as usize, c))
         .collect();
-    let label = "best worst-case settling time [s]";
-    doc.figure(
-        "tuning_convergence.svg",
-        convergence(&points, label, YScale::Linear)?,
-        convergence_caption(label),
-    );
+    let label = "best worst-case cost [s]";
+    if !points.is_empty() {
+        doc.figure(
+            "tuning_convergence.svg",
+            convergence(&points, label, YScale::Linear)?,
+            convergence_caption(label),
+        );
+    }
     Ok(())
 }
 

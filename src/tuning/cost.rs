@@ -5,7 +5,10 @@
 //! settled one, by how far from settled they end ([`Metrics::settling_cost`]: (horizon − t_d)
 //! · (1 + tail deviation / band)); infeasible gains (out of bounds, a linearised loop unstable
 //! or damped less than the minimum, a sustained oscillation) after every feasible one, by how
-//! much they violate.
+//! much they violate ([`infeasible_cost`]). A candidate stopped early (worse than the bar on
+//! the first scenario it ran) returns a lower bound above the bar without its constraints
+//! checked: it can never become the incumbent, so the answer is always a fully evaluated,
+//! feasible gain set.
 
 use crate::dynamics::{
     Metrics, MetricsAccumulator, MetricsSpec, Observer, Sample, SimError, analyse_stability_at,
@@ -18,7 +21,24 @@ use rayon::prelude::*;
 use super::TuneScenario;
 
 /// Costs at or above this are infeasible gains.
-pub const INFEASIBLE: f64 = 1e9;
+pub const INFEASIBLE: f64 = 1e16;
+
+/// Unsettled runs cost at most this (below [`INFEASIBLE`] whatever the band and horizon).
+pub const UNSETTLED_MAX: f64 = 1e15;
+
+/// How bad an infeasible candidate is: tier 0 for a violated constraint (unstable or too lightly
+/// damped linear loop, sustained oscillation, failed run), tier 1 for gains outside the bounds;
+/// within a tier by how much (capped). Every tier-0 cost is above every feasible one and below
+/// every tier-1 cost, and the scale keeps small violations distinct in f64.
+pub fn infeasible_cost(tier: u8, violation: f64) -> f64 {
+    INFEASIBLE * (1e4 * f64::from(tier) + 1.0 + violation.clamp(0.0, 1e3))
+}
+
+/// A feasible run's cost: settled runs by settling time, unsettled ones after every settled one
+/// ([`Metrics::settling_cost`]), capped below the infeasible tiers.
+pub fn feasible_cost(m: &Metrics) -> f64 {
+    m.settling_cost().min(UNSETTLED_MAX)
+}
 
 /// A gain set (K_p, K_d, K_i) in the units of the problem file.
 pub type Gains = [f64; 3];
@@ -158,9 +178,9 @@ pub fn scenario_cost(
     }
     let m = acc.finish();
     if m.settling_time().is_none() && watch.swings >= OSCILLATION_SWINGS {
-        return Ok((INFEASIBLE + f64::from(watch.swings), Some(m)));
+        return Ok((infeasible_cost(0, f64::from(watch.swings)), Some(m)));
     }
-    Ok((m.settling_cost(), Some(m)))
+    Ok((feasible_cost(&m), Some(m)))
 }
 
 /// Evaluate gains `g` over `scenarios`: constraints first, then the runs, the one at index
@@ -176,7 +196,14 @@ pub fn evaluate(
     let out_of_bounds = bound_violation(spec, g);
     if out_of_bounds > 0.0 || g.iter().any(|x| !x.is_finite()) {
         return Evaluation {
-            cost: 2.0 * INFEASIBLE + out_of_bounds.min(INFEASIBLE),
+            cost: infeasible_cost(
+                1,
+                if out_of_bounds.is_finite() {
+                    out_of_bounds
+                } else {
+                    1e3
+                },
+            ),
             worst: first,
             simulations: 0,
             pruned: false,
@@ -185,11 +212,12 @@ pub fn evaluate(
     let controller = controller_with(base, g);
     // The incumbent's worst scenario first: a candidate that is worse there stops at once
     // (its cost is then a lower bound above the bar, so it can never become the incumbent).
+    // (cost, stopped early)
     let run = |i: usize| match scenario_cost(&scenarios[i], &controller, spec.band, bar) {
-        Ok((c, _)) => c,
-        Err(_) => INFEASIBLE + 100.0,
+        Ok((c, m)) => (c, m.is_none()),
+        Err(_) => (infeasible_cost(0, 1e3), false),
     };
-    let first_cost = run(first);
+    let (first_cost, _) = run(first);
     if first_cost > bar {
         return Evaluation {
             cost: first_cost,
@@ -199,26 +227,29 @@ pub fn evaluate(
         };
     }
     // Then the constraints: every scenario's linearised loop stable and damped enough.
-    let violation: f64 = scenarios
+    // (Collected, then summed in order: the same bits whatever the thread count.)
+    let violations: Vec<f64> = scenarios
         .par_iter()
         .map(|s| stability_violation(s, &controller, spec.min_damping_ratio))
-        .sum();
+        .collect();
+    let violation: f64 = violations.iter().sum();
     if violation > 0.0 {
         return Evaluation {
-            cost: INFEASIBLE + violation,
+            cost: infeasible_cost(0, violation),
             worst: first,
             simulations: 1,
             pruned: false,
         };
     }
     // The rest in parallel: each run still stops once it is worse than the bar.
-    let rest: Vec<(usize, f64)> = (0..scenarios.len())
+    let rest: Vec<(usize, (f64, bool))> = (0..scenarios.len())
         .into_par_iter()
         .filter(|&i| i != first)
         .map(|i| (i, run(i)))
         .collect();
-    let (mut worst, mut worst_cost) = (first, first_cost);
-    for (i, c) in rest {
+    let (mut worst, mut worst_cost, mut pruned) = (first, first_cost, false);
+    for (i, (c, stopped)) in rest {
+        pruned |= stopped;
         if c > worst_cost {
             worst_cost = c;
             worst = i;
@@ -228,6 +259,6 @@ pub fn evaluate(
         cost: worst_cost,
         worst,
         simulations: scenarios.len() as u32,
-        pruned: false,
+        pruned,
     }
 }

@@ -7,8 +7,8 @@ mod scenarios;
 mod search;
 
 pub use cost::{
-    Evaluation, Gains, INFEASIBLE, OSCILLATION_SWINGS, bound_violation, controller_with, evaluate,
-    scenario_cost, stability_violation,
+    Evaluation, Gains, INFEASIBLE, OSCILLATION_SWINGS, UNSETTLED_MAX, bound_violation,
+    controller_with, evaluate, feasible_cost, infeasible_cost, scenario_cost, stability_violation,
 };
 pub use scenarios::{TuneScenario, tuning_scenarios};
 pub use search::{Progress, SearchOutcome, Silent, search};
@@ -25,9 +25,15 @@ pub enum TuneError {
     #[error("the problem has no [tuning] section")]
     NoSpec,
     #[error(
-        "scenario {scenario} is statically infeasible (elevator margin {margin_nm:.2} N·m < 0): no gains can hold it; remove it from [tuning]"
+        "scenario {scenario} is statically infeasible: the elevators cannot hold {what} (margin {margin_nm:.2} N·m ≤ 0), so no gains can settle it; remove it from [tuning]"
     )]
-    StaticallyInfeasible { scenario: String, margin_nm: f64 },
+    StaticallyInfeasible {
+        scenario: String,
+        what: &'static str,
+        margin_nm: f64,
+    },
+    #[error(transparent)]
+    Placement(#[from] crate::placement::PlacementError),
     #[error("tuning.points names no [[point]] {name:?}")]
     UnknownPoint { name: String },
     #[error("tuning.conditions names no [[envelope]] condition {name:?}")]
@@ -131,6 +137,22 @@ pub fn gains_report(
         settled,
         scenarios: rows,
     })
+}
+
+/// Tune the problem's gains with the scenario set of its `[tuning]`, placing the max-margin
+/// design first when the set includes it.
+pub fn tune_problem(
+    p: &Problem,
+    seed: Option<u64>,
+    progress: &dyn Progress,
+) -> Result<TuneReport, TuneError> {
+    let spec = p.tuning.as_ref().ok_or(TuneError::NoSpec)?;
+    let mm = if spec.include_max_margin {
+        Some(crate::analysis::place(p, None)?.max_margin.design)
+    } else {
+        None
+    };
+    tune(p, mm, seed, progress)
 }
 
 /// Tune the problem's gains: build the scenario set (refusing statically infeasible ones),

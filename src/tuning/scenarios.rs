@@ -17,8 +17,8 @@ pub struct TuneScenario {
 }
 
 /// Build the scenario set; `max_margin` is the placement of `place` (used when the spec
-/// includes it). A scenario whose design cannot statically hold its disturbance (margin < 0,
-/// MODEL.md section 3) is refused: no gains can settle it.
+/// includes it). A scenario whose design cannot statically hold its disturbance, or the trim it
+/// starts from (margin ≤ 0, MODEL.md section 3), is refused: no gains can settle it.
 pub fn tuning_scenarios(
     p: &Problem,
     spec: &TuningSpec,
@@ -50,15 +50,21 @@ pub fn tuning_scenarios(
             for &m_d in &spec.disturbances {
                 for variant in &spec.actuators {
                     let name = format!("{dname}/{cname}/{m_d:+}/{}", variant.name);
-                    let mut balance_cond = cond.clone();
-                    balance_cond.disturbance = m_d;
-                    let b = Balance::new(&balance_cond, p.vehicle.weight, &p.elevators, &p.water);
-                    let margin = b.margin(design);
-                    if margin < 0.0 {
-                        return Err(TuneError::StaticallyInfeasible {
-                            scenario: name,
-                            margin_nm: margin,
-                        });
+                    // Runs start from trim without the disturbance and must end trimmed with
+                    // it: both must be within the elevators' reach (MODEL.md section 3).
+                    for (md, what) in [(0.0, "the trim it starts from"), (m_d, "the disturbance")] {
+                        let mut balance_cond = cond.clone();
+                        balance_cond.disturbance = md;
+                        let b =
+                            Balance::new(&balance_cond, p.vehicle.weight, &p.elevators, &p.water);
+                        let margin = b.margin(design);
+                        if margin <= 0.0 {
+                            return Err(TuneError::StaticallyInfeasible {
+                                scenario: name,
+                                what,
+                                margin_nm: margin,
+                            });
+                        }
                     }
                     let mut setup = SimSetup::new(p, cond, *design);
                     setup.disturbances = vec![DisturbanceStep {
@@ -68,6 +74,7 @@ pub fn tuning_scenarios(
                     setup.initial = InitialState::Trim;
                     setup.mode = spec.mode;
                     setup.horizon = spec.horizon;
+                    setup.dt = p.simulation.dt;
                     setup.actuator = variant.actuator.clone();
                     out.push(TuneScenario { name, setup });
                 }
