@@ -149,6 +149,18 @@ fn load_problem(path: &Option<PathBuf>) -> Result<Problem, CliError> {
     })
 }
 
+/// Print `value` as one JSON document, or the text `render` makes of it.
+fn emit<T: serde::Serialize>(json: bool, value: &T, render: impl FnOnce() -> String) {
+    if json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(value).expect("results serialise")
+        );
+    } else {
+        print!("{}", render());
+    }
+}
+
 /// A rayon pool of `threads` workers (all cores when `None`).
 fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, CliError> {
     if threads == Some(0) {

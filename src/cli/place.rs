@@ -35,14 +35,7 @@ pub fn run(a: PlaceArgs) -> Result<Outcome, CliError> {
         fixed.x_g = x;
     }
     let report = place(&p, Some(fixed))?;
-    if a.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&report).expect("a report serialises")
-        );
-    } else {
-        print!("{}", render(&report));
-    }
+    super::emit(a.json, &report, || render(&report));
     Ok(match report.status() {
         PlacementStatus::Feasible => Outcome::Ok,
         _ => Outcome::DesignInfeasible,

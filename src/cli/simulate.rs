@@ -296,14 +296,7 @@ pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
             }
         })?;
     }
-    if a.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&runs).expect("runs serialise")
-        );
-    } else {
-        print!("{}", render(&runs));
-    }
+    super::emit(a.json, &runs, || render(&runs));
     Ok(Outcome::Ok)
 }
 

@@ -98,14 +98,7 @@ pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
             source,
         })?;
     }
-    if a.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&report).expect("a report serialises")
-        );
-    } else {
-        print!("{}", render(&report));
-    }
+    super::emit(a.json, &report, || render(&report));
     Ok(if report.tuned.worst_settling_time_s.is_some() {
         Outcome::Ok
     } else {
