@@ -106,6 +106,7 @@ impl ConvexProgram {
         let cones = [NonnegativeConeT(m)];
         let settings = DefaultSettingsBuilder::default()
             .verbose(false)
+            .max_threads(1)
             .build()
             .expect("clarabel's default settings are valid");
         let mut solver =

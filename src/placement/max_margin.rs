@@ -81,15 +81,21 @@ pub struct MaxMarginResult {
     pub reduced_accuracy: bool,
 }
 
-/// Maximise the worst-case margin of `balances` over `space`, then pick the point nearest
-/// `preferred` within `tolerance` N·m of the best; judge it against `required` N·m.
-pub fn max_margin(
+/// Stage 1 alone: the best worst-case margin t* and a point that reaches it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WorstCaseOptimum {
+    /// t*, N·m.
+    pub best_margin: f64,
+    /// clarabel's point (one of the optimal face's).
+    pub design: Design,
+    pub reduced_accuracy: bool,
+}
+
+/// Stage 1, the LP: max t s.t. t ≤ M_e,max,k ∓ (a_k·d + M_d,k) for every condition, d in the box.
+pub fn worst_case_lp(
     balances: &[Balance],
     space: &DesignSpace,
-    preferred: &Design,
-    tolerance: f64,
-    required: f64,
-) -> Result<MaxMarginResult, PlacementError> {
+) -> Result<WorstCaseOptimum, PlacementError> {
     if balances.is_empty() {
         return Err(PlacementError::EmptyEnvelope);
     }
@@ -111,9 +117,30 @@ pub fn max_margin(
     }
     lp.rows.extend(space.box_rows(n));
     let s1 = lp.solve(Stage::MaxMargin)?;
-    let t_star = s1.z[nf] * scale;
-    let stage1 = space.design(&s1.z[..nf]);
-    let mut reduced = s1.reduced_accuracy;
+    Ok(WorstCaseOptimum {
+        best_margin: s1.z[nf] * scale,
+        design: space.design(&s1.z[..nf]),
+        reduced_accuracy: s1.reduced_accuracy,
+    })
+}
+
+/// Maximise the worst-case margin of `balances` over `space`, then pick the point nearest
+/// `preferred` within `tolerance` N·m of the best; judge it against `required` N·m.
+pub fn max_margin(
+    balances: &[Balance],
+    space: &DesignSpace,
+    preferred: &Design,
+    tolerance: f64,
+    required: f64,
+) -> Result<MaxMarginResult, PlacementError> {
+    if balances.is_empty() {
+        return Err(PlacementError::EmptyEnvelope);
+    }
+    let nf = space.free.len();
+    let stage1 = worst_case_lp(balances, space)?;
+    let (t_star, scale) = (stage1.best_margin, moment_scale(balances, space));
+    let mut reduced = stage1.reduced_accuracy;
+    let stage1 = stage1.design;
 
     let min_tol = MIN_STAGE2_TOL_REL * scale;
     let mut floor = t_star - tolerance.max(min_tol);

@@ -12,7 +12,7 @@ pub use capacity::{AREA_SLACK, AreaResult, minimum_area};
 pub use convex::{ConvexProgram, ConvexSolution, Stage};
 pub use max_margin::{
     BINDING_TOL_REL, ConditionMargin, MIN_STAGE2_TOL_REL, MaxMarginResult, PlacementStatus,
-    best_alone, max_margin, moment_scale,
+    WorstCaseOptimum, best_alone, max_margin, moment_scale, worst_case_lp,
 };
 pub use space::{DesignSpace, Var};
 
