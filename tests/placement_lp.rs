@@ -78,24 +78,33 @@ fn random_problem(rng: &mut StdRng) -> Problem {
 fn max_margin_lp_equals_grid_search_on_200_random_problems() {
     let mut rng = StdRng::seed_from_u64(20201005);
     let n_grid = 201;
+    let mut seen = std::collections::HashSet::new();
     for trial in 0..200 {
         let p = random_problem(&mut rng);
         let balances = Balance::of_envelope(&p);
         let space = DesignSpace::from_spec(&p.placement, p.design());
         let tol = if trial % 2 == 0 { 0.0 } else { 2.0 };
-        let res = max_margin(&balances, &space, &p.placement.preferred, tol, 0.0).expect("solved");
+        // A required margin in a third of the trials, so that every status occurs.
+        let required = if trial % 3 == 0 {
+            rng.random_range(0.0..200.0)
+        } else {
+            0.0
+        };
+        let res =
+            max_margin(&balances, &space, &p.placement.preferred, tol, required).expect("solved");
         let (rb, xb) = (p.placement.r_cx, p.placement.x_g);
         let (hr, hx) = (
             rb.width() / (n_grid - 1) as f64,
             xb.width() / (n_grid - 1) as f64,
         );
-        let mut grid_best = f64::NEG_INFINITY;
+        let mut grid = Vec::with_capacity(n_grid * n_grid);
         for i in 0..n_grid {
             for j in 0..n_grid {
                 let d = p.design_at(rb.lo + i as f64 * hr, xb.lo + j as f64 * hx);
-                grid_best = grid_best.max(worst_by_hand(&p, &d));
+                grid.push((d, worst_by_hand(&p, &d)));
             }
         }
+        let grid_best = grid.iter().map(|g| g.1).fold(f64::NEG_INFINITY, f64::max);
         // The optimum lies within half a cell of a grid point; each margin is Lipschitz with
         // |∂/∂r_cx| ≤ f_cz + f_cx and |∂/∂x_g| ≤ W.
         let lip = 0.5 * (hr * (p.tow.f_cz + p.tow.f_cx) + hx * p.vehicle.weight);
@@ -129,17 +138,55 @@ fn max_margin_lp_equals_grid_search_on_200_random_problems() {
             w >= t - tol - 1e-5 && w <= t + 1e-5,
             "trial {trial}: point margin {w} not within {tol} of {t}"
         );
+        if t >= required {
+            assert!(
+                w >= required - 1e-6,
+                "trial {trial}: point gave up the required margin: {w} < {required}"
+            );
+        }
+        // Nearest the preferred point: no grid point that keeps the second stage's margin is
+        // nearer (box-normalised distance).
+        let floor = if t >= required {
+            (t - tol).max(required)
+        } else {
+            t - tol
+        };
+        let dist = |d: &Design| {
+            let (u, v) = (
+                (d.r_cx - p.placement.preferred.r_cx) / rb.width(),
+                (d.x_g - p.placement.preferred.x_g) / xb.width(),
+            );
+            (u * u + v * v).sqrt()
+        };
+        let nearest_grid = grid
+            .iter()
+            .filter(|g| g.1 >= floor + 1e-6)
+            .map(|g| dist(&g.0))
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            dist(&d) <= nearest_grid + 1e-6,
+            "trial {trial}: grid point at {nearest_grid} nearer than {}",
+            dist(&d)
+        );
         let want_status = if t < 0.0 {
             PlacementStatus::Infeasible
+        } else if t < required {
+            PlacementStatus::BelowRequiredMargin
         } else {
             PlacementStatus::Feasible
         };
         assert_eq!(res.status, want_status, "trial {trial}");
+        seen.insert(format!("{want_status:?}"));
         assert!(
             !res.binding.is_empty(),
             "trial {trial}: some condition binds"
         );
     }
+    assert_eq!(
+        seen.len(),
+        3,
+        "every status occurs among the trials: {seen:?}"
+    );
 }
 
 #[test]
