@@ -279,7 +279,7 @@ fn a_tuning_horizon_off_the_step_grid_is_bad_input() {
 #[test]
 fn infeasible_and_unsettled_costs_never_meet() {
     use towfish_opt::tuning::{UNSETTLED_MAX, infeasible_cost};
-    assert!(UNSETTLED_MAX < INFEASIBLE);
+    // (UNSETTLED_MAX < INFEASIBLE is checked at compile time in the library.)
     // Small violations stay distinct from each other and above every feasible cost.
     assert!(infeasible_cost(0, 1e-9) > infeasible_cost(0, 0.0));
     assert!(infeasible_cost(0, 0.0) > UNSETTLED_MAX);

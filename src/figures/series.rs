@@ -49,6 +49,7 @@ pub fn decimate(points: &[(f64, f64)], columns: usize) -> Vec<(f64, f64)> {
     let x0 = points[0].0;
     let x1 = points[points.len() - 1].0;
     let width = x1 - x0;
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // also catches NaN
     if !(width > 0.0) {
         return points.to_vec();
     }

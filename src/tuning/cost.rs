@@ -25,6 +25,7 @@ pub const INFEASIBLE: f64 = 1e16;
 
 /// Unsettled runs cost at most this (below [`INFEASIBLE`] whatever the band and horizon).
 pub const UNSETTLED_MAX: f64 = 1e15;
+const _: () = assert!(UNSETTLED_MAX < INFEASIBLE);
 
 /// How bad an infeasible candidate is: tier 0 for a violated constraint (unstable or too lightly
 /// damped linear loop, sustained oscillation, failed run), tier 1 for gains outside the bounds;
