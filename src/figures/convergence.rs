@@ -4,7 +4,7 @@ use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::prelude::*;
 
 use super::FigureError;
-use super::style::{DESC_SIZE, FONT, HEIGHT, TICK_SIZE, TITLE_SIZE, WIDTH, colour, tick_label};
+use super::style::{FONT, HEIGHT, TITLE_SIZE, WIDTH, colour, house_mesh, tick_label};
 
 /// Scale of the cost axis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -118,14 +118,9 @@ where
         .build_cartesian_2d(x0..x1, y)
         .map_err(FigureError::draw)?;
     let x_fmt = |v: &f64| format!("{v:.0}");
-    chart
-        .configure_mesh()
+    house_mesh(&mut chart.configure_mesh())
         .x_labels(10)
         .y_labels(8)
-        .label_style((FONT, TICK_SIZE))
-        .axis_desc_style((FONT, DESC_SIZE))
-        .light_line_style(RGBColor(235, 235, 235))
-        .bold_line_style(RGBColor(215, 215, 215))
         .x_label_formatter(&x_fmt)
         .y_label_formatter(y_fmt)
         .x_desc(CONVERGENCE_X_LABEL)

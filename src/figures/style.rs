@@ -65,3 +65,19 @@ pub fn apply_dashes(svg: String) -> String {
         "opacity=\"1\" stroke-dasharray=\"8 5\"",
     )
 }
+
+/// The grid and text style every figure's mesh shares: tick and axis-description fonts, light
+/// and bold grid lines.
+pub fn house_mesh<'m, 'a, 'b, X, Y, DB>(
+    mesh: &'m mut plotters::chart::MeshStyle<'a, 'b, X, Y, DB>,
+) -> &'m mut plotters::chart::MeshStyle<'a, 'b, X, Y, DB>
+where
+    X: plotters::coord::ranged1d::Ranged,
+    Y: plotters::coord::ranged1d::Ranged,
+    DB: plotters::prelude::DrawingBackend,
+{
+    mesh.label_style((FONT, TICK_SIZE))
+        .axis_desc_style((FONT, DESC_SIZE))
+        .light_line_style(plotters::style::RGBColor(235, 235, 235))
+        .bold_line_style(plotters::style::RGBColor(215, 215, 215))
+}

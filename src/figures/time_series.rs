@@ -5,7 +5,7 @@ use plotters::prelude::*;
 
 use super::series::{bounds, validate};
 use super::style::{
-    DASH_ALPHA, DESC_SIZE, FONT, HEIGHT, TICK_SIZE, TITLE_SIZE, WIDTH, apply_dashes, colour,
+    DASH_ALPHA, FONT, HEIGHT, TICK_SIZE, TITLE_SIZE, WIDTH, apply_dashes, colour, house_mesh,
     tick_label,
 };
 use super::{FigureError, LineStyle, Series, decimate};
@@ -45,12 +45,9 @@ fn draw_panel(area: &DrawingArea<SVGBackend, Shift>, panel: &Panel) -> Result<()
     let x_fmt = |v: &f64| tick_label(*v, x_step);
     let y_fmt = |v: &f64| tick_label(*v, y_step);
     let mut mesh = chart.configure_mesh();
-    mesh.x_labels(10)
+    house_mesh(&mut mesh)
+        .x_labels(10)
         .y_labels(8)
-        .label_style((FONT, TICK_SIZE))
-        .axis_desc_style((FONT, DESC_SIZE))
-        .light_line_style(RGBColor(235, 235, 235))
-        .bold_line_style(RGBColor(215, 215, 215))
         .x_label_formatter(&x_fmt)
         .y_label_formatter(&y_fmt)
         .y_desc(panel.y_desc);
