@@ -51,6 +51,15 @@ pub fn replace_dir<E>(dest: &Path, fill: impl FnOnce(&Path) -> Result<(), E>) ->
 where
     E: From<std::io::Error>,
 {
+    // An existing destination is resolved first: a symbolic link is followed (the directory it
+    // points to is replaced, the link kept) and `.` or `..` name a real directory to rename.
+    let resolved;
+    let dest = if dest.exists() {
+        resolved = std::fs::canonicalize(dest)?;
+        resolved.as_path()
+    } else {
+        dest
+    };
     let parent = parent_dir(dest);
     std::fs::create_dir_all(&parent)?;
     let tmp = temp_name(&parent, dest);
@@ -61,7 +70,10 @@ where
     }
     let old = if dest.exists() {
         let old = temp_name(&parent, &dest.with_extension("old"));
-        std::fs::rename(dest, &old)?;
+        if let Err(e) = std::fs::rename(dest, &old) {
+            let _ = std::fs::remove_dir_all(&tmp);
+            return Err(e.into());
+        }
         Some(old)
     } else {
         None

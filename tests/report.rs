@@ -67,6 +67,22 @@ fn committed_kim2020_results_are_not_stale() {
         "results/kim2020 is stale; regenerate it with `cargo run --release -- report`:\n{}",
         diffs.join("\n")
     );
+    // The rendered report too, byte for byte: output is deterministic, so any change in a
+    // table, a sentence or a figure shows here.
+    for file in ["report.md", "report.html"] {
+        assert!(
+            std::fs::read_to_string(out.join(file)).unwrap() == committed(file),
+            "results/kim2020/{file} is stale; regenerate it with `cargo run --release -- report`"
+        );
+    }
+    for entry in std::fs::read_dir(out.join("figures")).unwrap() {
+        let name = entry.unwrap().file_name().to_string_lossy().into_owned();
+        let now = std::fs::read_to_string(out.join("figures").join(&name)).unwrap();
+        assert!(
+            now == committed(&format!("figures/{name}")),
+            "results/kim2020/figures/{name} is stale"
+        );
+    }
     // Key numbers of MODEL.md section 7 are in the committed report as written.
     let md = committed("report.md");
     for needle in [
@@ -156,8 +172,12 @@ fn a_failed_run_leaves_the_previous_report_intact() {
         Some(0)
     );
     let before = std::fs::read(out.join("summary.json")).unwrap();
-    // A tuning set with a statically infeasible scenario fails after the placement ran.
-    let text = kim2020_edited("points = [\"c\", \"h\"]", "points = [\"c\", \"h\", \"f\"]");
+    // A scenario that cannot start from trim (r_cx = 0.2 m is beyond r_cx,max) fails the run
+    // after the placement ran.
+    let text = format!(
+        "{}\n[[scenario]]\nname = \"beyond\"\npoint_x_m = 0.2\ninitial = \"trim\"\n",
+        towfish_opt::problem::KIM2020_TOML
+    );
     let (_d, path) = temp_problem(&text);
     let run = cli(&[
         "report",
@@ -166,7 +186,11 @@ fn a_failed_run_leaves_the_previous_report_intact() {
         out.to_str().unwrap(),
     ]);
     assert_eq!(run.status.code(), Some(1), "{}", stderr(&run));
-    assert_eq!(std::fs::read(out.join("summary.json")).unwrap(), before);
+    assert!(stderr(&run).contains("trim infeasible"), "{}", stderr(&run));
+    assert!(
+        std::fs::read(out.join("summary.json")).unwrap() == before,
+        "previous report intact"
+    );
     let leftovers: Vec<_> = std::fs::read_dir(dir.path())
         .unwrap()
         .map(|e| e.unwrap().file_name())
@@ -201,4 +225,57 @@ fn the_report_is_the_same_whatever_the_thread_count() {
             "{f}"
         );
     }
+}
+
+#[test]
+fn report_exits_1_and_still_writes_when_the_design_misses_its_requirements() {
+    // A 200 N·m requirement cannot be met at 1.2 m/s: the placement is below it.
+    let text = kim2020_edited("required_margin_nm = 50.0", "required_margin_nm = 200.0");
+    let (_d, path) = temp_problem(&text);
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r");
+    let run = cli(&[
+        "report",
+        path.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(run.status.code(), Some(1), "{}", stderr(&run));
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(
+        md.contains("not all with the required 200 N·m"),
+        "the report says why"
+    );
+    // Elevators too small to hold a disturbance the tuning asks for: the tuning is refused, the
+    // rest of the report written.
+    let text = kim2020_edited("area_m2 = 0.025", "area_m2 = 0.005");
+    let (_d2, path) = temp_problem(&text);
+    let out2 = dir.path().join("r2");
+    let run = cli(&[
+        "report",
+        path.to_str().unwrap(),
+        "--out",
+        out2.to_str().unwrap(),
+    ]);
+    assert_eq!(run.status.code(), Some(1), "{}", stderr(&run));
+    let md = std::fs::read_to_string(out2.join("report.md")).unwrap();
+    assert!(
+        md.contains("**Not tuned.**") && md.contains("statically infeasible"),
+        "tuning refusal reported"
+    );
+    assert!(
+        md.contains("cannot hold"),
+        "placement verdict names what cannot be held"
+    );
+}
+
+#[test]
+fn out_naming_a_file_is_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("report.html");
+    std::fs::write(&file, "mine").unwrap();
+    let run = cli(&["report", "--out", file.to_str().unwrap()]);
+    assert_eq!(run.status.code(), Some(2), "{}", stderr(&run));
+    assert!(stderr(&run).contains("is not a directory"));
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "mine");
 }

@@ -107,8 +107,12 @@ impl CliError {
             }
             CliError::Simulation { source, .. }
             | CliError::Report(ReportError::Simulation { source, .. }) => sim_exit(source),
-            CliError::Output { .. } | CliError::Report(ReportError::Io(_)) => exit::OUTPUT_FAILURE,
-            CliError::Report(ReportError::ForeignDirectory { .. }) => exit::BAD_INPUT,
+            CliError::Output { .. } | CliError::Report(ReportError::Io { .. }) => {
+                exit::OUTPUT_FAILURE
+            }
+            CliError::Report(
+                ReportError::ForeignDirectory { .. } | ReportError::NotADirectory { .. },
+            ) => exit::BAD_INPUT,
             CliError::Report(ReportError::Figure(_)) => exit::SOLVER_FAILURE,
         })
     }

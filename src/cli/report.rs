@@ -3,11 +3,11 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use towfish_opt::problem::KIM2020_TOML;
+use towfish_opt::problem::{self, KIM2020_TOML};
 use towfish_opt::report::{generate, write};
 use towfish_opt::tuning::Silent;
 
-use super::{CliError, Outcome, load_problem};
+use super::{CliError, Outcome};
 
 #[derive(Args, Debug)]
 pub struct ReportArgs {
@@ -26,13 +26,9 @@ pub struct ReportArgs {
 }
 
 pub fn run(a: ReportArgs) -> Result<Outcome, CliError> {
-    let p = load_problem(&a.problem)?;
-    let source = match &a.problem {
-        Some(path) => std::fs::read_to_string(path).map_err(|source| CliError::Output {
-            path: path.display().to_string(),
-            source,
-        })?,
-        None => KIM2020_TOML.to_string(),
+    let (p, source) = match &a.problem {
+        Some(path) => problem::load_with_text(path)?,
+        None => (problem::kim2020(), KIM2020_TOML.to_string()),
     };
     let pool = super::thread_pool(a.threads)?;
     let report = pool.install(|| generate(&p, &source, a.seed, &Silent))?;
@@ -45,5 +41,9 @@ pub fn run(a: ReportArgs) -> Result<Outcome, CliError> {
         dir.display(),
         report.document.figures().len()
     );
-    Ok(Outcome::Ok)
+    Ok(if report.summary.meets_requirements() {
+        Outcome::Ok
+    } else {
+        Outcome::DesignInfeasible
+    })
 }

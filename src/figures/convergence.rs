@@ -142,7 +142,7 @@ pub const CONVERGENCE_X_LABEL: &str = "candidates evaluated";
 /// Caption for [`convergence`].
 pub fn convergence_caption(y_label: &str) -> String {
     format!(
-        "Best cost so far, {y_label}, against the number of candidates evaluated. Where the step \
+        "The {y_label} found so far, against the number of candidates evaluated. Where the step \
          line flattens, further search bought little."
     )
 }

@@ -100,7 +100,7 @@ pub fn region_map_caption(problem: &Problem, report: &PlaceReport) -> String {
          conditions can be held; dark green: worst-case margin contours [N·m]; dashed: the \
          nominal zero-elevator line; diamonds: the paper's limits (seed Eq. 7–9); rectangle: the \
          placement box; star: the max-margin placement (r_cx = {:.4} m, x_g = {:.4} m, worst-case \
-         margin {:.1} N·m). Look at how narrow the shaded strip is and how far each Table 3 \
+         margin {:.1} N·m). Look at the width of the shaded region and how far each named \
          point sits from its edges.",
         problem.name,
         problem.tow.h_c,

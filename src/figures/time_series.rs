@@ -170,5 +170,5 @@ pub fn pitch_and_elevator_caption(title: &str, theta: &[Series]) -> String {
 
 fn list(series: &[Series]) -> String {
     let names: Vec<&str> = series.iter().map(|s| s.label.as_str()).collect();
-    names.join(", ")
+    names.join("; ")
 }

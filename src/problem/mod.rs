@@ -136,11 +136,17 @@ pub fn kim2020() -> Problem {
 
 /// Read and validate a problem file.
 pub fn load(path: &Path) -> Result<Problem, ProblemError> {
+    load_with_text(path).map(|(p, _)| p)
+}
+
+/// Read and validate a problem file, keeping its text (for its hash, or to edit a copy).
+pub fn load_with_text(path: &Path) -> Result<(Problem, String), ProblemError> {
     let text = std::fs::read_to_string(path).map_err(|source| ProblemError::Read {
         path: path.display().to_string(),
         source,
     })?;
-    parse(&text, &path.display().to_string())
+    let p = parse(&text, &path.display().to_string())?;
+    Ok((p, text))
 }
 
 /// Parse and validate problem-file text; `source_name` labels messages.

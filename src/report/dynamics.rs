@@ -24,10 +24,11 @@ pub fn scenarios_section(
     p: &Problem,
     runs: &[ScenarioRun],
 ) -> Result<(), ReportError> {
+    doc.heading(1, "Closed-loop scenarios");
     if runs.is_empty() {
+        doc.para("The problem names no `[[scenario]]`: nothing was simulated (see `towfish-opt simulate` for a default run).");
         return Ok(());
     }
-    doc.heading(1, "Closed-loop scenarios");
     doc.para(format!(
         "The nonlinear surge–heave–pitch equations of MODEL.md §5 with the PID of seed Eq. 11, elevator saturation at ±{:.0}° \
          and the actuator of each scenario, integrated with fixed-step RK4. Settling time: after the last disturbance step, into \
@@ -38,9 +39,25 @@ pub fn scenarios_section(
     ));
     doc.table_data(tables::scenarios_table(runs));
     let limit = p.elevators.delta_max.to_degrees();
+    let lost = |r: &&ScenarioRun| {
+        matches!(
+            r.stability,
+            crate::analysis::StabilitySummary::NoTrim { .. }
+        )
+    };
+    let lost_control: Vec<String> = runs
+        .iter()
+        .filter(lost)
+        .map(|r| {
+            format!(
+                "`{}` (θ ends {:.2}° off target, {:.0} s saturated)",
+                r.name, r.metrics.final_pitch_deg, r.metrics.saturated_time_s
+            )
+        })
+        .collect();
     let near: Vec<String> = runs
         .iter()
-        .filter(|r| r.metrics.final_elevator_deg.abs() >= 0.85 * limit)
+        .filter(|r| !lost(r) && r.metrics.final_elevator_deg.abs() >= 0.85 * limit)
         .map(|r| format!("`{}` ({:.1}°)", r.name, r.metrics.final_elevator_deg))
         .collect();
     let settled: Vec<&str> = runs
@@ -48,17 +65,28 @@ pub fn scenarios_section(
         .filter(|r| r.metrics.settling_time_s.is_some())
         .map(|r| r.name.as_str())
         .collect();
-    doc.para(format!(
-        "**Conclusion.** {} of {} scenarios settle within their horizon{}. {}",
+    let mut text = format!(
+        "**Conclusion.** {} of {} scenarios settle within their horizon{}.",
         settled.len(),
         runs.len(),
-        if settled.is_empty() { String::new() } else { format!(" ({})", settled.join(", ")) },
-        if near.is_empty() {
-            "No scenario ends within 15 % of the elevator limit.".to_string()
+        if settled.is_empty() {
+            String::new()
         } else {
-            format!("Ending within 15 % of the ±{limit:.0}° limit, with little left for a disturbance: {}.", near.join(", "))
+            format!(" ({})", settled.join(", "))
         }
-    ));
+    );
+    if !lost_control.is_empty() {
+        text.push_str(&format!(
+            " The elevators cannot hold the target at all in {}: no elevator angle within ±{limit:.0}° trims them.",
+            lost_control.join(", ")
+        ));
+    }
+    text.push_str(&if near.is_empty() {
+        " No other scenario ends within 15 % of the elevator limit.".to_string()
+    } else {
+        format!(" Ending within 15 % of the ±{limit:.0}° limit, with little left for a disturbance: {}.", near.join(", "))
+    });
+    doc.para(text);
     let mut titles: Vec<&str> = Vec::new();
     for s in &p.scenarios {
         for t in &s.figures {
@@ -82,10 +110,11 @@ pub fn scenarios_section(
             .iter()
             .map(|r| r.horizon_s)
             .fold(f64::INFINITY, f64::min);
-        let (theta, delta): (Vec<Series>, Vec<Series>) = members
+        let (theta, mut delta): (Vec<Series>, Vec<Series>) = members
             .iter()
             .map(|r| series_of(&label_of(r), r, t_end))
             .unzip();
+        delta.extend(limit_lines(p.elevators.delta_max.to_degrees(), t_end));
         let svg = pitch_and_elevator(title, &theta, &delta)?;
         doc.figure(
             format!("scenarios_{}.svg", i + 1),
@@ -94,6 +123,14 @@ pub fn scenarios_section(
         );
     }
     Ok(())
+}
+
+/// Dashed lines at ±δ_max on an elevator panel from t = 0 to `t_end`, deg.
+pub fn limit_lines(limit_deg: f64, t_end: f64) -> [Series; 2] {
+    [
+        Series::dashed("+δ_max", vec![(0.0, limit_deg), (t_end, limit_deg)]),
+        Series::dashed("−δ_max", vec![(0.0, -limit_deg), (t_end, -limit_deg)]),
+    ]
 }
 
 fn label_of(r: &ScenarioRun) -> String {

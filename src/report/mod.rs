@@ -45,8 +45,13 @@ pub enum ReportError {
         "{path} holds {entry}, which a report does not write: refusing to replace it (choose another --out)"
     )]
     ForeignDirectory { path: String, entry: String },
-    #[error("writing the report: {0}")]
-    Io(#[from] std::io::Error),
+    #[error("{path} is not a directory: a report is a directory (choose another --out)")]
+    NotADirectory { path: String },
+    #[error("writing the report into {path}: {source}")]
+    Io {
+        path: String,
+        source: std::io::Error,
+    },
 }
 
 /// The key numbers of a report, as `summary.json`.
@@ -58,6 +63,21 @@ pub struct Summary {
     pub place: PlaceReport,
     pub scenarios: Vec<ScenarioRun>,
     pub tuning: Option<TuneReport>,
+    /// Why the tuning set was refused, when it was.
+    pub tuning_refused: Option<String>,
+}
+
+impl Summary {
+    /// The design meets its requirements: the placement keeps the required margin, and the
+    /// tuning (when asked for) ran and its gains settle every scenario.
+    pub fn meets_requirements(&self) -> bool {
+        self.place.status() == crate::placement::PlacementStatus::Feasible
+            && self.tuning_refused.is_none()
+            && self
+                .tuning
+                .as_ref()
+                .is_none_or(|t| t.tuned.worst_settling_time_s.is_some())
+    }
 }
 
 /// A generated report, not yet written.
@@ -98,17 +118,18 @@ pub fn generate(
             })
         })
         .collect::<Result<_, _>>()?;
-    let tuned = match &p.tuning {
+    // A tuning set that no gains can settle (a design cannot hold a disturbance or its trim) is
+    // reported as such; the rest of the report is still written.
+    let (tuned, tuning_refused) = match &p.tuning {
         Some(spec) => {
             let mm = Some(placed.max_margin.design);
-            let mut spec = spec.clone();
-            if let Some(s) = seed {
-                spec.seed = s;
+            match tune(p, mm, seed, progress) {
+                Ok(report) => (Some((report, tuning_scenarios(p, spec, mm)?)), None),
+                Err(e @ TuneError::StaticallyInfeasible { .. }) => (None, Some(e.to_string())),
+                Err(e) => return Err(e.into()),
             }
-            let report = tune(p, mm, seed, progress)?;
-            Some((report, tuning_scenarios(p, &spec, mm)?))
         }
-        None => None,
+        None => (None, None),
     };
     let mut doc = Document {
         title: format!("Towfish design report: {}", p.name),
@@ -127,7 +148,10 @@ pub fn generate(
     statics::placement_section(&mut doc, p, &placed);
     dynamics::scenarios_section(&mut doc, p, &runs)?;
     if let Some((t, scenarios)) = &tuned {
-        tuning::tuning_section(&mut doc, t, scenarios)?;
+        tuning::tuning_section(&mut doc, p, t, scenarios)?;
+    } else if let Some(reason) = &tuning_refused {
+        doc.heading(1, "PID gains tuned for settling time");
+        doc.para(format!("**Not tuned.** {reason}."));
     }
     let summary = Summary {
         problem: p.name.clone(),
@@ -136,6 +160,7 @@ pub fn generate(
         place: placed,
         scenarios: runs,
         tuning: tuned.map(|(t, _)| t),
+        tuning_refused,
     };
     Ok(Report {
         document: doc,
@@ -146,9 +171,22 @@ pub fn generate(
 /// Write the report into `dir`, replacing a previous report there atomically. Refuses a
 /// directory that holds anything a report does not write.
 pub fn write(report: &Report, dir: &Path) -> Result<(), ReportError> {
+    let io = |source: std::io::Error| ReportError::Io {
+        path: dir.display().to_string(),
+        source,
+    };
     if dir.exists() {
-        for entry in std::fs::read_dir(dir)? {
-            let name = entry?.file_name().to_string_lossy().into_owned();
+        if !dir.is_dir() {
+            return Err(ReportError::NotADirectory {
+                path: dir.display().to_string(),
+            });
+        }
+        for entry in std::fs::read_dir(dir).map_err(io)? {
+            let name = entry
+                .map_err(io)?
+                .file_name()
+                .to_string_lossy()
+                .into_owned();
             if !REPORT_FILES.contains(&name.as_str()) {
                 return Err(ReportError::ForeignDirectory {
                     path: dir.display().to_string(),
@@ -157,7 +195,7 @@ pub fn write(report: &Report, dir: &Path) -> Result<(), ReportError> {
             }
         }
     }
-    crate::atomic::replace_dir(dir, |tmp| -> Result<(), ReportError> {
+    crate::atomic::replace_dir(dir, |tmp| -> std::io::Result<()> {
         std::fs::write(tmp.join("report.md"), report.document.to_markdown())?;
         std::fs::write(tmp.join("report.html"), report.document.to_html())?;
         let json = serde_json::to_string_pretty(&report.summary).expect("summary serialises");
@@ -169,4 +207,5 @@ pub fn write(report: &Report, dir: &Path) -> Result<(), ReportError> {
         }
         Ok(())
     })
+    .map_err(io)
 }

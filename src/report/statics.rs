@@ -25,8 +25,7 @@ pub fn limits_section(doc: &mut Document, r: &PlaceReport) {
             .min_by(|a, b| a.capacity_nm.total_cmp(&b.capacity_nm))
             .expect("non-empty");
         doc.para(format!(
-            "**Conclusion.** At `{}` the elevators hold the towfish with CG = CB for towing points between {:.5} m and {:.5} m \
-             (the paper rounds these to −0.12 and 0.14 m), and with the towing point over CB for CG positions between {:.5} m \
+            "**Conclusion.** At `{}` the elevators hold the towfish with CG = CB for towing points between {:.5} m and {:.5} m, and with the towing point over CB for CG positions between {:.5} m \
              and {:.5} m. Capacity grows with speed squared: the weakest condition is `{}` at {:.2} m/s with {:.1} N·m, {:.0} % \
              of the nominal.",
             n.name,
@@ -52,29 +51,41 @@ pub fn case_section(doc: &mut Document, p: &Problem, r: &PlaceReport) {
     let req = p.placement.required_margin;
     let mut lines = Vec::new();
     for pt in &r.points {
-        let short: Vec<String> = pt
-            .entries
-            .iter()
-            .filter(|e| e.margin_nm < req)
-            .map(|e| format!("`{}` ({:.1} N·m)", e.condition, e.margin_nm))
-            .collect();
+        let list = |keep: &dyn Fn(f64) -> bool| -> Vec<String> {
+            pt.entries
+                .iter()
+                .filter(|e| keep(e.margin_nm))
+                .map(|e| format!("`{}` ({:.1} N·m)", e.condition, e.margin_nm))
+                .collect()
+        };
+        let lost = list(&|m| m < 0.0);
+        let short = list(&|m| (0.0..req).contains(&m));
         let worst = pt
             .entries
             .iter()
             .map(|e| e.margin_nm)
             .fold(f64::INFINITY, f64::min);
-        lines.push(if short.is_empty() {
-            format!(
-                "({}) keeps at least {:.1} N·m everywhere, above the required {req} N·m.",
-                pt.name, worst
-            )
-        } else {
-            format!(
-                "({}) leaves less than the required {req} N·m at {}.",
-                pt.name,
+        let mut line = format!("({}):", pt.name);
+        if lost.is_empty() && short.is_empty() {
+            line.push_str(&format!(
+                " keeps at least {worst:.1} N·m everywhere, above the required {req} N·m."
+            ));
+        }
+        if !lost.is_empty() {
+            line.push_str(&format!(
+                " cannot hold {} of {} conditions at all: {}.",
+                lost.len(),
+                pt.entries.len(),
+                lost.join(", ")
+            ));
+        }
+        if !short.is_empty() {
+            line.push_str(&format!(
+                " holds but with less than the required {req} N·m at {}.",
                 short.join(", ")
-            )
-        });
+            ));
+        }
+        lines.push(line);
     }
     doc.para("**Conclusion.**");
     doc.list(lines);
@@ -140,33 +151,57 @@ pub fn placement_section(doc: &mut Document, p: &Problem, r: &PlaceReport) {
             "holds every condition, but not all with the required {} N·m",
             r.required_margin_nm
         ),
-        PlacementStatus::Infeasible => format!("cannot hold {}", m.unmeetable.join(", ")),
+        PlacementStatus::Infeasible if m.unmeetable.is_empty() => {
+            format!("cannot hold {} at the same time", m.binding.join(" and "))
+        }
+        PlacementStatus::Infeasible => format!("cannot hold {} anywhere", m.unmeetable.join(", ")),
+    };
+    let left = if m.worst_margin_deg >= 0.0 {
+        format!("{:.1}° of elevator left", m.worst_margin_deg)
+    } else {
+        format!("{:.1}° of elevator short", -m.worst_margin_deg)
     };
     doc.para(format!(
-        "**Conclusion.** The best placement in the box {verdict}; its worst case is {:.1} N·m ({:.1}° of elevator left), set by {}. \
-         Moving ballast or the tow point along the zero-elevator line changes little; moving across it costs margin at about \
-         f_cz ≈ {:.0} N·m per metre of r_cx.",
+        "**Conclusion.** The best placement in the box {verdict}; its worst case is {:.1} N·m ({left}), set by {}. \
+         Moving ballast or the tow point along the zero-elevator line changes little; moving across it costs about {:.0} N·m of \
+         margin per metre of r_cx (= f_cz).",
         m.worst_margin_nm,
-        m.worst_margin_deg,
         m.binding.join(" and "),
         r.conditions.first().map_or(0.0, |c| c.force_up_n)
     ));
 
     doc.heading(2, "Smallest elevator");
     doc.table_data(tables::area_table(r));
+    let a = &r.minimum_area;
+    let verb = if a.area_ratio <= 1.0 {
+        "would still keep"
+    } else {
+        "are needed to keep"
+    };
+    let fixed: Vec<String> = r
+        .fixed_areas
+        .iter()
+        .filter(|fa| fa.minimum_area.area_ratio > 1.0)
+        .map(|fa| {
+            let name = if fa.name == "given" {
+                "the file's design".to_string()
+            } else {
+                format!("point {}", fa.name)
+            };
+            format!(
+                "At {name} the elevators would have to grow {:.2}×.",
+                fa.minimum_area.area_ratio
+            )
+        })
+        .collect();
     doc.para(format!(
-        "**Conclusion.** With the placement free in the box, elevators of {:.4} m² each ({:.0} % of the current {:.4} m²) still keep \
+        "**Conclusion.** With the placement free in the box, elevators of {:.4} m² each ({:.0} % of the current {:.4} m²) {verb} \
          {} N·m at every condition. {}",
-        r.minimum_area.area_m2,
-        100.0 * r.minimum_area.area_ratio,
+        a.area_m2,
+        100.0 * a.area_ratio,
         r.elevator_area_m2,
         r.required_margin_nm,
-        r.fixed_areas
-            .iter()
-            .filter(|fa| fa.minimum_area.area_ratio > 1.0)
-            .map(|fa| format!("At `{}` the elevators would have to grow {:.2}×.", fa.name, fa.minimum_area.area_ratio))
-            .collect::<Vec<_>>()
-            .join(" ")
+        fixed.join(" ")
     ));
 }
 

@@ -8,6 +8,7 @@ use crate::figures::{
     Series, YScale, convergence, convergence_caption, pitch_and_elevator,
     pitch_and_elevator_caption,
 };
+use crate::problem::Problem;
 use crate::tuning::{TuneReport, TuneScenario, controller_with};
 
 /// Time span of the response figure, s.
@@ -15,15 +16,33 @@ const RESPONSE_SPAN_S: f64 = 20.0;
 
 pub fn tuning_section(
     doc: &mut Document,
+    p: &Problem,
     t: &TuneReport,
     scenarios: &[TuneScenario],
 ) -> Result<(), ReportError> {
     doc.heading(1, "PID gains tuned for settling time");
+    let spec = p
+        .tuning
+        .as_ref()
+        .expect("a tune report comes from a [tuning] section");
     doc.para(format!(
-        "argmin's particle swarm (seed {}) then Nelder–Mead minimise the worst settling time over {} scenarios, each from trim \
-         with the disturbance step at t = 0; gains whose linearised loop is unstable or damped less than the minimum, or that \
-         oscillate, are infeasible. {} candidate gain sets, {} simulations.",
-        t.seed, t.scenario_count, t.evaluations, t.simulations
+        "argmin's particle swarm (seed {}) then Nelder–Mead minimise the worst settling time into |θ − θ_d| ≤ {:.2}° over {} \
+         scenarios of {:.0} s, each from trim with the disturbance step at t = 0, with K_p ∈ [{}, {}], K_d ∈ [{}, {}], K_i ∈ \
+         [{}, {}]. Gains whose linearised loop is unstable or damped below ζ = {} in any scenario, or that oscillate, are \
+         infeasible. {} candidate gain sets, {} simulations.",
+        t.seed,
+        spec.band.to_degrees(),
+        t.scenario_count,
+        spec.horizon,
+        spec.kp.lo,
+        spec.kp.hi,
+        spec.kd.lo,
+        spec.kd.hi,
+        spec.ki.lo,
+        spec.ki.hi,
+        spec.min_damping_ratio,
+        t.evaluations,
+        t.simulations
     ));
     doc.table(
         &[
@@ -54,16 +73,59 @@ pub fn tuning_section(
             .unwrap_or(f64::INFINITY)
             .total_cmp(&b.settling_time_s.unwrap_or(f64::INFINITY))
     });
+    let paper = if t.paper.settled == t.paper.scenarios.len() {
+        format!(
+            "The paper's gains settle every scenario, the slowest in {} s",
+            ts(t.paper.worst_settling_time_s)
+        )
+    } else {
+        format!(
+            "The paper's gains settle {} of {} scenarios within the horizon (K_i = {} integrates the trim error far too slowly)",
+            t.paper.settled,
+            t.paper.scenarios.len(),
+            t.paper.ki
+        )
+    };
+    let at_bounds: Vec<String> = [
+        ("K_p", t.tuned.kp, spec.kp),
+        ("K_d", t.tuned.kd, spec.kd),
+        ("K_i", t.tuned.ki, spec.ki),
+    ]
+    .iter()
+    .filter(|(_, g, r)| {
+        (g - r.lo).abs() <= 1e-3 * r.width() || (r.hi - g).abs() <= 1e-3 * r.width()
+    })
+    .map(|(n, g, _)| format!("{n} = {g:.4}"))
+    .collect();
+    let zeta_min = t
+        .tuned
+        .scenarios
+        .iter()
+        .filter_map(|s| s.damping_ratio)
+        .fold(f64::INFINITY, f64::min);
+    let mut limits = Vec::new();
+    if !at_bounds.is_empty() {
+        limits.push(format!(
+            "{} sits on its bound (a wider range may do better)",
+            at_bounds.join(" and ")
+        ));
+    }
+    if zeta_min <= spec.min_damping_ratio + 1e-3 {
+        limits.push(format!(
+            "the damping constraint is active (least ζ {zeta_min:.3})"
+        ));
+    }
     doc.para(format!(
-        "**Conclusion.** The paper's gains settle {} of {} scenarios to the band within the horizon (their K_i = {} makes the \
-         integral far too slow); the tuned gains settle {} of {}, the slowest in {} s ({}).",
-        t.paper.settled,
-        t.paper.scenarios.len(),
-        t.paper.ki,
+        "**Conclusion.** {paper}; the tuned gains settle {} of {}, the slowest in {} s ({}).{}",
         t.tuned.settled,
         t.tuned.scenarios.len(),
         ts(t.tuned.worst_settling_time_s),
-        worst.map_or("-", |w| w.scenario.as_str())
+        worst.map_or("-", |w| w.scenario.as_str()),
+        if limits.is_empty() {
+            String::new()
+        } else {
+            format!(" What limits the tuned design: {}.", limits.join("; "))
+        }
     ));
     response_figure(doc, t, scenarios)?;
     // Feasible costs only: the first swarm iteration may have found none.
@@ -134,6 +196,8 @@ fn response_figure(
             delta.push(b);
         }
     }
+    let limit = scenarios[0].setup.elevators.delta_max.to_degrees();
+    delta.extend(super::dynamics::limit_lines(limit, RESPONSE_SPAN_S));
     let title = format!("Response to the disturbance: {prefix}");
     let svg = pitch_and_elevator(&title, &theta, &delta)?;
     doc.figure(
