@@ -279,3 +279,31 @@ fn out_naming_a_file_is_bad_input() {
     assert!(stderr(&run).contains("is not a directory"));
     assert_eq!(std::fs::read_to_string(&file).unwrap(), "mine");
 }
+
+#[test]
+fn every_shared_table_has_as_many_cells_as_header_columns() {
+    use towfish_opt::report::tables::*;
+    let p = kim2020();
+    let placed = towfish_opt::analysis::place(&p, None).unwrap();
+    let opts = towfish_opt::analysis::RunOptions {
+        band: p.simulation.band,
+        sample_interval: None,
+        integrator: Default::default(),
+    };
+    let runs: Vec<_> = towfish_opt::analysis::run_scenarios(&p, &p.scenarios[..2], &opts)
+        .into_iter()
+        .map(|r| r.unwrap())
+        .collect();
+    for t in [
+        limits_table(&placed),
+        case_table(&placed),
+        margins_table(&placed.max_margin),
+        area_table(&placed),
+        scenarios_table(&runs),
+    ] {
+        assert!(!t.rows.is_empty());
+        for r in &t.rows {
+            assert_eq!(r.len(), t.header.len(), "{:?}", t.header);
+        }
+    }
+}

@@ -72,7 +72,7 @@ fn draw_panel(area: &DrawingArea<SVGBackend, Shift>, panel: &Panel) -> Result<()
     if panel.series.len() > 1 || panel.series.iter().any(|s| !s.label.is_empty()) {
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
+            .position(legend_corner(panel.series, panel.x_range, y_range))
             .background_style(WHITE.mix(0.85))
             .border_style(RGBColor(160, 160, 160))
             .label_font((FONT, TICK_SIZE))
@@ -80,6 +80,45 @@ fn draw_panel(area: &DrawingArea<SVGBackend, Shift>, panel: &Panel) -> Result<()
             .map_err(FigureError::draw)?;
     }
     Ok(())
+}
+
+/// The corner of the panel whose quarter-size box holds the fewest data points, for the
+/// legend (upper right on a tie): the legend should not hide what the caption points at.
+fn legend_corner(
+    series: &[Series],
+    (x0, x1): (f64, f64),
+    (y0, y1): (f64, f64),
+) -> SeriesLabelPosition {
+    let corners = [
+        (SeriesLabelPosition::UpperRight, 0.6, 1.0, 0.65, 1.0),
+        (SeriesLabelPosition::UpperLeft, 0.0, 0.4, 0.65, 1.0),
+        (SeriesLabelPosition::LowerRight, 0.6, 1.0, 0.0, 0.35),
+        (SeriesLabelPosition::LowerLeft, 0.0, 0.4, 0.0, 0.35),
+    ];
+    let (wx, wy) = (
+        (x1 - x0).max(f64::MIN_POSITIVE),
+        (y1 - y0).max(f64::MIN_POSITIVE),
+    );
+    let count = |&(_, ax, bx, ay, by): &(SeriesLabelPosition, f64, f64, f64, f64)| {
+        series
+            .iter()
+            .flat_map(|s| &s.points)
+            .filter(|(x, y)| {
+                let (u, v) = ((x - x0) / wx, (y - y0) / wy);
+                (ax..=bx).contains(&u) && (ay..=by).contains(&v)
+            })
+            .count()
+    };
+    let mut best = 0;
+    let mut best_n = count(&corners[0]);
+    for (i, c) in corners.iter().enumerate().skip(1) {
+        let n = count(c);
+        if n < best_n {
+            best = i;
+            best_n = n;
+        }
+    }
+    corners[best].0.clone()
 }
 
 /// One panel of lines against time, 800×500 px: `series` over t [s], y axis described by

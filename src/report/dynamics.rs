@@ -7,6 +7,9 @@ use crate::analysis::ScenarioRun;
 use crate::figures::{Series, pitch_and_elevator, pitch_and_elevator_caption};
 use crate::problem::Problem;
 
+/// Span of the close-up drawn beside a long figure, s.
+const ZOOM_SPAN_S: f64 = 60.0;
+
 /// θ and δ series of a run, in degrees, up to `t_end` s.
 pub fn series_of(label: &str, run: &ScenarioRun, t_end: f64) -> (Series, Series) {
     let samples = run.trajectory.as_ref().map_or(&[][..], |t| &t.samples[..]);
@@ -110,17 +113,28 @@ pub fn scenarios_section(
             .iter()
             .map(|r| r.horizon_s)
             .fold(f64::INFINITY, f64::min);
-        let (theta, mut delta): (Vec<Series>, Vec<Series>) = members
-            .iter()
-            .map(|r| series_of(&label_of(r), r, t_end))
-            .unzip();
-        delta.extend(limit_lines(p.elevators.delta_max.to_degrees(), t_end));
-        let svg = pitch_and_elevator(title, &theta, &delta)?;
-        doc.figure(
-            format!("scenarios_{}.svg", i + 1),
-            svg,
-            pitch_and_elevator_caption(title, &theta),
-        );
+        // The whole horizon, and for long ones the first minute too, where the transient is.
+        let spans: Vec<(f64, String, String)> = if t_end > 2.0 * ZOOM_SPAN_S {
+            vec![
+                (t_end, title.to_string(), format!("scenarios_{}.svg", i + 1)),
+                (
+                    ZOOM_SPAN_S,
+                    format!("{title}, first {ZOOM_SPAN_S:.0} s"),
+                    format!("scenarios_{}_start.svg", i + 1),
+                ),
+            ]
+        } else {
+            vec![(t_end, title.to_string(), format!("scenarios_{}.svg", i + 1))]
+        };
+        for (span, heading, file) in spans {
+            let (theta, mut delta): (Vec<Series>, Vec<Series>) = members
+                .iter()
+                .map(|r| series_of(&label_of(r), r, span))
+                .unzip();
+            delta.extend(limit_lines(p.elevators.delta_max.to_degrees(), span));
+            let svg = pitch_and_elevator(&heading, &theta, &delta)?;
+            doc.figure(file, svg, pitch_and_elevator_caption(&heading, &theta));
+        }
     }
     Ok(())
 }

@@ -60,7 +60,8 @@ pub fn case_table(r: &PlaceReport) -> TableData {
     for pt in &r.points {
         for e in &pt.entries {
             rows.push(vec![
-                format!("{} ({})", pt.name, pt.case),
+                pt.name.clone(),
+                format!("({})", pt.case),
                 f(pt.r_cx_m, 4),
                 f(pt.x_g_m, 4),
                 e.condition.clone(),
@@ -74,7 +75,8 @@ pub fn case_table(r: &PlaceReport) -> TableData {
     }
     TableData {
         header: vec![
-            "point (case)",
+            "point",
+            "case",
             "r_cx [m]",
             "x_g [m]",
             "condition",
