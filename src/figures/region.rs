@@ -281,7 +281,9 @@ fn label_point(poly: &[Pt], view: &View, i: usize) -> Option<Pt> {
         ma.partial_cmp(&mb).unwrap_or(std::cmp::Ordering::Equal)
     })?;
     let (x0, x1) = view.x_g;
-    let y = x0 + (0.06 + 0.06 * i as f64) * (x1 - x0);
+    // Near the top, above the placement box and its points, where the levels' edges are spread
+    // horizontally; a small stagger keeps neighbouring labels apart.
+    let y = x0 + (0.8 + 0.05 * i as f64) * (x1 - x0);
     let (lo, hi) = (p.1.min(q.1), p.1.max(q.1));
     let y = y.clamp(lo, hi);
     let t = if q.1 != p.1 {
