@@ -21,6 +21,7 @@ use sha2::{Digest, Sha256};
 use crate::analysis::{PlaceReport, RunOptions, ScenarioRun, place, run_scenarios};
 use crate::dynamics::SimError;
 use crate::figures::FigureError;
+use crate::model::ScenarioSpec;
 use crate::placement::PlacementError;
 use crate::problem::Problem;
 use crate::tuning::{Progress, TuneError, TuneReport, tune, tuning_scenarios};
@@ -65,6 +66,8 @@ pub struct Summary {
     pub tuning: Option<TuneReport>,
     /// Why the tuning set was refused, when it was.
     pub tuning_refused: Option<String>,
+    /// The problem's scenarios that use the file's controller, run again with the tuned gains.
+    pub scenarios_tuned: Vec<ScenarioRun>,
 }
 
 impl Summary {
@@ -131,6 +134,45 @@ pub fn generate(
         }
         None => (None, None),
     };
+    // The problem's own scenarios (those that use the file's controller) again with the tuned
+    // gains: what tuning buys in the paper's cases.
+    let retuned: Vec<(ScenarioRun, ScenarioRun)> = match &tuned {
+        Some((t, _)) => {
+            let mine: Vec<(usize, ScenarioSpec)> = p
+                .scenarios
+                .iter()
+                .enumerate()
+                .filter(|(_, s)| s.controller == p.controller)
+                .map(|(i, s)| {
+                    let mut s = s.clone();
+                    s.controller = crate::tuning::controller_with(
+                        &p.controller,
+                        &[t.tuned.kp, t.tuned.kd, t.tuned.ki],
+                    );
+                    (i, s)
+                })
+                .collect();
+            let specs: Vec<ScenarioSpec> = mine.iter().map(|(_, s)| s.clone()).collect();
+            let table_only = RunOptions {
+                sample_interval: None,
+                ..opts
+            };
+            run_scenarios(p, &specs, &table_only)
+                .into_iter()
+                .zip(&mine)
+                .map(|(r, (i, s))| {
+                    let mut before = runs[*i].clone();
+                    before.trajectory = None;
+                    r.map(|after| (before, after))
+                        .map_err(|source| ReportError::Simulation {
+                            scenario: s.name.clone(),
+                            source,
+                        })
+                })
+                .collect::<Result<_, _>>()?
+        }
+        None => Vec::new(),
+    };
     let mut doc = Document {
         title: format!("Towfish design report: {}", p.name),
         blocks: Vec::new(),
@@ -149,6 +191,7 @@ pub fn generate(
     dynamics::scenarios_section(&mut doc, p, &runs)?;
     if let Some((t, scenarios)) = &tuned {
         tuning::tuning_section(&mut doc, p, t, scenarios)?;
+        tuning::retuned_section(&mut doc, &retuned);
     } else if let Some(reason) = &tuning_refused {
         doc.heading(1, "PID gains tuned for settling time");
         doc.para(format!("**Not tuned.** {reason}."));
@@ -161,6 +204,7 @@ pub fn generate(
         scenarios: runs,
         tuning: tuned.map(|(t, _)| t),
         tuning_refused,
+        scenarios_tuned: retuned.into_iter().map(|(_, a)| a).collect(),
     };
     Ok(Report {
         document: doc,

@@ -207,3 +207,72 @@ fn response_figure(
     );
     Ok(())
 }
+
+/// The problem's own scenarios before and after tuning (paper's gains, then the tuned ones).
+pub fn retuned_section(
+    doc: &mut Document,
+    pairs: &[(crate::analysis::ScenarioRun, crate::analysis::ScenarioRun)],
+) {
+    if pairs.is_empty() {
+        return;
+    }
+    doc.heading(2, "The problem's scenarios with the tuned gains");
+    let rows = pairs
+        .iter()
+        .map(|(a, b)| {
+            vec![
+                a.name.clone(),
+                ts(a.metrics.settling_time_s),
+                ts(b.metrics.settling_time_s),
+                f(a.metrics.peak_deviation_deg, 3),
+                f(b.metrics.peak_deviation_deg, 3),
+                f(a.metrics.final_pitch_deg, 4),
+                f(b.metrics.final_pitch_deg, 4),
+                f(a.metrics.final_elevator_deg, 2),
+                f(b.metrics.final_elevator_deg, 2),
+            ]
+        })
+        .collect();
+    doc.table(
+        &[
+            "scenario",
+            "paper t_s [s]",
+            "tuned t_s [s]",
+            "paper peak [deg]",
+            "tuned peak [deg]",
+            "paper final θ [deg]",
+            "tuned final θ [deg]",
+            "paper final δ [deg]",
+            "tuned final δ [deg]",
+        ],
+        rows,
+    );
+    let settled = |k: usize| {
+        pairs
+            .iter()
+            .filter(|p| [&p.0, &p.1][k].metrics.settling_time_s.is_some())
+            .count()
+    };
+    let lost: Vec<&str> = pairs
+        .iter()
+        .filter(|(_, b)| {
+            b.metrics.settling_time_s.is_none()
+                && matches!(
+                    b.stability,
+                    crate::analysis::StabilitySummary::NoTrim { .. }
+                )
+        })
+        .map(|(_, b)| b.name.as_str())
+        .collect();
+    doc.para(format!(
+        "**Conclusion.** With the paper's gains {} of {} of these scenarios settle within their horizon; with the tuned gains {}.{}",
+        settled(0),
+        pairs.len(),
+        settled(1),
+        if lost.is_empty() {
+            String::new()
+        } else {
+            format!(" No gains can help where the elevators cannot trim the target at all: {}.", lost.join(", "))
+        }
+    ));
+}
