@@ -67,6 +67,25 @@ fn committed_kim2020_results_are_not_stale() {
         "results/kim2020 is stale; regenerate it with `cargo run --release -- report`:\n{}",
         diffs.join("\n")
     );
+    // The paper's scenarios with the tuned gains: 11 of 13 settle, (f) + 50 N·m cannot.
+    let tuned = now["scenarios_tuned"].as_array().unwrap();
+    assert_eq!(
+        tuned.len(),
+        13,
+        "every scenario on the file's controller (c_actuator has its own)"
+    );
+    let settled: Vec<&str> = tuned
+        .iter()
+        .filter(|r| !r["metrics"]["settling_time_s"].is_null())
+        .map(|r| r["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(settled.len(), 11, "{settled:?}");
+    assert!(!settled.contains(&"f_dist50") && !settled.contains(&"f_dist50_long"));
+    let f = tuned.iter().find(|r| r["name"] == "f_dist50_long").unwrap();
+    assert!(
+        (f["metrics"]["final_pitch_deg"].as_f64().unwrap() - 1.985).abs() < 1e-3,
+        "no gains move (f) off 1.985 deg"
+    );
     // The rendered report too, byte for byte: output is deterministic, so any change in a
     // table, a sentence or a figure shows here.
     for file in ["report.md", "report.html"] {
@@ -149,16 +168,31 @@ fn html_is_self_contained_and_md_links_its_figures() {
     }
 }
 
+/// A user's file `name` in a fresh directory; `report --out` at `out(dir, file)` must exit 2
+/// with `needle` in the message and leave the file as it was, with no report beside it.
+#[track_caller]
+fn refused_out(
+    name: &str,
+    out: impl Fn(&std::path::Path, &std::path::Path) -> std::path::PathBuf,
+    needle: &str,
+) {
+    let dir = tempfile::tempdir().unwrap();
+    let mine = dir.path().join(name);
+    std::fs::write(&mine, "mine").unwrap();
+    let run = cli(&["report", "--out", out(dir.path(), &mine).to_str().unwrap()]);
+    assert_eq!(run.status.code(), Some(2), "{}", stderr(&run));
+    assert!(stderr(&run).contains(needle), "{}", stderr(&run));
+    assert_eq!(std::fs::read_to_string(&mine).unwrap(), "mine");
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        1,
+        "nothing written beside it"
+    );
+}
+
 #[test]
 fn a_directory_with_foreign_files_is_refused_and_left_alone() {
-    let dir = tempfile::tempdir().unwrap();
-    let mine = dir.path().join("notes.txt");
-    std::fs::write(&mine, "mine").unwrap();
-    let run = cli(&["report", "--out", dir.path().to_str().unwrap()]);
-    assert_eq!(run.status.code(), Some(2), "{}", stderr(&run));
-    assert!(stderr(&run).contains("notes.txt"));
-    assert_eq!(std::fs::read_to_string(&mine).unwrap(), "mine");
-    assert!(!dir.path().join("report.html").exists());
+    refused_out("notes.txt", |dir, _| dir.to_path_buf(), "notes.txt");
 }
 
 #[test]
@@ -271,13 +305,11 @@ fn report_exits_1_and_still_writes_when_the_design_misses_its_requirements() {
 
 #[test]
 fn out_naming_a_file_is_bad_input() {
-    let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("report.html");
-    std::fs::write(&file, "mine").unwrap();
-    let run = cli(&["report", "--out", file.to_str().unwrap()]);
-    assert_eq!(run.status.code(), Some(2), "{}", stderr(&run));
-    assert!(stderr(&run).contains("is not a directory"));
-    assert_eq!(std::fs::read_to_string(&file).unwrap(), "mine");
+    refused_out(
+        "report.html",
+        |_, file| file.to_path_buf(),
+        "is not a directory",
+    );
 }
 
 #[test]
