@@ -1,9 +1,13 @@
-//! One 60 s closed-loop run at dt 0.01 s (6000 RK4 steps): Table 3 case (c) (r_cx 0.05 m,
-//! x_g 0.03 m), 50 N·m from t = 0, held mode — stored every step, and metrics only.
+//! Closed-loop runs, default adaptive integrator against fixed-step RK4 at dt 0.01 s:
+//! - one 60 s run of Table 3 case (c) (r_cx 0.05 m, x_g 0.03 m), 50 N·m from t = 0, held mode —
+//!   metrics only, and stored every grid step;
+//! - every `[[scenario]]` of kim2020 (14 runs, 60 s to 1500 s, held/heave/free, ideal and
+//!   rate-limited actuators), metrics only, one after another.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
-use towfish_opt::dynamics::{MetricsSpec, SimSetup, simulate, simulate_metrics};
+use towfish_opt::analysis::setup_of;
+use towfish_opt::dynamics::{Integrator, MetricsSpec, SimSetup, simulate, simulate_metrics};
 use towfish_opt::problem::kim2020;
 
 fn case_c_dist50() -> SimSetup {
@@ -12,14 +16,32 @@ fn case_c_dist50() -> SimSetup {
 }
 
 fn bench(c: &mut Criterion) {
-    let s = case_c_dist50();
     let spec = MetricsSpec::default();
-    c.bench_function("simulate_metrics case c 60 s dt 0.01", |b| {
-        b.iter(|| simulate_metrics(black_box(&s), &spec).unwrap())
-    });
-    c.bench_function("simulate (stored every step) case c 60 s dt 0.01", |b| {
-        b.iter(|| simulate(black_box(&s)).unwrap())
-    });
+    let p = kim2020();
+    for (label, integrator) in [
+        ("adaptive", Integrator::default()),
+        ("rk4 dt 0.01", Integrator::Rk4),
+    ] {
+        let s = case_c_dist50().with_integrator(integrator);
+        c.bench_function(&format!("simulate_metrics case c 60 s {label}"), |b| {
+            b.iter(|| simulate_metrics(black_box(&s), &spec).unwrap())
+        });
+        c.bench_function(&format!("simulate stored case c 60 s {label}"), |b| {
+            b.iter(|| simulate(black_box(&s)).unwrap())
+        });
+        let all: Vec<SimSetup> = p
+            .scenarios
+            .iter()
+            .map(|sc| setup_of(&p, sc).with_integrator(integrator))
+            .collect();
+        c.bench_function(&format!("kim2020 scenarios (14) {label}"), |b| {
+            b.iter(|| {
+                for s in &all {
+                    black_box(simulate_metrics(black_box(s), &spec).unwrap());
+                }
+            })
+        });
+    }
 }
 
 criterion_group!(benches, bench);

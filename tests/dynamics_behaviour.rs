@@ -13,12 +13,20 @@ fn nan_gain_stops_the_run_with_a_non_finite_state_error() {
         ki: 0.01,
         anti_windup: false,
     });
-    match simulate(&s) {
+    match simulate(&s.clone().with_integrator(Integrator::Rk4)) {
         Err(SimError::NonFinite { time, state }) => {
             assert!((time - 0.01).abs() < 1e-12, "stopped at {time}");
             assert!(state.q.is_nan() && state.theta.is_nan());
         }
         other => panic!("expected NonFinite, got {other:?}"),
+    }
+    // The adaptive integrator sees it before stepping: the rate is NaN at the finite start.
+    match simulate(&s) {
+        Err(SimError::NonFiniteRate { time, state }) => {
+            assert_eq!(time, 0.0);
+            assert!(state.q == 0.0 && state.theta == 0.0);
+        }
+        other => panic!("expected NonFiniteRate, got {other:?}"),
     }
 }
 

@@ -1,8 +1,9 @@
 //! The closed-loop right-hand side: plant (MODEL.md section 5) + PID (seed Eq. 11) + actuator.
 
-use super::control::{ActuatorLaw, integral_rate, pid_command, saturate};
+use super::control::{ActuatorLaw, saturate};
 use super::error::SimError;
 use super::mode::TranslationMode;
+use super::regime::{Integration, Regime};
 use super::setup::SimSetup;
 use super::state::{StateVector, idx};
 use super::terms::*;
@@ -66,6 +67,20 @@ impl ClosedLoop {
         delta: f64,
         m_d: f64,
     ) -> Vector3<f64> {
+        self.generalized_force_at(nu, theta, delta, delta.abs(), m_d)
+    }
+
+    /// [`ClosedLoop::generalized_force`] with |δ| for the drag given as `abs_delta` (the
+    /// integrator freezes the sign of δ within a step).
+    #[inline(always)]
+    fn generalized_force_at(
+        &self,
+        nu: &Vector3<f64>,
+        theta: f64,
+        delta: f64,
+        abs_delta: f64,
+        m_d: f64,
+    ) -> Vector3<f64> {
         let (v, d) = (&self.vehicle, &self.design);
         let u_c0 = if self.mode.surge_free() {
             nu.x
@@ -75,7 +90,7 @@ impl ClosedLoop {
         let sc = theta.sin_cos();
         let tau = restoring(v, d, sc)
             + tow_wrench(self.f_cx, self.f_cz, d, sc)
-            + elevator_wrench(&self.elevators, self.density, u_c0, delta)
+            + elevator_wrench_at(&self.elevators, self.density, u_c0, delta, abs_delta)
             + disturbance_wrench(m_d);
         tau - coriolis_rigid(v, d, nu) - coriolis_added(v, nu) - damping(v, nu)
     }
@@ -83,37 +98,48 @@ impl ClosedLoop {
     /// (actual δ, raw command δ_cmd) at state `x`, rad.
     #[inline(always)]
     pub fn elevator(&self, x: &StateVector) -> (f64, f64) {
-        let raw = pid_command(
-            &self.controller,
-            self.theta_d,
-            x[idx::THETA],
-            x[idx::Q],
-            x[idx::E_I],
-        );
-        let delta = if self.actuator.has_state() {
-            x[idx::DELTA]
-        } else {
-            saturate(raw, self.delta_max())
-        };
-        (delta, raw)
+        let raw = self.raw_command(x);
+        (self.delta_in(x, saturate(raw, self.delta_max())), raw)
     }
 
     /// ẋ of the closed loop under disturbance moment `m_d`, N·m.
     // Forced inlining lets RK4 fuse its four stages: 0.86 ms → 0.57 ms for the 6000-step bench.
     #[inline(always)]
     pub fn derivative(&self, x: &StateVector, m_d: f64) -> StateVector {
-        let (delta, raw) = self.elevator(x);
+        self.derivative_in(x, m_d, &self.regime_at(x))
+    }
+
+    /// ẋ with every switch held on the side `regime` says (smooth in `x`): equal to
+    /// [`ClosedLoop::derivative`] wherever `regime` is the state's own regime.
+    #[inline(always)]
+    pub fn derivative_in(&self, x: &StateVector, m_d: f64, regime: &Regime) -> StateVector {
+        let target = self.target(self.raw_command(x), regime.saturation);
+        let delta = self.delta_in(x, target);
         let nu = Vector3::new(x[idx::U], x[idx::W], x[idx::Q]);
-        let nu_dot = self.m_inv * self.generalized_force(&nu, x[idx::THETA], delta, m_d);
+        let abs_delta = f64::from(regime.drag_sign) * delta;
+        let nu_dot =
+            self.m_inv * self.generalized_force_at(&nu, x[idx::THETA], delta, abs_delta, m_d);
         let error = self.theta_d - x[idx::THETA];
-        let target = saturate(raw, self.delta_max());
+        let e_i_rate = match regime.integration {
+            Integration::Running => error,
+            Integration::Clamped => 0.0,
+            // K_i ė_I = K_p q + K_d q̇ keeps dδ_cmd/dt = 0 (seed Eq. 11 differentiated).
+            Integration::Sliding => {
+                (self.controller.kp * x[idx::Q] + self.controller.kd * nu_dot.z)
+                    / self.controller.ki
+            }
+        };
+        let delta_rate = match (regime.rate, self.actuator.rate_limit()) {
+            (0, _) | (_, None) => self.actuator.lag_rate(target, x[idx::DELTA]),
+            (r, Some(lim)) => f64::from(r) * lim,
+        };
         StateVector::from([
             nu_dot.x,
             nu_dot.y,
             nu_dot.z,
             x[idx::Q],
-            integral_rate(&self.controller, error, raw, self.delta_max()),
-            self.actuator.rate(target, x[idx::DELTA]),
+            e_i_rate,
+            delta_rate,
         ])
     }
 

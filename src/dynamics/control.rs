@@ -20,17 +20,6 @@ pub fn saturate(x: f64, delta_max: f64) -> f64 {
     }
 }
 
-/// ė_I = θ_d − θ (seed Eq. 11). With anti-windup (clamping): 0 while the raw command is
-/// beyond ±δ_max and integrating the error would push it further out (K_i e has the command's
-/// sign).
-pub fn integral_rate(c: &Controller, error: f64, raw_command: f64, delta_max: f64) -> f64 {
-    if c.anti_windup && raw_command.abs() > delta_max && c.ki * error * raw_command > 0.0 {
-        0.0
-    } else {
-        error
-    }
-}
-
 /// The elevator actuator law (MODEL.md section 5).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum ActuatorLaw {
@@ -80,21 +69,32 @@ impl ActuatorLaw {
         matches!(self, ActuatorLaw::Lag { .. })
     }
 
-    /// δ̇ for the lag actuator at commanded (saturated) angle `target` and actual `delta`,
-    /// rad/s (MODEL.md section 5); 0 for the ideal actuator.
-    pub fn rate(&self, target: f64, delta: f64) -> f64 {
+    /// δ̇_max, rad/s, when the actuator has a rate limit.
+    pub fn rate_limit(&self) -> Option<f64> {
+        match *self {
+            ActuatorLaw::Lag { rate_limit, .. } => rate_limit,
+            ActuatorLaw::Ideal => None,
+        }
+    }
+
+    /// The lag's unlimited rate (target − δ)/T_a, rad/s (MODEL.md section 5); 0 for the ideal
+    /// actuator.
+    #[inline(always)]
+    pub fn lag_rate(&self, target: f64, delta: f64) -> f64 {
         match *self {
             ActuatorLaw::Ideal => 0.0,
-            ActuatorLaw::Lag {
-                time_constant,
-                rate_limit,
-            } => {
-                let r = (target - delta) / time_constant;
-                match rate_limit {
-                    Some(lim) => saturate(r, lim),
-                    None => r,
-                }
-            }
+            ActuatorLaw::Lag { time_constant, .. } => (target - delta) / time_constant,
+        }
+    }
+
+    /// δ̇ for the lag actuator at commanded (saturated) angle `target` and actual `delta`:
+    /// the lag's rate clipped to ±δ̇_max when a rate limit is given, rad/s (MODEL.md section 5);
+    /// 0 for the ideal actuator.
+    pub fn rate(&self, target: f64, delta: f64) -> f64 {
+        let r = self.lag_rate(target, delta);
+        match self.rate_limit() {
+            Some(lim) => saturate(r, lim),
+            None => r,
         }
     }
 }

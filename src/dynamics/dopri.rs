@@ -1,17 +1,11 @@
-//! Dormand–Prince 5(4) with error control: the optional adaptive integrator. It lands on every
-//! grid time (and every disturbance start) and takes as many error-controlled steps between
-//! them as the tolerances need.
+//! One Dormand–Prince 5(4) step (Dormand & Prince 1980, RK5(4)7M) with its error estimate and
+//! Shampine's continuous extension (the dense output of Hairer's DOPRI5), for a smooth
+//! right-hand side f(x) (autonomous: the driver holds the disturbance and the switching regime
+//! fixed over a step).
 
-use super::closed_loop::ClosedLoop;
-use super::error::SimError;
-use super::state::{State, StateVector};
+use super::state::StateVector;
 
-/// Smallest step before giving up, relative to the interval, s.
-const MIN_STEP: f64 = 1e-12;
-
-/// Butcher tableau of Dormand & Prince (1980), RK5(4)7M; its last row is the 5th-order
-/// solution. The nodes c_i are not needed: between disturbance starts the right-hand side is
-/// autonomous.
+/// Butcher tableau; its last row is the 5th-order solution (FSAL: k₇ = f(x₁)).
 #[rustfmt::skip]
 const A: [[f64; 6]; 6] = [
     [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -21,6 +15,7 @@ const A: [[f64; 6]; 6] = [
     [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
     [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
 ];
+
 /// 5th-order weights minus the embedded 4th-order ones.
 const E: [f64; 7] = [
     71.0 / 57600.0,
@@ -32,78 +27,82 @@ const E: [f64; 7] = [
     -1.0 / 40.0,
 ];
 
-/// Step-size state carried from one interval to the next.
+/// Coefficients of the dense output (Hairer, Nørsett & Wanner, DOPRI5 `contd5`).
+const D: [f64; 7] = [
+    -12715105075.0 / 11282082432.0,
+    0.0,
+    87487479700.0 / 32700410799.0,
+    -10690763975.0 / 1880347072.0,
+    701980252875.0 / 199316789632.0,
+    -1453857185.0 / 822651844.0,
+    69997945.0 / 29380423.0,
+];
+
+/// The outcome of one trial step.
 #[derive(Debug, Clone, Copy)]
-pub struct Adaptive {
-    pub rtol: f64,
-    pub atol: f64,
-    /// The next step to try, s.
-    pub h: f64,
+pub struct Step {
+    /// The 5th-order state at the end.
+    pub x: StateVector,
+    /// f at the end (the next step's first stage).
+    pub f: StateVector,
+    /// max_i |err_i| / (atol + rtol·max(|x₀,i|, |x₁,i|)): accept when ≤ 1.
+    pub error: f64,
+    /// Dense output: x(t₀ + s·h) = r₀ + s(r₁ + (1−s)(r₂ + s(r₃ + (1−s) r₄))).
+    r: [StateVector; 5],
 }
 
-impl Adaptive {
-    /// Advances `x` from `t0` to exactly `t1` under the constant disturbance `m_d`.
-    pub fn advance(
-        &mut self,
-        sys: &ClosedLoop,
-        mut x: StateVector,
-        t0: f64,
-        t1: f64,
-        m_d: f64,
-    ) -> Result<StateVector, SimError> {
-        let mut t = t0;
-        while t < t1 {
-            let last = self.h >= t1 - t;
-            let h = if last { t1 - t } else { self.h };
-            let (x_new, err) = self.trial(sys, &x, h, m_d);
-            if !err.is_finite() || !x_new.iter().all(|v| v.is_finite()) {
-                return Err(SimError::NonFinite {
-                    time: t + h,
-                    state: State::from_vector(&x_new),
-                });
-            }
-            let factor = (0.9 * err.powf(-0.2)).clamp(0.2, 5.0);
-            if err <= 1.0 {
-                x = x_new;
-                t = if last { t1 } else { t + h };
-                // A step shortened to land does not shrink the next proposal.
-                self.h = if last {
-                    self.h.max(h * factor)
-                } else {
-                    h * factor
-                };
-            } else {
-                self.h = h * factor;
-                if self.h < MIN_STEP * t1.abs().max(1.0) {
-                    return Err(SimError::StepSizeTooSmall {
-                        time: t,
-                        step: self.h,
-                    });
-                }
-            }
+impl Step {
+    /// The state at fraction `s` ∈ [0, 1] of the step (4th order; exact at s = 0 and 1).
+    #[inline(always)]
+    pub fn at(&self, s: f64) -> StateVector {
+        if s >= 1.0 {
+            return self.x;
         }
-        Ok(x)
+        let r = &self.r;
+        let u = 1.0 - s;
+        r[0] + (r[1] + (r[2] + (r[3] + r[4] * u) * s) * u) * s
     }
+}
 
-    /// One Dormand–Prince step of size `h`: the 5th-order state and the scaled RMS error.
-    fn trial(&self, sys: &ClosedLoop, x: &StateVector, h: f64, m_d: f64) -> (StateVector, f64) {
-        let mut k = [StateVector::zeros(); 7];
-        k[0] = sys.derivative(x, m_d);
-        let mut xs = *x;
-        for (s, row) in A.iter().enumerate() {
-            xs = *x;
-            for (kj, aj) in k.iter().zip(row).take(s + 1) {
-                xs += kj * (h * aj);
-            }
-            k[s + 1] = sys.derivative(&xs, m_d);
+/// One step of size `h` from `x0` with f(x0) = `f0`.
+#[inline(always)]
+pub fn step(
+    f: impl Fn(&StateVector) -> StateVector,
+    x0: &StateVector,
+    f0: &StateVector,
+    h: f64,
+    rtol: f64,
+    atol: f64,
+) -> Step {
+    let mut k = [StateVector::zeros(); 7];
+    k[0] = *f0;
+    let mut xs = *x0;
+    for (s, row) in A.iter().enumerate() {
+        xs = *x0;
+        for (kj, aj) in k.iter().zip(row).take(s + 1) {
+            xs += kj * (h * aj);
         }
-        let mut e = StateVector::zeros();
-        for (kj, ej) in k.iter().zip(E) {
-            e += kj * (h * ej);
-        }
-        let sum: f64 = (0..6)
-            .map(|i| (e[i] / (self.atol + self.rtol * x[i].abs().max(xs[i].abs()))).powi(2))
-            .sum();
-        (xs, (sum / 6.0).sqrt())
+        k[s + 1] = f(&xs);
+    }
+    let mut e = StateVector::zeros();
+    let mut dense = StateVector::zeros();
+    for ((kj, ej), dj) in k.iter().zip(E).zip(D) {
+        e += kj * (h * ej);
+        dense += kj * (h * dj);
+    }
+    let mut error: f64 = 0.0;
+    for i in 0..6 {
+        let scale = atol + rtol * x0[i].abs().max(xs[i].abs());
+        let r = (e[i] / scale).abs();
+        // NaN must not pass as a small error.
+        error = if r.is_nan() { f64::INFINITY } else { error.max(r) };
+    }
+    let diff = xs - x0;
+    let bspl = k[0] * h - diff;
+    Step {
+        x: xs,
+        f: k[6],
+        error,
+        r: [*x0, diff, bspl, diff - k[6] * h - bspl, dense],
     }
 }

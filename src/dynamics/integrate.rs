@@ -1,9 +1,10 @@
-//! The time loop: fixed-step classical RK4 (or the adaptive Dormand–Prince 5(4) of `dopri.rs`)
-//! over the grid, landing exactly on disturbance step times.
+//! The time loop: the adaptive Dormand–Prince 5(4) with switch events of `adaptive.rs` (the
+//! default), or fixed-step classical RK4 over the grid, landing exactly on disturbance step
+//! times.
 
 use super::closed_loop::ClosedLoop;
 use super::disturbance::{disturbance_at, next_break};
-use super::dopri::Adaptive;
+use super::adaptive::{self, Tolerance};
 use super::error::SimError;
 use super::metrics::{Metrics, MetricsAccumulator, MetricsSpec};
 use super::setup::{InitialState, Integrator, SimSetup};
@@ -47,28 +48,44 @@ pub fn simulate_with<O: Observer>(setup: &SimSetup, observer: &mut O) -> Result<
     let grid = setup.grid()?;
     let sys = ClosedLoop::new(setup)?;
     let steps = setup.disturbances.as_slice();
-    let mut x = initial_vector(setup, &sys)?;
-    let mut adaptive = match setup.integrator {
-        Integrator::Rk4 => None,
-        Integrator::DormandPrince { rtol, atol } => Some(Adaptive {
-            rtol,
-            atol,
-            h: grid.dt,
-        }),
-    };
-    let mut advance = |x: StateVector, t0: f64, t1: f64| match adaptive.as_mut() {
-        None => Ok(rk4_step(&sys, &x, t1 - t0, disturbance_at(steps, t0))),
-        Some(a) => a.advance(&sys, x, t0, t1, disturbance_at(steps, t0)),
-    };
-    observer.observe(0, &sys.sample(0.0, &x, disturbance_at(steps, 0.0)));
-    for k in 0..grid.steps {
-        let t_end = (k + 1) as f64 * grid.dt;
-        let mut t = k as f64 * grid.dt;
-        while let Some(t_break) = next_break(steps, t, t_end) {
-            x = advance(x, t, t_break)?;
-            t = t_break;
+    let x = initial_vector(setup, &sys)?;
+    match setup.integrator {
+        Integrator::DormandPrince { rtol, atol } => {
+            adaptive::run(
+                &sys,
+                x,
+                steps,
+                grid.dt,
+                grid.steps,
+                Tolerance { rtol, atol },
+                crate::model::MAX_STEPS,
+                observer,
+            )?;
+            Ok(())
         }
-        x = advance(x, t, t_end)?;
+        Integrator::Rk4 => fixed_step(&sys, x, steps, grid.dt, grid.steps, observer),
+    }
+}
+
+/// Fixed-step RK4 over the grid, each step split at disturbance starts inside it.
+fn fixed_step<O: Observer>(
+    sys: &ClosedLoop,
+    mut x: StateVector,
+    steps: &[crate::model::DisturbanceStep],
+    dt: f64,
+    grid_steps: usize,
+    observer: &mut O,
+) -> Result<(), SimError> {
+    observer.observe(0, &sys.sample(0.0, &x, disturbance_at(steps, 0.0)));
+    for k in 0..grid_steps {
+        let t_end = (k + 1) as f64 * dt;
+        let mut t = k as f64 * dt;
+        while let Some(t_break) = next_break(steps, t, t_end) {
+            x = rk4_step(sys, &x, t_break - t, disturbance_at(steps, t));
+            t = t_break;
+            observer.observe_break(&sys.sample(t, &x, disturbance_at(steps, t)));
+        }
+        x = rk4_step(sys, &x, t_end - t, disturbance_at(steps, t));
         if !x.iter().all(|v| v.is_finite()) {
             return Err(SimError::NonFinite {
                 time: t_end,

@@ -190,6 +190,12 @@ impl Observer for MetricsAccumulator {
         }
         self.prev = Some(*s);
     }
+
+    /// A disturbance start between grid times counts as a sample: settling is measured from
+    /// it, so a θ that never leaves the band settles in 0 s, not at the next grid time.
+    fn observe_break(&mut self, s: &Sample) {
+        self.observe(usize::MAX, s);
+    }
 }
 
 /// The metrics of a stored trajectory (exact when it holds every step).

@@ -8,6 +8,7 @@
 //! Entry points: build a [`SimSetup`], then [`simulate`] (stored [`Trajectory`]),
 //! [`simulate_metrics`] (metrics only, no storage), [`analyse_stability`].
 
+mod adaptive;
 mod closed_loop;
 mod control;
 mod disturbance;
@@ -16,6 +17,7 @@ mod error;
 mod integrate;
 mod metrics;
 mod mode;
+mod regime;
 mod setup;
 mod stability;
 mod state;
@@ -24,12 +26,13 @@ mod trajectory;
 mod trim;
 
 pub use closed_loop::ClosedLoop;
-pub use control::{ActuatorLaw, integral_rate, pid_command, saturate};
+pub use control::{ActuatorLaw, pid_command, saturate};
 pub use disturbance::{DisturbanceStep, disturbance_at, last_start};
 pub use error::SimError;
 pub use integrate::{initial_vector, rk4_step, simulate, simulate_metrics, simulate_with};
 pub use metrics::{Metrics, MetricsAccumulator, MetricsSpec, Settling, evaluate};
 pub use mode::TranslationMode;
+pub use regime::{Integration, Regime};
 pub use setup::{Grid, InitialState, Integrator, SimSetup};
 pub use stability::{Eigenmode, Stability, analyse_stability, analyse_stability_at};
 pub use state::{State, StateVector, idx};

@@ -21,15 +21,44 @@ pub enum InitialState {
     Given(State),
 }
 
-/// How the equations are integrated between grid times.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+/// How the equations are integrated.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Integrator {
-    /// Classical RK4, one step per `dt` (split at disturbance starts). The default.
-    #[default]
+    /// Classical RK4, one step per `dt` (split at disturbance starts): fixed-step, for
+    /// reproducing older results. Switches inside a step (saturation, rate limit, clamp) and
+    /// fast modes (|λ|·dt ≳ 0.3) cost it accuracy.
     Rk4,
-    /// Dormand–Prince 5(4) with error control (relative `rtol`, absolute `atol` on every
-    /// state component), landing on every grid time and disturbance start.
+    /// Dormand–Prince 5(4) with error control (per component: |local error| ≤ `atol` +
+    /// `rtol`·|x|), every switch located as an event, samples on the dt grid from the dense
+    /// output. The default, at [`Integrator::DEFAULT_RTOL`] and [`Integrator::DEFAULT_ATOL`].
     DormandPrince { rtol: f64, atol: f64 },
+}
+
+impl Integrator {
+    /// Default relative tolerance of the adaptive integrator.
+    pub const DEFAULT_RTOL: f64 = 1e-10;
+    /// Default absolute tolerance of the adaptive integrator (rad, rad/s, m/s, rad·s).
+    pub const DEFAULT_ATOL: f64 = 1e-13;
+    /// Accepted relative tolerances: tighter than 1e-13 is below what double precision can
+    /// deliver over a run, looser than 1e-3 is not a simulation worth its numbers.
+    pub const RTOL_RANGE: (f64, f64) = (1e-13, 1e-3);
+
+    /// The adaptive integrator at relative tolerance `rtol` and absolute `rtol`·10⁻³.
+    pub fn adaptive(rtol: f64) -> Self {
+        Integrator::DormandPrince {
+            rtol,
+            atol: rtol * 1e-3,
+        }
+    }
+}
+
+impl Default for Integrator {
+    fn default() -> Self {
+        Integrator::DormandPrince {
+            rtol: Self::DEFAULT_RTOL,
+            atol: Self::DEFAULT_ATOL,
+        }
+    }
 }
 
 /// A simulation setup. The vehicle's own `x_g`, `z_g` are ignored: `design` decides them.
@@ -56,7 +85,7 @@ pub struct SimSetup {
     pub initial: InitialState,
     /// Simulated time, s (a whole number of steps).
     pub horizon: f64,
-    /// Grid step, s: the RK4 step, and where the adaptive integrator lands and samples.
+    /// Grid step, s: where samples are taken (and metrics evaluated); the step of RK4.
     pub dt: f64,
     pub integrator: Integrator,
     /// Interval at which [`super::simulate`] stores samples, s (a whole number of steps);
@@ -64,7 +93,7 @@ pub struct SimSetup {
     pub output_interval: Option<f64>,
 }
 
-/// The time grid of a run: `steps` RK4 steps of `dt`, a sample stored every `stride` steps.
+/// The time grid of a run: `steps` intervals of `dt`, a sample stored every `stride` steps.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Grid {
     pub steps: usize,
@@ -75,7 +104,7 @@ pub struct Grid {
 impl SimSetup {
     /// Default horizon, s.
     pub const DEFAULT_HORIZON: f64 = 60.0;
-    /// Default RK4 step, s.
+    /// Default grid step, s.
     pub const DEFAULT_DT: f64 = 0.01;
 
     /// A run of problem `p` at operating condition `cond` with design `design`: held mode, zero
@@ -105,7 +134,7 @@ impl SimSetup {
             initial: InitialState::Zero,
             horizon: Self::DEFAULT_HORIZON,
             dt: Self::DEFAULT_DT,
-            integrator: Integrator::Rk4,
+            integrator: Integrator::default(),
             output_interval: None,
         }
     }
@@ -211,17 +240,16 @@ impl SimSetup {
             }
         }
         if let Integrator::DormandPrince { rtol, atol } = self.integrator {
-            if !(rtol.is_finite()
-                && atol.is_finite()
-                && rtol >= 0.0
-                && atol >= 0.0
-                && rtol + atol > 0.0)
-            {
+            let (lo, hi) = Integrator::RTOL_RANGE;
+            if !(rtol >= lo && rtol <= hi) {
                 return bad(
-                    "integrator tolerance",
-                    rtol.min(atol),
-                    "rtol, atol must be finite, >= 0, not both 0",
+                    "integrator rtol",
+                    rtol,
+                    "must be within [1e-13, 1e-3]",
                 );
+            }
+            if !(atol.is_finite() && atol > 0.0) {
+                return bad("integrator atol", atol, "must be finite and > 0");
             }
         }
         let Some(steps) = whole_multiple(self.horizon, self.dt) else {

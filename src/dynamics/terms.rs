@@ -81,8 +81,21 @@ pub fn tow_wrench(f_cx: f64, f_cz: f64, d: &Design, sc: (f64, f64)) -> Vector3<f
 /// Elevator wrench τ_e = (−n C₀ C_D,δ |δ|, n C₀ C_L,δ δ, l_e n C₀ C_L,δ δ) with C₀ = ½ρ s u² at
 /// the speed `u` given (MODEL.md section 5, seed Eq. 11), N / N·m.
 pub fn elevator_wrench(e: &Elevators, density: f64, u: f64, delta: f64) -> Vector3<f64> {
+    elevator_wrench_at(e, density, u, delta, delta.abs())
+}
+
+/// [`elevator_wrench`] with |δ| in the drag given as `abs_delta` (the adaptive integrator
+/// holds the sign of δ fixed within a step and stops where δ changes sign).
+#[inline(always)]
+pub fn elevator_wrench_at(
+    e: &Elevators,
+    density: f64,
+    u: f64,
+    delta: f64,
+    abs_delta: f64,
+) -> Vector3<f64> {
     Vector3::new(
-        -e.drag_per_rad(density, u) * delta.abs(),
+        -e.drag_per_rad(density, u) * abs_delta,
         e.lift_per_rad(density, u) * delta,
         e.moment_per_rad(density, u) * delta,
     )

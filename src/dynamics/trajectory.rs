@@ -27,6 +27,10 @@ pub struct Sample {
 pub trait Observer {
     fn observe(&mut self, k: usize, s: &Sample);
 
+    /// Receives the state at a disturbance start that falls between grid times (the state
+    /// the new disturbance acts on). Not a grid sample: stored trajectories ignore it.
+    fn observe_break(&mut self, _s: &Sample) {}
+
     /// Whether the run should go on; checked after every step. An observer that has seen
     /// enough (a tuner that knows the run is already worse than its bar) ends the run early.
     fn keep_going(&self) -> bool {
@@ -38,6 +42,11 @@ impl<A: Observer, B: Observer> Observer for (A, B) {
     fn observe(&mut self, k: usize, s: &Sample) {
         self.0.observe(k, s);
         self.1.observe(k, s);
+    }
+
+    fn observe_break(&mut self, s: &Sample) {
+        self.0.observe_break(s);
+        self.1.observe_break(s);
     }
 
     fn keep_going(&self) -> bool {
