@@ -18,6 +18,7 @@ pub mod model;
 pub mod placement;
 pub mod problem;
 pub mod report;
+pub mod roots;
 pub mod statics;
 pub mod tuning;
 pub mod units;

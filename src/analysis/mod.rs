@@ -9,6 +9,6 @@ mod simulate;
 pub use csv::{CSV_HEADER, trajectories_csv};
 pub use place::{CaseEntry, ConditionSummary, FixedArea, PlaceReport, PointCases, place};
 pub use simulate::{
-    MetricsSummary, ModeSummary, RunOptions, STIFF_STEP, ScenarioRun, StabilitySummary,
-    run_scenario, run_scenarios, setup_of,
+    COARSE_STEP, IntegrationSummary, MetricsSummary, ModeSummary, RunOptions, STIFF_STEP,
+    ScenarioRun, StabilitySummary, run_scenario, run_scenarios, setup_of,
 };

@@ -5,8 +5,9 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::dynamics::{
-    InitialState, Integrator, Metrics, MetricsAccumulator, MetricsSpec, Recorder, SimError,
-    SimSetup, Stability, Trajectory, analyse_stability_at, disturbance_at, simulate_with,
+    InitialState, Integrator, Metrics, MetricsAccumulator, MetricsSpec, Recorder, Settling,
+    SimError, SimSetup, Stability, Trajectory, analyse_stability_at, disturbance_at, max_rate_at,
+    simulate_with,
 };
 use crate::model::ScenarioSpec;
 use crate::problem::Problem;
@@ -28,8 +29,14 @@ pub fn setup_of(p: &Problem, s: &ScenarioSpec) -> SimSetup {
     setup
 }
 
-/// |λ|·dt above which a fixed-step RK4 run is flagged as too stiff for its step.
+/// |λ|·dt above which a fixed-step RK4 run is flagged as too stiff for its step: RK4 is
+/// unstable on a real mode beyond about 2.8.
 pub const STIFF_STEP: f64 = 2.5;
+
+/// |λ|·dt from which a fixed-step RK4 run is flagged as too coarse: its error on a mode
+/// grows like (|λ|·dt)⁵ per step and is above 1e-5° on kim2020-sized responses from here
+/// (the accuracy the default adaptive integrator is held to is 1e-6°).
+pub const COARSE_STEP: f64 = 0.2;
 
 /// One eigenmode for reports: λ = re + i·im.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -51,17 +58,16 @@ pub enum StabilitySummary {
         decay_rate_per_s: f64,
         slowest: ModeSummary,
         least_damped: ModeSummary,
-        /// max |λ|·dt: fixed-step RK4 is unstable on a mode beyond about 2.8, and inaccurate
-        /// well before; above [`STIFF_STEP`] the run's numbers are not to be trusted.
-        max_eigenvalue_times_dt: f64,
+        /// max |λ|, 1/s: the fastest mode.
+        max_rate_per_s: f64,
     },
     /// No unsaturated trim to linearise about (the elevators cannot hold the target).
     NoTrim { reason: String },
 }
 
 impl StabilitySummary {
-    /// From a linearisation of a run integrated with step `dt` s.
-    pub fn of(result: Result<Stability, SimError>, dt: f64) -> Self {
+    /// From a linearisation.
+    pub fn of(result: Result<Stability, SimError>) -> Self {
         let mode = |m: &crate::dynamics::Eigenmode| ModeSummary {
             re_per_s: m.re,
             im_rad_per_s: m.im,
@@ -74,15 +80,49 @@ impl StabilitySummary {
                 decay_rate_per_s: s.decay_rate,
                 slowest: mode(&s.slowest),
                 least_damped: mode(&s.least_damped),
-                max_eigenvalue_times_dt: s
-                    .modes
-                    .iter()
-                    .map(|m| m.natural_frequency)
-                    .fold(0.0, f64::max)
-                    * dt,
+                max_rate_per_s: s.max_rate(),
             },
             Err(e) => StabilitySummary::NoTrim {
                 reason: e.to_string(),
+            },
+        }
+    }
+}
+
+/// How a run was integrated.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "method", rename_all = "snake_case")]
+pub enum IntegrationSummary {
+    /// The default: adaptive Dormand–Prince with switch events.
+    Adaptive { rtol: f64, atol: f64 },
+    /// Fixed-step RK4 at `dt_s`, with how well the step resolves the loop's fastest mode.
+    FixedStep {
+        dt_s: f64,
+        /// max |λ|·dt of the linearised loop (about the trim, or about the run's end state
+        /// when there is no unsaturated trim).
+        max_eigenvalue_times_dt: f64,
+        /// Where λ comes from: "trim" or "end state".
+        estimated_at: &'static str,
+        /// "fine", "coarse" (≥ [`COARSE_STEP`]: visible error) or "too_stiff" (>
+        /// [`STIFF_STEP`]: RK4 near or past its stability limit).
+        verdict: &'static str,
+    },
+}
+
+impl IntegrationSummary {
+    /// The verdict on a fixed step `dt` for a loop whose fastest mode is `rate` 1/s.
+    pub fn fixed_step(dt: f64, rate: f64, estimated_at: &'static str) -> Self {
+        let z = rate * dt;
+        IntegrationSummary::FixedStep {
+            dt_s: dt,
+            max_eigenvalue_times_dt: z,
+            estimated_at,
+            verdict: if z > STIFF_STEP {
+                "too_stiff"
+            } else if z >= COARSE_STEP {
+                "coarse"
+            } else {
+                "fine"
             },
         }
     }
@@ -93,6 +133,11 @@ impl StabilitySummary {
 pub struct MetricsSummary {
     /// t_s − t_d, s; `None` when θ did not settle within the horizon.
     pub settling_time_s: Option<f64>,
+    /// "settled", "not_settled" or "chattering" (θ in the band, the elevator slamming
+    /// between its limits: see [`crate::dynamics::Settling::Chattering`]).
+    pub settling_status: &'static str,
+    /// Limit-to-limit elevator reversals while θ was in the band at the end.
+    pub elevator_reversals: usize,
     pub band_deg: f64,
     /// Where settling is measured from (the last disturbance step), s.
     pub measured_from_s: f64,
@@ -109,6 +154,12 @@ impl MetricsSummary {
     pub fn of(m: &Metrics) -> Self {
         Self {
             settling_time_s: m.settling_time().map(|t| t - m.from),
+            settling_status: match m.settling {
+                Settling::Settled { .. } => "settled",
+                Settling::NotSettled { .. } => "not_settled",
+                Settling::Chattering { .. } => "chattering",
+            },
+            elevator_reversals: m.elevator_reversals,
             band_deg: m.band.to_degrees(),
             measured_from_s: m.from,
             peak_deviation_deg: m.peak_deviation.to_degrees(),
@@ -136,6 +187,7 @@ pub struct ScenarioRun {
     pub horizon_s: f64,
     pub metrics: MetricsSummary,
     pub stability: StabilitySummary,
+    pub integration: IntegrationSummary,
     /// Stored samples (every `sample_interval` s) when asked for; not serialised.
     #[serde(skip)]
     pub trajectory: Option<Trajectory>,
@@ -148,7 +200,7 @@ pub struct RunOptions {
     pub band: f64,
     /// Keep the time series, sampled at this interval (s; a whole number of steps).
     pub sample_interval: Option<f64>,
-    /// The integrator (fixed-step RK4 unless asked otherwise).
+    /// The integrator (the default adaptive one unless asked otherwise).
     pub integrator: Integrator,
 }
 
@@ -180,6 +232,18 @@ pub fn run_scenario(
         }
     };
     let final_md = disturbance_at(&setup.disturbances, f64::INFINITY);
+    let stability = analyse_stability_at(&setup, final_md);
+    let integration = match setup.integrator {
+        Integrator::DormandPrince { rtol, atol } => IntegrationSummary::Adaptive { rtol, atol },
+        Integrator::Rk4 => match &stability {
+            Ok(st) => IntegrationSummary::fixed_step(setup.dt, st.max_rate(), "trim"),
+            Err(_) => IntegrationSummary::fixed_step(
+                setup.dt,
+                max_rate_at(&setup, &m.final_state, final_md)?,
+                "end state",
+            ),
+        },
+    };
     Ok(ScenarioRun {
         name: s.name.clone(),
         description: s.description.clone(),
@@ -192,7 +256,8 @@ pub fn run_scenario(
         ki: s.controller.ki,
         horizon_s: s.horizon,
         metrics: MetricsSummary::of(&m),
-        stability: StabilitySummary::of(analyse_stability_at(&setup, final_md), setup.dt),
+        stability: StabilitySummary::of(stability),
+        integration,
         trajectory,
     })
 }

@@ -126,7 +126,7 @@ fn sim_exit(e: &towfish_opt::dynamics::SimError) -> u8 {
         SimError::InvalidSetup { .. }
         | SimError::RateLimitWithoutLag { .. }
         | SimError::TrimWithoutIntegral { .. } => exit::BAD_INPUT,
-        SimError::TrimInfeasible { .. } => exit::DESIGN_INFEASIBLE,
+        SimError::TrimInfeasible { .. } | SimError::NoTrim { .. } => exit::DESIGN_INFEASIBLE,
         _ => exit::SOLVER_FAILURE,
     }
 }

@@ -69,14 +69,18 @@ pub struct SimulateArgs {
     /// Horizon, s.
     #[arg(long, value_name = "S")]
     horizon: Option<f64>,
-    /// RK4 step, s.
+    /// Sample grid step, s (metrics and CSV rows; the step itself with --fixed-step).
     #[arg(long, value_name = "S")]
     dt: Option<f64>,
+    /// Integrate with fixed-step classical RK4 at dt (the integrator of earlier versions)
+    /// instead of the default adaptive Dormand–Prince with switch events.
+    #[arg(long, conflicts_with = "rtol")]
+    fixed_step: bool,
     /// Settling band on |theta - theta_d|, deg (default: the file's simulation.band_deg).
     #[arg(long, value_name = "DEG")]
     band: Option<f64>,
-    /// Integrate with the adaptive Dormand–Prince 5(4) pair at this relative tolerance
-    /// (absolute tolerance 1e-3 of it) instead of fixed-step RK4; samples stay on the dt grid.
+    /// Relative tolerance of the adaptive integrator (absolute tolerance 1e-3 of it; default
+    /// 1e-10, absolute 1e-13), within [1e-13, 1e-3].
     #[arg(long, value_name = "RTOL")]
     rtol: Option<f64>,
     /// Print one JSON document instead of the table.
@@ -267,11 +271,15 @@ pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
     let band = checked("--band", a.band, false)?.map_or(p.simulation.band, f64::to_radians);
     let interval = checked("--csv-interval", Some(a.csv_interval), false)?;
     let integrator = match checked("--rtol", a.rtol, false)? {
-        Some(rtol) => Integrator::DormandPrince {
-            rtol,
-            atol: rtol * 1e-3,
-        },
-        None => Integrator::Rk4,
+        Some(rtol) => {
+            let (lo, hi) = Integrator::RTOL_RANGE;
+            if !(lo..=hi).contains(&rtol) {
+                return Err(bad("--rtol", rtol, &format!("must be within [{lo:e}, {hi:e}]")));
+            }
+            Integrator::adaptive(rtol)
+        }
+        None if a.fixed_step => Integrator::Rk4,
+        None => Integrator::default(),
     };
     let opts = RunOptions {
         band,

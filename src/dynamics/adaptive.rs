@@ -35,6 +35,17 @@ const EVENT_TOL: f64 = 1e-12;
 /// Bisection/regula-falsi iterations for one switch, at most.
 const EVENT_ITERATIONS: usize = 60;
 
+/// The most Dormand–Prince steps a run over `grid_steps` grid intervals may try: ten per
+/// interval plus a million (a non-stiff kim2020 run needs well under one per interval), at
+/// most [`crate::model::MAX_STEPS`]. A loop stiff enough to exhaust it is reported
+/// ([`SimError::TooManySteps`]) instead of running for hours.
+pub fn step_budget(grid_steps: usize) -> usize {
+    grid_steps
+        .saturating_mul(10)
+        .saturating_add(1_000_000)
+        .min(crate::model::MAX_STEPS)
+}
+
 /// Integrates `sys` from `x` at t = 0 over `steps` grid intervals of `dt`, handing the
 /// grid samples (and one at every disturbance start) to `observer`. Returns the number of
 /// Dormand–Prince steps tried.
@@ -181,8 +192,8 @@ fn settle_regime(sys: &ClosedLoop, x: &StateVector, m_d: f64, mut regime: Regime
     regime
 }
 
-/// The fraction s ∈ (0, 1] of `trial` at which switching function `j` crosses zero (Illinois
-/// regula falsi on the dense output).
+/// The fraction s ∈ (0, 1] of `trial` at which switching function `j` crosses zero (on the
+/// dense output).
 fn locate(
     sys: &ClosedLoop,
     regime: &Regime,
@@ -197,32 +208,5 @@ fn locate(
         let q_dot = sys.derivative_in(&xs, m_d, regime)[idx::Q];
         sys.switching(&xs, regime, q_dot)[j]
     };
-    let (mut a, mut b, mut ga, mut gb) = (0.0, 1.0, g_a, g_b);
-    let mut side = 0i8;
-    for _ in 0..EVENT_ITERATIONS {
-        if b - a <= EVENT_TOL {
-            break;
-        }
-        let mut s = (a * gb - b * ga) / (gb - ga);
-        if !(s > a && s < b) {
-            s = 0.5 * (a + b);
-        }
-        let gs = g(s);
-        if gs > 0.0 {
-            a = s;
-            ga = gs;
-            if side == 1 {
-                gb *= 0.5;
-            }
-            side = 1;
-        } else {
-            b = s;
-            gb = gs;
-            if side == -1 {
-                ga *= 0.5;
-            }
-            side = -1;
-        }
-    }
-    b
+    crate::roots::illinois(g, 0.0, 1.0, g_a, g_b, EVENT_TOL, EVENT_ITERATIONS)
 }

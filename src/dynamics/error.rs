@@ -28,8 +28,10 @@ pub enum SimError {
     TrimWithoutIntegral { ki: f64 },
     #[error("trim infeasible: the elevators would need |δ_trim| = {:.3} deg, beyond δ_max = {:.3} deg", delta_trim.abs().to_degrees(), delta_max.to_degrees())]
     TrimInfeasible { delta_trim: f64, delta_max: f64 },
-    #[error("trim did not converge in {iterations} Newton iterations (residual {residual})")]
+    #[error("trim solve failed: non-finite residual {residual} ({iterations} iterations)")]
     TrimNotConverged { iterations: usize, residual: f64 },
+    #[error("no trim: {reason}")]
+    NoTrim { reason: String },
     #[error("linearisation failed: {reason}")]
     Linearisation { reason: String },
 }

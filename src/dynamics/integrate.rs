@@ -58,7 +58,7 @@ pub fn simulate_with<O: Observer>(setup: &SimSetup, observer: &mut O) -> Result<
                 grid.dt,
                 grid.steps,
                 Tolerance { rtol, atol },
-                crate::model::MAX_STEPS,
+                adaptive::step_budget(grid.steps),
                 observer,
             )?;
             Ok(())

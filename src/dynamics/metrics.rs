@@ -2,6 +2,7 @@
 
 use super::disturbance::last_start;
 use super::setup::SimSetup;
+use super::state::State;
 use super::trajectory::{Observer, Sample, Trajectory};
 
 /// What to measure.
@@ -37,7 +38,14 @@ pub enum Settling {
         last_outside: f64,
         tail_max_deviation: f64,
     },
+    /// θ stays in the band from `since` on, but the elevator does not settle: it slams
+    /// between +δ_max and −δ_max (`reversals` times after `since`), a bang-bang limit cycle
+    /// (a fixed step too coarse for the gains, or a real one). Not settled.
+    Chattering { since: f64, reversals: usize },
 }
+
+/// Limit-to-limit elevator reversals inside the band that make a run [`Settling::Chattering`].
+pub const CHATTER_REVERSALS: usize = 3;
 
 /// The metrics of one run. Angles in rad, times in s.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -61,6 +69,11 @@ pub struct Metrics {
     pub final_pitch: f64,
     /// Actual δ at the horizon, rad.
     pub final_elevator: f64,
+    /// The state at the horizon.
+    pub final_state: State,
+    /// Limit-to-limit elevator reversals since θ last entered the band (0 when it is outside
+    /// at the end).
+    pub elevator_reversals: usize,
 }
 
 impl Metrics {
@@ -68,12 +81,13 @@ impl Metrics {
     pub fn settling_time(&self) -> Option<f64> {
         match self.settling {
             Settling::Settled { time } => Some(time),
-            Settling::NotSettled { .. } => None,
+            Settling::NotSettled { .. } | Settling::Chattering { .. } => None,
         }
     }
 
     /// A total order for a tuner: t_s − t_from when settled; otherwise (horizon − t_from) ·
-    /// (1 + tail deviation / band), always worse than any settled run.
+    /// (1 + tail deviation / band), always worse than any settled run (a chattering run
+    /// counts its tail deviation as at least the band).
     pub fn settling_cost(&self) -> f64 {
         let span = (self.horizon - self.from).max(0.0);
         match self.settling {
@@ -81,6 +95,9 @@ impl Metrics {
             Settling::NotSettled {
                 tail_max_deviation, ..
             } => span * (1.0 + tail_max_deviation / self.band),
+            Settling::Chattering { .. } => {
+                span * (1.0 + self.tail_max_deviation.max(self.band) / self.band)
+            }
         }
     }
 }
@@ -99,6 +116,9 @@ pub struct MetricsAccumulator {
     tail_max: f64,
     iae: f64,
     saturated: f64,
+    /// The limit (±1) the elevator was last seen at, and the reversals since the candidate.
+    last_limit: i8,
+    reversals: usize,
     prev: Option<Sample>,
 }
 
@@ -116,6 +136,8 @@ impl MetricsAccumulator {
             tail_max: 0.0,
             iae: 0.0,
             saturated: 0.0,
+            last_limit: 0,
+            reversals: 0,
             prev: None,
         }
     }
@@ -125,6 +147,10 @@ impl MetricsAccumulator {
         let last = self.prev.unwrap_or_default();
         let settled = self.candidate.filter(|&t| t < last.t);
         let settling = match settled {
+            Some(since) if self.reversals >= CHATTER_REVERSALS => Settling::Chattering {
+                since,
+                reversals: self.reversals,
+            },
             Some(time) => Settling::Settled { time },
             None => Settling::NotSettled {
                 last_outside: self.last_outside.unwrap_or(last.t),
@@ -142,6 +168,15 @@ impl MetricsAccumulator {
             saturated_time: self.saturated,
             final_pitch: last.theta,
             final_elevator: last.delta,
+            final_state: State {
+                u: last.u,
+                w: last.w,
+                q: last.q,
+                theta: last.theta,
+                e_i: last.e_i,
+                delta: last.delta,
+            },
+            elevator_reversals: if settled.is_some() { self.reversals } else { 0 },
         }
     }
 }
@@ -181,9 +216,24 @@ impl Observer for MetricsAccumulator {
             if dev > self.spec.band {
                 self.candidate = None;
                 self.last_outside = Some(s.t);
+                self.reversals = 0;
             } else if self.candidate.is_none() {
                 self.candidate = Some(self.band_entry(s, dev));
+                self.reversals = 0;
             }
+        }
+        let limit = if s.delta >= self.delta_max * (1.0 - 1e-9) {
+            1
+        } else if s.delta <= -self.delta_max * (1.0 - 1e-9) {
+            -1
+        } else {
+            0
+        };
+        if limit != 0 {
+            if self.last_limit == -limit && self.candidate.is_some() {
+                self.reversals += 1;
+            }
+            self.last_limit = limit;
         }
         if s.t >= self.tail_start {
             self.tail_max = self.tail_max.max(dev);

@@ -101,6 +101,31 @@ pub fn analyse_stability_at(setup: &SimSetup, m_d: f64) -> Result<Stability, Sim
     })
 }
 
+impl Stability {
+    /// max |λ|, 1/s: the fastest mode (what limits a fixed step).
+    pub fn max_rate(&self) -> f64 {
+        self.modes
+            .iter()
+            .map(|m| m.natural_frequency)
+            .fold(0.0, f64::max)
+    }
+}
+
+/// max |λ| of the Jacobian at an arbitrary `state` (not an equilibrium: a saturated end state,
+/// say) under a constant disturbance `m_d` N·m, 1/s: how fast the loop's fastest mode is there,
+/// when there is no trim to linearise about.
+pub fn max_rate_at(setup: &SimSetup, state: &State, m_d: f64) -> Result<f64, SimError> {
+    let sys = ClosedLoop::new(setup)?;
+    let active = sys.active_states();
+    let n = active.len();
+    let jac = jacobian(&sys, &state.to_vector(), m_d, &active);
+    let a = Mat::<f64>::from_fn(n, n, |i, j| jac[i * n + j]);
+    let eig = a.eigenvalues().map_err(|e| SimError::Linearisation {
+        reason: format!("{e:?}"),
+    })?;
+    Ok(eig.iter().map(|l| l.re.hypot(l.im)).fold(0.0, f64::max))
+}
+
 const STATE_NAMES: [&str; 6] = ["u", "w", "q", "theta", "e_i", "delta"];
 
 /// Central-difference Jacobian ∂ẋ_i/∂x_j over the `active` states at `x0`, row-major.

@@ -2,7 +2,9 @@
 //! from the analyses' results, so the two can never disagree.
 
 use super::fmt::{f, iv, ts};
-use crate::analysis::{PlaceReport, STIFF_STEP, ScenarioRun, StabilitySummary};
+use crate::analysis::{
+    IntegrationSummary, MetricsSummary, PlaceReport, ScenarioRun, StabilitySummary,
+};
 use crate::placement::{AreaResult, MaxMarginResult};
 use crate::tuning::TuneReport;
 
@@ -184,16 +186,24 @@ pub fn scenarios_table(runs: &[ScenarioRun]) -> TableData {
                     f(r.r_cx_m, 5),
                     f(r.x_g_m, 3),
                     f(r.horizon_s, 0),
-                    ts(m.settling_time_s),
+                    settling_text(m),
                     f(m.peak_deviation_deg, 3),
                     f(m.final_pitch_deg, 4),
                     f(m.iae_deg_s, 2),
                     f(m.saturated_time_s, 1),
                     f(m.final_elevator_deg, 2),
-                    stability_text(&r.stability),
+                    stability_text(&r.stability) + &integration_note(&r.integration),
                 ]
             })
             .collect(),
+    }
+}
+
+/// The settling cell: the time, "not settled", or "chattering" with its reversals.
+pub fn settling_text(m: &MetricsSummary) -> String {
+    match m.settling_status {
+        "chattering" => format!("chattering ({} reversals)", m.elevator_reversals),
+        _ => ts(m.settling_time_s),
     }
 }
 
@@ -204,24 +214,37 @@ pub fn stability_text(s: &StabilitySummary) -> String {
             stable,
             decay_rate_per_s,
             least_damped,
-            max_eigenvalue_times_dt,
             ..
-        } => {
-            let mut t = format!(
-                "{}, decay {:.4}/s, ζ_min {:.3} at {:.3} rad/s",
-                if *stable { "stable" } else { "UNSTABLE" },
-                decay_rate_per_s,
-                least_damped.damping_ratio,
-                least_damped.natural_frequency_rad_per_s
-            );
-            if *max_eigenvalue_times_dt > STIFF_STEP {
-                t.push_str(&format!(
-                    "; TOO STIFF for dt (|λ|·dt = {max_eigenvalue_times_dt:.1}): reduce --dt"
-                ));
-            }
-            t
-        }
+        } => format!(
+            "{}, decay {:.4}/s, ζ_min {:.3} at {:.3} rad/s",
+            if *stable { "stable" } else { "UNSTABLE" },
+            decay_rate_per_s,
+            least_damped.damping_ratio,
+            least_damped.natural_frequency_rad_per_s
+        ),
         StabilitySummary::NoTrim { .. } => "no unsaturated trim".into(),
+    }
+}
+
+/// A warning when a fixed-step run's step does not resolve the loop's fastest mode (nothing
+/// for the adaptive integrator, whose error control does).
+pub fn integration_note(i: &IntegrationSummary) -> String {
+    match i {
+        IntegrationSummary::FixedStep {
+            max_eigenvalue_times_dt: z,
+            estimated_at,
+            verdict,
+            ..
+        } => match *verdict {
+            "too_stiff" => format!(
+                "; TOO STIFF for dt (|λ|·dt = {z:.1} at the {estimated_at}): reduce --dt or drop --fixed-step"
+            ),
+            "coarse" => format!(
+                "; dt too coarse (|λ|·dt = {z:.2} at the {estimated_at}): expect visible error, drop --fixed-step"
+            ),
+            _ => String::new(),
+        },
+        IntegrationSummary::Adaptive { .. } => String::new(),
     }
 }
 
