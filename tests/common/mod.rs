@@ -3,6 +3,8 @@
 //! ("reference/", copied to tests/data).
 #![allow(dead_code)]
 
+pub mod dop853;
+
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
