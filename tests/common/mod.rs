@@ -4,6 +4,8 @@
 #![allow(dead_code)]
 
 pub mod dop853;
+pub mod random_setup;
+pub mod reference_solution;
 
 use std::path::PathBuf;
 use std::process::{Command, Output};
