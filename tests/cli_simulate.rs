@@ -10,15 +10,7 @@ use towfish_opt::dynamics::simulate;
 #[test]
 fn kim2020_scenarios_named_like_references_reproduce_them() {
     let p = kim2020();
-    for name in [
-        "c_dist50",
-        "f_dist50",
-        "a_rcxmax",
-        "f_dist50_long",
-        "c_dist50_heave",
-        "h_free",
-        "c_actuator",
-    ] {
+    for name in REFERENCE_NAMES {
         let spec = p
             .scenario(name)
             .unwrap_or_else(|| panic!("kim2020 has scenario {name}"));

@@ -17,7 +17,7 @@ mod common;
 use common::dop853::{self, Options};
 use common::random_setup::random_setups;
 use common::reference_solution::*;
-use common::{reference, reference_setup};
+use common::{REFERENCE_NAMES, reference, reference_setup};
 use nalgebra::{SVector, Vector1, Vector4};
 use std::time::Instant;
 use towfish_opt::dynamics::{ClosedLoop, Integrator, SimSetup, analyse_stability, idx, simulate};
@@ -301,15 +301,7 @@ fn the_reference_is_self_consistent_on_the_random_set() {
 /// The reference at rtol 1e-12 against the independent rtol-1e-10 trajectories of tests/data.
 #[test]
 fn the_reference_matches_the_independent_trajectories() {
-    for name in [
-        "c_dist50",
-        "f_dist50",
-        "a_rcxmax",
-        "f_dist50_long",
-        "c_dist50_heave",
-        "h_free",
-        "c_actuator",
-    ] {
+    for name in REFERENCE_NAMES {
         let s = reference_setup(name);
         let r = reference_solution(&s).unwrap_or_else(|e| panic!("{name}: {e}"));
         let rows = reference(name);

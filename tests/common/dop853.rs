@@ -356,7 +356,12 @@ pub fn integrate<const N: usize>(
     stops.sort_by(f64::total_cmp);
     stops.dedup();
 
-    let mut stats = Stats::default();
+    let mut sp = Stepper {
+        f: &f,
+        seg: t0,
+        opts,
+        stats: Stats::default(),
+    };
     let mut out = Vec::with_capacity(out_times.len());
     let mut next_out = 0;
     while next_out < out_times.len() && out_times[next_out] == t0 {
@@ -364,19 +369,17 @@ pub fn integrate<const N: usize>(
         next_out += 1;
     }
 
-    let mut seg = t0;
     let mut t = t0;
     let mut x = x0;
-    let mut k0 = f(seg, t, &x);
-    stats.evaluations += 1;
-    let mut h = initial_step(&f, seg, t, &x, &k0, t_end - t0, opts, &mut stats);
+    let mut k0 = sp.eval(t, &x);
+    let mut h = sp.initial_step(t, &x, &k0, t_end - t0);
     let mut rejected_last = false;
     let mut next_break = 0;
-    let mut branch_old = branch(seg, &x);
+    let mut branch_old = branch(sp.seg, &x);
 
     for &stop in &stops {
         while t < stop {
-            if stats.accepted + stats.rejected >= opts.max_steps {
+            if sp.stats.accepted + sp.stats.rejected >= opts.max_steps {
                 let msg = format!("work limit of {} steps (h = {h:e})", opts.max_steps);
                 return fail(msg, t, x);
             }
@@ -386,20 +389,20 @@ pub fn integrate<const N: usize>(
             // Land on the stop when the step would reach it (or leave only a sliver).
             let landing = t + 1.01 * h >= stop;
             let h_try = if landing { stop - t } else { h };
-            let (x_new, err) = step(&f, seg, t, &x, &k0, h_try, opts, &mut stats);
+            let (x_new, err) = sp.step(t, &x, &k0, h_try);
             if !err.is_finite() || !x_new.iter().all(|v| v.is_finite()) {
                 return fail(format!("non-finite state or error (h = {h_try:e})"), t, x);
             }
             let fac11 = err.powf(EXPO);
             let mut bracket = None;
-            if err <= 1.0 && branch(seg, &x_new) != branch_old {
+            if err <= 1.0 && branch(sp.seg, &x_new) != branch_old {
                 // Bracket the first switch in (t, t + h_try).
                 let (mut lo, mut hi) = (0.0, h_try);
                 let gap = SWITCH_GAP * t.abs().max(1.0);
                 while hi - lo > gap {
                     let mid = 0.5 * (lo + hi);
-                    let (xm, _) = step(&f, seg, t, &x, &k0, mid, opts, &mut stats);
-                    if branch(seg, &xm) != branch_old {
+                    let (xm, _) = sp.step(t, &x, &k0, mid);
+                    if branch(sp.seg, &xm) != branch_old {
                         hi = mid;
                     } else {
                         lo = mid;
@@ -411,32 +414,30 @@ pub fn integrate<const N: usize>(
                 bracket = (lo > 0.0).then_some((lo, hi));
             }
             if let Some((lo, hi)) = bracket {
-                stats.switches += 1;
-                if stats.switches > opts.max_switches {
+                sp.stats.switches += 1;
+                if sp.stats.switches > opts.max_switches {
                     let msg = format!("switch limit of {} switches", opts.max_switches);
                     return fail(msg, t, x);
                 }
-                let (x_lo, err_lo) = step(&f, seg, t, &x, &k0, lo, opts, &mut stats);
+                let (x_lo, err_lo) = sp.step(t, &x, &k0, lo);
                 if err_lo > 1.0 {
                     // Not expected on a smooth piece; retry the piece with normal control.
-                    stats.rejected += 1;
+                    sp.stats.rejected += 1;
                     rejected_last = true;
                     h = 0.5 * lo;
                     continue;
                 }
-                let k_lo = f(seg, t + lo, &x_lo);
-                stats.evaluations += 1;
-                let (x_hi, _) = step(&f, seg, t + lo, &x_lo, &k_lo, hi - lo, opts, &mut stats);
-                stats.accepted += 2;
+                let k_lo = sp.eval(t + lo, &x_lo);
+                let (x_hi, _) = sp.step(t + lo, &x_lo, &k_lo, hi - lo);
+                sp.stats.accepted += 2;
                 t = if landing && hi == h_try { stop } else { t + hi };
                 x = x_hi;
-                k0 = f(seg, t, &x);
-                stats.evaluations += 1;
-                branch_old = branch(seg, &x);
+                k0 = sp.eval(t, &x);
+                branch_old = branch(sp.seg, &x);
                 rejected_last = false;
                 // The proposal h stands: the step that found the switch was accepted.
             } else if err <= 1.0 {
-                stats.accepted += 1;
+                sp.stats.accepted += 1;
                 let fac = (fac11 / SAFE).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
                 let mut h_new = h_try / fac;
                 if rejected_last {
@@ -447,11 +448,10 @@ pub fn integrate<const N: usize>(
                 h = if landing { h_new.max(h) } else { h_new };
                 t = if landing { stop } else { t + h_try };
                 x = x_new;
-                k0 = f(seg, t, &x); // first same as last
-                stats.evaluations += 1;
-                branch_old = branch(seg, &x);
+                k0 = sp.eval(t, &x); // first same as last
+                branch_old = branch(sp.seg, &x);
             } else {
-                stats.rejected += 1;
+                sp.stats.rejected += 1;
                 rejected_last = true;
                 h = h_try / (1.0 / FAC_MIN).min(fac11 / SAFE);
             }
@@ -462,104 +462,109 @@ pub fn integrate<const N: usize>(
         }
         if next_break < breaks.len() && breaks[next_break] == stop {
             next_break += 1;
-            seg = stop;
-            k0 = f(seg, t, &x);
-            stats.evaluations += 1;
-            branch_old = branch(seg, &x);
+            sp.seg = stop;
+            k0 = sp.eval(t, &x);
+            branch_old = branch(sp.seg, &x);
         }
     }
     debug_assert_eq!(out.len(), out_times.len());
-    Ok((out, stats))
+    Ok((out, sp.stats))
 }
 
-/// One DOP853 step of size `h` from (t, x) with k0 = f(t, x): the 8th-order state and the
-/// error norm of `dop853.f` (≤ 1 accepts).
-#[allow(clippy::too_many_arguments)]
-#[inline]
-fn step<const N: usize>(
-    f: &impl Fn(f64, f64, &SVector<f64, N>) -> SVector<f64, N>,
+/// The right-hand side on the current segment, the tolerances, and the work counters.
+struct Stepper<'a, F, const N: usize> {
+    f: &'a F,
     seg: f64,
-    t: f64,
-    x: &SVector<f64, N>,
-    k0: &SVector<f64, N>,
-    h: f64,
     opts: Options,
-    stats: &mut Stats,
-) -> (SVector<f64, N>, f64) {
-    let mut k = [SVector::<f64, N>::zeros(); 12];
-    k[0] = *k0;
-    for s in 1..12 {
-        let mut xs = *x;
-        for j in 0..s {
-            if A[s][j] != 0.0 {
-                xs += k[j] * (h * A[s][j]);
+    stats: Stats,
+}
+
+impl<F: Fn(f64, f64, &SVector<f64, N>) -> SVector<f64, N>, const N: usize> Stepper<'_, F, N> {
+    fn eval(&mut self, t: f64, x: &SVector<f64, N>) -> SVector<f64, N> {
+        self.stats.evaluations += 1;
+        (self.f)(self.seg, t, x)
+    }
+
+    /// One DOP853 step of size `h` from (t, x) with k0 = f(t, x): the 8th-order state and the
+    /// error norm of `dop853.f` (≤ 1 accepts).
+    #[inline]
+    fn step(
+        &mut self,
+        t: f64,
+        x: &SVector<f64, N>,
+        k0: &SVector<f64, N>,
+        h: f64,
+    ) -> (SVector<f64, N>, f64) {
+        let mut k = [SVector::<f64, N>::zeros(); 12];
+        k[0] = *k0;
+        for s in 1..12 {
+            let mut xs = *x;
+            for j in 0..s {
+                if A[s][j] != 0.0 {
+                    xs += k[j] * (h * A[s][j]);
+                }
+            }
+            k[s] = self.eval(t + C[s] * h, &xs);
+        }
+        let mut x_new = *x;
+        let mut e5 = SVector::<f64, N>::zeros();
+        let mut e3 = SVector::<f64, N>::zeros();
+        for j in 0..12 {
+            if B[j] != 0.0 {
+                x_new += k[j] * (h * B[j]);
+            }
+            if E5[j] != 0.0 {
+                e5 += k[j] * E5[j];
+            }
+            if E3[j] != 0.0 {
+                e3 += k[j] * E3[j];
             }
         }
-        k[s] = f(seg, t + C[s] * h, &xs);
-    }
-    stats.evaluations += 11;
-    let mut x_new = *x;
-    let mut e5 = SVector::<f64, N>::zeros();
-    let mut e3 = SVector::<f64, N>::zeros();
-    for j in 0..12 {
-        if B[j] != 0.0 {
-            x_new += k[j] * (h * B[j]);
+        let (mut err5, mut err3) = (0.0, 0.0);
+        for i in 0..N {
+            let sk = self.opts.atol + self.opts.rtol * x[i].abs().max(x_new[i].abs());
+            err5 += (e5[i] / sk).powi(2);
+            err3 += (e3[i] / sk).powi(2);
         }
-        if E5[j] != 0.0 {
-            e5 += k[j] * E5[j];
-        }
-        if E3[j] != 0.0 {
-            e3 += k[j] * E3[j];
-        }
+        let deno = err5 + 0.01 * err3;
+        let err = if deno > 0.0 {
+            h.abs() * err5 / (deno * N as f64).sqrt()
+        } else {
+            0.0
+        };
+        (x_new, err)
     }
-    let (mut err5, mut err3) = (0.0, 0.0);
-    for i in 0..N {
-        let sk = opts.atol + opts.rtol * x[i].abs().max(x_new[i].abs());
-        err5 += (e5[i] / sk).powi(2);
-        err3 += (e3[i] / sk).powi(2);
-    }
-    let deno = err5 + 0.01 * err3;
-    let err = if deno > 0.0 {
-        h.abs() * err5 / (deno * N as f64).sqrt()
-    } else {
-        0.0
-    };
-    (x_new, err)
-}
 
-/// The starting step of `dop853.f` (HINIT) for an 8th-order method.
-#[allow(clippy::too_many_arguments)]
-fn initial_step<const N: usize>(
-    f: &impl Fn(f64, f64, &SVector<f64, N>) -> SVector<f64, N>,
-    seg: f64,
-    t: f64,
-    x: &SVector<f64, N>,
-    k0: &SVector<f64, N>,
-    h_max: f64,
-    opts: Options,
-    stats: &mut Stats,
-) -> f64 {
-    let sk = x.map(|v| opts.atol + opts.rtol * v.abs());
-    let dnf: f64 = (0..N).map(|i| (k0[i] / sk[i]).powi(2)).sum();
-    let dny: f64 = (0..N).map(|i| (x[i] / sk[i]).powi(2)).sum();
-    let mut h = if dnf <= 1e-10 || dny <= 1e-10 {
-        1e-6
-    } else {
-        (dny / dnf).sqrt() * 0.01
-    };
-    h = h.min(h_max);
-    let k1 = f(seg, t + h, &(x + k0 * h));
-    stats.evaluations += 1;
-    let der2 = (0..N)
-        .map(|i| ((k1[i] - k0[i]) / sk[i]).powi(2))
-        .sum::<f64>()
-        .sqrt()
-        / h;
-    let der12 = der2.abs().max(dnf.sqrt());
-    let h1 = if der12 <= 1e-15 {
-        1e-6f64.max(h * 1e-3)
-    } else {
-        (0.01 / der12).powf(1.0 / 8.0)
-    };
-    (100.0 * h).min(h1).min(h_max)
+    /// The starting step of `dop853.f` (HINIT) for an 8th-order method.
+    fn initial_step(
+        &mut self,
+        t: f64,
+        x: &SVector<f64, N>,
+        k0: &SVector<f64, N>,
+        h_max: f64,
+    ) -> f64 {
+        let (rtol, atol) = (self.opts.rtol, self.opts.atol);
+        let sk = x.map(|v| atol + rtol * v.abs());
+        let dnf: f64 = (0..N).map(|i| (k0[i] / sk[i]).powi(2)).sum();
+        let dny: f64 = (0..N).map(|i| (x[i] / sk[i]).powi(2)).sum();
+        let mut h = if dnf <= 1e-10 || dny <= 1e-10 {
+            1e-6
+        } else {
+            (dny / dnf).sqrt() * 0.01
+        };
+        h = h.min(h_max);
+        let k1 = self.eval(t + h, &(x + k0 * h));
+        let der2 = (0..N)
+            .map(|i| ((k1[i] - k0[i]) / sk[i]).powi(2))
+            .sum::<f64>()
+            .sqrt()
+            / h;
+        let der12 = der2.abs().max(dnf.sqrt());
+        let h1 = if der12 <= 1e-15 {
+            1e-6f64.max(h * 1e-3)
+        } else {
+            (0.01 / der12).powf(1.0 / 8.0)
+        };
+        (100.0 * h).min(h1).min(h_max)
+    }
 }

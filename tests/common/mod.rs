@@ -86,6 +86,17 @@ pub fn case_f() -> SimSetup {
 /// MODEL.md section 7: r_cx,max at CG = CB.
 pub const RCX_MAX: f64 = 0.14128;
 
+/// The reference files of tests/data.
+pub const REFERENCE_NAMES: [&str; 7] = [
+    "c_dist50",
+    "f_dist50",
+    "a_rcxmax",
+    "f_dist50_long",
+    "c_dist50_heave",
+    "h_free",
+    "c_actuator",
+];
+
 /// The setup of each reference file (MODEL.md, end), sampled like the file.
 pub fn reference_setup(name: &str) -> SimSetup {
     let s = match name {
