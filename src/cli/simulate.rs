@@ -274,7 +274,11 @@ pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
         Some(rtol) => {
             let (lo, hi) = Integrator::RTOL_RANGE;
             if !(lo..=hi).contains(&rtol) {
-                return Err(bad("--rtol", rtol, &format!("must be within [{lo:e}, {hi:e}]")));
+                return Err(bad(
+                    "--rtol",
+                    rtol,
+                    &format!("must be within [{lo:e}, {hi:e}]"),
+                ));
             }
             Integrator::adaptive(rtol)
         }

@@ -75,7 +75,10 @@ pub fn run<O: Observer>(
         let h_try = if landing { t_stop - t } else { h };
         tried += 1;
         if tried > max_steps {
-            return Err(SimError::TooManySteps { time: t, steps: tried });
+            return Err(SimError::TooManySteps {
+                time: t,
+                steps: tried,
+            });
         }
         let rhs = |y: &StateVector| sys.derivative_in(y, m_d, &regime);
         let trial = step(rhs, &x, &f, h_try, tol.rtol, tol.atol);
@@ -107,12 +110,20 @@ pub fn run<O: Observer>(
         let immediate = switches_here < MAX_SWITCHES_AT_ONCE;
         let crossing = (0..SWITCHES)
             .filter_map(|j| {
+                let g = |s: f64| switching_at(sys, &regime, &trial, m_d, j, s);
                 if g0[j] > 0.0 && g1[j] <= 0.0 {
-                    Some((locate(sys, &regime, &trial, m_d, j, g0[j], g1[j]), j))
-                } else if immediate && g0[j] <= 0.0 && g1[j] < g0[j] {
-                    Some((0.0, j))
-                } else {
-                    None
+                    return Some((locate(&g, 0.0, g0[j], g1[j]), j));
+                }
+                if !(g0[j] <= 0.0 && g1[j] <= 0.0) {
+                    return None;
+                }
+                // At the boundary when the step starts: if the function comes up inside the
+                // step (it passed through this regime within the step) the crossing back down
+                // is the switch; if it only goes down, switch at once.
+                match PROBES.iter().map(|&s| (s, g(s))).find(|p| p.1 > 0.0) {
+                    Some((s, gs)) => Some((locate(&g, s, gs, g1[j]), j)),
+                    None if immediate && g1[j] < g0[j] => Some((0.0, j)),
+                    None => None,
                 }
             })
             .min_by(|a, b| a.0.total_cmp(&b.0));
@@ -146,7 +157,10 @@ pub fn run<O: Observer>(
             } else {
                 accepted.at(((tk - t) / span).clamp(0.0, 1.0))
             };
-            observer.observe(next_k, &sys.sample(tk, &xk, disturbance_at(disturbances, tk)));
+            observer.observe(
+                next_k,
+                &sys.sample(tk, &xk, disturbance_at(disturbances, tk)),
+            );
             next_k += 1;
             if !observer.keep_going() {
                 return Ok(tried);
@@ -156,7 +170,12 @@ pub fn run<O: Observer>(
         f = accepted.f;
         t = t_end;
         if switch.is_none() {
-            h = if landing { h.max(h_try * factor) } else { h_try * factor }.min(MAX_STEP);
+            h = if landing {
+                h.max(h_try * factor)
+            } else {
+                h_try * factor
+            }
+            .min(MAX_STEP);
         }
         let before = (regime, m_d);
         if let Some(j) = switch {
@@ -192,21 +211,25 @@ fn settle_regime(sys: &ClosedLoop, x: &StateVector, m_d: f64, mut regime: Regime
     regime
 }
 
-/// The fraction s ∈ (0, 1] of `trial` at which switching function `j` crosses zero (on the
-/// dense output).
-fn locate(
+/// Fractions of a step at which a switching function that starts the step at zero is probed.
+const PROBES: [f64; 5] = [1e-6, 1e-3, 0.03, 0.25, 0.6];
+
+/// Switching function `j` of `regime` at fraction `s` of `trial` (on the dense output).
+fn switching_at(
     sys: &ClosedLoop,
     regime: &Regime,
     trial: &Step,
     m_d: f64,
     j: usize,
-    g_a: f64,
-    g_b: f64,
+    s: f64,
 ) -> f64 {
-    let g = |s: f64| {
-        let xs = trial.at(s);
-        let q_dot = sys.derivative_in(&xs, m_d, regime)[idx::Q];
-        sys.switching(&xs, regime, q_dot)[j]
-    };
-    crate::roots::illinois(g, 0.0, 1.0, g_a, g_b, EVENT_TOL, EVENT_ITERATIONS)
+    let xs = trial.at(s);
+    let q_dot = sys.derivative_in(&xs, m_d, regime)[idx::Q];
+    sys.switching(&xs, regime, q_dot)[j]
+}
+
+/// The fraction in (a, 1] of the step at which `g` crosses zero, given g(a) = `g_a` > 0 ≥
+/// g(1) = `g_b`.
+fn locate(g: &impl Fn(f64) -> f64, a: f64, g_a: f64, g_b: f64) -> f64 {
+    crate::roots::illinois(g, a, 1.0, g_a, g_b, EVENT_TOL, EVENT_ITERATIONS)
 }

@@ -95,7 +95,11 @@ pub fn step(
         let scale = atol + rtol * x0[i].abs().max(xs[i].abs());
         let r = (e[i] / scale).abs();
         // NaN must not pass as a small error.
-        error = if r.is_nan() { f64::INFINITY } else { error.max(r) };
+        error = if r.is_nan() {
+            f64::INFINITY
+        } else {
+            error.max(r)
+        };
     }
     let diff = xs - x0;
     let bspl = k[0] * h - diff;

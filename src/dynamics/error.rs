@@ -18,11 +18,17 @@ pub enum SimError {
     SingularMassMatrix { mode: super::TranslationMode },
     #[error("non-finite state at t = {time} s: {state:?}")]
     NonFinite { time: f64, state: State },
-    #[error("the equations of motion give a non-finite rate at t = {time} s from the finite state {state:?} (a NaN or infinite input)")]
+    #[error(
+        "the equations of motion give a non-finite rate at t = {time} s from the finite state {state:?} (a NaN or infinite input)"
+    )]
     NonFiniteRate { time: f64, state: State },
-    #[error("adaptive step size fell to {step:e} s at t = {time} s: the closed loop is too stiff for the explicit integrator (lower the gains or use --fixed-step)")]
+    #[error(
+        "adaptive step size fell to {step:e} s at t = {time} s: the closed loop is too stiff for the explicit integrator (lower the gains or use --fixed-step)"
+    )]
     StepSizeTooSmall { time: f64, step: f64 },
-    #[error("the adaptive integrator took more than {steps} steps by t = {time} s: the closed loop is too stiff for it (lower the gains or use --fixed-step)")]
+    #[error(
+        "the adaptive integrator took more than {steps} steps by t = {time} s: the closed loop is too stiff for it (lower the gains or use --fixed-step)"
+    )]
     TooManySteps { time: f64, steps: usize },
     #[error("trim needs an integral gain (K_i = {ki}): e_I = δ_trim / K_i")]
     TrimWithoutIntegral { ki: f64 },

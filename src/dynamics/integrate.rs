@@ -2,9 +2,9 @@
 //! default), or fixed-step classical RK4 over the grid, landing exactly on disturbance step
 //! times.
 
+use super::adaptive::{self, Tolerance};
 use super::closed_loop::ClosedLoop;
 use super::disturbance::{disturbance_at, next_break};
-use super::adaptive::{self, Tolerance};
 use super::error::SimError;
 use super::metrics::{Metrics, MetricsAccumulator, MetricsSpec};
 use super::setup::{InitialState, Integrator, SimSetup};

@@ -30,7 +30,9 @@ pub use control::{ActuatorLaw, pid_command, saturate};
 pub use disturbance::{DisturbanceStep, disturbance_at, last_start};
 pub use error::SimError;
 pub use integrate::{initial_vector, rk4_step, simulate, simulate_metrics, simulate_with};
-pub use metrics::{CHATTER_REVERSALS, Metrics, MetricsAccumulator, MetricsSpec, Settling, evaluate};
+pub use metrics::{
+    CHATTER_REVERSALS, Metrics, MetricsAccumulator, MetricsSpec, Settling, evaluate,
+};
 pub use mode::TranslationMode;
 pub use regime::{Integration, Regime};
 pub use setup::{Grid, InitialState, Integrator, SimSetup};

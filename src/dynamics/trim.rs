@@ -63,9 +63,8 @@ pub(crate) fn trim_vector(
 /// The steady (u, w) at elevator angle δ, q = 0, θ = θ_d: u from the surge row (free mode;
 /// u₀ otherwise), then w from the heave row. `Err` with the reason when a row has no root.
 fn steady_speeds(sys: &ClosedLoop, delta: f64, m_d: f64) -> Result<(f64, f64), SimError> {
-    let force = |u: f64, w: f64| {
-        sys.generalized_force(&Vector3::new(u, w, 0.0), sys.theta_d, delta, m_d)
-    };
+    let force =
+        |u: f64, w: f64| sys.generalized_force(&Vector3::new(u, w, 0.0), sys.theta_d, delta, m_d);
     let u = if sys.mode.surge_free() {
         let surge = |u: f64| force(u, 0.0).x;
         let at_rest = surge(0.0);
@@ -75,7 +74,15 @@ fn steady_speeds(sys: &ClosedLoop, delta: f64, m_d: f64) -> Result<(f64, f64), S
             )));
         }
         let hi = expand(&surge, sys.speed.max(1.0), false)?;
-        crate::roots::illinois(surge, 0.0, hi, at_rest, surge(hi), 1e-15 * hi, ROOT_ITERATIONS)
+        crate::roots::illinois(
+            surge,
+            0.0,
+            hi,
+            at_rest,
+            surge(hi),
+            1e-15 * hi,
+            ROOT_ITERATIONS,
+        )
     } else {
         sys.speed
     };
@@ -88,7 +95,15 @@ fn steady_speeds(sys: &ClosedLoop, delta: f64, m_d: f64) -> Result<(f64, f64), S
     } else {
         // The heave row falls with w (damping): the root is on h0's side.
         let far = expand(&heave, h0.signum(), h0 < 0.0)?;
-        crate::roots::illinois(heave, 0.0, far, h0, heave(far), 1e-16 * far.abs().max(1.0), ROOT_ITERATIONS)
+        crate::roots::illinois(
+            heave,
+            0.0,
+            far,
+            h0,
+            heave(far),
+            1e-16 * far.abs().max(1.0),
+            ROOT_ITERATIONS,
+        )
     };
     Ok((u, w))
 }
@@ -135,11 +150,18 @@ fn bracketed(sys: &ClosedLoop, delta_held: f64, m_d: f64) -> Result<Vector3<f64>
     let nodes: Vec<f64> = (0..SCAN)
         .map(|i| -limit + 2.0 * limit * i as f64 / (SCAN - 1) as f64)
         .collect();
-    let values = nodes.iter().map(|&d| pitch(d)).collect::<Result<Vec<_>, _>>()?;
+    let values = nodes
+        .iter()
+        .map(|&d| pitch(d))
+        .collect::<Result<Vec<_>, _>>()?;
     if let Some(v) = values.iter().find(|v| v.is_nan()) {
         return Err(not_converged(*v));
     }
-    let target = if delta_held.is_finite() { delta_held } else { 0.0 };
+    let target = if delta_held.is_finite() {
+        delta_held
+    } else {
+        0.0
+    };
     let best = (0..SCAN - 1)
         .filter(|&i| (values[i] > 0.0) != (values[i + 1] > 0.0) || values[i] == 0.0)
         .min_by(|&i, &j| {
@@ -157,7 +179,15 @@ fn bracketed(sys: &ClosedLoop, delta_held: f64, m_d: f64) -> Result<Vector3<f64>
         a
     } else {
         let f = |d: f64| pitch(d).unwrap_or(f64::NAN);
-        crate::roots::illinois(f, a, b, values[best], values[best + 1], 1e-15, ROOT_ITERATIONS)
+        crate::roots::illinois(
+            f,
+            a,
+            b,
+            values[best],
+            values[best + 1],
+            1e-15,
+            ROOT_ITERATIONS,
+        )
     };
     let (u, w) = steady_speeds(sys, delta, m_d)?;
     Ok(Vector3::new(u, w, delta))

@@ -105,7 +105,7 @@ pub fn branch<'a>(
         let dmax = sys.delta_max();
         let c = &setup.controller;
         let error = setup.pitch_target - x[idx::THETA];
-        let clamp = c.anti_windup && raw.abs() > dmax && c.ki * error * raw > 0.0;
+        let clamp = c.anti_windup && raw.abs() > dmax && error * raw > 0.0;
         let (up, down) = match (setup.actuator.time_constant, setup.actuator.rate_limit) {
             (Some(ta), Some(lim)) => {
                 let r = (raw.clamp(-dmax, dmax) - x[idx::DELTA]) / ta;
