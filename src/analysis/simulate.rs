@@ -244,6 +244,19 @@ pub fn run_scenario(
             ),
         },
     };
+    let mut metrics = MetricsSummary::of(&m);
+    if let IntegrationSummary::FixedStep {
+        verdict: "too_stiff",
+        ..
+    } = integration
+        && metrics.settling_status == "settled"
+        && m.saturated_since_settled > 0.0
+    {
+        // RK4 past its stability limit on a saturating loop bangs between the limits inside
+        // its steps: θ looks settled, the elevator is not.
+        metrics.settling_status = "chattering";
+        metrics.settling_time_s = None;
+    }
     Ok(ScenarioRun {
         name: s.name.clone(),
         description: s.description.clone(),
@@ -255,7 +268,7 @@ pub fn run_scenario(
         kd: s.controller.kd,
         ki: s.controller.ki,
         horizon_s: s.horizon,
-        metrics: MetricsSummary::of(&m),
+        metrics,
         stability: StabilitySummary::of(stability),
         integration,
         trajectory,

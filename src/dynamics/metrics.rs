@@ -74,6 +74,9 @@ pub struct Metrics {
     /// Limit-to-limit elevator reversals since θ last entered the band (0 when it is outside
     /// at the end).
     pub elevator_reversals: usize,
+    /// Time with the command beyond ±δ_max since θ last entered the band, s (0 when it is
+    /// outside at the end): a settled run that is still saturated is suspect.
+    pub saturated_since_settled: f64,
 }
 
 impl Metrics {
@@ -119,6 +122,7 @@ pub struct MetricsAccumulator {
     /// The limit (±1) the elevator was last seen at, and the reversals since the candidate.
     last_limit: i8,
     reversals: usize,
+    saturated_in_band: f64,
     prev: Option<Sample>,
 }
 
@@ -138,6 +142,7 @@ impl MetricsAccumulator {
             saturated: 0.0,
             last_limit: 0,
             reversals: 0,
+            saturated_in_band: 0.0,
             prev: None,
         }
     }
@@ -177,6 +182,11 @@ impl MetricsAccumulator {
                 delta: last.delta,
             },
             elevator_reversals: if settled.is_some() { self.reversals } else { 0 },
+            saturated_since_settled: if settled.is_some() {
+                self.saturated_in_band
+            } else {
+                0.0
+            },
         }
     }
 }
@@ -209,6 +219,9 @@ impl Observer for MetricsAccumulator {
             self.iae += 0.5 * h * (dev + (p.theta - self.theta_d).abs());
             if p.delta_cmd.abs() > self.delta_max {
                 self.saturated += h;
+                if self.candidate.is_some() {
+                    self.saturated_in_band += h;
+                }
             }
         }
         if s.t >= self.from {
@@ -217,9 +230,11 @@ impl Observer for MetricsAccumulator {
                 self.candidate = None;
                 self.last_outside = Some(s.t);
                 self.reversals = 0;
+                self.saturated_in_band = 0.0;
             } else if self.candidate.is_none() {
                 self.candidate = Some(self.band_entry(s, dev));
                 self.reversals = 0;
+                self.saturated_in_band = 0.0;
             }
         }
         let limit = if s.delta >= self.delta_max * (1.0 - 1e-9) {

@@ -202,7 +202,10 @@ pub fn scenarios_table(runs: &[ScenarioRun]) -> TableData {
 /// The settling cell: the time, "not settled", or "chattering" with its reversals.
 pub fn settling_text(m: &MetricsSummary) -> String {
     match m.settling_status {
-        "chattering" => format!("chattering ({} reversals)", m.elevator_reversals),
+        "chattering" if m.elevator_reversals > 0 => {
+            format!("chattering ({} reversals)", m.elevator_reversals)
+        }
+        "chattering" => "chattering".into(),
         _ => ts(m.settling_time_s),
     }
 }
