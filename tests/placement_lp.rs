@@ -6,22 +6,28 @@ use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use towfish_opt::model::{Design, Interval, OperatingCondition};
 use towfish_opt::placement::{
-    DesignSpace, MIN_STAGE2_TOL_REL, PlacementStatus, max_margin, minimum_area, moment_scale,
+    DesignSpace, MaxMarginResult, PlacementStatus, max_margin, minimum_area, moment_scale,
+    worst_case_lp,
 };
 use towfish_opt::problem::Problem;
 use towfish_opt::statics::Balance;
 
-/// Margin of a design under one condition, written out independently of the library from
-/// MODEL.md section 3.
-fn margin_by_hand(p: &Problem, c: &OperatingCondition, d: &Design) -> f64 {
+/// M_trim + M_d of a design under one condition, written out independently of the library
+/// from MODEL.md section 3, N·m.
+fn moment_by_hand(p: &Problem, c: &OperatingCondition, d: &Design) -> f64 {
     let (s, co) = c.pitch_target.sin_cos();
     let w = p.vehicle.weight;
-    let m_trim = d.r_cx * (c.f_cz * co - c.f_cx * s)
+    d.r_cx * (c.f_cz * co - c.f_cx * s)
         - d.h_c * (c.f_cx * co + c.f_cz * s)
         - d.x_g * w * co
-        - d.z_g * w * s;
+        - d.z_g * w * s
+        + c.disturbance
+}
+
+/// M_e,max under one condition, N·m.
+fn capacity_by_hand(p: &Problem, c: &OperatingCondition) -> f64 {
     let e = &p.elevators;
-    let cap = e.count as f64
+    e.count as f64
         * e.lever_arm
         * 0.5
         * p.water.density
@@ -29,8 +35,12 @@ fn margin_by_hand(p: &Problem, c: &OperatingCondition, d: &Design) -> f64 {
         * c.speed
         * c.speed
         * e.lift_slope
-        * e.delta_max;
-    cap - (m_trim + c.disturbance).abs()
+        * e.delta_max
+}
+
+/// Margin of a design under one condition (MODEL.md section 3).
+fn margin_by_hand(p: &Problem, c: &OperatingCondition, d: &Design) -> f64 {
+    capacity_by_hand(p, c) - moment_by_hand(p, c, d).abs()
 }
 
 fn worst_by_hand(p: &Problem, d: &Design) -> f64 {
@@ -101,10 +111,10 @@ fn max_margin_lp_equals_grid_search_on_200_random_problems() {
         for i in 0..n_grid {
             for j in 0..n_grid {
                 let d = p.design_at(rb.lo + i as f64 * hr, xb.lo + j as f64 * hx);
-                grid.push((d, worst_by_hand(&p, &d)));
+                grid.push(worst_by_hand(&p, &d));
             }
         }
-        let grid_best = grid.iter().map(|g| g.1).fold(f64::NEG_INFINITY, f64::max);
+        let grid_best = grid.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         // The optimum lies within half a cell of a grid point; each margin is Lipschitz with
         // |∂/∂r_cx| ≤ f_cz + f_cx and |∂/∂x_g| ≤ W.
         let lip = 0.5 * (hr * (p.tow.f_cz + p.tow.f_cx) + hx * p.vehicle.weight);
@@ -118,7 +128,8 @@ fn max_margin_lp_equals_grid_search_on_200_random_problems() {
             t - grid_best <= lip + 1e-6,
             "trial {trial}: LP {t} vs grid {grid_best}, resolution {lip}"
         );
-        // The second-stage point is in the box, has the reported margin, within tol of t*.
+        // The second-stage point is in the box, has the reported margin, keeps the target
+        // margin and is the nearest point that does.
         let d = res.design;
         assert!(
             rb.lo - 1e-12 <= d.r_cx
@@ -133,41 +144,7 @@ fn max_margin_lp_equals_grid_search_on_200_random_problems() {
             w,
             1e-9,
         );
-        let tol = f64::max(tol, MIN_STAGE2_TOL_REL * moment_scale(&balances, &space));
-        assert!(
-            w >= t - tol - 1e-5 && w <= t + 1e-5,
-            "trial {trial}: point margin {w} not within {tol} of {t}"
-        );
-        if t >= required {
-            assert!(
-                w >= required - 1e-6,
-                "trial {trial}: point gave up the required margin: {w} < {required}"
-            );
-        }
-        // Nearest the preferred point: no grid point that keeps the second stage's margin is
-        // nearer (box-normalised distance).
-        let floor = if t >= required {
-            (t - tol).max(required)
-        } else {
-            t - tol
-        };
-        let dist = |d: &Design| {
-            let (u, v) = (
-                (d.r_cx - p.placement.preferred.r_cx) / rb.width(),
-                (d.x_g - p.placement.preferred.x_g) / xb.width(),
-            );
-            (u * u + v * v).sqrt()
-        };
-        let nearest_grid = grid
-            .iter()
-            .filter(|g| g.1 >= floor + 1e-6)
-            .map(|g| dist(&g.0))
-            .fold(f64::INFINITY, f64::min);
-        assert!(
-            dist(&d) <= nearest_grid + 1e-6,
-            "trial {trial}: grid point at {nearest_grid} nearer than {}",
-            dist(&d)
-        );
+        assert_second_stage(&p, &res, tol, required, &format!("trial {trial}"));
         let want_status = if t < 0.0 {
             PlacementStatus::Infeasible
         } else if t < required {
@@ -187,6 +164,89 @@ fn max_margin_lp_equals_grid_search_on_200_random_problems() {
         3,
         "every status occurs among the trials: {seen:?}"
     );
+}
+
+/// How far below its target margin the reported point may be, as a fraction of the moment
+/// scale: twice the second stage's widening δ (at most 1e-8 on these problems) plus the
+/// stage-1 LP's accuracy (README, `place`).
+const STAGE2_ACCURACY_REL: f64 = 3e-8;
+
+/// The second stage's promise (README, `place`): with the target t* − tol, raised to the
+/// required margin when t* reaches it, the reported point keeps the target to within
+/// [`STAGE2_ACCURACY_REL`] of the moment scale, and no point of the box keeping the target (or
+/// the point's own margin, when that is lower) is nearer the preferred point (against the
+/// exact nearest point, found by hand).
+#[track_caller]
+fn assert_second_stage(p: &Problem, res: &MaxMarginResult, tol: f64, required: f64, what: &str) {
+    let scale = moment_scale(
+        &Balance::of_envelope(p),
+        &DesignSpace::from_spec(&p.placement, p.design()),
+    );
+    let t = res.best_margin_nm;
+    let target = if t >= required {
+        (t - tol).max(required)
+    } else {
+        t - tol
+    };
+    let w = worst_by_hand(p, &res.design);
+    assert!(
+        w >= target - STAGE2_ACCURACY_REL * scale && w <= t + 1e-8 * scale,
+        "{what}: point margin {w} not between the target {target} and the best {t}"
+    );
+    // (Where the point misses the target by the solver's error, it must be the nearest point
+    // keeping its own margin.)
+    let (nearest, at) = nearest_by_hand(p, target.min(w), 1e-10 * scale)
+        .unwrap_or_else(|| panic!("{what}: no point keeps {}", target.min(w)));
+    let got = distance_from_preferred(p, &res.design);
+    assert!(
+        got <= nearest + 1e-6,
+        "{what}: ({}, {}) at {nearest} is nearer the preferred point than the reported ({}, {}) at {got}",
+        at.r_cx,
+        at.x_g,
+        res.design.r_cx,
+        res.design.x_g
+    );
+}
+
+/// `trials` seeded random problems with margin tolerance `tol` and the required margin that
+/// `required` makes of the best margin and the moment scale; each must keep its promise.
+fn second_stage_on_random_problems(
+    seed: u64,
+    trials: usize,
+    tol: f64,
+    required: impl Fn(f64, f64) -> f64,
+) {
+    let mut rng = StdRng::seed_from_u64(seed);
+    for trial in 0..trials {
+        let p = random_problem(&mut rng);
+        let balances = Balance::of_envelope(&p);
+        let space = DesignSpace::from_spec(&p.placement, p.design());
+        let best = worst_case_lp(&balances, &space)
+            .expect("solved")
+            .best_margin;
+        let req = required(best, moment_scale(&balances, &space));
+        let res = max_margin(&balances, &space, &p.placement.preferred, tol, req).expect("solved");
+        assert_second_stage(&p, &res, tol, req, &format!("trial {trial}"));
+    }
+}
+
+#[test]
+fn zero_margin_tolerance_gives_the_nearest_point_keeping_the_best_margin() {
+    second_stage_on_random_problems(13, 300, 0.0, |_, _| 0.0);
+}
+
+#[test]
+fn a_required_margin_at_the_best_still_gets_the_nearest_point_that_keeps_it() {
+    // Just below the best (feasible: the target is the required margin) and just above it
+    // (below required: the target is the best less the tolerance).
+    for (seed, tol, offset) in [
+        (14, 2.0, -1e-7),
+        (15, 0.0, -1e-7),
+        (16, 2.0, 1e-7),
+        (17, 0.0, 0.0),
+    ] {
+        second_stage_on_random_problems(seed, 150, tol, |best, scale| best + offset * scale);
+    }
 }
 
 #[test]
@@ -407,4 +467,63 @@ fn jointly_infeasible_envelope_names_the_binding_pair() {
         m.unmeetable
     );
     assert_eq!(m.binding, vec!["push".to_string(), "pull".to_string()]);
+}
+
+/// The point of {(r_cx, x_g) in the box : every margin ≥ floor − slack} nearest the problem's
+/// preferred point in box-normalised distance, found exactly and independently of the
+/// library: the preferred point itself, its projection onto one edge line of the polygon, or a
+/// vertex (two edge lines), whichever is feasible and nearest. `None` when the set is empty.
+fn nearest_by_hand(p: &Problem, floor: f64, slack: f64) -> Option<(f64, Design)> {
+    let (rb, xb) = (p.placement.r_cx, p.placement.x_g);
+    let at = |y: [f64; 2]| p.design_at(rb.lo + y[0] * rb.width(), xb.lo + y[1] * xb.width());
+    // Half-planes g·y ≤ h in normalised coordinates y: the box, then ±(M_trim + M_d) ≤ M_e,max
+    // − floor per condition (M_trim + M_d is linear in y).
+    let mut lines: Vec<([f64; 2], f64)> = vec![
+        ([1.0, 0.0], 1.0),
+        ([-1.0, 0.0], 0.0),
+        ([0.0, 1.0], 1.0),
+        ([0.0, -1.0], 0.0),
+    ];
+    for c in &p.envelope {
+        let m0 = moment_by_hand(p, c, &at([0.0, 0.0]));
+        let g = [
+            moment_by_hand(p, c, &at([1.0, 0.0])) - m0,
+            moment_by_hand(p, c, &at([0.0, 1.0])) - m0,
+        ];
+        let room = capacity_by_hand(p, c) - floor;
+        lines.push((g, room - m0));
+        lines.push(([-g[0], -g[1]], room + m0));
+    }
+    let pref = [
+        (p.placement.preferred.r_cx - rb.lo) / rb.width(),
+        (p.placement.preferred.x_g - xb.lo) / xb.width(),
+    ];
+    let mut candidates = vec![pref];
+    for (i, (g, h)) in lines.iter().enumerate() {
+        let gg = g[0] * g[0] + g[1] * g[1];
+        let s = (g[0] * pref[0] + g[1] * pref[1] - h) / gg;
+        candidates.push([pref[0] - s * g[0], pref[1] - s * g[1]]);
+        for (g2, h2) in &lines[i + 1..] {
+            let det = g[0] * g2[1] - g[1] * g2[0];
+            if det.abs() > 1e-14 * gg.sqrt() * (g2[0].hypot(g2[1])) {
+                candidates.push([(h * g2[1] - g[1] * h2) / det, (g[0] * h2 - h * g2[0]) / det]);
+            }
+        }
+    }
+    let inside = |y: &[f64; 2]| {
+        y.iter().all(|v| (-1e-12..=1.0 + 1e-12).contains(v))
+            && worst_by_hand(p, &at(*y)) >= floor - slack
+    };
+    candidates
+        .iter()
+        .filter(|y| inside(y))
+        .map(|y| ((y[0] - pref[0]).hypot(y[1] - pref[1]), at(*y)))
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+}
+
+/// Box-normalised distance of a design from the problem's preferred point.
+fn distance_from_preferred(p: &Problem, d: &Design) -> f64 {
+    let (rb, xb) = (p.placement.r_cx, p.placement.x_g);
+    ((d.r_cx - p.placement.preferred.r_cx) / rb.width())
+        .hypot((d.x_g - p.placement.preferred.x_g) / xb.width())
 }

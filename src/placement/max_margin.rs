@@ -9,11 +9,16 @@
 //! then, because the optimum is usually a whole segment, stage 2 (QP) makes it unique:
 //!
 //! ```text
-//!                min Σ_i ((d_i − p_i)/w_i)²  s.t.  every margin ≥ t* − tol,  d ∈ box,
+//!                min Σ_i ((d_i − p_i)/w_i)²  s.t.  every margin ≥ min(t₂, m₁ − δ),  d ∈ box,
 //! ```
 //!
 //! the point nearest the preferred design p (distances scaled by the box widths w) among those
-//! within `tol` of the best margin (never below the required margin when t* reaches it).
+//! keeping the target t₂ = t* − tol (raised to the required margin when t* reaches it). m₁ is
+//! the stage-1 point's own worst-case margin and δ the solver's accuracy (a fraction of the
+//! [`moment_scale`], widened tenfold only while clarabel cannot solve the QP): the feasible set
+//! always holds the stage-1 point strictly inside, so the QP is solvable however thin the set
+//! of near-optimal points, and with tol = 0 the answer is the nearest point of the optimal face
+//! to within δ.
 
 use super::PlacementError;
 use super::convex::{ConvexProgram, Stage};
@@ -26,10 +31,15 @@ use crate::statics::Balance;
 /// worst-case margin down.
 pub const BINDING_TOL_REL: f64 = 1e-6;
 
-/// The smallest second-stage tolerance, as a fraction of the largest moment in play (capacity,
-/// disturbance, or the trim moment's range over the box): keeps the QP's feasible set
-/// full-dimensional at the solver's accuracy (7 mN·m for the paper's vehicle).
-pub const MIN_STAGE2_TOL_REL: f64 = 1e-5;
+/// The second stage's first widening δ below the stage-1 point's margin, as a fraction of the
+/// [`moment_scale`] (capacity, disturbance plus trim moment, a free quantity's swing over the
+/// box) — the solver's accuracy, since clarabel's accuracy scales with the largest number in
+/// the data (0.7 µN·m for the paper's vehicle).
+pub const MIN_STAGE2_TOL_REL: f64 = 1e-9;
+
+/// The widest δ the second stage tries when clarabel cannot solve a thinner QP (a fraction of
+/// the moment scale; 7 mN·m for the paper's vehicle).
+pub const MAX_STAGE2_TOL_REL: f64 = 1e-5;
 
 /// Whether an envelope can be held, and with the required margin.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -138,41 +148,100 @@ pub fn max_margin(
     }
     let nf = space.free.len();
     let stage1 = worst_case_lp(balances, space)?;
-    let (t_star, scale) = (stage1.best_margin, moment_scale(balances, space));
+    let t_star = stage1.best_margin;
     let mut reduced = stage1.reduced_accuracy;
-    let stage1 = stage1.design;
 
-    let min_tol = MIN_STAGE2_TOL_REL * scale;
-    let mut floor = t_star - tolerance.max(min_tol);
-    if t_star >= required {
-        floor = floor.max(required);
-    }
-    // A stage-2 set thinner than the solver's accuracy (the best margin just reaches the
-    // required one): the stage-1 point is the answer.
-    let design = if nf == 0 || t_star - floor < 0.5 * min_tol {
-        clamp_to_box(space, stage1)
+    let stage1 = clamp_to_box(space, stage1.design);
+    let design = if nf == 0 {
+        stage1
     } else {
-        let mut qp = ConvexProgram::new(nf);
-        for (k, y) in space.normalised(preferred).into_iter().enumerate() {
-            qp.p_diag[k] = 2.0;
-            qp.q[k] = -2.0 * y;
-        }
-        for b in balances {
-            let (a, c) = space.split(&b.coeffs);
-            qp.leq(a.clone(), b.capacity - b.disturbance - c - floor);
-            qp.leq(
-                a.iter().map(|x| -x).collect(),
-                b.capacity + b.disturbance + c - floor,
-            );
-        }
-        qp.rows.extend(space.box_rows(nf));
-        let s2 = qp.solve(Stage::NearestPreferred)?;
-        reduced |= s2.reduced_accuracy;
-        clamp_to_box(space, space.design(&s2.z))
+        let wanted = stage2_target(t_star, tolerance, required);
+        let (design, s2_reduced) = nearest_preferred(balances, space, preferred, &stage1, wanted)?;
+        reduced |= s2_reduced;
+        design
     };
     Ok(judge(
         balances, space, &stage1, design, t_star, required, reduced,
     ))
+}
+
+/// The margin the second stage keeps: the best margin less the tolerance, raised to the
+/// required margin when the best reaches it, N·m.
+pub fn stage2_target(best: f64, tolerance: f64, required: f64) -> f64 {
+    if best >= required {
+        (best - tolerance).max(required)
+    } else {
+        best - tolerance
+    }
+}
+
+/// Stage 2: the point nearest `preferred` whose every margin is at least `wanted`, widened
+/// only as far as the solver needs. The QP's floor is min(`wanted`, m₁ − δ), m₁ the stage-1
+/// point's own worst-case margin, so the feasible set always holds that point strictly inside
+/// (a floor above the true optimum would leave it empty). δ starts at [`MIN_STAGE2_TOL_REL`]
+/// × the moment scale and grows tenfold, up to [`MAX_STAGE2_TOL_REL`], while clarabel cannot
+/// solve the QP or its point misses the floor by more than δ; a point that still misses it at
+/// the widest δ is flagged as reduced accuracy. Returns the point and whether it is flagged.
+fn nearest_preferred(
+    balances: &[Balance],
+    space: &DesignSpace,
+    preferred: &Design,
+    stage1: &Design,
+    wanted: f64,
+) -> Result<(Design, bool), PlacementError> {
+    let scale = moment_scale(balances, space);
+    let at_stage1 = worst_margin(balances, stage1);
+    let mut rel = MIN_STAGE2_TOL_REL;
+    loop {
+        let delta = rel * scale;
+        let floor = wanted.min(at_stage1 - delta);
+        let last = rel * 10.0 > MAX_STAGE2_TOL_REL * (1.0 + 1e-9);
+        match nearest_preferred_qp(balances, space, preferred, floor) {
+            Ok(s2) => {
+                let d = clamp_to_box(space, space.design(&s2.z));
+                let misses = worst_margin(balances, &d) < floor - delta;
+                if !misses || last {
+                    return Ok((d, s2.reduced_accuracy || misses));
+                }
+            }
+            Err(e) if last => return Err(e),
+            Err(_) => {}
+        }
+        rel *= 10.0;
+    }
+}
+
+/// min Σ (y_k − p_k)² over normalised coordinates y s.t. every margin ≥ `floor`, y in the box.
+fn nearest_preferred_qp(
+    balances: &[Balance],
+    space: &DesignSpace,
+    preferred: &Design,
+    floor: f64,
+) -> Result<super::ConvexSolution, PlacementError> {
+    let nf = space.free.len();
+    let mut qp = ConvexProgram::new(nf);
+    for (k, y) in space.normalised(preferred).into_iter().enumerate() {
+        qp.p_diag[k] = 2.0;
+        qp.q[k] = -2.0 * y;
+    }
+    for b in balances {
+        let (a, c) = space.split(&b.coeffs);
+        qp.leq(a.clone(), b.capacity - b.disturbance - c - floor);
+        qp.leq(
+            a.iter().map(|x| -x).collect(),
+            b.capacity + b.disturbance + c - floor,
+        );
+    }
+    qp.rows.extend(space.box_rows(nf));
+    qp.solve(Stage::NearestPreferred)
+}
+
+/// The smallest margin over the conditions at a design, N·m.
+fn worst_margin(balances: &[Balance], d: &Design) -> f64 {
+    balances
+        .iter()
+        .map(|b| b.margin(d))
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// The largest moment in play over the box: capacity, disturbance plus fixed trim moment, or
