@@ -8,13 +8,14 @@
 //!
 //! Layers, lowest first: [`problem`] (files → validated SI [`model`]), [`statics`] (the static
 //! pitching-moment balance), [`placement`] (linear programs with clarabel), [`dynamics`]
-//! (closed-loop pitch simulation, metrics and stability).
+//! (closed-loop pitch simulation, metrics and stability); [`paths`] keeps outputs off inputs.
 
 pub mod analysis;
 pub mod atomic;
 pub mod dynamics;
 pub mod figures;
 pub mod model;
+pub mod paths;
 pub mod placement;
 pub mod problem;
 pub mod report;
