@@ -316,3 +316,142 @@ fn gains_too_stiff_for_the_step_are_flagged_and_huge_horizons_refused() {
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("starts at or after the horizon"));
 }
+
+#[test]
+fn csv_naming_the_problem_file_is_refused_and_the_file_kept() {
+    let (dir, input) = temp_problem(towfish_opt::problem::KIM2020_TOML);
+    let before = std::fs::read(&input).unwrap();
+    let link = dir.path().join("victim.csv");
+    std::os::unix::fs::symlink(&input, &link).unwrap();
+    for out in [&input, &link] {
+        let run = cli(&[
+            "simulate",
+            input.to_str().unwrap(),
+            "--scenario",
+            "c",
+            "--csv",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(run.status.code(), Some(2), "{}", stderr(&run));
+        let err = stderr(&run);
+        assert!(
+            err.contains(&format!("--csv {}: is the problem file", out.display())),
+            "{err}"
+        );
+        assert!(stdout(&run).is_empty());
+        assert_eq!(std::fs::read(&input).unwrap(), before);
+    }
+}
+
+#[test]
+fn without_problem_the_builtin_source_file_is_never_the_csv() {
+    // `--scenario nope` fails after the guard and before any write, so the repository's file
+    // is not at risk even if the guard were missing.
+    let repo_file = towfish_opt::paths::BUILTIN_PROBLEM_SOURCE;
+    let before = std::fs::read(repo_file).unwrap();
+    let run = cli(&["simulate", "--scenario", "nope", "--csv", repo_file]);
+    assert_eq!(run.status.code(), Some(2), "{}", stderr(&run));
+    assert!(
+        stderr(&run).contains("is the built-in problem's source file"),
+        "{}",
+        stderr(&run)
+    );
+    assert_eq!(std::fs::read(repo_file).unwrap(), before);
+}
+
+#[test]
+fn negative_flag_values_are_values_and_get_their_range_errors() {
+    // Meaningful negatives run.
+    let v = json(&[
+        "simulate",
+        "--scenario",
+        "c",
+        "--rcx",
+        "-0.05",
+        "--xg",
+        "-3e-2",
+        "--disturbance",
+        "-50@0",
+        "--horizon",
+        "5",
+        "--json",
+    ]);
+    assert_eq!(v[0]["r_cx_m"], -0.05);
+    assert_eq!(v[0]["x_g_m"], -0.03);
+    // A nose-down disturbance: the elevator pushes nose-up (it ends at +2.86 deg after 5 s).
+    assert!(v[0]["metrics"]["final_elevator_deg"].as_f64().unwrap() > 2.0);
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("never.csv");
+    // Meaningless ones are told the range, naming the flag.
+    for (flag, value, needle) in [
+        ("--horizon", "-1", "--horizon = -1: must be > 0"),
+        ("--dt", "-0.01", "--dt = -0.01: must be > 0"),
+        ("--kp", "-1", "--kp = -1: must be >= 0"),
+        ("--kd", "-2", "--kd = -2: must be >= 0"),
+        ("--ki", "-3", "--ki = -3: must be >= 0"),
+        ("--band", "-0.1", "--band = -0.1: must be > 0"),
+        ("--time-constant", "-1", "--time-constant = -1: must be > 0"),
+        ("--rate-limit", "-20", "--rate-limit = -20: must be > 0"),
+        (
+            "--rtol",
+            "-1e-9",
+            "--rtol = -1e-9: must be in [1e-13, 1e-2]",
+        ),
+        ("--csv-interval", "-1", "--csv-interval = -1"),
+    ] {
+        let out = cli(&[
+            "simulate",
+            "--scenario",
+            "c",
+            flag,
+            value,
+            "--csv",
+            csv.to_str().unwrap(),
+        ]);
+        assert_eq!(out.status.code(), Some(2), "{flag}: {}", stderr(&out));
+        assert!(stderr(&out).contains(needle), "{flag}: {}", stderr(&out));
+        assert!(!csv.exists());
+    }
+    for cmd in ["tune-gains", "report"] {
+        let out = cli(&[cmd, "--threads", "-1"]);
+        assert_eq!(out.status.code(), Some(2));
+        assert!(
+            stderr(&out).contains("'--threads <THREADS>': must be a whole number >= 1"),
+            "{}",
+            stderr(&out)
+        );
+        let out = cli(&[cmd, "--seed", "-1"]);
+        assert_eq!(out.status.code(), Some(2));
+        assert!(
+            stderr(&out).contains("'--seed <SEED>': must be a whole number >= 0"),
+            "{}",
+            stderr(&out)
+        );
+    }
+}
+
+#[test]
+fn rtol_outside_its_documented_range_is_bad_input() {
+    for (value, shown) in [("1e-300", "1e-300"), ("1e-14", "1e-14"), ("0.1", "1e-1")] {
+        let out = cli(&["simulate", "--scenario", "c", "--rtol", value]);
+        assert_eq!(out.status.code(), Some(2), "{value}: {}", stderr(&out));
+        assert!(
+            stderr(&out).contains(&format!("--rtol = {shown}: must be in [1e-13, 1e-2]")),
+            "{}",
+            stderr(&out)
+        );
+        assert!(stdout(&out).is_empty());
+    }
+    for ok in ["1e-13", "1e-2"] {
+        let out = cli(&[
+            "simulate",
+            "--scenario",
+            "c",
+            "--rtol",
+            ok,
+            "--horizon",
+            "5",
+        ]);
+        assert_eq!(out.status.code(), Some(0), "{ok}: {}", stderr(&out));
+    }
+}

@@ -313,6 +313,77 @@ fn out_naming_a_file_is_bad_input() {
 }
 
 #[test]
+fn out_holding_the_problem_file_or_being_it_is_refused_before_any_work() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r");
+    std::fs::create_dir_all(out.join("figures")).unwrap();
+    // Deep inside (`figures/` alone would pass the foreign-file check).
+    let input = out.join("figures").join("problem.toml");
+    std::fs::write(&input, towfish_opt::problem::KIM2020_TOML).unwrap();
+    let link = dir.path().join("r-link");
+    std::os::unix::fs::symlink(&out, &link).unwrap();
+    for (target, needle) in [
+        (&out, "contains the problem file"),
+        (&link, "contains the problem file"),
+        (&input, "is the problem file"),
+    ] {
+        let run = cli(&[
+            "report",
+            input.to_str().unwrap(),
+            "--out",
+            target.to_str().unwrap(),
+        ]);
+        assert_eq!(run.status.code(), Some(2), "{}", stderr(&run));
+        assert!(
+            stderr(&run).contains(&format!("--out {}: {needle}", target.display())),
+            "{}",
+            stderr(&run)
+        );
+        assert!(stdout(&run).is_empty());
+        assert_eq!(
+            std::fs::read_to_string(&input).unwrap(),
+            towfish_opt::problem::KIM2020_TOML
+        );
+    }
+    // Without PROBLEM, the built-in problem's source directory.
+    let problems = std::path::Path::new(towfish_opt::paths::BUILTIN_PROBLEM_SOURCE)
+        .parent()
+        .unwrap();
+    let run = cli(&["report", "--out", problems.to_str().unwrap()]);
+    assert_eq!(run.status.code(), Some(2), "{}", stderr(&run));
+    assert!(
+        stderr(&run).contains("contains the built-in problem's source file"),
+        "{}",
+        stderr(&run)
+    );
+}
+
+#[test]
+fn a_foreign_directory_is_refused_before_the_report_is_computed() {
+    // Refused at once, not after placement, scenarios and tuning: a problem whose scenario
+    // cannot start would fail the run (exit 1) if the work came first.
+    let text = format!(
+        "{}\n[[scenario]]\nname = \"beyond\"\npoint_x_m = 0.2\ninitial = \"trim\"\n",
+        towfish_opt::problem::KIM2020_TOML
+    );
+    let (_d, path) = temp_problem(&text);
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("notes.txt"), "mine").unwrap();
+    let run = cli(&[
+        "report",
+        path.to_str().unwrap(),
+        "--out",
+        dir.path().to_str().unwrap(),
+    ]);
+    assert_eq!(run.status.code(), Some(2), "{}", stderr(&run));
+    assert!(
+        stderr(&run).contains("which a report does not write"),
+        "{}",
+        stderr(&run)
+    );
+}
+
+#[test]
 fn every_shared_table_has_as_many_cells_as_header_columns() {
     use towfish_opt::report::tables::*;
     let p = kim2020();

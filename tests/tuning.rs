@@ -201,8 +201,57 @@ fn cli_write_gains_writes_a_valid_copy_and_never_the_input() {
         input.to_str().unwrap(),
     ]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(stderr(&out).contains("--write-gains"));
+    assert!(
+        stderr(&out).contains("--write-gains") && stderr(&out).contains("is the problem file"),
+        "{}",
+        stderr(&out)
+    );
     assert_eq!(std::fs::read(&input).unwrap(), before);
+}
+
+#[test]
+fn cli_write_gains_never_writes_the_input_through_a_link() {
+    let (dir, input) = temp_problem(towfish_opt::problem::KIM2020_TOML);
+    let before = std::fs::read(&input).unwrap();
+    let link = dir.path().join("tuned.toml");
+    std::os::unix::fs::symlink(&input, &link).unwrap();
+    let out = cli(&[
+        "tune-gains",
+        input.to_str().unwrap(),
+        "--quiet",
+        "--write-gains",
+        link.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains(&format!(
+            "--write-gains {}: is the problem file",
+            link.display()
+        )),
+        "{}",
+        stderr(&out)
+    );
+    assert!(stdout(&out).is_empty(), "refused before any work");
+    assert_eq!(std::fs::read(&input).unwrap(), before);
+}
+
+#[test]
+fn cli_write_gains_without_problem_never_writes_the_builtin_source_file() {
+    let repo_file = towfish_opt::paths::BUILTIN_PROBLEM_SOURCE;
+    let before = std::fs::read(repo_file).unwrap();
+    let out = cli(&["tune-gains", "--quiet", "--write-gains", repo_file]);
+    let after = std::fs::read(repo_file).unwrap();
+    if after != before {
+        // Put the repository's file back before failing.
+        std::fs::write(repo_file, &before).unwrap();
+        panic!("tune-gains overwrote {repo_file}");
+    }
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("is the built-in problem's source file"),
+        "{}",
+        stderr(&out)
+    );
 }
 
 #[test]

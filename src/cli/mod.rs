@@ -6,12 +6,13 @@ mod simulate;
 mod table;
 mod tune;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
+use towfish_opt::paths::{Input, OutputKind, OverwriteError, refuse_overwrite};
 use towfish_opt::placement::PlacementError;
-use towfish_opt::problem::{self, Problem, ProblemError};
+use towfish_opt::problem::{self, KIM2020_TOML, Problem, ProblemError};
 
 /// Exit codes (documented in the README).
 pub mod exit {
@@ -20,7 +21,8 @@ pub mod exit {
     /// The analysis ran and the answer is negative: an infeasible envelope or a margin below
     /// the required one.
     pub const DESIGN_INFEASIBLE: u8 = 1;
-    /// Bad input: problem file (syntax, unknown or missing key, bad value) or flags.
+    /// Bad input: problem file (syntax, unknown or missing key, bad value), flags, or an output
+    /// path that would overwrite an input.
     pub const BAD_INPUT: u8 = 2;
     /// A solver or integrator failed (a clarabel status other than solved, ...).
     pub const SOLVER_FAILURE: u8 = 3;
@@ -77,6 +79,8 @@ pub enum CliError {
         reason: String,
     },
     #[error(transparent)]
+    Overwrite(#[from] OverwriteError),
+    #[error(transparent)]
     Placement(#[from] PlacementError),
     #[error("scenario {scenario}: {source}")]
     Simulation {
@@ -100,7 +104,10 @@ impl CliError {
     pub fn exit_code(&self) -> ExitCode {
         use towfish_opt::report::ReportError;
         ExitCode::from(match self {
-            CliError::Problem(_) | CliError::BadFlag { .. } | CliError::NoTuning => exit::BAD_INPUT,
+            CliError::Problem(_)
+            | CliError::BadFlag { .. }
+            | CliError::NoTuning
+            | CliError::Overwrite(_) => exit::BAD_INPUT,
             CliError::Tune(e) | CliError::Report(ReportError::Tune(e)) => tune_exit(e),
             CliError::Placement(_) | CliError::Report(ReportError::Placement(_)) => {
                 exit::SOLVER_FAILURE
@@ -147,10 +154,27 @@ fn tune_exit(e: &towfish_opt::tuning::TuneError) -> u8 {
 
 /// The problem at `path`, or the built-in paper problem.
 fn load_problem(path: &Option<PathBuf>) -> Result<Problem, CliError> {
+    Ok(load_problem_text(path)?.0)
+}
+
+/// The problem at `path` with its file text, or the built-in paper problem with its text.
+fn load_problem_text(path: &Option<PathBuf>) -> Result<(Problem, String), CliError> {
     Ok(match path {
-        Some(p) => problem::load(p)?,
-        None => problem::kim2020(),
+        Some(p) => problem::load_with_text(p)?,
+        None => (problem::kim2020(), KIM2020_TOML.to_string()),
     })
+}
+
+/// Refuse an output (`flag` `output`, written as `kind`) that would overwrite the run's input:
+/// the problem file, or without one the built-in problem's source file.
+fn refuse_overwriting_inputs(
+    problem: &Option<PathBuf>,
+    flag: &'static str,
+    output: &Path,
+    kind: OutputKind,
+) -> Result<(), CliError> {
+    let inputs = Input::of_problem(problem.as_deref());
+    Ok(refuse_overwrite(&inputs, flag, output, kind)?)
 }
 
 /// Print `value` as one JSON document, or the text `render` makes of it.
@@ -165,15 +189,19 @@ fn emit<T: serde::Serialize>(json: bool, value: &T, render: impl FnOnce() -> Str
     }
 }
 
-/// A rayon pool of `threads` workers (all cores when `None`).
+/// clap's parser of a whole-number flag of at least `MIN` (negative values reach it too, so
+/// `--threads -1` is told the range rather than taken for a flag).
+fn whole_number<T: TryFrom<i128>, const MIN: i128>(text: &str) -> Result<T, String> {
+    text.trim()
+        .parse::<i128>()
+        .ok()
+        .filter(|v| *v >= MIN)
+        .and_then(|v| T::try_from(v).ok())
+        .ok_or_else(|| format!("must be a whole number >= {MIN}"))
+}
+
+/// A rayon pool of `threads` workers (all cores when `None`; at least 1, see [`whole_number`]).
 fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, CliError> {
-    if threads == Some(0) {
-        return Err(CliError::BadFlag {
-            flag: "--threads",
-            value: "0".into(),
-            reason: "must be >= 1".into(),
-        });
-    }
     let mut builder = rayon::ThreadPoolBuilder::new();
     if let Some(n) = threads {
         builder = builder.num_threads(n);

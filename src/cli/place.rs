@@ -18,10 +18,10 @@ pub struct PlaceArgs {
     #[arg(long)]
     json: bool,
     /// Fixed towing-point position r_cx (m forward of CB) for the fixed-placement elevator size.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     rcx: Option<f64>,
     /// Fixed CG position x_g (m forward of CB) for the fixed-placement elevator size.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     xg: Option<f64>,
 }
 

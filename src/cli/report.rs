@@ -3,8 +3,8 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use towfish_opt::problem::{self, KIM2020_TOML};
-use towfish_opt::report::{generate, write};
+use towfish_opt::paths::OutputKind;
+use towfish_opt::report::{check_destination, generate, write};
 use towfish_opt::tuning::Silent;
 
 use super::{CliError, Outcome};
@@ -14,27 +14,26 @@ pub struct ReportArgs {
     /// Problem file (TOML); the built-in paper problem (kim2020) when omitted.
     problem: Option<PathBuf>,
     /// Output directory (default: results/<problem name>/). Replaced atomically; refused if it
-    /// holds files a report does not write.
+    /// holds files a report does not write or the problem file (at any depth).
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
     /// Seed of the gain tuning (default: the file's tuning.seed).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true, value_parser = super::whole_number::<u64, 0>)]
     seed: Option<u64>,
     /// Worker threads (default: all cores). The report is the same for any number.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true, value_parser = super::whole_number::<usize, 1>)]
     threads: Option<usize>,
 }
 
 pub fn run(a: ReportArgs) -> Result<Outcome, CliError> {
-    let (p, source) = match &a.problem {
-        Some(path) => problem::load_with_text(path)?,
-        None => (problem::kim2020(), KIM2020_TOML.to_string()),
-    };
-    let pool = super::thread_pool(a.threads)?;
-    let report = pool.install(|| generate(&p, &source, a.seed, &Silent))?;
+    let (p, source) = super::load_problem_text(&a.problem)?;
     let dir = a
         .out
         .unwrap_or_else(|| PathBuf::from("results").join(&p.name));
+    super::refuse_overwriting_inputs(&a.problem, "--out", &dir, OutputKind::Directory)?;
+    check_destination(&dir)?;
+    let pool = super::thread_pool(a.threads)?;
+    let report = pool.install(|| generate(&p, &source, a.seed, &Silent))?;
     write(&report, &dir)?;
     println!(
         "wrote {}/report.html, report.md, summary.json and {} figures",

@@ -7,6 +7,7 @@ use towfish_opt::analysis::{RunOptions, ScenarioRun, run_scenarios, trajectories
 use towfish_opt::atomic::write_atomic;
 use towfish_opt::dynamics::Integrator;
 use towfish_opt::model::{DisturbanceStep, ScenarioSpec, TranslationMode};
+use towfish_opt::paths::OutputKind;
 use towfish_opt::problem::Problem;
 
 use super::table::Table;
@@ -34,10 +35,10 @@ pub struct SimulateArgs {
     #[arg(long = "scenario", value_name = "NAME")]
     scenarios: Vec<String>,
     /// Towing point r_cx, m forward of CB.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     rcx: Option<f64>,
     /// CG x_g, m forward of CB.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     xg: Option<f64>,
     /// Translation mode.
     #[arg(long, value_enum)]
@@ -49,35 +50,36 @@ pub struct SimulateArgs {
     #[arg(long = "disturbance", value_name = "NM@S", allow_hyphen_values = true)]
     disturbances: Vec<String>,
     /// Proportional gain K_p, deg/deg.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     kp: Option<f64>,
     /// Derivative gain K_d, deg/(deg/s).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     kd: Option<f64>,
     /// Integral gain K_i, deg/(deg s).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     ki: Option<f64>,
     /// Clamp the integrator while the elevator command is saturated.
     #[arg(long)]
     anti_windup: bool,
     /// Actuator first-order lag T_a, s.
-    #[arg(long, value_name = "S")]
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
     time_constant: Option<f64>,
     /// Actuator rate limit, deg/s (needs --time-constant or an actuator lag in the file).
-    #[arg(long, value_name = "DEG_PER_S")]
+    #[arg(long, value_name = "DEG_PER_S", allow_hyphen_values = true)]
     rate_limit: Option<f64>,
     /// Horizon, s.
-    #[arg(long, value_name = "S")]
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
     horizon: Option<f64>,
     /// RK4 step, s.
-    #[arg(long, value_name = "S")]
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
     dt: Option<f64>,
     /// Settling band on |theta - theta_d|, deg (default: the file's simulation.band_deg).
-    #[arg(long, value_name = "DEG")]
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
     band: Option<f64>,
-    /// Integrate with the adaptive Dormand–Prince 5(4) pair at this relative tolerance
-    /// (absolute tolerance 1e-3 of it) instead of fixed-step RK4; samples stay on the dt grid.
-    #[arg(long, value_name = "RTOL")]
+    /// Integrate with the adaptive Dormand–Prince 5(4) pair at this relative tolerance, in
+    /// [1e-13, 1e-2] (absolute tolerance 1e-3 of it) instead of fixed-step RK4; samples stay on
+    /// the dt grid.
+    #[arg(long, value_name = "RTOL", allow_hyphen_values = true)]
     rtol: Option<f64>,
     /// Print one JSON document instead of the table.
     #[arg(long)]
@@ -86,7 +88,12 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
     /// Sample interval of the CSV, s (a whole number of steps).
-    #[arg(long, value_name = "S", default_value_t = 0.1)]
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 0.1,
+        allow_hyphen_values = true
+    )]
     csv_interval: f64,
 }
 
@@ -110,6 +117,24 @@ fn checked(flag: &'static str, v: Option<f64>, allow_zero: bool) -> Result<Optio
             } else {
                 "must be > 0"
             },
+        )),
+        other => Ok(other),
+    }
+}
+
+/// Accepted `--rtol` values, inclusive: below 1e-13 the step-size control works on rounding
+/// noise (atol = 1e-3·rtol is then 1e-16 rad), above 1e-2 the integration is too coarse to
+/// report.
+pub const RTOL_RANGE: (f64, f64) = (1e-13, 1e-2);
+
+/// `--rtol` within [`RTOL_RANGE`].
+fn rtol_flag(v: Option<f64>) -> Result<Option<f64>, CliError> {
+    let (lo, hi) = RTOL_RANGE;
+    match v {
+        Some(x) if !(lo..=hi).contains(&x) => Err(bad(
+            "--rtol",
+            format!("{x:e}"),
+            &format!("must be in [{lo:e}, {hi:e}]"),
         )),
         other => Ok(other),
     }
@@ -262,11 +287,14 @@ fn check_grid(s: &ScenarioSpec, csv_interval: Option<f64>) -> Result<(), CliErro
 }
 
 pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
+    if let Some(csv) = &a.csv {
+        super::refuse_overwriting_inputs(&a.problem, "--csv", csv, OutputKind::File)?;
+    }
     let p = load_problem(&a.problem)?;
     let list = scenarios(&p, &a)?;
     let band = checked("--band", a.band, false)?.map_or(p.simulation.band, f64::to_radians);
     let interval = checked("--csv-interval", Some(a.csv_interval), false)?;
-    let integrator = match checked("--rtol", a.rtol, false)? {
+    let integrator = match rtol_flag(a.rtol)? {
         Some(rtol) => Integrator::DormandPrince {
             rtol,
             atol: rtol * 1e-3,

@@ -6,11 +6,12 @@ use std::path::PathBuf;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use towfish_opt::atomic::write_atomic;
-use towfish_opt::problem::{KIM2020_TOML, with_gains};
+use towfish_opt::paths::OutputKind;
+use towfish_opt::problem::with_gains;
 use towfish_opt::tuning::{GainsReport, Progress, TuneReport, tune_problem};
 
 use super::table::Table;
-use super::{CliError, Outcome, load_problem};
+use super::{CliError, Outcome, load_problem_text};
 use towfish_opt::report::tables;
 
 #[derive(Args, Debug)]
@@ -18,10 +19,10 @@ pub struct TuneArgs {
     /// Problem file (TOML); the built-in paper problem (kim2020) when omitted.
     problem: Option<PathBuf>,
     /// Seed of the particle swarm (default: the file's tuning.seed).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true, value_parser = super::whole_number::<u64, 0>)]
     seed: Option<u64>,
     /// Worker threads (default: all cores). The result is the same for any number.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true, value_parser = super::whole_number::<usize, 1>)]
     threads: Option<usize>,
     /// No progress bar.
     #[arg(long)]
@@ -46,18 +47,10 @@ impl Progress for Bar {
 }
 
 pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
-    let p = load_problem(&a.problem)?;
-    if let (Some(out), Some(input)) = (&a.write_gains, &a.problem)
-        && std::fs::canonicalize(out)
-            .ok()
-            .is_some_and(|o| std::fs::canonicalize(input).is_ok_and(|i| i == o))
-    {
-        return Err(CliError::BadFlag {
-            flag: "--write-gains",
-            value: out.display().to_string(),
-            reason: "must name a new file, not the problem file itself".into(),
-        });
+    if let Some(out) = &a.write_gains {
+        super::refuse_overwriting_inputs(&a.problem, "--write-gains", out, OutputKind::File)?;
     }
+    let (p, text) = load_problem_text(&a.problem)?;
     let spec = p.tuning.as_ref().ok_or(CliError::NoTuning)?;
     let steps = spec.iterations + 1 + spec.polish_iterations * 2;
     let bar = ProgressBar::with_draw_target(
@@ -80,13 +73,6 @@ pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
     let report = pool.install(|| tune_problem(&p, a.seed, &progress))?;
     progress.0.finish_and_clear();
     if let Some(out) = &a.write_gains {
-        let text = match &a.problem {
-            Some(path) => std::fs::read_to_string(path).map_err(|source| CliError::Output {
-                path: path.display().to_string(),
-                source,
-            })?,
-            None => KIM2020_TOML.to_string(),
-        };
         let t = &report.tuned;
         let edited = with_gains(&text, t.kp, t.kd, t.ki).map_err(|e| CliError::BadFlag {
             flag: "--write-gains",

@@ -212,9 +212,9 @@ pub fn generate(
     })
 }
 
-/// Write the report into `dir`, replacing a previous report there atomically. Refuses a
-/// directory that holds anything a report does not write.
-pub fn write(report: &Report, dir: &Path) -> Result<(), ReportError> {
+/// Whether `dir` may be replaced by a report: absent, or a directory holding nothing but what a
+/// report writes. Checked before any work and again by [`write`].
+pub fn check_destination(dir: &Path) -> Result<(), ReportError> {
     let io = |source: std::io::Error| ReportError::Io {
         path: dir.display().to_string(),
         source,
@@ -239,6 +239,13 @@ pub fn write(report: &Report, dir: &Path) -> Result<(), ReportError> {
             }
         }
     }
+    Ok(())
+}
+
+/// Write the report into `dir`, replacing a previous report there atomically. Refuses a
+/// directory that holds anything a report does not write.
+pub fn write(report: &Report, dir: &Path) -> Result<(), ReportError> {
+    check_destination(dir)?;
     crate::atomic::replace_dir(dir, |tmp| -> std::io::Result<()> {
         std::fs::write(tmp.join("report.md"), report.document.to_markdown())?;
         std::fs::write(tmp.join("report.html"), report.document.to_html())?;
@@ -251,5 +258,8 @@ pub fn write(report: &Report, dir: &Path) -> Result<(), ReportError> {
         }
         Ok(())
     })
-    .map_err(io)
+    .map_err(|source| ReportError::Io {
+        path: dir.display().to_string(),
+        source,
+    })
 }
