@@ -39,9 +39,10 @@ impl Integrator {
     pub const DEFAULT_RTOL: f64 = 1e-10;
     /// Default absolute tolerance of the adaptive integrator (rad, rad/s, m/s, rad·s).
     pub const DEFAULT_ATOL: f64 = 1e-13;
-    /// Accepted relative tolerances: tighter than 1e-13 is below what double precision can
-    /// deliver over a run, looser than 1e-3 is not a simulation worth its numbers.
-    pub const RTOL_RANGE: (f64, f64) = (1e-13, 1e-3);
+    /// Accepted relative tolerances, inclusive: below 1e-13 the step-size control works on
+    /// rounding noise (atol = 1e-3·rtol is then 1e-16 rad), above 1e-2 the integration is too
+    /// coarse to report.
+    pub const RTOL_RANGE: (f64, f64) = (1e-13, 1e-2);
 
     /// The adaptive integrator at relative tolerance `rtol` and absolute `rtol`·10⁻³.
     pub fn adaptive(rtol: f64) -> Self {
