@@ -283,7 +283,10 @@ fn gains_too_stiff_for_the_step_are_flagged_and_huge_horizons_refused() {
         "--scenario",
         "c",
         "--kp",
-        "1e6",
+        "1e3",
+        "--kd",
+        "1e3",
+        "--fixed-step",
         "--horizon",
         "10",
     ]);
