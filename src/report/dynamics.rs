@@ -34,10 +34,13 @@ pub fn scenarios_section(
     }
     doc.para(format!(
         "The nonlinear surge–heave–pitch equations of MODEL.md §5 with the PID of seed Eq. 11, elevator saturation at ±{:.0}° \
-         and the actuator of each scenario, integrated with fixed-step RK4. Settling time: after the last disturbance step, into \
+         and the actuator of each scenario, integrated with the adaptive Dormand–Prince 5(4) pair with every saturation, \
+         rate-limit and anti-windup switch located as an event (relative tolerance 1e-10: within 1e-6° of a tight reference), \
+         sampled every {:.2} s. Settling time: after the last disturbance step, into \
          |θ − θ_d| ≤ {:.2}° for the rest of the horizon (MODEL.md §6). Stability: eigenvalues of the closed loop linearised about \
          the scenario's final trim.",
         p.elevators.delta_max.to_degrees(),
+        p.simulation.dt,
         p.simulation.band.to_degrees()
     ));
     doc.table_data(tables::scenarios_table(runs));
