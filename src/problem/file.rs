@@ -130,12 +130,12 @@ pub struct ActuatorFile {
 pub struct PlacementFile {
     #[serde(default)]
     pub required_margin_nm: f64,
-    pub point_x_range_m: [f64; 2],
-    pub cg_x_range_m: [f64; 2],
+    pub point_x_range_m: Vec<f64>,
+    pub cg_x_range_m: Vec<f64>,
     #[serde(default)]
-    pub point_height_range_m: Option<[f64; 2]>,
+    pub point_height_range_m: Option<Vec<f64>>,
     #[serde(default)]
-    pub cg_z_range_m: Option<[f64; 2]>,
+    pub cg_z_range_m: Option<Vec<f64>>,
     #[serde(default)]
     pub preferred_point_x_m: Option<f64>,
     #[serde(default)]
@@ -301,9 +301,9 @@ pub struct ActuatorVariantFile {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TuningFile {
-    pub kp_range: [f64; 2],
-    pub kd_range: [f64; 2],
-    pub ki_range: [f64; 2],
+    pub kp_range: Vec<f64>,
+    pub kd_range: Vec<f64>,
+    pub ki_range: Vec<f64>,
     #[serde(default = "default_min_damping")]
     pub min_damping_ratio: f64,
     #[serde(default = "default_tuning_disturbances")]

@@ -1,18 +1,22 @@
 //! Problem files: parse (TOML, `deny_unknown_fields`), validate, and convert to the SI model.
 //! The paper's problem (`problems/kim2020.toml`) is compiled in and used when no file is given.
 
+pub mod bounds;
+mod checker;
 mod edit;
 mod file;
+mod mass;
 mod scenario;
 mod tuning;
 mod validate;
 
+pub use checker::FieldError;
 pub use edit::with_gains;
 pub use file::{
     DEFAULT_BAND_DEG, DEFAULT_DENSITY_KGPM3, DEFAULT_DT_S, DEFAULT_HORIZON_S,
     DEFAULT_MARGIN_TOLERANCE_NM,
 };
-pub use validate::{FieldError, forward_force_at};
+pub use validate::forward_force_at;
 
 use crate::model::*;
 use std::path::Path;
@@ -114,6 +118,8 @@ pub enum ProblemError {
         path: String,
         source: std::io::Error,
     },
+    #[error("{path}: larger than {} MiB", MAX_FILE_BYTES >> 20)]
+    TooLarge { path: String },
     #[error("{source_name}:{line}:{column}: {message}{}", key.as_ref().map(|k| format!(" (at key `{k}`)")).unwrap_or_default())]
     Syntax {
         source_name: String,
@@ -139,14 +145,34 @@ pub fn load(path: &Path) -> Result<Problem, ProblemError> {
     load_with_text(path).map(|(p, _)| p)
 }
 
+/// The largest problem file read (16 MiB): a bound on memory for `/dev/zero` or a wrong path.
+pub const MAX_FILE_BYTES: u64 = 16 << 20;
+
 /// Read and validate a problem file, keeping its text (for its hash, or to edit a copy).
 pub fn load_with_text(path: &Path) -> Result<(Problem, String), ProblemError> {
-    let text = std::fs::read_to_string(path).map_err(|source| ProblemError::Read {
-        path: path.display().to_string(),
-        source,
-    })?;
+    let text = read_capped(path)?;
     let p = parse(&text, &path.display().to_string())?;
     Ok((p, text))
+}
+
+/// The file's text, refused beyond [`MAX_FILE_BYTES`] (reads at most one byte more).
+fn read_capped(path: &Path) -> Result<String, ProblemError> {
+    use std::io::Read;
+    let name = || path.display().to_string();
+    let read_error = |source| ProblemError::Read {
+        path: name(),
+        source,
+    };
+    let file = std::fs::File::open(path).map_err(read_error)?;
+    let mut bytes = Vec::new();
+    file.take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(read_error)?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(ProblemError::TooLarge { path: name() });
+    }
+    String::from_utf8(bytes)
+        .map_err(|e| read_error(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))
 }
 
 /// Parse and validate problem-file text; `source_name` labels messages.

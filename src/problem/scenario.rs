@@ -1,7 +1,9 @@
 //! Validation of `[[scenario]]` entries: closed-loop runs named in the problem file.
 
+use super::bounds as b;
+use super::checker::Checker;
 use super::file::{InitialFile, ModeFile, ScenarioFile};
-use super::validate::{Checker, validate_actuator};
+use super::validate::validate_actuator;
 use crate::model::*;
 
 /// What a scenario inherits from the rest of the problem.
@@ -49,17 +51,17 @@ pub(super) fn validate_scenarios(
             },
         };
         let design = Design {
-            r_cx: s
-                .point_x_m
-                .map_or(ctx.base.r_cx, |v| c.finite(&format!("{key}.point_x_m"), v)),
-            x_g: s
-                .cg_x_m
-                .map_or(ctx.base.x_g, |v| c.finite(&format!("{key}.cg_x_m"), v)),
+            r_cx: s.point_x_m.map_or(ctx.base.r_cx, |v| {
+                c.bounded(&format!("{key}.point_x_m"), v, &b::POSITION_M)
+            }),
+            x_g: s.cg_x_m.map_or(ctx.base.x_g, |v| {
+                c.bounded(&format!("{key}.cg_x_m"), v, &b::POSITION_M)
+            }),
             ..ctx.base
         };
         let dt = ctx.simulation.dt;
         let horizon = s.horizon_s.map_or(ctx.simulation.horizon, |v| {
-            c.positive(&format!("{key}.horizon_s"), v)
+            c.bounded(&format!("{key}.horizon_s"), v, &b::HORIZON_S)
         });
         c.whole_steps(&format!("{key}.horizon_s"), horizon, dt);
         let disturbances = match &s.disturbances {
@@ -74,7 +76,11 @@ pub(super) fn validate_scenarios(
                 .map(|(j, d)| {
                     let dk = format!("{key}.disturbances[{j}]");
                     DisturbanceStep {
-                        magnitude: c.finite(&format!("{dk}.moment_nm"), d.moment_nm),
+                        magnitude: c.bounded(
+                            &format!("{dk}.moment_nm"),
+                            d.moment_nm,
+                            &b::MOMENT_NM,
+                        ),
                         start: c.check(
                             &format!("{dk}.start_s"),
                             d.start_s,
@@ -87,13 +93,13 @@ pub(super) fn validate_scenarios(
         };
         let controller = Controller {
             kp: s.kp.map_or(ctx.controller.kp, |v| {
-                c.non_negative(&format!("{key}.kp"), v)
+                c.bounded(&format!("{key}.kp"), v, &b::GAIN)
             }),
             kd: s.kd.map_or(ctx.controller.kd, |v| {
-                c.non_negative(&format!("{key}.kd"), v)
+                c.bounded(&format!("{key}.kd"), v, &b::GAIN)
             }),
             ki: s.ki.map_or(ctx.controller.ki, |v| {
-                c.non_negative(&format!("{key}.ki"), v)
+                c.bounded(&format!("{key}.ki"), v, &b::GAIN)
             }),
             anti_windup: s.anti_windup.unwrap_or(ctx.controller.anti_windup),
         };

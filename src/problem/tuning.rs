@@ -1,8 +1,10 @@
 //! Validation of `[tuning]`: gain bounds, constraints and the robust scenario set.
 
 use super::NamedPoint;
+use super::bounds::{self as b, Num};
+use super::checker::Checker;
 use super::file::{ModeFile, TuningFile};
-use super::validate::{Checker, validate_actuator};
+use super::validate::validate_actuator;
 use crate::model::*;
 
 pub(super) fn validate_tuning(
@@ -12,34 +14,31 @@ pub(super) fn validate_tuning(
     points: &[NamedPoint],
     sim: &SimulationDefaults,
 ) -> TuningSpec {
-    let mut gain = |key: &str, r: [f64; 2], positive_lo: bool| {
-        let i = c.interval(&format!("tuning.{key}"), r);
+    let mut gain = |key: &str, r: &[f64], positive_lo: bool| {
+        let i = c.interval(&format!("tuning.{key}"), r, &b::GAIN);
         if positive_lo && i.lo.is_finite() && i.lo <= 0.0 {
             c.fail(
                 format!("tuning.{key}[0]"),
-                i.lo,
+                Num(i.lo),
                 "must be > 0 (runs start from trim, which needs K_i > 0)",
             );
-        } else if i.lo.is_finite() && i.lo < 0.0 {
-            c.fail(format!("tuning.{key}[0]"), i.lo, "must be >= 0");
         }
         if i.lo.is_finite() && i.hi.is_finite() && i.lo == i.hi {
             c.fail(
                 format!("tuning.{key}"),
-                format!("[{}, {}]", i.lo, i.hi),
+                format!("[{}, {}]", Num(i.lo), Num(i.hi)),
                 "must have a positive width",
             );
         }
         i
     };
-    let kp = gain("kp_range", t.kp_range, false);
-    let kd = gain("kd_range", t.kd_range, false);
-    let ki = gain("ki_range", t.ki_range, true);
-    let min_damping_ratio = c.check(
+    let kp = gain("kp_range", &t.kp_range, false);
+    let kd = gain("kd_range", &t.kd_range, false);
+    let ki = gain("ki_range", &t.ki_range, true);
+    let min_damping_ratio = c.bounded(
         "tuning.min_damping_ratio",
         t.min_damping_ratio,
-        |z| (0.0..=1.0).contains(&z),
-        "must be in [0, 1]",
+        &b::DAMPING_RATIO,
     );
     if t.disturbances_nm.is_empty() {
         c.fail(
@@ -49,7 +48,7 @@ pub(super) fn validate_tuning(
         );
     }
     for (i, &m) in t.disturbances_nm.iter().enumerate() {
-        c.finite(&format!("tuning.disturbances_nm[{i}]"), m);
+        c.bounded(&format!("tuning.disturbances_nm[{i}]"), m, &b::MOMENT_NM);
     }
     for (i, name) in t.points.iter().enumerate() {
         if !points.iter().any(|p| &p.name == name) {
@@ -106,15 +105,9 @@ pub(super) fn validate_tuning(
             })
             .collect()
     };
-    let count = |c: &mut Checker, key: &str, v: i64, min: i64| {
-        if v < min {
-            c.fail(format!("tuning.{key}"), v, &format!("must be >= {min}"));
-        }
-        v.max(min) as u64
-    };
-    let horizon = t
-        .horizon_s
-        .map_or(sim.horizon, |h| c.positive("tuning.horizon_s", h));
+    let horizon = t.horizon_s.map_or(sim.horizon, |h| {
+        c.bounded("tuning.horizon_s", h, &b::HORIZON_S)
+    });
     c.whole_steps("tuning.horizon_s", horizon, sim.dt);
     TuningSpec {
         kp,
@@ -136,12 +129,16 @@ pub(super) fn validate_tuning(
             ModeFile::Free => TranslationMode::Free,
         },
         horizon,
-        band: t
-            .band_deg
-            .map_or(sim.band, |b| c.positive("tuning.band_deg", b).to_radians()),
-        particles: count(c, "particles", t.particles, 2) as usize,
-        iterations: count(c, "iterations", t.iterations, 0),
-        polish_iterations: count(c, "polish_iterations", t.polish_iterations, 0),
-        seed: count(c, "seed", t.seed, 0),
+        band: t.band_deg.map_or(sim.band, |x| {
+            c.bounded("tuning.band_deg", x, &b::BAND_DEG).to_radians()
+        }),
+        particles: c.integer("tuning.particles", t.particles, b::PARTICLES) as usize,
+        iterations: c.integer("tuning.iterations", t.iterations, b::ITERATIONS) as u64,
+        polish_iterations: c.integer(
+            "tuning.polish_iterations",
+            t.polish_iterations,
+            b::ITERATIONS,
+        ) as u64,
+        seed: c.integer("tuning.seed", t.seed, b::SEED) as u64,
     }
 }

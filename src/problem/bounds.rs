@@ -1,0 +1,185 @@
+//! Physical plausibility bounds of every numeric problem-file key: the one place they live.
+//! The validator checks file values against them, and the CLI checks its overriding flags
+//! against the same constants. They are generous — a towfish of a few kilograms to a ship-sized
+//! body of 10,000 t — and exist so that a mistyped exponent is bad input naming its key
+//! rather than a 300-digit table, a solver failure or a NaN state. The README's
+//! "Plausibility bounds" table lists them.
+
+/// An interval a value must lie in, with the unit for messages (`(0, 50] m/s`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bound {
+    pub lo: f64,
+    /// `lo` itself is excluded.
+    pub lo_open: bool,
+    pub hi: f64,
+    /// `hi` itself is excluded.
+    pub hi_open: bool,
+    /// Unit shown after the interval ("" for dimensionless).
+    pub unit: &'static str,
+    /// Why the interval is what it is, when that is not obvious (shown in parentheses).
+    pub note: &'static str,
+}
+
+impl Bound {
+    /// [lo, hi].
+    pub const fn closed(lo: f64, hi: f64, unit: &'static str) -> Self {
+        Self {
+            lo,
+            lo_open: false,
+            hi,
+            hi_open: false,
+            unit,
+            note: "",
+        }
+    }
+
+    /// (lo, hi].
+    pub const fn above(lo: f64, hi: f64, unit: &'static str) -> Self {
+        Self {
+            lo_open: true,
+            ..Self::closed(lo, hi, unit)
+        }
+    }
+
+    /// The same interval with a note for messages.
+    pub const fn because(self, note: &'static str) -> Self {
+        Self { note, ..self }
+    }
+
+    /// Whether `v` lies inside (false for NaN).
+    pub fn contains(&self, v: f64) -> bool {
+        let above_lo = if self.lo_open {
+            v > self.lo
+        } else {
+            v >= self.lo
+        };
+        let below_hi = if self.hi_open {
+            v < self.hi
+        } else {
+            v <= self.hi
+        };
+        above_lo && below_hi
+    }
+
+    /// `Ok(v)` when `v` is finite and inside, else the reason (`must be in (0, 50] m/s`).
+    pub fn check(&self, v: f64) -> Result<f64, String> {
+        if !v.is_finite() {
+            Err("must be a finite number".into())
+        } else if !self.contains(v) {
+            Err(format!("must be in {self}"))
+        } else {
+            Ok(v)
+        }
+    }
+}
+
+impl std::fmt::Display for Bound {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{}{}, {}{}",
+            if self.lo_open { '(' } else { '[' },
+            Num(self.lo),
+            Num(self.hi),
+            if self.hi_open { ')' } else { ']' }
+        )?;
+        if !self.unit.is_empty() {
+            write!(f, " {}", self.unit)?;
+        }
+        if !self.note.is_empty() {
+            write!(f, " ({})", self.note)?;
+        }
+        Ok(())
+    }
+}
+
+/// A number as messages show it: plain where that is short (`0.025`, `-3`, `1500`), with an
+/// exponent otherwise (`1e300`, `1e-6`), so no message carries a 300-digit number.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Num(pub f64);
+
+impl std::fmt::Display for Num {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let a = self.0.abs();
+        if a == 0.0 || !a.is_finite() || (1e-4..1e6).contains(&a) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
+        }
+    }
+}
+
+const SIGN: &str = "SNAME sign convention: it opposes motion";
+
+/// Any position relative to CB (towing point, CG, their ranges, design points), m.
+pub const POSITION_M: Bound = Bound::closed(-100.0, 100.0, "m");
+/// Informational hull length and diameter, m.
+pub const HULL_SIZE_M: Bound = Bound::above(0.0, 1000.0, "m");
+/// Elevator lever arm l_e (aft of CB), m.
+pub const LEVER_ARM_M: Bound = Bound::above(0.0, 100.0, "m");
+/// Vehicle mass m, kg (up to 10,000 t).
+pub const MASS_KG: Bound = Bound::above(0.0, 1e7, "kg");
+/// Pitch inertia I_y, kg·m².
+pub const INERTIA_KGM2: Bound = Bound::above(0.0, 1e12, "kg m^2");
+/// Added mass in surge and heave, X_u̇ and Z_ẇ, kg.
+pub const ADDED_MASS_KG: Bound = Bound::closed(-1e8, 0.0, "kg").because(SIGN);
+/// Added pitch inertia M_q̇, kg·m².
+pub const ADDED_INERTIA_KGM2: Bound = Bound::closed(-1e12, 0.0, "kg m^2").because(SIGN);
+/// Linear damping in surge and heave, X_u and Z_w, kg/s.
+pub const DAMPING_KGPS: Bound = Bound::closed(-1e8, 0.0, "kg/s").because(SIGN);
+/// Linear pitch damping M_q, kg·m²/s.
+pub const PITCH_DAMPING_KGM2PS: Bound = Bound::closed(-1e12, 0.0, "kg m^2/s").because(SIGN);
+/// Quadratic damping in surge and heave, X_|u|u and Z_|w|w, kg/m.
+pub const QUAD_DAMPING_KGPM: Bound = Bound::closed(-1e8, 0.0, "kg/m").because(SIGN);
+/// Quadratic pitch damping M_|q|q, kg·m².
+pub const QUAD_PITCH_DAMPING_KGM2: Bound = Bound::closed(-1e12, 0.0, "kg m^2").because(SIGN);
+/// Weight W and the upward tow force f_cz, N.
+pub const FORCE_N: Bound = Bound::above(0.0, 1e8, "N");
+/// Buoyancy B and the forward tow force f_cx, N (zero allowed).
+pub const FORCE_OR_ZERO_N: Bound = Bound::closed(0.0, 1e8, "N");
+/// Water density ρ, kg/m³ (fresh water to heavy brine, with room).
+pub const DENSITY_KGPM3: Bound = Bound::closed(500.0, 2000.0, "kg/m^3");
+/// Tow speed u₀ and condition speeds, m/s.
+pub const SPEED_MPS: Bound = Bound::above(0.0, 50.0, "m/s");
+/// Area of one elevator, m².
+pub const AREA_M2: Bound = Bound::above(0.0, 100.0, "m^2");
+/// Elevator lift slope C_Lδ, 1/deg (a flat plate has about 0.11).
+pub const LIFT_SLOPE_PER_DEG: Bound = Bound::above(0.0, 1.0, "1/deg");
+/// Elevator drag slope C_Dδ, 1/deg.
+pub const DRAG_SLOPE_PER_DEG: Bound = Bound::closed(0.0, 1.0, "1/deg");
+/// Elevator deflection limit δ_max, deg.
+pub const MAX_DEFLECTION_DEG: Bound = Bound::above(0.0, 90.0, "deg");
+/// Number of elevators.
+pub const ELEVATOR_COUNT: (i64, i64) = (1, 100);
+/// PID gains K_p, K_d, K_i (deg/deg, deg/(deg/s), deg/(deg·s)), in files and in
+/// `simulate --kp/--kd/--ki`; tuning ranges lie inside.
+pub const GAIN: Bound = Bound::closed(0.0, 1e4, "");
+/// Actuator lag T_a, s (not below the smallest step).
+pub const TIME_CONSTANT_S: Bound = Bound::closed(1e-6, 1e4, "s");
+/// Actuator rate limit, deg/s.
+pub const RATE_LIMIT_DEGPS: Bound = Bound::above(0.0, 1e6, "deg/s");
+/// Pitching-moment disturbances, N·m: the order of the largest elevator capacity the other
+/// bounds allow, so a disturbance no design can hold is still an answer (infeasible).
+pub const MOMENT_NM: Bound = Bound::closed(-1e15, 1e15, "N m");
+/// Required margin and second-stage tolerance, N·m.
+pub const MOMENT_OR_ZERO_NM: Bound = Bound::closed(0.0, 1e15, "N m");
+/// Pitch target θ_d, deg.
+pub const PITCH_TARGET_DEG: Bound = Bound {
+    lo_open: true,
+    hi_open: true,
+    ..Bound::closed(-45.0, 45.0, "deg")
+};
+/// Integration step dt, s.
+pub const DT_S: Bound = Bound::closed(1e-6, 100.0, "s");
+/// Scenario and tuning horizons, s (about 11.6 days).
+pub const HORIZON_S: Bound = Bound::above(0.0, 1e6, "s");
+/// Settling band on |θ − θ_d|, deg.
+pub const BAND_DEG: Bound = Bound::above(0.0, 45.0, "deg");
+/// Minimum damping ratio of the tuned loop.
+pub const DAMPING_RATIO: Bound = Bound::closed(0.0, 1.0, "");
+/// Particle-swarm size.
+pub const PARTICLES: (i64, i64) = (2, 10_000);
+/// Particle-swarm and Nelder–Mead iterations.
+pub const ITERATIONS: (i64, i64) = (0, 100_000);
+/// Swarm seed (any non-negative 64-bit integer a file can hold).
+pub const SEED: (i64, i64) = (0, i64::MAX);

@@ -1,0 +1,122 @@
+//! The collector of rejected values: every check of a file records its failure here (key
+//! path, value, reason) and carries on, so one run reports every bad value at once.
+
+use super::bounds::{Bound, Num};
+use crate::model::Interval;
+
+/// One rejected value: `key = value: reason`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldError {
+    pub key: String,
+    pub value: String,
+    pub reason: String,
+}
+
+impl std::fmt::Display for FieldError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} = {}: {}", self.key, self.value, self.reason)
+    }
+}
+
+/// Collects every problem with the values of a file, so one run reports them all.
+#[derive(Default)]
+pub(super) struct Checker {
+    pub(super) errors: Vec<FieldError>,
+}
+
+impl Checker {
+    pub(super) fn fail(
+        &mut self,
+        key: impl Into<String>,
+        value: impl std::fmt::Display,
+        reason: &str,
+    ) {
+        self.errors.push(FieldError {
+            key: key.into(),
+            value: value.to_string(),
+            reason: reason.into(),
+        });
+    }
+
+    /// Finite, and satisfying `ok`; returns the value for chaining.
+    pub(super) fn check(
+        &mut self,
+        key: &str,
+        v: f64,
+        ok: impl Fn(f64) -> bool,
+        reason: &str,
+    ) -> f64 {
+        if !v.is_finite() {
+            self.fail(key, Num(v), "must be a finite number");
+        } else if !ok(v) {
+            self.fail(key, Num(v), reason);
+        }
+        v
+    }
+
+    /// Finite and inside `bound` (README "Plausibility bounds"); returns the value.
+    pub(super) fn bounded(&mut self, key: &str, v: f64, bound: &Bound) -> f64 {
+        if let Err(reason) = bound.check(v) {
+            self.fail(key, Num(v), &reason);
+        }
+        v
+    }
+
+    /// An integer inside [lo, hi]; returns it clamped into range (only used when valid).
+    pub(super) fn integer(&mut self, key: &str, v: i64, (lo, hi): (i64, i64)) -> i64 {
+        if !(lo..=hi).contains(&v) {
+            self.fail(key, v, &format!("must be in [{lo}, {hi}]"));
+        }
+        v.clamp(lo, hi)
+    }
+
+    /// A horizon that is a whole number of RK4 steps `dt` (and at most [`MAX_STEPS`] of them).
+    ///
+    /// [`MAX_STEPS`]: crate::model::MAX_STEPS
+    pub(super) fn whole_steps(&mut self, key: &str, horizon: f64, dt: f64) {
+        if !(horizon.is_finite() && dt.is_finite() && dt > 0.0) {
+            return;
+        }
+        let n = (horizon / dt).round();
+        if (n * dt - horizon).abs() > 1e-9 * horizon {
+            self.fail(
+                key,
+                Num(horizon),
+                &format!("must be a whole number of steps of simulation.dt_s = {dt}"),
+            );
+        } else if n > crate::model::MAX_STEPS as f64 {
+            self.fail(
+                key,
+                Num(horizon),
+                &format!(
+                    "needs {n:.0} steps of {dt} s; at most {} are allowed",
+                    crate::model::MAX_STEPS
+                ),
+            );
+        }
+    }
+
+    /// A `[lo, hi]` array: exactly two numbers, each inside `bound`, lo ≤ hi.
+    pub(super) fn interval(&mut self, key: &str, r: &[f64], bound: &Bound) -> Interval {
+        let &[lo, hi] = r else {
+            let shown: Vec<String> = r.iter().map(|&x| Num(x).to_string()).collect();
+            self.fail(
+                key,
+                format!("[{}]", shown.join(", ")),
+                &format!("must be [lo, hi] (2 numbers), got {}", r.len()),
+            );
+            // No interval: NaN ends make every check against it (preferred point) pass.
+            return Interval::new(f64::NAN, f64::NAN);
+        };
+        self.bounded(&format!("{key}[0]"), lo, bound);
+        self.bounded(&format!("{key}[1]"), hi, bound);
+        if lo.is_finite() && hi.is_finite() && lo > hi {
+            self.fail(
+                key,
+                format!("[{}, {}]", Num(lo), Num(hi)),
+                "lower end must not exceed upper end",
+            );
+        }
+        Interval::new(lo, hi)
+    }
+}
