@@ -206,10 +206,49 @@ fn scenarios(p: &Problem, a: &SimulateArgs) -> Result<Vec<ScenarioSpec>, CliErro
         s.horizon = horizon.unwrap_or(s.horizon);
         s.dt = dt.unwrap_or(s.dt);
     }
+    check_bounds(a)?;
     for s in &list {
         check_grid(s, a.csv.as_ref().map(|_| a.csv_interval))?;
+        check_mass_matrix(p, s, a)?;
     }
     Ok(list)
+}
+
+/// The flags lie inside the problem files' plausibility bounds (README), naming the flag.
+fn check_bounds(a: &SimulateArgs) -> Result<(), CliError> {
+    use towfish_opt::problem::bounds as b;
+    let flags = [
+        ("--rcx", a.rcx, &b::POSITION_M),
+        ("--xg", a.xg, &b::POSITION_M),
+        ("--kp", a.kp, &b::GAIN),
+        ("--kd", a.kd, &b::GAIN),
+        ("--ki", a.ki, &b::GAIN),
+        ("--time-constant", a.time_constant, &b::TIME_CONSTANT_S),
+        ("--rate-limit", a.rate_limit, &b::RATE_LIMIT_DEGPS),
+        ("--horizon", a.horizon, &b::HORIZON_S),
+        ("--dt", a.dt, &b::DT_S),
+        ("--band", a.band, &b::BAND_DEG),
+    ];
+    for (flag, value, bound) in flags {
+        if let Some(x) = value {
+            bound
+                .check(x)
+                .map_err(|reason| bad(flag, b::Num(x), &reason))?;
+        }
+    }
+    Ok(())
+}
+
+/// After the overrides, the mass-matrix block of the run's mode is positive definite; a
+/// failure names `--xg` (or `--mode`): the file's own scenarios were checked when it was read.
+fn check_mass_matrix(p: &Problem, s: &ScenarioSpec, a: &SimulateArgs) -> Result<(), CliError> {
+    towfish_opt::model::check_mass_matrix(&p.vehicle, &s.design, s.mode).map_err(|e| {
+        let reason = format!("scenario {}: {e}", s.name);
+        match a.xg {
+            Some(x) => bad("--xg", towfish_opt::problem::bounds::Num(x), &reason),
+            None => bad("--mode", s.mode.name(), &reason),
+        }
+    })
 }
 
 /// After the overrides: the horizon is a whole number of steps (at most `MAX_STEPS`), every
