@@ -24,7 +24,7 @@ fn negative_mass_is_rejected_naming_the_key() {
     rejected(
         &kim2020_edited("mass_kg = 300.0", "mass_kg = -3"),
         "vehicle.mass_kg = -3",
-        "must be in (0, 1e7] kg",
+        "must be in [0.1, 1e7] kg",
     );
 }
 
@@ -83,7 +83,7 @@ fn impossible_envelope_values_are_rejected_naming_the_condition() {
     rejected(
         &kim2020_edited("speed_mps = 1.2", "speed_mps = -1.2"),
         "envelope[1].speed_mps = -1.2",
-        "must be in (0, 50] m/s",
+        "must be in [0.1, 50] m/s",
     );
     rejected(
         &kim2020_edited("pitch_target_deg = 3.0", "pitch_target_deg = 60.0"),
@@ -126,7 +126,7 @@ fn every_bad_value_is_reported_at_once() {
         "buoyancy_n = -1.0",
         1,
     );
-    rejected(&text, "vehicle.mass_kg = 0", "must be in (0, 1e7] kg");
+    rejected(&text, "vehicle.mass_kg = 0", "must be in [0.1, 1e7] kg");
     rejected(&text, "vehicle.buoyancy_n = -1", "must be in [0, 1e8] N");
 }
 

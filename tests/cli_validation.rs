@@ -26,7 +26,7 @@ fn implausible_file_values_exit_2_naming_key_and_bound() {
     bad_input(
         &["place", path.to_str().unwrap()],
         &[
-            "tow.speed_mps = 1e300: must be in (0, 50] m/s",
+            "tow.speed_mps = 1e300: must be in [0.1, 50] m/s",
             "elevators.count = 99999999999: must be in [1, 100]",
             "placement.point_x_range_m = [-0.15, 0.15, 99]: must be [lo, hi] (2 numbers), got 3",
         ],

@@ -341,3 +341,45 @@ fn a_problem_file_over_16_mib_is_refused_naming_the_path() {
         other => panic!("expected TooLarge, got {other:?}"),
     }
 }
+
+#[test]
+fn tables_written_as_arrays_are_type_errors_naming_the_key() {
+    let cases = [
+        (
+            kim2020_edited(
+                "actuator = { time_constant_s = 0.05, rate_limit_degps = 20.0 }",
+                "actuator = [0.05, 20.0]",
+            ),
+            "scenario[13].actuator",
+        ),
+        (
+            kim2020_edited(
+                "disturbances = [{ moment_nm = 50.0, start_s = 5.0 }]",
+                "disturbances = [[50.0, 5.0]]",
+            ),
+            "scenario[13].disturbances[0]",
+        ),
+    ];
+    for (text, key) in &cases {
+        match problem::parse(text, "problem.toml") {
+            Err(ProblemError::Syntax {
+                key: Some(k),
+                message,
+                ..
+            }) => {
+                assert_eq!(&k, key);
+                assert!(message.contains("expected a table"), "{message}");
+            }
+            other => panic!("{key}: expected a type error, got {other:?}"),
+        }
+    }
+    // A whole section as an array of its values in field order.
+    let text = "name = \"x\"\ncontroller = [3.0, 5.0, 0.01]\n";
+    let err = problem::parse(text, "p.toml")
+        .expect_err("rejected")
+        .to_string();
+    assert!(
+        err.contains("expected a table") && err.contains("controller"),
+        "{err}"
+    );
+}

@@ -2,8 +2,10 @@
 //! The validator checks file values against them, and the CLI checks its overriding flags
 //! against the same constants. They are generous — a towfish of a few kilograms to a ship-sized
 //! body of 10,000 t — and exist so that a mistyped exponent is bad input naming its key
-//! rather than a 300-digit table, a solver failure or a NaN state. The README's
-//! "Plausibility bounds" table lists them.
+//! rather than a 300-digit table, a solver failure or a NaN state. Quantities that divide or
+//! scale others (speed, the upward tow force, areas, slopes) have a positive lower end too,
+//! so 1e-300 cannot underflow a capacity to zero. The README's "Plausibility bounds" table
+//! lists them.
 
 /// An interval a value must lie in, with the unit for messages (`(0, 50] m/s`).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -30,14 +32,6 @@ impl Bound {
             hi_open: false,
             unit,
             note: "",
-        }
-    }
-
-    /// (lo, hi].
-    pub const fn above(lo: f64, hi: f64, unit: &'static str) -> Self {
-        Self {
-            lo_open: true,
-            ..Self::closed(lo, hi, unit)
         }
     }
 
@@ -114,13 +108,13 @@ const SIGN: &str = "SNAME sign convention: it opposes motion";
 /// Any position relative to CB (towing point, CG, their ranges, design points), m.
 pub const POSITION_M: Bound = Bound::closed(-100.0, 100.0, "m");
 /// Informational hull length and diameter, m.
-pub const HULL_SIZE_M: Bound = Bound::above(0.0, 1000.0, "m");
+pub const HULL_SIZE_M: Bound = Bound::closed(1e-3, 1000.0, "m");
 /// Elevator lever arm l_e (aft of CB), m.
-pub const LEVER_ARM_M: Bound = Bound::above(0.0, 100.0, "m");
-/// Vehicle mass m, kg (up to 10,000 t).
-pub const MASS_KG: Bound = Bound::above(0.0, 1e7, "kg");
+pub const LEVER_ARM_M: Bound = Bound::closed(1e-3, 100.0, "m");
+/// Vehicle mass m, kg (100 g to 10,000 t).
+pub const MASS_KG: Bound = Bound::closed(0.1, 1e7, "kg");
 /// Pitch inertia I_y, kg·m².
-pub const INERTIA_KGM2: Bound = Bound::above(0.0, 1e12, "kg m^2");
+pub const INERTIA_KGM2: Bound = Bound::closed(1e-6, 1e12, "kg m^2");
 /// Added mass in surge and heave, X_u̇ and Z_ẇ, kg.
 pub const ADDED_MASS_KG: Bound = Bound::closed(-1e8, 0.0, "kg").because(SIGN);
 /// Added pitch inertia M_q̇, kg·m².
@@ -134,21 +128,21 @@ pub const QUAD_DAMPING_KGPM: Bound = Bound::closed(-1e8, 0.0, "kg/m").because(SI
 /// Quadratic pitch damping M_|q|q, kg·m².
 pub const QUAD_PITCH_DAMPING_KGM2: Bound = Bound::closed(-1e12, 0.0, "kg m^2").because(SIGN);
 /// Weight W and the upward tow force f_cz, N.
-pub const FORCE_N: Bound = Bound::above(0.0, 1e8, "N");
+pub const FORCE_N: Bound = Bound::closed(1e-3, 1e8, "N");
 /// Buoyancy B and the forward tow force f_cx, N (zero allowed).
 pub const FORCE_OR_ZERO_N: Bound = Bound::closed(0.0, 1e8, "N");
 /// Water density ρ, kg/m³ (fresh water to heavy brine, with room).
 pub const DENSITY_KGPM3: Bound = Bound::closed(500.0, 2000.0, "kg/m^3");
-/// Tow speed u₀ and condition speeds, m/s.
-pub const SPEED_MPS: Bound = Bound::above(0.0, 50.0, "m/s");
-/// Area of one elevator, m².
-pub const AREA_M2: Bound = Bound::above(0.0, 100.0, "m^2");
-/// Elevator lift slope C_Lδ, 1/deg (a flat plate has about 0.11).
-pub const LIFT_SLOPE_PER_DEG: Bound = Bound::above(0.0, 1.0, "1/deg");
+/// Tow speed u₀ and condition speeds, m/s (below 0.1 m/s, 0.2 kn, the body drifts).
+pub const SPEED_MPS: Bound = Bound::closed(0.1, 50.0, "m/s");
+/// Area of one elevator, m² (1 mm² up).
+pub const AREA_M2: Bound = Bound::closed(1e-6, 100.0, "m^2");
+/// Elevator lift slope C_Lδ, 1/deg (thin-aerofoil theory gives about 0.11).
+pub const LIFT_SLOPE_PER_DEG: Bound = Bound::closed(1e-4, 1.0, "1/deg");
 /// Elevator drag slope C_Dδ, 1/deg.
 pub const DRAG_SLOPE_PER_DEG: Bound = Bound::closed(0.0, 1.0, "1/deg");
 /// Elevator deflection limit δ_max, deg.
-pub const MAX_DEFLECTION_DEG: Bound = Bound::above(0.0, 90.0, "deg");
+pub const MAX_DEFLECTION_DEG: Bound = Bound::closed(0.1, 90.0, "deg");
 /// Number of elevators.
 pub const ELEVATOR_COUNT: (i64, i64) = (1, 100);
 /// PID gains K_p, K_d, K_i (deg/deg, deg/(deg/s), deg/(deg·s)), in files and in
@@ -157,7 +151,7 @@ pub const GAIN: Bound = Bound::closed(0.0, 1e4, "");
 /// Actuator lag T_a, s (not below the smallest step).
 pub const TIME_CONSTANT_S: Bound = Bound::closed(1e-6, 1e4, "s");
 /// Actuator rate limit, deg/s.
-pub const RATE_LIMIT_DEGPS: Bound = Bound::above(0.0, 1e6, "deg/s");
+pub const RATE_LIMIT_DEGPS: Bound = Bound::closed(1e-3, 1e6, "deg/s");
 /// Pitching-moment disturbances, N·m: the order of the largest elevator capacity the other
 /// bounds allow, so a disturbance no design can hold is still an answer (infeasible).
 pub const MOMENT_NM: Bound = Bound::closed(-1e15, 1e15, "N m");
@@ -172,9 +166,9 @@ pub const PITCH_TARGET_DEG: Bound = Bound {
 /// Integration step dt, s.
 pub const DT_S: Bound = Bound::closed(1e-6, 100.0, "s");
 /// Scenario and tuning horizons, s (about 11.6 days).
-pub const HORIZON_S: Bound = Bound::above(0.0, 1e6, "s");
+pub const HORIZON_S: Bound = Bound::closed(1e-6, 1e6, "s");
 /// Settling band on |θ − θ_d|, deg.
-pub const BAND_DEG: Bound = Bound::above(0.0, 45.0, "deg");
+pub const BAND_DEG: Bound = Bound::closed(1e-6, 45.0, "deg");
 /// Minimum damping ratio of the tuned loop.
 pub const DAMPING_RATIO: Bound = Bound::closed(0.0, 1.0, "");
 /// Particle-swarm size.

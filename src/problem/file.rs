@@ -4,30 +4,37 @@
 
 use serde::Deserialize;
 
+use super::table::{opt_table, opt_tables, table, tables};
+
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ProblemFile {
     pub name: String,
     #[serde(default)]
     pub title: Option<String>,
+    #[serde(deserialize_with = "table")]
     pub vehicle: VehicleFile,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "table")]
     pub water: WaterFile,
+    #[serde(deserialize_with = "table")]
     pub tow: TowFile,
+    #[serde(deserialize_with = "table")]
     pub elevators: ElevatorsFile,
+    #[serde(deserialize_with = "table")]
     pub controller: ControllerFile,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "table")]
     pub actuator: ActuatorFile,
+    #[serde(deserialize_with = "table")]
     pub placement: PlacementFile,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "opt_tables")]
     pub envelope: Option<Vec<ConditionFile>>,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "tables")]
     pub point: Vec<PointFile>,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "table")]
     pub simulation: SimulationFile,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "tables")]
     pub scenario: Vec<ScenarioFile>,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "opt_table")]
     pub tuning: Option<TuningFile>,
 }
 
@@ -130,6 +137,8 @@ pub struct ActuatorFile {
 pub struct PlacementFile {
     #[serde(default)]
     pub required_margin_nm: f64,
+    /// `[lo, hi]` ranges are read as any-length arrays so that the validator can name the key
+    /// when the length is wrong (serde's `[f64; 2]` silently ignores extra elements).
     pub point_x_range_m: Vec<f64>,
     pub cg_x_range_m: Vec<f64>,
     #[serde(default)]
@@ -270,7 +279,7 @@ pub struct ScenarioFile {
     pub mode: ModeFile,
     #[serde(default)]
     pub initial: InitialFile,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "opt_tables")]
     pub disturbances: Option<Vec<StepFile>>,
     #[serde(default)]
     pub horizon_s: Option<f64>,
@@ -282,7 +291,7 @@ pub struct ScenarioFile {
     pub ki: Option<f64>,
     #[serde(default)]
     pub anti_windup: Option<bool>,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "opt_table")]
     pub actuator: Option<ActuatorFile>,
     #[serde(default)]
     pub figures: Vec<String>,
@@ -314,7 +323,7 @@ pub struct TuningFile {
     pub points: Vec<String>,
     #[serde(default)]
     pub conditions: Vec<String>,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "tables")]
     pub actuator: Vec<ActuatorVariantFile>,
     #[serde(default)]
     pub mode: ModeFile,

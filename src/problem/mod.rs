@@ -7,6 +7,7 @@ mod edit;
 mod file;
 mod mass;
 mod scenario;
+mod table;
 mod tuning;
 mod validate;
 

@@ -386,7 +386,23 @@ fn validate_envelope(
         };
         let f_cx = match k.force_forward_n {
             Some(f) => c.bounded(&format!("{key}.force_forward_n"), f, &b::FORCE_OR_ZERO_N),
-            None => forward_force_at(rule, tow, speed),
+            None => {
+                // Derived: only worth a message when its inputs were valid (finite).
+                let f = forward_force_at(rule, tow, speed);
+                if f.is_finite() && !b::FORCE_OR_ZERO_N.contains(f) {
+                    c.fail(
+                        format!("{key}.speed_mps"),
+                        Num(speed),
+                        &format!(
+                            "scales tow.force_forward_n to f_cx = {} N by the speed-squared \
+                             rule; f_cx must be in {}",
+                            Num(f),
+                            b::FORCE_OR_ZERO_N
+                        ),
+                    );
+                }
+                f
+            }
         };
         let f_cz = k.force_up_n.map_or(tow.f_cz, |f| {
             c.bounded(&format!("{key}.force_up_n"), f, &b::FORCE_N)
