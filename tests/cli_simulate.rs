@@ -291,7 +291,9 @@ fn gains_too_stiff_for_the_step_are_flagged_and_huge_horizons_refused() {
         "--scenario",
         "c",
         "--kp",
-        "1e6",
+        "1e4",
+        "--dt",
+        "0.05",
         "--horizon",
         "10",
     ]);
