@@ -384,7 +384,7 @@ fn negative_flag_values_are_values_and_get_their_range_errors() {
         ("--kp", "-1", "--kp = -1: must be >= 0"),
         ("--kd", "-2", "--kd = -2: must be >= 0"),
         ("--ki", "-3", "--ki = -3: must be >= 0"),
-        ("--band", "-0.1", "--band = -0.1: must be > 0"),
+        ("--band", "-0.1", "--band = -0.1: must be in [1e-6, 45] deg"),
         ("--time-constant", "-1", "--time-constant = -1: must be > 0"),
         ("--rate-limit", "-20", "--rate-limit = -20: must be > 0"),
         (
