@@ -63,18 +63,19 @@ pub fn minimum_area(
     lp.q[nf] = 1.0;
     for b in balances {
         let (a, c) = space.split(&b.coeffs);
+        let origin = format!("condition {}", b.name);
         let kappa = b.capacity * scale;
         let mut up = a.clone();
         up.push(-kappa);
-        lp.leq(up, -required - b.disturbance - c);
+        lp.leq(up, -required - b.disturbance - c, &origin);
         let mut down: Vec<f64> = a.iter().map(|x| -x).collect();
         down.push(-kappa);
-        lp.leq(down, -required + b.disturbance + c);
+        lp.leq(down, -required + b.disturbance + c, &origin);
     }
     let mut nonneg = vec![0.0; n];
     nonneg[nf] = -1.0;
-    lp.leq(nonneg, 0.0);
-    lp.rows.extend(space.box_rows(n));
+    lp.leq(nonneg, 0.0, "the area (>= 0)");
+    lp.add_box(space.box_rows(n));
     let sol = lp.solve(Stage::MinimumArea)?;
     let area_min = sol.z[nf].max(0.0) * scale * area;
     // (A zero minimum — the required margin is 0 and a zero-moment point is in the box — is

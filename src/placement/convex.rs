@@ -40,6 +40,9 @@ pub struct ConvexProgram {
     pub q: Vec<f64>,
     /// Rows (a_i, b_i) of a_i·z ≤ b_i.
     pub rows: Vec<(Vec<f64>, f64)>,
+    /// The input each row comes from (an envelope condition, the box), for messages; rows
+    /// added without one are named by their index.
+    pub origins: Vec<String>,
 }
 
 /// The primal solution and how clarabel got there.
@@ -58,12 +61,55 @@ impl ConvexProgram {
             p_diag: vec![0.0; n],
             q: vec![0.0; n],
             rows: Vec::new(),
+            origins: Vec::new(),
         }
     }
 
-    pub fn leq(&mut self, a: Vec<f64>, b: f64) {
+    /// Adds the row a·z ≤ b, which comes from input `origin` (e.g. `condition slow_dist_pos`).
+    pub fn leq(&mut self, a: Vec<f64>, b: f64, origin: &str) {
         debug_assert_eq!(a.len(), self.q.len());
         self.rows.push((a, b));
+        self.origins.push(origin.to_string());
+    }
+
+    /// Adds the rows of the placement box.
+    pub fn add_box(&mut self, rows: Vec<(Vec<f64>, f64)>) {
+        for (a, b) in rows {
+            self.leq(a, b, "the placement box");
+        }
+    }
+
+    /// Where the problem data's magnitudes come from: the largest and the smallest nonzero
+    /// entry (matrix or right-hand side) and the inputs of their rows — what a solver failure
+    /// should point the user at.
+    pub fn conditioning(&self) -> String {
+        let mut largest = (0.0f64, 0usize);
+        let mut smallest = (f64::INFINITY, 0usize);
+        for (i, (a, b)) in self.rows.iter().enumerate() {
+            for v in a.iter().chain(std::iter::once(b)).map(|v| v.abs()) {
+                if v > largest.0 {
+                    largest = (v, i);
+                }
+                if v > 0.0 && v < smallest.0 {
+                    smallest = (v, i);
+                }
+            }
+        }
+        let name = |i: usize| {
+            self.origins
+                .get(i)
+                .filter(|o| !o.is_empty())
+                .cloned()
+                .unwrap_or_else(|| format!("row {i}"))
+        };
+        format!(
+            "its data spans {:.0} decades: largest |entry| {:.3e} from {}, smallest {:.3e} from {}",
+            (largest.0 / smallest.0).log10().max(0.0),
+            largest.0,
+            name(largest.1),
+            smallest.0,
+            name(smallest.1)
+        )
     }
 
     /// Solve with clarabel. Any status other than solved / almost solved is an error naming
@@ -127,6 +173,7 @@ impl ConvexProgram {
             status => Err(PlacementError::Solver {
                 stage,
                 status: format!("{status:?}"),
+                conditioning: self.conditioning(),
             }),
         }
     }

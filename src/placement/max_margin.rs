@@ -118,14 +118,15 @@ pub fn worst_case_lp(
     lp.q[nf] = -1.0;
     for b in balances {
         let (a, c) = space.split(&b.coeffs);
+        let origin = format!("condition {}", b.name);
         let mut up = a.clone();
         up.push(scale);
-        lp.leq(up, b.capacity - b.disturbance - c);
+        lp.leq(up, b.capacity - b.disturbance - c, &origin);
         let mut down: Vec<f64> = a.iter().map(|x| -x).collect();
         down.push(scale);
-        lp.leq(down, b.capacity + b.disturbance + c);
+        lp.leq(down, b.capacity + b.disturbance + c, &origin);
     }
-    lp.rows.extend(space.box_rows(n));
+    lp.add_box(space.box_rows(n));
     let s1 = lp.solve(Stage::MaxMargin)?;
     Ok(WorstCaseOptimum {
         best_margin: s1.z[nf] * scale,
@@ -226,13 +227,15 @@ fn nearest_preferred_qp(
     }
     for b in balances {
         let (a, c) = space.split(&b.coeffs);
-        qp.leq(a.clone(), b.capacity - b.disturbance - c - floor);
+        let origin = format!("condition {}", b.name);
+        qp.leq(a.clone(), b.capacity - b.disturbance - c - floor, &origin);
         qp.leq(
             a.iter().map(|x| -x).collect(),
             b.capacity + b.disturbance + c - floor,
+            &origin,
         );
     }
-    qp.rows.extend(space.box_rows(nf));
+    qp.add_box(space.box_rows(nf));
     qp.solve(Stage::NearestPreferred)
 }
 

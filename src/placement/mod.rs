@@ -19,8 +19,13 @@ pub use space::{DesignSpace, Var};
 /// A convex program could not be solved.
 #[derive(Debug, thiserror::Error)]
 pub enum PlacementError {
-    #[error("{stage}: clarabel ended with status {status}")]
-    Solver { stage: Stage, status: String },
+    #[error("{stage}: clarabel ended with status {status}; {conditioning}")]
+    Solver {
+        stage: Stage,
+        status: String,
+        /// Which inputs set the data's extreme magnitudes.
+        conditioning: String,
+    },
     #[error("{stage}: clarabel rejected the problem data: {message}")]
     Setup { stage: Stage, message: String },
     #[error("the operating envelope has no conditions")]
