@@ -55,6 +55,9 @@ struct Switches {
     clamp: usize,
 }
 
+/// One judged run: name, RK4 and default errors (deg), switches, |λ|·dt.
+type Row<'a> = (&'a String, f64, f64, Switches, Option<f64>);
+
 fn switches(setup: &SimSetup, r: &Reference) -> Switches {
     let sys = ClosedLoop::new(setup).expect("setup");
     let branch = branch(setup, &sys);
@@ -224,35 +227,25 @@ fn default_integrator_is_within_1e_6_deg_of_the_reference_on_the_random_set() {
          end with the elevator at its limit"
     );
     let mut worst: Vec<_> = rows.iter().collect();
+    let show = |title: &str, worst: &[&Row], n: usize| {
+        println!("{title} (RK4 / default max |dtheta| deg, switches sat/rate/clamp, |lambda|*dt):");
+        for r in worst.iter().take(n) {
+            println!(
+                "  {:.2e} / {:.2e}  {}/{}/{}  {}  {}",
+                r.1,
+                r.2,
+                r.3.saturation,
+                r.3.rate_limit,
+                r.3.clamp,
+                r.4.map_or("-".into(), |l| format!("{l:.2}")),
+                r.0
+            );
+        }
+    };
     worst.sort_by(|a, b| b.1.total_cmp(&a.1));
-    println!("worst RK4 runs (RK4 / DP max |dtheta| deg, switches sat/rate/clamp, |lambda|*dt):");
-    for r in worst.iter().take(12) {
-        println!(
-            "  {:.2e} / {:.2e}  {}/{}/{}  {}  {}",
-            r.1,
-            r.2,
-            r.3.saturation,
-            r.3.rate_limit,
-            r.3.clamp,
-            r.4.map_or("-".into(), |l| format!("{l:.2}")),
-            r.0
-        );
-    }
-
+    show("worst RK4 runs", &worst, 12);
     worst.sort_by(|a, b| b.2.total_cmp(&a.2));
-    println!("worst DP runs:");
-    for r in worst.iter().take(6) {
-        println!(
-            "  {:.2e} / {:.2e}  {}/{}/{}  {}  {}",
-            r.1,
-            r.2,
-            r.3.saturation,
-            r.3.rate_limit,
-            r.3.clamp,
-            r.4.map_or("-".into(), |l| format!("{l:.2}")),
-            r.0
-        );
-    }
+    show("worst default runs", &worst, 6);
     // The set has what issue 13 names: switching inside steps and fast modes.
     assert!(with_sat >= 10 && with_rate >= 5 && with_clamp >= 5 && fast >= 5);
     assert!(pinned >= 3, "persistently saturated runs: {pinned}");

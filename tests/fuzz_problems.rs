@@ -13,6 +13,7 @@ use towfish_opt::analysis::{RunOptions, place, run_scenario};
 use towfish_opt::dynamics::Integrator;
 use towfish_opt::problem::{self, KIM2020_TOML};
 
+mod common;
 #[path = "fuzz/mutations.rs"]
 mod mutations;
 use mutations::{CLASSES, Line, Rng, analyse};
@@ -125,7 +126,7 @@ fn mutated_problem_files_never_panic_pass_as_valid_or_give_nan() {
         );
     }
     let started = Instant::now();
-    let mut rng = Rng(SEED);
+    let mut rng = Rng::new(SEED);
     let mut tally: BTreeMap<&str, Tally> = BTreeMap::new();
     let mut failures = Vec::new();
     let mut error_kinds: BTreeMap<String, (usize, Vec<String>)> = BTreeMap::new();

@@ -2,26 +2,7 @@
 //! a problem file, and the mutation classes, each marked with whether the validator must
 //! reject every file it makes.
 
-/// SplitMix64: small, seeded, the same sequence everywhere.
-pub struct Rng(pub u64);
-
-impl Rng {
-    pub fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
-    pub fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-
-    pub fn pick<'a, T>(&mut self, items: &'a [T]) -> &'a T {
-        &items[self.below(items.len())]
-    }
-}
+pub use crate::common::rng::SplitMix64 as Rng;
 
 /// One line of a base file as the mutations see it.
 #[derive(Debug, Clone)]
@@ -379,7 +360,9 @@ pub const CLASSES: &[Class] = &[
         edit: Edit::Lines(|rng, text, _| {
             let mut bytes = text.as_bytes().to_vec();
             let at = rng.below(bytes.len());
-            let junk: Vec<u8> = (0..1 + rng.below(8)).map(|_| rng.next() as u8).collect();
+            let junk: Vec<u8> = (0..1 + rng.below(8))
+                .map(|_| rng.next_u64() as u8)
+                .collect();
             bytes.splice(at..at, junk);
             Some(String::from_utf8_lossy(&bytes).into_owned())
         }),
