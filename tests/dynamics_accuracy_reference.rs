@@ -17,6 +17,7 @@
 //! p90 4.9e-2°, max 14°, 91 runs above 1e-6°; the default median 2.6e-10°, p90 1.0e-8°, max
 //! 1.7e-7° over the 108 runs with a stable start (10 start from an unstable trim: 1.4e-9° to
 //! 6e-8°, and 1.0e-5° on run 062, whose trim diverges at 1.28 s⁻¹).
+#![allow(clippy::excessive_precision, clippy::type_complexity)]
 
 mod common;
 use common::dop853::{self, Options};

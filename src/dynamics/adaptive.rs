@@ -11,6 +11,7 @@ use super::disturbance::{disturbance_at, next_break};
 use super::dopri::{Step, step};
 use super::error::SimError;
 use super::regime::{Regime, SWITCHES};
+use super::setup::Grid;
 use super::state::{State, StateVector, idx};
 use super::trajectory::Observer;
 
@@ -46,19 +47,19 @@ pub fn step_budget(grid_steps: usize) -> usize {
         .min(crate::model::MAX_STEPS)
 }
 
-/// Integrates `sys` from `x` at t = 0 over `steps` grid intervals of `dt`, handing the
+/// Integrates `sys` from `x` at t = 0 over the grid's intervals, handing the
 /// grid samples (and one at every disturbance start) to `observer`. Returns the number of
 /// Dormand–Prince steps tried.
 pub fn run<O: Observer>(
     sys: &ClosedLoop,
     mut x: StateVector,
     disturbances: &[crate::model::DisturbanceStep],
-    dt: f64,
-    grid_steps: usize,
+    grid: Grid,
     tol: Tolerance,
     max_steps: usize,
     observer: &mut O,
 ) -> Result<usize, SimError> {
+    let (dt, grid_steps) = (grid.dt, grid.steps);
     let horizon = grid_steps as f64 * dt;
     let mut t = 0.0;
     let mut m_d = disturbance_at(disturbances, 0.0);
@@ -89,7 +90,7 @@ pub fn run<O: Observer>(
                 state: State::from_vector(&x),
             });
         }
-        if !(trial.error <= 1.0) {
+        if trial.error.is_nan() || trial.error > 1.0 {
             h = h_try * if trial.error.is_finite() { factor } else { 0.2 };
             if h < MIN_STEP_REL * t.abs().max(1.0) {
                 return Err(SimError::StepSizeTooSmall { time: t, step: h });

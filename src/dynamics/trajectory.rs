@@ -99,7 +99,7 @@ impl Recorder {
 
 impl Observer for Recorder {
     fn observe(&mut self, k: usize, s: &Sample) {
-        if k % self.stride == 0 {
+        if k.is_multiple_of(self.stride) {
             self.trajectory.samples.push(*s);
         }
     }

@@ -68,7 +68,7 @@ fn steady_speeds(sys: &ClosedLoop, delta: f64, m_d: f64) -> Result<(f64, f64), S
     let u = if sys.mode.surge_free() {
         let surge = |u: f64| force(u, 0.0).x;
         let at_rest = surge(0.0);
-        if !(at_rest > 0.0) {
+        if at_rest.is_nan() || at_rest <= 0.0 {
             return Err(no_trim(format!(
                 "the tow force does not pull the towfish forward at θ_d (surge force {at_rest:.3e} N at u = 0)"
             )));

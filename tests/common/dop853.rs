@@ -9,6 +9,7 @@
 //! Checked against SciPy's `solve_ivp(method="DOP853")` (the same coefficients) in
 //! `scripts/dop853_crosscheck.py`, and against the independent reference files in tests/data in
 //! tests/dynamics_accuracy_reference.rs.
+#![allow(clippy::too_many_arguments, clippy::neg_cmp_op_on_partial_ord)]
 #![allow(dead_code)]
 
 use nalgebra::SVector;
