@@ -14,6 +14,7 @@ pub mod analysis;
 pub mod atomic;
 pub mod dynamics;
 pub mod figures;
+pub mod foil;
 pub mod model;
 pub mod paths;
 pub mod placement;

@@ -1,0 +1,154 @@
+//! The foil at one Reynolds number: the two bracketing blocks interpolated linearly in α, then
+//! linearly in log₁₀ Re (clamped to the first/last block outside the table's range), on the
+//! union of their α nodes (MODEL.md section 8); the stall angle and the inverse of C_L.
+
+use super::table::{FoilTable, ReynoldsBlock};
+
+/// Section coefficients C_L(α), C_D(α) for α ≥ 0 at one Reynolds number, piecewise linear.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Section {
+    pub reynolds: f64,
+    /// α nodes, rad, ascending from 0.
+    pub alpha: Vec<f64>,
+    pub cl: Vec<f64>,
+    pub cd: Vec<f64>,
+}
+
+/// Stall of a section (MODEL.md section 8).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stall {
+    /// α_s: the first node after which C_L falls (the last node of a plateau), rad.
+    pub angle: f64,
+    /// C_L(α_s).
+    pub lift: f64,
+}
+
+/// C_L does not rise from 0 to a stall at this Reynolds number.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("at Re = {reynolds:.0} C_L does not rise from 0 to a stall (C_L = {lift:.4} at α = {alpha_deg:.1}°)")]
+pub struct StallError {
+    pub reynolds: f64,
+    pub alpha_deg: f64,
+    pub lift: f64,
+}
+
+/// Linear interpolation of `ys` over ascending `xs` at `x` (clamped to the ends).
+#[inline(always)]
+fn interp(xs: &[f64], ys: &[f64], x: f64) -> f64 {
+    let n = xs.len();
+    if x <= xs[0] {
+        return ys[0];
+    }
+    if x >= xs[n - 1] {
+        return ys[n - 1];
+    }
+    let i = xs.partition_point(|&a| a <= x) - 1;
+    let w = (x - xs[i]) / (xs[i + 1] - xs[i]);
+    ys[i] + w * (ys[i + 1] - ys[i])
+}
+
+impl FoilTable {
+    /// The section at Reynolds number `re`.
+    pub fn section(&self, re: f64) -> Section {
+        let b = &self.blocks;
+        let k = b.partition_point(|x| x.reynolds <= re);
+        let (lo, hi, w) = if k == 0 {
+            (&b[0], &b[0], 0.0)
+        } else if k == b.len() {
+            (&b[k - 1], &b[k - 1], 0.0)
+        } else {
+            let (lo, hi) = (&b[k - 1], &b[k]);
+            let w = (re.log10() - lo.reynolds.log10()) / (hi.reynolds.log10() - lo.reynolds.log10());
+            (lo, hi, w)
+        };
+        if w == 0.0 {
+            return Section {
+                reynolds: re,
+                alpha: lo.alpha.clone(),
+                cl: lo.cl.clone(),
+                cd: lo.cd.clone(),
+            };
+        }
+        let mut alpha: Vec<f64> = lo.alpha.iter().chain(&hi.alpha).copied().collect();
+        alpha.sort_by(f64::total_cmp);
+        alpha.dedup();
+        let blend = |f: fn(&ReynoldsBlock) -> &[f64], a: f64| {
+            let (yl, yh) = (interp(&lo.alpha, f(lo), a), interp(&hi.alpha, f(hi), a));
+            yl + w * (yh - yl)
+        };
+        let cl = alpha.iter().map(|&a| blend(|b| &b.cl, a)).collect();
+        let cd = alpha.iter().map(|&a| blend(|b| &b.cd, a)).collect();
+        Section {
+            reynolds: re,
+            alpha,
+            cl,
+            cd,
+        }
+    }
+}
+
+impl Section {
+    /// C_L(α), odd in α.
+    #[inline(always)]
+    pub fn lift(&self, alpha: f64) -> f64 {
+        let c = interp(&self.alpha, &self.cl, alpha.abs());
+        if alpha < 0.0 { -c } else { c }
+    }
+
+    /// C_D(α), even in α.
+    #[inline(always)]
+    pub fn drag(&self, alpha: f64) -> f64 {
+        interp(&self.alpha, &self.cd, alpha.abs())
+    }
+
+    /// The stall (MODEL.md section 8): the first node α_k > 0 after which C_L falls, the last
+    /// node of a plateau; C_L must be positive and non-decreasing from the first node above 0
+    /// up to it.
+    pub fn stall(&self) -> Result<Stall, StallError> {
+        let n = self.alpha.len();
+        let bad = |i: usize| StallError {
+            reynolds: self.reynolds,
+            alpha_deg: self.alpha[i].to_degrees(),
+            lift: self.cl[i],
+        };
+        let mut k = None;
+        for i in 1..n {
+            if self.cl[i] <= 0.0 {
+                return Err(bad(i));
+            }
+            if i + 1 == n || self.cl[i + 1] < self.cl[i] {
+                k = Some(i);
+                break;
+            }
+        }
+        let k = k.ok_or_else(|| bad(n - 1))?;
+        Ok(Stall {
+            angle: self.alpha[k],
+            lift: self.cl[k],
+        })
+    }
+
+    /// The smallest α in [0, `limit`] with C_L(α) = `lift` ≥ 0 (C_L is non-decreasing there);
+    /// `None` when even C_L(limit) is below it.
+    pub fn angle_for_lift(&self, lift: f64, limit: f64) -> Option<f64> {
+        if lift <= 0.0 {
+            return Some(0.0);
+        }
+        if lift > self.lift(limit) {
+            return None;
+        }
+        let mut a = 0.0;
+        for i in 1..self.alpha.len() {
+            let b = self.alpha[i].min(limit);
+            let (ca, cb) = (self.lift(a), self.lift(b));
+            if cb >= lift {
+                return Some(if cb == ca { a } else { a + (lift - ca) / (cb - ca) * (b - a) });
+            }
+            if self.alpha[i] >= limit {
+                break;
+            }
+            a = b;
+        }
+        Some(limit)
+    }
+}
