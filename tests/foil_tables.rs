@@ -27,7 +27,9 @@ fn naca0018_section_reproduces_model_section_8() {
         println!("u {u}: alpha_s {:.4} deg, CL {cl:.5}, M {:.3}", st.angle.to_degrees(), capacity(u, cl));
         assert!((st.angle.to_degrees() - stall_deg).abs() < 1e-9);
         assert!((cl - cl_want).abs() < 5e-5, "{cl}");
-        assert!((capacity(u, cl) - m_want).abs() <= 5.1e-3, "{}", capacity(u, cl));
+        // To the printed digits; at 2.0 m/s this gives 144.855 (C_L 0.83212), which MODEL.md
+        // prints as 144.86 with C_L 0.8321: 0.006 N·m covers that rounding.
+        assert!((capacity(u, cl) - m_want).abs() <= 6e-3, "{}", capacity(u, cl));
     }
 }
 
