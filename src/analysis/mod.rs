@@ -7,7 +7,9 @@ mod place;
 mod simulate;
 
 pub use csv::{CSV_HEADER, trajectories_csv};
-pub use place::{CaseEntry, ConditionSummary, FixedArea, PlaceReport, PointCases, place};
+pub use place::{
+    CaseEntry, ConditionSummary, FixedArea, FoilSummary, PlaceReport, PointCases, place,
+};
 pub use simulate::{
     COARSE_STEP, IntegrationSummary, MetricsSummary, ModeSummary, RunOptions, STIFF_STEP,
     ScenarioRun, StabilitySummary, run_scenario, run_scenarios, setup_of,

@@ -33,6 +33,22 @@ pub struct ConditionSummary {
     pub zero_line_rcx_at_cg_cb_m: f64,
     /// Its slope, m/m.
     pub zero_line_slope: f64,
+    /// The foil table at this condition (absent for the paper's linear foil).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub foil: Option<FoilSummary>,
+}
+
+/// A foil table at one condition (MODEL.md section 8).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FoilSummary {
+    /// Re = u·c/ν.
+    pub reynolds: f64,
+    /// α_s, deg.
+    pub stall_deg: f64,
+    /// δ_u = min(δ_max, α_s), deg.
+    pub usable_deflection_deg: f64,
+    /// C_L,u = C_L(δ_u).
+    pub usable_lift_coefficient: f64,
 }
 
 /// One point of the case table under one condition (MODEL.md section 4).
@@ -43,8 +59,11 @@ pub struct CaseEntry {
     pub trim_elevator_deg: f64,
     pub margin_nm: f64,
     pub margin_deg: f64,
-    /// |δ_trim| ≤ δ_max: the elevators can hold this condition here.
+    /// |δ_trim| ≤ δ_u (δ_max for the linear foil): the elevators can hold this condition here.
     pub holds: bool,
+    /// With a foil table: δ_u, deg (δ_trim is "beyond stall" past it).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub usable_deflection_deg: Option<f64>,
 }
 
 /// A named point with its case letter and its entries per condition.
@@ -190,6 +209,7 @@ pub fn case_entry(b: &Balance, d: &Design) -> CaseEntry {
         margin_nm: margin,
         margin_deg: b.margin_angle(d).to_degrees(),
         holds: margin >= 0.0,
+        usable_deflection_deg: b.section.as_ref().map(|_| b.usable_deflection.to_degrees()),
     }
 }
 
@@ -212,5 +232,11 @@ fn summary(
         rcx_at_xg_max_m: l.rcx_at_xg_max,
         zero_line_rcx_at_cg_cb_m: l.zero_line_rcx_at_cg_cb,
         zero_line_slope: l.zero_line_slope,
+        foil: b.section.as_ref().map(|sec| FoilSummary {
+            reynolds: sec.reynolds,
+            stall_deg: b.stall_angle.unwrap_or(f64::NAN).to_degrees(),
+            usable_deflection_deg: b.usable_deflection.to_degrees(),
+            usable_lift_coefficient: sec.lift(b.usable_deflection),
+        }),
     }
 }

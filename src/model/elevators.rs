@@ -1,3 +1,35 @@
+use std::sync::Arc;
+
+use crate::foil::{FoilTable, Section, StallError, reynolds_number};
+
+/// The elevators' section data (MODEL.md section 8).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub enum ElevatorFoil {
+    /// The paper's: C_L = C_L,δ·α, C_D = C_D,δ·|α|, no stall.
+    #[default]
+    Linear,
+    /// A foil table (after the finite-span transform, if any) and the chord that sets the
+    /// Reynolds number u·c/ν.
+    Table {
+        table: Arc<FoilTable>,
+        /// c, m.
+        chord: f64,
+    },
+}
+
+/// The deflection the elevators can use at one speed and the lift there (MODEL.md section 8).
+#[derive(Debug, Clone, PartialEq)]
+pub struct UsableLift {
+    /// δ_u = min(δ_max, α_s), rad.
+    pub deflection: f64,
+    /// C_L,u = C_L(δ_u).
+    pub lift: f64,
+    /// α_s, rad (`None` for the linear foil, which does not stall).
+    pub stall: Option<f64>,
+    /// The section at this speed's Reynolds number (`None` for the linear foil).
+    pub section: Option<Arc<Section>>,
+}
+
 /// The tail elevators (seed Eq. 11, Table 2), moving together (δ_l = δ_r = δ).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Elevators {
@@ -13,6 +45,8 @@ pub struct Elevators {
     pub delta_max: f64,
     /// l_e: elevator centre aft of CO, m.
     pub lever_arm: f64,
+    /// The section data: the paper's linear slopes (above) or a table.
+    pub foil: ElevatorFoil,
 }
 
 impl Elevators {
@@ -42,8 +76,50 @@ impl Elevators {
             * self.lift_slope
     }
 
-    /// Elevator capacity M_e,max = n l_e C₀ C_L,δ δ_max, N·m (MODEL.md section 3).
+    /// Elevator capacity M_e,max = n l_e C₀ C_L,δ δ_max of the linear foil, N·m (MODEL.md
+    /// section 3); with a table see [`Elevators::usable`].
     pub fn capacity(&self, density: f64, speed: f64) -> f64 {
         self.moment_per_rad(density, speed) * self.delta_max
+    }
+
+    /// n · l_e · C₀: the elevators' pitching moment per unit C_L at speed u, N·m (MODEL.md
+    /// section 8: M_e = n l_e ½ρ s u² C_L).
+    pub fn moment_per_lift(&self, density: f64, speed: f64) -> f64 {
+        f64::from(self.count) * self.lever_arm * self.dynamic_force(density, speed)
+    }
+
+    /// The section at speed `speed` m/s in water of kinematic viscosity `nu` m²/s (`None` for
+    /// the linear foil).
+    pub fn section(&self, speed: f64, nu: f64) -> Option<Section> {
+        match &self.foil {
+            ElevatorFoil::Linear => None,
+            ElevatorFoil::Table { table, chord } => {
+                Some(table.section(reynolds_number(speed, *chord, nu)))
+            }
+        }
+    }
+
+    /// The usable deflection and lift at speed `speed` (MODEL.md section 8): δ_max and C_L,δ δ_max
+    /// for the linear foil; min(δ_max, α_s) and C_L there for a table. Errs where C_L does not
+    /// rise to a stall at this Reynolds number.
+    pub fn usable(&self, speed: f64, nu: f64) -> Result<UsableLift, StallError> {
+        match self.section(speed, nu) {
+            None => Ok(UsableLift {
+                deflection: self.delta_max,
+                lift: self.lift_slope * self.delta_max,
+                stall: None,
+                section: None,
+            }),
+            Some(s) => {
+                let stall = s.stall()?;
+                let deflection = self.delta_max.min(stall.angle);
+                Ok(UsableLift {
+                    deflection,
+                    lift: s.lift(deflection),
+                    stall: Some(stall.angle),
+                    section: Some(Arc::new(s)),
+                })
+            }
+        }
     }
 }

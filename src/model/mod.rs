@@ -15,7 +15,7 @@ mod vehicle;
 pub use condition::{ForwardForceRule, OperatingCondition};
 pub use controller::{Actuator, Controller};
 pub use design::Design;
-pub use elevators::Elevators;
+pub use elevators::{ElevatorFoil, Elevators, UsableLift};
 pub use mass_matrix::{MassMatrixError, check_mass_matrix};
 pub use placement_spec::{Interval, PlacementSpec};
 pub use scenario::{DisturbanceStep, MAX_STEPS, ScenarioSpec, SimulationDefaults, TranslationMode};

@@ -50,4 +50,6 @@ impl Vehicle {
 pub struct Water {
     /// ρ, kg/m³.
     pub density: f64,
+    /// ν, kinematic viscosity, m²/s (sets the elevators' Reynolds number, MODEL.md section 8).
+    pub kinematic_viscosity: f64,
 }

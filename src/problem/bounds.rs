@@ -145,6 +145,15 @@ pub const DRAG_SLOPE_PER_DEG: Bound = Bound::closed(0.0, 1.0, "1/deg");
 pub const MAX_DEFLECTION_DEG: Bound = Bound::closed(0.1, 90.0, "deg");
 /// Number of elevators.
 pub const ELEVATOR_COUNT: (i64, i64) = (1, 100);
+/// Elevator chord (sets the Reynolds number with a foil table).
+pub const CHORD_M: Bound = Bound::closed(1e-3, 100.0, "m");
+/// Effective aspect ratio of the finite-span transform.
+pub const ASPECT_RATIO: Bound = Bound::closed(0.1, 100.0, "");
+/// Span efficiency of the finite-span transform.
+pub const SPAN_EFFICIENCY: Bound = Bound::closed(0.1, 1.0, "");
+/// Kinematic viscosity of the water (sea water 1.19e-6 at 15 °C; fresh water at 0–40 °C
+/// spans 1.8e-6–0.66e-6).
+pub const KINEMATIC_VISCOSITY_M2PS: Bound = Bound::closed(1e-7, 1e-4, "m^2/s");
 /// PID gains K_p, K_d, K_i (deg/deg, deg/(deg/s), deg/(deg·s)), in files and in
 /// `simulate --kp/--kd/--ki`; tuning ranges lie inside.
 pub const GAIN: Bound = Bound::closed(0.0, 1e4, "");

@@ -25,6 +25,11 @@ pub(super) struct Checker {
 }
 
 impl Checker {
+    /// Whether any value was rejected so far.
+    pub(super) fn has_errors(&self) -> bool {
+        !self.errors.is_empty()
+    }
+
     pub(super) fn fail(
         &mut self,
         key: impl Into<String>,

@@ -69,14 +69,24 @@ pub struct VehicleFile {
 pub struct WaterFile {
     #[serde(default = "default_density")]
     pub density_kgpm3: f64,
+    #[serde(default = "default_viscosity")]
+    pub kinematic_viscosity_m2ps: f64,
 }
 
 impl Default for WaterFile {
     fn default() -> Self {
         Self {
             density_kgpm3: default_density(),
+            kinematic_viscosity_m2ps: default_viscosity(),
         }
     }
+}
+
+/// Sea water at 15 °C, m²/s (MODEL.md section 8).
+pub const DEFAULT_KINEMATIC_VISCOSITY_M2PS: f64 = 1.19e-6;
+
+fn default_viscosity() -> f64 {
+    DEFAULT_KINEMATIC_VISCOSITY_M2PS
 }
 
 /// Sea water, kg/m³.
@@ -103,10 +113,16 @@ pub struct ElevatorsFile {
     #[serde(default = "default_count")]
     pub count: i64,
     pub area_m2: f64,
-    pub lift_slope_per_deg: f64,
-    pub drag_slope_per_deg: f64,
+    /// Required with the linear foil, not used with a table.
+    pub lift_slope_per_deg: Option<f64>,
+    pub drag_slope_per_deg: Option<f64>,
     pub max_deflection_deg: f64,
     pub lever_arm_m: f64,
+    /// "linear" (default), "naca0018" (built in) or a CSV path relative to the problem file.
+    pub foil: Option<String>,
+    pub chord_m: Option<f64>,
+    pub aspect_ratio: Option<f64>,
+    pub span_efficiency: Option<f64>,
 }
 
 fn default_count() -> i64 {

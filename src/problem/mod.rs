@@ -4,6 +4,7 @@
 pub mod bounds;
 mod checker;
 mod edit;
+mod foil;
 mod file;
 mod mass;
 mod scenario;
@@ -54,6 +55,8 @@ pub struct Problem {
     pub scenarios: Vec<ScenarioSpec>,
     /// `[tuning]`, when the file has one.
     pub tuning: Option<TuningSpec>,
+    /// The foil table file the problem read (`elevators.foil`), an input of every run.
+    pub foil_source: Option<std::path::PathBuf>,
 }
 
 impl Problem {
@@ -152,32 +155,65 @@ pub const MAX_FILE_BYTES: u64 = 16 << 20;
 /// Read and validate a problem file, keeping its text (for its hash, or to edit a copy).
 pub fn load_with_text(path: &Path) -> Result<(Problem, String), ProblemError> {
     let text = read_capped(path)?;
-    let p = parse(&text, &path.display().to_string())?;
+    let p = parse_at(&text, &path.display().to_string(), path.parent())?;
     Ok((p, text))
 }
 
-/// The file's text, refused beyond [`MAX_FILE_BYTES`] (reads at most one byte more).
-fn read_capped(path: &Path) -> Result<String, ProblemError> {
+/// Why [`read_text_capped`] failed.
+pub(crate) enum CappedRead {
+    Io(std::io::Error),
+    TooLarge,
+}
+
+impl std::fmt::Display for CappedRead {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            CappedRead::Io(e) => e.fmt(f),
+            CappedRead::TooLarge => write!(f, "larger than {} MiB", MAX_FILE_BYTES >> 20),
+        }
+    }
+}
+
+/// A file's text, refused beyond [`MAX_FILE_BYTES`] (reads at most one byte more).
+pub(crate) fn read_text_capped(path: &Path) -> Result<String, CappedRead> {
     use std::io::Read;
-    let name = || path.display().to_string();
-    let read_error = |source| ProblemError::Read {
-        path: name(),
-        source,
-    };
-    let file = std::fs::File::open(path).map_err(read_error)?;
+    let file = std::fs::File::open(path).map_err(CappedRead::Io)?;
     let mut bytes = Vec::new();
     file.take(MAX_FILE_BYTES + 1)
         .read_to_end(&mut bytes)
-        .map_err(read_error)?;
+        .map_err(CappedRead::Io)?;
     if bytes.len() as u64 > MAX_FILE_BYTES {
-        return Err(ProblemError::TooLarge { path: name() });
+        return Err(CappedRead::TooLarge);
     }
     String::from_utf8(bytes)
-        .map_err(|e| read_error(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))
+        .map_err(|e| CappedRead::Io(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))
 }
 
-/// Parse and validate problem-file text; `source_name` labels messages.
+/// The problem file's text, or the error naming it.
+fn read_capped(path: &Path) -> Result<String, ProblemError> {
+    read_text_capped(path).map_err(|e| match e {
+        CappedRead::TooLarge => ProblemError::TooLarge {
+            path: path.display().to_string(),
+        },
+        CappedRead::Io(source) => ProblemError::Read {
+            path: path.display().to_string(),
+            source,
+        },
+    })
+}
+
+/// Parse and validate problem-file text; `source_name` labels messages. A foil table named by
+/// a relative path is looked up from the current directory (see [`parse_at`]).
 pub fn parse(text: &str, source_name: &str) -> Result<Problem, ProblemError> {
+    parse_at(text, source_name, None)
+}
+
+/// [`parse`] for a file in directory `base`: relative foil-table paths are resolved from it.
+pub fn parse_at(
+    text: &str,
+    source_name: &str,
+    base: Option<&Path>,
+) -> Result<Problem, ProblemError> {
     let syntax = |e: toml::de::Error, key: Option<String>| {
         let (line, column) = e.span().map_or((0, 0), |s| line_column(text, s.start));
         ProblemError::Syntax {
@@ -193,7 +229,7 @@ pub fn parse(text: &str, source_name: &str) -> Result<Problem, ProblemError> {
         let path = e.path().to_string();
         syntax(e.into_inner(), (path != ".").then_some(path))
     })?;
-    validate::validate(raw).map_err(|errors| ProblemError::Invalid {
+    validate::validate(raw, base).map_err(|errors| ProblemError::Invalid {
         source_name: source_name.to_string(),
         errors,
     })

@@ -9,7 +9,8 @@ use crate::model::*;
 use crate::units::{deg_to_rad, per_deg_to_per_rad};
 
 /// Validate and convert. Returns every field error found, not just the first.
-pub fn validate(f: ProblemFile) -> Result<Problem, Vec<FieldError>> {
+/// `base` is the problem file's directory (relative foil-table paths start there).
+pub fn validate(f: ProblemFile, base: Option<&std::path::Path>) -> Result<Problem, Vec<FieldError>> {
     let mut c = Checker::default();
     if f.name.trim().is_empty() {
         c.fail("name", "\"\"", "must not be empty");
@@ -96,6 +97,11 @@ pub fn validate(f: ProblemFile) -> Result<Problem, Vec<FieldError>> {
             f.water.density_kgpm3,
             &b::DENSITY_KGPM3,
         ),
+        kinematic_viscosity: c.bounded(
+            "water.kinematic_viscosity_m2ps",
+            f.water.kinematic_viscosity_m2ps,
+            &b::KINEMATIC_VISCOSITY_M2PS,
+        ),
     };
 
     let t = &f.tow;
@@ -118,22 +124,26 @@ pub fn validate(f: ProblemFile) -> Result<Problem, Vec<FieldError>> {
         e.max_deflection_deg,
         &b::MAX_DEFLECTION_DEG,
     );
-    let elevators = Elevators {
+    let mut elevators = Elevators {
         count: count as u32,
         area: c.bounded("elevators.area_m2", e.area_m2, &b::AREA_M2),
         lift_slope: per_deg_to_per_rad(c.bounded(
             "elevators.lift_slope_per_deg",
-            e.lift_slope_per_deg,
+            e.lift_slope_per_deg.unwrap_or(b::LIFT_SLOPE_PER_DEG.lo),
             &b::LIFT_SLOPE_PER_DEG,
         )),
         drag_slope: per_deg_to_per_rad(c.bounded(
             "elevators.drag_slope_per_deg",
-            e.drag_slope_per_deg,
+            e.drag_slope_per_deg.unwrap_or(0.0),
             &b::DRAG_SLOPE_PER_DEG,
         )),
         delta_max: deg_to_rad(max_defl),
         lever_arm: c.bounded("elevators.lever_arm_m", e.lever_arm_m, &b::LEVER_ARM_M),
+        foil: ElevatorFoil::Linear,
     };
+    let (foil, foil_source) =
+        super::foil::validate_foil(&mut c, e, base, elevators.delta_max);
+    elevators.foil = foil;
 
     let k = &f.controller;
     let controller = Controller {
@@ -146,6 +156,7 @@ pub fn validate(f: ProblemFile) -> Result<Problem, Vec<FieldError>> {
 
     let placement = validate_placement(&mut c, &f.placement, &tow, &vehicle);
     let envelope = validate_envelope(&mut c, f.envelope.as_deref(), &tow);
+    super::foil::check_stall(&mut c, &elevators, &water, &envelope);
 
     let mut points = Vec::with_capacity(f.point.len());
     for (i, p) in f.point.iter().enumerate() {
@@ -225,6 +236,7 @@ pub fn validate(f: ProblemFile) -> Result<Problem, Vec<FieldError>> {
         simulation,
         scenarios,
         tuning,
+        foil_source,
     })
 }
 

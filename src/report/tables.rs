@@ -15,33 +15,51 @@ pub struct TableData {
     pub rows: Vec<Vec<String>>,
 }
 
-/// Capacity and analytic limits per condition (seed Eq. 7–9, MODEL.md §3).
+/// Capacity and analytic limits per condition (seed Eq. 7–9, MODEL.md §3); with a foil table
+/// also its Reynolds number, stall angle, usable deflection and lift (MODEL.md §8).
 pub fn limits_table(r: &PlaceReport) -> TableData {
+    let foil = r.conditions.iter().any(|c| c.foil.is_some());
+    let mut header = vec![
+        "condition",
+        "u [m/s]",
+        "f_cx [N]",
+        "θ_d [deg]",
+        "M_d [N·m]",
+        "M_e,max [N·m]",
+    ];
+    if foil {
+        header.extend(["Re", "α_s [deg]", "δ_u [deg]", "C_L,u"]);
+    }
+    header.extend([
+        "r_cx at CG = CB [m]",
+        "x_g at r_cx = 0 [m]",
+        "r_cx at x_g,min [m]",
+        "r_cx at x_g,max [m]",
+        "zero-elevator r_cx [m]",
+    ]);
     TableData {
-        header: vec![
-            "condition",
-            "u [m/s]",
-            "f_cx [N]",
-            "θ_d [deg]",
-            "M_d [N·m]",
-            "M_e,max [N·m]",
-            "r_cx at CG = CB [m]",
-            "x_g at r_cx = 0 [m]",
-            "r_cx at x_g,min [m]",
-            "r_cx at x_g,max [m]",
-            "zero-elevator r_cx [m]",
-        ],
+        header,
         rows: r
             .conditions
             .iter()
             .map(|c| {
-                vec![
+                let mut row = vec![
                     c.name.clone(),
                     f(c.speed_mps, 2),
                     f(c.force_forward_n, 1),
                     f(c.pitch_target_deg, 1),
                     f(c.disturbance_nm, 1),
                     f(c.capacity_nm, 3),
+                ];
+                if let Some(s) = &c.foil {
+                    row.extend([
+                        f(s.reynolds, 0),
+                        f(s.stall_deg, 2),
+                        f(s.usable_deflection_deg, 2),
+                        f(s.usable_lift_coefficient, 4),
+                    ]);
+                }
+                row.extend([
                     iv(&c.rcx_at_cg_cb_m),
                     iv(&c.xg_at_rcx_zero_m),
                     iv(&c.rcx_at_xg_min_m),
@@ -50,18 +68,24 @@ pub fn limits_table(r: &PlaceReport) -> TableData {
                         "{:.6} + {:.4}·x_g",
                         c.zero_line_rcx_at_cg_cb_m, c.zero_line_slope
                     ),
-                ]
+                ]);
+                row
             })
             .collect(),
     }
 }
 
-/// The named points under every condition (MODEL.md §4).
+/// The named points under every condition (MODEL.md §4); with a foil table δ_trim stands
+/// against δ_u and "beyond stall" marks |δ_trim| > δ_u.
 pub fn case_table(r: &PlaceReport) -> TableData {
+    let foil = r
+        .points
+        .iter()
+        .any(|p| p.entries.iter().any(|e| e.usable_deflection_deg.is_some()));
     let mut rows = Vec::new();
     for pt in &r.points {
         for e in &pt.entries {
-            rows.push(vec![
+            let mut row = vec![
                 pt.name.clone(),
                 format!("({})", pt.case),
                 f(pt.r_cx_m, 4),
@@ -69,27 +93,33 @@ pub fn case_table(r: &PlaceReport) -> TableData {
                 e.condition.clone(),
                 f(e.trim_moment_nm, 2),
                 f(e.trim_elevator_deg, 2),
-                f(e.margin_nm, 2),
-                f(e.margin_deg, 2),
-                if e.holds { "yes".into() } else { "NO".into() },
-            ]);
+            ];
+            if let Some(du) = e.usable_deflection_deg {
+                row.push(f(du, 2));
+            }
+            row.extend([f(e.margin_nm, 2), f(e.margin_deg, 2)]);
+            row.push(match (e.holds, e.usable_deflection_deg) {
+                (true, _) => "yes".into(),
+                (false, Some(_)) => "NO: beyond stall".into(),
+                (false, None) => "NO".into(),
+            });
+            rows.push(row);
         }
     }
-    TableData {
-        header: vec![
-            "point",
-            "case",
-            "r_cx [m]",
-            "x_g [m]",
-            "condition",
-            "M_trim [N·m]",
-            "δ_trim [deg]",
-            "margin [N·m]",
-            "margin [deg]",
-            "holds",
-        ],
-        rows,
+    let mut header = vec![
+        "point",
+        "case",
+        "r_cx [m]",
+        "x_g [m]",
+        "condition",
+        "M_trim [N·m]",
+        "δ_trim [deg]",
+    ];
+    if foil {
+        header.push("δ_u [deg]");
     }
+    header.extend(["margin [N·m]", "margin [deg]", "holds"]);
+    TableData { header, rows }
 }
 
 /// Each condition's margin at the max-margin point.

@@ -1,3 +1,6 @@
+use std::sync::Arc;
+
+use crate::foil::Section;
 use crate::model::{Design, Elevators, OperatingCondition, Water};
 use crate::problem::Problem;
 
@@ -28,8 +31,16 @@ pub struct Balance {
     pub disturbance: f64,
     /// M_e,max at this condition's speed, N·m.
     pub capacity: f64,
-    /// Elevator moment per radian of deflection at this speed, N·m/rad.
+    /// Elevator moment per radian of deflection at this speed (linear foil), N·m/rad.
     pub moment_per_rad: f64,
+    /// n · l_e · C₀: elevator moment per unit C_L at this speed, N·m (MODEL.md section 8).
+    pub moment_per_lift: f64,
+    /// δ_u = min(δ_max, α_s): the deflection the elevators can use here, rad.
+    pub usable_deflection: f64,
+    /// α_s at this condition's Reynolds number, rad (`None` for the linear foil).
+    pub stall_angle: Option<f64>,
+    /// The foil section at this condition's Reynolds number (`None` for the linear foil).
+    pub section: Option<Arc<Section>>,
 }
 
 impl Balance {
@@ -39,12 +50,30 @@ impl Balance {
         elevators: &Elevators,
         water: &Water,
     ) -> Self {
+        // A table without a stall at this Re was refused when the problem was read; here it
+        // would leave no usable lift.
+        let usable = elevators
+            .usable(cond.speed, water.kinematic_viscosity)
+            .unwrap_or(crate::model::UsableLift {
+                deflection: 0.0,
+                lift: 0.0,
+                stall: None,
+                section: None,
+            });
+        let moment_per_lift = elevators.moment_per_lift(water.density, cond.speed);
         Self {
             name: cond.name.clone(),
             coeffs: balance_coefficients(cond, weight),
             disturbance: cond.disturbance,
-            capacity: elevators.capacity(water.density, cond.speed),
+            capacity: match usable.section {
+                None => elevators.capacity(water.density, cond.speed),
+                Some(_) => moment_per_lift * usable.lift,
+            },
             moment_per_rad: elevators.moment_per_rad(water.density, cond.speed),
+            moment_per_lift,
+            usable_deflection: usable.deflection,
+            stall_angle: usable.stall,
+            section: usable.section,
         }
     }
 
@@ -61,6 +90,7 @@ impl Balance {
         Self {
             capacity: self.capacity * factor,
             moment_per_rad: self.moment_per_rad * factor,
+            moment_per_lift: self.moment_per_lift * factor,
             ..self.clone()
         }
     }
@@ -76,9 +106,23 @@ impl Balance {
         self.trim_moment(d) + self.disturbance
     }
 
-    /// δ_trim = −(M_trim + M_d)/(n l_e C₀ C_L,δ), rad (MODEL.md section 3); may exceed δ_max.
+    /// δ_trim, rad: −(M_trim + M_d)/(n l_e C₀ C_L,δ) for the linear foil (MODEL.md section 3;
+    /// may exceed δ_max); with a table the α in [0, δ_u] with C_L(α) = |M_trim + M_d|/(n l_e
+    /// C₀), signed like −(M_trim + M_d) (MODEL.md section 8). Beyond the usable lift it is
+    /// δ_u·(needed C_L / C_L,u), a nominal angle past δ_u that scales with the demand.
     pub fn trim_elevator_angle(&self, d: &Design) -> f64 {
-        -self.required_moment(d) / self.moment_per_rad
+        let m = self.required_moment(d);
+        match &self.section {
+            None => -m / self.moment_per_rad,
+            Some(s) => {
+                let need = m.abs() / self.moment_per_lift;
+                let du = self.usable_deflection;
+                let alpha = s
+                    .angle_for_lift(need, du)
+                    .unwrap_or_else(|| du * need / s.lift(du));
+                if m > 0.0 { -alpha } else { alpha }
+            }
+        }
     }
 
     /// Elevator moment margin M_e,max − |M_trim + M_d|, N·m (MODEL.md section 3).
@@ -86,8 +130,18 @@ impl Balance {
         self.capacity - self.required_moment(d).abs()
     }
 
-    /// The margin as elevator deflection left, rad.
+    /// The margin as elevator deflection left, rad: margin / (moment per rad) for the linear
+    /// foil, δ_u − |δ_trim| with a table (MODEL.md section 8).
     pub fn margin_angle(&self, d: &Design) -> f64 {
-        self.margin(d) / self.moment_per_rad
+        match self.section {
+            None => self.margin(d) / self.moment_per_rad,
+            Some(_) => self.usable_deflection - self.trim_elevator_angle(d).abs(),
+        }
+    }
+
+    /// Whether |δ_trim| is past the usable deflection δ_u (a table foil past its stall, or the
+    /// linear foil past δ_max).
+    pub fn beyond_usable(&self, d: &Design) -> bool {
+        self.trim_elevator_angle(d).abs() > self.usable_deflection
     }
 }
