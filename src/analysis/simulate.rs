@@ -147,6 +147,9 @@ pub struct MetricsSummary {
     pub final_pitch_deg: f64,
     pub iae_deg_s: f64,
     pub saturated_time_s: f64,
+    /// Time with |δ| past the foil's stall angle, s (absent for the paper's linear foil).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stalled_time_s: Option<f64>,
     pub final_elevator_deg: f64,
 }
 
@@ -167,6 +170,7 @@ impl MetricsSummary {
             final_pitch_deg: m.final_pitch.to_degrees(),
             iae_deg_s: m.iae.to_degrees(),
             saturated_time_s: m.saturated_time,
+            stalled_time_s: m.stall_angle.map(|_| m.stalled_time),
             final_elevator_deg: m.final_elevator.to_degrees(),
         }
     }

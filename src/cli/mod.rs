@@ -133,7 +133,9 @@ fn sim_exit(e: &towfish_opt::dynamics::SimError) -> u8 {
         SimError::InvalidSetup { .. }
         | SimError::RateLimitWithoutLag { .. }
         | SimError::TrimWithoutIntegral { .. } => exit::BAD_INPUT,
-        SimError::TrimInfeasible { .. } | SimError::NoTrim { .. } => exit::DESIGN_INFEASIBLE,
+        SimError::TrimInfeasible { .. }
+        | SimError::TrimBeyondStall { .. }
+        | SimError::NoTrim { .. } => exit::DESIGN_INFEASIBLE,
         _ => exit::SOLVER_FAILURE,
     }
 }

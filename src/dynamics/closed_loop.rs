@@ -8,7 +8,8 @@ use super::setup::SimSetup;
 use super::state::{StateVector, idx};
 use super::terms::*;
 use super::trajectory::Sample;
-use crate::model::{Controller, Design, Elevators, Vehicle};
+use crate::foil::{FoilTable, Section, reynolds_number};
+use crate::model::{Controller, Design, ElevatorFoil, Elevators, Vehicle};
 use nalgebra::{Matrix3, Vector3};
 
 /// Everything the right-hand side needs, resolved once per run.
@@ -28,6 +29,22 @@ pub struct ClosedLoop {
     pub(crate) mode: TranslationMode,
     /// M restricted to the free rows and inverted (zeros elsewhere).
     m_inv: Matrix3<f64>,
+    /// The elevators' section data as the right-hand side uses it.
+    foil: RunFoil,
+}
+
+/// The foil of one run (MODEL.md section 8): the paper's slopes, one section (the speed is
+/// held: held and heave modes), or the table looked up at the current speed's Reynolds number
+/// (free mode).
+#[derive(Debug, Clone)]
+enum RunFoil {
+    Linear,
+    Fixed(std::sync::Arc<Section>),
+    Varying {
+        table: std::sync::Arc<FoilTable>,
+        chord: f64,
+        nu: f64,
+    },
 }
 
 impl ClosedLoop {
@@ -49,6 +66,17 @@ impl ClosedLoop {
             actuator: ActuatorLaw::from_model(&s.actuator)?,
             mode: s.mode,
             m_inv,
+            foil: match &s.elevators.foil {
+                ElevatorFoil::Linear => RunFoil::Linear,
+                ElevatorFoil::Table { table, chord } if s.mode.surge_free() => RunFoil::Varying {
+                    table: table.clone(),
+                    chord: *chord,
+                    nu: s.water.kinematic_viscosity,
+                },
+                ElevatorFoil::Table { table, chord } => RunFoil::Fixed(std::sync::Arc::new(
+                    table.section(reynolds_number(s.speed, *chord, s.water.kinematic_viscosity)),
+                )),
+            },
         })
     }
 
@@ -90,9 +118,28 @@ impl ClosedLoop {
         let sc = theta.sin_cos();
         let tau = restoring(v, d, sc)
             + tow_wrench(self.f_cx, self.f_cz, d, sc)
-            + elevator_wrench_at(&self.elevators, self.density, u_c0, delta, abs_delta)
+            + self.elevator_wrench(u_c0, delta, abs_delta)
             + disturbance_wrench(m_d);
         tau - coriolis_rigid(v, d, nu) - coriolis_added(v, nu) - damping(v, nu)
+    }
+
+    /// τ_e at speed `u`, elevator angle δ (|δ| for the drag given as `abs_delta`): the paper's
+    /// linear foil, or C_L(δ), C_D(|δ|) of the table at u's Reynolds number (MODEL.md
+    /// sections 5 and 8).
+    #[inline(always)]
+    fn elevator_wrench(&self, u: f64, delta: f64, abs_delta: f64) -> Vector3<f64> {
+        let e = &self.elevators;
+        let (cl, cd) = match &self.foil {
+            RunFoil::Linear => {
+                return elevator_wrench_at(e, self.density, u, delta, abs_delta);
+            }
+            RunFoil::Fixed(s) => (s.lift(delta), s.drag(abs_delta)),
+            RunFoil::Varying { table, chord, nu } => {
+                let re = reynolds_number(u, *chord, *nu);
+                (table.coefficients(delta, re).0, table.coefficients(abs_delta, re).1)
+            }
+        };
+        elevator_wrench_coefficients(e, self.density, u, cl, cd)
     }
 
     /// (actual δ, raw command δ_cmd) at state `x`, rad.

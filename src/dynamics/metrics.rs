@@ -65,6 +65,10 @@ pub struct Metrics {
     pub iae: f64,
     /// Time during which the raw command is beyond ±δ_max, s.
     pub saturated_time: f64,
+    /// α_s of the elevators' foil table at the run's speed, rad (`None`: the linear foil).
+    pub stall_angle: Option<f64>,
+    /// Time with the elevator past its stall, |δ| > α_s, s (0 for the linear foil).
+    pub stalled_time: f64,
     /// θ at the horizon, rad.
     pub final_pitch: f64,
     /// Actual δ at the horizon, rad.
@@ -119,6 +123,8 @@ pub struct MetricsAccumulator {
     tail_max: f64,
     iae: f64,
     saturated: f64,
+    stall_angle: Option<f64>,
+    stalled: f64,
     /// The limit (±1) the elevator was last seen at, and the reversals since the candidate.
     last_limit: i8,
     reversals: usize,
@@ -140,6 +146,12 @@ impl MetricsAccumulator {
             tail_max: 0.0,
             iae: 0.0,
             saturated: 0.0,
+            stall_angle: setup
+                .elevators
+                .usable(setup.speed, setup.water.kinematic_viscosity)
+                .ok()
+                .and_then(|u| u.stall),
+            stalled: 0.0,
             last_limit: 0,
             reversals: 0,
             saturated_in_band: 0.0,
@@ -171,6 +183,8 @@ impl MetricsAccumulator {
             tail_max_deviation: self.tail_max,
             iae: self.iae,
             saturated_time: self.saturated,
+            stall_angle: self.stall_angle,
+            stalled_time: self.stalled,
             final_pitch: last.theta,
             final_elevator: last.delta,
             final_state: State {
@@ -217,6 +231,9 @@ impl Observer for MetricsAccumulator {
         if let Some(p) = self.prev {
             let h = s.t - p.t;
             self.iae += 0.5 * h * (dev + (p.theta - self.theta_d).abs());
+            if self.stall_angle.is_some_and(|a| p.delta.abs() > a) {
+                self.stalled += h;
+            }
             if p.delta_cmd.abs() > self.delta_max {
                 self.saturated += h;
                 if self.candidate.is_some() {

@@ -101,6 +101,20 @@ pub fn elevator_wrench_at(
     )
 }
 
+/// Elevator wrench from the coefficients of a foil table, τ_e = (−n C₀ C_D, n C₀ C_L,
+/// l_e n C₀ C_L) with C₀ = ½ρ s u² (MODEL.md sections 5 and 8), N / N·m.
+#[inline(always)]
+pub fn elevator_wrench_coefficients(
+    e: &Elevators,
+    density: f64,
+    u: f64,
+    cl: f64,
+    cd: f64,
+) -> Vector3<f64> {
+    let n_c0 = f64::from(e.count) * e.dynamic_force(density, u);
+    Vector3::new(-n_c0 * cd, n_c0 * cl, e.lever_arm * n_c0 * cl)
+}
+
 /// Disturbance wrench τ_d = (0, 0, M_d): a pure pitching moment, N·m (MODEL.md section 5,
 /// seed Sec. 4.4).
 pub fn disturbance_wrench(m_d: f64) -> Vector3<f64> {

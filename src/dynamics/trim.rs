@@ -37,7 +37,15 @@ pub(crate) fn trim_vector(
     if ki == 0.0 || !ki.is_finite() {
         return Err(SimError::TrimWithoutIntegral { ki });
     }
-    let delta_held = setup.balance(m_d).trim_elevator_angle(&setup.design);
+    let balance = setup.balance(m_d);
+    let delta_held = balance.trim_elevator_angle(&setup.design);
+    if setup.mode == TranslationMode::Held && balance.section.is_some() && balance.beyond_usable(&setup.design) {
+        // A foil table past its stall: no pre-stall equilibrium (MODEL.md section 8).
+        return Err(SimError::TrimBeyondStall {
+            delta_trim: delta_held.abs(),
+            usable: balance.usable_deflection,
+        });
+    }
     let z0 = Vector3::new(setup.speed, 0.0, delta_held);
     let z = match setup.mode {
         TranslationMode::Held => z0,

@@ -87,6 +87,28 @@ impl FoilTable {
     }
 }
 
+impl FoilTable {
+    /// (C_L(α), C_D(α)) at Reynolds number `re` without building a [`Section`] (the same
+    /// numbers as `self.section(re)`, up to rounding): for a speed that changes every step.
+    #[inline(always)]
+    pub fn coefficients(&self, alpha: f64, re: f64) -> (f64, f64) {
+        let b = &self.blocks;
+        let k = b.partition_point(|x| x.reynolds <= re);
+        let at = |blk: &ReynoldsBlock| {
+            let a = alpha.abs();
+            let cl = interp(&blk.alpha, &blk.cl, a);
+            (if alpha < 0.0 { -cl } else { cl }, interp(&blk.alpha, &blk.cd, a))
+        };
+        if k == 0 || k == b.len() {
+            return at(&b[k.saturating_sub(1)]);
+        }
+        let (lo, hi) = (&b[k - 1], &b[k]);
+        let w = (re.log10() - lo.reynolds.log10()) / (hi.reynolds.log10() - lo.reynolds.log10());
+        let ((l0, d0), (l1, d1)) = (at(lo), at(hi));
+        (l0 + w * (l1 - l0), d0 + w * (d1 - d0))
+    }
+}
+
 impl Section {
     /// C_L(α), odd in α.
     #[inline(always)]

@@ -191,26 +191,30 @@ pub fn area_table(r: &PlaceReport) -> TableData {
 
 /// Per-scenario metrics and linear stability (MODEL.md §6).
 pub fn scenarios_table(runs: &[ScenarioRun]) -> TableData {
+    let stall = runs.iter().any(|r| r.metrics.stalled_time_s.is_some());
+    let mut header = vec![
+        "scenario",
+        "mode",
+        "r_cx [m]",
+        "x_g [m]",
+        "horizon [s]",
+        "t_s [s]",
+        "peak [deg]",
+        "final θ [deg]",
+        "IAE [deg·s]",
+        "saturated [s]",
+    ];
+    if stall {
+        header.push("past stall [s]");
+    }
+    header.extend(["final δ [deg]", "linear stability"]);
     TableData {
-        header: vec![
-            "scenario",
-            "mode",
-            "r_cx [m]",
-            "x_g [m]",
-            "horizon [s]",
-            "t_s [s]",
-            "peak [deg]",
-            "final θ [deg]",
-            "IAE [deg·s]",
-            "saturated [s]",
-            "final δ [deg]",
-            "linear stability",
-        ],
+        header,
         rows: runs
             .iter()
             .map(|r| {
                 let m = &r.metrics;
-                vec![
+                let mut row = vec![
                     r.name.clone(),
                     r.mode.to_string(),
                     f(r.r_cx_m, 5),
@@ -221,9 +225,15 @@ pub fn scenarios_table(runs: &[ScenarioRun]) -> TableData {
                     f(m.final_pitch_deg, 4),
                     f(m.iae_deg_s, 2),
                     f(m.saturated_time_s, 1),
+                ];
+                if stall {
+                    row.push(m.stalled_time_s.map_or("-".into(), |t| f(t, 1)));
+                }
+                row.extend([
                     f(m.final_elevator_deg, 2),
                     stability_text(&r.stability) + &integration_note(&r.integration),
-                ]
+                ]);
+                row
             })
             .collect(),
     }

@@ -36,9 +36,15 @@ pub fn infeasible_cost(tier: u8, violation: f64) -> f64 {
 }
 
 /// A feasible run's cost: settled runs by settling time, unsettled ones after every settled one
-/// ([`Metrics::settling_cost`]), capped below the infeasible tiers.
+/// ([`Metrics::settling_cost`]), capped below the infeasible tiers. A settled run whose elevator
+/// went past the stall of its foil table costs the span (horizon − t_d) plus the time past
+/// stall: after every settled run that stayed below stall (MODEL.md section 8).
 pub fn feasible_cost(m: &Metrics) -> f64 {
-    m.settling_cost().min(UNSETTLED_MAX)
+    let c = match m.settling_time() {
+        Some(_) if m.stalled_time > 0.0 => (m.horizon - m.from).max(0.0) + m.stalled_time,
+        _ => m.settling_cost(),
+    };
+    c.min(UNSETTLED_MAX)
 }
 
 /// A gain set (K_p, K_d, K_i) in the units of the problem file.
