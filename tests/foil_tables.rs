@@ -24,23 +24,39 @@ fn naca0018_section_reproduces_model_section_8() {
         let st = s.stall().unwrap();
         let du = st.angle.min(30f64.to_radians());
         let cl = s.lift(du);
-        println!("u {u}: alpha_s {:.4} deg, CL {cl:.5}, M {:.3}", st.angle.to_degrees(), capacity(u, cl));
+        println!(
+            "u {u}: alpha_s {:.4} deg, CL {cl:.5}, M {:.3}",
+            st.angle.to_degrees(),
+            capacity(u, cl)
+        );
         assert!((st.angle.to_degrees() - stall_deg).abs() < 1e-9);
         assert!((cl - cl_want).abs() < 5e-5, "{cl}");
         // To the printed digits; at 2.0 m/s this gives 144.855 (C_L 0.83212), which MODEL.md
         // prints as 144.86 with C_L 0.8321: 0.006 N·m covers that rounding.
-        assert!((capacity(u, cl) - m_want).abs() <= 6e-3, "{}", capacity(u, cl));
+        assert!(
+            (capacity(u, cl) - m_want).abs() <= 6e-3,
+            "{}",
+            capacity(u, cl)
+        );
     }
 }
 
 #[test]
 fn finite_span_reproduces_model_section_8() {
     let t = FoilTable::naca0018().with_finite_span(3.2, 0.9).unwrap();
-    for ((u, ..), (stall_deg, m_want)) in SECTION.iter().zip([(13.93, 45.49), (15.03, 76.89), (15.97, 143.68)]) {
+    for ((u, ..), (stall_deg, m_want)) in
+        SECTION
+            .iter()
+            .zip([(13.93, 45.49), (15.03, 76.89), (15.97, 143.68)])
+    {
         let s = t.section(reynolds_number(*u, 0.125, 1.19e-6));
         let st = s.stall().unwrap();
         let cl = s.lift(st.angle.min(30f64.to_radians()));
-        println!("u {u}: alpha_s {:.4} deg, M {:.3}", st.angle.to_degrees(), capacity(*u, cl));
+        println!(
+            "u {u}: alpha_s {:.4} deg, M {:.3}",
+            st.angle.to_degrees(),
+            capacity(*u, cl)
+        );
         assert!((st.angle.to_degrees() - stall_deg).abs() < 5e-3);
         assert!((capacity(*u, cl) - m_want).abs() <= 5.1e-3);
     }

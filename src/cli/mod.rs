@@ -171,11 +171,18 @@ fn load_problem_text(path: &Option<PathBuf>) -> Result<(Problem, String), CliErr
 /// the problem file, or without one the built-in problem's source file.
 fn refuse_overwriting_inputs(
     problem: &Option<PathBuf>,
+    loaded: &Problem,
     flag: &'static str,
     output: &Path,
     kind: OutputKind,
 ) -> Result<(), CliError> {
-    let inputs = Input::of_problem(problem.as_deref());
+    let mut inputs = Input::of_problem(problem.as_deref());
+    if let Some(foil) = &loaded.foil_source {
+        inputs.push(Input {
+            path: foil.clone(),
+            role: "foil table",
+        });
+    }
     Ok(refuse_overwrite(&inputs, flag, output, kind)?)
 }
 

@@ -30,7 +30,7 @@ pub fn run(a: ReportArgs) -> Result<Outcome, CliError> {
     let dir = a
         .out
         .unwrap_or_else(|| PathBuf::from("results").join(&p.name));
-    super::refuse_overwriting_inputs(&a.problem, "--out", &dir, OutputKind::Directory)?;
+    super::refuse_overwriting_inputs(&a.problem, &p, "--out", &dir, OutputKind::Directory)?;
     check_destination(&dir)?;
     let pool = super::thread_pool(a.threads)?;
     let report = pool.install(|| generate(&p, &source, a.seed, &Silent))?;

@@ -324,10 +324,10 @@ fn check_grid(s: &ScenarioSpec, csv_interval: Option<f64>) -> Result<(), CliErro
 }
 
 pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
-    if let Some(csv) = &a.csv {
-        super::refuse_overwriting_inputs(&a.problem, "--csv", csv, OutputKind::File)?;
-    }
     let p = load_problem(&a.problem)?;
+    if let Some(csv) = &a.csv {
+        super::refuse_overwriting_inputs(&a.problem, &p, "--csv", csv, OutputKind::File)?;
+    }
     let list = scenarios(&p, &a)?;
     let band = checked("--band", a.band, false)?.map_or(p.simulation.band, f64::to_radians);
     let interval = checked("--csv-interval", Some(a.csv_interval), false)?;

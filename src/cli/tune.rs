@@ -47,10 +47,10 @@ impl Progress for Bar {
 }
 
 pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
-    if let Some(out) = &a.write_gains {
-        super::refuse_overwriting_inputs(&a.problem, "--write-gains", out, OutputKind::File)?;
-    }
     let (p, text) = load_problem_text(&a.problem)?;
+    if let Some(out) = &a.write_gains {
+        super::refuse_overwriting_inputs(&a.problem, &p, "--write-gains", out, OutputKind::File)?;
+    }
     let spec = p.tuning.as_ref().ok_or(CliError::NoTuning)?;
     let steps = spec.iterations + 1 + spec.polish_iterations * 2;
     let bar = ProgressBar::with_draw_target(

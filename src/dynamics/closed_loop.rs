@@ -73,9 +73,13 @@ impl ClosedLoop {
                     chord: *chord,
                     nu: s.water.kinematic_viscosity,
                 },
-                ElevatorFoil::Table { table, chord } => RunFoil::Fixed(std::sync::Arc::new(
-                    table.section(reynolds_number(s.speed, *chord, s.water.kinematic_viscosity)),
-                )),
+                ElevatorFoil::Table { table, chord } => {
+                    RunFoil::Fixed(std::sync::Arc::new(table.section(reynolds_number(
+                        s.speed,
+                        *chord,
+                        s.water.kinematic_viscosity,
+                    ))))
+                }
             },
         })
     }
@@ -136,7 +140,10 @@ impl ClosedLoop {
             RunFoil::Fixed(s) => (s.lift(delta), s.drag(abs_delta)),
             RunFoil::Varying { table, chord, nu } => {
                 let re = reynolds_number(u, *chord, *nu);
-                (table.coefficients(delta, re).0, table.coefficients(abs_delta, re).1)
+                (
+                    table.coefficients(delta, re).0,
+                    table.coefficients(abs_delta, re).1,
+                )
             }
         };
         elevator_wrench_coefficients(e, self.density, u, cl, cd)

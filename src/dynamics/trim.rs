@@ -39,7 +39,10 @@ pub(crate) fn trim_vector(
     }
     let balance = setup.balance(m_d);
     let delta_held = balance.trim_elevator_angle(&setup.design);
-    if setup.mode == TranslationMode::Held && balance.section.is_some() && balance.beyond_usable(&setup.design) {
+    if setup.mode == TranslationMode::Held
+        && balance.section.is_some()
+        && balance.beyond_usable(&setup.design)
+    {
         // A foil table past its stall: no pre-stall equilibrium (MODEL.md section 8).
         return Err(SimError::TrimBeyondStall {
             delta_trim: delta_held.abs(),

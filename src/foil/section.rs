@@ -25,7 +25,9 @@ pub struct Stall {
 
 /// C_L does not rise from 0 to a stall at this Reynolds number.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("at Re = {reynolds:.0} C_L does not rise from 0 to a stall (C_L = {lift:.4} at α = {alpha_deg:.1}°)")]
+#[error(
+    "at Re = {reynolds:.0} C_L does not rise from 0 to a stall (C_L = {lift:.4} at α = {alpha_deg:.1}°)"
+)]
 pub struct StallError {
     pub reynolds: f64,
     pub alpha_deg: f64,
@@ -58,7 +60,8 @@ impl FoilTable {
             (&b[k - 1], &b[k - 1], 0.0)
         } else {
             let (lo, hi) = (&b[k - 1], &b[k]);
-            let w = (re.log10() - lo.reynolds.log10()) / (hi.reynolds.log10() - lo.reynolds.log10());
+            let w =
+                (re.log10() - lo.reynolds.log10()) / (hi.reynolds.log10() - lo.reynolds.log10());
             (lo, hi, w)
         };
         if w == 0.0 {
@@ -97,7 +100,10 @@ impl FoilTable {
         let at = |blk: &ReynoldsBlock| {
             let a = alpha.abs();
             let cl = interp(&blk.alpha, &blk.cl, a);
-            (if alpha < 0.0 { -cl } else { cl }, interp(&blk.alpha, &blk.cd, a))
+            (
+                if alpha < 0.0 { -cl } else { cl },
+                interp(&blk.alpha, &blk.cd, a),
+            )
         };
         if k == 0 || k == b.len() {
             return at(&b[k.saturating_sub(1)]);
@@ -164,7 +170,11 @@ impl Section {
             let b = self.alpha[i].min(limit);
             let (ca, cb) = (self.lift(a), self.lift(b));
             if cb >= lift {
-                return Some(if cb == ca { a } else { a + (lift - ca) / (cb - ca) * (b - a) });
+                return Some(if cb == ca {
+                    a
+                } else {
+                    a + (lift - ca) / (cb - ca) * (b - a)
+                });
             }
             if self.alpha[i] >= limit {
                 break;

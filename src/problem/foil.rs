@@ -42,6 +42,18 @@ pub fn validate_foil(
         }
         return (ElevatorFoil::Linear, None);
     }
+    for (key, v) in [
+        ("elevators.lift_slope_per_deg", e.lift_slope_per_deg),
+        ("elevators.drag_slope_per_deg", e.drag_slope_per_deg),
+    ] {
+        if let Some(v) = v {
+            c.fail(
+                key,
+                v,
+                "not used with a foil table (its C_L and C_D replace the slopes): remove it",
+            );
+        }
+    }
     let (table, source) = match load(name, base) {
         Ok(t) => t,
         Err(reason) => {
@@ -50,7 +62,11 @@ pub fn validate_foil(
         }
     };
     let Some(chord) = e.chord_m else {
-        c.fail("elevators.chord_m", "(missing)", "required with a foil table (Re = u·c/ν)");
+        c.fail(
+            "elevators.chord_m",
+            "(missing)",
+            "required with a foil table (Re = u·c/ν)",
+        );
         return (ElevatorFoil::Linear, source);
     };
     let chord = c.bounded("elevators.chord_m", chord, &b::CHORD_M);
@@ -68,7 +84,11 @@ pub fn validate_foil(
     let table = match e.aspect_ratio {
         None => {
             if let Some(v) = e.span_efficiency {
-                c.fail("elevators.span_efficiency", v, "only with elevators.aspect_ratio");
+                c.fail(
+                    "elevators.span_efficiency",
+                    v,
+                    "only with elevators.aspect_ratio",
+                );
             }
             table
         }
@@ -102,7 +122,6 @@ fn load(name: &str, base: Option<&Path>) -> Result<(Arc<FoilTable>, Option<PathB
     let table = FoilTable::parse(&text, &path.display().to_string()).map_err(|e| e.to_string())?;
     Ok((Arc::new(table), Some(path)))
 }
-
 
 /// Every envelope condition's Reynolds number must have a stall (C_L rising from 0 to a
 /// maximum, MODEL.md section 8): otherwise the condition's speed is bad input.

@@ -4,8 +4,8 @@
 pub mod bounds;
 mod checker;
 mod edit;
-mod foil;
 mod file;
+mod foil;
 mod mass;
 mod scenario;
 mod table;

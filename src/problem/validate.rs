@@ -10,7 +10,10 @@ use crate::units::{deg_to_rad, per_deg_to_per_rad};
 
 /// Validate and convert. Returns every field error found, not just the first.
 /// `base` is the problem file's directory (relative foil-table paths start there).
-pub fn validate(f: ProblemFile, base: Option<&std::path::Path>) -> Result<Problem, Vec<FieldError>> {
+pub fn validate(
+    f: ProblemFile,
+    base: Option<&std::path::Path>,
+) -> Result<Problem, Vec<FieldError>> {
     let mut c = Checker::default();
     if f.name.trim().is_empty() {
         c.fail("name", "\"\"", "must not be empty");
@@ -141,8 +144,7 @@ pub fn validate(f: ProblemFile, base: Option<&std::path::Path>) -> Result<Proble
         lever_arm: c.bounded("elevators.lever_arm_m", e.lever_arm_m, &b::LEVER_ARM_M),
         foil: ElevatorFoil::Linear,
     };
-    let (foil, foil_source) =
-        super::foil::validate_foil(&mut c, e, base, elevators.delta_max);
+    let (foil, foil_source) = super::foil::validate_foil(&mut c, e, base, elevators.delta_max);
     elevators.foil = foil;
 
     let k = &f.controller;

@@ -1,0 +1,261 @@
+//! Foil tables in problem files and through every analysis (issue 8, MODEL.md §8): the
+//! kim2020-naca0018 problem's placement, finite span, relative table paths, bad foil files,
+//! the dynamics with a table (trim, stall time) and the tuner's ranking of stalled runs.
+
+mod common;
+use common::*;
+use towfish_opt::analysis::{place, setup_of};
+use towfish_opt::dynamics::{InitialState, MetricsSpec, simulate, simulate_metrics};
+use towfish_opt::placement::PlacementStatus;
+use towfish_opt::problem::{self, Problem};
+
+const NACA: &str = include_str!("../problems/kim2020-naca0018.toml");
+
+fn naca() -> Problem {
+    problem::parse(NACA, "kim2020-naca0018.toml").expect("valid")
+}
+
+fn capacities(p: &Problem) -> Vec<(String, f64)> {
+    place(p, None)
+        .unwrap()
+        .conditions
+        .iter()
+        .map(|c| (c.name.clone(), c.capacity_nm))
+        .collect()
+}
+
+#[test]
+fn naca0018_placement_is_model_section_8s() {
+    let r = place(&naca(), None).unwrap();
+    for (name, cap, stall) in [
+        ("slow", 46.23, 9.0),
+        ("nominal", 77.47, 10.0),
+        ("fast", 144.86, 11.0),
+    ] {
+        let c = r.conditions.iter().find(|c| c.name == name).unwrap();
+        assert!(
+            (c.capacity_nm - cap).abs() <= 6e-3,
+            "{name}: {}",
+            c.capacity_nm
+        );
+        let f = c.foil.as_ref().unwrap();
+        assert!((f.stall_deg - stall).abs() < 1e-9 && f.usable_deflection_deg == stall);
+    }
+    let m = &r.max_margin;
+    assert_eq!(m.status, PlacementStatus::Infeasible);
+    assert!(
+        (m.best_margin_nm + 3.771).abs() < 1e-3,
+        "{}",
+        m.best_margin_nm
+    );
+    assert_eq!(m.binding, vec!["slow_dist_pos", "slow_dist_neg"]);
+    // Elevators of 0.05408 m² each (2.16x, chord and so Re held) restore 50 N·m.
+    let area = r.minimum_area.area_m2;
+    assert!((area - 0.05408).abs() < 1e-5, "{area}");
+}
+
+#[test]
+fn finite_span_and_a_table_file_relative_to_the_problem() {
+    let span = NACA.replace(
+        "chord_m = 0.125",
+        "chord_m = 0.125\naspect_ratio = 3.2\nspan_efficiency = 0.9",
+    );
+    let p = problem::parse(&span, "span.toml").unwrap();
+    let caps = capacities(&p);
+    for (name, want) in [("slow", 45.49), ("nominal", 76.89), ("fast", 143.68)] {
+        let got = caps.iter().find(|c| c.0 == name).unwrap().1;
+        assert!((got - want).abs() <= 6e-3, "{name}: {got}");
+    }
+    // The same table as a file beside the problem gives the built-in's numbers.
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("foils")).unwrap();
+    std::fs::copy(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/problems/foils/naca0018.csv"),
+        dir.path().join("foils/naca0018.csv"),
+    )
+    .unwrap();
+    let path = dir.path().join("p.toml");
+    std::fs::write(
+        &path,
+        NACA.replace("foil = \"naca0018\"", "foil = \"foils/naca0018.csv\""),
+    )
+    .unwrap();
+    let from_file = problem::load(&path).unwrap();
+    assert_eq!(capacities(&from_file), capacities(&naca()));
+    assert!(
+        from_file
+            .foil_source
+            .unwrap()
+            .ends_with("foils/naca0018.csv")
+    );
+}
+
+#[test]
+fn bad_foil_inputs_exit_2_naming_file_line_and_reason() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("bad.csv"),
+        "reynolds,alpha_deg,cl,cd\n1e5,0,0,0.01\n1e5,5\n",
+    )
+    .unwrap();
+    let cases = [
+        (
+            NACA.replace("foil = \"naca0018\"", "foil = \"bad.csv\""),
+            "bad.csv:3: expected 4 fields, found 2",
+        ),
+        (
+            NACA.replace("foil = \"naca0018\"", "foil = \"missing.csv\""),
+            "elevators.foil = \"missing.csv\": cannot read",
+        ),
+        (
+            NACA.replace("chord_m = 0.125", ""),
+            "elevators.chord_m = (missing): required with a foil table",
+        ),
+        (
+            NACA.replace(
+                "chord_m = 0.125",
+                "chord_m = 0.125\nlift_slope_per_deg = 0.11",
+            ),
+            "elevators.lift_slope_per_deg = 0.11: not used with a foil table",
+        ),
+        (
+            NACA.replace(
+                "foil = \"naca0018\"",
+                "foil = \"naca0018\"\naspect_ratio = 0.1",
+            ),
+            "elevators.aspect_ratio = 0.1: ",
+        ),
+        // ν = 2e-5 m²/s: Re 7 500 at 1.2 m/s, below the 1e4 block, whose C_L is negative
+        // from 1° to 12°.
+        (
+            NACA.replace(
+                "kinematic_viscosity_m2ps = 1.19e-6",
+                "kinematic_viscosity_m2ps = 2e-5",
+            ),
+            "condition slow: at Re = 7500 C_L does not rise from 0 to a stall",
+        ),
+    ];
+    for (text, needle) in cases {
+        let path = dir.path().join("p.toml");
+        std::fs::write(&path, &text).unwrap();
+        let out = cli(&["place", path.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(2), "{needle}: {}", stderr(&out));
+        assert!(stderr(&out).contains(needle), "{needle}: {}", stderr(&out));
+    }
+}
+
+#[test]
+fn place_prints_the_foil_columns_and_beyond_stall() {
+    let out = cli(&[
+        "place",
+        concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/problems/kim2020-naca0018.toml"
+        ),
+    ]);
+    assert_eq!(out.status.code(), Some(1), "infeasible envelope");
+    let text = stdout(&out);
+    for needle in [
+        "α_s [deg]",
+        "δ_u [deg]",
+        "C_L,u",
+        "46.229",
+        "77.468",
+        "126050",
+        "NO: beyond stall",
+        "INFEASIBLE",
+    ] {
+        assert!(text.contains(needle), "{needle}");
+    }
+    // The linear problem keeps its columns.
+    let out = cli(&["place"]);
+    assert!(!stdout(&out).contains("α_s [deg]") && !stdout(&out).contains("beyond stall"));
+}
+
+#[test]
+fn dynamics_with_the_table_trims_and_counts_time_past_stall() {
+    let p = naca();
+    let c = p.scenario("c").unwrap();
+    // From its trim the towfish stays put: the trim uses the table's inverse of C_L.
+    let s = setup_of(&p, c)
+        .with_initial(InitialState::Trim)
+        .with_horizon(20.0);
+    let tr = simulate(&s).unwrap();
+    let drift = tr
+        .samples
+        .iter()
+        .map(|x| (x.theta - s.pitch_target).abs())
+        .fold(0.0, f64::max);
+    assert!(drift < 1e-9, "{drift}");
+    // Held at 1.5 m/s, δ_trim −1.05° (as the linear foil: C_L is 0.11/deg up to 2°).
+    assert!((tr.samples[0].delta.to_degrees() + 1.05).abs() < 0.01);
+    // (f) drives the elevator to its 30° limit, far past the 10° stall.
+    let f = setup_of(&p, p.scenario("f").unwrap()).with_horizon(60.0);
+    let m = simulate_metrics(&f, &MetricsSpec::default()).unwrap();
+    assert_eq!(m.stall_angle.map(f64::to_degrees), Some(10.0));
+    assert!(m.stalled_time > 55.0, "{}", m.stalled_time);
+    // The linear foil never stalls.
+    let lin = kim2020();
+    let m = simulate_metrics(
+        &setup_of(&lin, lin.scenario("f").unwrap()).with_horizon(60.0),
+        &MetricsSpec::default(),
+    )
+    .unwrap();
+    assert_eq!((m.stall_angle, m.stalled_time), (None, 0.0));
+    // A trim that needs more lift than the foil gives before stall is refused: (e) needs
+    // 312 N·m of the 77.5 N·m the table gives at 1.5 m/s.
+    let s = towfish_opt::dynamics::SimSetup::nominal(&p, p.design_at(-0.07, 0.04))
+        .with_initial(InitialState::Trim);
+    let r = simulate(&s);
+    assert!(
+        matches!(r, Err(towfish_opt::dynamics::SimError::TrimBeyondStall { .. })),
+        "{r:?}"
+    );
+}
+
+#[test]
+fn a_settled_run_past_stall_ranks_after_every_one_below_it() {
+    use towfish_opt::tuning::feasible_cost;
+    let p = naca();
+    let s = setup_of(&p, p.scenario("c").unwrap()).with_horizon(60.0);
+    let mut m = simulate_metrics(&s, &MetricsSpec::default()).unwrap();
+    m.settling = towfish_opt::dynamics::Settling::Settled { time: 59.0 };
+    m.stalled_time = 0.0;
+    let below = feasible_cost(&m);
+    m.settling = towfish_opt::dynamics::Settling::Settled { time: 0.5 };
+    m.stalled_time = 0.01;
+    let past = feasible_cost(&m);
+    assert!(past > below, "{past} vs {below}");
+    assert!((past - (60.0 + 0.01)).abs() < 1e-12);
+}
+
+#[test]
+fn the_foil_file_is_an_input_no_output_may_overwrite() {
+    let dir = tempfile::tempdir().unwrap();
+    let table = dir.path().join("t.csv");
+    std::fs::copy(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/problems/foils/naca0018.csv"),
+        &table,
+    )
+    .unwrap();
+    let path = dir.path().join("p.toml");
+    std::fs::write(
+        &path,
+        NACA.replace("foil = \"naca0018\"", "foil = \"t.csv\""),
+    )
+    .unwrap();
+    let before = std::fs::read(&table).unwrap();
+    let out = cli(&[
+        "simulate",
+        path.to_str().unwrap(),
+        "--scenario",
+        "c",
+        "--horizon",
+        "1",
+        "--csv",
+        table.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("foil table"), "{}", stderr(&out));
+    assert_eq!(std::fs::read(&table).unwrap(), before);
+}
