@@ -208,7 +208,10 @@ fn dynamics_with_the_table_trims_and_counts_time_past_stall() {
         .with_initial(InitialState::Trim);
     let r = simulate(&s);
     assert!(
-        matches!(r, Err(towfish_opt::dynamics::SimError::TrimBeyondStall { .. })),
+        matches!(
+            r,
+            Err(towfish_opt::dynamics::SimError::TrimBeyondStall { .. })
+        ),
         "{r:?}"
     );
 }

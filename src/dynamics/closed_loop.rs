@@ -131,7 +131,7 @@ impl ClosedLoop {
     /// linear foil, or C_L(δ), C_D(|δ|) of the table at u's Reynolds number (MODEL.md
     /// sections 5 and 8).
     #[inline(always)]
-    fn elevator_wrench(&self, u: f64, delta: f64, abs_delta: f64) -> Vector3<f64> {
+    pub fn elevator_wrench(&self, u: f64, delta: f64, abs_delta: f64) -> Vector3<f64> {
         let e = &self.elevators;
         let (cl, cd) = match &self.foil {
             RunFoil::Linear => {

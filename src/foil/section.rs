@@ -34,6 +34,27 @@ pub struct StallError {
     pub lift: f64,
 }
 
+/// The segment of ascending `xs` holding `x` and the weight in it: `ys[i] + w (ys[i+1] − ys[i])`
+/// interpolates (clamped to the ends: w = 0 at the first node, w = 1 at the last).
+#[inline(always)]
+fn segment(xs: &[f64], x: f64) -> (usize, f64) {
+    let n = xs.len();
+    if x <= xs[0] {
+        return (0, 0.0);
+    }
+    if x >= xs[n - 1] {
+        return (n - 2, 1.0);
+    }
+    let i = xs.partition_point(|&a| a <= x) - 1;
+    (i, (x - xs[i]) / (xs[i + 1] - xs[i]))
+}
+
+/// `ys` at a [`segment`].
+#[inline(always)]
+fn at_segment(ys: &[f64], (i, w): (usize, f64)) -> f64 {
+    ys[i] + w * (ys[i + 1] - ys[i])
+}
+
 /// Linear interpolation of `ys` over ascending `xs` at `x` (clamped to the ends).
 #[inline(always)]
 fn interp(xs: &[f64], ys: &[f64], x: f64) -> f64 {
@@ -98,18 +119,15 @@ impl FoilTable {
         let b = &self.blocks;
         let k = b.partition_point(|x| x.reynolds <= re);
         let at = |blk: &ReynoldsBlock| {
-            let a = alpha.abs();
-            let cl = interp(&blk.alpha, &blk.cl, a);
-            (
-                if alpha < 0.0 { -cl } else { cl },
-                interp(&blk.alpha, &blk.cd, a),
-            )
+            let seg = segment(&blk.alpha, alpha.abs());
+            let cl = at_segment(&blk.cl, seg);
+            (if alpha < 0.0 { -cl } else { cl }, at_segment(&blk.cd, seg))
         };
         if k == 0 || k == b.len() {
             return at(&b[k.saturating_sub(1)]);
         }
         let (lo, hi) = (&b[k - 1], &b[k]);
-        let w = (re.log10() - lo.reynolds.log10()) / (hi.reynolds.log10() - lo.reynolds.log10());
+        let w = (re.ln() - lo.ln_reynolds) / (hi.ln_reynolds - lo.ln_reynolds);
         let ((l0, d0), (l1, d1)) = (at(lo), at(hi));
         (l0 + w * (l1 - l0), d0 + w * (d1 - d0))
     }
@@ -127,6 +145,14 @@ impl Section {
     #[inline(always)]
     pub fn drag(&self, alpha: f64) -> f64 {
         interp(&self.alpha, &self.cd, alpha.abs())
+    }
+
+    /// (C_L(α), C_D(α)) with one segment search.
+    #[inline(always)]
+    pub fn lift_drag(&self, alpha: f64) -> (f64, f64) {
+        let seg = segment(&self.alpha, alpha.abs());
+        let cl = at_segment(&self.cl, seg);
+        (if alpha < 0.0 { -cl } else { cl }, at_segment(&self.cd, seg))
     }
 
     /// The stall (MODEL.md section 8): the first node α_k > 0 after which C_L falls, the last

@@ -19,6 +19,8 @@ pub struct FoilError {
 #[derive(Debug, Clone, PartialEq)]
 pub struct ReynoldsBlock {
     pub reynolds: f64,
+    /// ln Re, for the interpolation in log Re.
+    pub ln_reynolds: f64,
     /// α nodes, rad, strictly ascending from 0.
     pub alpha: Vec<f64>,
     /// C_L at the nodes.
@@ -247,6 +249,7 @@ fn symmetric_block(re: f64, rows: &Rows) -> Result<ReynoldsBlock, (usize, String
     }
     Ok(ReynoldsBlock {
         reynolds: re,
+        ln_reynolds: re.ln(),
         alpha,
         cl,
         cd,
