@@ -262,3 +262,65 @@ fn the_foil_file_is_an_input_no_output_may_overwrite() {
     assert!(stderr(&out).contains("foil table"), "{}", stderr(&out));
     assert_eq!(std::fs::read(&table).unwrap(), before);
 }
+
+/// Random foil tables (seeded: every block's C_L and C_D scaled by its own factor in
+/// [0.3, 1.5]) through the max-margin LP: its best worst-case margin equals the best over a
+/// fine grid of the placement box, to the grid's resolution.
+#[test]
+fn random_tables_max_margin_lp_matches_brute_force() {
+    use towfish_opt::foil::FoilTable;
+    use towfish_opt::model::ElevatorFoil;
+    use towfish_opt::placement::{DesignSpace, worst_case_lp};
+    use towfish_opt::statics::Balance;
+    let mut rng = common::rng::SplitMix64::new(8);
+    let base = naca();
+    let box_r = base.placement.r_cx;
+    let box_x = base.placement.x_g;
+    for case in 0..20 {
+        let mut table = (*FoilTable::naca0018()).clone();
+        for b in &mut table.blocks {
+            let k = rng.uniform(0.3, 1.5);
+            b.cl.iter_mut().for_each(|c| *c *= k);
+            b.cd.iter_mut().for_each(|c| *c *= k);
+        }
+        let mut p = base.clone();
+        p.elevators.foil = ElevatorFoil::Table {
+            table: std::sync::Arc::new(table),
+            chord: rng.uniform(0.08, 0.2),
+        };
+        let balances = Balance::of_envelope(&p);
+        let space = DesignSpace::from_spec(&p.placement, p.design());
+        let lp = worst_case_lp(&balances, &space).unwrap().best_margin;
+        let n = 301;
+        let mut grid = f64::NEG_INFINITY;
+        for i in 0..n {
+            for j in 0..n {
+                let d = p.design_at(
+                    box_r.lo + (box_r.hi - box_r.lo) * i as f64 / (n - 1) as f64,
+                    box_x.lo + (box_x.hi - box_x.lo) * j as f64 / (n - 1) as f64,
+                );
+                let worst = balances
+                    .iter()
+                    .map(|b| b.margin(&d))
+                    .fold(f64::INFINITY, f64::min);
+                grid = grid.max(worst);
+            }
+        }
+        // The margin moves at most (|∂/∂r_cx|·Δr + |∂/∂x_g|·Δx)/2 between grid points.
+        let step = balances
+            .iter()
+            .map(|b| {
+                b.coeffs[0].abs() * (box_r.hi - box_r.lo) / (n - 1) as f64
+                    + b.coeffs[1].abs() * (box_x.hi - box_x.lo) / (n - 1) as f64
+            })
+            .fold(0.0, f64::max);
+        assert!(
+            lp >= grid - 1e-6,
+            "case {case}: LP {lp} below the grid's {grid}"
+        );
+        assert!(
+            lp <= grid + step,
+            "case {case}: LP {lp} above the grid's {grid} + {step}"
+        );
+    }
+}

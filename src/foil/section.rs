@@ -152,7 +152,10 @@ impl Section {
     pub fn lift_drag(&self, alpha: f64) -> (f64, f64) {
         let seg = segment(&self.alpha, alpha.abs());
         let cl = at_segment(&self.cl, seg);
-        (if alpha < 0.0 { -cl } else { cl }, at_segment(&self.cd, seg))
+        (
+            if alpha < 0.0 { -cl } else { cl },
+            at_segment(&self.cd, seg),
+        )
     }
 
     /// The stall (MODEL.md section 8): the first node α_k > 0 after which C_L falls, the last
