@@ -141,8 +141,10 @@ impl Section {
         for i in 1..self.alpha.len() {
             let b = self.alpha[i].min(limit);
             let (ca, cb) = (self.lift(a), self.lift(b));
+            // C_L(a) < lift ≤ C_L(b) here; a node's own C_L gives the node exactly (a + (b − a)
+            // can be an ulp off b, and δ_trim must not pass δ_u by rounding).
             if cb >= lift {
-                return Some(if cb == ca { a } else { a + (lift - ca) / (cb - ca) * (b - a) });
+                return Some(if cb == lift { b } else { a + (lift - ca) / (cb - ca) * (b - a) });
             }
             if self.alpha[i] >= limit {
                 break;
