@@ -37,8 +37,18 @@ pub struct FoilTable {
     pub blocks: Vec<ReynoldsBlock>,
 }
 
-/// Rows of one block as read: (line, α rad, c_l, c_d).
-type Rows = Vec<(usize, f64, f64, f64)>;
+/// One row as read: its line, α in radians and as written (for messages), c_l, c_d.
+#[derive(Debug, Clone, Copy)]
+struct Row {
+    line: usize,
+    alpha: f64,
+    alpha_deg: f64,
+    cl: f64,
+    cd: f64,
+}
+
+/// The rows of one block.
+type Rows = Vec<Row>;
 
 impl FoilTable {
     /// The built-in NACA 0018 table.
@@ -100,16 +110,25 @@ impl FoilTable {
             if cd < 0.0 {
                 return Err(err(n, format!("cd = {cd}: must be >= 0")));
             }
+            let row = Row {
+                line: n,
+                alpha: alpha_deg.to_radians(),
+                alpha_deg,
+                cl,
+                cd,
+            };
             match groups.last_mut() {
                 Some((r, rows)) if *r == re => {
-                    let (_, prev, _, _) = *rows.last().expect("a group has a row");
-                    if alpha_deg.to_radians() <= prev {
+                    let prev = *rows.last().expect("a group has a row");
+                    // Ascending in radians, the nodes' own unit (two degree values an ulp
+                    // apart can share one).
+                    if row.alpha <= prev.alpha {
                         return Err(err(
                             n,
-                            format!("alpha_deg = {alpha_deg}: must be above the previous row's {} (ascending within a block)", prev.to_degrees()),
+                            format!("alpha_deg = {alpha_deg}: must be above the previous row's {} (ascending within a block)", prev.alpha_deg),
                         ));
                     }
-                    rows.push((n, alpha_deg.to_radians(), cl, cd));
+                    rows.push(row);
                 }
                 Some((r, _)) if re < *r => {
                     return Err(err(
@@ -117,7 +136,7 @@ impl FoilTable {
                         format!("reynolds = {re}: blocks must come in ascending Reynolds number (after {r})"),
                     ));
                 }
-                _ => groups.push((re, vec![(n, alpha_deg.to_radians(), cl, cd)])),
+                _ => groups.push((re, vec![row])),
             }
         }
         if groups.is_empty() {
@@ -177,30 +196,30 @@ impl FoilTable {
 /// The α ≥ 0 part of one block, with a node at α = 0 (C_L = 0 there by symmetry; C_D
 /// interpolated between the rows around 0 when the file has none at 0).
 fn symmetric_block(re: f64, rows: &Rows) -> Result<ReynoldsBlock, (usize, String)> {
-    let first = rows[0].0;
+    let first = rows[0].line;
     if rows.len() < 2 {
         return Err((first, format!("the block at Re = {re} has {} row; needs at least 2", rows.len())));
     }
-    let Some(k) = rows.iter().position(|r| r.1 >= 0.0) else {
+    let Some(k) = rows.iter().position(|r| r.alpha >= 0.0) else {
         return Err((first, format!("the block at Re = {re} has no row with alpha_deg >= 0")));
     };
     let mut alpha = Vec::with_capacity(rows.len() - k + 1);
     let mut cl = Vec::with_capacity(alpha.capacity());
     let mut cd = Vec::with_capacity(alpha.capacity());
-    if rows[k].1 > 0.0 {
+    if rows[k].alpha > 0.0 {
         if k == 0 {
-            return Err((first, format!("the block at Re = {re} starts at alpha_deg = {} > 0: it must reach 0 (or below)", rows[0].1.to_degrees())));
+            return Err((first, format!("the block at Re = {re} starts at alpha_deg = {} > 0: it must reach 0 (or below)", rows[0].alpha_deg)));
         }
         let (a, b) = (rows[k - 1], rows[k]);
-        let w = -a.1 / (b.1 - a.1);
+        let w = -a.alpha / (b.alpha - a.alpha);
         alpha.push(0.0);
         cl.push(0.0);
-        cd.push(a.3 + w * (b.3 - a.3));
+        cd.push(a.cd + w * (b.cd - a.cd));
     }
     for r in &rows[k..] {
-        alpha.push(r.1);
-        cl.push(if r.1 == 0.0 { 0.0 } else { r.2 });
-        cd.push(r.3);
+        alpha.push(r.alpha);
+        cl.push(if r.alpha == 0.0 { 0.0 } else { r.cl });
+        cd.push(r.cd);
     }
     if alpha.len() < 2 {
         return Err((first, format!("the block at Re = {re} has a single node at alpha_deg >= 0; needs at least 2")));
