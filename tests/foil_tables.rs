@@ -166,3 +166,13 @@ fn a_folding_finite_span_names_its_block() {
     // The built-in table does not fold at the problem's A = 3.2.
     assert!(FoilTable::naca0018().with_finite_span(3.2, 0.9).is_ok());
 }
+
+#[test]
+fn a_finite_span_needs_a_positive_aspect_ratio_and_efficiency() {
+    let t = FoilTable::parse(GOOD, "t.csv").unwrap();
+    for (a, e) in [(0.0, 0.9), (-3.2, 0.9), (f64::NAN, 0.9), (f64::INFINITY, 0.9), (3.2, 0.0), (3.2, -0.9), (3.2, f64::NAN)] {
+        let got = t.with_finite_span(a, e);
+        let err = got.as_ref().map_err(|e| e.to_string()).expect_err(&format!("A = {a}, e = {e}: {got:?}"));
+        assert!(err.starts_with("t.csv:0: the finite-span transform needs"), "{err}");
+    }
+}

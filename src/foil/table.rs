@@ -164,6 +164,15 @@ impl FoilTable {
     /// ratio `aspect_ratio` and span efficiency `efficiency`: node by node α₃ = α + c_l/(π e A),
     /// C_D = c_d + c_l²/(π e A). An error names the block whose α₃ is not strictly increasing.
     pub fn with_finite_span(&self, aspect_ratio: f64, efficiency: f64) -> Result<FoilTable, FoilError> {
+        for (what, v) in [("aspect ratio A", aspect_ratio), ("span efficiency e", efficiency)] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(FoilError {
+                    file: self.name.clone(),
+                    line: 0,
+                    reason: format!("the finite-span transform needs a finite {what} > 0, got {v}"),
+                });
+            }
+        }
         let k = 1.0 / (std::f64::consts::PI * efficiency * aspect_ratio);
         let mut out = self.clone();
         for b in &mut out.blocks {
