@@ -393,3 +393,44 @@ fn random_two_block_tables_stall_on_the_union_of_nodes() {
     println!("{checked} of 500 draws checked");
     assert!(checked > 300, "{checked}");
 }
+
+/// The section's nodes are the union of the two blocks' nodes and its values the blend of the
+/// blocks interpolated there, in exactly this order of operations (bit for bit).
+#[test]
+fn section_nodes_are_the_blend_on_the_union_bit_for_bit() {
+    fn interp(xs: &[f64], ys: &[f64], x: f64) -> f64 {
+        let n = xs.len();
+        if x <= xs[0] {
+            return ys[0];
+        }
+        if x >= xs[n - 1] {
+            return ys[n - 1];
+        }
+        let i = xs.partition_point(|&a| a <= x) - 1;
+        let w = (x - xs[i]) / (xs[i + 1] - xs[i]);
+        ys[i] + w * (ys[i + 1] - ys[i])
+    }
+    let plain = FoilTable::naca0018();
+    let span = plain.with_finite_span(3.2, 0.9).unwrap();
+    let mut rng = SplitMix64::new(0x5ec_7104);
+    for t in [&*plain, &span] {
+        for _ in 0..300 {
+            let re = rng.log_uniform(1.01e4, 4.9e6);
+            let k = t.blocks.partition_point(|b| b.reynolds <= re);
+            let (lo, hi) = (&t.blocks[k - 1], &t.blocks[k]);
+            let w = (re.log10() - lo.reynolds.log10()) / (hi.reynolds.log10() - lo.reynolds.log10());
+            let mut nodes: Vec<f64> = lo.alpha.iter().chain(&hi.alpha).copied().collect();
+            nodes.sort_by(f64::total_cmp);
+            nodes.dedup();
+            let at = |a: f64, l: &[f64], h: &[f64]| {
+                let (yl, yh) = (interp(&lo.alpha, l, a), interp(&hi.alpha, h, a));
+                yl + w * (yh - yl)
+            };
+            let s = t.section(re);
+            assert_eq!(s.alpha, nodes, "Re {re}");
+            let cl: Vec<f64> = nodes.iter().map(|&a| at(a, &lo.cl, &hi.cl)).collect();
+            let cd: Vec<f64> = nodes.iter().map(|&a| at(a, &lo.cd, &hi.cd)).collect();
+            assert_eq!((s.cl, s.cd), (cl, cd), "Re {re}");
+        }
+    }
+}

@@ -4,6 +4,37 @@
 
 use super::table::{FoilTable, ReynoldsBlock};
 
+/// One block's (C_L, C_D) at ascending α, walking its segments forward: `interp` without the
+/// search.
+struct Walk<'a> {
+    b: &'a ReynoldsBlock,
+    i: usize,
+}
+
+impl<'a> Walk<'a> {
+    fn new(b: &'a ReynoldsBlock) -> Self {
+        Walk { b, i: 0 }
+    }
+
+    /// (C_L, C_D) at `x`, no smaller than the previous call's.
+    fn at(&mut self, x: f64) -> (f64, f64) {
+        let (xs, cl, cd) = (&self.b.alpha, &self.b.cl, &self.b.cd);
+        let n = xs.len();
+        if x <= xs[0] {
+            return (cl[0], cd[0]);
+        }
+        if x >= xs[n - 1] {
+            return (cl[n - 1], cd[n - 1]);
+        }
+        while xs[self.i + 1] <= x {
+            self.i += 1;
+        }
+        let i = self.i;
+        let w = (x - xs[i]) / (xs[i + 1] - xs[i]);
+        (cl[i] + w * (cl[i + 1] - cl[i]), cd[i] + w * (cd[i + 1] - cd[i]))
+    }
+}
+
 /// Section coefficients C_L(α), C_D(α) for α ≥ 0 at one Reynolds number, piecewise linear.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Section {
@@ -69,15 +100,38 @@ impl FoilTable {
                 cd: lo.cd.clone(),
             };
         }
-        let mut alpha: Vec<f64> = lo.alpha.iter().chain(&hi.alpha).copied().collect();
-        alpha.sort_by(f64::total_cmp);
-        alpha.dedup();
-        let blend = |f: fn(&ReynoldsBlock) -> &[f64], a: f64| {
-            let (yl, yh) = (interp(&lo.alpha, f(lo), a), interp(&hi.alpha, f(hi), a));
-            yl + w * (yh - yl)
-        };
-        let cl = alpha.iter().map(|&a| blend(|b| &b.cl, a)).collect();
-        let cd = alpha.iter().map(|&a| blend(|b| &b.cd, a)).collect();
+        // The union of the two strictly ascending node sets, merged; each block walked once
+        // along it (the same segment and formula as `interp`, so the same bits).
+        let (mut i, mut j) = (0, 0);
+        let n = lo.alpha.len() + hi.alpha.len();
+        let (mut alpha, mut cl, mut cd) = (Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n));
+        let (mut wlo, mut whi) = (Walk::new(lo), Walk::new(hi));
+        while i < lo.alpha.len() || j < hi.alpha.len() {
+            let (x, y) = (lo.alpha.get(i).copied(), hi.alpha.get(j).copied());
+            let a = match (x, y) {
+                (Some(x), Some(y)) if x == y => {
+                    (i, j) = (i + 1, j + 1);
+                    x
+                }
+                (Some(x), Some(y)) if x < y => {
+                    i += 1;
+                    x
+                }
+                (Some(x), None) => {
+                    i += 1;
+                    x
+                }
+                (_, Some(y)) => {
+                    j += 1;
+                    y
+                }
+                (None, None) => unreachable!("the loop runs while a node is left"),
+            };
+            let ((cl_lo, cd_lo), (cl_hi, cd_hi)) = (wlo.at(a), whi.at(a));
+            alpha.push(a);
+            cl.push(cl_lo + w * (cl_hi - cl_lo));
+            cd.push(cd_lo + w * (cd_hi - cd_lo));
+        }
         Section {
             reynolds: re,
             alpha,
