@@ -17,7 +17,9 @@ fn bench(c: &mut Criterion) {
     let re = reynolds_number(1.5, 0.125, 1.19e-6);
     let s = table.section(re);
     let max = 30f64.to_radians();
-    let sweep: Vec<f64> = (0..N).map(|i| -max + 2.0 * max * i as f64 / (N - 1) as f64).collect();
+    let sweep: Vec<f64> = (0..N)
+        .map(|i| -max + 2.0 * max * i as f64 / (N - 1) as f64)
+        .collect();
     // A fixed shuffle (a multiplicative stride coprime with N) of the same angles.
     let shuffled: Vec<f64> = (0..N).map(|i| sweep[(i * 389) % N]).collect();
 
@@ -48,7 +50,10 @@ fn bench(c: &mut Criterion) {
     g.finish();
 
     let mut g = c.benchmark_group("foil section construction");
-    for (label, re) in [("Re 157563 (between blocks)", re), ("Re 160000 (a block)", 1.6e5)] {
+    for (label, re) in [
+        ("Re 157563 (between blocks)", re),
+        ("Re 160000 (a block)", 1.6e5),
+    ] {
         g.bench_function(label, |b| b.iter(|| table.section(black_box(re))));
     }
     g.finish();

@@ -24,23 +24,39 @@ fn naca0018_section_reproduces_model_section_8() {
         let st = s.stall().unwrap();
         let du = st.angle.min(30f64.to_radians());
         let cl = s.lift(du);
-        println!("u {u}: alpha_s {:.4} deg, CL {cl:.5}, M {:.3}", st.angle.to_degrees(), capacity(u, cl));
+        println!(
+            "u {u}: alpha_s {:.4} deg, CL {cl:.5}, M {:.3}",
+            st.angle.to_degrees(),
+            capacity(u, cl)
+        );
         assert!((st.angle.to_degrees() - stall_deg).abs() < 1e-9);
         assert!((cl - cl_want).abs() < 5e-5, "{cl}");
         // To the printed digits; at 2.0 m/s this gives 144.855 (C_L 0.83212), which MODEL.md
         // prints as 144.86 with C_L 0.8321: 0.006 N·m covers that rounding.
-        assert!((capacity(u, cl) - m_want).abs() <= 6e-3, "{}", capacity(u, cl));
+        assert!(
+            (capacity(u, cl) - m_want).abs() <= 6e-3,
+            "{}",
+            capacity(u, cl)
+        );
     }
 }
 
 #[test]
 fn finite_span_reproduces_model_section_8() {
     let t = FoilTable::naca0018().with_finite_span(3.2, 0.9).unwrap();
-    for ((u, ..), (stall_deg, m_want)) in SECTION.iter().zip([(13.93, 45.49), (15.03, 76.89), (15.97, 143.68)]) {
+    for ((u, ..), (stall_deg, m_want)) in
+        SECTION
+            .iter()
+            .zip([(13.93, 45.49), (15.03, 76.89), (15.97, 143.68)])
+    {
         let s = t.section(reynolds_number(*u, 0.125, 1.19e-6));
         let st = s.stall().unwrap();
         let cl = s.lift(st.angle.min(30f64.to_radians()));
-        println!("u {u}: alpha_s {:.4} deg, M {:.3}", st.angle.to_degrees(), capacity(*u, cl));
+        println!(
+            "u {u}: alpha_s {:.4} deg, M {:.3}",
+            st.angle.to_degrees(),
+            capacity(*u, cl)
+        );
         assert!((st.angle.to_degrees() - stall_deg).abs() < 5e-3);
         assert!((capacity(*u, cl) - m_want).abs() <= 5.1e-3);
     }
@@ -79,14 +95,20 @@ fn the_small_table_is_good() {
     let t = FoilTable::parse(GOOD, "t.csv").unwrap();
     assert_eq!(t.blocks.len(), 2);
     assert_eq!((t.blocks[0].line, t.blocks[1].line), (3, 7));
-    assert_eq!(t.blocks[0].alpha, [0.0, 5f64.to_radians(), 10f64.to_radians()]);
+    assert_eq!(
+        t.blocks[0].alpha,
+        [0.0, 5f64.to_radians(), 10f64.to_radians()]
+    );
     // Spaces around fields and in the header, CRLF ends and blank lines are fine (blank lines
     // count: the blocks now start at lines 5 and 13).
     let loose = GOOD.replace(',', " , ").replace('\n', "\r\n\r\n");
     let l = FoilTable::parse(&loose, "t.csv").unwrap();
     assert_eq!((l.blocks[0].line, l.blocks[1].line), (5, 13));
     for (a, b) in l.blocks.iter().zip(&t.blocks) {
-        assert_eq!((a.reynolds, &a.alpha, &a.cl, &a.cd), (b.reynolds, &b.alpha, &b.cl, &b.cd));
+        assert_eq!(
+            (a.reynolds, &a.alpha, &a.cl, &a.cd),
+            (b.reynolds, &b.alpha, &b.cl, &b.cd)
+        );
     }
 }
 
@@ -148,7 +170,9 @@ fn a_folding_finite_span_names_its_block() {
     let text = GOOD.replace("160000,10,0.7949,0.0238", "160000,6,0.1,0.03");
     let text = text.replace("160000,5,0.5068", "160000,5,0.8");
     let t = FoilTable::parse(&text, "t.csv").unwrap();
-    let a3 = |a: f64, cl: f64| a + 180.0 / std::f64::consts::PI * cl / (std::f64::consts::PI * 0.9 * 0.3);
+    let a3 = |a: f64, cl: f64| {
+        a + 180.0 / std::f64::consts::PI * cl / (std::f64::consts::PI * 0.9 * 0.3)
+    };
     let e = t.with_finite_span(0.3, 0.9).unwrap_err();
     assert_eq!((e.file.as_str(), e.line), ("t.csv", 7));
     assert_eq!(
@@ -162,7 +186,12 @@ fn a_folding_finite_span_names_its_block() {
     // A level C_L (a plateau) folds nothing; a wide enough span folds nothing.
     assert!(t.with_finite_span(30.0, 0.9).is_ok());
     let level = GOOD.replace("80000,10,0.6248", "80000,10,0.4753");
-    assert!(FoilTable::parse(&level, "t.csv").unwrap().with_finite_span(0.3, 0.9).is_ok());
+    assert!(
+        FoilTable::parse(&level, "t.csv")
+            .unwrap()
+            .with_finite_span(0.3, 0.9)
+            .is_ok()
+    );
     // The built-in table does not fold at the problem's A = 3.2.
     assert!(FoilTable::naca0018().with_finite_span(3.2, 0.9).is_ok());
 }
@@ -170,9 +199,23 @@ fn a_folding_finite_span_names_its_block() {
 #[test]
 fn a_finite_span_needs_a_positive_aspect_ratio_and_efficiency() {
     let t = FoilTable::parse(GOOD, "t.csv").unwrap();
-    for (a, e) in [(0.0, 0.9), (-3.2, 0.9), (f64::NAN, 0.9), (f64::INFINITY, 0.9), (3.2, 0.0), (3.2, -0.9), (3.2, f64::NAN)] {
+    for (a, e) in [
+        (0.0, 0.9),
+        (-3.2, 0.9),
+        (f64::NAN, 0.9),
+        (f64::INFINITY, 0.9),
+        (3.2, 0.0),
+        (3.2, -0.9),
+        (3.2, f64::NAN),
+    ] {
         let got = t.with_finite_span(a, e);
-        let err = got.as_ref().map_err(|e| e.to_string()).expect_err(&format!("A = {a}, e = {e}: {got:?}"));
-        assert!(err.starts_with("t.csv:0: the finite-span transform needs"), "{err}");
+        let err = got
+            .as_ref()
+            .map_err(|e| e.to_string())
+            .expect_err(&format!("A = {a}, e = {e}: {got:?}"));
+        assert!(
+            err.starts_with("t.csv:0: the finite-span transform needs"),
+            "{err}"
+        );
     }
 }

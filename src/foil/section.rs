@@ -31,7 +31,10 @@ impl<'a> Walk<'a> {
         }
         let i = self.i;
         let w = (x - xs[i]) / (xs[i + 1] - xs[i]);
-        (cl[i] + w * (cl[i + 1] - cl[i]), cd[i] + w * (cd[i + 1] - cd[i]))
+        (
+            cl[i] + w * (cl[i + 1] - cl[i]),
+            cd[i] + w * (cd[i + 1] - cd[i]),
+        )
     }
 }
 
@@ -56,7 +59,9 @@ pub struct Stall {
 
 /// C_L does not rise from 0 to a stall at this Reynolds number.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("at Re = {reynolds:.0} C_L does not rise from 0 to a stall (C_L = {lift:.4} at α = {alpha_deg:.1}°)")]
+#[error(
+    "at Re = {reynolds:.0} C_L does not rise from 0 to a stall (C_L = {lift:.4} at α = {alpha_deg:.1}°)"
+)]
 pub struct StallError {
     pub reynolds: f64,
     pub alpha_deg: f64,
@@ -89,7 +94,8 @@ impl FoilTable {
             (&b[k - 1], &b[k - 1], 0.0)
         } else {
             let (lo, hi) = (&b[k - 1], &b[k]);
-            let w = (re.log10() - lo.reynolds.log10()) / (hi.reynolds.log10() - lo.reynolds.log10());
+            let w =
+                (re.log10() - lo.reynolds.log10()) / (hi.reynolds.log10() - lo.reynolds.log10());
             (lo, hi, w)
         };
         if w == 0.0 {
@@ -104,7 +110,11 @@ impl FoilTable {
         // along it (the same segment and formula as `interp`, so the same bits).
         let (mut i, mut j) = (0, 0);
         let n = lo.alpha.len() + hi.alpha.len();
-        let (mut alpha, mut cl, mut cd) = (Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n));
+        let (mut alpha, mut cl, mut cd) = (
+            Vec::with_capacity(n),
+            Vec::with_capacity(n),
+            Vec::with_capacity(n),
+        );
         let (mut wlo, mut whi) = (Walk::new(lo), Walk::new(hi));
         while i < lo.alpha.len() || j < hi.alpha.len() {
             let (x, y) = (lo.alpha.get(i).copied(), hi.alpha.get(j).copied());
@@ -198,7 +208,11 @@ impl Section {
             // C_L(a) < lift ≤ C_L(b) here; a node's own C_L gives the node exactly (a + (b − a)
             // can be an ulp off b, and δ_trim must not pass δ_u by rounding).
             if cb >= lift {
-                return Some(if cb == lift { b } else { a + (lift - ca) / (cb - ca) * (b - a) });
+                return Some(if cb == lift {
+                    b
+                } else {
+                    a + (lift - ca) / (cb - ca) * (b - a)
+                });
             }
             if self.alpha[i] >= limit {
                 break;

@@ -85,7 +85,12 @@ impl FoilTable {
                     format!("expected the header `reynolds,alpha_deg,cl,cd`, found `{h}`"),
                 ));
             }
-            None => return Err(err(0, "no data (expected `reynolds,alpha_deg,cl,cd` rows)".into())),
+            None => {
+                return Err(err(
+                    0,
+                    "no data (expected `reynolds,alpha_deg,cl,cd` rows)".into(),
+                ));
+            }
         }
         let mut groups: Vec<(f64, Rows)> = Vec::new();
         for (n, l) in lines {
@@ -94,7 +99,11 @@ impl FoilTable {
                 return Err(err(n, format!("expected 4 fields, found {}", fields.len())));
             }
             let mut v = [0.0; 4];
-            for (k, (f, name)) in fields.iter().zip(["reynolds", "alpha_deg", "cl", "cd"]).enumerate() {
+            for (k, (f, name)) in fields
+                .iter()
+                .zip(["reynolds", "alpha_deg", "cl", "cd"])
+                .enumerate()
+            {
                 v[k] = match f.parse::<f64>() {
                     Ok(x) if x.is_finite() => x,
                     _ => return Err(err(n, format!("{name} = `{f}`: not a finite number"))),
@@ -105,7 +114,10 @@ impl FoilTable {
                 return Err(err(n, format!("reynolds = {re}: must be > 0")));
             }
             if !(-180.0..=180.0).contains(&alpha_deg) {
-                return Err(err(n, format!("alpha_deg = {alpha_deg}: must be within [-180, 180]")));
+                return Err(err(
+                    n,
+                    format!("alpha_deg = {alpha_deg}: must be within [-180, 180]"),
+                ));
             }
             if cd < 0.0 {
                 return Err(err(n, format!("cd = {cd}: must be >= 0")));
@@ -125,7 +137,10 @@ impl FoilTable {
                     if row.alpha <= prev.alpha {
                         return Err(err(
                             n,
-                            format!("alpha_deg = {alpha_deg}: must be above the previous row's {} (ascending within a block)", prev.alpha_deg),
+                            format!(
+                                "alpha_deg = {alpha_deg}: must be above the previous row's {} (ascending within a block)",
+                                prev.alpha_deg
+                            ),
                         ));
                     }
                     rows.push(row);
@@ -133,7 +148,9 @@ impl FoilTable {
                 Some((r, _)) if re < *r => {
                     return Err(err(
                         n,
-                        format!("reynolds = {re}: blocks must come in ascending Reynolds number (after {r})"),
+                        format!(
+                            "reynolds = {re}: blocks must come in ascending Reynolds number (after {r})"
+                        ),
                     ));
                 }
                 _ => groups.push((re, vec![row])),
@@ -163,8 +180,15 @@ impl FoilTable {
     /// The lifting-line finite-span transform of MODEL.md section 8 with effective aspect
     /// ratio `aspect_ratio` and span efficiency `efficiency`: node by node α₃ = α + c_l/(π e A),
     /// C_D = c_d + c_l²/(π e A). An error names the block whose α₃ is not strictly increasing.
-    pub fn with_finite_span(&self, aspect_ratio: f64, efficiency: f64) -> Result<FoilTable, FoilError> {
-        for (what, v) in [("aspect ratio A", aspect_ratio), ("span efficiency e", efficiency)] {
+    pub fn with_finite_span(
+        &self,
+        aspect_ratio: f64,
+        efficiency: f64,
+    ) -> Result<FoilTable, FoilError> {
+        for (what, v) in [
+            ("aspect ratio A", aspect_ratio),
+            ("span efficiency e", efficiency),
+        ] {
             if !(v.is_finite() && v > 0.0) {
                 return Err(FoilError {
                     file: self.name.clone(),
@@ -189,7 +213,8 @@ impl FoilTable {
                         b.reynolds,
                         b.alpha[i - 1].to_degrees(),
                         b.alpha[i].to_degrees(),
-                        self.blocks_at(b.reynolds).map_or(0.0, |o| o.alpha[i].to_degrees())
+                        self.blocks_at(b.reynolds)
+                            .map_or(0.0, |o| o.alpha[i].to_degrees())
                     ),
                 });
             }
@@ -207,17 +232,32 @@ impl FoilTable {
 fn symmetric_block(re: f64, rows: &Rows) -> Result<ReynoldsBlock, (usize, String)> {
     let first = rows[0].line;
     if rows.len() < 2 {
-        return Err((first, format!("the block at Re = {re} has {} row; needs at least 2", rows.len())));
+        return Err((
+            first,
+            format!(
+                "the block at Re = {re} has {} row; needs at least 2",
+                rows.len()
+            ),
+        ));
     }
     let Some(k) = rows.iter().position(|r| r.alpha >= 0.0) else {
-        return Err((first, format!("the block at Re = {re} has no row with alpha_deg >= 0")));
+        return Err((
+            first,
+            format!("the block at Re = {re} has no row with alpha_deg >= 0"),
+        ));
     };
     let mut alpha = Vec::with_capacity(rows.len() - k + 1);
     let mut cl = Vec::with_capacity(alpha.capacity());
     let mut cd = Vec::with_capacity(alpha.capacity());
     if rows[k].alpha > 0.0 {
         if k == 0 {
-            return Err((first, format!("the block at Re = {re} starts at alpha_deg = {} > 0: it must reach 0 (or below)", rows[0].alpha_deg)));
+            return Err((
+                first,
+                format!(
+                    "the block at Re = {re} starts at alpha_deg = {} > 0: it must reach 0 (or below)",
+                    rows[0].alpha_deg
+                ),
+            ));
         }
         let (a, b) = (rows[k - 1], rows[k]);
         let w = -a.alpha / (b.alpha - a.alpha);
@@ -231,7 +271,10 @@ fn symmetric_block(re: f64, rows: &Rows) -> Result<ReynoldsBlock, (usize, String
         cd.push(r.cd);
     }
     if alpha.len() < 2 {
-        return Err((first, format!("the block at Re = {re} has a single node at alpha_deg >= 0; needs at least 2")));
+        return Err((
+            first,
+            format!("the block at Re = {re} has a single node at alpha_deg >= 0; needs at least 2"),
+        ));
     }
     Ok(ReynoldsBlock {
         reynolds: re,
