@@ -3,7 +3,8 @@
 use towfish_opt::analysis::place;
 use towfish_opt::figures::geometry::{PlaneBalance, View, contour_edges, level_polygon};
 use towfish_opt::figures::{
-    Series, YScale, convergence, decimate, pitch_and_elevator, region_map, time_series,
+    FoilCurves, RegionComparison, RegionMapOptions, Series, YScale, convergence, decimate,
+    foil_curves, foil_figure, pitch_and_elevator, region_map, region_map_with, time_series,
 };
 use towfish_opt::problem::kim2020;
 use towfish_opt::statics::Balance;
@@ -202,4 +203,171 @@ fn two_len(s: &[Series]) -> usize {
     pitch_and_elevator("Pitch and elevator", s, s)
         .unwrap()
         .len()
+}
+
+/// The paper's vehicle with the NACA 0018 table (problems/kim2020-naca0018.toml).
+fn naca0018_problem() -> towfish_opt::problem::Problem {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/kim2020-naca0018.toml");
+    towfish_opt::problem::load(&path).expect("problems/kim2020-naca0018.toml loads")
+}
+
+/// The foil figure's data with the paper's slopes (0.11/deg, 0.065/deg).
+fn naca0018_curves() -> FoilCurves {
+    let paper = kim2020().elevators;
+    foil_curves(&naca0018_problem(), paper.lift_slope, paper.drag_slope).expect("a table foil")
+}
+
+#[test]
+fn foil_figure_has_a_lift_and_a_drag_line_per_reynolds_number_and_the_linear_model() {
+    let c = naca0018_curves();
+    assert_eq!(c.table, "NACA 0018");
+    // kim2020's envelope has three speeds, so three Reynolds numbers, ascending, then the
+    // paper's linear model.
+    let want = [
+        "Re 126 050 (1.2 m/s)",
+        "Re 157 563 (1.5 m/s)",
+        "Re 210 084 (2.0 m/s)",
+        "linear (paper)",
+    ];
+    for lines in [&c.lift, &c.drag] {
+        assert_eq!(lines.len(), 4);
+        for (s, w) in lines.iter().zip(want) {
+            assert!(s.label.starts_with(w), "{} is not {w}", s.label);
+        }
+        assert_eq!(lines[3].style, towfish_opt::figures::LineStyle::Dashed);
+        for s in lines.iter() {
+            let (first, last) = (s.points[0], *s.points.last().unwrap());
+            assert_eq!(first.0, 0.0, "{}: α from 0", s.label);
+            assert!((last.0 - 30.0).abs() < 1e-9, "{}: α to δ_max", s.label);
+        }
+    }
+    assert_eq!(c.linear_slopes_per_deg, (0.11, 0.065));
+    assert!(
+        (c.lift[3].points.last().unwrap().1 - 3.3).abs() < 1e-12,
+        "C_L(30°) = 3.3"
+    );
+    assert!(
+        (c.drag[3].points.last().unwrap().1 - 1.95).abs() < 1e-12,
+        "C_D(30°) = 1.95"
+    );
+    // C_L,u of MODEL.md section 8 on the table lines at 9, 10 and 11 degrees.
+    for (i, (alpha, cl)) in [(9.0, 0.7377), (10.0, 0.7911), (11.0, 0.8321)]
+        .into_iter()
+        .enumerate()
+    {
+        let at = c.lift[i]
+            .points
+            .iter()
+            .find(|p| (p.0 - alpha).abs() < 1e-9)
+            .unwrap();
+        assert!(
+            (at.1 - cl).abs() < 5e-5,
+            "C_L({alpha}°) = {} at {}",
+            at.1,
+            c.lift[i].label
+        );
+    }
+
+    let svg = foil_figure(&c).unwrap();
+    assert_svg(&svg);
+    for w in want
+        .iter()
+        .chain(&["C_L [-]", "C_D [-]", "α = δ [deg]", "stall α_s"])
+    {
+        assert!(svg.contains(w), "foil figure lacks {w:?}");
+    }
+    // Each Re line in both panels' legends; the two linear lines are dashed (plus their
+    // legend samples).
+    for w in &want[..3] {
+        assert_eq!(svg.matches(w).count(), 2, "{w} once per panel");
+    }
+    assert_eq!(svg.matches("stroke-dasharray").count(), 4);
+    assert_eq!(foil_figure(&c).unwrap(), svg, "deterministic");
+}
+
+#[test]
+fn foil_figure_marks_each_stall_angle_on_its_line() {
+    let c = naca0018_curves();
+    let p = naca0018_problem();
+    let stalls: Vec<(usize, f64)> = c.stalls.iter().map(|(i, m)| (*i, m.alpha_deg)).collect();
+    assert_eq!(
+        stalls,
+        vec![(0, 9.0), (1, 10.0), (2, 11.0)],
+        "MODEL.md section 8: 9 / 10 / 11°"
+    );
+    for (i, m) in &c.stalls {
+        let s = p
+            .elevators
+            .section(m.speed_mps, p.water.kinematic_viscosity)
+            .unwrap();
+        let a = m.alpha_deg.to_radians();
+        assert_eq!(
+            (m.lift, m.drag),
+            (s.lift(a), s.drag(a)),
+            "the mark sits on line {i}"
+        );
+        let on_line = c.lift[*i]
+            .points
+            .iter()
+            .any(|&(x, y)| x == m.alpha_deg && y == m.lift);
+        assert!(on_line, "α_s is a node of its C_L line");
+    }
+    // One dot per stall in each panel, and one legend dot per panel.
+    let svg = foil_figure(&c).unwrap();
+    assert_eq!(svg.matches("<circle").count(), 2 * c.stalls.len() + 2);
+}
+
+#[test]
+fn the_linear_foil_has_no_foil_figure() {
+    let p = kim2020();
+    assert!(foil_curves(&p, p.elevators.lift_slope, p.elevators.drag_slope).is_none());
+}
+
+#[test]
+fn region_map_overlays_the_compared_boundary_and_lists_only_what_it_draws() {
+    let p = naca0018_problem();
+    let report = place(&p, None).unwrap();
+    let plain = region_map(&p, &report).unwrap();
+    // With the table nothing in view holds every condition: no shading, no contours, and the
+    // legend says neither.
+    assert!(towfish_opt::figures::region_is_empty(&p, &report));
+    for absent in [
+        "all conditions held",
+        "worst-case margin [N·m]",
+        "linear foil",
+    ] {
+        assert!(
+            !plain.contains(absent),
+            "legend lists {absent:?}, which is not drawn"
+        );
+    }
+    let paper = kim2020().elevators;
+    let mut linear = p.clone();
+    linear.elevators.foil = towfish_opt::model::ElevatorFoil::Linear;
+    linear.elevators.lift_slope = paper.lift_slope;
+    linear.elevators.drag_slope = paper.drag_slope;
+    let opts = RegionMapOptions {
+        compare: Some(RegionComparison {
+            label: "all held (linear foil)".into(),
+            balances: Balance::of_envelope(&linear),
+        }),
+        ..RegionMapOptions::default()
+    };
+    let svg = region_map_with(&p, &report, &opts).unwrap();
+    assert_svg(&svg);
+    assert!(svg.contains("all held (linear foil)"));
+    assert!(!svg.contains("all conditions held"));
+    // The linear region's edge, dashed grey: more grey lines than the legend sample's three.
+    let grey = svg.matches("stroke=\"#6E6E6E\"").count();
+    assert!(grey > 3, "{grey} grey strokes");
+    // kim2020's own map draws everything and lists all of it.
+    let kim = kim_region_map();
+    for present in [
+        "all conditions held",
+        "worst-case margin [N·m]",
+        "zero elevator (nominal)",
+    ] {
+        assert!(kim.contains(present), "{present}");
+    }
 }

@@ -1,5 +1,6 @@
 //! Figures as SVG text: the feasible-region map of the static balance (seed Fig. 5), pitch and
-//! elevator time series (seed Figs. 6–8) and tuner convergence.
+//! elevator time series (seed Figs. 6–8), tuner convergence and the elevators' foil table
+//! against the paper's linear model (MODEL.md section 8).
 //!
 //! Every figure renders to a `String` through plotters' SVG backend, needs no system fonts
 //! (text is written as SVG `<text>` with a font-family name), and is deterministic: the same
@@ -7,6 +8,7 @@
 
 mod convergence;
 mod error;
+mod foil;
 pub mod geometry;
 mod region;
 mod series;
@@ -15,8 +17,13 @@ mod time_series;
 
 pub use convergence::{CONVERGENCE_X_LABEL, YScale, convergence, convergence_caption};
 pub use error::FigureError;
+pub use foil::{
+    FoilCurves, StallMark, foil_curves, foil_figure, foil_figure_caption, foil_table_name,
+    reynolds_label, speed_text,
+};
 pub use region::{
-    RegionMapOptions, nominal_index, region_map, region_map_caption, region_map_with,
+    RegionComparison, RegionMapOptions, nominal_index, region_is_empty, region_map,
+    region_map_caption, region_map_with,
 };
 pub use series::{LineStyle, Series, decimate};
 pub use style::{HEIGHT, WIDTH};

@@ -16,12 +16,16 @@ const TWO_PANEL_HEIGHT: u32 = 640;
 const Y_LABEL_AREA: u32 = 70;
 
 /// What one panel draws.
-struct Panel<'a> {
-    title: Option<&'a str>,
-    x_desc: Option<&'a str>,
-    y_desc: &'a str,
-    x_range: (f64, f64),
-    series: &'a [Series],
+pub(super) struct Panel<'a> {
+    pub title: Option<&'a str>,
+    pub x_desc: Option<&'a str>,
+    pub y_desc: &'a str,
+    pub x_range: (f64, f64),
+    pub series: &'a [Series],
+    /// Points marked on the lines, (x, y, index of the series whose colour they take), with
+    /// their legend entry; none for a plain line panel.
+    pub marks: &'a [(f64, f64, usize)],
+    pub marks_label: &'a str,
 }
 
 /// Draw one line panel into `area`. Series are decimated to the panel's pixel width.
@@ -68,6 +72,18 @@ fn draw_panel(area: &DrawingArea<SVGBackend, Shift>, panel: &Panel) -> Result<()
             .map_err(FigureError::draw)?
             .label(s.label.as_str())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 21, y)], style));
+    }
+    if !panel.marks.is_empty() {
+        chart
+            .draw_series(
+                panel
+                    .marks
+                    .iter()
+                    .map(|&(x, y, i)| Circle::new((x, y), 5, colour(i).filled())),
+            )
+            .map_err(FigureError::draw)?
+            .label(panel.marks_label)
+            .legend(|(x, y)| Circle::new((x + 10, y), 5, BLACK.filled()));
     }
     if panel.series.len() > 1 || panel.series.iter().any(|s| !s.label.is_empty()) {
         chart
@@ -138,6 +154,8 @@ pub fn time_series(title: &str, y_label: &str, series: &[Series]) -> Result<Stri
             y_desc: y_label,
             x_range,
             series,
+            marks: &[],
+            marks_label: "",
         };
         draw_panel(&root, &panel)?;
         root.present().map_err(FigureError::draw)?;
@@ -167,31 +185,37 @@ pub fn pitch_and_elevator(
     validate(title, delta)?;
     let all: Vec<Series> = theta.iter().chain(delta).cloned().collect();
     let (x_range, _) = bounds(&all);
+    two_panels(
+        &Panel {
+            title: Some(title),
+            x_desc: None,
+            y_desc: "pitch angle θ [deg]",
+            x_range,
+            series: theta,
+            marks: &[],
+            marks_label: "",
+        },
+        &Panel {
+            title: None,
+            x_desc: Some("t [s]"),
+            y_desc: "elevator angle δ_s [deg]",
+            x_range,
+            series: delta,
+            marks: &[],
+            marks_label: "",
+        },
+    )
+}
+
+/// Two panels stacked on a shared x axis, 800×640 px, dashed series with an SVG dash pattern.
+pub(super) fn two_panels(top: &Panel, bottom: &Panel) -> Result<String, FigureError> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (WIDTH, TWO_PANEL_HEIGHT)).into_drawing_area();
         root.fill(&WHITE).map_err(FigureError::draw)?;
-        let (top, bottom) = root.split_vertically(TWO_PANEL_HEIGHT / 2 + 10);
-        draw_panel(
-            &top,
-            &Panel {
-                title: Some(title),
-                x_desc: None,
-                y_desc: "pitch angle θ [deg]",
-                x_range,
-                series: theta,
-            },
-        )?;
-        draw_panel(
-            &bottom,
-            &Panel {
-                title: None,
-                x_desc: Some("t [s]"),
-                y_desc: "elevator angle δ_s [deg]",
-                x_range,
-                series: delta,
-            },
-        )?;
+        let (upper, lower) = root.split_vertically(TWO_PANEL_HEIGHT / 2 + 10);
+        draw_panel(&upper, top)?;
+        draw_panel(&lower, bottom)?;
         root.present().map_err(FigureError::draw)?;
     }
     Ok(apply_dashes(svg))
