@@ -15,6 +15,9 @@ use crate::statics::Balance;
 const PLOT_WIDTH: u32 = 575;
 const FEASIBLE: RGBColor = RGBColor(120, 200, 120);
 const CONTOUR: RGBColor = RGBColor(0, 100, 0);
+/// The compared region's boundary: neutral grey, dashed unlike the black zero-elevator line.
+const COMPARED: RGBColor = RGBColor(110, 110, 110);
+const COMPARED_DASH: (u32, u32) = (3, 4);
 
 /// What the region map shows and over which part of the plane.
 #[derive(Debug, Clone, PartialEq)]
@@ -24,6 +27,18 @@ pub struct RegionMapOptions {
     pub view: View,
     /// Worst-case-margin contour levels, N·m; levels above the best margin in view are skipped.
     pub levels: Vec<f64>,
+    /// A second set of balances (the same envelope under other elevators) whose zero-margin
+    /// boundary is overlaid, dashed grey.
+    pub compare: Option<RegionComparison>,
+}
+
+/// Another set of balances whose feasible region's edge the map overlays.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RegionComparison {
+    /// Legend entry, e.g. "all held, paper's linear foil".
+    pub label: String,
+    /// One per condition, at the same design as the map's problem.
+    pub balances: Vec<Balance>,
 }
 
 impl Default for RegionMapOptions {
@@ -36,6 +51,7 @@ impl Default for RegionMapOptions {
                 x_g: (-0.15, 0.15),
             },
             levels: vec![50.0, 100.0, 150.0],
+            compare: None,
         }
     }
 }
@@ -79,33 +95,87 @@ pub fn region_map_with(
         });
     }
     let view = widened_view(problem, report, &opts.view);
+    let compare = opts.compare.as_ref().map(|c| {
+        let planes: Vec<PlaneBalance> = c
+            .balances
+            .iter()
+            .map(|b| PlaneBalance::new(b, &base))
+            .collect();
+        (c.label.as_str(), planes)
+    });
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (WIDTH, HEIGHT)).into_drawing_area();
         root.fill(&WHITE).map_err(FigureError::draw)?;
         let (left, right) = root.split_horizontally(PLOT_WIDTH);
-        draw_plot(&left, problem, report, &planes, &view, &opts.levels)?;
-        draw_legend(&right, &planes, nominal_index(report))?;
+        let compared = compare.as_ref().map(|(_, planes)| planes.as_slice());
+        let drawn = draw_plot(
+            &left,
+            problem,
+            report,
+            &planes,
+            compared,
+            &view,
+            &opts.levels,
+        )?;
+        let label = compare.as_ref().map_or("", |(l, _)| l);
+        draw_legend(&right, &planes, nominal_index(report), &drawn, label)?;
         root.present().map_err(FigureError::draw)?;
     }
     Ok(svg)
 }
 
+/// Which of the map's optional marks a drawing holds (the legend lists only those).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Drawn {
+    feasible: bool,
+    contours: bool,
+    zero_line: bool,
+    points: bool,
+    compared: bool,
+}
+
+/// Whether any placement in the map's view holds every condition of `problem`.
+pub fn region_is_empty(problem: &Problem, report: &PlaceReport) -> bool {
+    let base = problem.design();
+    let planes: Vec<PlaneBalance> = Balance::of_envelope(problem)
+        .iter()
+        .map(|b| PlaneBalance::new(b, &base))
+        .collect();
+    let view = widened_view(problem, report, &RegionMapOptions::default().view);
+    level_polygon(&planes, 0.0, &view).is_empty()
+}
+
 /// Caption for [`region_map`].
 pub fn region_map_caption(problem: &Problem, report: &PlaceReport) -> String {
     let mm = &report.max_margin;
+    let n = report.conditions.len();
+    let (lead, region, look) = if region_is_empty(problem, report) {
+        (
+            "Towing-point",
+            format!("nothing is shaded: no placement in view holds all {n} conditions at once"),
+            "Look at which bands fail to overlap.",
+        )
+    } else {
+        (
+            "Feasible towing-point",
+            format!(
+                "shaded: where all {n} conditions can be held; dark green: worst-case margin \
+                 contours [N·m]"
+            ),
+            "Look at the width of the shaded region and how far each named point sits from its \
+             edges.",
+        )
+    };
     format!(
-        "Feasible towing-point and CG positions for {} at h_c = {:.3} m, z_g = {:.3} m. Thin \
-         lines: each condition's band edges |M_trim + M_d| = M_e,max; shaded: where all {} \
-         conditions can be held; dark green: worst-case margin contours [N·m]; dashed: the \
-         nominal zero-elevator line; diamonds: the paper's limits (seed Eq. 7–9); rectangle: the \
+        "{lead} and CG positions for {} at h_c = {:.3} m, z_g = {:.3} m. Thin lines: each \
+         condition's band edges |M_trim + M_d| = M_e,max; {region}; dashed: the nominal \
+         zero-elevator line; diamonds: the paper's limits (seed Eq. 7–9); rectangle: the \
          placement box; star: the max-margin placement (r_cx = {:.4} m, x_g = {:.4} m, worst-case \
-         margin {:.1} N·m). Look at the width of the shaded region and how far each named \
-         point sits from its edges.",
+         margin {:.1} N·m). {look}",
         problem.name,
         problem.tow.h_c,
         problem.vehicle.z_g,
-        report.conditions.len(),
         mm.design.r_cx,
         mm.design.x_g,
         mm.worst_margin_nm
@@ -136,10 +206,18 @@ fn draw_plot(
     problem: &Problem,
     report: &PlaceReport,
     planes: &[PlaneBalance],
+    compared: Option<&[PlaneBalance]>,
     view: &View,
     levels: &[f64],
-) -> Result<(), FigureError> {
+) -> Result<Drawn, FigureError> {
     let err = FigureError::draw;
+    let mut drawn = Drawn {
+        feasible: false,
+        contours: false,
+        zero_line: false,
+        points: !report.points.is_empty(),
+        compared: false,
+    };
     let mut chart = ChartBuilder::on(area)
         .caption(
             format!("Feasible placements: {}", problem.name),
@@ -169,6 +247,7 @@ fn draw_plot(
 
     let feasible = level_polygon(planes, 0.0, view);
     if !feasible.is_empty() {
+        drawn.feasible = true;
         chart
             .draw_series([Polygon::new(feasible, FEASIBLE.mix(0.35).filled())])
             .map_err(err)?;
@@ -181,6 +260,21 @@ fn draw_plot(
             if let Some((p, q)) = b.line_in_view(m, view) {
                 chart.draw_series(line(p, q, style)).map_err(err)?;
             }
+        }
+    }
+    if let Some(other) = compared {
+        let poly = level_polygon(other, 0.0, view);
+        let style = ShapeStyle::from(COMPARED).stroke_width(2);
+        for (p, q) in contour_edges(&poly, view) {
+            drawn.compared = true;
+            chart
+                .draw_series(DashedLineSeries::new(
+                    [p, q],
+                    COMPARED_DASH.0,
+                    COMPARED_DASH.1,
+                    style,
+                ))
+                .map_err(err)?;
         }
     }
     let bx = &problem.placement;
@@ -196,6 +290,7 @@ fn draw_plot(
         let poly = level_polygon(planes, level, view);
         let style = ShapeStyle::from(CONTOUR).stroke_width(2);
         for (p, q) in contour_edges(&poly, view) {
+            drawn.contours = true;
             chart.draw_series(line(p, q, style)).map_err(err)?;
         }
         // Label each contour on its right-hand edge, staggered in height so labels of
@@ -214,6 +309,7 @@ fn draw_plot(
 
     let nom = &planes[nominal];
     if let Some((p, q)) = nom.line_in_view(0.0, view) {
+        drawn.zero_line = true;
         chart
             .draw_series(DashedLineSeries::new(
                 [p, q],
@@ -270,7 +366,7 @@ fn draw_plot(
                 + Text::new(label, (6, -16), (FONT, 14))])
             .map_err(err)?;
     }
-    Ok(())
+    Ok(drawn)
 }
 
 /// Where to label the `i`-th contour: on the edge of its polygon furthest in +r_cx, at the
@@ -318,11 +414,14 @@ fn star(r: i32, colour: RGBColor) -> Polygon<(i32, i32)> {
     Polygon::new(pts, colour.filled())
 }
 
-/// The legend column: one entry per condition, then one per kind of mark.
+/// The legend column: one entry per condition, then one per kind of mark drawn
+/// (`compared_label` names the compared region's edge).
 fn draw_legend(
     area: &DrawingArea<SVGBackend, Shift>,
     planes: &[PlaneBalance],
     nominal: usize,
+    drawn: &Drawn,
+    compared_label: &str,
 ) -> Result<(), FigureError> {
     let err = FigureError::draw;
     let text = TextStyle::from((FONT, 13)).pos(Pos::new(HPos::Left, VPos::Center));
@@ -348,16 +447,17 @@ fn draw_legend(
     }
     y += dy + 6;
     area.draw(&Text::new("marks", (x, y), head)).map_err(err)?;
-    let entries: [(&str, u8); 7] = [
-        ("all conditions held", 0),
-        ("worst-case margin [N·m]", 1),
-        ("zero elevator (nominal)", 2),
-        ("paper limits (nominal)", 3),
-        ("placement box", 4),
-        ("Table 3 point (case)", 5),
-        ("max-margin placement", 6),
+    let entries: [(&str, u8, bool); 8] = [
+        ("all conditions held", 0, drawn.feasible),
+        (compared_label, 7, drawn.compared),
+        ("worst-case margin [N·m]", 1, drawn.contours),
+        ("zero elevator (nominal)", 2, drawn.zero_line),
+        ("paper limits (nominal)", 3, true),
+        ("placement box", 4, true),
+        ("Table 3 point (case)", 5, drawn.points),
+        ("max-margin placement", 6, true),
     ];
-    for (label, kind) in entries {
+    for (label, kind, _) in entries.into_iter().filter(|e| e.2) {
         y += dy;
         let c = (x + 13, y);
         match kind {
@@ -369,17 +469,7 @@ fn draw_legend(
                 vec![(x, y), (x + 26, y)],
                 ShapeStyle::from(CONTOUR).stroke_width(2),
             )),
-            2 => area
-                .draw(&PathElement::new(
-                    vec![(x, y), (x + 9, y)],
-                    ShapeStyle::from(BLACK).stroke_width(2),
-                ))
-                .and_then(|_| {
-                    area.draw(&PathElement::new(
-                        vec![(x + 15, y), (x + 24, y)],
-                        ShapeStyle::from(BLACK).stroke_width(2),
-                    ))
-                }),
+            2 => dashed_sample(area, (x, y), BLACK, (9, 6)),
             3 => area
                 .draw(&(EmptyElement::at(c) + diamond(5, ShapeStyle::from(BLACK).stroke_width(2)))),
             4 => area.draw(&Rectangle::new(
@@ -387,11 +477,30 @@ fn draw_legend(
                 ShapeStyle::from(BLACK).stroke_width(2),
             )),
             5 => area.draw(&Circle::new(c, 4, BLACK.filled())),
+            7 => dashed_sample(area, (x, y), COMPARED, (5, 5)),
             _ => area.draw(&(EmptyElement::at(c) + star(9, RGBColor(200, 0, 0)))),
         }
         .map_err(err)?;
         area.draw(&Text::new(label, (tx, y), text.clone()))
             .map_err(err)?;
+    }
+    Ok(())
+}
+
+/// A 26 px legend sample of a dashed line in `colour`: (dash, gap) px, starting at `at`.
+fn dashed_sample(
+    area: &DrawingArea<SVGBackend, Shift>,
+    (x, y): (i32, i32),
+    colour: RGBColor,
+    (dash, gap): (i32, i32),
+) -> Result<(), DrawingAreaErrorKind<std::io::Error>> {
+    let mut start = x;
+    while start < x + 26 {
+        area.draw(&PathElement::new(
+            vec![(start, y), (start + dash, y)],
+            ShapeStyle::from(colour).stroke_width(2),
+        ))?;
+        start += dash + gap;
     }
     Ok(())
 }
