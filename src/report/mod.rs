@@ -6,6 +6,7 @@
 mod document;
 mod dynamics;
 mod fmt;
+pub mod foil;
 mod inputs;
 mod statics;
 pub mod tables;
@@ -188,6 +189,7 @@ pub fn generate(
     statics::case_section(&mut doc, p, &placed);
     statics::region_section(&mut doc, p, &placed)?;
     statics::placement_section(&mut doc, p, &placed);
+    foil::foil_section(&mut doc, p, &placed)?;
     dynamics::scenarios_section(&mut doc, p, &runs)?;
     if let Some((t, scenarios)) = &tuned {
         tuning::tuning_section(&mut doc, p, t, scenarios)?;

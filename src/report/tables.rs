@@ -75,6 +75,47 @@ pub fn limits_table(r: &PlaceReport) -> TableData {
     }
 }
 
+/// Capacity per condition with the foil table (`table`) against the paper's linear foil
+/// (`linear`, the same problem with C_Lδ·δ_max): M_e,max of each, the table's stall angle,
+/// usable deflection and lift, and the share of the linear capacity the table keeps
+/// (MODEL.md §8). Conditions are paired in order.
+pub fn foil_capacity_table(table: &PlaceReport, linear: &PlaceReport) -> TableData {
+    TableData {
+        header: vec![
+            "condition",
+            "u [m/s]",
+            "Re",
+            "linear M_e,max [N·m]",
+            "table M_e,max [N·m]",
+            "α_s [deg]",
+            "δ_u [deg]",
+            "C_L,u",
+            "table / linear",
+        ],
+        rows: table
+            .conditions
+            .iter()
+            .zip(&linear.conditions)
+            .map(|(t, l)| {
+                let foil = |g: fn(&crate::analysis::FoilSummary) -> f64, d| {
+                    t.foil.as_ref().map_or("-".into(), |s| f(g(s), d))
+                };
+                vec![
+                    t.name.clone(),
+                    f(t.speed_mps, 2),
+                    foil(|s| s.reynolds, 0),
+                    f(l.capacity_nm, 2),
+                    f(t.capacity_nm, 2),
+                    foil(|s| s.stall_deg, 2),
+                    foil(|s| s.usable_deflection_deg, 2),
+                    foil(|s| s.usable_lift_coefficient, 4),
+                    format!("{} %", f(100.0 * t.capacity_nm / l.capacity_nm, 1)),
+                ]
+            })
+            .collect(),
+    }
+}
+
 /// The named points under every condition (MODEL.md §4); with a foil table δ_trim stands
 /// against δ_u and "beyond stall" marks |δ_trim| > δ_u.
 pub fn case_table(r: &PlaceReport) -> TableData {
