@@ -1,5 +1,6 @@
-//! `towfish-opt report`: the committed results/kim2020 are what the code produces now, the
-//! report is self-contained, and a failed or refused run leaves the previous report intact.
+//! `towfish-opt report`: the committed results/kim2020 and results/kim2020-naca0018 are what
+//! the code produces now, the report is self-contained, a foil table gets its comparison with
+//! the paper's linear foil, and a failed or refused run leaves the previous report intact.
 
 mod common;
 use common::*;
@@ -46,27 +47,77 @@ fn same_numbers(path: &str, got: &Value, want: &Value, diffs: &mut Vec<String>) 
     }
 }
 
-fn committed(file: &str) -> String {
-    let path = format!("{}/results/kim2020/{file}", env!("CARGO_MANIFEST_DIR"));
+/// A file of the committed report results/`dir`.
+fn committed_in(dir: &str, file: &str) -> String {
+    let path = format!("{}/results/{dir}/{file}", env!("CARGO_MANIFEST_DIR"));
     std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
 }
 
-#[test]
-fn committed_kim2020_results_are_not_stale() {
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("kim2020");
-    let run = cli(&["report", "--out", out.to_str().unwrap()]);
-    assert_eq!(run.status.code(), Some(0), "{}", stderr(&run));
+fn committed(file: &str) -> String {
+    committed_in("kim2020", file)
+}
+
+/// Runs `report` on `problem` (a path relative to the crate; the built-in problem when `None`)
+/// into a fresh directory, expects exit code `code`, and checks the fresh report against the
+/// committed results/`dir`: summary.json number by number, report.md, report.html and every
+/// figure byte for byte (output is deterministic, so any change in a table, a sentence or a
+/// figure shows here), and the same figure names. Returns the fresh summary.
+fn assert_committed_report_is_fresh(problem: Option<&str>, dir: &str, code: i32) -> Value {
+    let regenerate = match problem {
+        None => "cargo run --release -- report".to_string(),
+        Some(p) => format!("cargo run --release -- report {p}"),
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join(dir);
+    let mut args = vec!["report".to_string()];
+    if let Some(p) = problem {
+        args.push(format!("{}/{p}", env!("CARGO_MANIFEST_DIR")));
+    }
+    args.extend(["--out".into(), out.to_str().unwrap().into()]);
+    let run = cli(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(run.status.code(), Some(code), "{}", stderr(&run));
     let now: Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
-    let then: Value = serde_json::from_str(&committed("summary.json")).unwrap();
+    let then: Value = serde_json::from_str(&committed_in(dir, "summary.json")).unwrap();
     let mut diffs = Vec::new();
     same_numbers("summary", &now, &then, &mut diffs);
     assert!(
         diffs.is_empty(),
-        "results/kim2020 is stale; regenerate it with `cargo run --release -- report`:\n{}",
+        "results/{dir} is stale; regenerate it with `{regenerate}`:\n{}",
         diffs.join("\n")
     );
+    for file in ["report.md", "report.html"] {
+        assert!(
+            std::fs::read_to_string(out.join(file)).unwrap() == committed_in(dir, file),
+            "results/{dir}/{file} is stale; regenerate it with `{regenerate}`"
+        );
+    }
+    for entry in std::fs::read_dir(out.join("figures")).unwrap() {
+        let name = entry.unwrap().file_name().to_string_lossy().into_owned();
+        let now = std::fs::read_to_string(out.join("figures").join(&name)).unwrap();
+        assert!(
+            now == committed_in(dir, &format!("figures/{name}")),
+            "results/{dir}/figures/{name} is stale; regenerate it with `{regenerate}`"
+        );
+    }
+    let figs = |d: &std::path::Path| {
+        let mut v: Vec<String> = std::fs::read_dir(d.join("figures"))
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into())
+            .collect();
+        v.sort();
+        v
+    };
+    let results = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("results")
+        .join(dir);
+    assert_eq!(figs(&out), figs(&results), "the same figures, same names");
+    now
+}
+
+#[test]
+fn committed_kim2020_results_are_not_stale() {
+    let now = assert_committed_report_is_fresh(None, "kim2020", 0);
     // The paper's scenarios with the tuned gains: 11 of 13 settle, (f) + 50 N·m cannot.
     let tuned = now["scenarios_tuned"].as_array().unwrap();
     assert_eq!(
@@ -86,22 +137,6 @@ fn committed_kim2020_results_are_not_stale() {
         (f["metrics"]["final_pitch_deg"].as_f64().unwrap() - 1.985).abs() < 1e-3,
         "no gains move (f) off 1.985 deg"
     );
-    // The rendered report too, byte for byte: output is deterministic, so any change in a
-    // table, a sentence or a figure shows here.
-    for file in ["report.md", "report.html"] {
-        assert!(
-            std::fs::read_to_string(out.join(file)).unwrap() == committed(file),
-            "results/kim2020/{file} is stale; regenerate it with `cargo run --release -- report`"
-        );
-    }
-    for entry in std::fs::read_dir(out.join("figures")).unwrap() {
-        let name = entry.unwrap().file_name().to_string_lossy().into_owned();
-        let now = std::fs::read_to_string(out.join("figures").join(&name)).unwrap();
-        assert!(
-            now == committed(&format!("figures/{name}")),
-            "results/kim2020/figures/{name} is stale"
-        );
-    }
     // Key numbers of MODEL.md section 7 are in the committed report as written.
     let md = committed("report.md");
     for needle in [
@@ -114,19 +149,97 @@ fn committed_kim2020_results_are_not_stale() {
     ] {
         assert!(md.contains(needle), "report.md lacks {needle}");
     }
-    // The same figures, same names.
-    let figs = |d: &std::path::Path| {
-        let mut v: Vec<String> = std::fs::read_dir(d.join("figures"))
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into())
-            .collect();
-        v.sort();
-        v
-    };
-    assert_eq!(
-        figs(&out),
-        figs(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("results/kim2020"))
+    // The paper's linear foil has no foil comparison.
+    assert!(
+        !md.contains("Paper's linear foil vs"),
+        "kim2020 has no foil section"
     );
+}
+
+#[test]
+fn committed_kim2020_naca0018_results_are_not_stale() {
+    // Exit 1: the envelope is infeasible with the table, and the report says why.
+    assert_committed_report_is_fresh(
+        Some("problems/kim2020-naca0018.toml"),
+        "kim2020-naca0018",
+        1,
+    );
+    let md = committed_in("kim2020-naca0018", "report.md");
+    let at = |h: &str| md.find(h).unwrap_or_else(|| panic!("report.md lacks {h}"));
+    let foil = at("\n## Paper's linear foil vs NACA 0018\n");
+    assert!(
+        at("\n### Smallest elevator\n") < foil && foil < at("\n## Closed-loop scenarios\n"),
+        "the foil section comes after the static sections, before the scenarios"
+    );
+    for needle in [
+        "figures/foil_coefficients.svg",
+        "figures/foil_region_map.svg",
+        "C_Lδ = 0.11/deg and C_Dδ = 0.065/deg",
+        "keep 22–25 % of the linear model's capacity",
+        "best worst-case margin -3.77 N·m",
+        "elevators of 0.0541 m² each (2.16×) restore 50 N·m",
+    ] {
+        assert!(
+            md[foil..].contains(needle),
+            "the foil section lacks {needle:?}"
+        );
+    }
+}
+
+#[test]
+fn foil_capacity_table_gives_model_section_8_numbers() {
+    use towfish_opt::report::foil::{foil_section_title, paper_linear_problem};
+    use towfish_opt::report::tables::foil_capacity_table;
+    let p = kim2020_naca0018();
+    assert_eq!(
+        foil_section_title(&p).as_deref(),
+        Some("Paper's linear foil vs NACA 0018")
+    );
+    assert_eq!(
+        foil_section_title(&kim2020()),
+        None,
+        "the linear foil has no section"
+    );
+    let table = towfish_opt::analysis::place(&p, None).unwrap();
+    let linear = towfish_opt::analysis::place(&paper_linear_problem(&p), None).unwrap();
+    let t = foil_capacity_table(&table, &linear);
+    let col = |name: &str| t.header.iter().position(|h| *h == name).unwrap();
+    let (u, lin, tab, stall) = (
+        col("u [m/s]"),
+        col("linear M_e,max [N·m]"),
+        col("table M_e,max [N·m]"),
+        col("α_s [deg]"),
+    );
+    // MODEL.md section 8: (u, table, linear, α_s).
+    for (speed, want_table, want_linear, want_stall) in [
+        ("1.20", 46.23, 206.81, 9.0),
+        ("1.50", 77.47, 323.14, 10.0),
+        ("2.00", 144.86, 574.46, 11.0),
+    ] {
+        let rows: Vec<&Vec<String>> = t.rows.iter().filter(|r| r[u] == speed).collect();
+        assert!(!rows.is_empty(), "a condition at {speed} m/s");
+        // The cells carry two decimals: at 2.0 m/s 144.855 prints as 144.85 (MODEL.md, from
+        // C_L 0.8321, prints 144.86; tests/foil_tables.rs), 0.01 away up to float rounding.
+        let tol = 0.01 + 1e-9;
+        for r in rows {
+            let num = |i: usize| r[i].parse::<f64>().unwrap();
+            assert_close(&format!("{} table", r[0]), num(tab), want_table, tol);
+            assert_close(&format!("{} linear", r[0]), num(lin), want_linear, tol);
+            assert_close(&format!("{} α_s", r[0]), num(stall), want_stall, 1e-9);
+        }
+    }
+    // And the numbers behind the cells.
+    for (c, l) in table.conditions.iter().zip(&linear.conditions) {
+        let (want_table, want_linear) = if c.speed_mps < 1.3 {
+            (46.23, 206.81)
+        } else if c.speed_mps < 1.7 {
+            (77.47, 323.14)
+        } else {
+            (144.86, 574.46)
+        };
+        assert_close(&c.name, c.capacity_nm, want_table, 0.01);
+        assert_close(&l.name, l.capacity_nm, want_linear, 0.01);
+    }
 }
 
 #[test]
@@ -393,6 +506,12 @@ fn every_shared_table_has_as_many_cells_as_header_columns() {
         sample_interval: None,
         integrator: Default::default(),
     };
+    let naca = towfish_opt::analysis::place(&kim2020_naca0018(), None).unwrap();
+    let naca_linear = towfish_opt::analysis::place(
+        &towfish_opt::report::foil::paper_linear_problem(&kim2020_naca0018()),
+        None,
+    )
+    .unwrap();
     let runs: Vec<_> = towfish_opt::analysis::run_scenarios(&p, &p.scenarios[..2], &opts)
         .into_iter()
         .map(|r| r.unwrap())
@@ -403,6 +522,7 @@ fn every_shared_table_has_as_many_cells_as_header_columns() {
         margins_table(&placed.max_margin),
         area_table(&placed),
         scenarios_table(&runs),
+        foil_capacity_table(&naca, &naca_linear),
     ] {
         assert!(!t.rows.is_empty());
         for r in &t.rows {

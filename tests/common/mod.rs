@@ -18,6 +18,12 @@ pub fn kim2020() -> Problem {
     builtin_kim2020()
 }
 
+/// The paper's vehicle with the NACA 0018 foil table (problems/kim2020-naca0018.toml).
+pub fn kim2020_naca0018() -> Problem {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("problems/kim2020-naca0018.toml");
+    towfish_opt::problem::load(&path).expect("problems/kim2020-naca0018.toml loads")
+}
+
 /// The paper's problem file text with one substring replaced (must occur).
 pub fn kim2020_edited(from: &str, to: &str) -> String {
     assert!(
