@@ -80,16 +80,24 @@ pub fn inputs_section(doc: &mut Document, p: &Problem, sha256: &str) {
             format!("{} × {}", e.count, e.area),
             "m²",
         ),
-        row(
-            "lift / drag slope",
-            "C_Lδ / C_Dδ",
-            format!(
-                "{:.4} / {:.4}",
-                e.lift_slope.to_radians(),
-                e.drag_slope.to_radians()
+        match &e.foil {
+            crate::model::ElevatorFoil::Linear => row(
+                "lift / drag slope",
+                "C_Lδ / C_Dδ",
+                format!(
+                    "{:.4} / {:.4}",
+                    e.lift_slope.to_radians(),
+                    e.drag_slope.to_radians()
+                ),
+                "1/deg",
             ),
-            "1/deg",
-        ),
+            crate::model::ElevatorFoil::Table { table, chord } => row(
+                "foil table, chord",
+                "c",
+                format!("{}, {chord}", table.name),
+                "m",
+            ),
+        },
         row(
             "deflection limit",
             "δ_max",
