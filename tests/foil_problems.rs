@@ -324,3 +324,33 @@ fn random_tables_max_margin_lp_matches_brute_force() {
         );
     }
 }
+
+/// A blown-up fixed-step run with a table ends in the integrator's non-finite-state error
+/// (exit 3), as with the linear foil — a NaN angle is not an index into the table.
+#[test]
+fn a_diverging_run_with_a_table_is_a_non_finite_state_not_a_panic() {
+    let naca = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/problems/kim2020-naca0018.toml"
+    );
+    let out = cli(&[
+        "simulate",
+        naca,
+        "--scenario",
+        "c",
+        "--fixed-step",
+        "--dt",
+        "5",
+        "--horizon",
+        "400",
+    ]);
+    assert_eq!(out.status.code(), Some(3), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("non-finite state"),
+        "{}",
+        stderr(&out)
+    );
+    let t = towfish_opt::foil::FoilTable::naca0018().section(1.5e5);
+    assert!(t.lift(f64::NAN).is_nan() && t.drag(f64::NAN).is_nan());
+    assert!(t.lift_drag(f64::NAN).0.is_nan());
+}

@@ -167,6 +167,7 @@ pub fn run<O: Observer>(
                 return Ok(tried);
             }
         }
+        let t_start = t;
         x = accepted.x;
         f = accepted.f;
         t = t_end;
@@ -179,11 +180,13 @@ pub fn run<O: Observer>(
             .min(MAX_STEP);
         }
         let before = (regime, m_d);
+        // Switches are counted per instant: time moved on, so the count starts again.
+        if t_end > t_start {
+            switches_here = 0;
+        }
         if let Some(j) = switch {
             regime = sys.after_switch(&x, m_d, &regime, j);
             switches_here += 1;
-        } else {
-            switches_here = 0;
         }
         if t >= t_stop && t_stop < horizon {
             m_d = disturbance_at(disturbances, t);

@@ -234,7 +234,9 @@ impl Observer for MetricsAccumulator {
             if self.stall_angle.is_some_and(|a| p.delta.abs() > a) {
                 self.stalled += h;
             }
-            if p.delta_cmd.abs() > self.delta_max {
+            // A command sliding on the limit (the clamp's Filippov slide) is saturated too,
+            // whatever its rounding: 1e-9 relative.
+            if p.delta_cmd.abs() >= self.delta_max * (1.0 - 1e-9) {
                 self.saturated += h;
                 if self.candidate.is_some() {
                     self.saturated_in_band += h;

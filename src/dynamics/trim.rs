@@ -54,6 +54,17 @@ pub(crate) fn trim_vector(
         TranslationMode::Held => z0,
         TranslationMode::Heave | TranslationMode::Free => bracketed(sys, delta_held, m_d)?,
     };
+    if !matches!(setup.elevators.foil, crate::model::ElevatorFoil::Linear) {
+        // Heave/free: the equilibrium must be on the pre-stall branch at its own speed too.
+        if let Ok(u) = setup.elevators.usable(z.x, setup.water.kinematic_viscosity)
+            && z.z.abs() > u.deflection
+        {
+            return Err(SimError::TrimBeyondStall {
+                delta_trim: z.z.abs(),
+                usable: u.deflection,
+            });
+        }
+    }
     let delta_max = setup.elevators.delta_max;
     if z.z.is_nan() || z.z.abs() > delta_max {
         return Err(SimError::TrimInfeasible {

@@ -69,10 +69,14 @@ pub struct StallError {
 }
 
 /// The segment of ascending `xs` holding `x` and the weight in it: `ys[i] + w (ys[i+1] − ys[i])`
-/// interpolates (clamped to the ends: w = 0 at the first node, w = 1 at the last).
+/// interpolates (clamped to the ends: w = 0 at the first node, w = 1 at the last). A NaN `x`
+/// gives a NaN weight, so the value is NaN (the integrator then reports a non-finite state).
 #[inline(always)]
 fn segment(xs: &[f64], x: f64) -> (usize, f64) {
     let n = xs.len();
+    if x.is_nan() {
+        return (0, f64::NAN);
+    }
     if x <= xs[0] {
         return (0, 0.0);
     }
@@ -89,10 +93,13 @@ fn at_segment(ys: &[f64], (i, w): (usize, f64)) -> f64 {
     ys[i] + w * (ys[i + 1] - ys[i])
 }
 
-/// Linear interpolation of `ys` over ascending `xs` at `x` (clamped to the ends).
+/// Linear interpolation of `ys` over ascending `xs` at `x` (clamped to the ends; NaN at NaN).
 #[inline(always)]
 fn interp(xs: &[f64], ys: &[f64], x: f64) -> f64 {
     let n = xs.len();
+    if x.is_nan() {
+        return f64::NAN;
+    }
     if x <= xs[0] {
         return ys[0];
     }

@@ -70,17 +70,6 @@ pub fn validate_foil(
         return (ElevatorFoil::Linear, source);
     };
     let chord = c.bounded("elevators.chord_m", chord, &b::CHORD_M);
-    if table.coverage() < delta_max {
-        c.fail(
-            "elevators.foil",
-            format!("\"{name}\""),
-            &format!(
-                "the table covers |α| ≤ {:.2}° at some Reynolds number, less than max_deflection_deg = {:.2}",
-                table.coverage().to_degrees(),
-                delta_max.to_degrees()
-            ),
-        );
-    }
     let table = match e.aspect_ratio {
         None => {
             if let Some(v) = e.span_efficiency {
@@ -105,6 +94,18 @@ pub fn validate_foil(
             }
         }
     };
+    // Coverage of the table as used (after the finite-span transform, which moves α).
+    if table.coverage() < delta_max {
+        c.fail(
+            "elevators.foil",
+            format!("\"{name}\""),
+            &format!(
+                "the table covers |α| ≤ {:.2}° at some Reynolds number, less than max_deflection_deg = {:.2}",
+                table.coverage().to_degrees(),
+                delta_max.to_degrees()
+            ),
+        );
+    }
     (ElevatorFoil::Table { table, chord }, source)
 }
 

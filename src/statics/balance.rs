@@ -50,30 +50,37 @@ impl Balance {
         elevators: &Elevators,
         water: &Water,
     ) -> Self {
-        // A table without a stall at this Re was refused when the problem was read; here it
-        // would leave no usable lift.
-        let usable = elevators
-            .usable(cond.speed, water.kinematic_viscosity)
-            .unwrap_or(crate::model::UsableLift {
-                deflection: 0.0,
-                lift: 0.0,
-                stall: None,
-                section: None,
-            });
         let moment_per_lift = elevators.moment_per_lift(water.density, cond.speed);
-        Self {
+        let base = Self {
             name: cond.name.clone(),
             coeffs: balance_coefficients(cond, weight),
             disturbance: cond.disturbance,
-            capacity: match usable.section {
-                None => elevators.capacity(water.density, cond.speed),
-                Some(_) => moment_per_lift * usable.lift,
-            },
+            capacity: elevators.capacity(water.density, cond.speed),
             moment_per_rad: elevators.moment_per_rad(water.density, cond.speed),
             moment_per_lift,
-            usable_deflection: usable.deflection,
-            stall_angle: usable.stall,
-            section: usable.section,
+            usable_deflection: elevators.delta_max,
+            stall_angle: None,
+            section: None,
+        };
+        match elevators.usable(cond.speed, water.kinematic_viscosity) {
+            Ok(u) if u.section.is_none() => base,
+            Ok(u) => Self {
+                capacity: moment_per_lift * u.lift,
+                usable_deflection: u.deflection,
+                stall_angle: u.stall,
+                section: u.section,
+                ..base
+            },
+            // A table without a stall at this Re (refused when a problem file is read; a
+            // script can still ask): no usable lift, so nothing can be held.
+            Err(_) => Self {
+                capacity: 0.0,
+                usable_deflection: 0.0,
+                section: elevators
+                    .section(cond.speed, water.kinematic_viscosity)
+                    .map(Arc::new),
+                ..base
+            },
         }
     }
 
@@ -117,9 +124,13 @@ impl Balance {
             Some(s) => {
                 let need = m.abs() / self.moment_per_lift;
                 let du = self.usable_deflection;
-                let alpha = s
-                    .angle_for_lift(need, du)
-                    .unwrap_or_else(|| du * need / s.lift(du));
+                let alpha = s.angle_for_lift(need, du).unwrap_or_else(|| {
+                    if du > 0.0 {
+                        du * need / s.lift(du)
+                    } else {
+                        f64::INFINITY
+                    }
+                });
                 if m > 0.0 { -alpha } else { alpha }
             }
         }
