@@ -81,15 +81,15 @@ pub fn run<O: Observer>(
                 steps: tried,
             });
         }
-        let rhs = |y: &StateVector| sys.derivative_in(y, m_d, &regime);
-        let trial = step(rhs, &x, &f, h_try, tol.rtol, tol.atol);
-        let factor = (0.9 * trial.error.powf(-0.2)).clamp(0.2, 5.0);
         if !f.iter().all(|v| v.is_finite()) {
             return Err(SimError::NonFiniteRate {
                 time: t,
                 state: State::from_vector(&x),
             });
         }
+        let rhs = |y: &StateVector| sys.derivative_in(y, m_d, &regime);
+        let trial = step(rhs, &x, &f, h_try, tol.rtol, tol.atol);
+        let factor = (0.9 * trial.error.powf(-0.2)).clamp(0.2, 5.0);
         if trial.error.is_nan() || trial.error > 1.0 {
             h = h_try * if trial.error.is_finite() { factor } else { 0.2 };
             if h < MIN_STEP_REL * t.abs().max(1.0) {

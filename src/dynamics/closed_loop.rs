@@ -1,6 +1,6 @@
 //! The closed-loop right-hand side: plant (MODEL.md section 5) + PID (seed Eq. 11) + actuator.
 
-use super::control::{ActuatorLaw, saturate};
+use super::control::{ActuatorLaw, saturate, sliding_integral_rate};
 use super::error::SimError;
 use super::mode::TranslationMode;
 use super::regime::{Integration, Regime};
@@ -177,11 +177,7 @@ impl ClosedLoop {
         let e_i_rate = match regime.integration {
             Integration::Running => error,
             Integration::Clamped => 0.0,
-            // K_i ė_I = K_p q + K_d q̇ keeps dδ_cmd/dt = 0 (seed Eq. 11 differentiated).
-            Integration::Sliding => {
-                (self.controller.kp * x[idx::Q] + self.controller.kd * nu_dot.z)
-                    / self.controller.ki
-            }
+            Integration::Sliding => sliding_integral_rate(&self.controller, x[idx::Q], nu_dot.z),
         };
         let delta_rate = match (regime.rate, self.actuator.rate_limit()) {
             (0, _) | (_, None) => self.actuator.lag_rate(target, x[idx::DELTA]),

@@ -9,6 +9,21 @@ pub fn pid_command(c: &Controller, theta_d: f64, theta: f64, q: f64, e_i: f64) -
     c.kp * (theta_d - theta) - c.kd * q + c.ki * e_i
 }
 
+/// dδ_cmd/dt without the integral's part, −K_p q − K_d q̇ (seed Eq. 11 differentiated with
+/// θ_d constant), rad/s; q in rad/s, q̇ in rad/s².
+#[inline(always)]
+pub fn command_rate_without_integral(c: &Controller, q: f64, q_dot: f64) -> f64 {
+    -c.kp * q - c.kd * q_dot
+}
+
+/// ė_I while the command slides on ±δ_max under the clamp (the Filippov solution of MODEL.md
+/// section 5's clamping anti-windup): dδ_cmd/dt = −K_p q − K_d q̇ + K_i ė_I = 0, so
+/// ė_I = (K_p q + K_d q̇)/K_i, rad (needs K_i > 0).
+#[inline(always)]
+pub fn sliding_integral_rate(c: &Controller, q: f64, q_dot: f64) -> f64 {
+    -command_rate_without_integral(c, q, q_dot) / c.ki
+}
+
 /// sat(x) = clamp to ±δ_max (MODEL.md section 5). NaN stays NaN.
 pub fn saturate(x: f64, delta_max: f64) -> f64 {
     if x > delta_max {

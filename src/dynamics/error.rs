@@ -36,8 +36,8 @@ pub enum SimError {
     TrimInfeasible { delta_trim: f64, delta_max: f64 },
     #[error("trim infeasible: the elevators would need more lift than the foil gives before its stall (δ_trim ≈ {:.3} deg by the lift needed, usable deflection {:.3} deg)", delta_trim.to_degrees(), usable.to_degrees())]
     TrimBeyondStall { delta_trim: f64, usable: f64 },
-    #[error("trim solve failed: non-finite residual {residual} ({iterations} iterations)")]
-    TrimNotConverged { iterations: usize, residual: f64 },
+    #[error("trim solve failed: the steady-state residual is not finite ({residual})")]
+    TrimNonFinite { residual: f64 },
     #[error("no trim: {reason}")]
     NoTrim { reason: String },
     #[error("linearisation failed: {reason}")]

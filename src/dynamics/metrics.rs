@@ -47,6 +47,19 @@ pub enum Settling {
 /// Limit-to-limit elevator reversals inside the band that make a run [`Settling::Chattering`].
 pub const CHATTER_REVERSALS: usize = 3;
 
+/// −1, 0 or +1: whether angle `v` is at (or beyond) −δ_max or +δ_max, to 1e-9 relative (a
+/// command sliding on the limit sits there up to rounding).
+fn at_limit(v: f64, delta_max: f64) -> i8 {
+    let edge = delta_max * (1.0 - 1e-9);
+    if v >= edge {
+        1
+    } else if v <= -edge {
+        -1
+    } else {
+        0
+    }
+}
+
 /// The metrics of one run. Angles in rad, times in s.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Metrics {
@@ -236,7 +249,7 @@ impl Observer for MetricsAccumulator {
             }
             // A command sliding on the limit (the clamp's Filippov slide) is saturated too,
             // whatever its rounding: 1e-9 relative.
-            if p.delta_cmd.abs() >= self.delta_max * (1.0 - 1e-9) {
+            if at_limit(p.delta_cmd, self.delta_max) != 0 {
                 self.saturated += h;
                 if self.candidate.is_some() {
                     self.saturated_in_band += h;
@@ -256,13 +269,7 @@ impl Observer for MetricsAccumulator {
                 self.saturated_in_band = 0.0;
             }
         }
-        let limit = if s.delta >= self.delta_max * (1.0 - 1e-9) {
-            1
-        } else if s.delta <= -self.delta_max * (1.0 - 1e-9) {
-            -1
-        } else {
-            0
-        };
+        let limit = at_limit(s.delta, self.delta_max);
         if limit != 0 {
             if self.last_limit == -limit && self.candidate.is_some() {
                 self.reversals += 1;

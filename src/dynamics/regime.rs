@@ -13,7 +13,7 @@
 //! running just fast enough to hold the command there ([`Integration::Sliding`]).
 
 use super::closed_loop::ClosedLoop;
-use super::control::pid_command;
+use super::control::{command_rate_without_integral, pid_command};
 use super::state::{StateVector, idx};
 
 /// What the PID integral does (MODEL.md section 5, anti-windup).
@@ -137,12 +137,6 @@ impl ClosedLoop {
         self.controller.anti_windup && saturation != 0 && f64::from(saturation) * error > 0.0
     }
 
-    /// dδ_cmd/dt without the integral's part, −K_p q − K_d q̇, rad/s.
-    #[inline(always)]
-    fn command_rate_without_integral(&self, x: &StateVector, q_dot: f64) -> f64 {
-        -self.controller.kp * x[idx::Q] - self.controller.kd * q_dot
-    }
-
     /// The switching functions of `regime` at `x` (see [`switch`]); `q_dot` is q̇ there under
     /// the regime.
     #[inline(always)]
@@ -153,7 +147,7 @@ impl ClosedLoop {
         let s = f64::from(regime.saturation);
         let error = self.theta_d - x[idx::THETA];
         if regime.integration == Integration::Sliding {
-            let d = self.command_rate_without_integral(x, q_dot);
+            let d = command_rate_without_integral(&self.controller, x[idx::Q], q_dot);
             g[switch::INTEGRATION] = -s * d;
             g[switch::SLIDE_EXIT] = s * (d + self.controller.ki * error);
         } else {

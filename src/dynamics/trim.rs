@@ -22,7 +22,7 @@ const ROOT_ITERATIONS: usize = 200;
 /// 90°] for sign changes and the root nearest the held-mode δ_trim refined. Errors: K_i = 0
 /// ([`SimError::TrimWithoutIntegral`]); an equilibrium that needs |δ| > δ_max
 /// ([`SimError::TrimInfeasible`]); none at all within ±90° or no steady forward speed
-/// ([`SimError::NoTrim`]); a non-finite residual ([`SimError::TrimNotConverged`]).
+/// ([`SimError::NoTrim`]); a non-finite residual ([`SimError::TrimNonFinite`]).
 pub fn trim_state(setup: &SimSetup, m_d: f64) -> Result<State, SimError> {
     let sys = ClosedLoop::new(setup)?;
     trim_vector(setup, &sys, m_d).map(|x| State::from_vector(&x))
@@ -154,10 +154,7 @@ fn no_trim(reason: String) -> SimError {
 }
 
 fn not_converged(residual: f64) -> SimError {
-    SimError::TrimNotConverged {
-        iterations: 0,
-        residual,
-    }
+    SimError::TrimNonFinite { residual }
 }
 
 /// (u, w, δ) of the heave/free trim: the pitch row's root nearest `delta_held`.
