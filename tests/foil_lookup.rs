@@ -478,3 +478,27 @@ fn section_nodes_are_the_blend_on_the_union_bit_for_bit() {
         }
     }
 }
+
+/// The free-mode lookup `FoilTable::coefficients` (no section built) agrees with the section
+/// at the same Reynolds number, and `Section::lift_drag` is `lift` and `drag` bit for bit, on
+/// seeded α and Re in and beyond the table's range (finite span too).
+#[test]
+fn coefficients_without_a_section_match_the_section() {
+    let mut rng = SplitMix64::new(21);
+    for table in [
+        (*FoilTable::naca0018()).clone(),
+        FoilTable::naca0018().with_finite_span(3.2, 0.9).unwrap(),
+    ] {
+        let mut worst: f64 = 0.0;
+        for _ in 0..2000 {
+            let re = 10f64.powf(rng.uniform(3.5, 7.0));
+            let alpha = rng.uniform(-40.0, 40.0).to_radians();
+            let s = table.section(re);
+            let (cl, cd) = table.coefficients(alpha, re);
+            let (sl, sd) = s.lift_drag(alpha);
+            assert_eq!((sl, sd), (s.lift(alpha), s.drag(alpha)));
+            worst = worst.max((cl - sl).abs()).max((cd - sd).abs());
+        }
+        assert!(worst < 1e-12, "{worst}");
+    }
+}

@@ -516,7 +516,23 @@ fn every_shared_table_has_as_many_cells_as_header_columns() {
         .into_iter()
         .map(|r| r.unwrap())
         .collect();
+    let np = kim2020_naca0018();
+    let naca_runs: Vec<_> = towfish_opt::analysis::run_scenarios(&np, &np.scenarios[..2], &opts)
+        .into_iter()
+        .map(|r| r.unwrap())
+        .collect();
+    // The foil columns appear in every row of the variable-width tables.
+    assert!(limits_table(&naca).header.contains(&"α_s [deg]"));
+    assert!(case_table(&naca).header.contains(&"δ_u [deg]"));
+    assert!(
+        scenarios_table(&naca_runs)
+            .header
+            .contains(&"past stall [s]")
+    );
     for t in [
+        limits_table(&naca),
+        case_table(&naca),
+        scenarios_table(&naca_runs),
         limits_table(&placed),
         case_table(&placed),
         margins_table(&placed.max_margin),

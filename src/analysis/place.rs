@@ -236,7 +236,7 @@ fn summary(
             reynolds: sec.reynolds,
             stall_deg: b.stall_angle.unwrap_or(f64::NAN).to_degrees(),
             usable_deflection_deg: b.usable_deflection.to_degrees(),
-            usable_lift_coefficient: sec.lift(b.usable_deflection),
+            usable_lift_coefficient: b.usable_lift,
         }),
     }
 }

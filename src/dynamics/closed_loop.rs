@@ -137,13 +137,11 @@ impl ClosedLoop {
             RunFoil::Linear => {
                 return elevator_wrench_at(e, self.density, u, delta, abs_delta);
             }
-            RunFoil::Fixed(s) => (s.lift(delta), s.drag(abs_delta)),
+            // C_D is even, so C_D(|δ|) = C_D(δ): one lookup gives both (`abs_delta` only
+            // carries the frozen drag sign the linear foil's C_D,δ·|δ| needs).
+            RunFoil::Fixed(s) => s.lift_drag(delta),
             RunFoil::Varying { table, chord, nu } => {
-                let re = reynolds_number(u, *chord, *nu);
-                (
-                    table.coefficients(delta, re).0,
-                    table.coefficients(abs_delta, re).1,
-                )
+                table.coefficients(delta, reynolds_number(u, *chord, *nu))
             }
         };
         elevator_wrench_coefficients(e, self.density, u, cl, cd)

@@ -111,7 +111,7 @@ pub fn elevator_wrench_coefficients(
     cl: f64,
     cd: f64,
 ) -> Vector3<f64> {
-    let n_c0 = f64::from(e.count) * e.dynamic_force(density, u);
+    let n_c0 = e.force_per_coefficient(density, u);
     Vector3::new(-n_c0 * cd, n_c0 * cl, e.lever_arm * n_c0 * cl)
 }
 

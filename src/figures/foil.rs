@@ -38,15 +38,20 @@ pub struct FoilCurves {
 
 /// The name of a problem's foil table as the report gives it (`None` for the linear foil).
 pub fn foil_table_name(problem: &Problem) -> Option<String> {
-    match &problem.elevators.foil {
-        ElevatorFoil::Linear => None,
-        ElevatorFoil::Table { table, .. } if table.name == "naca0018" => Some("NACA 0018".into()),
-        ElevatorFoil::Table { table, .. } => Some(
-            std::path::Path::new(&table.name)
-                .file_name()
-                .map_or(table.name.clone(), |n| n.to_string_lossy().into_owned()),
-        ),
-    }
+    let ElevatorFoil::Table { table, .. } = &problem.elevators.foil else {
+        return None;
+    };
+    let name = if table.name == "naca0018" {
+        "NACA 0018".into()
+    } else {
+        std::path::Path::new(&table.name)
+            .file_name()
+            .map_or(table.name.clone(), |n| n.to_string_lossy().into_owned())
+    };
+    Some(match table.finite_span {
+        None => name,
+        Some((a, e)) => format!("{name} (finite span A = {a}, e = {e})"),
+    })
 }
 
 /// "Re 126 050 (1.2 m/s)": the Reynolds number in groups of three digits and its speed.

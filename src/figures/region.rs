@@ -135,7 +135,7 @@ struct Drawn {
     compared: bool,
 }
 
-/// Whether any placement in the map's view holds every condition of `problem`.
+/// Whether no placement in the map's (default) view holds every condition of `problem`.
 pub fn region_is_empty(problem: &Problem, report: &PlaceReport) -> bool {
     let base = problem.design();
     let planes: Vec<PlaneBalance> = Balance::of_envelope(problem)

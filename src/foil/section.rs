@@ -87,45 +87,44 @@ fn segment(xs: &[f64], x: f64) -> (usize, f64) {
     (i, (x - xs[i]) / (xs[i + 1] - xs[i]))
 }
 
-/// `ys` at a [`segment`].
+/// `ys` at a [`segment`] (exactly the node's value at either end of it).
 #[inline(always)]
 fn at_segment(ys: &[f64], (i, w): (usize, f64)) -> f64 {
-    ys[i] + w * (ys[i + 1] - ys[i])
+    if w == 1.0 {
+        ys[i + 1]
+    } else {
+        ys[i] + w * (ys[i + 1] - ys[i])
+    }
 }
 
 /// Linear interpolation of `ys` over ascending `xs` at `x` (clamped to the ends; NaN at NaN).
 #[inline(always)]
 fn interp(xs: &[f64], ys: &[f64], x: f64) -> f64 {
-    let n = xs.len();
-    if x.is_nan() {
-        return f64::NAN;
+    at_segment(ys, segment(xs, x))
+}
+
+impl FoilTable {
+    /// The blocks that bracket Reynolds number `re` and the weight of the upper one, linear in
+    /// log₁₀ Re (MODEL.md section 8); outside the table's range the first or last block alone
+    /// (weight 0).
+    #[inline(always)]
+    fn bracket(&self, re: f64) -> (&ReynoldsBlock, &ReynoldsBlock, f64) {
+        let b = &self.blocks;
+        let k = b.partition_point(|x| x.reynolds <= re);
+        if k == 0 || k == b.len() {
+            let only = &b[k.saturating_sub(1)];
+            return (only, only, 0.0);
+        }
+        let (lo, hi) = (&b[k - 1], &b[k]);
+        let w = (re.log10() - lo.log10_reynolds) / (hi.log10_reynolds - lo.log10_reynolds);
+        (lo, hi, w)
     }
-    if x <= xs[0] {
-        return ys[0];
-    }
-    if x >= xs[n - 1] {
-        return ys[n - 1];
-    }
-    let i = xs.partition_point(|&a| a <= x) - 1;
-    let w = (x - xs[i]) / (xs[i + 1] - xs[i]);
-    ys[i] + w * (ys[i + 1] - ys[i])
 }
 
 impl FoilTable {
     /// The section at Reynolds number `re`.
     pub fn section(&self, re: f64) -> Section {
-        let b = &self.blocks;
-        let k = b.partition_point(|x| x.reynolds <= re);
-        let (lo, hi, w) = if k == 0 {
-            (&b[0], &b[0], 0.0)
-        } else if k == b.len() {
-            (&b[k - 1], &b[k - 1], 0.0)
-        } else {
-            let (lo, hi) = (&b[k - 1], &b[k]);
-            let w =
-                (re.log10() - lo.reynolds.log10()) / (hi.reynolds.log10() - lo.reynolds.log10());
-            (lo, hi, w)
-        };
+        let (lo, hi, w) = self.bracket(re);
         if w == 0.0 {
             return Section {
                 reynolds: re,
@@ -180,42 +179,41 @@ impl FoilTable {
 }
 
 impl FoilTable {
-    /// (C_L(α), C_D(α)) at Reynolds number `re` without building a [`Section`] (the same
-    /// numbers as `self.section(re)`, up to rounding): for a speed that changes every step.
+    /// (C_L(α), C_D(α)) at Reynolds number `re` (α in rad) without building a [`Section`]:
+    /// the same interpolation as `self.section(re)` (MODEL.md section 8), for a speed that
+    /// changes every step; equal to it up to rounding.
     #[inline(always)]
     pub fn coefficients(&self, alpha: f64, re: f64) -> (f64, f64) {
-        let b = &self.blocks;
-        let k = b.partition_point(|x| x.reynolds <= re);
         let at = |blk: &ReynoldsBlock| {
             let seg = segment(&blk.alpha, alpha.abs());
             let cl = at_segment(&blk.cl, seg);
             (if alpha < 0.0 { -cl } else { cl }, at_segment(&blk.cd, seg))
         };
-        if k == 0 || k == b.len() {
-            return at(&b[k.saturating_sub(1)]);
+        let (lo, hi, w) = self.bracket(re);
+        let (l0, d0) = at(lo);
+        if w == 0.0 {
+            return (l0, d0);
         }
-        let (lo, hi) = (&b[k - 1], &b[k]);
-        let w = (re.ln() - lo.ln_reynolds) / (hi.ln_reynolds - lo.ln_reynolds);
-        let ((l0, d0), (l1, d1)) = (at(lo), at(hi));
+        let (l1, d1) = at(hi);
         (l0 + w * (l1 - l0), d0 + w * (d1 - d0))
     }
 }
 
 impl Section {
-    /// C_L(α), odd in α.
+    /// C_L(α), odd in α (α in rad; MODEL.md section 8, symmetric foil).
     #[inline(always)]
     pub fn lift(&self, alpha: f64) -> f64 {
         let c = interp(&self.alpha, &self.cl, alpha.abs());
         if alpha < 0.0 { -c } else { c }
     }
 
-    /// C_D(α), even in α.
+    /// C_D(α), even in α (α in rad; MODEL.md section 8, symmetric foil).
     #[inline(always)]
     pub fn drag(&self, alpha: f64) -> f64 {
         interp(&self.alpha, &self.cd, alpha.abs())
     }
 
-    /// (C_L(α), C_D(α)) with one segment search.
+    /// (C_L(α), C_D(α)) with one segment search (α in rad): what the dynamics evaluate.
     #[inline(always)]
     pub fn lift_drag(&self, alpha: f64) -> (f64, f64) {
         let seg = segment(&self.alpha, alpha.abs());

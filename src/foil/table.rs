@@ -19,8 +19,8 @@ pub struct FoilError {
 #[derive(Debug, Clone, PartialEq)]
 pub struct ReynoldsBlock {
     pub reynolds: f64,
-    /// ln Re, for the interpolation in log Re.
-    pub ln_reynolds: f64,
+    /// log₁₀ Re, for the interpolation in log Re.
+    pub log10_reynolds: f64,
     /// α nodes, rad, strictly ascending from 0.
     pub alpha: Vec<f64>,
     /// C_L at the nodes.
@@ -37,6 +37,8 @@ pub struct FoilTable {
     /// Where it came from (a path, or `naca0018` for the built-in table).
     pub name: String,
     pub blocks: Vec<ReynoldsBlock>,
+    /// (A, e) when the blocks are the finite-span transform of the file's section data.
+    pub finite_span: Option<(f64, f64)>,
 }
 
 /// One row as read: its line, α in radians and as written (for messages), c_l, c_d.
@@ -168,6 +170,7 @@ impl FoilTable {
         Ok(FoilTable {
             name: name.to_string(),
             blocks,
+            finite_span: None,
         })
     }
 
@@ -201,6 +204,7 @@ impl FoilTable {
         }
         let k = 1.0 / (std::f64::consts::PI * efficiency * aspect_ratio);
         let mut out = self.clone();
+        out.finite_span = Some((aspect_ratio, efficiency));
         for b in &mut out.blocks {
             for i in 0..b.alpha.len() {
                 b.alpha[i] += b.cl[i] * k;
@@ -280,7 +284,7 @@ fn symmetric_block(re: f64, rows: &Rows) -> Result<ReynoldsBlock, (usize, String
     }
     Ok(ReynoldsBlock {
         reynolds: re,
-        ln_reynolds: re.ln(),
+        log10_reynolds: re.log10(),
         alpha,
         cl,
         cd,

@@ -55,37 +55,50 @@ impl Elevators {
         0.5 * density * self.area * speed * speed
     }
 
+    /// n · C₀: the normal force of all elevators per unit force coefficient at speed u, N
+    /// (MODEL.md sections 5 and 8).
+    pub fn force_per_coefficient(&self, density: f64, speed: f64) -> f64 {
+        f64::from(self.count) * self.dynamic_force(density, speed)
+    }
+
     /// Normal force of all elevators per radian of δ at speed u, N/rad: n · C₀ · C_L,δ
     /// (MODEL.md section 5, τ_e heave row).
     pub fn lift_per_rad(&self, density: f64, speed: f64) -> f64 {
-        f64::from(self.count) * self.dynamic_force(density, speed) * self.lift_slope
+        self.force_per_coefficient(density, speed) * self.lift_slope
     }
 
     /// Drag of all elevators per radian of |δ| at speed u, N/rad: n · C₀ · C_D,δ
     /// (MODEL.md section 5, τ_e surge row).
     pub fn drag_per_rad(&self, density: f64, speed: f64) -> f64 {
-        f64::from(self.count) * self.dynamic_force(density, speed) * self.drag_slope
-    }
-
-    /// Pitching moment of the elevators per radian of δ at speed u, N·m/rad:
-    /// n · l_e · C₀ · C_L,δ (MODEL.md section 3, n = 2 in the paper).
-    pub fn moment_per_rad(&self, density: f64, speed: f64) -> f64 {
-        f64::from(self.count)
-            * self.lever_arm
-            * self.dynamic_force(density, speed)
-            * self.lift_slope
-    }
-
-    /// Elevator capacity M_e,max = n l_e C₀ C_L,δ δ_max of the linear foil, N·m (MODEL.md
-    /// section 3); with a table see [`Elevators::usable`].
-    pub fn capacity(&self, density: f64, speed: f64) -> f64 {
-        self.moment_per_rad(density, speed) * self.delta_max
+        self.force_per_coefficient(density, speed) * self.drag_slope
     }
 
     /// n · l_e · C₀: the elevators' pitching moment per unit C_L at speed u, N·m (MODEL.md
     /// section 8: M_e = n l_e ½ρ s u² C_L).
     pub fn moment_per_lift(&self, density: f64, speed: f64) -> f64 {
         f64::from(self.count) * self.lever_arm * self.dynamic_force(density, speed)
+    }
+
+    /// Pitching moment of the elevators per radian of δ at speed u, N·m/rad:
+    /// n · l_e · C₀ · C_L,δ (MODEL.md section 3, n = 2 in the paper).
+    pub fn moment_per_rad(&self, density: f64, speed: f64) -> f64 {
+        self.moment_per_lift(density, speed) * self.lift_slope
+    }
+
+    /// Elevator capacity M_e,max = n l_e C₀ C_L,δ δ_max of the linear foil, N·m (MODEL.md
+    /// section 3); with a table see [`Elevators::capacity_at`].
+    pub fn capacity(&self, density: f64, speed: f64) -> f64 {
+        self.moment_per_rad(density, speed) * self.delta_max
+    }
+
+    /// Elevator capacity at speed u with the usable lift `usable` (from [`Elevators::usable`]):
+    /// M_e,max = n · l_e · ½ρsu² · C_L,u, N·m (MODEL.md section 8); the linear foil's
+    /// [`Elevators::capacity`] (section 3) when it has no table section.
+    pub fn capacity_at(&self, density: f64, speed: f64, usable: &UsableLift) -> f64 {
+        match usable.section {
+            None => self.capacity(density, speed),
+            Some(_) => self.moment_per_lift(density, speed) * usable.lift,
+        }
     }
 
     /// The section at speed `speed` m/s in water of kinematic viscosity `nu` m²/s (`None` for

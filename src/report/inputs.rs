@@ -91,10 +91,13 @@ pub fn inputs_section(doc: &mut Document, p: &Problem, sha256: &str) {
                 ),
                 "1/deg",
             ),
-            crate::model::ElevatorFoil::Table { table, chord } => row(
+            crate::model::ElevatorFoil::Table { chord, .. } => row(
                 "foil table, chord",
                 "c",
-                format!("{}, {chord}", table.name),
+                format!(
+                    "{}, {chord}",
+                    crate::figures::foil_table_name(p).unwrap_or_default()
+                ),
                 "m",
             ),
         },

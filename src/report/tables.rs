@@ -51,13 +51,15 @@ pub fn limits_table(r: &PlaceReport) -> TableData {
                     f(c.disturbance_nm, 1),
                     f(c.capacity_nm, 3),
                 ];
-                if let Some(s) = &c.foil {
-                    row.extend([
+                match (&c.foil, foil) {
+                    (Some(s), _) => row.extend([
                         f(s.reynolds, 0),
                         f(s.stall_deg, 2),
                         f(s.usable_deflection_deg, 2),
                         f(s.usable_lift_coefficient, 4),
-                    ]);
+                    ]),
+                    (None, true) => row.extend(["-".into(), "-".into(), "-".into(), "-".into()]),
+                    (None, false) => {}
                 }
                 row.extend([
                     iv(&c.rcx_at_cg_cb_m),
@@ -135,8 +137,8 @@ pub fn case_table(r: &PlaceReport) -> TableData {
                 f(e.trim_moment_nm, 2),
                 f(e.trim_elevator_deg, 2),
             ];
-            if let Some(du) = e.usable_deflection_deg {
-                row.push(f(du, 2));
+            if foil {
+                row.push(e.usable_deflection_deg.map_or("-".into(), |du| f(du, 2)));
             }
             row.extend([f(e.margin_nm, 2), f(e.margin_deg, 2)]);
             row.push(match (e.holds, e.usable_deflection_deg) {

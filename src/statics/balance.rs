@@ -37,6 +37,8 @@ pub struct Balance {
     pub moment_per_lift: f64,
     /// δ_u = min(δ_max, α_s): the deflection the elevators can use here, rad.
     pub usable_deflection: f64,
+    /// C_L,u = C_L(δ_u) (C_L,δ·δ_max for the linear foil).
+    pub usable_lift: f64,
     /// α_s at this condition's Reynolds number, rad (`None` for the linear foil).
     pub stall_angle: Option<f64>,
     /// The foil section at this condition's Reynolds number (`None` for the linear foil).
@@ -59,14 +61,16 @@ impl Balance {
             moment_per_rad: elevators.moment_per_rad(water.density, cond.speed),
             moment_per_lift,
             usable_deflection: elevators.delta_max,
+            usable_lift: elevators.lift_slope * elevators.delta_max,
             stall_angle: None,
             section: None,
         };
         match elevators.usable(cond.speed, water.kinematic_viscosity) {
             Ok(u) if u.section.is_none() => base,
             Ok(u) => Self {
-                capacity: moment_per_lift * u.lift,
+                capacity: elevators.capacity_at(water.density, cond.speed, &u),
                 usable_deflection: u.deflection,
+                usable_lift: u.lift,
                 stall_angle: u.stall,
                 section: u.section,
                 ..base
@@ -76,6 +80,7 @@ impl Balance {
             Err(_) => Self {
                 capacity: 0.0,
                 usable_deflection: 0.0,
+                usable_lift: 0.0,
                 section: elevators
                     .section(cond.speed, water.kinematic_viscosity)
                     .map(Arc::new),
@@ -126,7 +131,7 @@ impl Balance {
                 let du = self.usable_deflection;
                 let alpha = s.angle_for_lift(need, du).unwrap_or_else(|| {
                     if du > 0.0 {
-                        du * need / s.lift(du)
+                        du * need / self.usable_lift
                     } else {
                         f64::INFINITY
                     }
