@@ -3,8 +3,9 @@
 //! - `Section::lift(α) + Section::drag(α)` over 1 000 α in [−30°, 30°] (δ_max), in sweep order
 //!   and shuffled; criterion's time divided by 1 000 is the cost of one (lift + drag)
 //!   evaluation (the throughput line gives evaluations per second), beside the linear model's;
-//! - `FoilTable::section(re)`, built once per right-hand-side evaluation only in free mode
-//!   (the speed changes), between two blocks and at a block.
+//! - `FoilTable::section(re)`, built once per run (held and heave modes; free mode looks the
+//!   table up per evaluation with `FoilTable::coefficients` instead), between two blocks and at
+//!   a block.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;

@@ -9,8 +9,20 @@ use std::path::{Path, PathBuf};
 /// flushed, given the permissions of the file it replaces, renamed over it, and the directory
 /// synced. A symbolic link at `path` is followed: its target is replaced, the link is kept.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    // Links are followed as the overwrite guard follows them (also a dangling one: its
+    // target is created).
     let target = match std::fs::symlink_metadata(path) {
-        Ok(m) if m.file_type().is_symlink() => std::fs::canonicalize(path)?,
+        Ok(m) if m.file_type().is_symlink() => {
+            crate::paths::landing_place(path).ok_or_else(|| {
+                std::io::Error::new(
+                    std::io::ErrorKind::NotFound,
+                    format!(
+                        "{}: the link's target directory does not exist",
+                        path.display()
+                    ),
+                )
+            })?
+        }
         _ => path.to_path_buf(),
     };
     let dir = parent_dir(&target);

@@ -130,10 +130,10 @@ fn file_id(path: &Path) -> Option<(u64, u64)> {
     std::fs::metadata(path).ok().map(|m| (m.dev(), m.ino()))
 }
 
-/// The canonical path a write to `path` would create when nothing exists there yet: dangling
+/// The canonical path a write to `path` lands on (also when nothing exists there yet): dangling
 /// symbolic links followed (at most 40, like the kernel), then the canonical parent directory
 /// joined with the file name. `None` when the parent does not exist either.
-fn landing_place(path: &Path) -> Option<PathBuf> {
+pub fn landing_place(path: &Path) -> Option<PathBuf> {
     let mut p = path.to_path_buf();
     for _ in 0..40 {
         match std::fs::read_link(&p) {

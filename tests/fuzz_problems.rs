@@ -188,6 +188,22 @@ fn mutated_problem_files_never_panic_pass_as_valid_or_give_nan() {
         }
     }
     assert!(total >= 3000, "only {total} cases");
+    // Every class ran its share (round robin), and some files of each accepted class parsed
+    // and went through place and simulate.
+    for c in CLASSES {
+        let t = &tally[c.name];
+        assert!(
+            t.cases >= total / CLASSES.len() - 1,
+            "{}: {} cases",
+            c.name,
+            t.cases
+        );
+        assert!(
+            c.must_reject || t.accepted > 0,
+            "{}: nothing parsed",
+            c.name
+        );
+    }
     let headlines: Vec<&str> = failures.iter().filter_map(|f| f.lines().next()).collect();
     assert!(
         failures.is_empty(),

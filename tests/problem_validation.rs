@@ -110,8 +110,18 @@ fn out_of_range_integers_are_rejected_not_clamped() {
         ("seed = 2020", "seed = -5", "tuning.seed"),
     ];
     for (from, to, prefix) in cases {
-        rejected_with(&kim2020_edited(from, to), prefix, "must be in");
+        rejected_with(&kim2020_edited(from, to), prefix, "must be in [");
     }
+    rejected_with(
+        &kim2020_edited("count = 2", "count = 0"),
+        "elevators.count = 0",
+        "must be in [1, 100]",
+    );
+    rejected_with(
+        &kim2020_edited("particles = 24", "particles = 1"),
+        "tuning.particles = 1",
+        "must be in [2, 10000]",
+    );
     let p = problem::parse(&kim2020_edited("count = 2", "count = 4"), "p").expect("4 is fine");
     assert_eq!(p.elevators.count, 4);
 }
@@ -129,13 +139,13 @@ fn implausible_values_are_rejected_naming_the_key_and_its_bound() {
             "area_m2 = 0.025",
             "area_m2 = 1e300",
             "elevators.area_m2",
-            "m^2",
+            "must be in [1e-6, 100] m^2",
         ),
         (
             "speed_mps = 1.5 ",
             "speed_mps = 1e300 ",
             "tow.speed_mps = 1e300",
-            "50] m/s",
+            "must be in [0.1, 50] m/s",
         ),
         (
             "cg_x_m = 0.0 ",
@@ -147,13 +157,13 @@ fn implausible_values_are_rejected_naming_the_key_and_its_bound() {
             "lever_arm_m = 1.7",
             "lever_arm_m = 1e308",
             "elevators.lever_arm_m",
-            "100] m",
+            "must be in [0.001, 100] m",
         ),
         (
             "mass_kg = 300.0",
             "mass_kg = 1e300",
             "vehicle.mass_kg",
-            "kg",
+            "must be in [0.1, 1e7] kg",
         ),
         (
             "kp = 3.0",
@@ -178,7 +188,7 @@ fn implausible_values_are_rejected_naming_the_key_and_its_bound() {
             "horizon_s = 60.0 ",
             "horizon_s = 1e300 ",
             "simulation.horizon_s",
-            "s",
+            "must be in [1e-6, 1e6] s",
         ),
         (
             "force_up_n = 2450.0",

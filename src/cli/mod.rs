@@ -222,6 +222,26 @@ fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, CliError> {
     })
 }
 
+/// A flag value inside its plausibility bound (README "Plausibility bounds"), or a message
+/// naming the flag and the bound.
+fn bounded_flag(
+    flag: &'static str,
+    v: Option<f64>,
+    bound: &problem::bounds::Bound,
+) -> Result<Option<f64>, CliError> {
+    match v {
+        Some(x) => bound
+            .check(x)
+            .map(Some)
+            .map_err(|reason| CliError::BadFlag {
+                flag,
+                value: problem::bounds::Num(x).to_string(),
+                reason,
+            }),
+        None => Ok(None),
+    }
+}
+
 /// A finite flag value, or a message naming the flag.
 fn finite_flag(flag: &'static str, v: Option<f64>) -> Result<Option<f64>, CliError> {
     match v {

@@ -7,7 +7,7 @@ use towfish_opt::analysis::{PlaceReport, place};
 use towfish_opt::placement::{MaxMarginResult, PlacementStatus};
 
 use super::table::Table;
-use super::{CliError, Outcome, finite_flag, load_problem};
+use super::{CliError, Outcome, bounded_flag, load_problem};
 use towfish_opt::report::tables;
 
 #[derive(Args, Debug)]
@@ -28,10 +28,11 @@ pub struct PlaceArgs {
 pub fn run(a: PlaceArgs) -> Result<Outcome, CliError> {
     let p = load_problem(&a.problem)?;
     let mut fixed = p.design();
-    if let Some(r) = finite_flag("--rcx", a.rcx)? {
+    use towfish_opt::problem::bounds::POSITION_M;
+    if let Some(r) = bounded_flag("--rcx", a.rcx, &POSITION_M)? {
         fixed.r_cx = r;
     }
-    if let Some(x) = finite_flag("--xg", a.xg)? {
+    if let Some(x) = bounded_flag("--xg", a.xg, &POSITION_M)? {
         fixed.x_g = x;
     }
     let report = place(&p, Some(fixed))?;

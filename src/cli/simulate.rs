@@ -9,6 +9,7 @@ use towfish_opt::dynamics::Integrator;
 use towfish_opt::model::{DisturbanceStep, ScenarioSpec, TranslationMode};
 use towfish_opt::paths::OutputKind;
 use towfish_opt::problem::Problem;
+use towfish_opt::problem::bounds::Num;
 
 use super::table::Table;
 use super::{CliError, Outcome, load_problem};
@@ -111,10 +112,10 @@ fn bad(flag: &'static str, value: impl ToString, reason: &str) -> CliError {
 /// A flag that must be finite and > 0 (or ≥ 0 with `allow_zero`).
 fn checked(flag: &'static str, v: Option<f64>, allow_zero: bool) -> Result<Option<f64>, CliError> {
     match v {
-        Some(x) if !x.is_finite() => Err(bad(flag, x, "must be a finite number")),
+        Some(x) if !x.is_finite() => Err(bad(flag, Num(x), "must be a finite number")),
         Some(x) if x < 0.0 || (!allow_zero && x == 0.0) => Err(bad(
             flag,
-            x,
+            Num(x),
             if allow_zero {
                 "must be >= 0"
             } else {
@@ -147,11 +148,15 @@ fn parse_step(text: &str) -> Result<DisturbanceStep, CliError> {
             "expected MOMENT_NM@START_S, e.g. 50@0",
         ));
     };
-    if !magnitude.is_finite() || !start.is_finite() || start < 0.0 {
+    use towfish_opt::problem::bounds::{HORIZON_S, MOMENT_NM};
+    if let Err(reason) = MOMENT_NM.check(magnitude) {
+        return Err(bad("--disturbance", text, &format!("moment {reason}")));
+    }
+    if !(0.0..=HORIZON_S.hi).contains(&start) {
         return Err(bad(
             "--disturbance",
             text,
-            "moment must be finite and start finite and >= 0",
+            &format!("start must be in [0, {:e}] s", HORIZON_S.hi),
         ));
     }
     Ok(DisturbanceStep { magnitude, start })
@@ -253,11 +258,7 @@ fn check_bounds(a: &SimulateArgs) -> Result<(), CliError> {
         ("--band", a.band, &b::BAND_DEG),
     ];
     for (flag, value, bound) in flags {
-        if let Some(x) = value {
-            bound
-                .check(x)
-                .map_err(|reason| bad(flag, b::Num(x), &reason))?;
-        }
+        super::bounded_flag(flag, value, bound)?;
     }
     Ok(())
 }
@@ -282,7 +283,7 @@ fn check_grid(s: &ScenarioSpec, csv_interval: Option<f64>) -> Result<(), CliErro
     if !whole(s.horizon) {
         return Err(bad(
             "--horizon",
-            s.horizon,
+            Num(s.horizon),
             &format!(
                 "scenario {}: must be a whole number of steps of dt = {} s",
                 s.name, s.dt
@@ -292,7 +293,7 @@ fn check_grid(s: &ScenarioSpec, csv_interval: Option<f64>) -> Result<(), CliErro
     if s.horizon / s.dt > towfish_opt::model::MAX_STEPS as f64 {
         return Err(bad(
             "--horizon",
-            s.horizon,
+            Num(s.horizon),
             &format!(
                 "scenario {}: needs more than {} steps of dt = {} s",
                 s.name,
@@ -304,7 +305,7 @@ fn check_grid(s: &ScenarioSpec, csv_interval: Option<f64>) -> Result<(), CliErro
     if let Some(d) = s.disturbances.iter().find(|d| d.start >= s.horizon) {
         return Err(bad(
             "--disturbance or --horizon",
-            format!("{}@{}", d.magnitude, d.start),
+            format!("{}@{}", Num(d.magnitude), Num(d.start)),
             &format!(
                 "scenario {}: starts at or after the horizon {} s",
                 s.name, s.horizon
@@ -316,7 +317,7 @@ fn check_grid(s: &ScenarioSpec, csv_interval: Option<f64>) -> Result<(), CliErro
     {
         return Err(bad(
             "--csv-interval",
-            i,
+            Num(i),
             &format!("must be a whole number (>= 1) of steps of dt = {} s", s.dt),
         ));
     }

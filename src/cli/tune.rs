@@ -50,6 +50,9 @@ pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
     let (p, text) = load_problem_text(&a.problem)?;
     if let Some(out) = &a.write_gains {
         super::refuse_overwriting_inputs(&a.problem, &p, "--write-gains", out, OutputKind::File)?;
+        // The copy must be a valid problem where it is written (a relative foil table is
+        // looked up from there): find out before tuning, not after.
+        edited_copy(&text, &p.controller, out)?;
     }
     let spec = p.tuning.as_ref().ok_or(CliError::NoTuning)?;
     let steps = spec.iterations + 1 + spec.polish_iterations * 2;
@@ -74,11 +77,13 @@ pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
     progress.0.finish_and_clear();
     if let Some(out) = &a.write_gains {
         let t = &report.tuned;
-        let edited = with_gains(&text, t.kp, t.kd, t.ki).map_err(|e| CliError::BadFlag {
-            flag: "--write-gains",
-            value: out.display().to_string(),
-            reason: e,
-        })?;
+        let tuned = towfish_opt::model::Controller {
+            kp: t.kp,
+            kd: t.kd,
+            ki: t.ki,
+            ..p.controller.clone()
+        };
+        let edited = edited_copy(&text, &tuned, out)?;
         write_atomic(out, edited.as_bytes()).map_err(|source| CliError::Output {
             path: out.display().to_string(),
             source,
@@ -89,6 +94,20 @@ pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
         Outcome::Ok
     } else {
         Outcome::DesignInfeasible
+    })
+}
+
+/// The problem text with `c`'s gains, validated as a file at `out`.
+fn edited_copy(
+    text: &str,
+    c: &towfish_opt::model::Controller,
+    out: &std::path::Path,
+) -> Result<String, CliError> {
+    let base = out.parent().filter(|d| !d.as_os_str().is_empty());
+    with_gains(text, c.kp, c.kd, c.ki, base).map_err(|e| CliError::BadFlag {
+        flag: "--write-gains",
+        value: out.display().to_string(),
+        reason: e,
     })
 }
 

@@ -243,7 +243,7 @@ impl SimSetup {
         if let Integrator::DormandPrince { rtol, atol } = self.integrator {
             let (lo, hi) = Integrator::RTOL_RANGE;
             if !(rtol >= lo && rtol <= hi) {
-                return bad("integrator rtol", rtol, "must be within [1e-13, 1e-3]");
+                return bad("integrator rtol", rtol, "must be within [1e-13, 1e-2]");
             }
             if !(atol.is_finite() && atol > 0.0) {
                 return bad("integrator atol", atol, "must be finite and > 0");

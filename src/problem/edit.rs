@@ -1,8 +1,16 @@
 //! Edits of problem-file text that keep the user's comments and layout (toml_edit).
 
 /// The problem-file text with `[controller]` gains replaced by K_p, K_d, K_i. The result is
-/// parsed and validated again before it is returned, so it is always a valid problem file.
-pub fn with_gains(text: &str, kp: f64, kd: f64, ki: f64) -> Result<String, String> {
+/// parsed and validated again before it is returned — as a file in directory `base`, where it
+/// will be written, so that relative foil-table paths are checked from there — so it is always
+/// a valid problem file.
+pub fn with_gains(
+    text: &str,
+    kp: f64,
+    kd: f64,
+    ki: f64,
+    base: Option<&std::path::Path>,
+) -> Result<String, String> {
     let mut doc: toml_edit::DocumentMut = text
         .parse()
         .map_err(|e: toml_edit::TomlError| e.to_string())?;
@@ -22,6 +30,6 @@ pub fn with_gains(text: &str, kp: f64, kd: f64, ki: f64) -> Result<String, Strin
         *old = toml_edit::Item::Value(value);
     }
     let out = doc.to_string();
-    super::parse(&out, "edited problem").map_err(|e| e.to_string())?;
+    super::parse_at(&out, "edited problem", base).map_err(|e| e.to_string())?;
     Ok(out)
 }

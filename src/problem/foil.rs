@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use super::bounds as b;
+use super::bounds::{self as b, Num};
 use super::checker::Checker;
 use super::file::ElevatorsFile;
 use crate::foil::FoilTable;
@@ -29,7 +29,7 @@ pub fn validate_foil(
             ("elevators.span_efficiency", e.span_efficiency),
         ] {
             if let Some(v) = v {
-                c.fail(key, v, "only with a foil table (elevators.foil)");
+                c.fail(key, Num(v), "only with a foil table (elevators.foil)");
             }
         }
         for (key, v) in [
@@ -88,7 +88,7 @@ pub fn validate_foil(
             match table.with_finite_span(a, eff) {
                 Ok(t) => Arc::new(t),
                 Err(err) => {
-                    c.fail("elevators.aspect_ratio", a, &err.to_string());
+                    c.fail("elevators.aspect_ratio", Num(a), &err.to_string());
                     table
                 }
             }
@@ -139,7 +139,7 @@ pub fn check_stall(
         if let Err(e) = elevators.usable(cond.speed, water.kinematic_viscosity) {
             c.fail(
                 format!("envelope[{i}].speed_mps"),
-                cond.speed,
+                Num(cond.speed),
                 &format!("condition {}: {e}", cond.name),
             );
         }

@@ -94,7 +94,7 @@ pub(super) fn validate_tuning(
                 if actuator.rate_limit.is_some() && actuator.time_constant.is_none() {
                     c.fail(
                         format!("{key}.rate_limit_degps"),
-                        a.rate_limit_degps.unwrap_or_default(),
+                        super::bounds::Num(a.rate_limit_degps.unwrap_or_default()),
                         "needs time_constant_s",
                     );
                 }

@@ -401,9 +401,14 @@ fn validate_envelope(
         let f_cx = match k.force_forward_n {
             Some(f) => c.bounded(&format!("{key}.force_forward_n"), f, &b::FORCE_OR_ZERO_N),
             None => {
-                // Derived: only worth a message when its inputs were valid (finite).
+                // Derived: only worth a message about the speed when the scaling is what put
+                // it out of range (a bad tow.force_forward_n is reported on its own key).
                 let f = forward_force_at(rule, tow, speed);
-                if f.is_finite() && !b::FORCE_OR_ZERO_N.contains(f) {
+                if rule == ForwardForceRule::SpeedSquared
+                    && b::FORCE_OR_ZERO_N.contains(tow.f_cx)
+                    && f.is_finite()
+                    && !b::FORCE_OR_ZERO_N.contains(f)
+                {
                     c.fail(
                         format!("{key}.speed_mps"),
                         Num(speed),
