@@ -12,6 +12,8 @@
 
 pub mod analysis;
 pub mod atomic;
+pub mod cable;
+pub mod dopri;
 pub mod dynamics;
 pub mod figures;
 pub mod foil;

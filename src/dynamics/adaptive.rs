@@ -1,4 +1,4 @@
-//! The default integrator: adaptive Dormand–Prince 5(4) ([`super::dopri`]) with every switch of
+//! The default integrator: adaptive Dormand–Prince 5(4) ([`crate::dopri`]) with every switch of
 //! the closed loop located as an event ([`super::regime`]). Within a step the switching regime
 //! and the disturbance are frozen, so the right-hand side is smooth and the error control sees
 //! its true order; where a switching function crosses zero the step is cut at the crossing
@@ -8,7 +8,8 @@
 
 use super::closed_loop::ClosedLoop;
 use super::disturbance::{disturbance_at, next_break};
-use super::dopri::{Step, step};
+use crate::dopri::step;
+type Step = crate::dopri::Step<6>;
 use super::error::SimError;
 use super::regime::{Regime, SWITCHES};
 use super::setup::Grid;

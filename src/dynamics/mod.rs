@@ -12,7 +12,6 @@ mod adaptive;
 mod closed_loop;
 mod control;
 mod disturbance;
-mod dopri;
 mod error;
 mod integrate;
 mod metrics;

@@ -1,9 +1,10 @@
 //! One Dormand–Prince 5(4) step (Dormand & Prince 1980, RK5(4)7M) with its error estimate and
 //! Shampine's continuous extension (the dense output of Hairer's DOPRI5), for a smooth
-//! right-hand side f(x) (autonomous: the driver holds the disturbance and the switching regime
-//! fixed over a step).
+//! autonomous right-hand side f(x) of any fixed dimension N. Shared by the pitch dynamics (the
+//! driver holds the disturbance and the switching regime fixed over a step) and the tow cable
+//! (arc length as the independent variable).
 
-use super::state::StateVector;
+use nalgebra::SVector;
 
 /// Butcher tableau; its last row is the 5th-order solution (FSAL: k₇ = f(x₁)).
 #[rustfmt::skip]
@@ -40,21 +41,21 @@ const D: [f64; 7] = [
 
 /// The outcome of one trial step.
 #[derive(Debug, Clone, Copy)]
-pub struct Step {
+pub struct Step<const N: usize> {
     /// The 5th-order state at the end.
-    pub x: StateVector,
+    pub x: SVector<f64, N>,
     /// f at the end (the next step's first stage).
-    pub f: StateVector,
+    pub f: SVector<f64, N>,
     /// max_i |err_i| / (atol + rtol·max(|x₀,i|, |x₁,i|)): accept when ≤ 1.
     pub error: f64,
     /// Dense output: x(t₀ + s·h) = r₀ + s(r₁ + (1−s)(r₂ + s(r₃ + (1−s) r₄))).
-    r: [StateVector; 5],
+    r: [SVector<f64, N>; 5],
 }
 
-impl Step {
+impl<const N: usize> Step<N> {
     /// The state at fraction `s` ∈ [0, 1] of the step (4th order; exact at s = 0 and 1).
     #[inline(always)]
-    pub fn at(&self, s: f64) -> StateVector {
+    pub fn at(&self, s: f64) -> SVector<f64, N> {
         if s >= 1.0 {
             return self.x;
         }
@@ -66,15 +67,15 @@ impl Step {
 
 /// One step of size `h` from `x0` with f(x0) = `f0`.
 #[inline(always)]
-pub fn step(
-    f: impl Fn(&StateVector) -> StateVector,
-    x0: &StateVector,
-    f0: &StateVector,
+pub fn step<const N: usize>(
+    f: impl Fn(&SVector<f64, N>) -> SVector<f64, N>,
+    x0: &SVector<f64, N>,
+    f0: &SVector<f64, N>,
     h: f64,
     rtol: f64,
     atol: f64,
-) -> Step {
-    let mut k = [StateVector::zeros(); 7];
+) -> Step<N> {
+    let mut k = [SVector::<f64, N>::zeros(); 7];
     k[0] = *f0;
     let mut xs = *x0;
     for (s, row) in A.iter().enumerate() {
@@ -84,14 +85,14 @@ pub fn step(
         }
         k[s + 1] = f(&xs);
     }
-    let mut e = StateVector::zeros();
-    let mut dense = StateVector::zeros();
+    let mut e = SVector::<f64, N>::zeros();
+    let mut dense = SVector::<f64, N>::zeros();
     for ((kj, ej), dj) in k.iter().zip(E).zip(D) {
         e += kj * (h * ej);
         dense += kj * (h * dj);
     }
     let mut error: f64 = 0.0;
-    for i in 0..6 {
+    for i in 0..N {
         let scale = atol + rtol * x0[i].abs().max(xs[i].abs());
         let r = (e[i] / scale).abs();
         // NaN must not pass as a small error.
