@@ -69,6 +69,7 @@ fn random_problem(rng: &mut StdRng) -> Problem {
                 f_cz: p.tow.f_cz,
                 pitch_target: rng.random_range(-5f64..5.0).to_radians(),
                 disturbance: rng.random_range(-150.0..150.0),
+                cable: None,
             }
         })
         .collect();
@@ -420,6 +421,7 @@ fn infeasible_envelope_gives_the_status_and_names_the_condition() {
         f_cz: 2450.0,
         pitch_target: 0.0,
         disturbance: 1000.0,
+        cable: None,
     });
     let r = towfish_opt::analysis::place(&p, None)
         .expect("an infeasible envelope is an answer, not an error");
@@ -455,6 +457,7 @@ fn jointly_infeasible_envelope_names_the_binding_pair() {
         f_cz: 2450.0,
         pitch_target: 0.0,
         disturbance: md,
+        cable: None,
     };
     p.envelope = vec![mk("push", 250.0), mk("pull", -250.0)];
     let r = towfish_opt::analysis::place(&p, None).unwrap();

@@ -5,6 +5,7 @@
 mod csv;
 mod place;
 mod simulate;
+mod tow;
 
 pub use csv::{CSV_HEADER, trajectories_csv};
 pub use place::{
@@ -13,4 +14,8 @@ pub use place::{
 pub use simulate::{
     COARSE_STEP, IntegrationSummary, MetricsSummary, ModeSummary, RunOptions, STIFF_STEP,
     ScenarioRun, StabilitySummary, run_scenario, run_scenarios, setup_of,
+};
+pub use tow::{
+    CableSummary, ChartCurve, Solved, TowError, TowPoint, TowReport, TowRequest, TowSpeed,
+    TowStatus, envelope_speeds, speed_at, tow, tow_chart, tow_csv,
 };

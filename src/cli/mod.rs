@@ -4,6 +4,7 @@ mod place;
 mod report;
 mod simulate;
 mod table;
+mod tow;
 mod tune;
 
 use std::path::{Path, PathBuf};
@@ -51,6 +52,8 @@ enum Command {
     TuneGains(tune::TuneArgs),
     /// The design report (HTML and Markdown with SVG figures) from placement, scenarios and tuning.
     Report(report::ReportArgs),
+    /// The tow cable, quasi-static: towing depth, layback and tensions from speed and cable out.
+    Tow(tow::TowArgs),
 }
 
 /// How a successful run ended.
@@ -93,6 +96,8 @@ pub enum CliError {
     Tune(#[from] towfish_opt::tuning::TuneError),
     #[error(transparent)]
     Report(#[from] towfish_opt::report::ReportError),
+    #[error(transparent)]
+    Tow(#[from] towfish_opt::analysis::TowError),
     #[error("cannot write {path}: {source}")]
     Output {
         path: String,
@@ -121,6 +126,8 @@ impl CliError {
                 ReportError::ForeignDirectory { .. } | ReportError::NotADirectory { .. },
             ) => exit::BAD_INPUT,
             CliError::Report(ReportError::Figure(_)) => exit::SOLVER_FAILURE,
+            CliError::Tow(e) if tow::is_bad_input(e) => exit::BAD_INPUT,
+            CliError::Tow(_) => exit::SOLVER_FAILURE,
         })
     }
 }
@@ -260,5 +267,6 @@ pub fn run(cli: Cli) -> Result<Outcome, CliError> {
         Command::Simulate(a) => simulate::run(a),
         Command::TuneGains(a) => tune::run(a),
         Command::Report(a) => report::run(a),
+        Command::Tow(a) => tow::run(a),
     }
 }

@@ -201,6 +201,7 @@ impl SimSetup {
             f_cz: self.f_cz,
             pitch_target: self.pitch_target,
             disturbance: m_d,
+            cable: None,
         };
         Balance::new(&cond, self.vehicle.weight, &self.elevators, &self.water)
     }

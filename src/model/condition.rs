@@ -21,4 +21,35 @@ pub struct OperatingCondition {
     pub pitch_target: f64,
     /// M_d, constant disturbance moment (nose-up positive), N·m.
     pub disturbance: f64,
+    /// Where the tow cable puts the towfish at this condition (MODEL.md section 9), when the
+    /// problem has a `[cable]` and a length or depth for it.
+    pub cable: Option<CableAtCondition>,
+}
+
+/// What an envelope entry said about its cable, and so what was solved for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CableGiven {
+    /// `[cable] length_m`: the depth follows.
+    DefaultLength,
+    /// `cable_length_m`: the depth follows.
+    Length,
+    /// `depth_m`: the cable length follows.
+    Depth,
+    /// `cable_length_m` and `depth_m`: the speed follows.
+    LengthAndDepth,
+}
+
+/// The quasi-static cable at one operating condition (MODEL.md section 9), SI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CableAtCondition {
+    pub given: CableGiven,
+    /// Cable out (unstretched), m.
+    pub length: f64,
+    /// Towfish below the ship's tow point, m.
+    pub depth: f64,
+    /// Ship's tow point ahead of the towfish, m.
+    pub layback: f64,
+    /// Tension at the ship, N.
+    pub top_tension: f64,
 }

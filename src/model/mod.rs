@@ -12,7 +12,7 @@ mod tow;
 mod tuning_spec;
 mod vehicle;
 
-pub use condition::{ForwardForceRule, OperatingCondition};
+pub use condition::{CableAtCondition, CableGiven, ForwardForceRule, OperatingCondition};
 pub use controller::{Actuator, Controller};
 pub use design::Design;
 pub use elevators::{ElevatorFoil, Elevators, UsableLift};

@@ -172,6 +172,23 @@ pub const PITCH_TARGET_DEG: Bound = Bound {
     hi_open: true,
     ..Bound::closed(-45.0, 45.0, "deg")
 };
+/// Cable diameter d, m.
+pub const CABLE_DIAMETER_M: Bound = Bound::closed(1e-4, 1.0, "m");
+/// Cable weight in water w, N/m (positive: the cable sinks; MODEL.md section 9 needs it).
+pub const CABLE_WEIGHT_NPM: Bound = Bound::closed(1e-4, 1e5, "N/m");
+/// Cable mass per length, kg/m.
+pub const CABLE_MASS_KGPM: Bound = Bound::closed(1e-5, 1e4, "kg/m");
+/// Cable drag coefficients C_n (on d) and C_t (on π d).
+pub const CABLE_DRAG_COEFFICIENT: Bound = Bound::closed(0.0, 10.0, "");
+/// Cable axial stiffness EA, N.
+pub const AXIAL_STIFFNESS_N: Bound = Bound::closed(1.0, 1e12, "N");
+/// Cable lengths (cable out, the winch's, `--length`), m; 100 km is the longest any search
+/// considers.
+pub const CABLE_LENGTH_M: Bound = Bound::closed(1e-3, crate::cable::LENGTH_LIMIT_M, "m");
+/// Towing depths (`depth_m`, `--depth`), m.
+pub const DEPTH_M: Bound = Bound::closed(1e-3, crate::cable::LENGTH_LIMIT_M, "m");
+/// Cable breaking load, N.
+pub const BREAKING_LOAD_N: Bound = Bound::closed(1e-3, 1e10, "N");
 /// Integration step dt, s.
 pub const DT_S: Bound = Bound::closed(1e-6, 100.0, "s");
 /// Scenario and tuning horizons, s (about 11.6 days).

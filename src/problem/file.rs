@@ -36,6 +36,45 @@ pub struct ProblemFile {
     pub scenario: Vec<ScenarioFile>,
     #[serde(default, deserialize_with = "opt_table")]
     pub tuning: Option<TuningFile>,
+    #[serde(default, deserialize_with = "opt_table")]
+    pub cable: Option<CableFile>,
+}
+
+/// `[cable]`: the tow cable (MODEL.md section 9).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CableFile {
+    pub diameter_m: f64,
+    /// w, N/m; or `mass_kgpm` (exactly one of the two).
+    #[serde(default)]
+    pub weight_in_water_npm: Option<f64>,
+    #[serde(default)]
+    pub mass_kgpm: Option<f64>,
+    #[serde(default = "default_normal_drag")]
+    pub normal_drag_coefficient: f64,
+    #[serde(default = "default_tangential_drag")]
+    pub tangential_drag_coefficient: f64,
+    #[serde(default)]
+    pub axial_stiffness_n: Option<f64>,
+    #[serde(default)]
+    pub length_m: Option<f64>,
+    #[serde(default)]
+    pub max_length_m: Option<f64>,
+    #[serde(default)]
+    pub breaking_load_n: Option<f64>,
+}
+
+/// Default normal drag coefficient of a cable (on d; MODEL.md section 9).
+pub const DEFAULT_CABLE_NORMAL_DRAG: f64 = 1.5;
+/// Default tangential drag coefficient of a cable (on π d; MODEL.md section 9).
+pub const DEFAULT_CABLE_TANGENTIAL_DRAG: f64 = 0.01;
+
+fn default_normal_drag() -> f64 {
+    DEFAULT_CABLE_NORMAL_DRAG
+}
+
+fn default_tangential_drag() -> f64 {
+    DEFAULT_CABLE_TANGENTIAL_DRAG
 }
 
 #[derive(Debug, Deserialize)]
@@ -204,6 +243,12 @@ pub struct ConditionFile {
     pub pitch_target_deg: f64,
     #[serde(default)]
     pub disturbance_nm: f64,
+    /// Cable out at this condition (needs `[cable]`).
+    #[serde(default)]
+    pub cable_length_m: Option<f64>,
+    /// Towing depth at this condition (needs `[cable]`).
+    #[serde(default)]
+    pub depth_m: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]

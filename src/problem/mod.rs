@@ -2,6 +2,7 @@
 //! The paper's problem (`problems/kim2020.toml`) is compiled in and used when no file is given.
 
 pub mod bounds;
+mod cable;
 mod checker;
 mod edit;
 mod file;
@@ -57,6 +58,8 @@ pub struct Problem {
     pub tuning: Option<TuningSpec>,
     /// The foil table file the problem read (`elevators.foil`), an input of every run.
     pub foil_source: Option<std::path::PathBuf>,
+    /// `[cable]`, when the file has one (MODEL.md section 9).
+    pub cable: Option<crate::cable::Cable>,
 }
 
 impl Problem {

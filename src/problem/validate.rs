@@ -157,7 +157,16 @@ pub fn validate(
     let actuator = validate_actuator(&mut c, "actuator", &f.actuator);
 
     let placement = validate_placement(&mut c, &f.placement, &tow, &vehicle);
-    let envelope = validate_envelope(&mut c, f.envelope.as_deref(), &tow);
+    let cable = f
+        .cable
+        .as_ref()
+        .and_then(|cf| super::cable::validate_cable(&mut c, cf, &water));
+    let cables = Cables {
+        file: f.cable.as_ref(),
+        cable: cable.as_ref(),
+        density: water.density,
+    };
+    let envelope = validate_envelope(&mut c, f.envelope.as_deref(), &tow, &cables);
     super::foil::check_stall(&mut c, &elevators, &water, &envelope);
 
     let mut points = Vec::with_capacity(f.point.len());
@@ -239,6 +248,7 @@ pub fn validate(
         scenarios,
         tuning,
         foil_source,
+        cable,
     })
 }
 
@@ -354,21 +364,48 @@ fn validate_placement(
     }
 }
 
+/// The cable the envelope's entries may refer to: the file's `[cable]` (present at all), the
+/// cable when its values are valid, and the water it hangs in.
+struct Cables<'a> {
+    file: Option<&'a CableFile>,
+    cable: Option<&'a crate::cable::Cable>,
+    density: f64,
+}
+
+impl Cables<'_> {
+    /// The valid cable, when every value checked so far is valid too (cross-key results need
+    /// every value they combine).
+    fn usable(&self, c: &Checker) -> Option<&crate::cable::Cable> {
+        self.cable.filter(|_| !c.has_errors())
+    }
+}
+
 fn validate_envelope(
     c: &mut Checker,
     conds: Option<&[ConditionFile]>,
     tow: &Tow,
+    cables: &Cables,
 ) -> Vec<OperatingCondition> {
-    let nominal = || OperatingCondition {
+    let nominal = |c: &mut Checker| OperatingCondition {
         name: "nominal".into(),
         speed: tow.speed,
         f_cx: tow.f_cx,
         f_cz: tow.f_cz,
         pitch_target: 0.0,
         disturbance: 0.0,
+        cable: cables.usable(c).and_then(|cable| {
+            super::cable::cable_at(
+                c,
+                "cable",
+                cable,
+                cables.density,
+                (tow.speed, tow.f_cx, tow.f_cz),
+                (None, None),
+            )
+        }),
     };
     let Some(conds) = conds else {
-        return vec![nominal()];
+        return vec![nominal(c)];
     };
     if conds.is_empty() {
         c.fail(
@@ -376,7 +413,7 @@ fn validate_envelope(
             "[]",
             "must list at least one condition (leave it out for the nominal tow alone)",
         );
-        return vec![nominal()];
+        return vec![nominal(c)];
     }
     let mut out = Vec::with_capacity(conds.len());
     for (i, k) in conds.iter().enumerate() {
@@ -391,15 +428,29 @@ fn validate_envelope(
                 "duplicate condition name",
             );
         }
-        let speed = k.speed_mps.map_or(tow.speed, |u| {
-            c.bounded(&format!("{key}.speed_mps"), u, &b::SPEED_MPS)
-        });
         let rule = match k.force_forward_rule {
             ForwardRuleFile::SpeedSquared => ForwardForceRule::SpeedSquared,
             ForwardRuleFile::Constant => ForwardForceRule::Constant,
         };
-        let f_cx = match k.force_forward_n {
-            Some(f) => c.bounded(&format!("{key}.force_forward_n"), f, &b::FORCE_OR_ZERO_N),
+        let f_cx_given = k
+            .force_forward_n
+            .map(|f| c.bounded(&format!("{key}.force_forward_n"), f, &b::FORCE_OR_ZERO_N));
+        let f_cz = k.force_up_n.map_or(tow.f_cz, |f| {
+            c.bounded(&format!("{key}.force_up_n"), f, &b::FORCE_N)
+        });
+        let cable_keys = super::cable::entry_keys(c, &key, k, cables.file);
+        let speed = match (k.speed_mps, cable_keys, cables.usable(c)) {
+            (None, (Some(length), Some(depth)), Some(cable)) => {
+                super::cable::speed_for(c, &key, cable, cables.density, (length, depth), |u| {
+                    (f_cx_given.unwrap_or(forward_force_at(rule, tow, u)), f_cz)
+                })
+            }
+            (given, ..) => given.map_or(tow.speed, |u| {
+                c.bounded(&format!("{key}.speed_mps"), u, &b::SPEED_MPS)
+            }),
+        };
+        let f_cx = match f_cx_given {
+            Some(f) => f,
             None => {
                 // Derived: only worth a message about the speed when the scaling is what put
                 // it out of range (a bad tow.force_forward_n is reported on its own key).
@@ -423,25 +474,34 @@ fn validate_envelope(
                 f
             }
         };
-        let f_cz = k.force_up_n.map_or(tow.f_cz, |f| {
-            c.bounded(&format!("{key}.force_up_n"), f, &b::FORCE_N)
-        });
         let pitch = c.bounded(
             &format!("{key}.pitch_target_deg"),
             k.pitch_target_deg,
             &b::PITCH_TARGET_DEG,
         );
+        let disturbance = c.bounded(
+            &format!("{key}.disturbance_nm"),
+            k.disturbance_nm,
+            &b::MOMENT_NM,
+        );
+        let cable = cables.usable(c).and_then(|cable| {
+            super::cable::cable_at(
+                c,
+                &key,
+                cable,
+                cables.density,
+                (speed, f_cx, f_cz),
+                cable_keys,
+            )
+        });
         out.push(OperatingCondition {
             name: k.name.clone(),
             speed,
             f_cx,
             f_cz,
             pitch_target: deg_to_rad(pitch),
-            disturbance: c.bounded(
-                &format!("{key}.disturbance_nm"),
-                k.disturbance_nm,
-                &b::MOMENT_NM,
-            ),
+            disturbance,
+            cable,
         });
     }
     out

@@ -3,7 +3,7 @@
 
 use super::fmt::{f, iv, ts};
 use crate::analysis::{
-    IntegrationSummary, MetricsSummary, PlaceReport, ScenarioRun, StabilitySummary,
+    IntegrationSummary, MetricsSummary, PlaceReport, ScenarioRun, StabilitySummary, TowReport,
 };
 use crate::placement::{AreaResult, MaxMarginResult};
 use crate::tuning::TuneReport;
@@ -369,4 +369,61 @@ pub fn tuning_table(t: &TuneReport) -> TableData {
             })
             .collect(),
     }
+}
+
+/// The tow points (MODEL.md §9): speed, cable out, depth, layback, tensions and angles.
+pub fn tow_table(r: &TowReport) -> TableData {
+    let sf = r.points.iter().any(|p| p.safety_factor.is_some());
+    let stretch = r.cable.axial_stiffness_n.is_some();
+    let mut header = vec![
+        "conditions",
+        "speed [m/s]",
+        "f_cx [N]",
+        "cable [m]",
+        "depth [m]",
+        "layback [m]",
+        "T top [N]",
+        "φ top [deg]",
+        "φ towfish [deg]",
+        "φ_c [deg]",
+    ];
+    if stretch {
+        header.push("stretch [m]");
+    }
+    if sf {
+        header.push("safety factor");
+    }
+    header.push("status");
+    let rows = r
+        .points
+        .iter()
+        .map(|p| {
+            let conditions = if p.conditions.is_empty() {
+                "—".to_string()
+            } else {
+                p.conditions.join(", ")
+            };
+            let mut row = vec![
+                conditions,
+                f(p.speed_mps, 3),
+                f(p.force_forward_n, 1),
+                f(p.length_m, 2),
+                f(p.depth_m, 2),
+                f(p.layback_m, 2),
+                f(p.top_tension_n, 0),
+                f(p.top_angle_deg, 2),
+                f(p.towfish_angle_deg, 2),
+                f(p.critical_angle_deg, 2),
+            ];
+            if stretch {
+                row.push(f(p.stretch_m, 3));
+            }
+            if sf {
+                row.push(p.safety_factor.map_or("—".into(), |s| f(s, 2)));
+            }
+            row.push(p.status.as_str().replace('_', " "));
+            row
+        })
+        .collect();
+    TableData { header, rows }
 }

@@ -1,0 +1,243 @@
+//! `[cable]` and the cable keys of envelope entries (MODEL.md section 9): the cable's values,
+//! and each condition's cable resolved (its depth from a length, its length from a depth, or
+//! its speed from both).
+
+use super::bounds::{self as b, Num};
+use super::checker::Checker;
+use super::file::{CableFile, ConditionFile};
+use crate::cable::{
+    Cable, LENGTH_LIMIT_M, LengthForDepth, SpeedForDepth, TowedCable, length_for_depth,
+    speed_for_depth, weight_in_water_from_mass,
+};
+use crate::model::{CableAtCondition, CableGiven, Water};
+
+/// `[cable]`, checked; `None` when any of its values is rejected (or the water it needs is).
+pub(super) fn validate_cable(c: &mut Checker, f: &CableFile, water: &Water) -> Option<Cable> {
+    let before = c.errors.len();
+    let diameter = c.bounded("cable.diameter_m", f.diameter_m, &b::CABLE_DIAMETER_M);
+    let weight_in_water = match (f.weight_in_water_npm, f.mass_kgpm) {
+        (Some(w), None) => c.bounded("cable.weight_in_water_npm", w, &b::CABLE_WEIGHT_NPM),
+        (None, Some(m)) => {
+            let m = c.bounded("cable.mass_kgpm", m, &b::CABLE_MASS_KGPM);
+            let w = weight_in_water_from_mass(m, diameter, water.density);
+            if c.errors.len() == before
+                && b::DENSITY_KGPM3.contains(water.density)
+                && !b::CABLE_WEIGHT_NPM.contains(w)
+            {
+                c.fail(
+                    "cable.mass_kgpm",
+                    Num(m),
+                    &format!(
+                        "gives a weight in water (m - rho pi d^2/4) g = {} N/m; it must be in {} \
+                         (a cable that floats is not the cable MODEL.md section 9 tows)",
+                        Num(w),
+                        b::CABLE_WEIGHT_NPM
+                    ),
+                );
+            }
+            w
+        }
+        (Some(_), Some(m)) => {
+            c.fail(
+                "cable.mass_kgpm",
+                Num(m),
+                "give weight_in_water_npm or mass_kgpm, not both",
+            );
+            f64::NAN
+        }
+        (None, None) => {
+            c.fail(
+                "cable",
+                "{..}",
+                "needs weight_in_water_npm (N/m) or mass_kgpm (kg/m)",
+            );
+            f64::NAN
+        }
+    };
+    let opt = |c: &mut Checker, key: &str, v: Option<f64>, bound: &b::Bound| {
+        v.map(|x| c.bounded(key, x, bound))
+    };
+    let cable = Cable {
+        diameter,
+        weight_in_water,
+        normal_drag_coefficient: c.bounded(
+            "cable.normal_drag_coefficient",
+            f.normal_drag_coefficient,
+            &b::CABLE_DRAG_COEFFICIENT,
+        ),
+        tangential_drag_coefficient: c.bounded(
+            "cable.tangential_drag_coefficient",
+            f.tangential_drag_coefficient,
+            &b::CABLE_DRAG_COEFFICIENT,
+        ),
+        axial_stiffness: opt(
+            c,
+            "cable.axial_stiffness_n",
+            f.axial_stiffness_n,
+            &b::AXIAL_STIFFNESS_N,
+        ),
+        length: opt(c, "cable.length_m", f.length_m, &b::CABLE_LENGTH_M),
+        breaking_load: opt(
+            c,
+            "cable.breaking_load_n",
+            f.breaking_load_n,
+            &b::BREAKING_LOAD_N,
+        ),
+        max_length: opt(c, "cable.max_length_m", f.max_length_m, &b::CABLE_LENGTH_M),
+    };
+    if let (Some(l), Some(max)) = (cable.length, cable.max_length)
+        && l > max
+    {
+        c.fail(
+            "cable.length_m",
+            Num(l),
+            &format!(
+                "is more than the winch holds (max_length_m = {} m)",
+                Num(max)
+            ),
+        );
+    }
+    (c.errors.len() == before).then_some(cable)
+}
+
+/// An envelope entry's own cable keys, checked: (cable_length_m, depth_m).
+pub(super) fn entry_keys(
+    c: &mut Checker,
+    key: &str,
+    k: &ConditionFile,
+    cable: Option<&CableFile>,
+) -> (Option<f64>, Option<f64>) {
+    let length = k
+        .cable_length_m
+        .map(|l| c.bounded(&format!("{key}.cable_length_m"), l, &b::CABLE_LENGTH_M));
+    let depth = k
+        .depth_m
+        .map(|d| c.bounded(&format!("{key}.depth_m"), d, &b::DEPTH_M));
+    if cable.is_none() {
+        for (name, v) in [("cable_length_m", length), ("depth_m", depth)] {
+            if let Some(v) = v {
+                c.fail(
+                    format!("{key}.{name}"),
+                    Num(v),
+                    "needs a [cable] table (diameter_m, weight_in_water_npm or mass_kgpm, ...)",
+                );
+            }
+        }
+    }
+    if let (Some(u), Some(_), Some(_)) = (k.speed_mps, length, depth) {
+        c.fail(
+            format!("{key}.speed_mps"),
+            Num(u),
+            "is over-determined: cable_length_m and depth_m together set the speed (leave \
+             speed_mps out, or drop one of them)",
+        );
+    }
+    (length, depth)
+}
+
+/// The speed at which `length` of cable tows the towfish at `depth`, within the speed bounds;
+/// `forces(u)` are the entry's (f_cx, f_cz) at speed u. Records why on `{key}.depth_m` and
+/// returns NaN when no speed does.
+pub(super) fn speed_for(
+    c: &mut Checker,
+    key: &str,
+    cable: &Cable,
+    density: f64,
+    (length, depth): (f64, f64),
+    forces: impl Fn(f64) -> (f64, f64),
+) -> f64 {
+    let at = |u: f64| {
+        let (f_cx, f_cz) = forces(u);
+        TowedCable::new(cable, u, density, f_cx, f_cz)
+    };
+    let key = format!("{key}.depth_m");
+    let (lo, hi) = (b::SPEED_MPS.lo, b::SPEED_MPS.hi);
+    match speed_for_depth(at, length, depth, (lo, hi)) {
+        Ok(SpeedForDepth::Reached { speed, .. }) => return speed,
+        Ok(SpeedForDepth::TooDeep { top, .. }) => c.fail(
+            &key,
+            Num(depth),
+            &format!(
+                "is deeper than cable_length_m = {} m tows at any speed from {lo} m/s (at {lo} \
+                 m/s it tows at {:.3} m)",
+                Num(length),
+                top.depth
+            ),
+        ),
+        Ok(SpeedForDepth::TooShallow { top, .. }) => c.fail(
+            &key,
+            Num(depth),
+            &format!(
+                "is shallower than cable_length_m = {} m tows at any speed up to {hi} m/s (at \
+                 {hi} m/s it is still {:.3} m deep)",
+                Num(length),
+                top.depth
+            ),
+        ),
+        Err(e) => c.fail(
+            &key,
+            Num(depth),
+            &format!("the cable integration failed: {e}"),
+        ),
+    }
+    f64::NAN
+}
+
+/// The cable at a condition of speed `speed` and tow force (`f_cx`, `f_cz`): from the entry's
+/// length or depth (or the cable's default length); `None` when there is neither. Records why
+/// on the entry's key when a depth needs more cable than there is.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn cable_at(
+    c: &mut Checker,
+    key: &str,
+    cable: &Cable,
+    density: f64,
+    (speed, f_cx, f_cz): (f64, f64, f64),
+    (length, depth): (Option<f64>, Option<f64>),
+) -> Option<CableAtCondition> {
+    let towed = TowedCable::new(cable, speed, density, f_cx, f_cz);
+    let (given, result) = match (length, depth) {
+        (Some(l), Some(_)) => (CableGiven::LengthAndDepth, towed.at_length(l).map(Some)),
+        (Some(l), None) => (CableGiven::Length, towed.at_length(l).map(Some)),
+        (None, Some(d)) => (
+            CableGiven::Depth,
+            length_for_depth(cable, &towed, d).map(|r| match r {
+                LengthForDepth::Reached(p) => Some(p),
+                LengthForDepth::BeyondMaxLength { max_length, at_max } => {
+                    let limit = if cable.max_length.is_some() {
+                        format!("the winch's max_length_m = {} m", Num(max_length))
+                    } else {
+                        format!("{} km, the longest cable considered", LENGTH_LIMIT_M / 1e3)
+                    };
+                    c.fail(
+                        format!("{key}.depth_m"),
+                        Num(d),
+                        &format!(
+                            "needs more cable than {limit} at {} m/s (that much tows at {:.3} m)",
+                            Num(speed),
+                            at_max.depth
+                        ),
+                    );
+                    None
+                }
+            }),
+        ),
+        (None, None) => match cable.length {
+            Some(l) => (CableGiven::DefaultLength, towed.at_length(l).map(Some)),
+            None => return None,
+        },
+    };
+    match result {
+        Ok(p) => p.map(|p| CableAtCondition {
+            given,
+            length: p.arc_length,
+            depth: p.depth,
+            layback: p.layback,
+            top_tension: p.tension,
+        }),
+        Err(e) => {
+            c.fail(key, "{..}", &format!("the cable integration failed: {e}"));
+            None
+        }
+    }
+}
