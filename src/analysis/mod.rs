@@ -9,13 +9,14 @@ mod tow;
 
 pub use csv::{CSV_HEADER, trajectories_csv};
 pub use place::{
-    CaseEntry, ConditionSummary, FixedArea, FoilSummary, PlaceReport, PointCases, place,
+    CaseEntry, ConditionCable, ConditionSummary, FixedArea, FoilSummary, PlaceReport, PointCases,
+    place,
 };
 pub use simulate::{
     COARSE_STEP, IntegrationSummary, MetricsSummary, ModeSummary, RunOptions, STIFF_STEP,
     ScenarioRun, StabilitySummary, run_scenario, run_scenarios, setup_of,
 };
 pub use tow::{
-    CableSummary, ChartCurve, Solved, TowError, TowPoint, TowReport, TowRequest, TowSpeed,
-    TowStatus, envelope_speeds, speed_at, tow, tow_chart, tow_csv,
+    CableSummary, ChartCurve, LengthForDepthAt, Solved, TowError, TowPoint, TowReport, TowRequest,
+    TowSpeed, TowStatus, envelope_speeds, length_for_depth_at, speed_at, tow, tow_chart, tow_csv,
 };

@@ -36,6 +36,23 @@ pub struct ConditionSummary {
     /// The foil table at this condition (absent for the paper's linear foil).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub foil: Option<FoilSummary>,
+    /// The tow cable at this condition (MODEL.md section 9), with a `[cable]` and a length
+    /// or depth for it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cable: Option<ConditionCable>,
+}
+
+/// The quasi-static cable at one condition (MODEL.md section 9).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ConditionCable {
+    /// What the entry gave (and so what was solved for).
+    pub given: crate::model::CableGiven,
+    pub length_m: f64,
+    /// Towfish below the ship's tow point, m.
+    pub depth_m: f64,
+    /// Ship's tow point ahead of the towfish, m.
+    pub layback_m: f64,
+    pub top_tension_n: f64,
 }
 
 /// A foil table at one condition (MODEL.md section 8).
@@ -237,6 +254,13 @@ fn summary(
             stall_deg: b.stall_angle.unwrap_or(f64::NAN).to_degrees(),
             usable_deflection_deg: b.usable_deflection.to_degrees(),
             usable_lift_coefficient: b.usable_lift,
+        }),
+        cable: c.cable.map(|k| ConditionCable {
+            given: k.given,
+            length_m: k.length,
+            depth_m: k.depth,
+            layback_m: k.layback,
+            top_tension_n: k.top_tension,
         }),
     }
 }

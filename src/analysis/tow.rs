@@ -351,6 +351,26 @@ fn point(
     }
 }
 
+/// The cable length for a depth at one speed: reached (m), or beyond the winch (its length).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum LengthForDepthAt {
+    Reached(f64),
+    Beyond(f64),
+}
+
+/// The cable length that tows at `depth` (m) at speed `s`.
+pub fn length_for_depth_at(
+    p: &Problem,
+    s: &TowSpeed,
+    depth: f64,
+) -> Result<LengthForDepthAt, TowError> {
+    let cable = p.cable.as_ref().ok_or(TowError::NoCable)?;
+    Ok(match length_for_depth(cable, &s.towed(p, cable), depth)? {
+        LengthForDepth::Reached(top) => LengthForDepthAt::Reached(top.arc_length),
+        LengthForDepth::BeyondMaxLength { max_length, .. } => LengthForDepthAt::Beyond(max_length),
+    })
+}
+
 /// One speed's curve of the tow chart: the cable's top at each length.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ChartCurve {

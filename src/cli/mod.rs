@@ -126,8 +126,10 @@ impl CliError {
                 ReportError::ForeignDirectory { .. } | ReportError::NotADirectory { .. },
             ) => exit::BAD_INPUT,
             CliError::Report(ReportError::Figure(_)) => exit::SOLVER_FAILURE,
-            CliError::Tow(e) if tow::is_bad_input(e) => exit::BAD_INPUT,
-            CliError::Tow(_) => exit::SOLVER_FAILURE,
+            CliError::Tow(e) | CliError::Report(ReportError::Tow(e)) if tow::is_bad_input(e) => {
+                exit::BAD_INPUT
+            }
+            CliError::Tow(_) | CliError::Report(ReportError::Tow(_)) => exit::SOLVER_FAILURE,
         })
     }
 }

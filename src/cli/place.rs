@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 use towfish_opt::analysis::{PlaceReport, place};
-use towfish_opt::placement::{MaxMarginResult, PlacementStatus};
+use towfish_opt::placement::PlacementStatus;
 
 use super::table::Table;
 use super::{CliError, Outcome, bounded_flag, load_problem};
@@ -62,7 +62,7 @@ fn render(r: &PlaceReport) -> String {
         "\n3. Max-margin placement (clarabel LP, then the point nearest the preferred ({:.4}, {:.4}) within {} N.m)\n",
         r.preferred.r_cx, r.preferred.x_g, r.margin_tolerance_nm
     ));
-    out.push_str(&render_placement(&r.max_margin, r.required_margin_nm));
+    out.push_str(&render_placement(r));
 
     out.push_str(&format!(
         "\n4. Smallest elevator keeping {} N.m at every condition (current area {} m^2 each)\n",
@@ -73,7 +73,8 @@ fn render(r: &PlaceReport) -> String {
     out
 }
 
-fn render_placement(m: &MaxMarginResult, required: f64) -> String {
+fn render_placement(r: &PlaceReport) -> String {
+    let (m, required) = (&r.max_margin, r.required_margin_nm);
     let d = m.design;
     let mut out = format!(
         "status: {}\npoint: r_cx = {:.5} m, x_g = {:.5} m, h_c = {:.4} m, z_g = {:.4} m\n\
@@ -99,7 +100,7 @@ fn render_placement(m: &MaxMarginResult, required: f64) -> String {
     if m.reduced_accuracy {
         out.push_str("note: clarabel reported reduced accuracy (AlmostSolved)\n");
     }
-    let t = Table::from_data(tables::margins_table(m));
+    let t = Table::from_data(tables::margins_table(m, &r.conditions));
     out.push_str(&t.render());
     out
 }

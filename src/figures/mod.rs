@@ -1,6 +1,7 @@
 //! Figures as SVG text: the feasible-region map of the static balance (seed Fig. 5), pitch and
 //! elevator time series (seed Figs. 6–8), tuner convergence and the elevators' foil table
-//! against the paper's linear model (MODEL.md section 8).
+//! against the paper's linear model (MODEL.md section 8), and the tow chart and cable shapes
+//! (MODEL.md section 9).
 //!
 //! Every figure renders to a `String` through plotters' SVG backend, needs no system fonts
 //! (text is written as SVG `<text>` with a font-family name), and is deterministic: the same
@@ -14,6 +15,7 @@ mod region;
 mod series;
 mod style;
 mod time_series;
+mod tow;
 
 pub use convergence::{CONVERGENCE_X_LABEL, YScale, convergence, convergence_caption};
 pub use error::FigureError;
@@ -28,5 +30,8 @@ pub use region::{
 pub use series::{LineStyle, Series, decimate};
 pub use style::{HEIGHT, WIDTH};
 pub use time_series::{
-    pitch_and_elevator, pitch_and_elevator_caption, time_series, time_series_caption,
+    line_figure, pitch_and_elevator, pitch_and_elevator_caption, time_series, time_series_caption,
+};
+pub use tow::{
+    cable_shapes, cable_shapes_caption, shape_from_ship, speed_label, tow_chart, tow_chart_caption,
 };

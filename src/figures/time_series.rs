@@ -1,4 +1,5 @@
-//! Line figures against time: one panel, or pitch above elevator on a shared time axis.
+//! Line figures: one panel (against time or any x), or pitch above elevator on a shared time
+//! axis.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -142,6 +143,20 @@ fn legend_corner(
 /// (min/max per column), so 150 000 points stay a small file with the same look. Dashed
 /// series are drawn with an SVG dash pattern.
 pub fn time_series(title: &str, y_label: &str, series: &[Series]) -> Result<String, FigureError> {
+    line_figure(title, "t [s]", y_label, series, &[], "")
+}
+
+/// One panel of lines, 800×500 px, as [`time_series`] draws them but against any x (described
+/// by `x_label`), with `marks` (x, y, series index) drawn as dots in their series' colour under
+/// the legend entry `marks_label`.
+pub fn line_figure(
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[Series],
+    marks: &[(f64, f64, usize)],
+    marks_label: &str,
+) -> Result<String, FigureError> {
     validate(title, series)?;
     let (x_range, _) = bounds(series);
     let mut svg = String::new();
@@ -150,12 +165,12 @@ pub fn time_series(title: &str, y_label: &str, series: &[Series]) -> Result<Stri
         root.fill(&WHITE).map_err(FigureError::draw)?;
         let panel = Panel {
             title: Some(title),
-            x_desc: Some("t [s]"),
+            x_desc: Some(x_label),
             y_desc: y_label,
             x_range,
             series,
-            marks: &[],
-            marks_label: "",
+            marks,
+            marks_label,
         };
         draw_panel(&root, &panel)?;
         root.present().map_err(FigureError::draw)?;

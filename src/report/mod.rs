@@ -10,6 +10,7 @@ pub mod foil;
 mod inputs;
 mod statics;
 pub mod tables;
+mod tow;
 mod tuning;
 
 pub use document::{Block, Document};
@@ -43,6 +44,8 @@ pub enum ReportError {
     Tune(#[from] TuneError),
     #[error("figure: {0}")]
     Figure(#[from] FigureError),
+    #[error("tow chart: {0}")]
+    Tow(#[from] crate::analysis::TowError),
     #[error(
         "{path} holds {entry}, which a report does not write: refusing to replace it (choose another --out)"
     )]
@@ -69,6 +72,9 @@ pub struct Summary {
     pub tuning_refused: Option<String>,
     /// The problem's scenarios that use the file's controller, run again with the tuned gains.
     pub scenarios_tuned: Vec<ScenarioRun>,
+    /// The tow table (MODEL.md §9), with a `[cable]` that has a length.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tow: Option<crate::analysis::TowReport>,
 }
 
 impl Summary {
@@ -198,6 +204,7 @@ pub fn generate(
         doc.heading(1, "PID gains tuned for settling time");
         doc.para(format!("**Not tuned.** {reason}."));
     }
+    let tow = tow::tow_section(&mut doc, p)?;
     let summary = Summary {
         problem: p.name.clone(),
         problem_sha256: sha,
@@ -207,6 +214,7 @@ pub fn generate(
         tuning: tuned.map(|(t, _)| t),
         tuning_refused,
         scenarios_tuned: retuned.into_iter().map(|(_, a)| a).collect(),
+        tow,
     };
     Ok(Report {
         document: doc,

@@ -141,7 +141,7 @@ pub fn placement_section(doc: &mut Document, p: &Problem, r: &PlaceReport) {
             m.binding.join(", "),
         ]],
     );
-    doc.table_data(tables::margins_table(m));
+    doc.table_data(tables::margins_table(m, &r.conditions));
     let verdict = match m.status {
         PlacementStatus::Feasible => format!(
             "keeps every condition above the required {} N·m",

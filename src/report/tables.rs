@@ -3,7 +3,8 @@
 
 use super::fmt::{f, iv, ts};
 use crate::analysis::{
-    IntegrationSummary, MetricsSummary, PlaceReport, ScenarioRun, StabilitySummary, TowReport,
+    ConditionSummary, IntegrationSummary, MetricsSummary, PlaceReport, ScenarioRun,
+    StabilitySummary, TowReport,
 };
 use crate::placement::{AreaResult, MaxMarginResult};
 use crate::tuning::TuneReport;
@@ -166,31 +167,49 @@ pub fn case_table(r: &PlaceReport) -> TableData {
 }
 
 /// Each condition's margin at the max-margin point.
-pub fn margins_table(m: &MaxMarginResult) -> TableData {
-    TableData {
-        header: vec![
-            "condition",
-            "margin [N·m]",
-            "margin [deg]",
-            "δ_trim [deg]",
-            "best alone [N·m]",
-            "binding",
-        ],
-        rows: m
-            .margins
+pub fn margins_table(m: &MaxMarginResult, conditions: &[ConditionSummary]) -> TableData {
+    let cable_of = |name: &str| {
+        conditions
             .iter()
-            .map(|c| {
-                vec![
-                    c.condition.clone(),
-                    f(c.margin_nm, 2),
-                    f(c.margin_deg, 2),
-                    f(c.trim_elevator_deg, 2),
-                    f(c.best_alone_nm, 2),
-                    if c.binding { "*".into() } else { String::new() },
-                ]
-            })
-            .collect(),
+            .find(|c| c.name == name)
+            .and_then(|c| c.cable.as_ref())
+    };
+    let cable = m.margins.iter().any(|c| cable_of(&c.condition).is_some());
+    let mut header = vec![
+        "condition",
+        "margin [N·m]",
+        "margin [deg]",
+        "δ_trim [deg]",
+        "best alone [N·m]",
+        "binding",
+    ];
+    if cable {
+        header.extend(["u [m/s]", "cable [m]", "depth [m]", "layback [m]"]);
     }
+    let rows = m
+        .margins
+        .iter()
+        .map(|c| {
+            let mut row = vec![
+                c.condition.clone(),
+                f(c.margin_nm, 2),
+                f(c.margin_deg, 2),
+                f(c.trim_elevator_deg, 2),
+                f(c.best_alone_nm, 2),
+                if c.binding { "*".into() } else { String::new() },
+            ];
+            if cable {
+                let speed = conditions.iter().find(|k| k.name == c.condition);
+                row.push(speed.map_or("—".into(), |k| f(k.speed_mps, 3)));
+                match cable_of(&c.condition) {
+                    Some(k) => row.extend([f(k.length_m, 1), f(k.depth_m, 1), f(k.layback_m, 1)]),
+                    None => row.extend(["—".into(), "—".into(), "—".into()]),
+                }
+            }
+            row
+        })
+        .collect();
+    TableData { header, rows }
 }
 
 /// The smallest elevator: free in the box, then at each fixed placement.

@@ -1,0 +1,160 @@
+//! The report's tow chart (MODEL.md section 9): depth against cable out per envelope speed, the
+//! cable's shape at the design speed, and the tow table, when the problem has a `[cable]`.
+
+use super::ReportError;
+use super::document::Document;
+use super::fmt::f;
+use super::tables;
+use crate::analysis::{
+    LengthForDepthAt, TowError, TowReport, TowRequest, envelope_speeds, length_for_depth_at,
+    speed_at, tow, tow_chart,
+};
+use crate::cable::RTOL;
+use crate::figures::{
+    cable_shapes, cable_shapes_caption, speed_label, speed_text, tow_chart as chart_figure,
+    tow_chart_caption,
+};
+use crate::problem::Problem;
+
+/// Points per tow-chart line.
+const CHART_POINTS: usize = 60;
+
+/// The section, and the tow table it prints (`None` without a `[cable]`).
+pub fn tow_section(doc: &mut Document, p: &Problem) -> Result<Option<TowReport>, ReportError> {
+    let Some(cable) = &p.cable else {
+        return Ok(None);
+    };
+    let base = cable.length.or(cable.max_length).unwrap_or(300.0);
+    let reach = cable.max_length.unwrap_or(2.0 * base);
+    let mut lengths: Vec<f64> = (0..=CHART_POINTS)
+        .map(|i| reach * i as f64 / CHART_POINTS as f64)
+        .chain(cable.length)
+        .collect();
+    lengths.sort_by(f64::total_cmp);
+    lengths.dedup();
+    let speeds = envelope_speeds(p);
+    let curves = tow_chart(p, cable, &speeds, &lengths).map_err(TowError::from)?;
+
+    doc.heading(1, "Tow chart: depth, layback and tension from the cable");
+    doc.para(format!(
+        "Beyond the paper, which stops at the towfish: the tow cable in steady tow, quasi-static (MODEL.md §9). Cable \
+         d = {} m, weight in water w = {:.4} N/m, C_n = {} (on d), C_t = {} (on πd), {}, in water of {} kg/m³. At its \
+         lower end the cable pulls the towfish with each condition's tow force (f_cx forward by the speed-squared rule, \
+         f_cz up, carrying the net weight), which sets the cable's tension and angle there; the equations are integrated \
+         up the cable to the ship (adaptive Dormand–Prince 5(4), relative tolerance {RTOL:e}). Depth is below the ship's tow \
+         point: add the tow point's own height for the depth below the sea surface.",
+        cable.diameter,
+        cable.weight_in_water,
+        cable.normal_drag_coefficient,
+        cable.tangential_drag_coefficient,
+        cable
+            .axial_stiffness
+            .map_or("inextensible".to_string(), |ea| format!("EA = {ea:e} N")),
+        p.water.density,
+    ));
+    doc.figure(
+        "tow_chart.svg",
+        chart_figure(&curves, cable.length)?,
+        tow_chart_caption(&curves, cable.length),
+    );
+
+    // The chart as a manual's table: depth / layback per cable length and speed.
+    let rows_at: Vec<f64> = (1..=6).map(|i| reach * i as f64 / 6.0).collect();
+    let grid = tow_chart(p, cable, &speeds, &rows_at).map_err(TowError::from)?;
+    let mut header = vec!["cable out [m]".to_string()];
+    header.extend(
+        speeds
+            .iter()
+            .map(|s| format!("depth / layback at {} m/s [m]", speed_text(s.speed))),
+    );
+    let rows: Vec<Vec<String>> = rows_at
+        .iter()
+        .enumerate()
+        .map(|(j, l)| {
+            std::iter::once(f(*l, 0))
+                .chain(grid.iter().map(|c| {
+                    let t = c.tops[j];
+                    format!("{} / {}", f(t.depth, 1), f(t.layback, 1))
+                }))
+                .collect()
+        })
+        .collect();
+    let header: Vec<&str> = header.iter().map(String::as_str).collect();
+    doc.table(&header, rows);
+
+    let design = speed_at(p, p.tow.speed);
+    let shape_lengths = [0.5 * base, base, 2.0 * base];
+    let towed = design.towed(p, cable);
+    let shapes = shape_lengths
+        .iter()
+        .map(|&l| {
+            let grid: Vec<f64> = (0..=100).map(|i| l * i as f64 / 100.0).collect();
+            towed.at_lengths(&grid)
+        })
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(TowError::from)?;
+    doc.figure(
+        "cable_shapes.svg",
+        cable_shapes(&design, &shapes)?,
+        cable_shapes_caption(&design, towed.critical_angle().to_degrees()),
+    );
+
+    let Ok(report) = tow(p, &TowRequest::default()) else {
+        doc.para(
+            "The cable has no `length_m`, so there is no tow table at a cable length; the chart above covers lengths up \
+             to the winch's.",
+        );
+        return Ok(None);
+    };
+    doc.para(format!(
+        "Each envelope speed with {} m of cable out (status `overloaded` when the top tension exceeds the breaking load):",
+        cable.length.unwrap_or_default()
+    ));
+    doc.table_data(tables::tow_table(&report));
+    doc.para(conclusion(p, &report)?);
+    Ok(Some(report))
+}
+
+/// What the table means for the operator: the design speed's depth and tension, and the cable
+/// the fastest speed needs for the same depth.
+fn conclusion(p: &Problem, r: &TowReport) -> Result<String, ReportError> {
+    let Some(design) = r
+        .points
+        .iter()
+        .find(|q| q.speed_mps == p.tow.speed)
+        .or(r.points.first())
+    else {
+        return Ok(String::new());
+    };
+    let sf = design.safety_factor.map_or(String::new(), |s| {
+        format!(", a safety factor of {}", f(s, 2))
+    });
+    let mut text = format!(
+        "**Conclusion.** At {} m/s with {} m of cable out the towfish tows {} m below the ship's tow point and {} m \
+         behind it; the cable's top tension is {} N{sf}, {} times the towfish's own pull.",
+        speed_text(design.speed_mps),
+        f(design.length_m, 0),
+        f(design.depth_m, 1),
+        f(design.layback_m, 1),
+        f(design.top_tension_n, 0),
+        f(design.top_tension_n / design.towfish_tension_n, 2),
+    );
+    if let Some(fast) = r.points.last().filter(|q| q.speed_mps > design.speed_mps) {
+        let s = speed_at(p, fast.speed_mps);
+        match length_for_depth_at(p, &s, design.depth_m)? {
+            LengthForDepthAt::Reached(l) => text.push_str(&format!(
+                " Holding that depth at {} needs {} m of cable; the same {} m there tows at {} m.",
+                speed_label(&s),
+                f(l, 0),
+                f(design.length_m, 0),
+                f(fast.depth_m, 1)
+            )),
+            LengthForDepthAt::Beyond(max) => text.push_str(&format!(
+                " Holding that depth at {} would need more than the {} m of cable the winch holds.",
+                speed_label(&s),
+                f(max, 0)
+            )),
+        }
+    }
+    Ok(text)
+}
