@@ -209,7 +209,7 @@ fn speed_for_depth_round_trips_and_names_the_limit_it_misses() {
 /// Composite Simpson's rule of samples `f` at equal spacing `h` (an even number of intervals).
 fn simpson(f: &[f64], h: f64) -> f64 {
     let n = f.len() - 1;
-    assert!(n % 2 == 0);
+    assert!(n.is_multiple_of(2));
     let inner: f64 = (1..n)
         .map(|i| if i % 2 == 1 { 4.0 * f[i] } else { 2.0 * f[i] })
         .sum();

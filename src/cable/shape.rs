@@ -8,13 +8,15 @@
 
 use crate::dopri::{Step, step};
 
-use super::equations::{CableState, Loads, critical_angle, derivatives, ix, towfish_end};
+use super::equations::{
+    CableState, Loads, angle, critical_angle, derivatives, ix, tension, towfish_end,
+};
 use super::line::Cable;
 
 /// Relative tolerance of a step.
-pub const RTOL: f64 = 1e-12;
+pub const RTOL: f64 = 1e-10;
 /// Absolute tolerance of a step (N, rad, m).
-pub const ATOL: f64 = 1e-10;
+pub const ATOL: f64 = 1e-9;
 /// Steps allowed per integration before it is called a failure.
 pub const MAX_STEPS: usize = 100_000;
 
@@ -25,8 +27,6 @@ pub enum CableError {
     NonFinite { arc_length: f64, tension: f64 },
     #[error("the cable integration needed more than {MAX_STEPS} steps to reach s = {target} m")]
     StepBudget { target: f64 },
-    #[error("the tension fell to {tension} N at s = {arc_length} m: the cable went slack")]
-    Slack { arc_length: f64, tension: f64 },
 }
 
 /// The cable at one arc length s from the towfish.
@@ -50,8 +50,8 @@ impl CablePoint {
     fn new(arc_length: f64, y: &CableState) -> Self {
         Self {
             arc_length,
-            tension: y[ix::TENSION],
-            angle: y[ix::ANGLE],
+            tension: tension(y),
+            angle: angle(y),
             layback: y[ix::LAYBACK],
             depth: y[ix::DEPTH],
             stretch: y[ix::STRETCH],
@@ -130,8 +130,12 @@ impl TowedCable {
 
     fn cursor(&self) -> Cursor {
         let f = derivatives(&self.loads, &self.start);
-        // A first trial step of a tenth of the length over which φ turns by a radian.
-        let turn = f[ix::ANGLE].abs().max(1e-6);
+        // A first trial step of a tenth of the length over which φ turns by a radian:
+        // dφ/ds = (H dV/ds − V dH/ds) / T².
+        let (h, v) = (self.start[ix::HORIZONTAL], self.start[ix::VERTICAL]);
+        let turn = ((h * f[ix::VERTICAL] - v * f[ix::HORIZONTAL]) / (h * h + v * v))
+            .abs()
+            .max(1e-6);
         Cursor {
             s: 0.0,
             y: self.start,
@@ -168,11 +172,12 @@ impl TowedCable {
             let h = if last { target - c.s } else { c.h };
             let trial = self.trial(&c, h);
             let grow = 0.9 * trial.error.powf(-0.2);
+            #[allow(clippy::neg_cmp_op_on_partial_ord)] // a NaN error is a rejection too
             if !(trial.error <= 1.0) {
                 if !trial.error.is_finite() && h < 1e-12 * target.max(1.0) {
                     return Err(CableError::NonFinite {
                         arc_length: c.s,
-                        tension: c.y[ix::TENSION],
+                        tension: tension(&c.y),
                     });
                 }
                 c.h = h * grow.clamp(0.1, 0.9);
@@ -181,13 +186,7 @@ impl TowedCable {
             if !trial.x.iter().all(|v| v.is_finite()) {
                 return Err(CableError::NonFinite {
                     arc_length: c.s + h,
-                    tension: trial.x[ix::TENSION],
-                });
-            }
-            if trial.x[ix::TENSION] <= 0.0 {
-                return Err(CableError::Slack {
-                    arc_length: c.s + h,
-                    tension: trial.x[ix::TENSION],
+                    tension: tension(&trial.x),
                 });
             }
             if let Some(g) = event
