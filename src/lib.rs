@@ -9,6 +9,8 @@
 //! Layers, lowest first: [`problem`] (files → validated SI [`model`]), [`statics`] (the static
 //! pitching-moment balance), [`placement`] (linear programs with clarabel), [`dynamics`]
 //! (closed-loop pitch simulation, metrics and stability); [`paths`] keeps outputs off inputs.
+//! Beside the model, below it: [`foil`] (elevator section tables, MODEL.md §8) and [`cable`]
+//! (the quasi-static tow cable, MODEL.md §9), on the shared [`dopri`] step and [`roots`].
 
 pub mod analysis;
 pub mod atomic;

@@ -194,18 +194,24 @@ pub fn envelope_speeds(p: &Problem) -> Vec<TowSpeed> {
     out
 }
 
-/// The towfish force at speed `u`: an envelope condition's at that speed, else the tow's by
-/// the speed-squared rule (f_cx = f_cx,0 (u/u₀)², f_cz = f_cz,0).
+/// The towfish force at speed `u`: an envelope condition's at that speed, else
+/// [`speed_by_rule`].
 pub fn speed_at(p: &Problem, u: f64) -> TowSpeed {
     envelope_speeds(p)
         .into_iter()
         .find(|s| s.speed == u)
-        .unwrap_or_else(|| TowSpeed {
-            conditions: Vec::new(),
-            speed: u,
-            f_cx: forward_force_at(ForwardForceRule::SpeedSquared, &p.tow, u),
-            f_cz: p.tow.f_cz,
-        })
+        .unwrap_or_else(|| speed_by_rule(p, u))
+}
+
+/// The towfish force at speed `u` by the tow's speed-squared rule (f_cx = f_cx,0 (u/u₀)²,
+/// f_cz = f_cz,0): continuous in u, so the speed search uses it.
+pub fn speed_by_rule(p: &Problem, u: f64) -> TowSpeed {
+    TowSpeed {
+        conditions: Vec::new(),
+        speed: u,
+        f_cx: forward_force_at(ForwardForceRule::SpeedSquared, &p.tow, u),
+        f_cz: p.tow.f_cz,
+    }
 }
 
 /// Run `tow` on a problem.
@@ -264,7 +270,7 @@ pub fn tow(p: &Problem, req: &TowRequest) -> Result<TowReport, TowError> {
         (Some(depth), true, false) => {
             let (lo, hi) = (SPEED_MPS.lo, SPEED_MPS.hi);
             for l in lengths()? {
-                let at = |u: f64| speed_at(p, u);
+                let at = |u: f64| speed_by_rule(p, u);
                 let towed_at = |u: f64| at(u).towed(p, cable);
                 let (speed, top, status, note) = match speed_for_depth(
                     towed_at,
@@ -408,7 +414,7 @@ pub fn tow_csv(r: &TowReport) -> String {
         let _ = writeln!(
             out,
             "{},{},{:.6},{:.6},{:.6},{:.6},{:.6},{:.4},{:.6},{:.4},{:.6},{:.6},{:.6},{},{}",
-            p.conditions.join(";"),
+            csv_field(&p.conditions.join(";")),
             p.speed_mps,
             p.force_forward_n,
             p.force_up_n,
@@ -426,4 +432,13 @@ pub fn tow_csv(r: &TowReport) -> String {
         );
     }
     out
+}
+
+/// A CSV field, quoted (RFC 4180) when it holds a comma, a quote or a line break.
+fn csv_field(text: &str) -> String {
+    if text.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", text.replace('"', "\"\""))
+    } else {
+        text.to_string()
+    }
 }

@@ -99,12 +99,16 @@ pub fn tow_section(doc: &mut Document, p: &Problem) -> Result<Option<TowReport>,
         cable_shapes_caption(&design, towed.critical_angle().to_degrees()),
     );
 
-    let Ok(report) = tow(p, &TowRequest::default()) else {
-        doc.para(
-            "The cable has no `length_m`, so there is no tow table at a cable length; the chart above covers lengths up \
-             to the winch's.",
-        );
-        return Ok(None);
+    let report = match tow(p, &TowRequest::default()) {
+        Ok(r) => r,
+        Err(TowError::NoLength) => {
+            doc.para(
+                "The cable has no `length_m`, so there is no tow table at a cable length; the chart above covers \
+                 lengths up to the winch's.",
+            );
+            return Ok(None);
+        }
+        Err(e) => return Err(e.into()),
     };
     doc.para(format!(
         "Each envelope speed with {} m of cable out (status `overloaded` when the top tension exceeds the breaking load):",
