@@ -535,7 +535,7 @@ fn every_shared_table_has_as_many_cells_as_header_columns() {
         scenarios_table(&naca_runs),
         limits_table(&placed),
         case_table(&placed),
-        margins_table(&placed.max_margin),
+        margins_table(&placed.max_margin, &placed.conditions),
         area_table(&placed),
         scenarios_table(&runs),
         foil_capacity_table(&naca, &naca_linear),

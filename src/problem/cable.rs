@@ -113,6 +113,18 @@ pub(super) fn entry_keys(
     let depth = k
         .depth_m
         .map(|d| c.bounded(&format!("{key}.depth_m"), d, &b::DEPTH_M));
+    if let (Some(l), Some(max)) = (length, cable.and_then(|f| f.max_length_m))
+        && l > max
+    {
+        c.fail(
+            format!("{key}.cable_length_m"),
+            Num(l),
+            &format!(
+                "is more than the winch holds (max_length_m = {} m)",
+                Num(max)
+            ),
+        );
+    }
     if cable.is_none() {
         for (name, v) in [("cable_length_m", length), ("depth_m", depth)] {
             if let Some(v) = v {
