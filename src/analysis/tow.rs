@@ -14,7 +14,8 @@ use crate::problem::{Problem, forward_force_at};
 
 /// What `tow` is asked: speeds (empty: the envelope's), cable lengths (empty: the cable's
 /// `length_m`) and a target depth. With a depth and no lengths the length is solved for; with
-/// a depth, lengths and no speeds the speed.
+/// a depth, lengths and no speeds the speed. Asked nothing, it answers each envelope condition
+/// at its own cable (its `cable_length_m` or `depth_m`, else the cable's `length_m`).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct TowRequest {
     pub speeds: Vec<f64>,
@@ -34,6 +35,8 @@ pub enum TowError {
          speed follows from a length and a depth)"
     )]
     OverDetermined,
+    #[error("--length = {length}: is more than the winch holds ([cable] max_length_m = {max} m)")]
+    BeyondWinch { length: f64, max: f64 },
     #[error(transparent)]
     Cable(#[from] CableError),
 }
@@ -194,6 +197,31 @@ pub fn envelope_speeds(p: &Problem) -> Vec<TowSpeed> {
     out
 }
 
+/// The envelope's conditions that have a cable (MODEL.md §9), grouped by speed, tow force and
+/// cable length (slowest first, then shortest): what `tow` prints when asked nothing.
+pub fn envelope_cables(p: &Problem) -> Vec<(TowSpeed, f64)> {
+    let mut out: Vec<(TowSpeed, f64)> = Vec::new();
+    for c in &p.envelope {
+        let Some(k) = c.cable else { continue };
+        match out.iter_mut().find(|(s, l)| {
+            s.speed == c.speed && s.f_cx == c.f_cx && s.f_cz == c.f_cz && *l == k.length
+        }) {
+            Some((s, _)) => s.conditions.push(c.name.clone()),
+            None => out.push((
+                TowSpeed {
+                    conditions: vec![c.name.clone()],
+                    speed: c.speed,
+                    f_cx: c.f_cx,
+                    f_cz: c.f_cz,
+                },
+                k.length,
+            )),
+        }
+    }
+    out.sort_by(|a, b| a.0.speed.total_cmp(&b.0.speed).then(a.1.total_cmp(&b.1)));
+    out
+}
+
 /// The towfish force at speed `u`: an envelope condition's at that speed, else
 /// [`speed_by_rule`].
 pub fn speed_at(p: &Problem, u: f64) -> TowSpeed {
@@ -224,6 +252,12 @@ pub fn tow(p: &Problem, req: &TowRequest) -> Result<TowReport, TowError> {
             req.speeds.iter().map(|&u| speed_at(p, u)).collect()
         }
     };
+    if let (Some(max), Some(&l)) = (
+        cable.max_length,
+        req.lengths.iter().find(|&&l| Some(l) > cable.max_length),
+    ) {
+        return Err(TowError::BeyondWinch { length: l, max });
+    }
     let lengths = || -> Result<Vec<f64>, TowError> {
         if req.lengths.is_empty() {
             cable.length.map(|l| vec![l]).ok_or(TowError::NoLength)
@@ -233,6 +267,19 @@ pub fn tow(p: &Problem, req: &TowRequest) -> Result<TowReport, TowError> {
     };
     let mut points = Vec::new();
     let solved = match (req.depth, req.speeds.is_empty(), req.lengths.is_empty()) {
+        (None, true, true) => {
+            // The envelope as the problem gives it: each condition at its own cable length.
+            let rows = envelope_cables(p);
+            if rows.is_empty() {
+                return Err(TowError::NoLength);
+            }
+            for (s, l) in rows {
+                let towed = s.towed(p, cable);
+                let top = towed.at_length(l)?;
+                points.push(point(&s, &towed, cable, &top, TowStatus::Ok, None));
+            }
+            Solved::Depth
+        }
         (None, ..) => {
             let lengths = lengths()?;
             let mut sorted = lengths.clone();

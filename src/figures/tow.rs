@@ -16,7 +16,7 @@ pub fn speed_label(s: &TowSpeed) -> String {
     }
 }
 
-/// Depth [m] against cable out [m] per speed (from s = 0, where the depth is 0), with the
+/// Depth (m) against cable out (m) per speed (from s = 0, where the depth is 0), with the
 /// depth at `marked_length` (the cable's own length) dotted on each line.
 pub fn tow_chart(curves: &[ChartCurve], marked_length: Option<f64>) -> Result<String, FigureError> {
     let series: Vec<Series> = curves
