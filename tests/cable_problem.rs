@@ -186,7 +186,7 @@ fn bad_cable_values_are_rejected_naming_the_key() {
         "-mass_kgpm; weight_in_water_npm = -2 => cable.weight_in_water_npm = -2: must be in",
         "tangential_drag_coefficient = -0.1 => cable.tangential_drag_coefficient = -0.1: must be",
         "normal_drag_coefficient = inf => cable.normal_drag_coefficient = inf: must be a finite",
-        "axial_stiffness_n = 0 => cable.axial_stiffness_n = 0: must be in [1, 1e12] N",
+        "axial_stiffness_n = 0 => cable.axial_stiffness_n = 0: must be in [1000, 1e12] N",
         "breaking_load_n = 0 => cable.breaking_load_n = 0: must be in",
         "max_length_m = nan => cable.max_length_m = NaN: must be a finite number",
         // A mass that floats (or is neutral to the printed digits) is no cable that sinks.
@@ -368,9 +368,9 @@ fn bad_or_unusable_entry_cable_keys_are_rejected_naming_the_key() {
          1.5: is over-determined",
         // A depth no speed reaches with the entry's cable out.
         "| cable_length_m = 300.0; depth_m = 350.0 => envelope[0].depth_m = 350: is deeper than \
-         cable_length_m = 300 m tows at any speed from 0.1 m/s",
+         300 m of cable tows at any speed from 0.1 m/s",
         "| cable_length_m = 300.0; depth_m = 5.0 => envelope[0].depth_m = 5: is shallower than \
-         cable_length_m = 300 m tows at any speed up to 50 m/s",
+         300 m of cable tows at any speed up to 50 m/s",
     ]);
     // A later entry is named by its index.
     let text = file(&ct0(""), None).replacen(

@@ -2,69 +2,10 @@
 //! and CSV, what is solved for, the statuses and exit codes, and bad input.
 
 mod common;
+use common::tow::*;
 use common::*;
 use serde_json::Value;
-use std::path::Path;
 use towfish_opt::problem::KIM2020_TOML;
-
-/// The cable of the MODEL.md section 9 table: C_t = 0, inextensible, 300 m out.
-const CT0: &str = "[cable]\ndiameter_m = 0.017\nmass_kgpm = 1.1\ntangential_drag_coefficient = 0.0\nlength_m = 300.0\n";
-
-/// The built-in file with `cable` in place of its [cable] table ("" for none), written to a
-/// temporary file.
-fn problem_with(cable: &str) -> (tempfile::TempDir, std::path::PathBuf) {
-    let head = &KIM2020_TOML[..KIM2020_TOML.find("[cable]").expect("kim2020 has [cable]")];
-    temp_problem(&format!("{head}{cable}"))
-}
-
-/// Run `tow [problem] args...` (`args` split at spaces); (exit code, stdout, stderr).
-fn tow(problem: Option<&Path>, args: &str) -> (i32, String, String) {
-    let mut all = vec!["tow"];
-    all.extend(problem.map(|p| p.to_str().unwrap()));
-    all.extend(args.split_whitespace());
-    let out = cli(&all);
-    (
-        out.status.code().expect("exit code"),
-        stdout(&out),
-        stderr(&out),
-    )
-}
-
-/// `tow [problem] args... --json`; (exit code, its points, the document).
-#[track_caller]
-fn tow_json(problem: Option<&Path>, args: &str) -> (i32, Vec<Value>, Value) {
-    let (code, out, err) = tow(problem, &format!("{args} --json"));
-    let v: Value = serde_json::from_str(&out).unwrap_or_else(|e| panic!("{e}: {out} / {err}"));
-    (code, v["points"].as_array().expect("points").clone(), v)
-}
-
-fn num(p: &Value, key: &str) -> f64 {
-    p[key].as_f64().unwrap_or_else(|| panic!("{key} in {p}"))
-}
-
-/// `p[key]` is `want` ± `tol`.
-#[track_caller]
-fn close(p: &Value, key: &str, want: f64, tol: f64) {
-    assert_close(key, num(p, key), want, tol);
-}
-
-fn note(p: &Value) -> &str {
-    p["note"].as_str().unwrap_or_default()
-}
-
-#[track_caller]
-fn has(text: &str, needle: &str) {
-    assert!(text.contains(needle), "want `{needle}` in {text}");
-}
-
-/// Exit 2, `needle` in stderr, nothing on stdout.
-#[track_caller]
-fn bad_input(problem: Option<&Path>, args: &str, needle: &str) {
-    let (code, out, err) = tow(problem, args);
-    assert_eq!(code, 2, "{args}: {err}");
-    assert!(err.contains(needle), "{args}: want `{needle}` in {err}");
-    assert!(out.is_empty(), "{args}: {out}");
-}
 
 #[test]
 fn default_run_tows_each_envelope_speed_at_the_cables_length() {
@@ -72,7 +13,7 @@ fn default_run_tows_each_envelope_speed_at_the_cables_length() {
     assert_eq!(code, 0, "{err}");
     has(
         &out,
-        "w = 8.5022 N/m in water, C_n = 1.5, C_t = 0.01, inextensible",
+        "w = 8.5022 N/m in water, C_n = 1.5 (on d), C_t = 0.01 (on πd), inextensible",
     );
     let rows: Vec<&str> = out.lines().filter(|l| l.ends_with(" ok")).collect();
     assert_eq!(rows.len(), 3, "{out}");
@@ -240,7 +181,7 @@ fn a_depth_beyond_the_winch_exits_1() {
     assert!(num(&pts[0], "depth_m") < 300.0);
     has(
         note(&pts[0]),
-        "300 m needs more than 350 m of cable at 2 m/s",
+        "300 m needs more cable than the winch's max_length_m = 350 m at 2 m/s",
     );
     let (code, pts, _) = tow_json(Some(&path), "--depth 150 --speed 2.0");
     assert_eq!(code, 0);

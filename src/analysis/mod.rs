@@ -18,6 +18,6 @@ pub use simulate::{
 };
 pub use tow::{
     CableSummary, ChartCurve, LengthForDepthAt, Solved, TowError, TowPoint, TowReport, TowRequest,
-    TowSpeed, TowStatus, envelope_cables, envelope_speeds, length_for_depth_at, speed_at, speed_by_rule, tow,
-    tow_chart, tow_csv,
+    TowSpeed, TowStatus, envelope_cables, envelope_speeds, length_for_depth_at, speed_at,
+    speed_by_rule, tow, tow_chart, tow_csv,
 };

@@ -297,19 +297,16 @@ pub fn tow(p: &Problem, req: &TowRequest) -> Result<TowReport, TowError> {
         (Some(depth), _, true) => {
             for s in speeds() {
                 let towed = s.towed(p, cable);
-                points.push(match length_for_depth(cable, &towed, depth)? {
-                    LengthForDepth::Reached(top) => point(&s, &towed, cable, &top, TowStatus::Ok, None),
-                    LengthForDepth::BeyondMaxLength { max_length, at_max } => point(
-                        &s,
-                        &towed,
-                        cable,
-                        &at_max,
-                        TowStatus::BeyondMaxLength,
-                        Some(format!(
-                            "{depth} m needs more than {max_length} m of cable at {} m/s; {max_length} m tows at {:.2} m",
-                            s.speed, at_max.depth
-                        )),
-                    ),
+                let answer = length_for_depth(cable, &towed, depth)?;
+                points.push(match answer {
+                    LengthForDepth::Reached(top) => {
+                        point(&s, &towed, cable, &top, TowStatus::Ok, None)
+                    }
+                    LengthForDepth::BeyondMaxLength { at_max, .. } => {
+                        let why = answer.why_not(s.speed, cable.max_length.is_some());
+                        let note = why.map(|w| format!("{depth} m {w}"));
+                        point(&s, &towed, cable, &at_max, TowStatus::BeyondMaxLength, note)
+                    }
                 });
             }
             Solved::Length
@@ -319,31 +316,14 @@ pub fn tow(p: &Problem, req: &TowRequest) -> Result<TowReport, TowError> {
             for l in lengths()? {
                 let at = |u: f64| speed_by_rule(p, u);
                 let towed_at = |u: f64| at(u).towed(p, cable);
-                let (speed, top, status, note) = match speed_for_depth(
-                    towed_at,
-                    l,
-                    depth,
-                    (lo, hi),
-                )? {
-                    SpeedForDepth::Reached { speed, top } => (speed, top, TowStatus::Ok, None),
-                    SpeedForDepth::TooDeep { slowest, top } => (
-                        slowest,
-                        top,
-                        TowStatus::TooDeep,
-                        Some(format!(
-                            "{depth} m is deeper than {l} m of cable tows at any speed from {slowest} m/s ({:.2} m there)",
-                            top.depth
-                        )),
-                    ),
-                    SpeedForDepth::TooShallow { fastest, top } => (
-                        fastest,
-                        top,
-                        TowStatus::TooShallow,
-                        Some(format!(
-                            "{depth} m is shallower than {l} m of cable tows at any speed up to {fastest} m/s ({:.2} m there)",
-                            top.depth
-                        )),
-                    ),
+                let answer = speed_for_depth(towed_at, l, depth, (lo, hi))?;
+                let note = answer.why_not(l).map(|w| format!("{depth} m {w}"));
+                let (speed, top, status) = match answer {
+                    SpeedForDepth::Reached { speed, top } => (speed, top, TowStatus::Ok),
+                    SpeedForDepth::TooDeep { slowest, top } => (slowest, top, TowStatus::TooDeep),
+                    SpeedForDepth::TooShallow { fastest, top } => {
+                        (fastest, top, TowStatus::TooShallow)
+                    }
                 };
                 let s = at(speed);
                 points.push(point(&s, &s.towed(p, cable), cable, &top, status, note));

@@ -36,7 +36,9 @@ pub fn length_for_depth(
         .max_length
         .unwrap_or(LENGTH_LIMIT_M)
         .min(LENGTH_LIMIT_M);
-    let reach = if enough.is_finite() {
+    // The bound needs φ(0) in (0°, 90°] (a towfish pulled up and not backwards, as validated
+    // problems are); otherwise search up to the cap.
+    let reach = if enough.is_finite() && slowest > 0.0 {
         enough.min(cap)
     } else {
         cap
@@ -84,8 +86,21 @@ pub fn speed_for_depth(
             top: top_hi,
         });
     }
-    // Failures inside the bracket surface as NaN, which stops the search; re-run at the end.
-    let miss = |u: f64| top(u).map_or(f64::NAN, |p| p.depth - depth);
+    if top_lo.depth == depth {
+        return Ok(SpeedForDepth::Reached {
+            speed: lo,
+            top: top_lo,
+        });
+    }
+    // A failure inside the bracket stops the search (NaN) and is the answer.
+    let failure = std::cell::Cell::new(None);
+    let miss = |u: f64| match top(u) {
+        Ok(p) => p.depth - depth,
+        Err(e) => {
+            failure.set(Some(e));
+            f64::NAN
+        }
+    };
     let speed = crate::roots::illinois(
         miss,
         lo,
@@ -95,8 +110,53 @@ pub fn speed_for_depth(
         1e-12,
         200,
     );
+    if let Some(e) = failure.take() {
+        return Err(e);
+    }
     Ok(SpeedForDepth::Reached {
         speed,
         top: top(speed)?,
     })
+}
+
+impl SpeedForDepth {
+    /// Why `length` (m) of cable cannot tow at the target depth, as a predicate ("is deeper
+    /// than …"); `None` when it can.
+    pub fn why_not(&self, length: f64) -> Option<String> {
+        match self {
+            SpeedForDepth::Reached { .. } => None,
+            SpeedForDepth::TooDeep { slowest, top } => Some(format!(
+                "is deeper than {length} m of cable tows at any speed from {slowest} m/s (at \
+                 {slowest} m/s it tows at {:.3} m)",
+                top.depth
+            )),
+            SpeedForDepth::TooShallow { fastest, top } => Some(format!(
+                "is shallower than {length} m of cable tows at any speed up to {fastest} m/s (at \
+                 {fastest} m/s it is still {:.3} m deep)",
+                top.depth
+            )),
+        }
+    }
+}
+
+impl LengthForDepth {
+    /// Why no cable tows at the target depth at `speed` (m/s), as a predicate ("needs more
+    /// cable than …"); `None` when one does. `winch` says whether the limit was the cable's
+    /// `max_length` (else [`LENGTH_LIMIT_M`]).
+    pub fn why_not(&self, speed: f64, winch: bool) -> Option<String> {
+        match self {
+            LengthForDepth::Reached(_) => None,
+            LengthForDepth::BeyondMaxLength { max_length, at_max } => {
+                let limit = if winch {
+                    format!("the winch's max_length_m = {max_length} m")
+                } else {
+                    format!("{} km, the longest cable considered", LENGTH_LIMIT_M / 1e3)
+                };
+                Some(format!(
+                    "needs more cable than {limit} at {speed} m/s ({max_length} m tows at {:.3} m)",
+                    at_max.depth
+                ))
+            }
+        }
+    }
 }

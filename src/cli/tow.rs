@@ -17,10 +17,11 @@ use super::{CliError, Outcome, bounded_flag, load_problem};
 pub struct TowArgs {
     /// Problem file (TOML) with a [cable]; the built-in paper problem (kim2020) when omitted.
     problem: Option<PathBuf>,
-    /// Ship speed, m/s (repeatable; default: the envelope's speeds).
+    /// Ship speed, m/s (repeatable, repeats dropped; default: the envelope's conditions).
     #[arg(long = "speed", value_name = "MPS", allow_hyphen_values = true)]
     speeds: Vec<f64>,
-    /// Cable out, m (repeatable; default: [cable] length_m).
+    /// Cable out, m (repeatable, repeats dropped; default: each condition's, else [cable]
+    /// length_m).
     #[arg(long = "length", value_name = "M", allow_hyphen_values = true)]
     lengths: Vec<f64>,
     /// Target towing depth below the ship's tow point, m: solve for the cable length (or, with
@@ -33,6 +34,17 @@ pub struct TowArgs {
     /// Also write the points as CSV to FILE (atomically).
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
+}
+
+/// A repeated flag's values with repeats dropped, in the order given.
+fn first_of_each(values: Vec<f64>) -> Vec<f64> {
+    let mut out: Vec<f64> = Vec::with_capacity(values.len());
+    for v in values {
+        if !out.contains(&v) {
+            out.push(v);
+        }
+    }
+    out
 }
 
 /// Every value of a repeated flag inside its bound.
@@ -51,8 +63,8 @@ pub fn run(a: TowArgs) -> Result<Outcome, CliError> {
     bounded_all("--length", &a.lengths, &bounds::CABLE_LENGTH_M)?;
     let depth = bounded_flag("--depth", a.depth, &bounds::DEPTH_M)?;
     let req = TowRequest {
-        speeds: a.speeds,
-        lengths: a.lengths,
+        speeds: first_of_each(a.speeds),
+        lengths: first_of_each(a.lengths),
         depth,
     };
     let report = tow(&p, &req)?;
@@ -76,17 +88,11 @@ pub fn is_bad_input(e: &TowError) -> bool {
 }
 
 fn render(r: &TowReport) -> String {
-    let c = &r.cable;
     let mut out = format!(
-        "Problem {} — {}\nCable: d = {} m, w = {:.4} N/m in water, C_n = {}, C_t = {}, {}\n",
+        "Problem {} — {}\nCable: {}\n",
         r.problem,
         r.title,
-        c.diameter_m,
-        c.weight_in_water_npm,
-        c.normal_drag_coefficient,
-        c.tangential_drag_coefficient,
-        c.axial_stiffness_n
-            .map_or("inextensible".to_string(), |ea| format!("EA = {ea:e} N")),
+        tables::cable_text(&r.cable)
     );
     out.push_str(&match (r.solved, r.target_depth_m) {
         (Solved::Length, Some(d)) => format!("Cable length for a towing depth of {d} m\n"),

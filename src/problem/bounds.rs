@@ -180,8 +180,9 @@ pub const CABLE_WEIGHT_NPM: Bound = Bound::closed(1e-4, 1e5, "N/m");
 pub const CABLE_MASS_KGPM: Bound = Bound::closed(1e-5, 1e4, "kg/m");
 /// Cable drag coefficients C_n (on d) and C_t (on π d).
 pub const CABLE_DRAG_COEFFICIENT: Bound = Bound::closed(0.0, 10.0, "");
-/// Cable axial stiffness EA, N.
-pub const AXIAL_STIFFNESS_N: Bound = Bound::closed(1.0, 1e12, "N");
+/// Cable axial stiffness EA, N (1 kN up: a thin synthetic line; below it a towed cable would
+/// stretch by many times its length).
+pub const AXIAL_STIFFNESS_N: Bound = Bound::closed(1e3, 1e12, "N");
 /// Cable lengths (cable out, the winch's, `--length`), m; 100 km is the longest any search
 /// considers.
 pub const CABLE_LENGTH_M: Bound = Bound::closed(1e-3, crate::cable::LENGTH_LIMIT_M, "m");

@@ -6,8 +6,8 @@ use super::bounds::{self as b, Num};
 use super::checker::Checker;
 use super::file::{CableFile, ConditionFile};
 use crate::cable::{
-    Cable, LENGTH_LIMIT_M, LengthForDepth, SpeedForDepth, TowedCable, length_for_depth,
-    speed_for_depth, weight_in_water_from_mass,
+    Cable, LengthForDepth, SpeedForDepth, TowedCable, length_for_depth, speed_for_depth,
+    weight_in_water_from_mass,
 };
 use crate::model::{CableAtCondition, CableGiven, Water};
 
@@ -85,11 +85,19 @@ pub(super) fn validate_cable(c: &mut Checker, f: &CableFile, water: &Water) -> O
         ),
         max_length: opt(c, "cable.max_length_m", f.max_length_m, &b::CABLE_LENGTH_M),
     };
-    if let (Some(l), Some(max)) = (cable.length, cable.max_length)
-        && l > max
-    {
+    if let (Some(l), Some(max)) = (cable.length, cable.max_length) {
+        within_winch(c, "cable.length_m", l, max);
+    }
+    (c.errors.len() == before).then_some(cable)
+}
+
+/// A cable length `l` at `key` no longer than the winch's `max` (when both are valid lengths;
+/// otherwise their own keys say so).
+fn within_winch(c: &mut Checker, key: &str, l: f64, max: f64) {
+    let valid = |x: f64| b::CABLE_LENGTH_M.contains(x);
+    if valid(l) && valid(max) && l > max {
         c.fail(
-            "cable.length_m",
+            key,
             Num(l),
             &format!(
                 "is more than the winch holds (max_length_m = {} m)",
@@ -97,7 +105,6 @@ pub(super) fn validate_cable(c: &mut Checker, f: &CableFile, water: &Water) -> O
             ),
         );
     }
-    (c.errors.len() == before).then_some(cable)
 }
 
 /// An envelope entry's own cable keys, checked: (cable_length_m, depth_m).
@@ -113,17 +120,8 @@ pub(super) fn entry_keys(
     let depth = k
         .depth_m
         .map(|d| c.bounded(&format!("{key}.depth_m"), d, &b::DEPTH_M));
-    if let (Some(l), Some(max)) = (length, cable.and_then(|f| f.max_length_m))
-        && l > max
-    {
-        c.fail(
-            format!("{key}.cable_length_m"),
-            Num(l),
-            &format!(
-                "is more than the winch holds (max_length_m = {} m)",
-                Num(max)
-            ),
-        );
+    if let (Some(l), Some(max)) = (length, cable.and_then(|f| f.max_length_m)) {
+        within_winch(c, &format!("{key}.cable_length_m"), l, max);
     }
     if cable.is_none() {
         for (name, v) in [("cable_length_m", length), ("depth_m", depth)] {
@@ -166,26 +164,7 @@ pub(super) fn speed_for(
     let (lo, hi) = (b::SPEED_MPS.lo, b::SPEED_MPS.hi);
     match speed_for_depth(at, length, depth, (lo, hi)) {
         Ok(SpeedForDepth::Reached { speed, .. }) => return speed,
-        Ok(SpeedForDepth::TooDeep { top, .. }) => c.fail(
-            &key,
-            Num(depth),
-            &format!(
-                "is deeper than cable_length_m = {} m tows at any speed from {lo} m/s (at {lo} \
-                 m/s it tows at {:.3} m)",
-                Num(length),
-                top.depth
-            ),
-        ),
-        Ok(SpeedForDepth::TooShallow { top, .. }) => c.fail(
-            &key,
-            Num(depth),
-            &format!(
-                "is shallower than cable_length_m = {} m tows at any speed up to {hi} m/s (at \
-                 {hi} m/s it is still {:.3} m deep)",
-                Num(length),
-                top.depth
-            ),
-        ),
+        Ok(miss) => c.fail(&key, Num(depth), &miss.why_not(length).unwrap_or_default()),
         Err(e) => c.fail(
             &key,
             Num(depth),
@@ -215,21 +194,9 @@ pub(super) fn cable_at(
             CableGiven::Depth,
             length_for_depth(cable, &towed, d).map(|r| match r {
                 LengthForDepth::Reached(p) => Some(p),
-                LengthForDepth::BeyondMaxLength { max_length, at_max } => {
-                    let limit = if cable.max_length.is_some() {
-                        format!("the winch's max_length_m = {} m", Num(max_length))
-                    } else {
-                        format!("{} km, the longest cable considered", LENGTH_LIMIT_M / 1e3)
-                    };
-                    c.fail(
-                        format!("{key}.depth_m"),
-                        Num(d),
-                        &format!(
-                            "needs more cable than {limit} at {} m/s (that much tows at {:.3} m)",
-                            Num(speed),
-                            at_max.depth
-                        ),
-                    );
+                miss => {
+                    let why = miss.why_not(speed, cable.max_length.is_some());
+                    c.fail(format!("{key}.depth_m"), Num(d), &why.unwrap_or_default());
                     None
                 }
             }),

@@ -78,8 +78,9 @@ pub struct Summary {
 }
 
 impl Summary {
-    /// The design meets its requirements: the placement keeps the required margin, and the
-    /// tuning (when asked for) ran and its gains settle every scenario.
+    /// The design meets its requirements: the placement keeps the required margin, the
+    /// tuning (when asked for) ran and its gains settle every scenario, and every tow point is
+    /// within the cable's breaking load.
     pub fn meets_requirements(&self) -> bool {
         self.place.status() == crate::placement::PlacementStatus::Feasible
             && self.tuning_refused.is_none()
@@ -87,6 +88,7 @@ impl Summary {
                 .tuning
                 .as_ref()
                 .is_none_or(|t| t.tuned.worst_settling_time_s.is_some())
+            && self.tow.as_ref().is_none_or(|t| t.all_ok())
     }
 }
 

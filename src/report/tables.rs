@@ -3,7 +3,7 @@
 
 use super::fmt::{f, iv, ts};
 use crate::analysis::{
-    ConditionSummary, IntegrationSummary, MetricsSummary, PlaceReport, ScenarioRun,
+    CableSummary, ConditionSummary, IntegrationSummary, MetricsSummary, PlaceReport, ScenarioRun,
     StabilitySummary, TowReport,
 };
 use crate::placement::{AreaResult, MaxMarginResult};
@@ -388,6 +388,27 @@ pub fn tuning_table(t: &TuneReport) -> TableData {
             })
             .collect(),
     }
+}
+
+/// The cable in one line: "d = 0.017 m, w = 8.5022 N/m in water, C_n = 1.5 (on d), C_t = 0.01
+/// (on πd), inextensible" (or "EA = 1e8 N"), with the winch and breaking load when given.
+pub fn cable_text(c: &CableSummary) -> String {
+    let mut out = format!(
+        "d = {} m, w = {:.4} N/m in water, C_n = {} (on d), C_t = {} (on πd), {}",
+        c.diameter_m,
+        c.weight_in_water_npm,
+        c.normal_drag_coefficient,
+        c.tangential_drag_coefficient,
+        c.axial_stiffness_n
+            .map_or("inextensible".to_string(), |ea| format!("EA = {ea:e} N")),
+    );
+    if let Some(max) = c.max_length_m {
+        out.push_str(&format!(", {max} m on the winch"));
+    }
+    if let Some(b) = c.breaking_load_n {
+        out.push_str(&format!(", breaking load {b} N"));
+    }
+    out
 }
 
 /// The tow points (MODEL.md §9): speed, cable out, depth, layback, tensions and angles.

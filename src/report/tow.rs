@@ -6,8 +6,8 @@ use super::document::Document;
 use super::fmt::f;
 use super::tables;
 use crate::analysis::{
-    LengthForDepthAt, TowError, TowReport, TowRequest, envelope_speeds, length_for_depth_at,
-    speed_at, tow, tow_chart,
+    CableSummary, LengthForDepthAt, TowError, TowReport, TowRequest, TowSpeed, envelope_speeds,
+    length_for_depth_at, speed_at, tow, tow_chart,
 };
 use crate::cable::RTOL;
 use crate::figures::{
@@ -19,13 +19,19 @@ use crate::problem::Problem;
 /// Points per tow-chart line.
 const CHART_POINTS: usize = 60;
 
+/// The tow chart's extent without a winch or a cable length, m.
+const DEFAULT_REACH_M: f64 = 600.0;
+
 /// The section, and the tow table it prints (`None` without a `[cable]`).
 pub fn tow_section(doc: &mut Document, p: &Problem) -> Result<Option<TowReport>, ReportError> {
     let Some(cable) = &p.cable else {
         return Ok(None);
     };
-    let base = cable.length.or(cable.max_length).unwrap_or(300.0);
-    let reach = cable.max_length.unwrap_or(2.0 * base);
+    // The chart spans the winch, else twice the cable out, else DEFAULT_REACH_M.
+    let reach = cable
+        .max_length
+        .or(cable.length.map(|l| 2.0 * l))
+        .unwrap_or(DEFAULT_REACH_M);
     let mut lengths: Vec<f64> = (0..=CHART_POINTS)
         .map(|i| reach * i as f64 / CHART_POINTS as f64)
         .chain(cable.length)
@@ -38,18 +44,11 @@ pub fn tow_section(doc: &mut Document, p: &Problem) -> Result<Option<TowReport>,
     doc.heading(1, "Tow chart: depth, layback and tension from the cable");
     doc.para(format!(
         "Beyond the paper, which stops at the towfish: the tow cable in steady tow, quasi-static (MODEL.md §9). Cable \
-         d = {} m, weight in water w = {:.4} N/m, C_n = {} (on d), C_t = {} (on πd), {}, in water of {} kg/m³. At its \
-         lower end the cable pulls the towfish with each condition's tow force (f_cx forward by the speed-squared rule, \
-         f_cz up, carrying the net weight), which sets the cable's tension and angle there; the equations are integrated \
-         up the cable to the ship (adaptive Dormand–Prince 5(4), relative tolerance {RTOL:e}). Depth is below the ship's tow \
-         point: add the tow point's own height for the depth below the sea surface.",
-        cable.diameter,
-        cable.weight_in_water,
-        cable.normal_drag_coefficient,
-        cable.tangential_drag_coefficient,
-        cable
-            .axial_stiffness
-            .map_or("inextensible".to_string(), |ea| format!("EA = {ea:e} N")),
+         {}, in water of {} kg/m³. At its lower end the cable pulls the towfish with each condition's tow force f_cx \
+         forward and f_cz up (the figure's caption lists them), which sets the cable's tension and angle there; the \
+         equations are integrated up the cable to the ship (adaptive Dormand–Prince 5(4), relative tolerance {RTOL:e}). \
+         Depth is below the ship's tow point: add the tow point's own height for the depth below the sea surface.",
+        tables::cable_text(&CableSummary::of(cable)),
         p.water.density,
     ));
     doc.figure(
@@ -83,7 +82,11 @@ pub fn tow_section(doc: &mut Document, p: &Problem) -> Result<Option<TowReport>,
     doc.table(&header, rows);
 
     let design = speed_at(p, p.tow.speed);
-    let shape_lengths = [0.5 * base, base, 2.0 * base];
+    // Half, once and twice the cable out (within the chart), else a quarter, half and all of it.
+    let shape_lengths = match cable.length {
+        Some(l) => [0.5 * l, l, (2.0 * l).min(reach)],
+        None => [0.25 * reach, 0.5 * reach, reach],
+    };
     let towed = design.towed(p, cable);
     let shapes = shape_lengths
         .iter()
@@ -102,18 +105,25 @@ pub fn tow_section(doc: &mut Document, p: &Problem) -> Result<Option<TowReport>,
     let report = match tow(p, &TowRequest::default()) {
         Ok(r) => r,
         Err(TowError::NoLength) => {
-            doc.para(
-                "The cable has no `length_m`, so there is no tow table at a cable length; the chart above covers \
-                 lengths up to the winch's.",
-            );
+            doc.para(format!(
+                "The cable has no `length_m` and no condition gives one, so there is no tow table at a cable length; \
+                 the chart above covers lengths up to {} m{}.",
+                f(reach, 0),
+                if cable.max_length.is_some() {
+                    ", the winch's"
+                } else {
+                    ""
+                }
+            ));
             return Ok(None);
         }
         Err(e) => return Err(e.into()),
     };
-    doc.para(format!(
-        "Each envelope speed with {} m of cable out (status `overloaded` when the top tension exceeds the breaking load):",
-        cable.length.unwrap_or_default()
-    ));
+    doc.para(
+        "Each envelope condition at its own cable out (its `cable_length_m` or `depth_m`, else the cable's `length_m`; \
+         status `overloaded` when the top tension exceeds the breaking load):"
+            .to_string(),
+    );
     doc.table_data(tables::tow_table(&report));
     doc.para(conclusion(p, &report)?);
     Ok(Some(report))
@@ -144,19 +154,29 @@ fn conclusion(p: &Problem, r: &TowReport) -> Result<String, ReportError> {
         f(design.top_tension_n / design.towfish_tension_n, 2),
     );
     if let Some(fast) = r.points.last().filter(|q| q.speed_mps > design.speed_mps) {
-        let s = speed_at(p, fast.speed_mps);
+        let s = TowSpeed {
+            conditions: fast.conditions.clone(),
+            speed: fast.speed_mps,
+            f_cx: fast.force_forward_n,
+            f_cz: fast.force_up_n,
+        };
         match length_for_depth_at(p, &s, design.depth_m)? {
             LengthForDepthAt::Reached(l) => text.push_str(&format!(
-                " Holding that depth at {} needs {} m of cable; the same {} m there tows at {} m.",
+                " Holding that depth at {} needs {} m of cable; with {} m out it tows at {} m.",
                 speed_label(&s),
                 f(l, 0),
-                f(design.length_m, 0),
+                f(fast.length_m, 0),
                 f(fast.depth_m, 1)
             )),
             LengthForDepthAt::Beyond(max) => text.push_str(&format!(
-                " Holding that depth at {} would need more than the {} m of cable the winch holds.",
+                " Holding that depth at {} would need more than {} m of cable{}.",
                 speed_label(&s),
-                f(max, 0)
+                f(max, 0),
+                if p.cable.as_ref().is_some_and(|c| c.max_length.is_some()) {
+                    ", all the winch holds"
+                } else {
+                    ""
+                }
             )),
         }
     }

@@ -7,6 +7,7 @@ pub mod dop853;
 pub mod random_setup;
 pub mod reference_solution;
 pub mod rng;
+pub mod tow;
 
 use std::path::PathBuf;
 use std::process::{Command, Output};
