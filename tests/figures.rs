@@ -277,10 +277,10 @@ fn foil_figure_has_a_lift_and_a_drag_line_per_reynolds_number_and_the_linear_mod
     {
         assert!(svg.contains(w), "foil figure lacks {w:?}");
     }
-    // Each Re line in both panels' legends; the two linear lines are dashed (plus their
-    // legend samples).
+    // Each Re line once in the legend both panels share; the two linear lines are dashed
+    // (plus their legend samples, C_L's and C_D's).
     for w in &want[..3] {
-        assert_eq!(svg.matches(w).count(), 2, "{w} once per panel");
+        assert_eq!(svg.matches(w).count(), 1, "{w} once in the shared legend");
     }
     assert_eq!(svg.matches("stroke-dasharray").count(), 4);
     assert_eq!(foil_figure(&c).unwrap(), svg, "deterministic");
@@ -313,9 +313,9 @@ fn foil_figure_marks_each_stall_angle_on_its_line() {
             .any(|&(x, y)| x == m.alpha_deg && y == m.lift);
         assert!(on_line, "α_s is a node of its C_L line");
     }
-    // One dot per stall in each panel, and one legend dot per panel.
+    // One dot per stall in each panel, and one in the shared legend.
     let svg = foil_figure(&c).unwrap();
-    assert_eq!(svg.matches("<circle").count(), 2 * c.stalls.len() + 2);
+    assert_eq!(svg.matches("<circle").count(), 2 * c.stalls.len() + 1);
 }
 
 #[test]

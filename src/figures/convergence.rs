@@ -4,6 +4,7 @@ use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::prelude::*;
 
 use super::FigureError;
+use super::draw::{self, PixelMap, Stroke};
 use super::style::{FONT, HEIGHT, TITLE_SIZE, WIDTH, colour, house_mesh, tick_label};
 
 /// Scale of the cost axis.
@@ -59,6 +60,7 @@ pub fn convergence(
     let lo = steps.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
     let hi = steps.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
     let mut svg = String::new();
+    let layer;
     {
         let root = SVGBackend::with_string(&mut svg, (WIDTH, HEIGHT)).into_drawing_area();
         root.fill(&WHITE).map_err(FigureError::draw)?;
@@ -67,10 +69,11 @@ pub fn convergence(
                 let pad = if hi > lo { 0.05 * (hi - lo) } else { 1.0 };
                 let step = (hi - lo + 2.0 * pad) / 8.0;
                 let fmt = move |v: &f64| tick_label(*v, step);
-                draw(
+                layer = draw(
                     &root,
                     (x0, x1),
                     (lo - pad)..(hi + pad),
+                    (lo - pad, hi + pad, false),
                     &fmt,
                     y_label,
                     &steps,
@@ -89,22 +92,34 @@ pub fn convergence(
                     (lo / 2.0, hi * 2.0)
                 };
                 let fmt = |v: &f64| format!("{v:.3e}");
-                draw(&root, (x0, x1), (a..b).log_scale(), &fmt, y_label, &steps)?;
+                layer = draw(
+                    &root,
+                    (x0, x1),
+                    (a..b).log_scale(),
+                    (a, b, true),
+                    &fmt,
+                    y_label,
+                    &steps,
+                )?;
             }
         }
         root.present().map_err(FigureError::draw)?;
     }
-    Ok(svg)
+    Ok(draw::insert(svg, &layer))
 }
 
+/// The axes with plotters; the step line, at sub-pixel precision, comes back as SVG to insert.
+/// `(y_lo, y_hi, log)` restate `y` for the pixel mapping.
+#[allow(clippy::too_many_arguments)]
 fn draw<Y>(
     root: &DrawingArea<SVGBackend, plotters::coord::Shift>,
     (x0, x1): (f64, f64),
     y: Y,
+    (y_lo, y_hi, log): (f64, f64, bool),
     y_fmt: &dyn Fn(&f64) -> String,
     y_label: &str,
     steps: &[(f64, f64)],
-) -> Result<(), FigureError>
+) -> Result<String, FigureError>
 where
     Y: AsRangedCoord<Value = f64>,
     Y::CoordDescType: ValueFormatter<f64>,
@@ -127,13 +142,23 @@ where
         .y_desc(y_label)
         .draw()
         .map_err(FigureError::draw)?;
-    chart
-        .draw_series(LineSeries::new(
-            steps.iter().copied(),
-            ShapeStyle::from(colour(0)).stroke_width(2),
-        ))
-        .map_err(FigureError::draw)?;
-    Ok(())
+    let map = PixelMap::new(
+        chart.plotting_area().get_pixel_range(),
+        (x0, x1),
+        (y_lo, y_hi),
+        log,
+    );
+    let mut layer = String::new();
+    draw::polyline(
+        &mut layer,
+        steps.iter().map(|&p| map.map(p)),
+        &Stroke::Data {
+            colour: colour(0),
+            dashed: false,
+        },
+        None,
+    );
+    Ok(layer)
 }
 
 /// What the steps of a convergence figure count.

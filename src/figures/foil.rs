@@ -155,7 +155,7 @@ pub fn foil_curves(problem: &Problem, lift_slope: f64, drag_slope: f64) -> Optio
 
 /// The lift coefficient C_L(α) (top) and the drag coefficient C_D(α) (bottom) of the foil
 /// table at each envelope Reynolds number, with each stall angle α_s marked by a dot, beside
-/// the paper's linear model (dashed), 800×640 px. The reader should look at how far the
+/// the paper's linear model (dashed), 800×640 px and the legend strip below. The reader should look at how far the
 /// dashed line climbs above the table past α_s, and how much more drag the table gives there.
 pub fn foil_figure(c: &FoilCurves) -> Result<String, FigureError> {
     let title = format!("Paper's linear foil vs {}", c.table);

@@ -5,9 +5,14 @@
 //!
 //! Every figure renders to a `String` through plotters' SVG backend, needs no system fonts
 //! (text is written as SVG `<text>` with a font-family name), and is deterministic: the same
-//! input gives the same bytes. Each figure has a caption function for the report.
+//! input gives the same bytes. Each figure has a caption function for the report. The line
+//! figures draw their axes with plotters but their lines, dots and legend themselves (module
+//! `draw`): lines at sub-pixel precision (plotters' SVG backend rounds to whole pixels, which
+//! turns a slow decay into a staircase) and the legend in a strip under the plot, where it
+//! cannot cover data.
 
 mod convergence;
+mod draw;
 mod error;
 mod foil;
 pub mod geometry;

@@ -7,6 +7,10 @@ use super::FigureError;
 pub enum LineStyle {
     Solid,
     Dashed,
+    /// A reference line such as a limit (±δ_max): thin, dotted and neutral grey in every
+    /// figure, taking no palette colour; limit lines with the same label share one legend
+    /// entry.
+    Limit,
 }
 
 /// One named line: (x, y) points in increasing x, in the axis units.
@@ -32,6 +36,15 @@ impl Series {
             label: label.into(),
             points,
             style: LineStyle::Dashed,
+        }
+    }
+
+    /// A reference line (see [`LineStyle::Limit`]).
+    pub fn limit(label: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
+        Self {
+            label: label.into(),
+            points,
+            style: LineStyle::Limit,
         }
     }
 }

@@ -4,17 +4,17 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::draw::{self, Entry, Key, Legend, PixelMap, Stroke};
 use super::series::{bounds, validate};
-use super::style::{
-    DASH_ALPHA, FONT, HEIGHT, TICK_SIZE, TITLE_SIZE, WIDTH, apply_dashes, colour, house_mesh,
-    tick_label,
-};
+use super::style::{FONT, HEIGHT, TITLE_SIZE, WIDTH, apply_dashes, colour, house_mesh, tick_label};
 use super::{FigureError, LineStyle, Series, decimate};
 
 /// Height of the two-panel figure, px.
 const TWO_PANEL_HEIGHT: u32 = 640;
 /// Width reserved for y tick labels and description, px.
 const Y_LABEL_AREA: u32 = 70;
+/// How far the legend strip reaches up into the panel's bottom margin, px.
+const LEGEND_LIFT: f64 = 10.0;
 
 /// What one panel draws.
 pub(super) struct Panel<'a> {
@@ -29,8 +29,10 @@ pub(super) struct Panel<'a> {
     pub marks_label: &'a str,
 }
 
-/// Draw one line panel into `area`. Series are decimated to the panel's pixel width.
-fn draw_panel(area: &DrawingArea<SVGBackend, Shift>, panel: &Panel) -> Result<(), FigureError> {
+/// Draw one line panel's axes into `area` with plotters, and its series and marks as SVG at
+/// sub-pixel precision into the returned layer (insert it with [`draw::insert`]). Series are
+/// decimated to the panel's pixel width. The legend is not drawn here: see [`entries`].
+fn draw_panel(area: &DrawingArea<SVGBackend, Shift>, panel: &Panel) -> Result<String, FigureError> {
     let (_, y_range) = bounds(panel.series);
     let (x0, x1) = panel.x_range;
     let mut builder = ChartBuilder::on(area);
@@ -60,94 +62,117 @@ fn draw_panel(area: &DrawingArea<SVGBackend, Shift>, panel: &Panel) -> Result<()
         mesh.x_desc(d);
     }
     mesh.draw().map_err(FigureError::draw)?;
-    let columns = chart.plotting_area().dim_in_pixel().0 as usize;
-    for (i, s) in panel.series.iter().enumerate() {
-        let c = match s.style {
-            LineStyle::Solid => colour(i).to_rgba(),
-            LineStyle::Dashed => colour(i).mix(DASH_ALPHA),
-        };
-        let style = ShapeStyle::from(c).stroke_width(2);
-        let pts = decimate(&s.points, columns);
-        chart
-            .draw_series(LineSeries::new(pts, style))
-            .map_err(FigureError::draw)?
-            .label(s.label.as_str())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 21, y)], style));
+    let plot = chart.plotting_area();
+    let columns = plot.dim_in_pixel().0 as usize;
+    let map = PixelMap::new(plot.get_pixel_range(), (x0, x1), y_range, false);
+    let mut layer = String::new();
+    // Limits first, under the data.
+    for s in panel.series.iter().filter(|s| s.style == LineStyle::Limit) {
+        draw::polyline(
+            &mut layer,
+            s.points.iter().map(|&p| map.map(p)),
+            &Stroke::Limit,
+            None,
+        );
     }
-    if !panel.marks.is_empty() {
-        chart
-            .draw_series(
-                panel
-                    .marks
-                    .iter()
-                    .map(|&(x, y, i)| Circle::new((x, y), 5, colour(i).filled())),
-            )
-            .map_err(FigureError::draw)?
-            .label(panel.marks_label)
-            .legend(|(x, y)| Circle::new((x + 10, y), 5, BLACK.filled()));
+    for (s, stroke) in strokes(panel.series) {
+        draw::polyline(
+            &mut layer,
+            decimate(&s.points, columns).into_iter().map(|p| map.map(p)),
+            &stroke,
+            None,
+        );
     }
-    if panel.series.len() > 1 || panel.series.iter().any(|s| !s.label.is_empty()) {
-        chart
-            .configure_series_labels()
-            .position(legend_corner(panel.series, panel.x_range, y_range))
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(160, 160, 160))
-            .label_font((FONT, TICK_SIZE))
-            .draw()
-            .map_err(FigureError::draw)?;
+    let palette = palette_indices(panel.series);
+    for &(x, y, i) in panel.marks {
+        draw::dot(&mut layer, map.map((x, y)), colour(palette[i]), "mark");
     }
-    Ok(())
+    Ok(layer)
 }
 
-/// The corner of the panel whose quarter-size box holds the fewest data points, for the
-/// legend (upper right on a tie): the legend should not hide what the caption points at.
-fn legend_corner(
-    series: &[Series],
-    (x0, x1): (f64, f64),
-    (y0, y1): (f64, f64),
-) -> SeriesLabelPosition {
-    let corners = [
-        (SeriesLabelPosition::UpperRight, 0.6, 1.0, 0.65, 1.0),
-        (SeriesLabelPosition::UpperLeft, 0.0, 0.4, 0.65, 1.0),
-        (SeriesLabelPosition::LowerRight, 0.6, 1.0, 0.0, 0.35),
-        (SeriesLabelPosition::LowerLeft, 0.0, 0.4, 0.0, 0.35),
-    ];
-    let (wx, wy) = (
-        (x1 - x0).max(f64::MIN_POSITIVE),
-        (y1 - y0).max(f64::MIN_POSITIVE),
-    );
-    let count = |&(_, ax, bx, ay, by): &(SeriesLabelPosition, f64, f64, f64, f64)| {
-        series
-            .iter()
-            .flat_map(|s| &s.points)
-            .filter(|(x, y)| {
-                let (u, v) = ((x - x0) / wx, (y - y0) / wy);
-                (ax..=bx).contains(&u) && (ay..=by).contains(&v)
-            })
-            .count()
-    };
-    let mut best = 0;
-    let mut best_n = count(&corners[0]);
-    for (i, c) in corners.iter().enumerate().skip(1) {
-        let n = count(c);
-        if n < best_n {
-            best = i;
-            best_n = n;
+/// Each series' palette index: data series count through the palette in order, limits take
+/// none (they get 0, unused).
+fn palette_indices(series: &[Series]) -> Vec<usize> {
+    let mut next = 0;
+    series
+        .iter()
+        .map(|s| {
+            if s.style == LineStyle::Limit {
+                0
+            } else {
+                next += 1;
+                next - 1
+            }
+        })
+        .collect()
+}
+
+/// The data series (not limits) with their strokes.
+fn strokes(series: &[Series]) -> impl Iterator<Item = (&Series, Stroke)> {
+    series
+        .iter()
+        .zip(palette_indices(series))
+        .filter(|(s, _)| s.style != LineStyle::Limit)
+        .map(|(s, i)| {
+            let stroke = Stroke::Data {
+                colour: colour(i),
+                dashed: s.style == LineStyle::Dashed,
+            };
+            (s, stroke)
+        })
+}
+
+/// A panel's legend entries: its labelled data series, its marks, then one entry per limit
+/// label.
+fn entries(panel: &Panel) -> Vec<Entry> {
+    let mut out: Vec<Entry> = strokes(panel.series)
+        .filter(|(s, _)| !s.label.is_empty())
+        .map(|(s, stroke)| Entry {
+            label: s.label.clone(),
+            key: Key::Line(stroke),
+        })
+        .collect();
+    if !panel.marks.is_empty() && !panel.marks_label.is_empty() {
+        out.push(Entry {
+            label: panel.marks_label.to_string(),
+            key: Key::Dot(RGBColor(0, 0, 0)),
+        });
+    }
+    for s in panel.series.iter().filter(|s| s.style == LineStyle::Limit) {
+        if !s.label.is_empty() {
+            out.push(Entry {
+                label: s.label.clone(),
+                key: Key::Line(Stroke::Limit),
+            });
         }
     }
-    corners[best].0.clone()
+    out
 }
 
-/// One panel of lines against time, 800×500 px: `series` over t [s], y axis described by
-/// `y_label` (give its unit, e.g. "θ [deg]"). Long series are decimated to the pixel width
-/// (min/max per column), so 150 000 points stay a small file with the same look. Dashed
-/// series are drawn with an SVG dash pattern.
+/// The legend of `panels`, one strip for all of them (an entry shared by two panels is listed
+/// once).
+fn legend(panels: &[&Panel]) -> Legend {
+    Legend::new(
+        panels.iter().flat_map(|p| entries(p)).collect(),
+        WIDTH as f64 - 20.0,
+    )
+}
+
+/// Centre of the plotting area across, px: the legend is centred under it.
+const PLOT_CENTRE: f64 = (12.0 + Y_LABEL_AREA as f64 + WIDTH as f64 - 24.0) / 2.0;
+
+/// One panel of lines against time, 800×500 px and a legend strip below it (outside the plot,
+/// so it never hides data): `series` over t [s], y axis described by `y_label` (give its unit,
+/// e.g. "θ [deg]"). Lines are drawn at sub-pixel precision. Long series are decimated to the
+/// pixel width (min/max per column), so 150 000 points stay a small file with the same look.
+/// Dashed series are drawn with an SVG dash pattern; limit series (`Series::limit`) thin,
+/// dotted and grey, with one legend entry per label.
 pub fn time_series(title: &str, y_label: &str, series: &[Series]) -> Result<String, FigureError> {
     line_figure(title, "t [s]", y_label, series, &[], "")
 }
 
-/// One panel of lines, 800×500 px, as [`time_series`] draws them but against any x (described
-/// by `x_label`), with `marks` (x, y, series index) drawn as dots in their series' colour under
+/// One panel of lines, 800×500 px and a legend strip below, as [`time_series`] draws them but
+/// against any x (described by `x_label`), with `marks` (x, y, series index) drawn as dots in their series' colour under
 /// the legend entry `marks_label`.
 pub fn line_figure(
     title: &str,
@@ -159,23 +184,28 @@ pub fn line_figure(
 ) -> Result<String, FigureError> {
     validate(title, series)?;
     let (x_range, _) = bounds(series);
+    let panel = Panel {
+        title: Some(title),
+        x_desc: Some(x_label),
+        y_desc: y_label,
+        x_range,
+        series,
+        marks,
+        marks_label,
+    };
+    let legend = legend(&[&panel]);
     let mut svg = String::new();
+    let mut layer;
     {
-        let root = SVGBackend::with_string(&mut svg, (WIDTH, HEIGHT)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (WIDTH, HEIGHT + legend.height()))
+            .into_drawing_area();
         root.fill(&WHITE).map_err(FigureError::draw)?;
-        let panel = Panel {
-            title: Some(title),
-            x_desc: Some(x_label),
-            y_desc: y_label,
-            x_range,
-            series,
-            marks,
-            marks_label,
-        };
-        draw_panel(&root, &panel)?;
+        let (upper, _) = root.split_vertically(HEIGHT);
+        layer = draw_panel(&upper, &panel)?;
         root.present().map_err(FigureError::draw)?;
     }
-    Ok(apply_dashes(svg))
+    layer.push_str(&legend.svg(HEIGHT as f64 - LEGEND_LIFT, PLOT_CENTRE, WIDTH as f64));
+    Ok(apply_dashes(draw::insert(svg, &layer)))
 }
 
 /// Caption for [`time_series`].
@@ -187,7 +217,7 @@ pub fn time_series_caption(title: &str, y_label: &str, series: &[Series]) -> Str
     )
 }
 
-/// Two panels on a shared time axis, 800×640 px, as seed Figs. 6–8 pair them: pitch angle
+/// Two panels on a shared time axis, 800×640 px and one legend strip below both, as seed Figs. 6–8 pair them: pitch angle
 /// θ [deg] above, synchronous elevator angle δ_s [deg] below. Series with the same index in the
 /// two lists share a colour (pass them in the same order). The reader should look at how θ
 /// returns to the target, and whether δ_s stays inside ±δ_max or rides the limit.
@@ -222,18 +252,28 @@ pub fn pitch_and_elevator(
     )
 }
 
-/// Two panels stacked on a shared x axis, 800×640 px, dashed series with an SVG dash pattern.
+/// Two panels stacked on a shared x axis, 800×640 px and the legend strip below both, dashed
+/// series with an SVG dash pattern.
 pub(super) fn two_panels(top: &Panel, bottom: &Panel) -> Result<String, FigureError> {
+    let legend = legend(&[top, bottom]);
     let mut svg = String::new();
+    let mut layer;
     {
-        let root = SVGBackend::with_string(&mut svg, (WIDTH, TWO_PANEL_HEIGHT)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (WIDTH, TWO_PANEL_HEIGHT + legend.height()))
+            .into_drawing_area();
         root.fill(&WHITE).map_err(FigureError::draw)?;
-        let (upper, lower) = root.split_vertically(TWO_PANEL_HEIGHT / 2 + 10);
-        draw_panel(&upper, top)?;
-        draw_panel(&lower, bottom)?;
+        let (panels, _) = root.split_vertically(TWO_PANEL_HEIGHT);
+        let (upper, lower) = panels.split_vertically(TWO_PANEL_HEIGHT / 2 + 10);
+        layer = draw_panel(&upper, top)?;
+        layer.push_str(&draw_panel(&lower, bottom)?);
         root.present().map_err(FigureError::draw)?;
     }
-    Ok(apply_dashes(svg))
+    layer.push_str(&legend.svg(
+        TWO_PANEL_HEIGHT as f64 - LEGEND_LIFT,
+        PLOT_CENTRE,
+        WIDTH as f64,
+    ));
+    Ok(apply_dashes(draw::insert(svg, &layer)))
 }
 
 /// Caption for [`pitch_and_elevator`].

@@ -142,11 +142,12 @@ pub fn scenarios_section(
     Ok(())
 }
 
-/// Dashed lines at ±δ_max on an elevator panel from t = 0 to `t_end`, deg.
+/// Limit lines at ±δ_max on an elevator panel from t = 0 to `t_end`, deg: one neutral style
+/// and one legend entry "±δ_max" in every figure.
 pub fn limit_lines(limit_deg: f64, t_end: f64) -> [Series; 2] {
     [
-        Series::dashed("+δ_max", vec![(0.0, limit_deg), (t_end, limit_deg)]),
-        Series::dashed("−δ_max", vec![(0.0, -limit_deg), (t_end, -limit_deg)]),
+        Series::limit("±δ_max", vec![(0.0, limit_deg), (t_end, limit_deg)]),
+        Series::limit("±δ_max", vec![(0.0, -limit_deg), (t_end, -limit_deg)]),
     ]
 }
 
