@@ -11,6 +11,7 @@ mod convergence;
 mod error;
 mod foil;
 pub mod geometry;
+mod labels;
 mod region;
 mod series;
 mod style;

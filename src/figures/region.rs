@@ -1,11 +1,33 @@
 //! The feasible-region map in the (r_cx, x_g) plane, after seed Fig. 5.
+//!
+//! plotters draws the title, the grid and the axes; every mark of the map (the shaded region,
+//! band edges, contours, lines, markers, labels) and the legend are written as plain SVG
+//! elements on top, so that each says what it is. The markers, stable for tests:
+//!
+//! - `<polygon class="feasible">`: the region where every condition is held;
+//! - `<line class="KIND">`, KIND one of `band` (with `data-condition`), `compared`, `box`,
+//!   `contour` (with `data-level`, N·m), `zero-line`, `leader` (with `data-for`);
+//! - markers: `<polygon class="limit">` (paper limits), `<polygon class="max-margin">` (star),
+//!   `<circle class="point" data-for="CASE">`;
+//! - labels: `<text class="label contour-label" data-level>` centred on its contour and turned
+//!   with it (`transform="rotate(..)"`), `<text class="label point-label" data-for>` beside a
+//!   marker (`data-for` is a case letter, `max-margin` or `limit`); every label is centred on its
+//!   (x, y) and has a white halo (`stroke` under the fill, `paint-order="stroke"`);
+//! - the legend: `<g class="legend-entry" data-mark="KIND">` per entry, KIND as above (a band
+//!   entry also has `data-condition`, the contour entry `data-levels`), `note` for a condition
+//!   whose band edges all lie out of view.
+//!
+//! Labels are placed by [`super::labels`]: each drawn contour segment gets its margin
+//! ("100 N·m") at a spot along it staggered from its neighbours', each point label the first
+//! spot around its marker whose text box crosses no drawn line, marker or other label.
 
-use plotters::coord::Shift;
+use std::fmt::Write as _;
+
 use plotters::prelude::*;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::FigureError;
 use super::geometry::{PlaneBalance, Pt, View, contour_edges, level_polygon};
+use super::labels::{self, LINE, Obb, Obstacles, Px, SOLID, text_size};
 use super::style::{DESC_SIZE, FONT, HEIGHT, TICK_SIZE, TITLE_SIZE, WIDTH, colour, tick_label};
 use crate::analysis::PlaceReport;
 use crate::problem::Problem;
@@ -104,37 +126,34 @@ pub fn region_map_with(
         (c.label.as_str(), planes)
     });
     let mut svg = String::new();
-    {
+    let (lo, hi) = {
         let root = SVGBackend::with_string(&mut svg, (WIDTH, HEIGHT)).into_drawing_area();
         root.fill(&WHITE).map_err(FigureError::draw)?;
-        let (left, right) = root.split_horizontally(PLOT_WIDTH);
-        let compared = compare.as_ref().map(|(_, planes)| planes.as_slice());
-        let drawn = draw_plot(
-            &left,
-            problem,
-            report,
-            &planes,
-            compared,
-            &view,
-            &opts.levels,
-        )?;
-        let label = compare.as_ref().map_or("", |(l, _)| l);
-        draw_legend(&right, &planes, nominal_index(report), &drawn, label)?;
+        let (left, _) = root.split_horizontally(PLOT_WIDTH);
+        let corners = draw_frame(&left, problem, &view)?;
         root.present().map_err(FigureError::draw)?;
-    }
+        corners
+    };
+    let map = PixelMap { view, lo, hi };
+    let compared = compare.as_ref().map(|(_, planes)| planes.as_slice());
+    let mut marks = Marks::default();
+    let drawn = draw_plot(
+        &mut marks,
+        &map,
+        problem,
+        report,
+        &planes,
+        compared,
+        &opts.levels,
+    );
+    let label = compare.as_ref().map_or("", |(l, _)| l);
+    draw_legend(&mut marks.svg, &planes, nominal_index(report), &drawn, label);
+    let end = svg.rfind("</svg>").ok_or_else(|| FigureError::NoData {
+        figure: "region map".into(),
+    })?;
+    svg.insert_str(end, &marks.svg);
     Ok(svg)
 }
-
-/// Which of the map's optional marks a drawing holds (the legend lists only those).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-struct Drawn {
-    feasible: bool,
-    contours: bool,
-    zero_line: bool,
-    points: bool,
-    compared: bool,
-}
-
 /// Whether no placement in the map's (default) view holds every condition of `problem`.
 pub fn region_is_empty(problem: &Problem, report: &PlaceReport) -> bool {
     let base = problem.design();
@@ -201,23 +220,63 @@ fn widened_view(problem: &Problem, report: &PlaceReport, v: &View) -> View {
     View { r_cx: r, x_g: x }
 }
 
-fn draw_plot(
-    area: &DrawingArea<SVGBackend, Shift>,
+
+/// Which of the map's marks a drawing holds (the legend lists only those).
+#[derive(Debug, Clone, Default, PartialEq)]
+struct Drawn {
+    feasible: bool,
+    /// Per condition, whether any of its band edges is in view.
+    bands: Vec<bool>,
+    /// The contour levels with at least one line in view, N·m.
+    contour_levels: Vec<f64>,
+    zero_line: bool,
+    limits: bool,
+    points: bool,
+    max_margin: bool,
+    compared: bool,
+}
+
+/// Data (r_cx, x_g) to pixels: `lo` is the pixel of the view's (r_cx lo, x_g lo) corner, `hi`
+/// of its (r_cx hi, x_g hi) corner.
+struct PixelMap {
+    view: View,
+    lo: Px,
+    hi: Px,
+}
+
+impl PixelMap {
+    fn px(&self, p: Pt) -> Px {
+        let ((r0, r1), (x0, x1)) = (self.view.r_cx, self.view.x_g);
+        (
+            self.lo.0 + (p.0 - r0) / (r1 - r0) * (self.hi.0 - self.lo.0),
+            self.lo.1 + (p.1 - x0) / (x1 - x0) * (self.hi.1 - self.lo.1),
+        )
+    }
+
+    /// Whether a data point lies in the view.
+    fn shows(&self, p: Pt) -> bool {
+        let ((r0, r1), (x0, x1)) = (self.view.r_cx, self.view.x_g);
+        p.0.is_finite() && p.1.is_finite() && p.0 >= r0 && p.0 <= r1 && p.1 >= x0 && p.1 <= x1
+    }
+
+    /// The plot area in pixels, (x0, y0, x1, y1), y0 the top.
+    fn frame(&self) -> (f64, f64, f64, f64) {
+        (
+            self.lo.0.min(self.hi.0),
+            self.lo.1.min(self.hi.1),
+            self.lo.0.max(self.hi.0),
+            self.lo.1.max(self.hi.1),
+        )
+    }
+}
+
+/// Title, grid and axes (plotters); returns the pixels of the view's low and high corners.
+fn draw_frame(
+    area: &DrawingArea<SVGBackend, plotters::coord::Shift>,
     problem: &Problem,
-    report: &PlaceReport,
-    planes: &[PlaneBalance],
-    compared: Option<&[PlaneBalance]>,
     view: &View,
-    levels: &[f64],
-) -> Result<Drawn, FigureError> {
+) -> Result<(Px, Px), FigureError> {
     let err = FigureError::draw;
-    let mut drawn = Drawn {
-        feasible: false,
-        contours: false,
-        zero_line: false,
-        points: !report.points.is_empty(),
-        compared: false,
-    };
     let mut chart = ChartBuilder::on(area)
         .caption(
             format!("Feasible placements: {}", problem.name),
@@ -243,264 +302,629 @@ fn draw_plot(
         .y_desc("x_g [m] (CG forward of CB)")
         .draw()
         .map_err(err)?;
-    let line = |p: Pt, q: Pt, s: ShapeStyle| LineSeries::new([p, q], s);
+    let px = |p: (f64, f64)| {
+        let (x, y) = chart.backend_coord(&p);
+        (x as f64, y as f64)
+    };
+    Ok((
+        px((view.r_cx.0, view.x_g.0)),
+        px((view.r_cx.1, view.x_g.1)),
+    ))
+}
+
+/// Contour-label text size, px.
+const CONTOUR_LABEL_SIZE: f64 = 10.0;
+/// Point-label text size, px.
+const POINT_LABEL_SIZE: f64 = 11.5;
+/// Paper-limit label text size, px.
+const LIMIT_LABEL_SIZE: f64 = 10.0;
+/// Legend text size, px.
+const LEGEND_SIZE: f64 = 10.5;
+/// Clearance kept between a label's estimated text box and other marks, px.
+const POINT_PAD: f64 = 2.0;
+const CONTOUR_PAD: f64 = 1.5;
+/// Marker sizes, px: the point dot's radius, the diamond's half-diagonal, the star's radius.
+const DOT_R: f64 = 4.0;
+const DIAMOND_R: f64 = 5.0;
+const STAR_R: f64 = 9.0;
+const STAR: RGBColor = RGBColor(200, 0, 0);
+
+/// The SVG written over plotters' frame, and the marks labels must keep clear of.
+#[derive(Default)]
+struct Marks {
+    svg: String,
+    obstacles: Obstacles,
+}
+
+/// A line's look: colour, width, opacity, dash (dash, gap) px.
+#[derive(Clone, Copy)]
+struct Stroke {
+    colour: RGBColor,
+    width: f64,
+    opacity: f64,
+    dash: Option<(u32, u32)>,
+}
+
+impl Stroke {
+    fn solid(colour: RGBColor, width: f64) -> Self {
+        Self {
+            colour,
+            width,
+            opacity: 1.0,
+            dash: None,
+        }
+    }
+
+    fn attrs(&self) -> String {
+        let mut s = format!(
+            " stroke=\"{}\" stroke-width=\"{}\"",
+            hex(self.colour),
+            self.width
+        );
+        if self.opacity < 1.0 {
+            let _ = write!(s, " stroke-opacity=\"{}\"", self.opacity);
+        }
+        if let Some((d, g)) = self.dash {
+            let _ = write!(s, " stroke-dasharray=\"{d} {g}\"");
+        }
+        s
+    }
+}
+
+impl Marks {
+    /// A line mark of class `class` (extra attributes `attrs`), also an obstacle to labels.
+    fn line(&mut self, class: &str, attrs: &str, (p, q): (Px, Px), s: Stroke, owner: Option<usize>) {
+        let _ = writeln!(
+            self.svg,
+            "<line class=\"{class}\"{attrs} x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\"{}/>",
+            n(p.0),
+            n(p.1),
+            n(q.0),
+            n(q.1),
+            s.attrs()
+        );
+        self.obstacles
+            .add(Obb::segment(p, q, 0.5 * s.width), LINE, owner);
+    }
+
+    /// A label: `text` centred at `c`, turned by `angle_deg`, with a white halo.
+    fn label(&mut self, class: &str, attrs: &str, c: Px, angle_deg: f64, size: f64, fill: RGBColor, text: &str) {
+        let turn = if angle_deg != 0.0 {
+            format!(
+                " transform=\"rotate({} {} {})\"",
+                n(angle_deg),
+                n(c.0),
+                n(c.1)
+            )
+        } else {
+            String::new()
+        };
+        let _ = writeln!(
+            self.svg,
+            "<text class=\"label {class}\"{attrs} x=\"{}\" y=\"{}\" dy=\"0.35em\"{turn} \
+             text-anchor=\"middle\" font-family=\"{FONT}\" font-size=\"{size}\" fill=\"{}\" \
+             stroke=\"#FFFFFF\" stroke-width=\"3\" stroke-linejoin=\"round\" \
+             paint-order=\"stroke\">{}</text>",
+            n(c.0),
+            n(c.1),
+            hex(fill),
+            esc(text)
+        );
+    }
+}
+
+/// A pixel coordinate with one decimal (no "-0.0").
+fn n(v: f64) -> String {
+    let s = format!("{v:.1}");
+    if s == "-0.0" { "0.0".into() } else { s }
+}
+
+fn hex(c: RGBColor) -> String {
+    format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2)
+}
+
+/// Text escaped for SVG content and attribute values.
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+fn points_attr(pts: &[Px]) -> String {
+    pts.iter()
+        .map(|p| format!("{},{}", n(p.0), n(p.1)))
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// A contour level as its label says it: "100 N·m".
+fn level_text(level: f64) -> String {
+    format!("{level:.0} N·m")
+}
+
+/// Owner ids of labels (an owner's own marks do not count against its label).
+const POINT_OWNER: usize = 1_000_000;
+
+fn draw_plot(
+    marks: &mut Marks,
+    map: &PixelMap,
+    problem: &Problem,
+    report: &PlaceReport,
+    planes: &[PlaneBalance],
+    compared: Option<&[PlaneBalance]>,
+    levels: &[f64],
+) -> Drawn {
+    let view = &map.view;
+    let seg = |(p, q): (Pt, Pt)| (map.px(p), map.px(q));
+    let mut drawn = Drawn {
+        bands: vec![false; planes.len()],
+        ..Drawn::default()
+    };
 
     let feasible = level_polygon(planes, 0.0, view);
     if !feasible.is_empty() {
         drawn.feasible = true;
-        chart
-            .draw_series([Polygon::new(feasible, FEASIBLE.mix(0.35).filled())])
-            .map_err(err)?;
+        let pts: Vec<Px> = feasible.iter().map(|&p| map.px(p)).collect();
+        let _ = writeln!(
+            marks.svg,
+            "<polygon class=\"feasible\" points=\"{}\" fill=\"{}\" fill-opacity=\"0.35\" stroke=\"none\"/>",
+            points_attr(&pts),
+            hex(FEASIBLE)
+        );
     }
     let nominal = nominal_index(report);
     for (i, b) in planes.iter().enumerate() {
-        let width = if i == nominal { 2 } else { 1 };
-        let style = ShapeStyle::from(colour(i).mix(0.9)).stroke_width(width);
+        let width = if i == nominal { 2.0 } else { 1.0 };
+        let stroke = Stroke {
+            opacity: 0.9,
+            ..Stroke::solid(colour(i), width)
+        };
+        let attrs = format!(" data-condition=\"{}\"", esc(&b.name));
         for m in [-b.capacity, b.capacity] {
-            if let Some((p, q)) = b.line_in_view(m, view) {
-                chart.draw_series(line(p, q, style)).map_err(err)?;
+            if let Some(s) = b.line_in_view(m, view) {
+                drawn.bands[i] = true;
+                marks.line("band", &attrs, seg(s), stroke, None);
             }
         }
     }
     if let Some(other) = compared {
         let poly = level_polygon(other, 0.0, view);
-        let style = ShapeStyle::from(COMPARED).stroke_width(2);
-        for (p, q) in contour_edges(&poly, view) {
+        let stroke = Stroke {
+            dash: Some(COMPARED_DASH),
+            ..Stroke::solid(COMPARED, 2.0)
+        };
+        for s in contour_edges(&poly, view) {
             drawn.compared = true;
-            chart
-                .draw_series(DashedLineSeries::new(
-                    [p, q],
-                    COMPARED_DASH.0,
-                    COMPARED_DASH.1,
-                    style,
-                ))
-                .map_err(err)?;
+            marks.line("compared", "", seg(s), stroke, None);
         }
     }
     let bx = &problem.placement;
-    chart
-        .draw_series([Rectangle::new(
-            [(bx.r_cx.lo, bx.x_g.lo), (bx.r_cx.hi, bx.x_g.hi)],
-            ShapeStyle::from(BLACK).stroke_width(2),
-        )])
-        .map_err(err)?;
+    let corners = [
+        (bx.r_cx.lo, bx.x_g.lo),
+        (bx.r_cx.hi, bx.x_g.lo),
+        (bx.r_cx.hi, bx.x_g.hi),
+        (bx.r_cx.lo, bx.x_g.hi),
+    ];
+    for k in 0..4 {
+        marks.line(
+            "box",
+            "",
+            seg((corners[k], corners[(k + 1) % 4])),
+            Stroke::solid(BLACK, 1.0),
+            None,
+        );
+    }
 
+    // Contours: every edge of every level's polygon that is not the frame.
     let best = report.max_margin.best_margin_nm;
-    for (i, &level) in levels.iter().filter(|&&l| l < best).enumerate() {
+    let mut contours: Vec<(f64, (Px, Px))> = Vec::new();
+    for &level in levels.iter().filter(|&&l| l < best) {
         let poly = level_polygon(planes, level, view);
-        let style = ShapeStyle::from(CONTOUR).stroke_width(2);
-        for (p, q) in contour_edges(&poly, view) {
-            drawn.contours = true;
-            chart.draw_series(line(p, q, style)).map_err(err)?;
+        let edges = contour_edges(&poly, view);
+        if !edges.is_empty() {
+            drawn.contour_levels.push(level);
         }
-        // Label each contour on its right-hand edge, staggered in height so labels of
-        // neighbouring levels do not collide.
-        if let Some(p) = label_point(&poly, view, i) {
-            chart
-                .draw_series([EmptyElement::at(p)
-                    + Text::new(
-                        format!("{level:.0}"),
-                        (4, -14),
-                        TextStyle::from((FONT, 12)).color(&CONTOUR),
-                    )])
-                .map_err(err)?;
-        }
+        contours.extend(edges.into_iter().map(|s| (level, seg(s))));
+    }
+    for (k, &(level, s)) in contours.iter().enumerate() {
+        let attrs = format!(" data-level=\"{level:.0}\"");
+        marks.line("contour", &attrs, s, Stroke::solid(CONTOUR, 2.0), Some(k));
     }
 
     let nom = &planes[nominal];
-    if let Some((p, q)) = nom.line_in_view(0.0, view) {
+    if let Some(s) = nom.line_in_view(0.0, view) {
         drawn.zero_line = true;
-        chart
-            .draw_series(DashedLineSeries::new(
-                [p, q],
-                8,
-                5,
-                ShapeStyle::from(BLACK).stroke_width(2),
-            ))
-            .map_err(err)?;
-    }
-    let lim = &report.conditions[nominal];
-    let limits: [(Pt, String, (i32, i32)); 4] = [
-        (
-            (lim.rcx_at_cg_cb_m.hi, 0.0),
-            format!("{:.3}", lim.rcx_at_cg_cb_m.hi),
-            (4, 4),
-        ),
-        (
-            (lim.rcx_at_cg_cb_m.lo, 0.0),
-            format!("{:.3}", lim.rcx_at_cg_cb_m.lo),
-            (-44, 4),
-        ),
-        (
-            (0.0, lim.xg_at_rcx_zero_m.hi),
-            format!("{:.3}", lim.xg_at_rcx_zero_m.hi),
-            (6, -16),
-        ),
-        (
-            (0.0, lim.xg_at_rcx_zero_m.lo),
-            format!("{:.3}", lim.xg_at_rcx_zero_m.lo),
-            (6, 2),
-        ),
-    ];
-    for (p, label, off) in limits {
-        chart
-            .draw_series([EmptyElement::at(p)
-                + diamond(5, ShapeStyle::from(BLACK).stroke_width(2))
-                + Text::new(label, off, (FONT, 12))])
-            .map_err(err)?;
+        let stroke = Stroke {
+            dash: Some((8, 5)),
+            ..Stroke::solid(BLACK, 2.0)
+        };
+        marks.line("zero-line", "", seg(s), stroke, None);
     }
 
-    let d = report.max_margin.design;
-    chart
-        .draw_series([EmptyElement::at((d.r_cx, d.x_g)) + star(9, RGBColor(200, 0, 0))])
-        .map_err(err)?;
-    for pt in &report.points {
+    // Markers, then their labels: (centre, radius, label, text size, owner, data-for).
+    let mut labelled: Vec<(Px, f64, String, f64, usize, String)> = Vec::new();
+    let mut markers = String::new();
+    for (k, pt) in report.points.iter().enumerate() {
+        let p = (pt.r_cx_m, pt.x_g_m);
+        if !map.shows(p) {
+            continue;
+        }
+        drawn.points = true;
+        let c = map.px(p);
+        let owner = POINT_OWNER + k;
+        let _ = writeln!(
+            markers,
+            "<circle class=\"point\" data-for=\"{}\" cx=\"{}\" cy=\"{}\" r=\"{DOT_R}\" fill=\"#000000\"/>",
+            esc(&pt.case),
+            n(c.0),
+            n(c.1)
+        );
+        marks
+            .obstacles
+            .add(Obb::rect(c, 2.0 * DOT_R, 2.0 * DOT_R), SOLID, Some(owner));
         let label = if pt.name == pt.case {
             format!("({})", pt.case)
         } else {
             format!("{} ({})", pt.name, pt.case)
         };
-        chart
-            .draw_series([EmptyElement::at((pt.r_cx_m, pt.x_g_m))
-                + Circle::new((0, 0), 4, BLACK.filled())
-                + Text::new(label, (6, -16), (FONT, 14))])
-            .map_err(err)?;
+        labelled.push((c, DOT_R, label, POINT_LABEL_SIZE, owner, pt.case.to_string()));
     }
-    Ok(drawn)
+    let d = report.max_margin.design;
+    if map.shows((d.r_cx, d.x_g)) {
+        drawn.max_margin = true;
+        let c = map.px((d.r_cx, d.x_g));
+        let owner = POINT_OWNER + report.points.len();
+        let _ = writeln!(
+            markers,
+            "<polygon class=\"max-margin\" points=\"{}\" fill=\"{}\"/>",
+            points_attr(&star(c, STAR_R)),
+            hex(STAR)
+        );
+        marks
+            .obstacles
+            .add(Obb::rect(c, 2.0 * STAR_R, 2.0 * STAR_R), SOLID, Some(owner));
+        labelled.push((
+            c,
+            STAR_R,
+            "max margin".into(),
+            POINT_LABEL_SIZE,
+            owner,
+            "max-margin".into(),
+        ));
+    }
+    let lim = &report.conditions[nominal];
+    let limits = [
+        (lim.rcx_at_cg_cb_m.hi, 0.0, lim.rcx_at_cg_cb_m.hi),
+        (lim.rcx_at_cg_cb_m.lo, 0.0, lim.rcx_at_cg_cb_m.lo),
+        (0.0, lim.xg_at_rcx_zero_m.hi, lim.xg_at_rcx_zero_m.hi),
+        (0.0, lim.xg_at_rcx_zero_m.lo, lim.xg_at_rcx_zero_m.lo),
+    ];
+    for (k, (r, x, v)) in limits.into_iter().enumerate() {
+        if !map.shows((r, x)) {
+            continue;
+        }
+        drawn.limits = true;
+        let c = map.px((r, x));
+        let owner = POINT_OWNER + report.points.len() + 1 + k;
+        let _ = writeln!(
+            markers,
+            "<polygon class=\"limit\" points=\"{}\" fill=\"none\" stroke=\"#000000\" stroke-width=\"2\"/>",
+            points_attr(&diamond(c, DIAMOND_R))
+        );
+        let half = DIAMOND_R * std::f64::consts::FRAC_1_SQRT_2 + 1.0;
+        marks.obstacles.add(
+            Obb {
+                c,
+                u: (std::f64::consts::FRAC_1_SQRT_2, std::f64::consts::FRAC_1_SQRT_2),
+                hw: half,
+                hh: half,
+            },
+            SOLID,
+            Some(owner),
+        );
+        labelled.push((
+            c,
+            DIAMOND_R,
+            format!("{v:.3}"),
+            LIMIT_LABEL_SIZE,
+            owner,
+            format!("limit-{k}"),
+        ));
+    }
+
+    marks.svg.push_str(&markers);
+    place_labels_fixed(marks, map, &contours, &labelled);
+    drawn
 }
 
-/// Where to label the `i`-th contour: on the edge of its polygon furthest in +r_cx, at the
-/// height 6 % + 6 %·i of the view from its bottom (clamped to that edge).
-fn label_point(poly: &[Pt], view: &View, i: usize) -> Option<Pt> {
-    let (p, q) = contour_edges(poly, view).into_iter().max_by(|a, b| {
-        let (ma, mb) = (a.0.0 + a.1.0, b.0.0 + b.1.0);
-        ma.partial_cmp(&mb).unwrap_or(std::cmp::Ordering::Equal)
-    })?;
-    let (x0, x1) = view.x_g;
-    // Near the top, above the placement box and its points, where the levels' edges are spread
-    // horizontally; a small stagger keeps neighbouring labels apart.
-    let y = x0 + (0.8 + 0.05 * i as f64) * (x1 - x0);
-    let (lo, hi) = (p.1.min(q.1), p.1.max(q.1));
-    let y = y.clamp(lo, hi);
-    let t = if q.1 != p.1 {
-        (y - p.1) / (q.1 - p.1)
-    } else {
-        0.0
+/// A marker to label: centre, radius, text, text size, owner id, `data-for`.
+type Labelled = (Px, f64, String, f64, usize, String);
+
+/// Label the point markers first (each clear of every line, marker and earlier label when it
+/// can be), then every contour segment (its margin along it, off other lines where it can be).
+fn place_labels(marks: &mut Marks, map: &PixelMap, contours: &[(f64, (Px, Px))], labelled: &[Labelled]) {
+    let (x0, y0, x1, y1) = map.frame();
+    let frame = (x0 + 1.0, y0 + 1.0, x1 - 1.0, y1 - 1.0);
+    let mut texts = String::new();
+    let mut leaders = String::new();
+    for (c, r, text, size, owner, data_for) in labelled {
+        let wh = text_size(text, *size);
+        let l = labels::place_point_label(*c, *r, wh, POINT_PAD, frame, &marks.obstacles, *owner);
+        if let Some((a, b)) = l.leader {
+            let _ = writeln!(
+                leaders,
+                "<line class=\"leader\" data-for=\"{}\" x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"#000000\" stroke-width=\"1\"/>",
+                esc(data_for),
+                n(a.0),
+                n(a.1),
+                n(b.0),
+                n(b.1)
+            );
+            marks
+                .obstacles
+                .add(Obb::segment(a, b, 0.5), LINE, Some(*owner));
+        }
+        marks.obstacles.add(l.boxed, SOLID, None);
+        let fill = if data_for == "max-margin" { STAR } else { BLACK };
+        let attrs = format!(" data-for=\"{}\"", esc(data_for));
+        let mut one = Marks::default();
+        one.label("point-label", &attrs, l.boxed.c, 0.0, *size, fill, text);
+        texts.push_str(&one.svg);
+    }
+    // Contour labels: segments left to right, each preferring a spot along it staggered from its
+    // neighbours' (golden-ratio steps over 20–80 % of its length).
+    let mut order: Vec<usize> = (0..contours.len()).collect();
+    let mid = |k: usize| {
+        let (p, q) = contours[k].1;
+        (0.5 * (p.0 + q.0), 0.5 * (p.1 + q.1))
     };
-    Some((p.0 + t * (q.0 - p.0), y))
+    order.sort_by(|&a, &b| {
+        let (ma, mb) = (mid(a), mid(b));
+        ma.partial_cmp(&mb).unwrap_or(std::cmp::Ordering::Equal)
+    });
+    let mut contour_texts = String::new();
+    for (rank, &k) in order.iter().enumerate() {
+        let (level, s) = contours[k];
+        let text = level_text(level);
+        let wh = text_size(&text, CONTOUR_LABEL_SIZE);
+        let prefer = 0.2 + 0.6 * (rank as f64 * 0.381_966).fract();
+        let Some(l) =
+            labels::place_line_label(s, wh, CONTOUR_PAD, prefer, frame, &marks.obstacles, k)
+        else {
+            continue;
+        };
+        marks.obstacles.add(l.boxed, SOLID, None);
+        let attrs = format!(" data-level=\"{level:.0}\"");
+        let mut one = Marks::default();
+        one.label(
+            "contour-label",
+            &attrs,
+            l.boxed.c,
+            l.angle_deg,
+            CONTOUR_LABEL_SIZE,
+            CONTOUR,
+            &text,
+        );
+        contour_texts.push_str(&one.svg);
+    }
+    marks.svg.push_str(&leaders);
+    marks.svg.push_str(&contour_texts);
+    marks.svg.push_str(&texts);
 }
 
-/// A hollow diamond of half-diagonal `r` px.
-fn diamond(r: i32, style: ShapeStyle) -> PathElement<(i32, i32)> {
-    PathElement::new(vec![(0, -r), (r, 0), (0, r), (-r, 0), (0, -r)], style)
+/// The labels where the map put them before labels were placed (kept only to show what the
+/// placement fixes): one label per level at the right-most edge, points up-right.
+#[allow(dead_code)]
+fn place_labels_fixed(marks: &mut Marks, map: &PixelMap, contours: &[(f64, (Px, Px))], labelled: &[Labelled]) {
+    let (_, y0, _, y1) = map.frame();
+    let mut levels: Vec<f64> = Vec::new();
+    for &(l, _) in contours {
+        if !levels.contains(&l) {
+            levels.push(l);
+        }
+    }
+    let mut out = Marks::default();
+    for (i, &level) in levels.iter().enumerate() {
+        let Some(&(_, (p, q))) = contours
+            .iter()
+            .filter(|c| c.0 == level)
+            .max_by(|a, b| (a.1.0.0 + a.1.1.0).partial_cmp(&(b.1.0.0 + b.1.1.0)).unwrap())
+        else {
+            continue;
+        };
+        let y = y1 + (0.8 + 0.05 * i as f64) * (y0 - y1);
+        let y = y.clamp(p.1.min(q.1), p.1.max(q.1));
+        let t = if q.1 != p.1 { (y - p.1) / (q.1 - p.1) } else { 0.0 };
+        let a = (p.0 + t * (q.0 - p.0), y);
+        let text = level_text(level);
+        let (w, h) = text_size(&text, CONTOUR_LABEL_SIZE);
+        let attrs = format!(" data-level=\"{level:.0}\"");
+        out.label("contour-label", &attrs, (a.0 + 4.0 + 0.5 * w, a.1 - 14.0 + 0.5 * h), 0.0, CONTOUR_LABEL_SIZE, CONTOUR, &text);
+    }
+    for (c, _, text, size, _, data_for) in labelled {
+        let (w, h) = text_size(text, *size);
+        let attrs = format!(" data-for=\"{}\"", esc(data_for));
+        out.label("point-label", &attrs, (c.0 + 6.0 + 0.5 * w, c.1 - 16.0 + 0.5 * h), 0.0, *size, BLACK, text);
+    }
+    marks.svg.push_str(&out.svg);
 }
 
-/// A filled five-pointed star of outer radius `r` px.
-fn star(r: i32, colour: RGBColor) -> Polygon<(i32, i32)> {
-    let pts = (0..10)
+/// The points of a hollow diamond of half-diagonal `r` px around `c`, closed.
+fn diamond(c: Px, r: f64) -> Vec<Px> {
+    vec![
+        (c.0, c.1 - r),
+        (c.0 + r, c.1),
+        (c.0, c.1 + r),
+        (c.0 - r, c.1),
+        (c.0, c.1 - r),
+    ]
+}
+
+/// The points of a five-pointed star of outer radius `r` px around `c`.
+fn star(c: Px, r: f64) -> Vec<Px> {
+    (0..10)
         .map(|i| {
-            let rad = if i % 2 == 0 {
-                r as f64
-            } else {
-                0.45 * r as f64
-            };
+            let rad = if i % 2 == 0 { r } else { 0.45 * r };
             let a = std::f64::consts::PI * (i as f64 / 5.0 - 0.5);
-            (
-                (rad * a.cos()).round() as i32,
-                (rad * a.sin()).round() as i32,
-            )
+            (c.0 + (rad * a.cos()).round(), c.1 + (rad * a.sin()).round())
         })
-        .collect::<Vec<_>>();
-    Polygon::new(pts, colour.filled())
+        .collect()
 }
 
-/// The legend column: one entry per condition, then one per kind of mark drawn
-/// (`compared_label` names the compared region's edge).
+/// The legend column right of the plot: one entry per condition, then one per kind of mark
+/// drawn (`compared_label` names the compared region's edge).
 fn draw_legend(
-    area: &DrawingArea<SVGBackend, Shift>,
+    svg: &mut String,
     planes: &[PlaneBalance],
     nominal: usize,
     drawn: &Drawn,
     compared_label: &str,
-) -> Result<(), FigureError> {
-    let err = FigureError::draw;
-    let text = TextStyle::from((FONT, 13)).pos(Pos::new(HPos::Left, VPos::Center));
-    let head = TextStyle::from((FONT, 13, FontStyle::Bold)).pos(Pos::new(HPos::Left, VPos::Center));
-    let (x, tx, dy) = (8, 40, 19);
-    let mut y = 40;
-    area.draw(&Text::new(
-        "band edges, per condition",
-        (x, y),
-        head.clone(),
-    ))
-    .map_err(err)?;
+) {
+    let x0 = PLOT_WIDTH as f64;
+    let (x, tx, dy) = (x0 + 8.0, x0 + 40.0, 19.0);
+    let text = |svg: &mut String, y: f64, bold: bool, s: &str| {
+        let weight = if bold { " font-weight=\"bold\"" } else { "" };
+        let _ = writeln!(
+            svg,
+            "<text x=\"{}\" y=\"{}\" dy=\"0.35em\" text-anchor=\"start\" font-family=\"{FONT}\" \
+             font-size=\"{LEGEND_SIZE}\" fill=\"#000000\"{weight}>{}</text>",
+            n(if bold { x } else { tx }),
+            n(y),
+            esc(s)
+        );
+    };
+    let sample = |svg: &mut String, y: f64, s: Stroke| {
+        let _ = writeln!(
+            svg,
+            "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\"{}/>",
+            n(x),
+            n(y),
+            n(x + 26.0),
+            n(y),
+            s.attrs()
+        );
+    };
+    // plotters drew dashed samples as one element per dash; kept for the same look.
+    let dashed = |svg: &mut String, y: f64, colour: RGBColor, (dash, gap): (f64, f64)| {
+        let mut start = x;
+        while start < x + 26.0 {
+            let _ = writeln!(
+                svg,
+                "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\"{}/>",
+                n(start),
+                n(y),
+                n(start + dash),
+                n(y),
+                Stroke::solid(colour, 2.0).attrs()
+            );
+            start += dash + gap;
+        }
+    };
+    let mut y = 40.0;
+    svg.push_str("<g class=\"legend\">\n");
+    text(svg, y, true, "band edges, per condition");
     for (i, b) in planes.iter().enumerate() {
         y += dy;
-        let w = if i == nominal { 2 } else { 1 };
-        area.draw(&PathElement::new(
-            vec![(x, y), (x + 26, y)],
-            ShapeStyle::from(colour(i)).stroke_width(w + 1),
-        ))
-        .map_err(err)?;
-        area.draw(&Text::new(b.name.clone(), (tx, y), text.clone()))
-            .map_err(err)?;
-    }
-    y += dy + 6;
-    area.draw(&Text::new("marks", (x, y), head)).map_err(err)?;
-    let entries: [(&str, u8, bool); 8] = [
-        ("all conditions held", 0, drawn.feasible),
-        (compared_label, 7, drawn.compared),
-        ("worst-case margin [N·m]", 1, drawn.contours),
-        ("zero elevator (nominal)", 2, drawn.zero_line),
-        ("paper limits (nominal)", 3, true),
-        ("placement box", 4, true),
-        ("Table 3 point (case)", 5, drawn.points),
-        ("max-margin placement", 6, true),
-    ];
-    for (label, kind, _) in entries.into_iter().filter(|e| e.2) {
-        y += dy;
-        let c = (x + 13, y);
-        match kind {
-            0 => area.draw(&Rectangle::new(
-                [(x, y - 6), (x + 26, y + 6)],
-                FEASIBLE.mix(0.35).filled(),
-            )),
-            1 => area.draw(&PathElement::new(
-                vec![(x, y), (x + 26, y)],
-                ShapeStyle::from(CONTOUR).stroke_width(2),
-            )),
-            2 => dashed_sample(area, (x, y), BLACK, (9, 6)),
-            3 => area
-                .draw(&(EmptyElement::at(c) + diamond(5, ShapeStyle::from(BLACK).stroke_width(2)))),
-            4 => area.draw(&Rectangle::new(
-                [(x, y - 6), (x + 26, y + 6)],
-                ShapeStyle::from(BLACK).stroke_width(2),
-            )),
-            5 => area.draw(&Circle::new(c, 4, BLACK.filled())),
-            7 => dashed_sample(area, (x, y), COMPARED, (5, 5)),
-            _ => area.draw(&(EmptyElement::at(c) + star(9, RGBColor(200, 0, 0)))),
+        let name = esc(&b.name);
+        if drawn.bands[i] {
+            let w = if i == nominal { 3.0 } else { 2.0 };
+            let _ = writeln!(
+                svg,
+                "<g class=\"legend-entry\" data-mark=\"band\" data-condition=\"{name}\">"
+            );
+            sample(svg, y, Stroke::solid(colour(i), w));
+            text(svg, y, false, &b.name);
+        } else {
+            let _ = writeln!(
+                svg,
+                "<g class=\"legend-entry\" data-mark=\"note\" data-condition=\"{name}\">"
+            );
+            text(svg, y, false, &format!("{} (edges out of view)", b.name));
         }
-        .map_err(err)?;
-        area.draw(&Text::new(label, (tx, y), text.clone()))
-            .map_err(err)?;
+        svg.push_str("</g>\n");
     }
-    Ok(())
-}
-
-/// A 26 px legend sample of a dashed line in `colour`: (dash, gap) px, starting at `at`.
-fn dashed_sample(
-    area: &DrawingArea<SVGBackend, Shift>,
-    (x, y): (i32, i32),
-    colour: RGBColor,
-    (dash, gap): (i32, i32),
-) -> Result<(), DrawingAreaErrorKind<std::io::Error>> {
-    let mut start = x;
-    while start < x + 26 {
-        area.draw(&PathElement::new(
-            vec![(start, y), (start + dash, y)],
-            ShapeStyle::from(colour).stroke_width(2),
-        ))?;
-        start += dash + gap;
+    y += dy + 6.0;
+    text(svg, y, true, "marks");
+    let levels = drawn
+        .contour_levels
+        .iter()
+        .map(|l| format!("{l:.0}"))
+        .collect::<Vec<_>>()
+        .join(" ");
+    let entries: [(&str, &str, bool); 8] = [
+        ("feasible", "all conditions held", drawn.feasible),
+        ("compared", compared_label, drawn.compared),
+        (
+            "contour",
+            "worst-case margin [N·m]",
+            !drawn.contour_levels.is_empty(),
+        ),
+        ("zero-line", "zero elevator (nominal)", drawn.zero_line),
+        ("limit", "paper limits (nominal)", drawn.limits),
+        ("box", "placement box", true),
+        ("point", "Table 3 point (case)", drawn.points),
+        ("max-margin", "max-margin placement", drawn.max_margin),
+    ];
+    for (kind, label, _) in entries.into_iter().filter(|e| e.2) {
+        y += dy;
+        let c = (x + 13.0, y);
+        let extra = if kind == "contour" {
+            format!(" data-levels=\"{levels}\"")
+        } else {
+            String::new()
+        };
+        let _ = writeln!(
+            svg,
+            "<g class=\"legend-entry\" data-mark=\"{kind}\"{extra}>"
+        );
+        match kind {
+            "feasible" => {
+                let _ = writeln!(
+                    svg,
+                    "<rect x=\"{}\" y=\"{}\" width=\"26\" height=\"12\" fill=\"{}\" fill-opacity=\"0.35\" stroke=\"none\"/>",
+                    n(x),
+                    n(y - 6.0),
+                    hex(FEASIBLE)
+                );
+            }
+            "compared" => dashed(svg, y, COMPARED, (5.0, 5.0)),
+            "contour" => sample(svg, y, Stroke::solid(CONTOUR, 2.0)),
+            "zero-line" => dashed(svg, y, BLACK, (9.0, 6.0)),
+            "limit" => {
+                let _ = writeln!(
+                    svg,
+                    "<polygon points=\"{}\" fill=\"none\" stroke=\"#000000\" stroke-width=\"2\"/>",
+                    points_attr(&diamond(c, DIAMOND_R))
+                );
+            }
+            "box" => {
+                let _ = writeln!(
+                    svg,
+                    "<rect x=\"{}\" y=\"{}\" width=\"26\" height=\"12\" fill=\"none\" stroke=\"#000000\" stroke-width=\"1\"/>",
+                    n(x),
+                    n(y - 6.0)
+                );
+            }
+            "point" => {
+                let _ = writeln!(
+                    svg,
+                    "<circle cx=\"{}\" cy=\"{}\" r=\"{DOT_R}\" fill=\"#000000\"/>",
+                    n(c.0),
+                    n(c.1)
+                );
+            }
+            _ => {
+                let _ = writeln!(
+                    svg,
+                    "<polygon points=\"{}\" fill=\"{}\"/>",
+                    points_attr(&star(c, STAR_R)),
+                    hex(STAR)
+                );
+            }
+        }
+        text(svg, y, false, label);
+        svg.push_str("</g>\n");
     }
-    Ok(())
+    svg.push_str("</g>\n");
 }
