@@ -109,21 +109,55 @@ fn dot(a: Px, b: Px) -> f64 {
 /// label that may touch it: a contour label sits on its own line).
 #[derive(Debug, Clone, Default)]
 pub struct Obstacles {
-    marks: Vec<(Obb, f64, Option<usize>)>,
+    marks: Vec<Mark>,
+}
+
+#[derive(Debug, Clone)]
+struct Mark {
+    b: Obb,
+    cost: f64,
+    owner: Option<usize>,
+    /// A label or leader (leaders do not cross these).
+    label: bool,
 }
 
 impl Obstacles {
-    pub fn add(&mut self, b: Obb, cost: f64, owner: Option<usize>) {
-        self.marks.push((b, cost, owner));
+    /// A drawn line segment.
+    pub fn add_line(&mut self, b: Obb, owner: Option<usize>) {
+        self.push(b, LINE, owner, false);
+    }
+
+    /// A marker.
+    pub fn add_marker(&mut self, b: Obb, owner: Option<usize>) {
+        self.push(b, SOLID, owner, false);
+    }
+
+    /// A placed label.
+    pub fn add_label(&mut self, b: Obb) {
+        self.push(b, SOLID, None, true);
+    }
+
+    /// A placed leader: a line later labels keep off, and later leaders do not cross.
+    pub fn add_leader(&mut self, b: Obb, owner: usize) {
+        self.push(b, LINE, Some(owner), true);
+    }
+
+    fn push(&mut self, b: Obb, cost: f64, owner: Option<usize>, label: bool) {
+        self.marks.push(Mark {
+            b,
+            cost,
+            owner,
+            label,
+        });
     }
 
     /// The summed cost of the marks `b` covers, skipping those owned by `owner`.
     pub fn cost(&self, b: &Obb, owner: Option<usize>) -> f64 {
         self.marks
             .iter()
-            .filter(|(_, _, o)| o.is_none() || *o != owner)
-            .filter(|(m, _, _)| m.hits(b))
-            .map(|(_, c, _)| c)
+            .filter(|m| m.owner.is_none() || m.owner != owner)
+            .filter(|m| m.b.hits(b))
+            .map(|m| m.cost)
             .sum()
     }
 }
@@ -144,8 +178,12 @@ pub struct PointLabel {
     pub cost: f64,
 }
 
-/// Gaps tried between a marker's edge and its label, px; a leader is drawn beyond the first two.
-const GAPS: [f64; 9] = [2.0, 5.0, 9.0, 14.0, 20.0, 28.0, 38.0, 50.0, 64.0];
+/// Gaps between a marker's edge and a level label's box tried first, px.
+const NEAR_GAPS: [f64; 7] = [2.0, 5.0, 9.0, 14.0, 20.0, 28.0, 38.0];
+/// Gaps tried last, for points among dense parallel lines where the nearest gap wide enough
+/// for a level text box can be a hundred pixels away.
+const FAR_GAPS: [f64; 10] = [50.0, 64.0, 80.0, 98.0, 118.0, 140.0, 165.0, 190.0, 220.0, 250.0];
+/// Beyond this gap a leader joins the label to its marker, px.
 const LEADER_FROM_GAP: f64 = 8.0;
 
 /// Directions tried around a point, in order of preference (right-above first), as angles
@@ -155,9 +193,10 @@ const DIRECTIONS: [f64; 16] = [
     -112.5, -157.5,
 ];
 
-/// The first clear spot for a `w` × `h` text box beside the marker of radius `r` at `p`
-/// (nearest gap first, then [`DIRECTIONS`] order), inside `frame`; the cheapest one when none
-/// is clear.
+/// The first clear spot for a `w` × `h` text box by the marker of radius `r` at `p`, inside
+/// `frame`: at [`NEAR_GAPS`] in [`DIRECTIONS`] order, then at [`FAR_GAPS`] (with a leader),
+/// shortest first and horizontal before steep (steep region-map lines are crossed fastest
+/// sideways). The cheapest spot when none is clear.
 pub fn place_point_label(
     p: Px,
     r: f64,
@@ -168,50 +207,58 @@ pub fn place_point_label(
     owner: usize,
 ) -> PointLabel {
     let mut best: Option<PointLabel> = None;
-    for gap in GAPS {
+    let mut consider = |boxed: Obb, leader: bool| -> Option<PointLabel> {
+        if !boxed.inside(frame) {
+            return None;
+        }
+        let leader = leader.then(|| leader_to(p, r, &boxed));
+        let mut cost = obstacles.cost(&boxed.padded(pad), Some(owner));
+        if let Some((a, b)) = leader {
+            // A leader may cross lines and markers, not labels.
+            let seg = Obb::segment(a, b, 0.5);
+            cost += obstacles
+                .marks
+                .iter()
+                .filter(|m| m.label && m.owner != Some(owner))
+                .filter(|m| m.b.hits(&seg))
+                .map(|m| m.cost)
+                .sum::<f64>();
+        }
+        let cand = PointLabel {
+            boxed,
+            leader,
+            cost,
+        };
+        if cost == 0.0 {
+            return Some(cand);
+        }
+        if best.is_none_or(|b| cost < b.cost) {
+            best = Some(cand);
+        }
+        None
+    };
+    let level = |gap: f64, deg: f64| {
+        let a = deg.to_radians();
+        let u = (a.cos(), -a.sin());
+        let d = r + gap + to_edge(&Obb::rect((0.0, 0.0), w, h), u);
+        Obb::rect((p.0 + u.0 * d, p.1 + u.1 * d), w, h)
+    };
+    for gap in NEAR_GAPS {
         for deg in DIRECTIONS {
-            let a = deg.to_radians();
-            let u = (a.cos(), -a.sin());
-            // Distance from the box's centre to its edge along u.
-            let to_edge = {
-                let ex = if u.0.abs() > 1e-12 { 0.5 * w / u.0.abs() } else { f64::INFINITY };
-                let ey = if u.1.abs() > 1e-12 { 0.5 * h / u.1.abs() } else { f64::INFINITY };
-                ex.min(ey)
-            };
-            let d = r + gap + to_edge;
-            let c = (p.0 + u.0 * d, p.1 + u.1 * d);
-            let boxed = Obb::rect(c, w, h);
-            if !boxed.inside(frame) {
-                continue;
+            if let Some(c) = consider(level(gap, deg), gap > LEADER_FROM_GAP) {
+                return c;
             }
-            let leader = (gap > LEADER_FROM_GAP).then(|| {
-                let from = (p.0 + u.0 * (r + 1.0), p.1 + u.1 * (r + 1.0));
-                let to = (p.0 + u.0 * (r + gap - 1.0), p.1 + u.1 * (r + gap - 1.0));
-                (from, to)
-            });
-            let mut cost = obstacles.cost(&boxed.padded(pad), Some(owner));
-            if let Some((a, b)) = leader {
-                // A leader may cross lines but not hide markers or labels.
-                let seg = Obb::segment(a, b, 0.5);
-                cost += obstacles
-                    .marks
-                    .iter()
-                    .filter(|(_, c, o)| *c >= SOLID && *o != Some(owner))
-                    .filter(|(m, _, _)| m.hits(&seg))
-                    .map(|(_, c, _)| c)
-                    .sum::<f64>();
-            }
-            let cand = PointLabel {
-                boxed,
-                leader,
-                cost,
-            };
-            if cost == 0.0 {
-                return cand;
-            }
-            if best.is_none_or(|b| cost < b.cost) {
-                best = Some(cand);
-            }
+        }
+    }
+    let mut far: Vec<(f64, f64)> = FAR_GAPS
+        .iter()
+        .flat_map(|&g| DIRECTIONS.iter().map(move |&d| (g, d)))
+        .collect();
+    let key = |&(g, d): &(f64, f64)| g * (1.0 + 1.5 * d.to_radians().sin().abs());
+    far.sort_by(|a, b| key(a).total_cmp(&key(b)));
+    for (gap, deg) in far {
+        if let Some(c) = consider(level(gap, deg), true) {
+            return c;
         }
     }
     best.unwrap_or(PointLabel {
@@ -219,6 +266,26 @@ pub fn place_point_label(
         leader: None,
         cost: f64::INFINITY,
     })
+}
+
+/// Distance from a box's centre to its edge along the unit direction `d`.
+fn to_edge(b: &Obb, d: Px) -> f64 {
+    let (a, c) = (dot(d, b.u).abs(), dot(d, b.v()).abs());
+    let ea = if a > 1e-12 { b.hw / a } else { f64::INFINITY };
+    let ec = if c > 1e-12 { b.hh / c } else { f64::INFINITY };
+    ea.min(ec)
+}
+
+/// A leader from just off the marker of radius `r` at `p` to just short of the box.
+fn leader_to(p: Px, r: f64, b: &Obb) -> (Px, Px) {
+    let (dx, dy) = (b.c.0 - p.0, b.c.1 - p.1);
+    let len = dx.hypot(dy).max(1e-9);
+    let d = (dx / len, dy / len);
+    let back = to_edge(b, d) + 1.0;
+    (
+        (p.0 + d.0 * (r + 1.0), p.1 + d.1 * (r + 1.0)),
+        (b.c.0 - d.0 * back, b.c.1 - d.1 * back),
+    )
 }
 
 /// A label set along a line: its text box centred on the line and turned with it.
@@ -304,7 +371,7 @@ mod tests {
     fn point_label_moves_off_a_line() {
         let mut obs = Obstacles::default();
         // A diagonal line through the point up-right: the first choice (up-right) is struck.
-        obs.add(Obb::segment((0.0, 100.0), (100.0, 0.0), 1.0), LINE, None);
+        obs.add_line(Obb::segment((0.0, 100.0), (100.0, 0.0), 1.0), None);
         let l = place_point_label(
             (50.0, 50.0),
             4.0,

@@ -27,7 +27,7 @@ use plotters::prelude::*;
 
 use super::FigureError;
 use super::geometry::{PlaneBalance, Pt, View, contour_edges, level_polygon};
-use super::labels::{self, LINE, Obb, Obstacles, Px, SOLID, text_size};
+use super::labels::{self, Obb, Obstacles, Px, text_size};
 use super::style::{DESC_SIZE, FONT, HEIGHT, TICK_SIZE, TITLE_SIZE, WIDTH, colour, tick_label};
 use crate::analysis::PlaceReport;
 use crate::problem::Problem;
@@ -384,7 +384,7 @@ impl Marks {
             s.attrs()
         );
         self.obstacles
-            .add(Obb::segment(p, q, 0.5 * s.width), LINE, owner);
+            .add_line(Obb::segment(p, q, 0.5 * s.width), owner);
     }
 
     /// A label: `text` centred at `c`, turned by `angle_deg`, with a white halo.
@@ -562,7 +562,7 @@ fn draw_plot(
         );
         marks
             .obstacles
-            .add(Obb::rect(c, 2.0 * DOT_R, 2.0 * DOT_R), SOLID, Some(owner));
+            .add_marker(Obb::rect(c, 2.0 * DOT_R, 2.0 * DOT_R), Some(owner));
         let label = if pt.name == pt.case {
             format!("({})", pt.case)
         } else {
@@ -583,11 +583,11 @@ fn draw_plot(
         );
         marks
             .obstacles
-            .add(Obb::rect(c, 2.0 * STAR_R, 2.0 * STAR_R), SOLID, Some(owner));
+            .add_marker(Obb::rect(c, 2.0 * STAR_R, 2.0 * STAR_R), Some(owner));
         labelled.push((
             c,
             STAR_R,
-            "max margin".into(),
+            "max".into(),
             POINT_LABEL_SIZE,
             owner,
             "max-margin".into(),
@@ -613,14 +613,13 @@ fn draw_plot(
             points_attr(&diamond(c, DIAMOND_R))
         );
         let half = DIAMOND_R * std::f64::consts::FRAC_1_SQRT_2 + 1.0;
-        marks.obstacles.add(
+        marks.obstacles.add_marker(
             Obb {
                 c,
                 u: (std::f64::consts::FRAC_1_SQRT_2, std::f64::consts::FRAC_1_SQRT_2),
                 hw: half,
                 hh: half,
             },
-            SOLID,
             Some(owner),
         );
         labelled.push((
@@ -634,7 +633,7 @@ fn draw_plot(
     }
 
     marks.svg.push_str(&markers);
-    place_labels_fixed(marks, map, &contours, &labelled);
+    place_labels(marks, map, &contours, &labelled);
     drawn
 }
 
@@ -663,9 +662,9 @@ fn place_labels(marks: &mut Marks, map: &PixelMap, contours: &[(f64, (Px, Px))],
             );
             marks
                 .obstacles
-                .add(Obb::segment(a, b, 0.5), LINE, Some(*owner));
+                .add_leader(Obb::segment(a, b, 0.5), *owner);
         }
-        marks.obstacles.add(l.boxed, SOLID, None);
+        marks.obstacles.add_label(l.boxed);
         let fill = if data_for == "max-margin" { STAR } else { BLACK };
         let attrs = format!(" data-for=\"{}\"", esc(data_for));
         let mut one = Marks::default();
@@ -694,7 +693,7 @@ fn place_labels(marks: &mut Marks, map: &PixelMap, contours: &[(f64, (Px, Px))],
         else {
             continue;
         };
-        marks.obstacles.add(l.boxed, SOLID, None);
+        marks.obstacles.add_label(l.boxed);
         let attrs = format!(" data-level=\"{level:.0}\"");
         let mut one = Marks::default();
         one.label(
