@@ -217,7 +217,10 @@ fn check_map(name: &str, svg: &str) -> Vec<String> {
     for t in &contour_labels {
         let level = t.get("data-level");
         if decoded(&t.text) != format!("{} N·m", level.unwrap_or("?")) {
-            fail.push(format!("{name}: contour label {:?} does not say its level", t.text));
+            fail.push(format!(
+                "{name}: contour label {:?} does not say its level",
+                t.text
+            ));
         }
         let a = (t.num("x"), t.num("y"));
         let nearest = contours
@@ -277,9 +280,10 @@ fn check_map(name: &str, svg: &str) -> Vec<String> {
         }
     }
     for t in contour_labels.iter().chain(&point_labels) {
-        let halo = t.get("stroke").is_some_and(|s| {
-            s.eq_ignore_ascii_case("#FFFFFF") || s.eq_ignore_ascii_case("white")
-        }) && t.get("paint-order") == Some("stroke");
+        let halo = t
+            .get("stroke")
+            .is_some_and(|s| s.eq_ignore_ascii_case("#FFFFFF") || s.eq_ignore_ascii_case("white"))
+            && t.get("paint-order") == Some("stroke");
         if !halo {
             fail.push(format!("{name}: label {:?} has no white halo", t.text));
         }
@@ -393,7 +397,8 @@ fn report_figures(p: &Problem, text: &str) -> Vec<(String, String)> {
 }
 
 fn naca0018() -> (Problem, String) {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/kim2020-naca0018.toml");
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/kim2020-naca0018.toml");
     problem::load_with_text(&path).expect("naca0018 problem loads")
 }
 
@@ -424,7 +429,12 @@ fn assert_all(figs: &[(String, String)], what: &str) {
         .iter()
         .flat_map(|(f, s)| check_map(&format!("{what} {f}"), s))
         .collect();
-    assert!(fails.is_empty(), "{} failures:\n{}", fails.len(), fails.join("\n"));
+    assert!(
+        fails.is_empty(),
+        "{} failures:\n{}",
+        fails.len(),
+        fails.join("\n")
+    );
 }
 
 #[test]
@@ -452,10 +462,20 @@ fn naca0018_maps_list_only_what_they_draw() {
     for (f, svg) in &figs {
         // Infeasible with the table: no envelope region, no contours, and no legend entry.
         assert!(!svg.contains("class=\"feasible\""), "{f} shades nothing");
-        assert!(!svg.contains("data-mark=\"feasible\""), "{f} lists no region");
-        assert!(!svg.contains("data-mark=\"contour\""), "{f} lists no contour");
+        assert!(
+            !svg.contains("data-mark=\"feasible\""),
+            "{f} lists no region"
+        );
+        assert!(
+            !svg.contains("data-mark=\"contour\""),
+            "{f} lists no contour"
+        );
     }
-    let foil = &figs.iter().find(|(f, _)| f == "foil_region_map.svg").unwrap().1;
+    let foil = &figs
+        .iter()
+        .find(|(f, _)| f == "foil_region_map.svg")
+        .unwrap()
+        .1;
     assert!(foil.contains("class=\"compared\""));
     assert!(foil.contains("data-mark=\"compared\""));
 }

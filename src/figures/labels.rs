@@ -76,7 +76,10 @@ impl Obb {
     /// The four corners.
     pub fn corners(&self) -> [Px; 4] {
         let v = self.v();
-        let (a, b) = ((self.u.0 * self.hw, self.u.1 * self.hw), (v.0 * self.hh, v.1 * self.hh));
+        let (a, b) = (
+            (self.u.0 * self.hw, self.u.1 * self.hw),
+            (v.0 * self.hh, v.1 * self.hh),
+        );
         [
             (self.c.0 - a.0 - b.0, self.c.1 - a.1 - b.1),
             (self.c.0 + a.0 - b.0, self.c.1 + a.1 - b.1),
@@ -182,7 +185,9 @@ pub struct PointLabel {
 const NEAR_GAPS: [f64; 7] = [2.0, 5.0, 9.0, 14.0, 20.0, 28.0, 38.0];
 /// Gaps tried last, for points among dense parallel lines where the nearest gap wide enough
 /// for a level text box can be a hundred pixels away.
-const FAR_GAPS: [f64; 10] = [50.0, 64.0, 80.0, 98.0, 118.0, 140.0, 165.0, 190.0, 220.0, 250.0];
+const FAR_GAPS: [f64; 10] = [
+    50.0, 64.0, 80.0, 98.0, 118.0, 140.0, 165.0, 190.0, 220.0, 250.0,
+];
 /// Beyond this gap a leader joins the label to its marker, px.
 const LEADER_FROM_GAP: f64 = 8.0;
 

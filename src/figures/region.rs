@@ -147,7 +147,13 @@ pub fn region_map_with(
         &opts.levels,
     );
     let label = compare.as_ref().map_or("", |(l, _)| l);
-    draw_legend(&mut marks.svg, &planes, nominal_index(report), &drawn, label);
+    draw_legend(
+        &mut marks.svg,
+        &planes,
+        nominal_index(report),
+        &drawn,
+        label,
+    );
     let end = svg.rfind("</svg>").ok_or_else(|| FigureError::NoData {
         figure: "region map".into(),
     })?;
@@ -180,7 +186,7 @@ pub fn region_map_caption(problem: &Problem, report: &PlaceReport) -> String {
             "Feasible towing-point",
             format!(
                 "shaded: where all {n} conditions can be held; dark green: worst-case margin \
-                 contours [N·m]"
+                 contours, each line labelled with its level in N·m"
             ),
             "Look at the width of the shaded region and how far each named point sits from its \
              edges.",
@@ -190,8 +196,9 @@ pub fn region_map_caption(problem: &Problem, report: &PlaceReport) -> String {
         "{lead} and CG positions for {} at h_c = {:.3} m, z_g = {:.3} m. Thin lines: each \
          condition's band edges |M_trim + M_d| = M_e,max; {region}; dashed: the nominal \
          zero-elevator line; diamonds: the paper's limits (seed Eq. 7–9); rectangle: the \
-         placement box; star: the max-margin placement (r_cx = {:.4} m, x_g = {:.4} m, worst-case \
-         margin {:.1} N·m). {look}",
+         placement box; star (\"max\"): the max-margin placement (r_cx = {:.4} m, x_g = {:.4} m, \
+         worst-case margin {:.1} N·m); a thin black leader joins a label set away from its mark. \
+         {look}",
         problem.name,
         problem.tow.h_c,
         problem.vehicle.z_g,
@@ -219,7 +226,6 @@ fn widened_view(problem: &Problem, report: &PlaceReport, v: &View) -> View {
     }
     View { r_cx: r, x_g: x }
 }
-
 
 /// Which of the map's marks a drawing holds (the legend lists only those).
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -306,10 +312,7 @@ fn draw_frame(
         let (x, y) = chart.backend_coord(&p);
         (x as f64, y as f64)
     };
-    Ok((
-        px((view.r_cx.0, view.x_g.0)),
-        px((view.r_cx.1, view.x_g.1)),
-    ))
+    Ok((px((view.r_cx.0, view.x_g.0)), px((view.r_cx.1, view.x_g.1))))
 }
 
 /// Contour-label text size, px.
@@ -373,7 +376,14 @@ impl Stroke {
 
 impl Marks {
     /// A line mark of class `class` (extra attributes `attrs`), also an obstacle to labels.
-    fn line(&mut self, class: &str, attrs: &str, (p, q): (Px, Px), s: Stroke, owner: Option<usize>) {
+    fn line(
+        &mut self,
+        class: &str,
+        attrs: &str,
+        (p, q): (Px, Px),
+        s: Stroke,
+        owner: Option<usize>,
+    ) {
         let _ = writeln!(
             self.svg,
             "<line class=\"{class}\"{attrs} x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\"{}/>",
@@ -388,7 +398,16 @@ impl Marks {
     }
 
     /// A label: `text` centred at `c`, turned by `angle_deg`, with a white halo.
-    fn label(&mut self, class: &str, attrs: &str, c: Px, angle_deg: f64, size: f64, fill: RGBColor, text: &str) {
+    fn label(
+        &mut self,
+        class: &str,
+        attrs: &str,
+        c: Px,
+        angle_deg: f64,
+        size: f64,
+        fill: RGBColor,
+        text: &str,
+    ) {
         let turn = if angle_deg != 0.0 {
             format!(
                 " transform=\"rotate({} {} {})\"",
@@ -568,7 +587,14 @@ fn draw_plot(
         } else {
             format!("{} ({})", pt.name, pt.case)
         };
-        labelled.push((c, DOT_R, label, POINT_LABEL_SIZE, owner, pt.case.to_string()));
+        labelled.push((
+            c,
+            DOT_R,
+            label,
+            POINT_LABEL_SIZE,
+            owner,
+            pt.case.to_string(),
+        ));
     }
     let d = report.max_margin.design;
     if map.shows((d.r_cx, d.x_g)) {
@@ -616,7 +642,10 @@ fn draw_plot(
         marks.obstacles.add_marker(
             Obb {
                 c,
-                u: (std::f64::consts::FRAC_1_SQRT_2, std::f64::consts::FRAC_1_SQRT_2),
+                u: (
+                    std::f64::consts::FRAC_1_SQRT_2,
+                    std::f64::consts::FRAC_1_SQRT_2,
+                ),
                 hw: half,
                 hh: half,
             },
@@ -642,7 +671,12 @@ type Labelled = (Px, f64, String, f64, usize, String);
 
 /// Label the point markers first (each clear of every line, marker and earlier label when it
 /// can be), then every contour segment (its margin along it, off other lines where it can be).
-fn place_labels(marks: &mut Marks, map: &PixelMap, contours: &[(f64, (Px, Px))], labelled: &[Labelled]) {
+fn place_labels(
+    marks: &mut Marks,
+    map: &PixelMap,
+    contours: &[(f64, (Px, Px))],
+    labelled: &[Labelled],
+) {
     let (x0, y0, x1, y1) = map.frame();
     let frame = (x0 + 1.0, y0 + 1.0, x1 - 1.0, y1 - 1.0);
     let mut texts = String::new();
@@ -660,12 +694,14 @@ fn place_labels(marks: &mut Marks, map: &PixelMap, contours: &[(f64, (Px, Px))],
                 n(b.0),
                 n(b.1)
             );
-            marks
-                .obstacles
-                .add_leader(Obb::segment(a, b, 0.5), *owner);
+            marks.obstacles.add_leader(Obb::segment(a, b, 0.5), *owner);
         }
         marks.obstacles.add_label(l.boxed);
-        let fill = if data_for == "max-margin" { STAR } else { BLACK };
+        let fill = if data_for == "max-margin" {
+            STAR
+        } else {
+            BLACK
+        };
         let attrs = format!(" data-for=\"{}\"", esc(data_for));
         let mut one = Marks::default();
         one.label("point-label", &attrs, l.boxed.c, 0.0, *size, fill, text);
@@ -710,43 +746,6 @@ fn place_labels(marks: &mut Marks, map: &PixelMap, contours: &[(f64, (Px, Px))],
     marks.svg.push_str(&leaders);
     marks.svg.push_str(&contour_texts);
     marks.svg.push_str(&texts);
-}
-
-/// The labels where the map put them before labels were placed (kept only to show what the
-/// placement fixes): one label per level at the right-most edge, points up-right.
-#[allow(dead_code)]
-fn place_labels_fixed(marks: &mut Marks, map: &PixelMap, contours: &[(f64, (Px, Px))], labelled: &[Labelled]) {
-    let (_, y0, _, y1) = map.frame();
-    let mut levels: Vec<f64> = Vec::new();
-    for &(l, _) in contours {
-        if !levels.contains(&l) {
-            levels.push(l);
-        }
-    }
-    let mut out = Marks::default();
-    for (i, &level) in levels.iter().enumerate() {
-        let Some(&(_, (p, q))) = contours
-            .iter()
-            .filter(|c| c.0 == level)
-            .max_by(|a, b| (a.1.0.0 + a.1.1.0).partial_cmp(&(b.1.0.0 + b.1.1.0)).unwrap())
-        else {
-            continue;
-        };
-        let y = y1 + (0.8 + 0.05 * i as f64) * (y0 - y1);
-        let y = y.clamp(p.1.min(q.1), p.1.max(q.1));
-        let t = if q.1 != p.1 { (y - p.1) / (q.1 - p.1) } else { 0.0 };
-        let a = (p.0 + t * (q.0 - p.0), y);
-        let text = level_text(level);
-        let (w, h) = text_size(&text, CONTOUR_LABEL_SIZE);
-        let attrs = format!(" data-level=\"{level:.0}\"");
-        out.label("contour-label", &attrs, (a.0 + 4.0 + 0.5 * w, a.1 - 14.0 + 0.5 * h), 0.0, CONTOUR_LABEL_SIZE, CONTOUR, &text);
-    }
-    for (c, _, text, size, _, data_for) in labelled {
-        let (w, h) = text_size(text, *size);
-        let attrs = format!(" data-for=\"{}\"", esc(data_for));
-        out.label("point-label", &attrs, (c.0 + 6.0 + 0.5 * w, c.1 - 16.0 + 0.5 * h), 0.0, *size, BLACK, text);
-    }
-    marks.svg.push_str(&out.svg);
 }
 
 /// The points of a hollow diamond of half-diagonal `r` px around `c`, closed.
