@@ -16,6 +16,7 @@ mod draw;
 mod error;
 mod foil;
 pub mod geometry;
+mod labels;
 mod region;
 mod series;
 mod style;
