@@ -10,7 +10,13 @@ out_dir=${2:-/tmp/towfish-report-shots}
 html="$(cd "$report_dir" && pwd)/report.html"
 [ -f "$html" ] || { echo "no report.html in $report_dir (run: towfish-opt report)" >&2; exit 2; }
 if ! command -v chromium >/dev/null 2>&1; then
-  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium
+  log=${TMPDIR:-/tmp}/towfish-chromium-install.log
+  echo "installing Debian's chromium (apt output in $log)"
+  if ! { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium; } \
+    >"$log" 2>&1; then
+    echo "installing chromium failed; see $log" >&2
+    exit 1
+  fi
 fi
 mkdir -p "$out_dir"
 profile=$(mktemp -d)

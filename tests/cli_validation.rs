@@ -124,7 +124,7 @@ fn place_positions_and_simulate_disturbances_are_bounded_like_file_keys() {
     );
     bad_input(
         &["simulate", "--scenario", "c", "--disturbance", "1e20@0"],
-        &["--disturbance = 1e20@0: moment must be in [-1e15, 1e15] N m"],
+        &["--disturbance = 1e20@0: moment must be in [-1e15, 1e15] N·m"],
     );
     bad_input(
         &["simulate", "--scenario", "c", "--disturbance", "50@1e300"],

@@ -55,7 +55,7 @@ fn zero_elevator_line_passes_model_section_7_value() {
     // MODEL.md section 7: r_cx = h_c f_cx / f_cz = 0.009388 m at x_g = 0.
     let b = nominal_plane();
     assert!((b.rcx_at(0.0, 0.0) - 0.009388).abs() < 5e-7);
-    // Band edges at x_g = 0 are the paper's r_cx limits (seed Eq. 7).
+    // Band edges at x_g = 0 are the paper's r_cx limits (Kim et al. 2020, Eq. 7).
     assert!((b.rcx_at(b.capacity, 0.0) - 0.14128).abs() < 5e-6);
     assert!((b.rcx_at(-b.capacity, 0.0) + 0.12250).abs() < 5e-6);
 }

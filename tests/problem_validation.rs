@@ -176,7 +176,7 @@ fn implausible_values_are_rejected_naming_the_key_and_its_bound() {
             "disturbance_nm = 50.0",
             "disturbance_nm = 1e300",
             "envelope[3].disturbance_nm",
-            "[-1e15, 1e15] N m",
+            "[-1e15, 1e15] N·m",
         ),
         (
             "dt_s = 0.01",
@@ -230,7 +230,7 @@ fn implausible_values_are_rejected_naming_the_key_and_its_bound() {
             "required_margin_nm = 50.0",
             "required_margin_nm = 1e300",
             "placement.required_margin_nm",
-            "N m",
+            "N·m",
         ),
     ];
     for (from, to, prefix, bound) in cases {

@@ -10,7 +10,7 @@ use crate::placement::{
 use crate::problem::Problem;
 use crate::statics::{AnalyticLimits, Balance, analytic_limits, case_of};
 
-/// One operating condition with its capacity and the paper's analytic limits (seed Eq. 7–9).
+/// One operating condition with its capacity and the paper's analytic limits (Kim et al. 2020, Eq. 7–9).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ConditionSummary {
     pub name: String,

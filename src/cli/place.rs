@@ -46,11 +46,12 @@ pub fn run(a: PlaceArgs) -> Result<Outcome, CliError> {
 fn render(r: &PlaceReport) -> String {
     let mut out = format!("Problem {} — {}\n\n", r.problem, r.title);
 
+    out.push_str("1a. Elevator capacity and the zero-elevator line, per condition\n");
+    out.push_str(&Table::from_data(tables::capacity_table(r)).render());
     out.push_str(
-        "1. Elevator capacity and the paper's analytic limits (seed Eq. 7-9), per condition\n",
+        "\n1b. The paper's analytic limits (Kim et al. 2020, Eq. 7-9, generalised in MODEL.md section 3)\n",
     );
-    let t = Table::from_data(tables::limits_table(r));
-    out.push_str(&t.render());
+    out.push_str(&Table::from_data(tables::limits_table(r)).render());
 
     if !r.points.is_empty() {
         out.push_str("\n2. Case table (MODEL.md section 4): trim moment, trim elevator, margin\n");
@@ -59,13 +60,13 @@ fn render(r: &PlaceReport) -> String {
     }
 
     out.push_str(&format!(
-        "\n3. Max-margin placement (clarabel LP, then the point nearest the preferred ({:.4}, {:.4}) within {} N.m)\n",
+        "\n3. Max-margin placement (clarabel LP, then the point nearest the preferred ({:.4}, {:.4}) within {} N·m)\n",
         r.preferred.r_cx, r.preferred.x_g, r.margin_tolerance_nm
     ));
     out.push_str(&render_placement(r));
 
     out.push_str(&format!(
-        "\n4. Smallest elevator keeping {} N.m at every condition (current area {} m^2 each)\n",
+        "\n4. Smallest elevator keeping {} N·m at every condition (current area {} m² each)\n",
         r.required_margin_nm, r.elevator_area_m2
     ));
     let t = Table::from_data(tables::area_table(r));
@@ -78,7 +79,7 @@ fn render_placement(r: &PlaceReport) -> String {
     let d = m.design;
     let mut out = format!(
         "status: {}\npoint: r_cx = {:.5} m, x_g = {:.5} m, h_c = {:.4} m, z_g = {:.4} m\n\
-         worst-case margin: {:.2} N.m ({:.2} deg); best possible {:.2} N.m; required {:.1} N.m\n\
+         worst-case margin: {:.2} N·m ({:.2} deg); best possible {:.2} N·m; required {:.1} N·m\n\
          binding: {}\n",
         status_text(m.status),
         d.r_cx,

@@ -40,7 +40,17 @@ pub fn run(a: ReportArgs) -> Result<Outcome, CliError> {
         dir.display(),
         report.document.figures().len()
     );
-    Ok(if report.summary.meets_requirements() {
+    let unmet = report.summary.unmet_requirements();
+    if unmet.is_empty() {
+        println!("the design meets its requirements");
+    } else {
+        println!("the design misses its requirements (exit 1):");
+        for line in &unmet {
+            println!("  {line}");
+        }
+    }
+    println!("open {}", dir.join("report.html").display());
+    Ok(if unmet.is_empty() {
         Outcome::Ok
     } else {
         Outcome::DesignInfeasible

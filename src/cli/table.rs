@@ -1,9 +1,19 @@
 //! Plain-text tables for the terminal.
 
-/// A table of right-aligned columns under a header row; the first column is left-aligned.
+/// A table of right-aligned columns under a header; the first column is left-aligned. A
+/// header's unit ("u [m/s]") goes on a second header line under its name, so a column is as
+/// wide as its widest value or name, not name and unit together.
 pub struct Table {
     header: Vec<String>,
     rows: Vec<Vec<String>>,
+}
+
+/// "u [m/s]" → ("u", "[m/s]"); a header without a trailing unit keeps an empty unit.
+pub fn split_unit(h: &str) -> (&str, &str) {
+    match h.rfind(" [") {
+        Some(i) if h.ends_with(']') => (&h[..i], &h[i + 1..]),
+        _ => (h, ""),
+    }
 }
 
 impl Table {
@@ -17,8 +27,17 @@ impl Table {
 
     pub fn render(&self) -> String {
         let n = self.header.len();
+        let (names, units): (Vec<String>, Vec<String>) = self
+            .header
+            .iter()
+            .map(|h| {
+                let (name, unit) = split_unit(h);
+                (name.to_string(), unit.to_string())
+            })
+            .unzip();
+        let with_units = units.iter().any(|u| !u.is_empty());
         let mut w = vec![0; n];
-        for r in std::iter::once(&self.header).chain(&self.rows) {
+        for r in [&names, &units].into_iter().chain(&self.rows) {
             for (i, c) in r.iter().enumerate().take(n) {
                 w[i] = w[i].max(c.chars().count());
             }
@@ -37,8 +56,12 @@ impl Table {
                 .collect();
             cells.join("  ").trim_end().to_string()
         };
-        let mut out = line(&self.header);
+        let mut out = line(&names);
         out.push('\n');
+        if with_units {
+            out.push_str(&line(&units));
+            out.push('\n');
+        }
         out.push_str(
             &w.iter()
                 .map(|&k| "-".repeat(k))
@@ -51,5 +74,25 @@ impl Table {
             out.push('\n');
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn units_go_on_a_second_header_line() {
+        let t = Table {
+            header: vec!["condition".into(), "u [m/s]".into(), "C_L,u".into()],
+            rows: vec![vec!["nominal".into(), "1.50".into(), "0.5".into()]],
+        };
+        let text = t.render();
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines[0], "condition     u  C_L,u");
+        assert_eq!(lines[1], "          [m/s]");
+        assert_eq!(lines[3], "nominal    1.50    0.5");
+        assert_eq!(split_unit("θ_d [deg]"), ("θ_d", "[deg]"));
+        assert_eq!(split_unit("table / linear"), ("table / linear", ""));
     }
 }

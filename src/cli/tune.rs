@@ -39,8 +39,8 @@ pub struct TuneArgs {
 struct Bar(ProgressBar);
 
 impl Progress for Bar {
-    fn step(&self, phase: &'static str, _step: u64, best: f64) {
-        self.0.inc(1);
+    fn step(&self, phase: &'static str, step: u64, best: f64) {
+        self.0.set_position(step);
         self.0
             .set_message(format!("{phase}: best worst-case cost {best:.3}"));
     }
@@ -55,7 +55,7 @@ pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
         edited_copy(&text, &p.controller, out)?;
     }
     let spec = p.tuning.as_ref().ok_or(CliError::NoTuning)?;
-    let steps = spec.iterations + 1 + spec.polish_iterations * 2;
+    let steps = towfish_opt::tuning::progress_steps(spec);
     let bar = ProgressBar::with_draw_target(
         Some(steps),
         if a.quiet || !std::io::stderr().is_terminal() {
@@ -114,7 +114,7 @@ fn edited_copy(
 fn render(r: &TuneReport) -> String {
     let t = &r.tuned;
     let mut out = format!(
-        "Tuned gains: K_p = {:.4}, K_d = {:.4}, K_i = {:.4} (seed {}, {} scenarios, {} candidates, {} simulations)\n",
+        "Tuned gains: K_p = {:.4}, K_d = {:.4}, K_i = {:.4} (swarm seed {}, {} scenarios, {} candidates, {} simulations)\n",
         t.kp, t.kd, t.ki, r.seed, r.scenario_count, r.evaluations, r.simulations
     );
     out.push_str(&format!(

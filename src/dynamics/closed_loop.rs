@@ -1,4 +1,4 @@
-//! The closed-loop right-hand side: plant (MODEL.md section 5) + PID (seed Eq. 11) + actuator.
+//! The closed-loop right-hand side: plant (MODEL.md section 5) + PID (Kim et al. 2020, Eq. 11) + actuator.
 
 use super::control::{ActuatorLaw, saturate, sliding_integral_rate};
 use super::error::SimError;

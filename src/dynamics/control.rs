@@ -1,4 +1,4 @@
-//! The pitch PID of seed Eq. 11 and the elevator actuator (MODEL.md section 5).
+//! The pitch PID of Kim et al. 2020, Eq. 11 and the elevator actuator (MODEL.md section 5).
 
 use super::error::SimError;
 use crate::model::{Actuator, Controller};
@@ -9,7 +9,7 @@ pub fn pid_command(c: &Controller, theta_d: f64, theta: f64, q: f64, e_i: f64) -
     c.kp * (theta_d - theta) - c.kd * q + c.ki * e_i
 }
 
-/// dδ_cmd/dt without the integral's part, −K_p q − K_d q̇ (seed Eq. 11 differentiated with
+/// dδ_cmd/dt without the integral's part, −K_p q − K_d q̇ (Kim et al. 2020, Eq. 11 differentiated with
 /// θ_d constant), rad/s; q in rad/s, q̇ in rad/s².
 #[inline(always)]
 pub fn command_rate_without_integral(c: &Controller, q: f64, q_dot: f64) -> f64 {

@@ -1,4 +1,4 @@
-//! Disturbance moments: a sum of pitching-moment steps (MODEL.md section 5, seed Sec. 4.4).
+//! Disturbance moments: a sum of pitching-moment steps (MODEL.md section 5, Kim et al. 2020, Sec. 4.4).
 
 pub use crate::model::DisturbanceStep;
 

@@ -1,5 +1,5 @@
 //! Closed-loop pitch dynamics of the towfish: the surge–heave–pitch equations of MODEL.md
-//! section 5 (seed Eq. 1) under the PID of seed Eq. 11, integrated with fixed-step RK4, with
+//! section 5 (Kim et al. 2020, Eq. 1) under the PID of Kim et al. 2020, Eq. 11, integrated with fixed-step RK4, with
 //! the metrics of MODEL.md section 6 and a linear stability analysis.
 //!
 //! M ν̇ = g(θ) + τ_tow(θ) + τ_e(δ, u) + τ_d(t) − C_RB(ν)ν − C_A(ν)ν − D(ν)ν, θ̇ = q,

@@ -96,7 +96,7 @@ impl ClosedLoop {
         }
     }
 
-    /// The raw PID command δ_cmd at `x`, rad (seed Eq. 11).
+    /// The raw PID command δ_cmd at `x`, rad (Kim et al. 2020, Eq. 11).
     #[inline(always)]
     pub fn raw_command(&self, x: &StateVector) -> f64 {
         pid_command(

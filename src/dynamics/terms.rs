@@ -1,11 +1,11 @@
-//! The terms of the surge–heave–pitch equations of motion, MODEL.md section 5 (seed Eq. 1 and 11
+//! The terms of the surge–heave–pitch equations of motion, MODEL.md section 5 (Kim et al. 2020, Eq. 1 and 11
 //! in the x–z plane): M ν̇ = τ − C_RB(ν)ν − C_A(ν)ν − D(ν)ν with τ = g + τ_tow + τ_e + τ_d.
 //! Vectors are ordered (surge X, heave Z, pitch M); ν = (u, w, q). SI, radians.
 
 use crate::model::{Design, Elevators, Vehicle};
 use nalgebra::{Matrix3, Vector3};
 
-/// M = M_RB + M_A with the CG at (x_g, z_g) from CO = CB (MODEL.md section 5, seed Eq. 1):
+/// M = M_RB + M_A with the CG at (x_g, z_g) from CO = CB (MODEL.md section 5, Kim et al. 2020, Eq. 1):
 /// [[m − X_u̇, 0, m z_g], [0, m − Z_ẇ, −m x_g], [m z_g, −m x_g, I_y − M_q̇]], kg / kg·m / kg·m².
 pub fn mass_matrix(v: &Vehicle, d: &Design) -> Matrix3<f64> {
     let m = v.mass;
@@ -79,7 +79,7 @@ pub fn tow_wrench(f_cx: f64, f_cz: f64, d: &Design, sc: (f64, f64)) -> Vector3<f
 }
 
 /// Elevator wrench τ_e = (−n C₀ C_D,δ |δ|, n C₀ C_L,δ δ, l_e n C₀ C_L,δ δ) with C₀ = ½ρ s u² at
-/// the speed `u` given (MODEL.md section 5, seed Eq. 11), N / N·m.
+/// the speed `u` given (MODEL.md section 5, Kim et al. 2020, Eq. 11), N / N·m.
 pub fn elevator_wrench(e: &Elevators, density: f64, u: f64, delta: f64) -> Vector3<f64> {
     elevator_wrench_at(e, density, u, delta, delta.abs())
 }
@@ -116,7 +116,7 @@ pub fn elevator_wrench_coefficients(
 }
 
 /// Disturbance wrench τ_d = (0, 0, M_d): a pure pitching moment, N·m (MODEL.md section 5,
-/// seed Sec. 4.4).
+/// Kim et al. 2020, Sec. 4.4).
 pub fn disturbance_wrench(m_d: f64) -> Vector3<f64> {
     Vector3::new(0.0, 0.0, m_d)
 }

@@ -1,4 +1,4 @@
-/// The paper's PID on pitch (seed Eq. 11). The gains are ratios of angles (deg/deg,
+/// The paper's PID on pitch (Kim et al. 2020, Eq. 11). The gains are ratios of angles (deg/deg,
 /// deg/(deg/s), deg/(deg·s)), so they are the same numbers in radians.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Controller {

@@ -30,7 +30,7 @@ pub struct UsableLift {
     pub section: Option<Arc<Section>>,
 }
 
-/// The tail elevators (seed Eq. 11, Table 2), moving together (δ_l = δ_r = δ).
+/// The tail elevators (Kim et al. 2020, Eq. 11, Table 2), moving together (δ_l = δ_r = δ).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Elevators {
     /// Number of elevators acting together (the paper: 2).

@@ -1,4 +1,4 @@
-/// Rigid-body, added-mass, damping and hydrostatic data of the towfish (seed Table 1 and 2).
+/// Rigid-body, added-mass, damping and hydrostatic data of the towfish (Kim et al. 2020, Table 1 and 2).
 /// SNAME names; every field in SI. Positions are relative to CO = CB (MODEL.md section 1).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Vehicle {

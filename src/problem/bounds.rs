@@ -163,9 +163,9 @@ pub const TIME_CONSTANT_S: Bound = Bound::closed(1e-6, 1e4, "s");
 pub const RATE_LIMIT_DEGPS: Bound = Bound::closed(1e-3, 1e6, "deg/s");
 /// Pitching-moment disturbances, N·m: the order of the largest elevator capacity the other
 /// bounds allow, so a disturbance no design can hold is still an answer (infeasible).
-pub const MOMENT_NM: Bound = Bound::closed(-1e15, 1e15, "N m");
+pub const MOMENT_NM: Bound = Bound::closed(-1e15, 1e15, "N·m");
 /// Required margin and second-stage tolerance, N·m.
-pub const MOMENT_OR_ZERO_NM: Bound = Bound::closed(0.0, 1e15, "N m");
+pub const MOMENT_OR_ZERO_NM: Bound = Bound::closed(0.0, 1e15, "N·m");
 /// Pitch target θ_d, deg.
 pub const PITCH_TARGET_DEG: Bound = Bound {
     lo_open: true,

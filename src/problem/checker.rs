@@ -18,6 +18,16 @@ impl std::fmt::Display for FieldError {
     }
 }
 
+/// The key of entry `i` of an array of named tables, with its name when it has one:
+/// `scenario[13] (c_dist50)`, so a message says which entry without counting.
+pub(super) fn entry_key(table: &str, i: usize, name: &str) -> String {
+    if name.trim().is_empty() {
+        format!("{table}[{i}]")
+    } else {
+        format!("{table}[{i}] ({name})")
+    }
+}
+
 /// Collects every problem with the values of a file, so one run reports them all.
 #[derive(Default)]
 pub(super) struct Checker {

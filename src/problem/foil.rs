@@ -138,9 +138,12 @@ pub fn check_stall(
     for (i, cond) in envelope.iter().enumerate() {
         if let Err(e) = elevators.usable(cond.speed, water.kinematic_viscosity) {
             c.fail(
-                format!("envelope[{i}].speed_mps"),
+                format!(
+                    "{}.speed_mps",
+                    super::checker::entry_key("envelope", i, &cond.name)
+                ),
                 Num(cond.speed),
-                &format!("condition {}: {e}", cond.name),
+                &e.to_string(),
             );
         }
     }

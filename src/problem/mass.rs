@@ -52,7 +52,7 @@ pub(super) fn check_mass_matrices(
     let z_g = || ("vehicle.cg_z_m".to_string(), vehicle.z_g);
     for (i, (file, s)) in files.iter().zip(scenarios).enumerate() {
         if let Err(e) = check_mass_matrix(vehicle, &s.design, s.mode) {
-            let key = format!("scenario[{i}]");
+            let key = super::checker::entry_key("scenario", i, &s.name);
             let x_g_key = match file.cg_x_m {
                 Some(_) => format!("{key}.cg_x_m"),
                 None => "vehicle.cg_x_m".into(),
@@ -89,7 +89,10 @@ pub(super) fn check_mass_matrices(
         if let Err(e) = check_mass_matrix(vehicle, &design, t.mode) {
             let (z_g_key, z_g) = z_g();
             let who = Culprit {
-                x_g_key: format!("point[{j}].cg_x_m"),
+                x_g_key: format!(
+                    "{}.cg_x_m",
+                    super::checker::entry_key("point", j, &points[j].name)
+                ),
                 x_g: design.x_g,
                 z_g_key,
                 z_g,

@@ -188,8 +188,23 @@ pub(crate) fn read_text_capped(path: &Path) -> Result<String, CappedRead> {
     if bytes.len() as u64 > MAX_FILE_BYTES {
         return Err(CappedRead::TooLarge);
     }
-    String::from_utf8(bytes)
-        .map_err(|e| CappedRead::Io(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))
+    String::from_utf8(bytes).map_err(|e| {
+        let at = e.utf8_error().valid_up_to();
+        let bytes = e.as_bytes();
+        let message = invalid_utf8_message(bytes, at);
+        CappedRead::Io(std::io::Error::new(std::io::ErrorKind::InvalidData, message))
+    })
+}
+
+/// Where the first invalid byte of a text that is not UTF-8 is: "invalid UTF-8 at line 44,
+/// column 6 (byte 1693, 0xe9)"; the column counts characters of the valid text before it.
+fn invalid_utf8_message(bytes: &[u8], at: usize) -> String {
+    let before = std::str::from_utf8(&bytes[..at]).unwrap_or_default();
+    let (line, column) = line_column(before, at);
+    let shown = bytes
+        .get(at)
+        .map_or_else(String::new, |b| format!(", 0x{b:02x}"));
+    format!("invalid UTF-8 at line {line}, column {column} (byte {at}{shown}); the file must be UTF-8 text")
 }
 
 /// The problem file's text, or the error naming it.
@@ -219,23 +234,88 @@ pub fn parse_at(
 ) -> Result<Problem, ProblemError> {
     let syntax = |e: toml::de::Error, key: Option<String>| {
         let (line, column) = e.span().map_or((0, 0), |s| line_column(text, s.start));
+        let message = match e.span() {
+            Some(span) if e.message() == "duplicate key" => duplicate_key_message(text, span),
+            _ => e.message().to_string(),
+        };
         ProblemError::Syntax {
             source_name: source_name.to_string(),
             line,
             column,
             key,
-            message: e.message().to_string(),
+            message,
         }
     };
     let de = toml::de::Deserializer::parse(text).map_err(|e| syntax(e, None))?;
     let raw: file::ProblemFile = serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
+        let path = named_entry_path(text, &e.path().to_string());
         syntax(e.into_inner(), (path != ".").then_some(path))
     })?;
     validate::validate(raw, base).map_err(|errors| ProblemError::Invalid {
         source_name: source_name.to_string(),
         errors,
     })
+}
+
+/// A key path into an array of named tables with the entry's name, as validation messages
+/// write it: `scenario[13].actuator` → `scenario[13] (c_actuator).actuator`.
+fn named_entry_path(text: &str, path: &str) -> String {
+    for table in ["scenario", "envelope", "point", "tuning.actuator"] {
+        let Some(rest) = path.strip_prefix(table).and_then(|r| r.strip_prefix('[')) else {
+            continue;
+        };
+        let Some((index, tail)) = rest.split_once(']') else {
+            continue;
+        };
+        let Ok(i) = index.parse::<usize>() else {
+            continue;
+        };
+        let Ok(doc) = toml::from_str::<toml::Table>(text) else {
+            break;
+        };
+        let mut node = Some(&doc);
+        let mut keys: Vec<&str> = table.split('.').collect();
+        let last = keys.pop().expect("a table name");
+        for k in keys {
+            node = node.and_then(|t| t.get(k)).and_then(|v| v.as_table());
+        }
+        let name = node
+            .and_then(|t| t.get(last))
+            .and_then(|v| v.as_array())
+            .and_then(|a| a.get(i))
+            .and_then(|v| v.get("name"))
+            .and_then(|v| v.as_str())
+            .unwrap_or("");
+        return format!("{}{tail}", checker::entry_key(table, i, name));
+    }
+    path.to_string()
+}
+
+/// "duplicate key `kp` in [controller]": the key the parser's span points at, and the table
+/// header above it (none for a top-level key).
+fn duplicate_key_message(text: &str, span: std::ops::Range<usize>) -> String {
+    let Some(key) = text.get(span.clone()).map(str::trim).filter(|k| !k.is_empty()) else {
+        return "duplicate key".into();
+    };
+    let before = &text[..span.start];
+    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+    let header = text[..line_start]
+        .lines()
+        .rev()
+        .map(str::trim)
+        .find(|l| {
+            let name = l.trim_start_matches('[').trim_start();
+            l.starts_with('[') && name.starts_with(|c: char| c.is_alphabetic() || "_\"'".contains(c))
+        })
+        .map(|l| match l.find('#') {
+            Some(i) => l[..i].trim_end(),
+            None => l,
+        });
+    let is_header = text[line_start..].trim_start().starts_with('[');
+    match header {
+        Some(h) if !is_header => format!("duplicate key `{key}` in {h}"),
+        _ => format!("duplicate key `{key}`"),
+    }
 }
 
 /// 1-based line and column of a byte offset.

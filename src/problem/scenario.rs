@@ -1,7 +1,7 @@
 //! Validation of `[[scenario]]` entries: closed-loop runs named in the problem file.
 
 use super::bounds as b;
-use super::checker::Checker;
+use super::checker::{Checker, entry_key};
 use super::file::{InitialFile, ModeFile, ScenarioFile};
 use super::validate::validate_actuator;
 use crate::model::*;
@@ -25,7 +25,7 @@ pub(super) fn validate_scenarios(
 ) -> Vec<ScenarioSpec> {
     let mut out = Vec::with_capacity(scenarios.len());
     for (i, s) in scenarios.iter().enumerate() {
-        let key = format!("scenario[{i}]");
+        let key = entry_key("scenario", i, &s.name);
         if s.name.trim().is_empty() {
             c.fail(format!("{key}.name"), "\"\"", "must not be empty");
         }

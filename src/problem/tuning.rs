@@ -85,7 +85,7 @@ pub(super) fn validate_tuning(
             .iter()
             .enumerate()
             .map(|(i, a)| {
-                let key = format!("tuning.actuator[{i}]");
+                let key = super::checker::entry_key("tuning.actuator", i, &a.name);
                 let file = super::file::ActuatorFile {
                     time_constant_s: a.time_constant_s,
                     rate_limit_degps: a.rate_limit_degps,

@@ -171,7 +171,7 @@ pub fn validate(
 
     let mut points = Vec::with_capacity(f.point.len());
     for (i, p) in f.point.iter().enumerate() {
-        let key = format!("point[{i}]");
+        let key = super::checker::entry_key("point", i, &p.name);
         if p.name.trim().is_empty() {
             c.fail(format!("{key}.name"), "\"\"", "must not be empty");
         }
@@ -417,7 +417,7 @@ fn validate_envelope(
     }
     let mut out = Vec::with_capacity(conds.len());
     for (i, k) in conds.iter().enumerate() {
-        let key = format!("envelope[{i}]");
+        let key = super::checker::entry_key("envelope", i, &k.name);
         if k.name.trim().is_empty() {
             c.fail(format!("{key}.name"), "\"\"", "must not be empty");
         }

@@ -164,13 +164,19 @@ impl Document {
                 Block::Table { header, rows } => {
                     out.push_str("<div class=\"table\"><table>\n<thead><tr>");
                     for h in header {
-                        let _ = write!(out, "<th>{}</th>", inline(h));
+                        let _ = write!(out, "<th>{}</th>", header_cell(h));
                     }
                     out.push_str("</tr></thead>\n<tbody>\n");
                     for r in rows {
                         out.push_str("<tr>");
                         for c in r {
-                            let _ = write!(out, "<td>{}</td>", inline(c));
+                            // A long list ("nominal, dist_pos, …") may wrap; numbers never do.
+                            let class = if c.chars().count() > WRAP_CHARS && c.contains(", ") {
+                                " class=\"wrap\""
+                            } else {
+                                ""
+                            };
+                            let _ = write!(out, "<td{class}>{}</td>", inline(c));
                         }
                         out.push_str("</tr>\n");
                     }
@@ -192,11 +198,27 @@ impl Document {
     }
 }
 
+/// Cells longer than this that list items (", ") may wrap in the HTML.
+const WRAP_CHARS: usize = 30;
+
+/// A header cell: the unit of "u [m/s]" on its own line, so a column is as wide as its values.
+fn header_cell(h: &str) -> String {
+    match h.rfind(" [") {
+        Some(i) if h.ends_with(']') => format!(
+            "{}<br><span class=\"unit\">{}</span>",
+            inline(&h[..i]),
+            inline(&h[i + 1..])
+        ),
+        _ => inline(h),
+    }
+}
+
 const CSS: &str = "body{font-family:DejaVu Sans,Helvetica,Arial,sans-serif;max-width:1300px;margin:2em auto;padding:0 1em;color:#222;line-height:1.45}\
 h1{font-size:1.7em}h2{margin-top:2em;border-bottom:1px solid #ccc}h3{margin-top:1.5em}\
 .table{overflow-x:auto}table{border-collapse:collapse;margin:1em 0;font-size:.8em}\
 th,td{border:1px solid #ccc;padding:.25em .5em;text-align:right;white-space:nowrap}\
-th{background:#f3f3f3}td:first-child,th:first-child{text-align:left}\
+th{background:#f3f3f3;white-space:normal;vertical-align:bottom}th .unit{font-weight:normal;white-space:nowrap}\
+td.wrap{white-space:normal;min-width:14em}td:first-child,th:first-child{text-align:left}\
 figure{margin:1.5em 0}figure svg{max-width:100%;height:auto}figcaption{font-size:.9em;color:#444;max-width:800px}\
 code{background:#f3f3f3;padding:0 .2em}";
 

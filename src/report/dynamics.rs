@@ -33,7 +33,7 @@ pub fn scenarios_section(
         return Ok(());
     }
     doc.para(format!(
-        "The nonlinear surge–heave–pitch equations of MODEL.md §5 with the PID of seed Eq. 11, elevator saturation at ±{:.0}° \
+        "The nonlinear surge–heave–pitch equations of MODEL.md §5 with the PID of Kim et al. 2020, Eq. 11, elevator saturation at ±{:.0}° \
          and the actuator of each scenario, integrated with the adaptive Dormand–Prince 5(4) pair with every saturation, \
          rate-limit and anti-windup switch located as an event (relative tolerance 1e-10: within 1e-6° of a tight reference), \
          sampled every {:.2} s. Settling time: after the last disturbance step, into \

@@ -22,7 +22,7 @@ pub fn foil_section_title(p: &Problem) -> Option<String> {
 }
 
 /// `p` with the paper's linear foil in place of its table: the slopes C_Lδ = 0.11/deg and
-/// C_Dδ = 0.065/deg of the built-in kim2020 problem (seed Table 2, MODEL.md §8), everything
+/// C_Dδ = 0.065/deg of the built-in kim2020 problem (Kim et al. 2020, Table 2, MODEL.md §8), everything
 /// else (area, count, δ_max, lever arm, envelope, box) as in `p`.
 pub fn paper_linear_problem(p: &Problem) -> Problem {
     let paper = crate::problem::kim2020().elevators;
@@ -55,7 +55,7 @@ pub fn foil_section(
     doc.heading(1, title);
     doc.para(format!(
         "The paper models each elevator as linear in its deflection, C_L = C_Lδ·α and C_D = C_Dδ·α with the paper's slopes \
-         C_Lδ = {kl}/deg and C_Dδ = {kd}/deg (seed Table 2, MODEL.md §8; the built-in kim2020 problem), up to δ_max = {}°, \
+         C_Lδ = {kl}/deg and C_Dδ = {kd}/deg (Kim et al. 2020, Table 2, MODEL.md §8; the built-in kim2020 problem), up to δ_max = {}°, \
          where C_L = {}. This problem's elevators use the {name} table at chord {} m instead (Re = u·c/ν, ν = {:e} m²/s), \
          which stalls. Below, the same vehicle, envelope and placement box with the paper's linear slopes in place of the \
          table: the linear capacity is n·l_e·½ρsu²·C_Lδ·δ_max, the table's n·l_e·½ρsu²·C_L,u at δ_u = min(δ_max, α_s).",

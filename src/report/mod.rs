@@ -82,13 +82,67 @@ impl Summary {
     /// tuning (when asked for) ran and its gains settle every scenario, and every tow point is
     /// within the cable's breaking load.
     pub fn meets_requirements(&self) -> bool {
-        self.place.status() == crate::placement::PlacementStatus::Feasible
-            && self.tuning_refused.is_none()
-            && self
-                .tuning
-                .as_ref()
-                .is_none_or(|t| t.tuned.worst_settling_time_s.is_some())
-            && self.tow.as_ref().is_none_or(|t| t.all_ok())
+        self.unmet_requirements().is_empty()
+    }
+
+    /// One line per requirement the design misses (empty when it meets them all): the
+    /// placement's status, a refused tuning set or tuned gains that leave scenarios unsettled,
+    /// and tow points over the cable's breaking load.
+    pub fn unmet_requirements(&self) -> Vec<String> {
+        use crate::placement::PlacementStatus;
+        let mut out = Vec::new();
+        let m = &self.place.max_margin;
+        let required = self.place.required_margin_nm;
+        match m.status {
+            PlacementStatus::Feasible => {}
+            PlacementStatus::BelowRequiredMargin => out.push(format!(
+                "placement: BELOW REQUIRED MARGIN: the best placement keeps {:.1} N·m, {} N·m required (binding: {})",
+                m.worst_margin_nm,
+                required,
+                m.binding.join(", ")
+            )),
+            PlacementStatus::Infeasible => out.push(format!(
+                "placement: INFEASIBLE: no placement in the box holds {}",
+                if m.unmeetable.is_empty() {
+                    format!("every condition at once (binding: {})", m.binding.join(", "))
+                } else {
+                    format!("{} anywhere", m.unmeetable.join(", "))
+                }
+            )),
+        }
+        if let Some(reason) = &self.tuning_refused {
+            out.push(format!("tuning: refused: {reason}"));
+        }
+        if let Some(t) = &self.tuning
+            && t.tuned.worst_settling_time_s.is_none()
+        {
+            out.push(format!(
+                "tuning: the tuned gains settle {} of {} tuning scenarios",
+                t.tuned.settled,
+                t.tuned.scenarios.len()
+            ));
+        }
+        if let Some(tow) = &self.tow {
+            for pt in tow.points.iter().filter(|p| p.status != crate::analysis::TowStatus::Ok) {
+                let who = if pt.conditions.is_empty() {
+                    format!("{:.3} m/s", pt.speed_mps)
+                } else {
+                    pt.conditions.join(", ")
+                };
+                let why = match (pt.status, tow.cable.breaking_load_n) {
+                    (crate::analysis::TowStatus::Overloaded, Some(b)) => format!(
+                        "overloaded: top tension {:.0} N over the breaking load {b} N",
+                        pt.top_tension_n
+                    ),
+                    (s, _) => s.as_str().replace('_', " "),
+                };
+                out.push(format!(
+                    "tow: {who} at {:.1} m of cable: {why}",
+                    pt.length_m
+                ));
+            }
+        }
+        out
     }
 }
 

@@ -13,9 +13,14 @@ use crate::problem::Problem;
 pub fn limits_section(doc: &mut Document, r: &PlaceReport) {
     doc.heading(1, "Static balance: capacity and the paper's limits");
     doc.para(
-        "Elevator capacity M_e,max = n·l_e·½ρsu²·C_Lδ·δ_max, and the analytic limits of seed Eq. 7–9 generalised to each \
-         condition's speed, tow force, pitch target and disturbance (MODEL.md §3): the towing-point range with CG = CB, the \
-         CG range with the towing point over CB, the towing-point ranges at those CG limits, and the zero-elevator line.",
+        "Elevator capacity M_e,max = n·l_e·½ρsu²·C_Lδ·δ_max and the zero-elevator line at each condition's speed, tow \
+         force, pitch target and disturbance (MODEL.md §3):",
+    );
+    doc.table_data(tables::capacity_table(r));
+    doc.para(
+        "The analytic limits of Kim et al. 2020, Eq. 7–9, generalised the same way (MODEL.md §3): the towing-point range \
+         with CG = CB, the CG range with the towing point over CB, and the towing-point ranges at the placement box's CG \
+         limits:",
     );
     doc.table_data(tables::limits_table(r));
     if let Some(n) = r.conditions.first() {
@@ -46,7 +51,7 @@ pub fn case_section(doc: &mut Document, p: &Problem, r: &PlaceReport) {
         return;
     }
     doc.heading(1, "The named points and the eight cases");
-    doc.para("Case letters as MODEL.md §4 reads seed Fig. 3. Margin = M_e,max − |M_trim + M_d|; negative means the elevators cannot hold the condition there.");
+    doc.para("Case letters as MODEL.md §4 reads Kim et al. 2020, Fig. 3. Margin = M_e,max − |M_trim + M_d|; negative means the elevators cannot hold the condition there.");
     doc.table_data(tables::case_table(r));
     let req = p.placement.required_margin;
     let mut lines = Vec::new();

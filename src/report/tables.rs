@@ -16,9 +16,10 @@ pub struct TableData {
     pub rows: Vec<Vec<String>>,
 }
 
-/// Capacity and analytic limits per condition (seed Eq. 7–9, MODEL.md §3); with a foil table
-/// also its Reynolds number, stall angle, usable deflection and lift (MODEL.md §8).
-pub fn limits_table(r: &PlaceReport) -> TableData {
+/// Speed, forces, capacity and zero-elevator line per condition (MODEL.md §3); with a foil
+/// table also its Reynolds number, stall angle, usable deflection and lift (MODEL.md §8). The
+/// paper's analytic limits are [`limits_table`] (one table of both was too wide to read).
+pub fn capacity_table(r: &PlaceReport) -> TableData {
     let foil = r.conditions.iter().any(|c| c.foil.is_some());
     let mut header = vec![
         "condition",
@@ -31,13 +32,7 @@ pub fn limits_table(r: &PlaceReport) -> TableData {
     if foil {
         header.extend(["Re", "α_s [deg]", "δ_u [deg]", "C_L,u"]);
     }
-    header.extend([
-        "r_cx at CG = CB [m]",
-        "x_g at r_cx = 0 [m]",
-        "r_cx at x_g,min [m]",
-        "r_cx at x_g,max [m]",
-        "zero-elevator r_cx [m]",
-    ]);
+    header.push("zero-elevator line r_cx [m]");
     TableData {
         header,
         rows: r
@@ -62,17 +57,39 @@ pub fn limits_table(r: &PlaceReport) -> TableData {
                     (None, true) => row.extend(["-".into(), "-".into(), "-".into(), "-".into()]),
                     (None, false) => {}
                 }
-                row.extend([
+                row.push(format!(
+                    "{:.6} + {:.4}·x_g",
+                    c.zero_line_rcx_at_cg_cb_m, c.zero_line_slope
+                ));
+                row
+            })
+            .collect(),
+    }
+}
+
+/// The paper's analytic limits per condition (Kim et al. 2020, Eq. 7–9, generalised in
+/// MODEL.md §3): the r_cx range with CG = CB, the x_g range with the towing point over CB,
+/// and the r_cx ranges at the placement box's CG limits.
+pub fn limits_table(r: &PlaceReport) -> TableData {
+    TableData {
+        header: vec![
+            "condition",
+            "r_cx at CG = CB [m]",
+            "x_g at r_cx = 0 [m]",
+            "r_cx at x_g,min [m]",
+            "r_cx at x_g,max [m]",
+        ],
+        rows: r
+            .conditions
+            .iter()
+            .map(|c| {
+                vec![
+                    c.name.clone(),
                     iv(&c.rcx_at_cg_cb_m),
                     iv(&c.xg_at_rcx_zero_m),
                     iv(&c.rcx_at_xg_min_m),
                     iv(&c.rcx_at_xg_max_m),
-                    format!(
-                        "{:.6} + {:.4}·x_g",
-                        c.zero_line_rcx_at_cg_cb_m, c.zero_line_slope
-                    ),
-                ]);
-                row
+                ]
             })
             .collect(),
     }
@@ -269,12 +286,24 @@ pub fn scenarios_table(runs: &[ScenarioRun]) -> TableData {
     if stall {
         header.push("past stall [s]");
     }
-    header.extend(["final δ [deg]", "linear stability"]);
+    header.extend([
+        "final δ [deg]",
+        "linear loop",
+        "decay [1/s]",
+        "ζ_min",
+        "ω at ζ_min [rad/s]",
+    ]);
+    let notes: Vec<String> = runs.iter().map(|r| integration_note(&r.integration)).collect();
+    let noted = notes.iter().any(|n| !n.is_empty());
+    if noted {
+        header.push("fixed step");
+    }
     TableData {
         header,
         rows: runs
             .iter()
-            .map(|r| {
+            .zip(notes)
+            .map(|(r, note)| {
                 let m = &r.metrics;
                 let mut row = vec![
                     r.name.clone(),
@@ -291,13 +320,38 @@ pub fn scenarios_table(runs: &[ScenarioRun]) -> TableData {
                 if stall {
                     row.push(m.stalled_time_s.map_or("-".into(), |t| f(t, 1)));
                 }
-                row.extend([
-                    f(m.final_elevator_deg, 2),
-                    stability_text(&r.stability) + &integration_note(&r.integration),
-                ]);
+                row.push(f(m.final_elevator_deg, 2));
+                row.extend(stability_cells(&r.stability));
+                if noted {
+                    row.push(note);
+                }
                 row
             })
             .collect(),
+    }
+}
+
+/// The linear-loop cells of a scenario row: verdict, slowest decay rate, least damping ratio
+/// and its natural frequency ("no unsaturated trim" and dashes without a trim).
+pub fn stability_cells(s: &StabilitySummary) -> [String; 4] {
+    match s {
+        StabilitySummary::Linearised {
+            stable,
+            decay_rate_per_s,
+            least_damped,
+            ..
+        } => [
+            if *stable { "stable" } else { "UNSTABLE" }.into(),
+            format!("{decay_rate_per_s:.4}"),
+            format!("{:.3}", least_damped.damping_ratio),
+            format!("{:.3}", least_damped.natural_frequency_rad_per_s),
+        ],
+        StabilitySummary::NoTrim { .. } => [
+            "no unsaturated trim".into(),
+            "-".into(),
+            "-".into(),
+            "-".into(),
+        ],
     }
 }
 
@@ -342,10 +396,10 @@ pub fn integration_note(i: &IntegrationSummary) -> String {
             ..
         } => match *verdict {
             "too_stiff" => format!(
-                "; TOO STIFF for dt (|λ|·dt = {z:.1} at the {estimated_at}): reduce --dt or drop --fixed-step"
+                "TOO STIFF for dt (|λ|·dt = {z:.1} at the {estimated_at}): reduce --dt or drop --fixed-step"
             ),
             "coarse" => format!(
-                "; dt too coarse (|λ|·dt = {z:.2} at the {estimated_at}): expect visible error, drop --fixed-step"
+                "dt too coarse (|λ|·dt = {z:.2} at the {estimated_at}): expect visible error, drop --fixed-step"
             ),
             _ => String::new(),
         },

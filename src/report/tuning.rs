@@ -26,7 +26,7 @@ pub fn tuning_section(
         .as_ref()
         .expect("a tune report comes from a [tuning] section");
     doc.para(format!(
-        "argmin's particle swarm (seed {}) then Nelder–Mead minimise the worst settling time into |θ − θ_d| ≤ {:.2}° over {} \
+        "argmin's particle swarm (random seed {}) then Nelder–Mead minimise the worst settling time into |θ − θ_d| ≤ {:.2}° over {} \
          scenarios of {:.0} s, each from trim with the disturbance step at t = 0, with K_p ∈ [{}, {}], K_d ∈ [{}, {}], K_i ∈ \
          [{}, {}]. Gains whose linearised loop is unstable or damped below ζ = {} in any scenario, or that oscillate, are \
          infeasible. {} candidate gain sets, {} simulations.",

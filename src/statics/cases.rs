@@ -1,7 +1,7 @@
 use super::Balance;
 use crate::model::Design;
 
-/// The eight cases of seed Fig. 3, as MODEL.md section 4 reads them.
+/// The eight cases of Kim et al. 2020, Fig. 3, as MODEL.md section 4 reads them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Case {
     A,

@@ -15,7 +15,7 @@ pub fn band_interval(a: f64, k: f64, cap: f64) -> Interval {
     Interval::new(x1.min(x2), x1.max(x2))
 }
 
-/// The paper's analytic limits for one operating condition (seed Eq. 7–9, generalised to any
+/// The paper's analytic limits for one operating condition (Kim et al. 2020, Eq. 7–9, generalised to any
 /// θ_d, M_d, h_c and z_g in MODEL.md section 3).
 #[derive(Debug, Clone, PartialEq)]
 pub struct AnalyticLimits {
@@ -25,11 +25,11 @@ pub struct AnalyticLimits {
     pub rcx_at_cg_cb: Interval,
     /// Seed Eq. 8–9: x_g range with the towing point over CB (r_cx = 0), m.
     pub xg_at_rcx_zero: Interval,
-    /// r_cx range at x_g = x_g,min (the "r_cxg" of seed Sec. 4.3), m.
+    /// r_cx range at x_g = x_g,min (the "r_cxg" of Kim et al. 2020, Sec. 4.3), m.
     pub rcx_at_xg_min: Interval,
     /// r_cx range at x_g = x_g,max, m.
     pub rcx_at_xg_max: Interval,
-    /// Zero-elevator line r_cx = r0 + slope·x_g (seed Fig. 5's dotted line): r0 in m.
+    /// Zero-elevator line r_cx = r0 + slope·x_g (Kim et al. 2020, Fig. 5's dotted line): r0 in m.
     pub zero_line_rcx_at_cg_cb: f64,
     /// Its slope ∂r_cx/∂x_g, m/m.
     pub zero_line_slope: f64,

@@ -1,5 +1,5 @@
-//! The static pitching-moment balance of seed Eq. 5, generalised in MODEL.md section 3, and what
-//! follows from it: analytic limits (seed Eq. 7–9) and the eight cases of seed Fig. 3.
+//! The static pitching-moment balance of Kim et al. 2020, Eq. 5, generalised in MODEL.md section 3, and what
+//! follows from it: analytic limits (Kim et al. 2020, Eq. 7–9) and the eight cases of Kim et al. 2020, Fig. 3.
 
 mod balance;
 mod cases;

@@ -11,7 +11,7 @@ pub use cost::{
     controller_with, evaluate, feasible_cost, infeasible_cost, scenario_cost, stability_violation,
 };
 pub use scenarios::{TuneScenario, tuning_scenarios};
-pub use search::{Progress, SearchOutcome, Silent, search};
+pub use search::{Progress, SearchOutcome, Silent, progress_steps, search};
 
 use serde::Serialize;
 

@@ -10,7 +10,7 @@
 //! the incumbent's, fixed for a whole swarm iteration (a `bulk_cost` call) and updated only
 //! after it, so every cost is the same whatever the thread count.
 
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex};
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use argmin::core::{CostFunction, Error, Executor, State, SyncAlias};
@@ -34,8 +34,28 @@ struct Incumbent {
 
 /// Progress of the search, for observers (progress bars, convergence plots).
 pub trait Progress: Send + Sync {
-    /// After each swarm iteration or polish evaluation: phase, step, best cost so far.
+    /// After each swarm iteration or polish evaluation: phase, the steps done so far out of
+    /// [`progress_steps`] (the swarm's start and each of its iterations, then each completed
+    /// polish iteration; never more than [`progress_steps`], fewer when the polish converges
+    /// early), best cost so far.
     fn step(&self, phase: &'static str, step: u64, best: f64);
+}
+
+/// The number of progress steps of a full search: the swarm's first evaluation and its
+/// `iterations`, then the `polish_iterations` of Nelder–Mead (each of which evaluates one to
+/// five candidates, so candidates are not the unit).
+pub fn progress_steps(spec: &TuningSpec) -> u64 {
+    spec.iterations + 1 + spec.polish_iterations
+}
+
+/// Counts the Nelder–Mead iterations argmin completes, for the progress steps.
+struct IterationCounter(Arc<AtomicU64>);
+
+impl<I> argmin::core::observers::Observe<I> for IterationCounter {
+    fn observe_iter(&mut self, _: &I, _: &argmin::core::KV) -> Result<(), Error> {
+        self.0.fetch_add(1, Ordering::Relaxed);
+        Ok(())
+    }
 }
 
 /// No progress reporting.
@@ -57,6 +77,8 @@ pub struct TuneCost<'a> {
     /// (evaluations so far, best cost) after each swarm iteration and polish step.
     pub history: Mutex<Vec<(u64, f64)>>,
     phase: Mutex<&'static str>,
+    /// Polish iterations completed (counted by an argmin observer).
+    polish_done: Arc<AtomicU64>,
     progress: &'a dyn Progress,
 }
 
@@ -77,6 +99,7 @@ impl<'a> TuneCost<'a> {
             calls: AtomicU64::new(0),
             history: Mutex::new(Vec::new()),
             phase: Mutex::new("swarm"),
+            polish_done: Arc::new(AtomicU64::new(0)),
             progress,
         }
     }
@@ -107,9 +130,15 @@ impl<'a> TuneCost<'a> {
         let best = inc.map_or(f64::INFINITY, |i| i.cost);
         let n = self.evaluations.load(Ordering::Relaxed);
         self.history.lock().expect("lock").push((n, best));
-        let step = self.calls.fetch_add(1, Ordering::Relaxed);
-        self.progress
-            .step(*self.phase.lock().expect("lock"), step, best);
+        let call = self.calls.fetch_add(1, Ordering::Relaxed);
+        let phase = *self.phase.lock().expect("lock");
+        let swarm_steps = self.spec.iterations + 1;
+        let step = if phase == "polish" {
+            swarm_steps + self.polish_done.load(Ordering::Relaxed).min(self.spec.polish_iterations)
+        } else {
+            (call + 1).min(swarm_steps)
+        };
+        self.progress.step(phase, step, best);
     }
 
     fn gains_of(p: &[f64]) -> Gains {
@@ -240,6 +269,10 @@ pub fn search(
             .map_err(argmin_err)?;
         Executor::new(Lent(&problem), nm)
             .configure(|s| s.max_iters(spec.polish_iterations))
+            .add_observer(
+                IterationCounter(Arc::clone(&problem.polish_done)),
+                argmin::core::observers::ObserverMode::Always,
+            )
             .run()
             .map_err(argmin_err)?;
     }
