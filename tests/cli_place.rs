@@ -82,17 +82,17 @@ fn syntax_error_gives_line_and_column() {
 fn impossible_envelope_values_are_rejected_naming_the_condition() {
     rejected(
         &kim2020_edited("speed_mps = 1.2", "speed_mps = -1.2"),
-        "envelope[1].speed_mps = -1.2",
+        "envelope[1] (slow).speed_mps = -1.2",
         "must be in [0.1, 50] m/s",
     );
     rejected(
         &kim2020_edited("pitch_target_deg = 3.0", "pitch_target_deg = 60.0"),
-        "envelope[7].pitch_target_deg = 60",
+        "envelope[7] (pitch_up).pitch_target_deg = 60",
         "(-45, 45)",
     );
     rejected(
         &kim2020_edited("name = \"slow\"", "name = \"nominal\""),
-        "envelope[1].name",
+        "envelope[1] (nominal).name",
         "duplicate",
     );
     rejected(
@@ -114,7 +114,7 @@ fn impossible_envelope_values_are_rejected_naming_the_condition() {
     );
     rejected(
         &rule,
-        "envelope[2].force_forward_rule",
+        "envelope[2] (fast).force_forward_rule",
         "unknown variant `cubic`",
     );
 }
@@ -242,4 +242,63 @@ fn huge_disturbances_are_an_infeasible_answer_not_a_solver_failure() {
         assert_eq!(out.status.code(), Some(1), "{d}: {}", stderr(&out));
         assert!(stdout(&out).contains("INFEASIBLE"), "{d}");
     }
+}
+
+#[test]
+fn place_tables_fit_100_columns_and_write_newton_metres_one_way() {
+    // kim2020 in 100 columns; the foil's four columns cost the NACA problem a few more.
+    for (problem, width) in [(None, 100), (Some("problems/kim2020-naca0018.toml"), 105)] {
+        let path = problem.map(|p| format!("{}/{p}", env!("CARGO_MANIFEST_DIR")));
+        let mut args = vec!["place"];
+        args.extend(path.as_deref());
+        let text = stdout(&cli(&args));
+        assert!(
+            text.contains("1a. Elevator capacity")
+                && text.contains("1b. The paper's analytic limits")
+        );
+        // Every line but the file's own title.
+        for line in text.lines().skip(1) {
+            assert!(
+                line.chars().count() <= width,
+                "{} columns: {line}",
+                line.chars().count()
+            );
+        }
+        assert!(!text.contains("N.m") && !text.contains("m^2"), "{text}");
+        assert!(text.contains("N·m") && text.contains("m² each"));
+    }
+}
+
+#[test]
+fn place_cites_the_paper_not_the_seed() {
+    let text = stdout(&cli(&["place"]));
+    assert!(text.contains("Kim et al. 2020, Eq. 7-9"), "{text}");
+    assert!(!text.contains("seed"), "{text}");
+}
+
+#[test]
+fn place_json_design_fields_carry_their_unit() {
+    let out = cli(&["place", "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    for design in [
+        &v["preferred"],
+        &v["max_margin"]["design"],
+        &v["minimum_area"]["placement"]["design"],
+    ] {
+        let keys: Vec<&str> = design
+            .as_object()
+            .unwrap()
+            .keys()
+            .map(String::as_str)
+            .collect();
+        let mut want = ["r_cx_m", "x_g_m", "h_c_m", "z_g_m"];
+        want.sort_unstable();
+        assert_eq!(keys, want, "{design}");
+    }
+    assert_close(
+        "json max-margin r_cx",
+        v["max_margin"]["design"]["r_cx_m"].as_f64().unwrap(),
+        0.04462,
+        5e-6,
+    );
 }

@@ -205,7 +205,9 @@ fn bad_scenario_keys_exit_2_naming_the_key() {
     let out = cli(&["simulate", path.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
     assert!(
-        stderr(&out).contains("scenario[1].condition = \"windy\": names no [[envelope]] condition"),
+        stderr(&out).contains(
+            "scenario[1] (a_rcx002).condition = \"windy\": names no [[envelope]] condition"
+        ),
         "{}",
         stderr(&out)
     );
@@ -214,7 +216,7 @@ fn bad_scenario_keys_exit_2_naming_the_key() {
     let out = cli(&["simulate", path.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
     assert!(
-        stderr(&out).contains("scenario[11].mode"),
+        stderr(&out).contains("scenario[11] (c_dist50_heave).mode"),
         "{}",
         stderr(&out)
     );
@@ -222,8 +224,9 @@ fn bad_scenario_keys_exit_2_naming_the_key() {
     let (_d, path) = temp_problem(&text);
     let out = cli(&["simulate", path.to_str().unwrap()]);
     assert!(
-        stderr(&out)
-            .contains("scenario[13].disturbances[0].start_s = 90: must be in [0, horizon_s)"),
+        stderr(&out).contains(
+            "scenario[13] (c_actuator).disturbances[0].start_s = 90: must be in [0, horizon_s)"
+        ),
         "{}",
         stderr(&out)
     );
@@ -448,5 +451,76 @@ fn rtol_outside_its_documented_range_is_bad_input() {
             "5",
         ]);
         assert_eq!(out.status.code(), Some(0), "{ok}: {}", stderr(&out));
+    }
+}
+
+#[test]
+fn csv_never_prints_a_negative_zero() {
+    // Scenario c has no disturbance: its moment column was `-0.000000` on every row.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("c.csv");
+    let out = cli(&[
+        "simulate",
+        "--scenario",
+        "c",
+        "--horizon",
+        "5",
+        "--csv",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = std::fs::read_to_string(&path).unwrap();
+    let mut rows = 0;
+    for line in text.lines().skip(1) {
+        rows += 1;
+        for cell in line.split(',').skip(1) {
+            let zero = cell
+                .trim_start_matches('-')
+                .bytes()
+                .all(|b| b == b'0' || b == b'.');
+            assert!(!(zero && cell.starts_with('-')), "negative zero in {line}");
+        }
+        assert!(line.ends_with(",0.000000"), "{line}");
+    }
+    assert!(rows > 10);
+}
+
+#[test]
+fn the_scenario_table_keeps_stability_in_its_own_columns() {
+    let out = cli(&[
+        "simulate",
+        "--scenario",
+        "c",
+        "--scenario",
+        "f_dist50",
+        "--horizon",
+        "60",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    let header = text
+        .lines()
+        .find(|l| l.starts_with("scenario"))
+        .expect("header");
+    for name in ["linear loop", "decay", "ζ_min", "ω at ζ_min"] {
+        assert!(header.contains(name), "{header}");
+    }
+    assert!(
+        text.contains("[1/s]") && text.contains("[rad/s]"),
+        "units under the names"
+    );
+    let c = text.lines().find(|l| l.starts_with("c ")).expect("row c");
+    assert!(c.contains(" stable  0.0026  1.000 "), "{c}");
+    let f = text
+        .lines()
+        .find(|l| l.starts_with("f_dist50 "))
+        .expect("row f_dist50");
+    assert!(f.contains("no unsaturated trim"), "{f}");
+    for line in text.lines() {
+        assert!(
+            line.chars().count() <= 150,
+            "{} columns: {line}",
+            line.chars().count()
+        );
     }
 }

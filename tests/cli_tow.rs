@@ -287,9 +287,13 @@ fn place_shows_each_conditions_cable_depth_and_layback() {
     let out = cli(&["place"]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let text = stdout(&out);
-    let mut lines = text.lines().skip_while(|l| !l.contains("cable [m]"));
+    let mut lines = text
+        .lines()
+        .skip_while(|l| !l.contains(" cable  depth  layback"));
     let header = lines.next().expect("a table with the cable columns");
-    has(header, "u [m/s]  cable [m]  depth [m]  layback [m]");
+    has(header, "u  cable  depth  layback");
+    let units = lines.next().expect("the units under the names");
+    has(units, "[m/s]    [m]    [m]      [m]");
     let nominal = lines.find(|l| l.starts_with("nominal ")).expect("nominal");
     let cells: Vec<&str> = nominal.split_whitespace().rev().take(4).collect();
     assert_eq!(cells, ["200.7", "211.0", "300.0", "1.500"], "{nominal}");

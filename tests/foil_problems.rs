@@ -132,7 +132,7 @@ fn bad_foil_inputs_exit_2_naming_file_line_and_reason() {
                 "kinematic_viscosity_m2ps = 1.19e-6",
                 "kinematic_viscosity_m2ps = 2e-5",
             ),
-            "condition slow: at Re = 7500 C_L does not rise from 0 to a stall",
+            "envelope[1] (slow).speed_mps = 1.2: at Re = 7500 C_L does not rise from 0 to a stall",
         ),
     ];
     for (text, needle) in cases {
@@ -156,8 +156,8 @@ fn place_prints_the_foil_columns_and_beyond_stall() {
     assert_eq!(out.status.code(), Some(1), "infeasible envelope");
     let text = stdout(&out);
     for needle in [
-        "α_s [deg]",
-        "δ_u [deg]",
+        " α_s ",
+        " δ_u ",
         "C_L,u",
         "46.229",
         "77.468",
@@ -169,7 +169,7 @@ fn place_prints_the_foil_columns_and_beyond_stall() {
     }
     // The linear problem keeps its columns.
     let out = cli(&["place"]);
-    assert!(!stdout(&out).contains("α_s [deg]") && !stdout(&out).contains("beyond stall"));
+    assert!(!stdout(&out).contains("α_s") && !stdout(&out).contains("beyond stall"));
 }
 
 #[test]

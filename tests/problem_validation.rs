@@ -171,11 +171,16 @@ fn implausible_values_are_rejected_naming_the_key_and_its_bound() {
             "controller.kp = 1e12",
             "[0, 10000]",
         ),
-        ("kp = 20.0", "kp = 1e12", "scenario[13].kp", "[0, 10000]"),
+        (
+            "kp = 20.0",
+            "kp = 1e12",
+            "scenario[13] (c_actuator).kp",
+            "[0, 10000]",
+        ),
         (
             "disturbance_nm = 50.0",
             "disturbance_nm = 1e300",
-            "envelope[3].disturbance_nm",
+            "envelope[3] (dist_pos).disturbance_nm",
             "[-1e15, 1e15] N·m",
         ),
         (
@@ -217,7 +222,7 @@ fn implausible_values_are_rejected_naming_the_key_and_its_bound() {
         (
             "rate_limit_degps = 20.0 }",
             "rate_limit_degps = 1e300 }",
-            "scenario[13].actuator.rate_limit_degps",
+            "scenario[13] (c_actuator).actuator.rate_limit_degps",
             "deg/s",
         ),
         (
@@ -268,10 +273,14 @@ fn heave_and_free_scenarios_need_a_positive_definite_mass_matrix() {
     );
     rejected_with(
         &heave,
-        "scenario[11].cg_x_m = 2",
+        "scenario[11] (c_dist50_heave).cg_x_m = 2",
         "mass matrix not positive definite in heave mode",
     );
-    rejected_with(&heave, "scenario[11].cg_x_m", "I_y - M_qdot = 453.7");
+    rejected_with(
+        &heave,
+        "scenario[11] (c_dist50_heave).cg_x_m",
+        "I_y - M_qdot = 453.7",
+    );
     // The same CG in held mode only uses I_y − M_q̇: fine.
     let held = kim2020_edited(
         "cg_x_m = 0.03\nhorizon_s = 1500.0",
@@ -296,12 +305,12 @@ fn tuning_in_heave_mode_checks_its_designs_mass_matrix() {
     );
     rejected_with(
         &text,
-        "point[3].cg_x_m = -2.5",
+        "point[3] (h).cg_x_m = -2.5",
         "mass matrix not positive definite in heave mode",
     );
     rejected_with(
         &text,
-        "point[3].cg_x_m",
+        "point[3] (h).cg_x_m",
         "needed by tuning.mode = \"heave\"",
     );
     let boxed = kim2020_edited("seed = 2020", "seed = 2020\nmode = \"heave\"").replacen(
@@ -360,14 +369,14 @@ fn tables_written_as_arrays_are_type_errors_naming_the_key() {
                 "actuator = { time_constant_s = 0.05, rate_limit_degps = 20.0 }",
                 "actuator = [0.05, 20.0]",
             ),
-            "scenario[13].actuator",
+            "scenario[13] (c_actuator).actuator",
         ),
         (
             kim2020_edited(
                 "disturbances = [{ moment_nm = 50.0, start_s = 5.0 }]",
                 "disturbances = [[50.0, 5.0]]",
             ),
-            "scenario[13].disturbances[0]",
+            "scenario[13] (c_actuator).disturbances[0]",
         ),
     ];
     for (text, key) in &cases {
@@ -391,5 +400,58 @@ fn tables_written_as_arrays_are_type_errors_naming_the_key() {
     assert!(
         err.contains("expected a table") && err.contains("controller"),
         "{err}"
+    );
+}
+
+#[test]
+fn errors_name_the_entry_as_well_as_its_index() {
+    // Checked values, mass-matrix checks and type errors alike: `scenario[8] (c_dist50).…`.
+    let text = kim2020_edited(
+        "cg_x_m = 0.03\ndisturbances = [{ moment_nm = 50.0",
+        "cg_x_m = 1e9\ndisturbances = [{ moment_nm = 50.0",
+    );
+    rejected_with(&text, "scenario[8] (c_dist50).cg_x_m = 1e9", "must be in");
+    let text = kim2020_edited("speed_mps = 1.2", "speed_mps = -1.2");
+    rejected_with(&text, "envelope[1] (slow).speed_mps = -1.2", "must be in");
+    let text = kim2020_edited("name = \"c_dist50\"", "name = \"c_dist50\"\nkp = \"high\"");
+    match problem::parse(&text, "p.toml") {
+        Err(ProblemError::Syntax { key: Some(k), .. }) => {
+            assert_eq!(k, "scenario[8] (c_dist50).kp")
+        }
+        other => panic!("expected a type error, got {other:?}"),
+    }
+}
+
+#[test]
+fn a_duplicate_key_is_named_with_its_table() {
+    let text = kim2020_edited("[controller]", "[controller]\nkd = 1.0");
+    match problem::parse(&text, "p.toml") {
+        Err(e @ ProblemError::Syntax { .. }) => {
+            let msg = e.to_string();
+            assert!(msg.contains("duplicate key `kd` in [controller]"), "{msg}");
+        }
+        other => panic!("expected a syntax error, got {other:?}"),
+    }
+    let text = kim2020_edited("[controller]", "[water]\n[controller]");
+    let msg = problem::parse(&text, "p.toml").unwrap_err().to_string();
+    assert!(msg.contains("duplicate key `water`"), "{msg}");
+}
+
+#[test]
+fn a_file_that_is_not_utf8_is_refused_with_the_position_of_the_bad_byte() {
+    let mut bytes = problem::KIM2020_TOML.as_bytes().to_vec();
+    let at = problem::KIM2020_TOML.find("[controller]").unwrap();
+    let line = problem::KIM2020_TOML[..at].matches('\n').count() + 1;
+    bytes.splice(at..at, b"# caf\xe9\n".iter().copied());
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("latin1.toml");
+    std::fs::write(&path, &bytes).unwrap();
+    let msg = problem::load(&path).unwrap_err().to_string();
+    assert!(
+        msg.contains(&format!(
+            "invalid UTF-8 at line {line}, column 6 (byte {}, 0xe9)",
+            at + 5
+        )),
+        "{msg}"
     );
 }

@@ -414,6 +414,89 @@ fn report_exits_1_and_still_writes_when_the_design_misses_its_requirements() {
         md.contains("cannot hold"),
         "placement verdict names what cannot be held"
     );
+    let said = stdout(&run);
+    assert!(
+        said.contains("the design misses its requirements (exit 1):")
+            && said.contains("\n  tuning: refused: scenario ")
+            && said.contains(&format!("open {}", out2.join("report.html").display())),
+        "{said}"
+    );
+}
+
+#[test]
+fn report_says_why_it_exits_1() {
+    let text = kim2020_edited("required_margin_nm = 50.0", "required_margin_nm = 200.0");
+    let (_d, path) = temp_problem(&text);
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r");
+    let run = cli(&[
+        "report",
+        path.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(run.status.code(), Some(1), "{}", stderr(&run));
+    let said = stdout(&run);
+    assert!(
+        said.contains("the design misses its requirements (exit 1):\n  placement: BELOW REQUIRED MARGIN: the best placement keeps"),
+        "{said}"
+    );
+    assert!(said.contains("200 N·m required"), "{said}");
+    assert!(
+        said.ends_with(&format!("open {}\n", out.join("report.html").display())),
+        "{said}"
+    );
+}
+
+#[test]
+fn report_tables_fit_a_1280_px_page_and_100_columns_of_markdown() {
+    let md = committed("report.md");
+    let html = committed("report.html");
+    // Capacity and the paper's limits are two tables, each readable at about 100 columns
+    // (105: the limits' four intervals keep their five decimals).
+    for header in [
+        "| condition | u [m/s] | f_cx [N] | θ_d [deg] | M_d [N·m] | M_e,max [N·m] | zero-elevator r_cx [m] |",
+        "| condition | r_cx at CG = CB [m] | x_g at r_cx = 0 [m] | r_cx at x_g,min [m] | r_cx at x_g,max [m] |",
+    ] {
+        let at = md
+            .find(header)
+            .unwrap_or_else(|| panic!("no table {header}"));
+        for line in md[at..].lines().take_while(|l| l.starts_with('|')) {
+            assert!(
+                line.chars().count() <= 105,
+                "{} columns: {line}",
+                line.chars().count()
+            );
+        }
+    }
+    // Stability in columns of its own, not one long sentence per row.
+    assert!(md.contains("| linear loop | decay [1/s] | ζ_min | ω at ζ_min [rad/s] |"));
+    assert!(!md.contains("stable, decay"));
+    // HTML headers put the unit under the name and may wrap; long lists of names wrap.
+    assert!(html.contains("<th>u<br><span class=\"unit\">[m/s]</span></th>"));
+    assert!(html.contains("th{background:#f3f3f3;white-space:normal"));
+    assert!(
+        html.contains("<td class=\"wrap\">nominal, dist_pos, dist_neg, pitch_up, pitch_down</td>")
+    );
+}
+
+#[test]
+fn the_report_cites_the_paper_not_the_seed() {
+    let md = committed("report.md");
+    for needle in [
+        "the analytic limits of Kim et al. 2020, Eq. 7–9",
+        "reads Kim et al. 2020, Fig. 3",
+        "the PID of Kim et al. 2020, Eq. 11",
+        "(Kim et al. 2020, Fig. 6)",
+    ] {
+        assert!(
+            md.to_lowercase().contains(&needle.to_lowercase()),
+            "report.md lacks {needle}"
+        );
+    }
+    for stale in ["seed Eq. 11", "seed Fig. 3", "seed Fig. 6", "seed Table"] {
+        assert!(!md.contains(stale), "report.md still says {stale}");
+    }
 }
 
 #[test]
@@ -522,7 +605,7 @@ fn every_shared_table_has_as_many_cells_as_header_columns() {
         .map(|r| r.unwrap())
         .collect();
     // The foil columns appear in every row of the variable-width tables.
-    assert!(limits_table(&naca).header.contains(&"α_s [deg]"));
+    assert!(capacity_table(&naca).header.contains(&"α_s [deg]"));
     assert!(case_table(&naca).header.contains(&"δ_u [deg]"));
     assert!(
         scenarios_table(&naca_runs)
@@ -530,9 +613,11 @@ fn every_shared_table_has_as_many_cells_as_header_columns() {
             .contains(&"past stall [s]")
     );
     for t in [
+        capacity_table(&naca),
         limits_table(&naca),
         case_table(&naca),
         scenarios_table(&naca_runs),
+        capacity_table(&placed),
         limits_table(&placed),
         case_table(&placed),
         margins_table(&placed.max_margin, &placed.conditions),

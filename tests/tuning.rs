@@ -334,3 +334,49 @@ fn infeasible_and_unsettled_costs_never_meet() {
     assert!(infeasible_cost(0, 0.0) > UNSETTLED_MAX);
     assert!(infeasible_cost(0, f64::INFINITY) < infeasible_cost(1, 0.0));
 }
+
+/// Records the progress steps the search reports.
+#[derive(Default)]
+struct Steps(std::sync::Mutex<Vec<(&'static str, u64)>>);
+
+impl towfish_opt::tuning::Progress for Steps {
+    fn step(&self, phase: &'static str, step: u64, _best: f64) {
+        self.0.lock().unwrap().push((phase, step));
+    }
+}
+
+#[test]
+fn progress_steps_never_pass_the_bars_length_and_end_at_it() {
+    // A short search: 6 particles, 3 swarm iterations, 8 polish iterations (each of which
+    // evaluates 1–5 candidates: counting candidates ran the bar past its end, 114/106).
+    let text = kim2020_edited("particles = 24", "particles = 6")
+        .replacen("iterations = 25", "iterations = 3", 1)
+        .replacen("polish_iterations = 40", "polish_iterations = 8", 1);
+    let p = towfish_opt::problem::parse(&text, "short.toml").unwrap();
+    let spec = p.tuning.clone().unwrap();
+    let total = towfish_opt::tuning::progress_steps(&spec);
+    assert_eq!(total, 3 + 1 + 8);
+    let steps = Steps::default();
+    let report = towfish_opt::tuning::tune_problem(&p, None, &steps).expect("tune");
+    let seen = steps.0.into_inner().unwrap();
+    let swarm: Vec<u64> = seen
+        .iter()
+        .filter(|s| s.0 == "swarm")
+        .map(|s| s.1)
+        .collect();
+    assert_eq!(swarm, [1, 2, 3, 4], "one step per swarm iteration");
+    let polish: Vec<u64> = seen
+        .iter()
+        .filter(|s| s.0 == "polish")
+        .map(|s| s.1)
+        .collect();
+    assert!(
+        polish.len() as u64 > total - 4,
+        "more polish evaluations ({}) than polish iterations: the old count overran",
+        polish.len()
+    );
+    assert!(polish.windows(2).all(|w| w[0] <= w[1]), "{polish:?}");
+    assert!(*polish.last().unwrap() <= total, "{polish:?} past {total}");
+    assert_eq!(*polish.first().unwrap(), 5, "{polish:?}");
+    assert!(report.evaluations > total);
+}

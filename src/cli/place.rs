@@ -60,7 +60,7 @@ fn render(r: &PlaceReport) -> String {
     }
 
     out.push_str(&format!(
-        "\n3. Max-margin placement (clarabel LP, then the point nearest the preferred ({:.4}, {:.4}) within {} N·m)\n",
+        "\n3. Max-margin placement (clarabel LP; the point nearest the preferred ({:.4}, {:.4}) within {} N·m)\n",
         r.preferred.r_cx, r.preferred.x_g, r.margin_tolerance_nm
     ));
     out.push_str(&render_placement(r));

@@ -192,7 +192,10 @@ pub(crate) fn read_text_capped(path: &Path) -> Result<String, CappedRead> {
         let at = e.utf8_error().valid_up_to();
         let bytes = e.as_bytes();
         let message = invalid_utf8_message(bytes, at);
-        CappedRead::Io(std::io::Error::new(std::io::ErrorKind::InvalidData, message))
+        CappedRead::Io(std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            message,
+        ))
     })
 }
 
@@ -204,7 +207,9 @@ fn invalid_utf8_message(bytes: &[u8], at: usize) -> String {
     let shown = bytes
         .get(at)
         .map_or_else(String::new, |b| format!(", 0x{b:02x}"));
-    format!("invalid UTF-8 at line {line}, column {column} (byte {at}{shown}); the file must be UTF-8 text")
+    format!(
+        "invalid UTF-8 at line {line}, column {column} (byte {at}{shown}); the file must be UTF-8 text"
+    )
 }
 
 /// The problem file's text, or the error naming it.
@@ -294,7 +299,11 @@ fn named_entry_path(text: &str, path: &str) -> String {
 /// "duplicate key `kp` in [controller]": the key the parser's span points at, and the table
 /// header above it (none for a top-level key).
 fn duplicate_key_message(text: &str, span: std::ops::Range<usize>) -> String {
-    let Some(key) = text.get(span.clone()).map(str::trim).filter(|k| !k.is_empty()) else {
+    let Some(key) = text
+        .get(span.clone())
+        .map(str::trim)
+        .filter(|k| !k.is_empty())
+    else {
         return "duplicate key".into();
     };
     let before = &text[..span.start];
@@ -305,7 +314,8 @@ fn duplicate_key_message(text: &str, span: std::ops::Range<usize>) -> String {
         .map(str::trim)
         .find(|l| {
             let name = l.trim_start_matches('[').trim_start();
-            l.starts_with('[') && name.starts_with(|c: char| c.is_alphabetic() || "_\"'".contains(c))
+            l.starts_with('[')
+                && name.starts_with(|c: char| c.is_alphabetic() || "_\"'".contains(c))
         })
         .map(|l| match l.find('#') {
             Some(i) => l[..i].trim_end(),

@@ -123,7 +123,11 @@ impl Summary {
             ));
         }
         if let Some(tow) = &self.tow {
-            for pt in tow.points.iter().filter(|p| p.status != crate::analysis::TowStatus::Ok) {
+            for pt in tow
+                .points
+                .iter()
+                .filter(|p| p.status != crate::analysis::TowStatus::Ok)
+            {
                 let who = if pt.conditions.is_empty() {
                     format!("{:.3} m/s", pt.speed_mps)
                 } else {

@@ -32,7 +32,7 @@ pub fn capacity_table(r: &PlaceReport) -> TableData {
     if foil {
         header.extend(["Re", "α_s [deg]", "δ_u [deg]", "C_L,u"]);
     }
-    header.push("zero-elevator line r_cx [m]");
+    header.push("zero-elevator r_cx [m]");
     TableData {
         header,
         rows: r
@@ -293,7 +293,10 @@ pub fn scenarios_table(runs: &[ScenarioRun]) -> TableData {
         "ζ_min",
         "ω at ζ_min [rad/s]",
     ]);
-    let notes: Vec<String> = runs.iter().map(|r| integration_note(&r.integration)).collect();
+    let notes: Vec<String> = runs
+        .iter()
+        .map(|r| integration_note(&r.integration))
+        .collect();
     let noted = notes.iter().any(|n| !n.is_empty());
     if noted {
         header.push("fixed step");

@@ -10,8 +10,8 @@
 //! the incumbent's, fixed for a whole swarm iteration (a `bulk_cost` call) and updated only
 //! after it, so every cost is the same whatever the thread count.
 
-use std::sync::{Arc, Mutex};
 use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Arc, Mutex};
 
 use argmin::core::{CostFunction, Error, Executor, State, SyncAlias};
 use argmin::solver::neldermead::NelderMead;
@@ -134,7 +134,9 @@ impl<'a> TuneCost<'a> {
         let phase = *self.phase.lock().expect("lock");
         let swarm_steps = self.spec.iterations + 1;
         let step = if phase == "polish" {
-            swarm_steps + self.polish_done.load(Ordering::Relaxed).min(self.spec.polish_iterations)
+            // The polish iteration in progress (its simplex's first evaluations count as the first).
+            let done = self.polish_done.load(Ordering::Relaxed);
+            swarm_steps + (done + 1).min(self.spec.polish_iterations)
         } else {
             (call + 1).min(swarm_steps)
         };
