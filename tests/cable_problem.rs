@@ -356,29 +356,32 @@ fn cable_length_and_depth_solve_the_speed() {
 #[test]
 fn bad_or_unusable_entry_cable_keys_are_rejected_naming_the_key() {
     rejects(&[
-        "| depth_m = 0 => envelope[0].depth_m = 0: must be in [0.001, 100000] m",
-        "| depth_m = nan => envelope[0].depth_m = NaN: must be a finite number",
-        "| cable_length_m = -300 => envelope[0].cable_length_m = -300: must be in",
-        "| cable_length_m = inf => envelope[0].cable_length_m = inf: must be a finite",
+        "| depth_m = 0 => envelope[0] (nominal).depth_m = 0: must be in [0.001, 100000] m",
+        "| depth_m = nan => envelope[0] (nominal).depth_m = NaN: must be a finite number",
+        "| cable_length_m = -300 => envelope[0] (nominal).cable_length_m = -300: must be in",
+        "| cable_length_m = inf => envelope[0] (nominal).cable_length_m = inf: must be a finite",
         // Cable keys need a cable.
-        "none | cable_length_m = 300.0 => envelope[0].cable_length_m = 300: needs a [cable] table",
-        "none | depth_m = 200.0 => envelope[0].depth_m = 200: needs a [cable] table",
+        "none | cable_length_m = 300.0 => envelope[0] (nominal).cable_length_m = 300: needs a [cable] table",
+        "none | depth_m = 200.0 => envelope[0] (nominal).depth_m = 200: needs a [cable] table",
         // Speed, length and depth together.
-        "| speed_mps = 1.5; cable_length_m = 300.0; depth_m = 210.871 => envelope[0].speed_mps = \
+        "| speed_mps = 1.5; cable_length_m = 300.0; depth_m = 210.871 => envelope[0] (nominal).speed_mps = \
          1.5: is over-determined",
         // A depth no speed reaches with the entry's cable out.
-        "| cable_length_m = 300.0; depth_m = 350.0 => envelope[0].depth_m = 350: is deeper than \
+        "| cable_length_m = 300.0; depth_m = 350.0 => envelope[0] (nominal).depth_m = 350: is deeper than \
          300 m of cable tows at any speed from 0.1 m/s",
-        "| cable_length_m = 300.0; depth_m = 5.0 => envelope[0].depth_m = 5: is shallower than \
+        "| cable_length_m = 300.0; depth_m = 5.0 => envelope[0] (nominal).depth_m = 5: is shallower than \
          300 m of cable tows at any speed up to 50 m/s",
     ]);
-    // A later entry is named by its index.
+    // A later entry is named by its index and name.
     let text = file(&ct0(""), None).replacen(
         "name = \"dist_pos\"\n",
         "name = \"dist_pos\"\nspeed_mps = 1.5\ncable_length_m = 300.0\ndepth_m = 200.0\n",
         1,
     );
-    rejected(&text, "envelope[3].speed_mps = 1.5: is over-determined");
+    rejected(
+        &text,
+        "envelope[3] (dist_pos).speed_mps = 1.5: is over-determined",
+    );
     // Without any [cable] the problem has none.
     let p = ok(&file("", None));
     assert!(p.cable.is_none() && p.envelope.iter().all(|k| k.cable.is_none()));
@@ -387,13 +390,13 @@ fn bad_or_unusable_entry_cable_keys_are_rejected_naming_the_key() {
 #[test]
 fn cable_beyond_the_winch_is_rejected() {
     rejects(&[
-        "max_length_m = 350.0 | speed_mps = 2.0; depth_m = 300.0 => envelope[0].depth_m = 300: \
+        "max_length_m = 350.0 | speed_mps = 2.0; depth_m = 300.0 => envelope[0] (nominal).depth_m = 300: \
          needs more cable than the winch's max_length_m = 350 m at 2 m/s",
         // Like cable.length_m, an entry's cable out must fit on the winch.
         "max_length_m = 350.0 | speed_mps = 2.0; cable_length_m = 400.0 => \
-         envelope[0].cable_length_m = 400: is more than the winch holds (max_length_m = 350 m)",
+         envelope[0] (nominal).cable_length_m = 400: is more than the winch holds (max_length_m = 350 m)",
         "max_length_m = 350.0 | cable_length_m = 400.0; depth_m = 250.0 => \
-         envelope[0].cable_length_m = 400: is more than the winch holds",
+         envelope[0] (nominal).cable_length_m = 400: is more than the winch holds",
     ]);
     // Without the winch the same depth is reached, on more than 350 m; a full winch is fine.
     let c = cable_of(&ok(&entry("speed_mps = 2.0; depth_m = 300.0")).envelope[0]);

@@ -89,9 +89,9 @@ mod tests {
         };
         let text = t.render();
         let lines: Vec<&str> = text.lines().collect();
-        assert_eq!(lines[0], "condition     u  C_L,u");
-        assert_eq!(lines[1], "          [m/s]");
-        assert_eq!(lines[3], "nominal    1.50    0.5");
+        assert_eq!(lines[0], "condition      u  C_L,u");
+        assert_eq!(lines[1], "           [m/s]");
+        assert_eq!(lines[3], "nominal     1.50    0.5");
         assert_eq!(split_unit("θ_d [deg]"), ("θ_d", "[deg]"));
         assert_eq!(split_unit("table / linear"), ("table / linear", ""));
     }
