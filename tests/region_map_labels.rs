@@ -230,10 +230,10 @@ fn check_map(name: &str, svg: &str) -> Vec<String> {
             .map(|(i, c)| (i, to_segment(a, c.p, c.q)))
             .filter(|(_, (_, inside))| *inside)
             .min_by(|x, y| x.1.0.total_cmp(&y.1.0));
-        if let Some((i, (d, _))) = nearest {
-            if d < 10.0 {
-                labelled[i] = true;
-            }
+        if let Some((i, (d, _))) = nearest
+            && d < 10.0
+        {
+            labelled[i] = true;
         }
     }
     for (c, _) in contours.iter().zip(&labelled).filter(|(_, l)| !**l) {
@@ -340,7 +340,7 @@ fn check_map(name: &str, svg: &str) -> Vec<String> {
             ("compared", "compared"),
             ("contour", "contour"),
             ("zero-line", "zero-line"),
-            ("limit", "limit"),
+            ("paper-limit", "paper-limit"),
             ("box", "box"),
             ("point", "point"),
             ("max-margin", "max-margin"),

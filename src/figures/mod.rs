@@ -1,5 +1,5 @@
-//! Figures as SVG text: the feasible-region map of the static balance (seed Fig. 5), pitch and
-//! elevator time series (seed Figs. 6–8), tuner convergence and the elevators' foil table
+//! Figures as SVG text: the feasible-region map of the static balance (Kim et al. 2020, Fig. 5), pitch and
+//! elevator time series (Kim et al. 2020, Figs. 6–8), tuner convergence and the elevators' foil table
 //! against the paper's linear model (MODEL.md section 8), and the tow chart and cable shapes
 //! (MODEL.md section 9).
 //!

@@ -1,4 +1,4 @@
-//! The feasible-region map in the (r_cx, x_g) plane, after seed Fig. 5.
+//! The feasible-region map in the (r_cx, x_g) plane, after Kim et al. 2020, Fig. 5.
 //!
 //! plotters draws the title, the grid and the axes; every mark of the map (the shaded region,
 //! band edges, contours, lines, markers, labels) and the legend are written as plain SVG
@@ -7,11 +7,11 @@
 //! - `<polygon class="feasible">`: the region where every condition is held;
 //! - `<line class="KIND">`, KIND one of `band` (with `data-condition`), `compared`, `box`,
 //!   `contour` (with `data-level`, N·m), `zero-line`, `leader` (with `data-for`);
-//! - markers: `<polygon class="limit">` (paper limits), `<polygon class="max-margin">` (star),
+//! - markers: `<polygon class="paper-limit">` (paper limits), `<polygon class="max-margin">` (star),
 //!   `<circle class="point" data-for="CASE">`;
 //! - labels: `<text class="label contour-label" data-level>` centred on its contour and turned
 //!   with it (`transform="rotate(..)"`), `<text class="label point-label" data-for>` beside a
-//!   marker (`data-for` is a case letter, `max-margin` or `limit`); every label is centred on its
+//!   marker (`data-for` is a case letter, `max-margin` or `paper-limit`); every label is centred on its
 //!   (x, y) and has a white halo (`stroke` under the fill, `paint-order="stroke"`);
 //! - the legend: `<g class="legend-entry" data-mark="KIND">` per entry, KIND as above (a band
 //!   entry also has `data-condition`, the contour entry `data-levels`), `note` for a condition
@@ -97,7 +97,7 @@ pub fn region_map(problem: &Problem, report: &PlaceReport) -> Result<String, Fig
 /// Shows each operating condition's band edges |M_trim + M_d| = M_e,max (thin, one colour per
 /// condition), the envelope-feasible region where every condition can be held (shaded), contours
 /// of the worst-case margin over the envelope, the nominal condition's zero-elevator line
-/// (dashed) and the paper's limits (seed Eq. 7–9, hollow diamonds), the placement box, the named
+/// (dashed) and the paper's limits (Kim et al. 2020, Eq. 7–9, hollow diamonds), the placement box, the named
 /// points with their case letters and the max-margin placement (star). The reader should look
 /// at how narrow the shaded strip is, which conditions bound it, and how far each named point
 /// sits from its edges.
@@ -195,7 +195,7 @@ pub fn region_map_caption(problem: &Problem, report: &PlaceReport) -> String {
     format!(
         "{lead} and CG positions for {} at h_c = {:.3} m, z_g = {:.3} m. Thin lines: each \
          condition's band edges |M_trim + M_d| = M_e,max; {region}; dashed: the nominal \
-         zero-elevator line; diamonds: the paper's limits (seed Eq. 7–9); rectangle: the \
+         zero-elevator line; diamonds: the paper's limits (Kim et al. 2020, Eq. 7–9); rectangle: the \
          placement box; star (\"max\"): the max-margin placement (r_cx = {:.4} m, x_g = {:.4} m, \
          worst-case margin {:.1} N·m); a thin black leader joins a label set away from its mark. \
          {look}",
@@ -398,6 +398,7 @@ impl Marks {
     }
 
     /// A label: `text` centred at `c`, turned by `angle_deg`, with a white halo.
+    #[allow(clippy::too_many_arguments)]
     fn label(
         &mut self,
         class: &str,
@@ -575,7 +576,7 @@ fn draw_plot(
         let _ = writeln!(
             markers,
             "<circle class=\"point\" data-for=\"{}\" cx=\"{}\" cy=\"{}\" r=\"{DOT_R}\" fill=\"#000000\"/>",
-            esc(&pt.case),
+            esc(pt.case),
             n(c.0),
             n(c.1)
         );
@@ -635,7 +636,7 @@ fn draw_plot(
         let owner = POINT_OWNER + report.points.len() + 1 + k;
         let _ = writeln!(
             markers,
-            "<polygon class=\"limit\" points=\"{}\" fill=\"none\" stroke=\"#000000\" stroke-width=\"2\"/>",
+            "<polygon class=\"paper-limit\" points=\"{}\" fill=\"none\" stroke=\"#000000\" stroke-width=\"2\"/>",
             points_attr(&diamond(c, DIAMOND_R))
         );
         let half = DIAMOND_R * std::f64::consts::FRAC_1_SQRT_2 + 1.0;
@@ -657,7 +658,7 @@ fn draw_plot(
             format!("{v:.3}"),
             LIMIT_LABEL_SIZE,
             owner,
-            format!("limit-{k}"),
+            format!("paper-limit-{k}"),
         ));
     }
 
@@ -859,7 +860,7 @@ fn draw_legend(
             !drawn.contour_levels.is_empty(),
         ),
         ("zero-line", "zero elevator (nominal)", drawn.zero_line),
-        ("limit", "paper limits (nominal)", drawn.limits),
+        ("paper-limit", "paper limits (nominal)", drawn.limits),
         ("box", "placement box", true),
         ("point", "Table 3 point (case)", drawn.points),
         ("max-margin", "max-margin placement", drawn.max_margin),
@@ -889,7 +890,7 @@ fn draw_legend(
             "compared" => dashed(svg, y, COMPARED, (5.0, 5.0)),
             "contour" => sample(svg, y, Stroke::solid(CONTOUR, 2.0)),
             "zero-line" => dashed(svg, y, BLACK, (9.0, 6.0)),
-            "limit" => {
+            "paper-limit" => {
                 let _ = writeln!(
                     svg,
                     "<polygon points=\"{}\" fill=\"none\" stroke=\"#000000\" stroke-width=\"2\"/>",

@@ -217,7 +217,7 @@ pub fn time_series_caption(title: &str, y_label: &str, series: &[Series]) -> Str
     )
 }
 
-/// Two panels on a shared time axis, 800×640 px and one legend strip below both, as seed Figs. 6–8 pair them: pitch angle
+/// Two panels on a shared time axis, 800×640 px and one legend strip below both, as Kim et al. 2020, Figs. 6–8 pair them: pitch angle
 /// θ [deg] above, synchronous elevator angle δ_s [deg] below. Series with the same index in the
 /// two lists share a colour (pass them in the same order). The reader should look at how θ
 /// returns to the target, and whether δ_s stays inside ±δ_max or rides the limit.
