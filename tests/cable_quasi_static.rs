@@ -172,6 +172,8 @@ fn a_depth_beyond_the_winch_is_an_answer_with_the_depth_it_does_reach() {
         LengthForDepth::BeyondMaxLength { max_length, at_max } => {
             assert_eq!(max_length, 250.0);
             assert_eq!(at_max.arc_length, 250.0);
+            // The full winch's own top, shallower than asked.
+            assert_eq!(at_max, t.at_length(250.0).unwrap());
             assert!((180.0..200.0).contains(&at_max.depth), "{}", at_max.depth);
         }
         other => panic!("{other:?}"),

@@ -3,80 +3,12 @@
 //! vertices) or marker, smooth series are drawn at sub-pixel precision (no staircases), the
 //! ±δ_max limit lines share one neutral style, and the same input gives the same bytes.
 
+mod common;
+use common::svg::{Element, elements};
 use towfish_opt::figures::{Series, pitch_and_elevator, time_series};
 use towfish_opt::problem::{KIM2020_TOML, kim2020, load};
 use towfish_opt::report::generate;
 use towfish_opt::tuning::Silent;
-
-/// One SVG element: its name, attributes, and whether it sits inside a `<g class="legend…">`.
-#[derive(Debug, Clone)]
-struct Element {
-    name: String,
-    attrs: Vec<(String, String)>,
-    in_legend_group: bool,
-}
-
-impl Element {
-    fn get(&self, key: &str) -> Option<&str> {
-        self.attrs
-            .iter()
-            .find(|(k, _)| k == key)
-            .map(|(_, v)| v.as_str())
-    }
-    fn num(&self, key: &str) -> Option<f64> {
-        self.get(key).and_then(|v| v.trim().parse().ok())
-    }
-    fn has_class(&self, class: &str) -> bool {
-        self.get("class")
-            .is_some_and(|c| c.split_whitespace().any(|w| w == class))
-    }
-}
-
-/// The opening tags of `svg` in document order (a small parser: enough for plotters' output
-/// and the figures' own elements).
-fn elements(svg: &str) -> Vec<Element> {
-    let mut out = Vec::new();
-    let mut legend_depth: Vec<bool> = Vec::new();
-    let mut rest = svg;
-    while let Some(start) = rest.find('<') {
-        rest = &rest[start + 1..];
-        let Some(end) = rest.find('>') else { break };
-        let tag = &rest[..end];
-        rest = &rest[end + 1..];
-        if let Some(closing) = tag.strip_prefix('/') {
-            if closing.trim() == "g" {
-                legend_depth.pop();
-            }
-            continue;
-        }
-        if tag.starts_with('!') || tag.starts_with('?') {
-            continue;
-        }
-        let self_closing = tag.ends_with('/');
-        let tag = tag.trim_end_matches('/');
-        let name_end = tag.find(char::is_whitespace).unwrap_or(tag.len());
-        let name = tag[..name_end].to_string();
-        let mut attrs = Vec::new();
-        let mut a = &tag[name_end..];
-        while let Some(eq) = a.find("=\"") {
-            let key = a[..eq].trim().to_string();
-            let after = &a[eq + 2..];
-            let Some(q) = after.find('"') else { break };
-            attrs.push((key, after[..q].to_string()));
-            a = &after[q + 1..];
-        }
-        let el = Element {
-            name,
-            attrs,
-            in_legend_group: legend_depth.iter().any(|&l| l),
-        };
-        if el.name == "g" && !self_closing {
-            legend_depth.push(el.get("class").is_some_and(|c| c.contains("legend")));
-        }
-        out.push(el);
-    }
-    out
-}
 
 #[derive(Debug, Clone, Copy)]
 struct Rect {
@@ -131,7 +63,7 @@ fn segment_meets_rect(p: (f64, f64), q: (f64, f64), r: &Rect) -> bool {
 
 /// The points of a `points` attribute or of a path's `d` (M/L commands, absolute).
 fn vertices(el: &Element) -> Vec<(f64, f64)> {
-    let text = match el.name.as_str() {
+    let text = match el.tag.as_str() {
         "polyline" | "polygon" => el.get("points").unwrap_or(""),
         "path" => el.get("d").unwrap_or(""),
         _ => "",
@@ -168,7 +100,7 @@ fn legend_boxes(els: &[Element]) -> Vec<(usize, Rect)> {
     els.iter()
         .enumerate()
         .filter(|(_, e)| {
-            e.name == "rect"
+            e.tag == "rect"
                 && (e.has_class("legend-box")
                     || (e.get("stroke") == Some("#A0A0A0") && e.get("fill") == Some("none")))
         })
@@ -202,7 +134,7 @@ fn data_shapes(els: &[Element], boxes: &[(usize, Rect)]) -> Vec<Shape> {
         }
         let stroke = e.get("stroke").unwrap_or("none");
         let width = e.num("stroke-width").unwrap_or(1.0);
-        let (pts, half) = match e.name.as_str() {
+        let (pts, half) = match e.tag.as_str() {
             "polyline" | "path" => {
                 if stroke == "none" || (stroke == "#000000" && width <= 1.0) {
                     continue;
@@ -241,7 +173,7 @@ fn covered(svg: &str) -> Vec<String> {
             let e = &els[i];
             let what = format!(
                 "{} stroke={} fill={}",
-                e.name,
+                e.tag,
                 e.get("stroke").unwrap_or("-"),
                 e.get("fill").unwrap_or("-")
             );

@@ -4,87 +4,17 @@
 //! `<line class="band|compared|box|contour|zero-line|leader">`, markers, labels
 //! `<text class="label ...">` centred on (x, y) (turned by `transform="rotate(a x y)"`), legend
 //! entries `<g class="legend-entry" data-mark>`. A label's text box is estimated as the figure
-//! code does: 0.62 em per character wide, 1 em high, centred on its anchor; a line is thickened
+//! code does: `CHAR_WIDTH_EM` (0.62) em per character wide, 1 em high, centred on its anchor; a line is thickened
 //! by half its stroke width.
 
 use std::collections::BTreeSet;
 
+mod common;
+use common::svg::{Element, elements};
+
 use towfish_opt::problem::{self, KIM2020_TOML, Problem};
 use towfish_opt::report::generate;
 use towfish_opt::tuning::Silent;
-
-/// One SVG element: tag name, attributes, text content (for `<text>`).
-#[derive(Debug, Clone)]
-struct El {
-    tag: String,
-    attrs: Vec<(String, String)>,
-    text: String,
-}
-
-impl El {
-    fn get(&self, k: &str) -> Option<&str> {
-        self.attrs
-            .iter()
-            .find(|(a, _)| a == k)
-            .map(|(_, v)| v.as_str())
-    }
-    fn num(&self, k: &str) -> f64 {
-        self.get(k)
-            .unwrap_or_else(|| panic!("{} lacks {k}", self.tag))
-            .parse()
-            .unwrap_or_else(|e| panic!("{} {k}: {e}", self.tag))
-    }
-    fn classes(&self) -> Vec<&str> {
-        self.get("class")
-            .map(|c| c.split_whitespace().collect())
-            .unwrap_or_default()
-    }
-    fn has_class(&self, c: &str) -> bool {
-        self.classes().contains(&c)
-    }
-}
-
-/// Every start tag in `svg`, with `<text>` contents (entities left as written).
-fn elements(svg: &str) -> Vec<El> {
-    let mut out = Vec::new();
-    let mut rest = svg;
-    while let Some(i) = rest.find('<') {
-        rest = &rest[i + 1..];
-        if rest.starts_with('/') || rest.starts_with('!') || rest.starts_with('?') {
-            continue;
-        }
-        let end = rest.find('>').expect("tag ends");
-        let tag_text = rest[..end].trim_end_matches('/');
-        let (tag, mut a) = tag_text
-            .split_once(char::is_whitespace)
-            .unwrap_or((tag_text, ""));
-        let mut attrs = Vec::new();
-        loop {
-            a = a.trim_start();
-            let Some(eq) = a.find("=\"") else { break };
-            let key = a[..eq].trim().to_string();
-            let after = &a[eq + 2..];
-            let close = after.find('"').expect("attribute value ends");
-            attrs.push((key, after[..close].to_string()));
-            a = &after[close + 1..];
-        }
-        let text = if tag == "text" {
-            let body = &rest[end + 1..];
-            body[..body.find("</text>").expect("text ends")]
-                .trim()
-                .to_string()
-        } else {
-            String::new()
-        };
-        out.push(El {
-            tag: tag.to_string(),
-            attrs,
-            text,
-        });
-        rest = &rest[end + 1..];
-    }
-    out
-}
 
 type P = (f64, f64);
 
@@ -139,14 +69,14 @@ fn decoded(s: &str) -> String {
 }
 
 /// The estimated box of a centred label, turned by its `rotate(..)`.
-fn label_box(t: &El) -> Obb {
+fn label_box(t: &Element) -> Obb {
     assert_eq!(
         t.get("text-anchor"),
         Some("middle"),
         "label {:?} is centred",
         t.text
     );
-    let size = t.num("font-size");
+    let size = t.value("font-size");
     let chars = decoded(&t.text).chars().count() as f64;
     let angle = t
         .get("transform")
@@ -155,9 +85,9 @@ fn label_box(t: &El) -> Obb {
         .map_or(0.0, |a| a.parse::<f64>().expect("rotation angle"))
         .to_radians();
     Obb {
-        c: (t.num("x"), t.num("y")),
+        c: (t.value("x"), t.value("y")),
         u: (angle.cos(), angle.sin()),
-        hw: 0.5 * 0.62 * size * chars,
+        hw: 0.5 * towfish_opt::figures::CHAR_WIDTH_EM * size * chars,
         hh: 0.5 * size,
     }
 }
@@ -170,26 +100,26 @@ struct Line {
     p: P,
     q: P,
     half: f64,
-    el: El,
+    el: Element,
 }
 
-fn lines(els: &[El]) -> Vec<Line> {
+fn lines(els: &[Element]) -> Vec<Line> {
     els.iter()
         .filter(|e| e.tag == "line")
         .filter_map(|e| {
             let kind = LINE_KINDS.iter().find(|k| e.has_class(k))?;
             Some(Line {
                 kind: kind.to_string(),
-                p: (e.num("x1"), e.num("y1")),
-                q: (e.num("x2"), e.num("y2")),
-                half: 0.5 * e.num("stroke-width"),
+                p: (e.value("x1"), e.value("y1")),
+                q: (e.value("x2"), e.value("y2")),
+                half: 0.5 * e.value("stroke-width"),
                 el: e.clone(),
             })
         })
         .collect()
 }
 
-fn labels<'a>(els: &'a [El], class: &str) -> Vec<&'a El> {
+fn labels<'a>(els: &'a [Element], class: &str) -> Vec<&'a Element> {
     els.iter()
         .filter(|e| e.tag == "text" && e.has_class("label") && e.has_class(class))
         .collect()
@@ -222,7 +152,7 @@ fn check_map(name: &str, svg: &str) -> Vec<String> {
                 t.text
             ));
         }
-        let a = (t.num("x"), t.num("y"));
+        let a = (t.value("x"), t.value("y"));
         let nearest = contours
             .iter()
             .enumerate()
@@ -289,7 +219,7 @@ fn check_map(name: &str, svg: &str) -> Vec<String> {
         }
     }
     // Labels do not cover one another.
-    let all: Vec<(&El, Obb)> = contour_labels
+    let all: Vec<(&Element, Obb)> = contour_labels
         .iter()
         .chain(&point_labels)
         .map(|t| (*t, label_box(t)))
@@ -321,7 +251,7 @@ fn check_map(name: &str, svg: &str) -> Vec<String> {
     }
 
     // 3. The legend lists what is drawn, and only that.
-    let entries: Vec<&El> = els
+    let entries: Vec<&Element> = els
         .iter()
         .filter(|e| e.tag == "g" && e.has_class("legend-entry"))
         .collect();

@@ -326,12 +326,7 @@ fn a_failed_run_leaves_the_previous_report_intact() {
         towfish_opt::problem::KIM2020_TOML
     );
     let (_d, path) = temp_problem(&text);
-    let run = cli(&[
-        "report",
-        path.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let run = report_into(&path, &out);
     assert_eq!(run.status.code(), Some(1), "{}", stderr(&run));
     assert!(stderr(&run).contains("trim infeasible"), "{}", stderr(&run));
     assert!(
@@ -381,29 +376,30 @@ fn report_exits_1_and_still_writes_when_the_design_misses_its_requirements() {
     let (_d, path) = temp_problem(&text);
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("r");
-    let run = cli(&[
-        "report",
-        path.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let run = report_into(&path, &out);
     assert_eq!(run.status.code(), Some(1), "{}", stderr(&run));
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(
         md.contains("not all with the required 200 N·m"),
         "the report says why"
     );
+    // And so does the command, then where to read it.
+    let said = stdout(&run);
+    assert!(
+        said.contains("the design misses its requirements (exit 1):\n  placement: BELOW REQUIRED MARGIN: the best placement keeps"),
+        "{said}"
+    );
+    assert!(said.contains("200 N·m required"), "{said}");
+    assert!(
+        said.ends_with(&format!("open {}\n", out.join("report.html").display())),
+        "{said}"
+    );
     // Elevators too small to hold a disturbance the tuning asks for: the tuning is refused, the
     // rest of the report written.
     let text = kim2020_edited("area_m2 = 0.025", "area_m2 = 0.005");
     let (_d2, path) = temp_problem(&text);
     let out2 = dir.path().join("r2");
-    let run = cli(&[
-        "report",
-        path.to_str().unwrap(),
-        "--out",
-        out2.to_str().unwrap(),
-    ]);
+    let run = report_into(&path, &out2);
     assert_eq!(run.status.code(), Some(1), "{}", stderr(&run));
     let md = std::fs::read_to_string(out2.join("report.md")).unwrap();
     assert!(
@@ -419,31 +415,6 @@ fn report_exits_1_and_still_writes_when_the_design_misses_its_requirements() {
         said.contains("the design misses its requirements (exit 1):")
             && said.contains("\n  tuning: refused: scenario ")
             && said.contains(&format!("open {}", out2.join("report.html").display())),
-        "{said}"
-    );
-}
-
-#[test]
-fn report_says_why_it_exits_1() {
-    let text = kim2020_edited("required_margin_nm = 50.0", "required_margin_nm = 200.0");
-    let (_d, path) = temp_problem(&text);
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("r");
-    let run = cli(&[
-        "report",
-        path.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert_eq!(run.status.code(), Some(1), "{}", stderr(&run));
-    let said = stdout(&run);
-    assert!(
-        said.contains("the design misses its requirements (exit 1):\n  placement: BELOW REQUIRED MARGIN: the best placement keeps"),
-        "{said}"
-    );
-    assert!(said.contains("200 N·m required"), "{said}");
-    assert!(
-        said.ends_with(&format!("open {}\n", out.join("report.html").display())),
         "{said}"
     );
 }
@@ -523,12 +494,7 @@ fn out_holding_the_problem_file_or_being_it_is_refused_before_any_work() {
         (&link, "contains the problem file"),
         (&input, "is the problem file"),
     ] {
-        let run = cli(&[
-            "report",
-            input.to_str().unwrap(),
-            "--out",
-            target.to_str().unwrap(),
-        ]);
+        let run = report_into(&input, target);
         assert_eq!(run.status.code(), Some(2), "{}", stderr(&run));
         assert!(
             stderr(&run).contains(&format!("--out {}: {needle}", target.display())),
@@ -565,12 +531,7 @@ fn a_foreign_directory_is_refused_before_the_report_is_computed() {
     let (_d, path) = temp_problem(&text);
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("notes.txt"), "mine").unwrap();
-    let run = cli(&[
-        "report",
-        path.to_str().unwrap(),
-        "--out",
-        dir.path().to_str().unwrap(),
-    ]);
+    let run = report_into(&path, dir.path());
     assert_eq!(run.status.code(), Some(2), "{}", stderr(&run));
     assert!(
         stderr(&run).contains("which a report does not write"),

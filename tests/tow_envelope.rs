@@ -87,12 +87,7 @@ fn a_length_beyond_the_winch_and_repeated_flags() {
 /// Run `report PROBLEM --out DIR`; (exit code, report.md).
 fn report(path: &std::path::Path) -> (i32, String) {
     let out_dir = path.parent().unwrap().join("out");
-    let out = cli(&[
-        "report",
-        path.to_str().unwrap(),
-        "--out",
-        out_dir.to_str().unwrap(),
-    ]);
+    let out = report_into(path, &out_dir);
     let code = out.status.code().unwrap();
     let md = std::fs::read_to_string(out_dir.join("report.md")).unwrap_or_default();
     assert!(code != 2 && code != 3, "{}", stderr(&out));

@@ -54,8 +54,7 @@ pub enum Solved {
 }
 
 /// How one point came out.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum TowStatus {
     Ok,
     /// The depth needs more cable than the winch holds (the point shows the full winch).
@@ -68,8 +67,14 @@ pub enum TowStatus {
     Overloaded,
 }
 
+impl Serialize for TowStatus {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.as_str())
+    }
+}
+
 impl TowStatus {
-    /// The status as `--json` and `--csv` write it.
+    /// The status as `--json` and `--csv` write it (one spelling for both).
     pub fn as_str(self) -> &'static str {
         match self {
             TowStatus::Ok => "ok",
@@ -178,34 +183,31 @@ impl TowSpeed {
 /// The envelope's distinct (speed, tow force) pairs, slowest first, each with the conditions
 /// that share it.
 pub fn envelope_speeds(p: &Problem) -> Vec<TowSpeed> {
-    let mut out: Vec<TowSpeed> = Vec::new();
-    for c in &p.envelope {
-        match out
-            .iter_mut()
-            .find(|s| s.speed == c.speed && s.f_cx == c.f_cx && s.f_cz == c.f_cz)
-        {
-            Some(s) => s.conditions.push(c.name.clone()),
-            None => out.push(TowSpeed {
-                conditions: vec![c.name.clone()],
-                speed: c.speed,
-                f_cx: c.f_cx,
-                f_cz: c.f_cz,
-            }),
-        }
-    }
-    out.sort_by(|a, b| a.speed.total_cmp(&b.speed));
-    out
+    group_conditions(p, |_| Some(0.0))
+        .into_iter()
+        .map(|(s, _)| s)
+        .collect()
 }
 
 /// The envelope's conditions that have a cable (MODEL.md §9), grouped by speed, tow force and
 /// cable length (slowest first, then shortest): what `tow` prints when asked nothing.
 pub fn envelope_cables(p: &Problem) -> Vec<(TowSpeed, f64)> {
+    group_conditions(p, |c| c.cable.map(|k| k.length))
+}
+
+/// The envelope's conditions with a `length(c)` (the others left out), grouped by speed, tow
+/// force and that length, slowest first, then shortest.
+fn group_conditions(
+    p: &Problem,
+    length: impl Fn(&crate::model::OperatingCondition) -> Option<f64>,
+) -> Vec<(TowSpeed, f64)> {
     let mut out: Vec<(TowSpeed, f64)> = Vec::new();
     for c in &p.envelope {
-        let Some(k) = c.cable else { continue };
-        match out.iter_mut().find(|(s, l)| {
-            s.speed == c.speed && s.f_cx == c.f_cx && s.f_cz == c.f_cz && *l == k.length
-        }) {
+        let Some(l) = length(c) else { continue };
+        match out
+            .iter_mut()
+            .find(|(s, sl)| s.speed == c.speed && s.f_cx == c.f_cx && s.f_cz == c.f_cz && *sl == l)
+        {
             Some((s, _)) => s.conditions.push(c.name.clone()),
             None => out.push((
                 TowSpeed {
@@ -214,7 +216,7 @@ pub fn envelope_cables(p: &Problem) -> Vec<(TowSpeed, f64)> {
                     f_cx: c.f_cx,
                     f_cz: c.f_cz,
                 },
-                k.length,
+                l,
             )),
         }
     }

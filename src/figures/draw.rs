@@ -172,10 +172,10 @@ const PADDING: f64 = 8.0;
 /// Space between the figure above and the legend box, and below the box, px.
 const MARGIN: f64 = 6.0;
 
-/// A generous estimate of a label's width at the tick font size: no font is measured, so the
-/// box is sized for a wide sans-serif (≈ 0.62 em per character).
+/// A label's width at the tick font size, estimated as the region map's labels are (no font
+/// is measured: [`super::labels::text_size`]).
 fn text_width(s: &str) -> f64 {
-    s.chars().count() as f64 * 0.62 * TICK_SIZE as f64
+    super::labels::text_size(s, TICK_SIZE as f64).0
 }
 
 /// A legend strip: entries in a grid of equal columns, as many as fit in `width` px.

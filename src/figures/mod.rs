@@ -17,6 +17,7 @@ mod error;
 mod foil;
 pub mod geometry;
 mod labels;
+pub use labels::CHAR_WIDTH_EM;
 mod region;
 mod series;
 mod style;

@@ -7,6 +7,7 @@ pub mod dop853;
 pub mod random_setup;
 pub mod reference_solution;
 pub mod rng;
+pub mod svg;
 pub mod tow;
 
 use std::path::PathBuf;
@@ -48,6 +49,16 @@ pub fn cli(args: &[&str]) -> Output {
         .args(args)
         .output()
         .expect("run towfish-opt")
+}
+
+/// Run `towfish-opt report PROBLEM --out OUT`.
+pub fn report_into(problem: &std::path::Path, out: &std::path::Path) -> Output {
+    cli(&[
+        "report",
+        problem.to_str().expect("utf-8 path"),
+        "--out",
+        out.to_str().expect("utf-8 path"),
+    ])
 }
 
 pub fn stderr(o: &Output) -> String {
