@@ -24,6 +24,8 @@ pub mod paths;
 pub mod placement;
 pub mod problem;
 pub mod report;
+pub mod rk4;
+pub mod seakeeping;
 pub mod roots;
 pub mod statics;
 pub mod tuning;

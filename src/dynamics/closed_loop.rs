@@ -84,6 +84,11 @@ impl ClosedLoop {
         })
     }
 
+    /// The towing point and CG of the run.
+    pub fn design(&self) -> &Design {
+        &self.design
+    }
+
     /// δ_max, rad.
     pub fn delta_max(&self) -> f64 {
         self.elevators.delta_max
@@ -99,19 +104,21 @@ impl ClosedLoop {
         delta: f64,
         m_d: f64,
     ) -> Vector3<f64> {
-        self.generalized_force_at(nu, theta, delta, delta.abs(), m_d)
+        self.generalized_force_at(nu, theta, delta, delta.abs(), m_d, (self.f_cx, self.f_cz))
     }
 
     /// [`ClosedLoop::generalized_force`] with |δ| for the drag given as `abs_delta` (the
-    /// integrator freezes the sign of δ within a step).
+    /// integrator freezes the sign of δ within a step) and the earth-frame tow force
+    /// (f_cx forward, f_cz up) given.
     #[inline(always)]
-    fn generalized_force_at(
+    pub(crate) fn generalized_force_at(
         &self,
         nu: &Vector3<f64>,
         theta: f64,
         delta: f64,
         abs_delta: f64,
         m_d: f64,
+        (f_cx, f_cz): (f64, f64),
     ) -> Vector3<f64> {
         let (v, d) = (&self.vehicle, &self.design);
         let u_c0 = if self.mode.surge_free() {
@@ -121,7 +128,7 @@ impl ClosedLoop {
         };
         let sc = theta.sin_cos();
         let tau = restoring(v, d, sc)
-            + tow_wrench(self.f_cx, self.f_cz, d, sc)
+            + tow_wrench(f_cx, f_cz, d, sc)
             + self.elevator_wrench(u_c0, delta, abs_delta)
             + disturbance_wrench(m_d);
         tau - coriolis_rigid(v, d, nu) - coriolis_added(v, nu) - damping(v, nu)
@@ -165,12 +172,26 @@ impl ClosedLoop {
     /// [`ClosedLoop::derivative`] wherever `regime` is the state's own regime.
     #[inline(always)]
     pub fn derivative_in(&self, x: &StateVector, m_d: f64, regime: &Regime) -> StateVector {
+        self.derivative_towed(x, m_d, regime, (self.f_cx, self.f_cz))
+    }
+
+    /// [`ClosedLoop::derivative_in`] under the earth-frame tow force `tow` = (f_cx forward,
+    /// f_cz up), N, instead of the setup's constant one: the towfish on a dynamic cable
+    /// (MODEL.md section 10).
+    #[inline(always)]
+    pub fn derivative_towed(
+        &self,
+        x: &StateVector,
+        m_d: f64,
+        regime: &Regime,
+        tow: (f64, f64),
+    ) -> StateVector {
         let target = self.target(self.raw_command(x), regime.saturation);
         let delta = self.delta_in(x, target);
         let nu = Vector3::new(x[idx::U], x[idx::W], x[idx::Q]);
         let abs_delta = f64::from(regime.drag_sign) * delta;
         let nu_dot =
-            self.m_inv * self.generalized_force_at(&nu, x[idx::THETA], delta, abs_delta, m_d);
+            self.m_inv * self.generalized_force_at(&nu, x[idx::THETA], delta, abs_delta, m_d, tow);
         let error = self.theta_d - x[idx::THETA];
         let e_i_rate = match regime.integration {
             Integration::Running => error,

@@ -1,0 +1,20 @@
+//! The towfish on a dynamic cable behind a heaving ship (MODEL.md section 10): the free-mode
+//! towfish of [`crate::dynamics`] with its position integrated, on the lumped-mass cable of
+//! [`crate::cable::LumpedLine`], the ship's tow point moving forward at U and heaving with
+//! ζ(t) (regular, or a sea state's realisation from [`crate::sea`]). Starts from the towfish's
+//! steady tow on the quasi-static shape (MODEL.md §9), so calm water stays steady; reports
+//! pitch RMS, depth, tensions and slack after a warm-up.
+//!
+//! Above [`crate::dynamics`] and [`crate::cable`]; [`crate::analysis`] builds its runs from
+//! a problem's scenarios.
+
+mod coupled;
+mod run;
+mod steady;
+
+pub use coupled::{Coupled, Scratch, SeaSample, earth_velocity, ix};
+pub use run::{
+    CableObserver, CableRecorder, CableRunError, CableRunResult, CableRunSetup, CableRunStatus,
+    SLACK_FOR_GOOD_S, SeaMetrics, run_cable, start,
+};
+pub use steady::{SteadyTow, earth_from_body, steady_tow};

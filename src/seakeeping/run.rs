@@ -1,0 +1,339 @@
+//! One cable run (MODEL.md section 10): the steady start, the time loop and its outcome.
+//!
+//! Integration: classical RK4 ([`crate::rk4`]) on the whole coupled state with a fixed
+//! sub-step h = dt/k, k the fewest sub-steps per grid interval dt that keep the cable's
+//! fastest axial mode inside RK4's stability region (|λ|·h ≤ [`STABLE_RATE_STEP`], RK4 is
+//! stable to about 2.8; [`LumpedLine::fastest_rate`]). The axial modes are stiff (a 40-segment
+//! 300 m cable of EA 2·10⁷ N: |λ| ≈ 1.2·10³ s⁻¹, h ≈ 1.7 ms) but few and cheap; an explicit
+//! step under them keeps every node's drag, slack and the towfish's switches explicit.
+//! Accuracy: halving h changes a 600 s sea-state run's pitch RMS by < 1e-6 relative
+//! (tests/sea_runs.rs), so the step is set by stability, not accuracy.
+
+use super::coupled::{Coupled, SeaSample, Scratch, ix};
+use super::steady::{SteadyTow, steady_tow};
+use crate::cable::{Cable, CableError, LumpedLine, Vec2};
+use crate::cable::point_body::STABLE_RATE_STEP;
+use crate::dynamics::{ClosedLoop, SimError, SimSetup, TranslationMode};
+use crate::rk4::{Rk4, substeps};
+
+/// Continuous slack of the towfish's own segment after which a run stops: the cable no
+/// longer tows (a towfish falling free or overrunning its cable), s.
+pub const SLACK_FOR_GOOD_S: f64 = 30.0;
+
+/// A cable run, fully specified. `sim` gives the towfish, controller, actuator,
+/// disturbances, dt and horizon (its mode is taken as free, its f_cx, f_cz are ignored: the
+/// cable decides the tow force; its speed is the ship's U).
+#[derive(Debug, Clone)]
+pub struct CableRunSetup {
+    pub sim: SimSetup,
+    pub cable: Cable,
+    pub line: LumpedLine,
+    /// Samples before this time are left out of the metrics, s.
+    pub warmup: f64,
+}
+
+/// Why a cable run could not be made (not an outcome: those are [`CableRunStatus`]).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum CableRunError {
+    #[error(transparent)]
+    Sim(#[from] SimError),
+    #[error("the quasi-static start: {0}")]
+    Cable(#[from] CableError),
+    #[error("the cable run became non-finite at t = {time} s")]
+    NonFinite { time: f64 },
+    #[error("invalid cable run: {0}")]
+    Invalid(String),
+}
+
+/// How a cable run ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum CableRunStatus {
+    /// The whole horizon was run.
+    Completed,
+    /// The towfish's segment went slack at `since` s and stayed slack for
+    /// [`SLACK_FOR_GOOD_S`]: the run stopped at `stopped` s.
+    SlackForGood { since: f64, stopped: f64 },
+}
+
+impl CableRunStatus {
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            CableRunStatus::Completed => "ok",
+            CableRunStatus::SlackForGood { .. } => "slack",
+        }
+    }
+}
+
+/// The metrics of a cable run over t ≥ warm-up (MODEL.md section 10), SI. Each grid sample
+/// after the warm-up counts for dt.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeaMetrics {
+    /// Warm-up left out, s.
+    pub warmup: f64,
+    /// Time analysed, s.
+    pub analysed: f64,
+    /// RMS of θ − θ_d, rad.
+    pub pitch_rms: f64,
+    /// max |θ − θ_d|, rad.
+    pub pitch_max_deviation: f64,
+    /// Mean depth below the ship's mean tow point, m.
+    pub depth_mean: f64,
+    /// RMS of the depth about its mean, m.
+    pub depth_rms: f64,
+    /// Force at the towing point, min and max, N.
+    pub towfish_tension_min: f64,
+    pub towfish_tension_max: f64,
+    /// Force at the ship's tow point, min and max, N.
+    pub ship_tension_min: f64,
+    pub ship_tension_max: f64,
+    /// Time with at least one segment slack, s.
+    pub slack_time: f64,
+    /// Time with the elevator command at or beyond ±δ_max, s.
+    pub saturated_time: f64,
+    /// Time with |δ| past the foil's stall at U (0 for the linear foil), s.
+    pub stalled_time: f64,
+}
+
+/// What a run hands its observer.
+pub trait CableObserver {
+    /// Grid sample `k` and the node positions then (moving earth frame).
+    fn observe(&mut self, k: usize, sample: &SeaSample, nodes: &[Vec2]);
+}
+
+/// Keeps every `stride`-th sample and every `snapshot_stride`-th node set (0: none).
+#[derive(Debug, Clone, Default)]
+pub struct CableRecorder {
+    pub stride: usize,
+    pub snapshot_stride: usize,
+    pub samples: Vec<SeaSample>,
+    /// (t, node positions).
+    pub snapshots: Vec<(f64, Vec<Vec2>)>,
+}
+
+impl CableObserver for CableRecorder {
+    fn observe(&mut self, k: usize, s: &SeaSample, nodes: &[Vec2]) {
+        if k % self.stride.max(1) == 0 {
+            self.samples.push(*s);
+        }
+        if self.snapshot_stride > 0 && k % self.snapshot_stride == 0 {
+            self.snapshots.push((s.t, nodes.to_vec()));
+        }
+    }
+}
+
+impl CableObserver for () {
+    fn observe(&mut self, _: usize, _: &SeaSample, _: &[Vec2]) {}
+}
+
+/// The outcome of a run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CableRunResult {
+    pub status: CableRunStatus,
+    pub metrics: SeaMetrics,
+    /// The steady tow it started from.
+    pub steady: SteadyTow,
+    /// RK4 sub-steps per grid interval, and the sub-step, s.
+    pub substeps: usize,
+    pub substep: f64,
+}
+
+/// The coupled system of a setup and its steady start: towfish at θ_d moving at U with its
+/// own steady tow force, the nodes on the quasi-static shape for that force (MODEL.md §9),
+/// the ship's tow point at the origin.
+pub fn start(setup: &CableRunSetup) -> Result<(Coupled, Vec<f64>, SteadyTow), CableRunError> {
+    let mut sim = setup.sim.clone();
+    sim.mode = TranslationMode::Free;
+    sim.grid()?;
+    let sys = ClosedLoop::new(&sim)?;
+    let ki = sim.controller.ki;
+    if ki == 0.0 || !ki.is_finite() {
+        return Err(SimError::TrimWithoutIntegral { ki }.into());
+    }
+    let m0 = crate::dynamics::disturbance_at(&sim.disturbances, 0.0);
+    let steady = steady_tow(&sys, sim.speed, m0)?;
+    let coupled = Coupled {
+        sys,
+        line: setup.line.clone(),
+        speed: sim.speed,
+        disturbances: sim.disturbances.clone(),
+    };
+    let nodes = setup
+        .line
+        .steady_shape(sim.speed, [steady.f_cx, -steady.f_cz], [0.0, 0.0])
+        .ok_or_else(|| {
+            CableRunError::Invalid(format!(
+                "the towfish's steady tow force ({:.1} N forward, {:.1} N up) leaves a segment \
+                 of the cable slack in steady tow",
+                steady.f_cx, steady.f_cz
+            ))
+        })?;
+    let mut y = vec![0.0; coupled.len()];
+    y[ix::U] = steady.u;
+    y[ix::W] = steady.w;
+    y[ix::THETA] = sim.pitch_target;
+    y[ix::E_I] = steady.delta / ki;
+    y[ix::DELTA] = steady.delta;
+    // The CO from the towing point at node 0.
+    let (tp, _) = coupled.towing_point(&y);
+    y[ix::XI] = nodes[0][0] - tp[0];
+    y[ix::Z] = nodes[0][1] - tp[1];
+    for (i, p) in nodes.iter().enumerate().take(setup.line.segments).skip(1) {
+        let k = ix::TOWFISH + 4 * (i - 1);
+        y[k..k + 4].copy_from_slice(&[p[0], p[1], sim.speed, 0.0]);
+    }
+    Ok((coupled, y, steady))
+}
+
+/// Running sums of the metrics.
+#[derive(Debug, Clone, Copy)]
+struct Sums {
+    n: usize,
+    pitch2: f64,
+    pitch_max: f64,
+    /// The first depth (sums are of depth − shift, against cancellation).
+    shift: Option<f64>,
+    depth: f64,
+    depth2: f64,
+    tf: (f64, f64),
+    ship: (f64, f64),
+    slack: usize,
+    saturated: usize,
+    stalled: usize,
+}
+
+impl Sums {
+    fn new() -> Self {
+        Self {
+            n: 0,
+            pitch2: 0.0,
+            pitch_max: 0.0,
+            shift: None,
+            depth: 0.0,
+            depth2: 0.0,
+            tf: (f64::INFINITY, f64::NEG_INFINITY),
+            ship: (f64::INFINITY, f64::NEG_INFINITY),
+            slack: 0,
+            saturated: 0,
+            stalled: 0,
+        }
+    }
+
+    fn add(&mut self, s: &SeaSample, theta_d: f64, delta_max: f64, stall: Option<f64>) {
+        let e = s.theta - theta_d;
+        self.n += 1;
+        self.pitch2 += e * e;
+        self.pitch_max = self.pitch_max.max(e.abs());
+        let z = s.depth - *self.shift.get_or_insert(s.depth);
+        self.depth += z;
+        self.depth2 += z * z;
+        self.tf = (
+            self.tf.0.min(s.towfish_tension),
+            self.tf.1.max(s.towfish_tension),
+        );
+        self.ship = (
+            self.ship.0.min(s.ship_tension),
+            self.ship.1.max(s.ship_tension),
+        );
+        self.slack += usize::from(s.slack_segments > 0);
+        self.saturated += usize::from(s.delta_cmd.abs() >= delta_max);
+        self.stalled += usize::from(stall.is_some_and(|a| s.delta.abs() > a));
+    }
+
+    fn finish(&self, dt: f64, warmup: f64) -> SeaMetrics {
+        let n = self.n.max(1) as f64;
+        let mean = self.depth / n;
+        SeaMetrics {
+            warmup,
+            analysed: self.n as f64 * dt,
+            pitch_rms: (self.pitch2 / n).sqrt(),
+            pitch_max_deviation: self.pitch_max,
+            depth_mean: mean + self.shift.unwrap_or(0.0),
+            depth_rms: (self.depth2 / n - mean * mean).max(0.0).sqrt(),
+            towfish_tension_min: self.tf.0,
+            towfish_tension_max: self.tf.1,
+            ship_tension_min: self.ship.0,
+            ship_tension_max: self.ship.1,
+            slack_time: self.slack as f64 * dt,
+            saturated_time: self.saturated as f64 * dt,
+            stalled_time: self.stalled as f64 * dt,
+        }
+    }
+}
+
+/// Runs `setup` with the ship's tow-point heave `ship(t) = (ζ, ζ̇)` (up), handing every grid
+/// sample to `observer`.
+pub fn run_cable<O: CableObserver>(
+    setup: &CableRunSetup,
+    ship: &impl Fn(f64) -> (f64, f64),
+    observer: &mut O,
+) -> Result<CableRunResult, CableRunError> {
+    let grid = setup.sim.grid()?;
+    if !(setup.warmup >= 0.0 && setup.warmup < setup.sim.horizon) {
+        return Err(CableRunError::Invalid(format!(
+            "warm-up {} s must be in [0, horizon {} s)",
+            setup.warmup, setup.sim.horizon
+        )));
+    }
+    let (coupled, mut y, steady) = start(setup)?;
+    let dt = grid.dt;
+    let sub = substeps(dt, STABLE_RATE_STEP / setup.line.fastest_rate());
+    if grid.steps.saturating_mul(sub) > crate::model::MAX_STEPS {
+        return Err(CableRunError::Invalid(format!(
+            "{} grid steps of {sub} RK4 sub-steps each is more than MAX_STEPS = 2e8 (a stiffer or \
+             finer cable needs a shorter horizon)",
+            grid.steps
+        )));
+    }
+    let h = dt / sub as f64;
+    let theta_d = setup.sim.pitch_target;
+    let delta_max = setup.sim.elevators.delta_max;
+    let stall = setup
+        .sim
+        .elevators
+        .usable(setup.sim.speed, setup.sim.water.kinematic_viscosity)
+        .ok()
+        .and_then(|u| u.stall);
+    let mut sc = Scratch::default();
+    let mut rk = Rk4::new(y.len());
+    let mut sums = Sums::new();
+    let mut slack_since: Option<f64> = None;
+    let mut status = CableRunStatus::Completed;
+    for k in 0..=grid.steps {
+        let t = k as f64 * dt;
+        if k > 0 {
+            let t0 = (k - 1) as f64 * dt;
+            for j in 0..sub {
+                let mut f = |t: f64, y: &[f64], dy: &mut [f64]| {
+                    coupled.rate(t, ship(t), y, dy, &mut sc)
+                };
+                rk.step(&mut f, t0 + j as f64 * h, &mut y, h);
+            }
+            if !y.iter().all(|v| v.is_finite()) {
+                return Err(CableRunError::NonFinite { time: t });
+            }
+        }
+        let s = coupled.sample(t, ship(t), &y, &mut sc);
+        observer.observe(k, &s, &sc.r);
+        if t >= setup.warmup - 1e-9 * dt {
+            sums.add(&s, theta_d, delta_max, stall);
+        }
+        slack_since = match (s.towfish_segment_slack, slack_since) {
+            (false, _) => None,
+            (true, None) => Some(t),
+            (true, since) => since,
+        };
+        if let Some(since) = slack_since
+            && t - since >= SLACK_FOR_GOOD_S
+        {
+            status = CableRunStatus::SlackForGood { since, stopped: t };
+            break;
+        }
+    }
+    Ok(CableRunResult {
+        status,
+        metrics: sums.finish(dt, setup.warmup),
+        steady,
+        substeps: sub,
+        substep: h,
+    })
+}
