@@ -10,7 +10,8 @@
 //! pitching-moment balance), [`placement`] (linear programs with clarabel), [`dynamics`]
 //! (closed-loop pitch simulation, metrics and stability); [`paths`] keeps outputs off inputs.
 //! Beside the model, below it: [`foil`] (elevator section tables, MODEL.md §8) and [`cable`]
-//! (the quasi-static tow cable, MODEL.md §9), on the shared [`dopri`] step and [`roots`].
+//! (the quasi-static tow cable, MODEL.md §9), on the shared [`dopri`] step and [`roots`];
+//! [`sea`] (JONSWAP sea states and the ship's tow-point heave, MODEL.md §10).
 
 pub mod analysis;
 pub mod atomic;
@@ -25,6 +26,7 @@ pub mod placement;
 pub mod problem;
 pub mod report;
 pub mod roots;
+pub mod sea;
 pub mod statics;
 pub mod tuning;
 pub mod units;
