@@ -25,7 +25,13 @@ impl Rk4 {
 
     /// One step of size `h` from (t, y) of ẏ = f(t, y) (f writes ẏ into its last argument);
     /// y is overwritten with y(t + h).
-    pub fn step<F: FnMut(f64, &[f64], &mut [f64])>(&mut self, f: &mut F, t: f64, y: &mut [f64], h: f64) {
+    pub fn step<F: FnMut(f64, &[f64], &mut [f64])>(
+        &mut self,
+        f: &mut F,
+        t: f64,
+        y: &mut [f64],
+        h: f64,
+    ) {
         let n = y.len();
         f(t, y, &mut self.k1);
         for i in 0..n {

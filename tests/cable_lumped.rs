@@ -21,8 +21,16 @@ fn cable(ea: f64) -> Cable {
 fn tow(segments: usize) -> PointBodyTow {
     let c = cable(2e7);
     PointBodyTow {
-        line: LumpedLine::new(&c, 100.0, segments, RHO, 1.1, 1.0, AxialDampingOf::Ratio(0.5))
-            .unwrap(),
+        line: LumpedLine::new(
+            &c,
+            100.0,
+            segments,
+            RHO,
+            1.1,
+            1.0,
+            AxialDampingOf::Ratio(0.5),
+        )
+        .unwrap(),
         cable: c,
         body: PointBody {
             mass: 200.0,
@@ -39,14 +47,25 @@ fn calm_water_settles_on_the_quasi_static_shape() {
     for n in [10, 20, 40] {
         let t = tow(n);
         let (fx, fz) = t.steady_force();
-        let qs = TowedCable::new(&t.cable, 1.5, RHO, fx, fz).at_length(100.0).unwrap();
+        let qs = TowedCable::new(&t.cable, 1.5, RHO, fx, fz)
+            .at_length(100.0)
+            .unwrap();
         let run = t.run(|_| (0.0, 0.0), 0.05, 8000).unwrap();
         let s = run.last().unwrap();
         let s0 = run[0];
         println!(
             "N {n}: start depth {:.4} layback {:.4} top T {:.3} | end depth {:.4} layback {:.4} top T {:.3} bottom T {:.3} | §9 depth {:.4} layback {:.4} T {:.3} T0 {:.3}",
-            s0.depth, s0.layback, s0.top_tension, s.depth, s.layback, s.top_tension, s.bottom_tension,
-            qs.depth, qs.layback, qs.tension, fx.hypot(fz)
+            s0.depth,
+            s0.layback,
+            s0.top_tension,
+            s.depth,
+            s.layback,
+            s.top_tension,
+            s.bottom_tension,
+            qs.depth,
+            qs.layback,
+            qs.tension,
+            fx.hypot(fz)
         );
     }
 }

@@ -101,12 +101,7 @@ impl LumpedLine {
             axial_stiffness: ea,
             axial_damping: b,
             node_mass: mass_per_length * l,
-            node_added_mass: density
-                * added_mass_coefficient
-                * std::f64::consts::PI
-                * d
-                * d
-                / 4.0
+            node_added_mass: density * added_mass_coefficient * std::f64::consts::PI * d * d / 4.0
                 * l,
             node_weight: cable.weight_in_water * l,
             normal_drag: 0.5 * density * d * cable.normal_drag_coefficient * l,
@@ -174,10 +169,16 @@ impl LumpedLine {
         out.tangent[n] = dn;
         let t0 = out.tension[0];
         let drag = self.node_drag(v[0], d0, 0.5);
-        out.force[0] = [drag[0] + t0 * d0[0], drag[1] + 0.5 * self.node_weight + t0 * d0[1]];
+        out.force[0] = [
+            drag[0] + t0 * d0[0],
+            drag[1] + 0.5 * self.node_weight + t0 * d0[1],
+        ];
         let tn = out.tension[n - 1];
         let drag = self.node_drag(v[n], dn, 0.5);
-        out.force[n] = [drag[0] - tn * dn[0], drag[1] + 0.5 * self.node_weight - tn * dn[1]];
+        out.force[n] = [
+            drag[0] - tn * dn[0],
+            drag[1] + 0.5 * self.node_weight - tn * dn[1],
+        ];
         let w = self.node_weight;
         let (dirs, tens) = (&out.direction, &out.tension);
         for (((f, q), (dw, tw)), vi) in out.force[1..n]
@@ -273,7 +274,10 @@ impl LumpedLine {
             let mut t = 0.0;
             for _ in 0..STEADY_ITERATIONS {
                 let drag = self.node_drag(v, start(d), share);
-                let p = [base[0] - drag[0], base[1] - drag[1] - share * self.node_weight];
+                let p = [
+                    base[0] - drag[0],
+                    base[1] - drag[1] - share * self.node_weight,
+                ];
                 t = norm(p);
                 if !(t > 0.0 && t.is_finite()) {
                     return None;
@@ -291,6 +295,10 @@ impl LumpedLine {
             below = Some(d);
         }
         let shift = [top[0] - r[n][0], top[1] - r[n][1]];
-        Some(r.iter().map(|p| [p[0] + shift[0], p[1] + shift[1]]).collect())
+        Some(
+            r.iter()
+                .map(|p| [p[0] + shift[0], p[1] + shift[1]])
+                .collect(),
+        )
     }
 }

@@ -76,7 +76,9 @@ impl PointBodyTow {
     /// would have a slack segment.
     pub fn steady_state(&self) -> Option<Vec<f64>> {
         let (f_cx, f_cz) = self.steady_force();
-        let r = self.line.steady_shape(self.speed, [f_cx, -f_cz], [0.0, 0.0])?;
+        let r = self
+            .line
+            .steady_shape(self.speed, [f_cx, -f_cz], [0.0, 0.0])?;
         let mut y = vec![0.0; 4 * self.line.segments];
         for (i, p) in r.iter().take(self.line.segments).enumerate() {
             y[4 * i..4 * i + 4].copy_from_slice(&[p[0], p[1], self.speed, 0.0]);
@@ -145,19 +147,20 @@ impl PointBodyTow {
         let (mut r, mut v, mut forces) = (Vec::new(), Vec::new(), LineForces::default());
         let mut rk = Rk4::new(y.len());
         let mut out = Vec::with_capacity(steps + 1);
-        let sample = |t: f64, y: &[f64], r: &mut Vec<Vec2>, v: &mut Vec<Vec2>, forces: &mut LineForces| {
-            let mut scratch = vec![0.0; y.len()];
-            let s = ship(t);
-            self.rate(s, y, &mut scratch, r, v, forces);
-            PointBodySample {
-                t,
-                layback: -y[0],
-                depth: y[1],
-                bottom_tension: forces.tension[0],
-                top_tension: forces.tension[self.line.segments - 1],
-                heave: s.0,
-            }
-        };
+        let sample =
+            |t: f64, y: &[f64], r: &mut Vec<Vec2>, v: &mut Vec<Vec2>, forces: &mut LineForces| {
+                let mut scratch = vec![0.0; y.len()];
+                let s = ship(t);
+                self.rate(s, y, &mut scratch, r, v, forces);
+                PointBodySample {
+                    t,
+                    layback: -y[0],
+                    depth: y[1],
+                    bottom_tension: forces.tension[0],
+                    top_tension: forces.tension[self.line.segments - 1],
+                    heave: s.0,
+                }
+            };
         out.push(sample(0.0, &y, &mut r, &mut v, &mut forces));
         for k in 0..steps {
             for j in 0..sub {

@@ -15,6 +15,6 @@ mod steady;
 pub use coupled::{Coupled, Scratch, SeaSample, earth_velocity, ix};
 pub use run::{
     CableObserver, CableRecorder, CableRunError, CableRunResult, CableRunSetup, CableRunStatus,
-    SLACK_FOR_GOOD_S, SeaMetrics, run_cable, start,
+    SLACK_FOR_GOOD_S, STABLE_RATE_STEP, SeaMetrics, run_cable, start,
 };
 pub use steady::{SteadyTow, earth_from_body, steady_tow};

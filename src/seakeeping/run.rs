@@ -9,15 +9,16 @@
 //! Accuracy: halving h changes a 600 s sea-state run's pitch RMS by < 1e-6 relative
 //! (tests/sea_runs.rs), so the step is set by stability, not accuracy.
 
-use super::coupled::{Coupled, SeaSample, Scratch, ix};
+use super::coupled::{Coupled, Scratch, SeaSample, ix};
 use super::steady::{SteadyTow, steady_tow};
+pub use crate::cable::point_body::STABLE_RATE_STEP;
 use crate::cable::{Cable, CableError, LumpedLine, Vec2};
-use crate::cable::point_body::STABLE_RATE_STEP;
 use crate::dynamics::{ClosedLoop, SimError, SimSetup, TranslationMode};
 use crate::rk4::{Rk4, substeps};
 
-/// Continuous slack of the towfish's own segment after which a run stops: the cable no
-/// longer tows (a towfish falling free or overrunning its cable), s.
+/// Continuous slack (some segment slack at every sample) after which a run stops: the cable
+/// no longer hangs taut between ship and towfish (a tow point falling faster than the towfish
+/// sinks, a towfish overrunning its cable), s.
 pub const SLACK_FOR_GOOD_S: f64 = 30.0;
 
 /// A cable run, fully specified. `sim` gives the towfish, controller, actuator,
@@ -30,6 +31,9 @@ pub struct CableRunSetup {
     pub line: LumpedLine,
     /// Samples before this time are left out of the metrics, s.
     pub warmup: f64,
+    /// |λ|·h of the fastest axial mode per RK4 sub-step ([`STABLE_RATE_STEP`] by default;
+    /// smaller for an accuracy check).
+    pub rate_step: f64,
 }
 
 /// Why a cable run could not be made (not an outcome: those are [`CableRunStatus`]).
@@ -50,8 +54,8 @@ pub enum CableRunError {
 pub enum CableRunStatus {
     /// The whole horizon was run.
     Completed,
-    /// The towfish's segment went slack at `since` s and stayed slack for
-    /// [`SLACK_FOR_GOOD_S`]: the run stopped at `stopped` s.
+    /// Some segment went slack at `since` s and the cable had a slack segment at every sample
+    /// for [`SLACK_FOR_GOOD_S`]: the run stopped at `stopped` s.
     SlackForGood { since: f64, stopped: f64 },
 }
 
@@ -143,6 +147,7 @@ pub struct CableRunResult {
 pub fn start(setup: &CableRunSetup) -> Result<(Coupled, Vec<f64>, SteadyTow), CableRunError> {
     let mut sim = setup.sim.clone();
     sim.mode = TranslationMode::Free;
+    carry_half_segment(&mut sim, &setup.line);
     sim.grid()?;
     let sys = ClosedLoop::new(&sim)?;
     let ki = sim.controller.ki;
@@ -182,6 +187,20 @@ pub fn start(setup: &CableRunSetup) -> Result<(Coupled, Vec<f64>, SteadyTow), Ca
         y[k..k + 4].copy_from_slice(&[p[0], p[1], sim.speed, 0.0]);
     }
     Ok((coupled, y, steady))
+}
+
+/// Node 0's half segment (its mass m_c·l/2) moves with the towing point: it is added to the
+/// towfish's rigid-body mass, and m_c·l/2·|r_p|² to I_y (r_p the towing point from the CO),
+/// MODEL.md §10's lumped masses. Its first moment m_c·l/2·r_p (under 1 kg·m at 40 segments on
+/// 300 m of a 1.1 kg/m cable) and its transverse added mass (under 1 kg) are left out; its
+/// weight is in the cable's force already, so x_g and the weight stay the towfish's own.
+/// Without it the towfish's inertia would be off by O(l): the pitch RMS of a 1 m heave moved
+/// by 1 % from 20 to 40 segments.
+fn carry_half_segment(sim: &mut SimSetup, line: &LumpedLine) {
+    let m = 0.5 * line.node_mass;
+    let d = sim.design;
+    sim.vehicle.inertia_y += m * (d.r_cx * d.r_cx + d.h_c * d.h_c);
+    sim.vehicle.mass += m;
 }
 
 /// Running sums of the metrics.
@@ -276,7 +295,13 @@ pub fn run_cable<O: CableObserver>(
     }
     let (coupled, mut y, steady) = start(setup)?;
     let dt = grid.dt;
-    let sub = substeps(dt, STABLE_RATE_STEP / setup.line.fastest_rate());
+    if !(setup.rate_step > 0.0 && setup.rate_step <= STABLE_RATE_STEP) {
+        return Err(CableRunError::Invalid(format!(
+            "rate step |λ|·h = {} must be in (0, {STABLE_RATE_STEP}]",
+            setup.rate_step
+        )));
+    }
+    let sub = substeps(dt, setup.rate_step / setup.line.fastest_rate());
     if grid.steps.saturating_mul(sub) > crate::model::MAX_STEPS {
         return Err(CableRunError::Invalid(format!(
             "{} grid steps of {sub} RK4 sub-steps each is more than MAX_STEPS = 2e8 (a stiffer or \
@@ -303,9 +328,8 @@ pub fn run_cable<O: CableObserver>(
         if k > 0 {
             let t0 = (k - 1) as f64 * dt;
             for j in 0..sub {
-                let mut f = |t: f64, y: &[f64], dy: &mut [f64]| {
-                    coupled.rate(t, ship(t), y, dy, &mut sc)
-                };
+                let mut f =
+                    |t: f64, y: &[f64], dy: &mut [f64]| coupled.rate(t, ship(t), y, dy, &mut sc);
                 rk.step(&mut f, t0 + j as f64 * h, &mut y, h);
             }
             if !y.iter().all(|v| v.is_finite()) {
@@ -317,7 +341,7 @@ pub fn run_cable<O: CableObserver>(
         if t >= setup.warmup - 1e-9 * dt {
             sums.add(&s, theta_d, delta_max, stall);
         }
-        slack_since = match (s.towfish_segment_slack, slack_since) {
+        slack_since = match (s.slack_segments > 0, slack_since) {
             (false, _) => None,
             (true, None) => Some(t),
             (true, since) => since,
