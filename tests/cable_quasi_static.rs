@@ -2,7 +2,7 @@
 //! catenary, the critical-angle limit, the inverse problems and the stretch of a finite EA.
 
 use towfish_opt::cable::{
-    Cable, LengthForDepth, SpeedForDepth, TowedCable, length_for_depth, speed_for_depth,
+    AxialDamping, Cable, LengthForDepth, SpeedForDepth, TowedCable, length_for_depth, speed_for_depth,
     weight_in_water_from_mass,
 };
 
@@ -19,6 +19,9 @@ fn spec_cable(tangential: f64) -> Cable {
         length: Some(300.0),
         breaking_load: None,
         max_length: None,
+        mass_per_length: 1.1,
+        added_mass_coefficient: 1.0,
+        axial_damping: AxialDamping::Ratio(0.5),
     }
 }
 

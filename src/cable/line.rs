@@ -23,6 +23,27 @@ pub struct Cable {
     pub breaking_load: Option<f64>,
     /// Cable on the winch, m: the longest length a depth search may answer.
     pub max_length: Option<f64>,
+    /// m_c, mass per unstretched length, kg/m (given, or w/g + ρπd²/4).
+    pub mass_per_length: f64,
+    /// C_a, transverse added mass on ρ π d²/4 (MODEL.md section 10).
+    pub added_mass_coefficient: f64,
+    /// B of the segment tension EA·ε + B·ε̇ (MODEL.md section 10).
+    pub axial_damping: AxialDamping,
+}
+
+/// The axial damping of the lumped-mass cable's segments (MODEL.md section 10).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum AxialDamping {
+    /// B, N·s, as given.
+    Coefficient(f64),
+    /// ζ, the damping ratio of one segment's axial mode (B follows from EA, the mass and l).
+    Ratio(f64),
+}
+
+/// MODEL.md section 9 read backwards: m_c = w/g + ρ π d²/4, the mass per length of a cable of
+/// weight in water `weight_in_water` N/m and diameter `diameter` m in water of `density`.
+pub fn mass_from_weight_in_water(weight_in_water: f64, diameter: f64, density: f64) -> f64 {
+    weight_in_water / GRAVITY_MPS2 + density * std::f64::consts::PI * diameter * diameter / 4.0
 }
 
 /// MODEL.md section 9: w = (m_c − ρ π d²/4)·g, the weight in water of a cable of mass

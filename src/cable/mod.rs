@@ -17,5 +17,7 @@ pub use equations::{
 pub use inverse::{
     LENGTH_LIMIT_M, LengthForDepth, SpeedForDepth, length_for_depth, speed_for_depth,
 };
-pub use line::{Cable, GRAVITY_MPS2, weight_in_water_from_mass};
+pub use line::{
+    AxialDamping, Cable, GRAVITY_MPS2, mass_from_weight_in_water, weight_in_water_from_mass,
+};
 pub use shape::{ATOL, CableError, CablePoint, MAX_STEPS, RTOL, TowedCable};

@@ -164,24 +164,44 @@ fn parse_step(text: &str) -> Result<DisturbanceStep, CliError> {
 
 /// The scenarios to run with the flags' overrides applied.
 fn scenarios(p: &Problem, a: &SimulateArgs) -> Result<Vec<ScenarioSpec>, CliError> {
+    // cable runs: analysis::sea (issue 10); `simulate` runs the constant-tow-force ones.
     let mut list: Vec<ScenarioSpec> = if a.scenarios.is_empty() {
         if p.scenarios.is_empty() {
             vec![p.default_scenario()]
         } else {
-            p.scenarios.clone()
+            let list: Vec<ScenarioSpec> =
+                p.scenarios.iter().filter(|s| !s.is_cable()).cloned().collect();
+            if list.is_empty() {
+                return Err(bad(
+                    "--scenario",
+                    "(all)",
+                    "every scenario of the problem is a cable run (mode = \"cable\"), which \
+                     `simulate` does not run",
+                ));
+            }
+            list
         }
     } else {
         a.scenarios
             .iter()
             .map(|name| {
-                p.scenario(name).cloned().ok_or_else(|| {
-                    let known: Vec<&str> = p.scenarios.iter().map(|s| s.name.as_str()).collect();
-                    bad(
+                match p.scenario(name) {
+                    Some(s) if s.is_cable() => Err(bad(
                         "--scenario",
                         name,
-                        &format!("no such scenario (known: {})", known.join(", ")),
-                    )
-                })
+                        "is a cable run (mode = \"cable\"), which `simulate` does not run",
+                    )),
+                    Some(s) => Ok(s.clone()),
+                    None => {
+                        let known: Vec<&str> =
+                            p.scenarios.iter().map(|s| s.name.as_str()).collect();
+                        Err(bad(
+                            "--scenario",
+                            name,
+                            &format!("no such scenario (known: {})", known.join(", ")),
+                        ))
+                    }
+                }
             })
             .collect::<Result<_, _>>()?
     };

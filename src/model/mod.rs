@@ -18,7 +18,10 @@ pub use design::Design;
 pub use elevators::{ElevatorFoil, Elevators, UsableLift};
 pub use mass_matrix::{MassMatrixError, check_mass_matrix};
 pub use placement_spec::{Interval, PlacementSpec};
-pub use scenario::{DisturbanceStep, MAX_STEPS, ScenarioSpec, SimulationDefaults, TranslationMode};
+pub use scenario::{
+    CableRunSpec, DisturbanceStep, MAX_STEPS, MotionSpec, ScenarioSpec, SimulationDefaults,
+    TranslationMode,
+};
 pub use tow::Tow;
 pub use tuning_spec::{ActuatorVariant, TuningSpec};
 pub use vehicle::{Vehicle, Water};

@@ -80,4 +80,38 @@ pub struct ScenarioSpec {
     pub actuator: Actuator,
     /// Titles of the report figures this scenario is drawn in.
     pub figures: Vec<String>,
+    /// A run on the dynamic cable behind the ship (`mode = "cable"`, MODEL.md section 10);
+    /// its `mode` is then [`TranslationMode::Free`].
+    pub cable_run: Option<CableRunSpec>,
+}
+
+impl ScenarioSpec {
+    /// Whether this is a cable run (MODEL.md section 10) rather than a constant-tow-force run.
+    pub fn is_cable(&self) -> bool {
+        self.cable_run.is_some()
+    }
+}
+
+/// What a cable run adds to a scenario (MODEL.md section 10), SI.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CableRunSpec {
+    /// The ship's tow-point heave.
+    pub motion: MotionSpec,
+    /// L, cable out, m.
+    pub cable_length: f64,
+    /// N, segments of the lumped-mass cable.
+    pub segments: usize,
+    /// Time before statistics start, s (< the horizon).
+    pub warmup: f64,
+}
+
+/// The ship's tow-point heave a cable run asks for.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MotionSpec {
+    /// Calm water: ζ ≡ 0.
+    Calm,
+    /// ζ = A cos(2π t / T): `amplitude` A m, `period` T s.
+    Regular { amplitude: f64, period: f64 },
+    /// The `[[sea_state]]` of this name (in `Problem.sea_states`).
+    SeaState(String),
 }

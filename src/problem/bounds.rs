@@ -204,3 +204,27 @@ pub const PARTICLES: (i64, i64) = (2, 10_000);
 pub const ITERATIONS: (i64, i64) = (0, 100_000);
 /// Swarm seed (any non-negative 64-bit integer a file can hold).
 pub const SEED: (i64, i64) = (0, i64::MAX);
+/// Cable transverse added-mass coefficient C_a (MODEL.md section 10).
+pub const ADDED_MASS_COEFFICIENT: Bound = Bound::closed(0.0, 10.0, "");
+/// Cable axial damping B, N·s.
+pub const AXIAL_DAMPING_NS: Bound = Bound::closed(0.0, 1e12, "N s");
+/// Damping ratio of a cable segment's axial mode (1: critical).
+pub const AXIAL_DAMPING_RATIO: Bound = Bound::closed(0.0, 10.0, "");
+/// Significant wave height H_s, m (positive; 30 m is beyond any recorded sea).
+pub const SIGNIFICANT_HEIGHT_M: Bound = Bound::closed(1e-3, 30.0, "m");
+/// Wave periods: the peak period T_p and a regular heave's period, s.
+pub const WAVE_PERIOD_S: Bound = Bound::closed(0.1, 100.0, "s");
+/// JONSWAP peak factor γ (1: Pierson–Moskowitz; DNV-RP-C205 uses 1 to 7).
+pub const JONSWAP_GAMMA: Bound = Bound::closed(1.0, 10.0, "");
+/// Wave heading β relative to the ship's course, deg (180: head seas).
+pub const HEADING_DEG: Bound = Bound::closed(-360.0, 360.0, "deg");
+/// Wave components of a sea state.
+pub const SEA_COMPONENTS: (i64, i64) = (1, 10_000);
+/// Frequencies of an RAO table, rad/s.
+pub const RAO_FREQUENCY_RADPS: Bound = Bound::closed(0.0, 1000.0, "rad/s");
+/// Gains of an RAO table, m/m.
+pub const RAO_GAIN: Bound = Bound::closed(0.0, 100.0, "");
+/// A regular heave's amplitude, m (0: calm).
+pub const HEAVE_AMPLITUDE_M: Bound = Bound::closed(0.0, 30.0, "m");
+/// Segments of a cable run's lumped-mass cable.
+pub const SEGMENTS: (i64, i64) = (2, 1000);

@@ -6,8 +6,8 @@ use super::bounds::{self as b, Num};
 use super::checker::Checker;
 use super::file::{CableFile, ConditionFile};
 use crate::cable::{
-    Cable, LengthForDepth, SpeedForDepth, TowedCable, length_for_depth, speed_for_depth,
-    weight_in_water_from_mass,
+    AxialDamping, Cable, LengthForDepth, SpeedForDepth, TowedCable, length_for_depth,
+    mass_from_weight_in_water, speed_for_depth, weight_in_water_from_mass,
 };
 use crate::model::{CableAtCondition, CableGiven, Water};
 
@@ -57,6 +57,9 @@ pub(super) fn validate_cable(c: &mut Checker, f: &CableFile, water: &Water) -> O
     let opt = |c: &mut Checker, key: &str, v: Option<f64>, bound: &b::Bound| {
         v.map(|x| c.bounded(key, x, bound))
     };
+    let mass_per_length = f
+        .mass_kgpm
+        .unwrap_or_else(|| mass_from_weight_in_water(weight_in_water, diameter, water.density));
     let cable = Cable {
         diameter,
         weight_in_water,
@@ -84,6 +87,13 @@ pub(super) fn validate_cable(c: &mut Checker, f: &CableFile, water: &Water) -> O
             &b::BREAKING_LOAD_N,
         ),
         max_length: opt(c, "cable.max_length_m", f.max_length_m, &b::CABLE_LENGTH_M),
+        mass_per_length,
+        added_mass_coefficient: c.bounded(
+            "cable.added_mass_coefficient",
+            f.added_mass_coefficient,
+            &b::ADDED_MASS_COEFFICIENT,
+        ),
+        axial_damping: axial_damping(c, f),
     };
     if let (Some(l), Some(max)) = (cable.length, cable.max_length) {
         within_winch(c, "cable.length_m", l, max);
@@ -91,9 +101,33 @@ pub(super) fn validate_cable(c: &mut Checker, f: &CableFile, water: &Water) -> O
     (c.errors.len() == before).then_some(cable)
 }
 
+/// `axial_damping_ns` (B) or `axial_damping_ratio` (ζ; the default when neither is given).
+fn axial_damping(c: &mut Checker, f: &CableFile) -> AxialDamping {
+    match (f.axial_damping_ns, f.axial_damping_ratio) {
+        (Some(ns), None) => AxialDamping::Coefficient(c.bounded(
+            "cable.axial_damping_ns",
+            ns,
+            &b::AXIAL_DAMPING_NS,
+        )),
+        (None, ratio) => AxialDamping::Ratio(c.bounded(
+            "cable.axial_damping_ratio",
+            ratio.unwrap_or(super::file::DEFAULT_AXIAL_DAMPING_RATIO),
+            &b::AXIAL_DAMPING_RATIO,
+        )),
+        (Some(_), Some(r)) => {
+            c.fail(
+                "cable.axial_damping_ratio",
+                Num(r),
+                "give axial_damping_ns or axial_damping_ratio, not both",
+            );
+            AxialDamping::Ratio(r)
+        }
+    }
+}
+
 /// A cable length `l` at `key` no longer than the winch's `max` (when both are valid lengths;
 /// otherwise their own keys say so).
-fn within_winch(c: &mut Checker, key: &str, l: f64, max: f64) {
+pub(super) fn within_winch(c: &mut Checker, key: &str, l: f64, max: f64) {
     let valid = |x: f64| b::CABLE_LENGTH_M.contains(x);
     if valid(l) && valid(max) && l > max {
         c.fail(

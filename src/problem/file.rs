@@ -38,6 +38,51 @@ pub struct ProblemFile {
     pub tuning: Option<TuningFile>,
     #[serde(default, deserialize_with = "opt_table")]
     pub cable: Option<CableFile>,
+    #[serde(default, deserialize_with = "tables")]
+    pub sea_state: Vec<SeaStateFile>,
+}
+
+/// `[[sea_state]]`: an irregular sea at the ship (MODEL.md section 10).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SeaStateFile {
+    pub name: String,
+    pub significant_height_m: f64,
+    pub peak_period_s: f64,
+    #[serde(default = "default_gamma")]
+    pub gamma: f64,
+    #[serde(default = "default_heading")]
+    pub heading_deg: f64,
+    #[serde(default = "default_components")]
+    pub components: i64,
+    #[serde(default)]
+    pub seed: i64,
+    /// Rows `[omega_radps, gain]`, read as any-length arrays so a short row is named.
+    #[serde(default)]
+    pub rao: Option<Vec<Vec<f64>>>,
+}
+
+/// Default heading of a sea state, deg: head seas.
+pub const DEFAULT_HEADING_DEG: f64 = 180.0;
+
+fn default_gamma() -> f64 {
+    crate::sea::DEFAULT_GAMMA
+}
+
+fn default_heading() -> f64 {
+    DEFAULT_HEADING_DEG
+}
+
+fn default_components() -> i64 {
+    crate::sea::DEFAULT_COMPONENTS as i64
+}
+
+/// A scenario's regular ship heave, `heave = { amplitude_m, period_s }`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HeaveFile {
+    pub amplitude_m: f64,
+    pub period_s: f64,
 }
 
 /// `[cable]`: the tow cable (MODEL.md section 9).
@@ -62,6 +107,23 @@ pub struct CableFile {
     pub max_length_m: Option<f64>,
     #[serde(default)]
     pub breaking_load_n: Option<f64>,
+    /// C_a, transverse added mass (MODEL.md section 10).
+    #[serde(default = "default_added_mass")]
+    pub added_mass_coefficient: f64,
+    /// B, N·s; or `axial_damping_ratio` (not both).
+    #[serde(default)]
+    pub axial_damping_ns: Option<f64>,
+    #[serde(default)]
+    pub axial_damping_ratio: Option<f64>,
+}
+
+/// Default transverse added-mass coefficient C_a of a cable (MODEL.md section 10).
+pub const DEFAULT_CABLE_ADDED_MASS: f64 = 1.0;
+/// Default damping ratio of one segment's axial mode (MODEL.md section 10).
+pub const DEFAULT_AXIAL_DAMPING_RATIO: f64 = 0.5;
+
+fn default_added_mass() -> f64 {
+    DEFAULT_CABLE_ADDED_MASS
 }
 
 /// Default normal drag coefficient of a cable (on d; MODEL.md section 9).
@@ -306,6 +368,8 @@ pub enum ModeFile {
     Held,
     Heave,
     Free,
+    /// Free mode on the lumped-mass cable behind the ship (MODEL.md section 10).
+    Cable,
 }
 
 #[derive(Debug, Clone, Copy, Deserialize, Default)]
@@ -356,7 +420,24 @@ pub struct ScenarioFile {
     pub actuator: Option<ActuatorFile>,
     #[serde(default)]
     pub figures: Vec<String>,
+    /// Cable runs (`mode = "cable"`) only, MODEL.md section 10: a `[[sea_state]]` name ...
+    #[serde(default)]
+    pub sea_state: Option<String>,
+    /// ... or a regular heave (neither: calm water).
+    #[serde(default, deserialize_with = "opt_table")]
+    pub heave: Option<HeaveFile>,
+    #[serde(default)]
+    pub cable_length_m: Option<f64>,
+    #[serde(default)]
+    pub segments: Option<i64>,
+    #[serde(default)]
+    pub warmup_s: Option<f64>,
 }
+
+/// Default number of cable segments of a cable run.
+pub const DEFAULT_SEGMENTS: i64 = 40;
+/// Default warm-up of a cable run before its statistics start, s.
+pub const DEFAULT_WARMUP_S: f64 = 60.0;
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -3,12 +3,14 @@
 
 pub mod bounds;
 mod cable;
+mod cable_run;
 mod checker;
 mod edit;
 mod file;
 mod foil;
 mod mass;
 mod scenario;
+mod sea;
 mod table;
 mod tuning;
 mod validate;
@@ -60,6 +62,8 @@ pub struct Problem {
     pub foil_source: Option<std::path::PathBuf>,
     /// `[cable]`, when the file has one (MODEL.md section 9).
     pub cable: Option<crate::cable::Cable>,
+    /// `[[sea_state]]` entries, the irregular seas cable runs name (MODEL.md section 10).
+    pub sea_states: Vec<crate::sea::SeaState>,
 }
 
 impl Problem {
@@ -99,7 +103,13 @@ impl Problem {
             controller: self.controller.clone(),
             actuator: self.actuator.clone(),
             figures: Vec::new(),
+            cable_run: None,
         }
+    }
+
+    /// The sea state named `name`.
+    pub fn sea_state(&self, name: &str) -> Option<&crate::sea::SeaState> {
+        self.sea_states.iter().find(|s| s.name == name)
     }
 
     /// The scenario named `name`.
@@ -265,7 +275,7 @@ pub fn parse_at(
 /// A key path into an array of named tables with the entry's name, as validation messages
 /// write it: `scenario[13].actuator` → `scenario[13] (c_actuator).actuator`.
 fn named_entry_path(text: &str, path: &str) -> String {
-    for table in ["scenario", "envelope", "point", "tuning.actuator"] {
+    for table in ["scenario", "envelope", "point", "sea_state", "tuning.actuator"] {
         let Some(rest) = path.strip_prefix(table).and_then(|r| r.strip_prefix('[')) else {
             continue;
         };

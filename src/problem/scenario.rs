@@ -13,6 +13,7 @@ pub(super) struct Context<'a> {
     pub actuator: &'a Actuator,
     pub simulation: &'a SimulationDefaults,
     pub base: Design,
+    pub cables: super::cable_run::CableContext<'a>,
 }
 
 /// Scenarios resolved against the envelope and defaults: unset position keys take the
@@ -107,6 +108,8 @@ pub(super) fn validate_scenarios(
             || ctx.actuator.clone(),
             |a| validate_actuator(c, &format!("{key}.actuator"), a),
         );
+        let cable_run =
+            super::cable_run::validate_cable_run(c, &key, s, &ctx.cables, horizon);
         let initial_trim = matches!(s.initial, InitialFile::Trim);
         if initial_trim && controller.ki == 0.0 {
             c.fail(
@@ -123,7 +126,7 @@ pub(super) fn validate_scenarios(
             mode: match s.mode {
                 ModeFile::Held => TranslationMode::Held,
                 ModeFile::Heave => TranslationMode::Heave,
-                ModeFile::Free => TranslationMode::Free,
+                ModeFile::Free | ModeFile::Cable => TranslationMode::Free,
             },
             disturbances,
             initial_trim,
@@ -132,6 +135,7 @@ pub(super) fn validate_scenarios(
             controller,
             actuator,
             figures: s.figures.clone(),
+            cable_run,
         });
     }
     out

@@ -127,6 +127,14 @@ pub(super) fn validate_tuning(
             ModeFile::Held => TranslationMode::Held,
             ModeFile::Heave => TranslationMode::Heave,
             ModeFile::Free => TranslationMode::Free,
+            ModeFile::Cable => {
+                c.fail(
+                    "tuning.mode",
+                    "\"cable\"",
+                    "tuning runs the constant-tow-force modes only (held, heave, free)",
+                );
+                TranslationMode::Free
+            }
         },
         horizon,
         band: t.band_deg.map_or(sim.band, |x| {

@@ -204,12 +204,17 @@ pub fn validate(
         h_c: tow.h_c,
         z_g: vehicle.z_g,
     };
+    let sea_states = super::sea::validate_sea_states(&mut c, &f.sea_state);
     let ctx = super::scenario::Context {
         envelope: &envelope,
         controller: &controller,
         actuator: &actuator,
         simulation: &simulation,
         base,
+        cables: super::cable_run::CableContext {
+            cable: f.cable.as_ref(),
+            sea_states: &sea_states,
+        },
     };
     let scenarios = super::scenario::validate_scenarios(&mut c, &f.scenario, &ctx);
     let tuning = f
@@ -249,6 +254,7 @@ pub fn validate(
         tuning,
         foil_source,
         cable,
+        sea_states,
     })
 }
 

@@ -94,7 +94,8 @@ pub fn scenarios_section(
     });
     doc.para(text);
     let mut titles: Vec<&str> = Vec::new();
-    for s in &p.scenarios {
+    // cable runs: analysis::sea (issue 10); their figures are not drawn here.
+    for s in p.scenarios.iter().filter(|s| !s.is_cable()) {
         for t in &s.figures {
             if !titles.contains(&t.as_str()) {
                 titles.push(t);

@@ -178,9 +178,16 @@ pub fn generate(
         sample_interval: Some(SAMPLE_INTERVAL_S),
         integrator: Default::default(),
     };
-    let runs: Vec<ScenarioRun> = run_scenarios(p, &p.scenarios, &opts)
+    // cable runs: analysis::sea (issue 10); the report runs the constant-tow-force scenarios.
+    let scenarios: Vec<ScenarioSpec> = p
+        .scenarios
+        .iter()
+        .filter(|s| !s.is_cable())
+        .cloned()
+        .collect();
+    let runs: Vec<ScenarioRun> = run_scenarios(p, &scenarios, &opts)
         .into_iter()
-        .zip(&p.scenarios)
+        .zip(&scenarios)
         .map(|(r, s)| {
             r.map_err(|source| ReportError::Simulation {
                 scenario: s.name.clone(),
@@ -205,8 +212,7 @@ pub fn generate(
     // gains: what tuning buys in the paper's cases.
     let retuned: Vec<(ScenarioRun, ScenarioRun)> = match &tuned {
         Some((t, _)) => {
-            let mine: Vec<(usize, ScenarioSpec)> = p
-                .scenarios
+            let mine: Vec<(usize, ScenarioSpec)> = scenarios
                 .iter()
                 .enumerate()
                 .filter(|(_, s)| s.controller == p.controller)

@@ -1,0 +1,156 @@
+//! The cable-run keys of a `[[scenario]]` (`mode = "cable"`, MODEL.md section 10): the ship's
+//! heave (a sea state or a regular heave), the cable out, its segments and the warm-up.
+
+use super::bounds::{self as b, Num};
+use super::checker::Checker;
+use super::file::{CableFile, DEFAULT_SEGMENTS, DEFAULT_WARMUP_S, ModeFile, ScenarioFile};
+use crate::model::{CableRunSpec, MotionSpec};
+use crate::sea::SeaState;
+
+/// What a cable run refers to outside its scenario.
+pub(super) struct CableContext<'a> {
+    /// `[cable]` as written (present at all).
+    pub cable: Option<&'a CableFile>,
+    pub sea_states: &'a [SeaState],
+}
+
+/// The scenario's cable run, checked: `None` for any other mode (whose cable-run keys are
+/// then errors naming them) and when a value is rejected.
+pub(super) fn validate_cable_run(
+    c: &mut Checker,
+    key: &str,
+    s: &ScenarioFile,
+    ctx: &CableContext,
+    horizon: f64,
+) -> Option<CableRunSpec> {
+    if !matches!(s.mode, ModeFile::Cable) {
+        only_with_cable_mode(c, key, s);
+        return None;
+    }
+    let before = c.errors.len();
+    match ctx.cable {
+        None => c.fail(
+            format!("{key}.mode"),
+            "\"cable\"",
+            "needs a [cable] table with axial_stiffness_n (EA, N): the dynamic cable is elastic",
+        ),
+        Some(f) if f.axial_stiffness_n.is_none() => c.fail(
+            format!("{key}.mode"),
+            "\"cable\"",
+            "needs cable.axial_stiffness_n (EA, N) in [cable]: the dynamic cable is elastic",
+        ),
+        Some(_) => {}
+    }
+    let motion = motion(c, key, s, ctx.sea_states);
+    let cable_length = match (s.cable_length_m, ctx.cable.and_then(|f| f.length_m)) {
+        (Some(l), _) => {
+            let at = format!("{key}.cable_length_m");
+            let l = c.bounded(&at, l, &b::CABLE_LENGTH_M);
+            if let Some(max) = ctx.cable.and_then(|f| f.max_length_m) {
+                super::cable::within_winch(c, &at, l, max);
+            }
+            l
+        }
+        (None, Some(l)) => l,
+        (None, None) => {
+            if ctx.cable.is_some() {
+                c.fail(
+                    format!("{key}.cable_length_m"),
+                    "(none)",
+                    "a cable run needs cable_length_m here or length_m in [cable]",
+                );
+            }
+            f64::NAN
+        }
+    };
+    let segments = c.integer(
+        &format!("{key}.segments"),
+        s.segments.unwrap_or(DEFAULT_SEGMENTS),
+        b::SEGMENTS,
+    ) as usize;
+    let warmup = c.check(
+        &format!("{key}.warmup_s"),
+        s.warmup_s.unwrap_or(DEFAULT_WARMUP_S),
+        |w| w >= 0.0 && w < horizon,
+        &format!(
+            "must be in [0, horizon_s = {} s): statistics start after the warm-up{}",
+            Num(horizon),
+            if s.warmup_s.is_none() {
+                " (default 60 s; set warmup_s or a longer horizon_s)"
+            } else {
+                ""
+            }
+        ),
+    );
+    (c.errors.len() == before).then_some(CableRunSpec {
+        motion,
+        cable_length,
+        segments,
+        warmup,
+    })
+}
+
+/// `sea_state = NAME`, `heave = { amplitude_m, period_s }`, or neither (calm water).
+fn motion(c: &mut Checker, key: &str, s: &ScenarioFile, seas: &[SeaState]) -> MotionSpec {
+    match (&s.sea_state, &s.heave) {
+        (Some(_), Some(_)) => {
+            c.fail(
+                format!("{key}.heave"),
+                "{..}",
+                "give sea_state or heave, not both",
+            );
+            MotionSpec::Calm
+        }
+        (Some(name), None) => {
+            if !seas.iter().any(|q| &q.name == name) {
+                let known: Vec<&str> = seas.iter().map(|q| q.name.as_str()).collect();
+                c.fail(
+                    format!("{key}.sea_state"),
+                    format!("{name:?}"),
+                    &format!(
+                        "names no [[sea_state]] entry (known: {})",
+                        if known.is_empty() {
+                            "none".to_string()
+                        } else {
+                            known.join(", ")
+                        }
+                    ),
+                );
+            }
+            MotionSpec::SeaState(name.clone())
+        }
+        (None, Some(h)) => MotionSpec::Regular {
+            amplitude: c.bounded(
+                &format!("{key}.heave.amplitude_m"),
+                h.amplitude_m,
+                &b::HEAVE_AMPLITUDE_M,
+            ),
+            period: c.bounded(
+                &format!("{key}.heave.period_s"),
+                h.period_s,
+                &b::WAVE_PERIOD_S,
+            ),
+        },
+        (None, None) => MotionSpec::Calm,
+    }
+}
+
+/// The cable-run keys of a scenario that is not a cable run: each an error naming it.
+fn only_with_cable_mode(c: &mut Checker, key: &str, s: &ScenarioFile) {
+    let given: [(&str, Option<String>); 5] = [
+        ("sea_state", s.sea_state.as_ref().map(|n| format!("{n:?}"))),
+        ("heave", s.heave.as_ref().map(|_| "{..}".to_string())),
+        ("cable_length_m", s.cable_length_m.map(|v| Num(v).to_string())),
+        ("segments", s.segments.map(|v| v.to_string())),
+        ("warmup_s", s.warmup_s.map(|v| Num(v).to_string())),
+    ];
+    for (name, value) in given {
+        if let Some(v) = value {
+            c.fail(
+                format!("{key}.{name}"),
+                v,
+                "is only valid with mode = \"cable\" (a run on the dynamic cable)",
+            );
+        }
+    }
+}

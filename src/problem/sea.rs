@@ -1,0 +1,83 @@
+//! `[[sea_state]]` entries (MODEL.md section 10): the irregular seas cable runs can name.
+
+use super::bounds::{self as b, Num};
+use super::checker::{Checker, entry_key};
+use super::file::SeaStateFile;
+use crate::sea::{RaoTable, SeaState};
+use crate::units::deg_to_rad;
+
+/// The sea states, checked: names unique and not empty, every value in its bounds, RAO rows
+/// `[omega_radps, gain]` strictly ascending in ω.
+pub(super) fn validate_sea_states(c: &mut Checker, entries: &[SeaStateFile]) -> Vec<SeaState> {
+    let mut out = Vec::with_capacity(entries.len());
+    for (i, s) in entries.iter().enumerate() {
+        let key = entry_key("sea_state", i, &s.name);
+        if s.name.trim().is_empty() {
+            c.fail(format!("{key}.name"), "\"\"", "must not be empty");
+        }
+        if entries[..i].iter().any(|q| q.name == s.name) {
+            c.fail(
+                format!("{key}.name"),
+                format!("{:?}", s.name),
+                "duplicate sea_state name",
+            );
+        }
+        let k = |name: &str| format!("{key}.{name}");
+        out.push(SeaState {
+            name: s.name.clone(),
+            significant_height: c.bounded(
+                &k("significant_height_m"),
+                s.significant_height_m,
+                &b::SIGNIFICANT_HEIGHT_M,
+            ),
+            peak_period: c.bounded(&k("peak_period_s"), s.peak_period_s, &b::WAVE_PERIOD_S),
+            gamma: c.bounded(&k("gamma"), s.gamma, &b::JONSWAP_GAMMA),
+            heading: deg_to_rad(c.bounded(&k("heading_deg"), s.heading_deg, &b::HEADING_DEG)),
+            components: c.integer(&k("components"), s.components, b::SEA_COMPONENTS) as usize,
+            seed: c.integer(&k("seed"), s.seed, b::SEED) as u64,
+            rao: s.rao.as_ref().and_then(|rows| rao(c, &k("rao"), rows)),
+        });
+    }
+    out
+}
+
+/// An RAO table `[[omega_radps, gain], ...]` at `key`; `None` (and a message naming the row)
+/// when it is refused.
+fn rao(c: &mut Checker, key: &str, rows: &[Vec<f64>]) -> Option<RaoTable> {
+    let mut pairs = Vec::with_capacity(rows.len());
+    for (j, row) in rows.iter().enumerate() {
+        let &[omega, gain] = row.as_slice() else {
+            let shown: Vec<String> = row.iter().map(|&x| Num(x).to_string()).collect();
+            c.fail(
+                format!("{key}[{j}]"),
+                format!("[{}]", shown.join(", ")),
+                &format!("must be [omega_radps, gain] (2 numbers), got {}", row.len()),
+            );
+            return None;
+        };
+        pairs.push((omega, gain));
+    }
+    let table = match RaoTable::new(pairs) {
+        Ok(t) => t,
+        Err(e) => {
+            let (at, shown) = match e {
+                crate::sea::RaoError::Empty => (key.to_string(), "[]".to_string()),
+                crate::sea::RaoError::NotFinite { row, .. }
+                | crate::sea::RaoError::NegativeFrequency { row, .. }
+                | crate::sea::RaoError::NegativeGain { row, .. }
+                | crate::sea::RaoError::NotAscending { row, .. } => (
+                    format!("{key}[{row}]"),
+                    format!("[{}, {}]", Num(rows[row][0]), Num(rows[row][1])),
+                ),
+            };
+            c.fail(at, shown, &e.to_string());
+            return None;
+        }
+    };
+    let before = c.errors.len();
+    for (j, &(omega, gain)) in table.rows().iter().enumerate() {
+        c.bounded(&format!("{key}[{j}][0]"), omega, &b::RAO_FREQUENCY_RADPS);
+        c.bounded(&format!("{key}[{j}][1]"), gain, &b::RAO_GAIN);
+    }
+    (c.errors.len() == before).then_some(table)
+}
