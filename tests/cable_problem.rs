@@ -133,8 +133,12 @@ fn builtin_cable_weight_in_water_follows_from_its_mass() {
     assert_eq!(c.normal_drag_coefficient, 1.5);
     assert_eq!(c.tangential_drag_coefficient, 0.01);
     assert_eq!(c.length, Some(300.0));
-    assert_eq!((c.axial_stiffness, c.max_length), (None, None));
+    assert_eq!((c.axial_stiffness, c.max_length), (Some(2.0e7), None));
     assert_eq!(c.breaking_load, None);
+    // The dynamic cable's defaults (MODEL.md section 10).
+    assert_eq!(c.mass_per_length, 1.1);
+    assert_eq!(c.added_mass_coefficient, 1.0);
+    assert_eq!(c.axial_damping, towfish_opt::cable::AxialDamping::Ratio(0.5));
 }
 
 #[test]
@@ -260,8 +264,9 @@ fn builtin_conditions_take_the_default_length() {
         same("tension", c.top_tension, top.tension);
     }
     let nominal = cable_of(&p.envelope[0]);
-    assert_close("nominal depth", nominal.depth, 211.045, 1e-3);
-    assert_close("nominal layback", nominal.layback, 200.735, 1e-3);
+    // EA = 2e7 N stretches the 300 m by about 0.05 m: 211.045 and 200.735 m inextensible.
+    assert_close("nominal depth", nominal.depth, 211.081, 1e-3);
+    assert_close("nominal layback", nominal.layback, 200.771, 1e-3);
     assert_close("nominal top tension", nominal.top_tension, 4337.0, 1.0);
     // Slower is deeper (envelope[1] slow at 1.2, envelope[2] fast at 2.0).
     let depth = |i: usize| cable_of(&p.envelope[i]).depth;

@@ -13,7 +13,7 @@ fn default_run_tows_each_envelope_speed_at_the_cables_length() {
     assert_eq!(code, 0, "{err}");
     has(
         &out,
-        "w = 8.5022 N/m in water, C_n = 1.5 (on d), C_t = 0.01 (on πd), inextensible",
+        "w = 8.5022 N/m in water, C_n = 1.5 (on d), C_t = 0.01 (on πd), EA = 2e7 N",
     );
     let rows: Vec<&str> = out.lines().filter(|l| l.ends_with(" ok")).collect();
     assert_eq!(rows.len(), 3, "{out}");
@@ -25,12 +25,13 @@ fn default_run_tows_each_envelope_speed_at_the_cables_length() {
     for (row, name) in rows.iter().zip(names) {
         assert!(row.starts_with(name), "{row}");
     }
-    // From the right: status, φ_c, φ towfish, φ top, T top, layback, depth, cable out.
-    let cells: Vec<&str> = rows[1].split_whitespace().rev().take(8).collect();
+    // From the right: status, stretch (the cable has an EA), φ_c, φ towfish, φ top, T top,
+    // layback, depth, cable out.
+    let cells: Vec<&str> = rows[1].split_whitespace().rev().take(9).collect();
     assert_eq!(
         cells,
         [
-            "ok", "30.04", "87.31", "33.32", "4337", "200.73", "211.05", "300.00"
+            "ok", "0.052", "30.04", "87.31", "33.32", "4337", "200.77", "211.08", "300.00"
         ]
     );
 }
@@ -61,8 +62,10 @@ fn json_schema_and_values_of_the_builtin_cable() {
     }
     let nom = &pts[1];
     assert_eq!(nom["conditions"][0], "nominal");
-    close(nom, "depth_m", 211.045, 1e-3);
-    close(nom, "layback_m", 200.735, 1e-3);
+    // EA = 2e7 N: 0.052 m of stretch (inextensible: 211.045 and 200.735 m).
+    close(nom, "depth_m", 211.081, 1e-3);
+    close(nom, "layback_m", 200.771, 1e-3);
+    close(nom, "stretch_m", 0.052, 5e-4);
     close(nom, "top_tension_n", 4337.0, 1.0);
     close(nom, "towfish_angle_deg", towfish_angle, 1e-9);
     close(nom, "critical_angle_deg", 30.037, 5e-4);
@@ -296,7 +299,7 @@ fn place_shows_each_conditions_cable_depth_and_layback() {
     has(units, "[m/s]    [m]    [m]      [m]");
     let nominal = lines.find(|l| l.starts_with("nominal ")).expect("nominal");
     let cells: Vec<&str> = nominal.split_whitespace().rev().take(4).collect();
-    assert_eq!(cells, ["200.7", "211.0", "300.0", "1.500"], "{nominal}");
+    assert_eq!(cells, ["200.8", "211.1", "300.0", "1.500"], "{nominal}");
 
     let out = cli(&["place", "--json"]);
     let v: Value = serde_json::from_slice(&out.stdout).expect("JSON");
@@ -306,9 +309,9 @@ fn place_shows_each_conditions_cable_depth_and_layback() {
         assert_eq!(c["cable"]["given"], "default_length");
         assert_eq!(c["cable"]["length_m"], 300.0);
     }
-    close(&conds[0]["cable"], "depth_m", 211.045, 1e-3);
-    close(&conds[0]["cable"], "layback_m", 200.735, 1e-3);
-    close(&conds[2]["cable"], "depth_m", 163.24, 5e-3);
+    close(&conds[0]["cable"], "depth_m", 211.081, 1e-3);
+    close(&conds[0]["cable"], "layback_m", 200.771, 1e-3);
+    close(&conds[2]["cable"], "depth_m", 163.262, 1e-3);
 }
 
 #[test]
