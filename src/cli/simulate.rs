@@ -169,8 +169,12 @@ fn scenarios(p: &Problem, a: &SimulateArgs) -> Result<Vec<ScenarioSpec>, CliErro
         if p.scenarios.is_empty() {
             vec![p.default_scenario()]
         } else {
-            let list: Vec<ScenarioSpec> =
-                p.scenarios.iter().filter(|s| !s.is_cable()).cloned().collect();
+            let list: Vec<ScenarioSpec> = p
+                .scenarios
+                .iter()
+                .filter(|s| !s.is_cable())
+                .cloned()
+                .collect();
             if list.is_empty() {
                 return Err(bad(
                     "--scenario",
@@ -184,23 +188,20 @@ fn scenarios(p: &Problem, a: &SimulateArgs) -> Result<Vec<ScenarioSpec>, CliErro
     } else {
         a.scenarios
             .iter()
-            .map(|name| {
-                match p.scenario(name) {
-                    Some(s) if s.is_cable() => Err(bad(
+            .map(|name| match p.scenario(name) {
+                Some(s) if s.is_cable() => Err(bad(
+                    "--scenario",
+                    name,
+                    "is a cable run (mode = \"cable\"), which `simulate` does not run",
+                )),
+                Some(s) => Ok(s.clone()),
+                None => {
+                    let known: Vec<&str> = p.scenarios.iter().map(|s| s.name.as_str()).collect();
+                    Err(bad(
                         "--scenario",
                         name,
-                        "is a cable run (mode = \"cable\"), which `simulate` does not run",
-                    )),
-                    Some(s) => Ok(s.clone()),
-                    None => {
-                        let known: Vec<&str> =
-                            p.scenarios.iter().map(|s| s.name.as_str()).collect();
-                        Err(bad(
-                            "--scenario",
-                            name,
-                            &format!("no such scenario (known: {})", known.join(", ")),
-                        ))
-                    }
+                        &format!("no such scenario (known: {})", known.join(", ")),
+                    ))
                 }
             })
             .collect::<Result<_, _>>()?

@@ -104,11 +104,9 @@ pub(super) fn validate_cable(c: &mut Checker, f: &CableFile, water: &Water) -> O
 /// `axial_damping_ns` (B) or `axial_damping_ratio` (ζ; the default when neither is given).
 fn axial_damping(c: &mut Checker, f: &CableFile) -> AxialDamping {
     match (f.axial_damping_ns, f.axial_damping_ratio) {
-        (Some(ns), None) => AxialDamping::Coefficient(c.bounded(
-            "cable.axial_damping_ns",
-            ns,
-            &b::AXIAL_DAMPING_NS,
-        )),
+        (Some(ns), None) => {
+            AxialDamping::Coefficient(c.bounded("cable.axial_damping_ns", ns, &b::AXIAL_DAMPING_NS))
+        }
         (None, ratio) => AxialDamping::Ratio(c.bounded(
             "cable.axial_damping_ratio",
             ratio.unwrap_or(super::file::DEFAULT_AXIAL_DAMPING_RATIO),

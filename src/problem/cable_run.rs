@@ -140,7 +140,10 @@ fn only_with_cable_mode(c: &mut Checker, key: &str, s: &ScenarioFile) {
     let given: [(&str, Option<String>); 5] = [
         ("sea_state", s.sea_state.as_ref().map(|n| format!("{n:?}"))),
         ("heave", s.heave.as_ref().map(|_| "{..}".to_string())),
-        ("cable_length_m", s.cable_length_m.map(|v| Num(v).to_string())),
+        (
+            "cable_length_m",
+            s.cable_length_m.map(|v| Num(v).to_string()),
+        ),
         ("segments", s.segments.map(|v| v.to_string())),
         ("warmup_s", s.warmup_s.map(|v| Num(v).to_string())),
     ];

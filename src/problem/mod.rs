@@ -275,7 +275,13 @@ pub fn parse_at(
 /// A key path into an array of named tables with the entry's name, as validation messages
 /// write it: `scenario[13].actuator` → `scenario[13] (c_actuator).actuator`.
 fn named_entry_path(text: &str, path: &str) -> String {
-    for table in ["scenario", "envelope", "point", "sea_state", "tuning.actuator"] {
+    for table in [
+        "scenario",
+        "envelope",
+        "point",
+        "sea_state",
+        "tuning.actuator",
+    ] {
         let Some(rest) = path.strip_prefix(table).and_then(|r| r.strip_prefix('[')) else {
             continue;
         };

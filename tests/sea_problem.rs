@@ -1,0 +1,444 @@
+//! Sea states and cable runs in problem files (MODEL.md section 10): `[[sea_state]]` entries,
+//! the cable-run keys of a scenario and the dynamic cable's `[cable]` keys, read and refused
+//! with messages naming the key and the reason (in-process and through the binary, exit 2).
+
+mod common;
+use common::*;
+use std::f64::consts::PI;
+use towfish_opt::cable::AxialDamping;
+use towfish_opt::model::{MotionSpec, TranslationMode};
+use towfish_opt::problem::{self, Problem, ProblemError};
+
+/// kim2020 with one more scenario (`scenario[14] (sea)`) of these keys.
+fn with_scenario(keys: &str) -> String {
+    format!(
+        "{}\n[[scenario]]\nname = \"sea\"\n{keys}\n",
+        problem::KIM2020_TOML
+    )
+}
+
+/// kim2020 with its first sea state's `significant_height_m = 0.88` line replaced by `keys`.
+fn with_ss3(keys: &str) -> String {
+    kim2020_edited("significant_height_m = 0.88", keys)
+}
+
+#[track_caller]
+fn ok(text: &str) -> Problem {
+    problem::parse(text, "problem.toml").unwrap_or_else(|e| panic!("rejected: {e}"))
+}
+
+/// The messages of a rejected file, or a panic if it was accepted.
+#[track_caller]
+fn errors_of(text: &str) -> Vec<String> {
+    match problem::parse(text, "problem.toml") {
+        Err(ProblemError::Invalid { errors, .. }) => errors.iter().map(|e| e.to_string()).collect(),
+        Err(other) => panic!("expected a validation error, got: {other}"),
+        Ok(_) => panic!("accepted a file that must be rejected"),
+    }
+}
+
+/// `text` is rejected with a message that starts with `prefix` and contains `reason`.
+#[track_caller]
+fn rejected_with(text: &str, prefix: &str, reason: &str) {
+    let errors = errors_of(text);
+    assert!(
+        errors
+            .iter()
+            .any(|e| e.starts_with(prefix) && e.contains(reason)),
+        "want `{prefix} ... {reason}` among {errors:#?}"
+    );
+}
+
+#[test]
+fn kim2020_has_three_head_sea_states_and_an_elastic_cable() {
+    let p = kim2020();
+    let names: Vec<&str> = p.sea_states.iter().map(|s| s.name.as_str()).collect();
+    assert_eq!(names, ["ss3", "ss4", "ss5"]);
+    let ss4 = p.sea_state("ss4").expect("ss4");
+    assert_eq!((ss4.significant_height, ss4.peak_period), (1.88, 8.8));
+    assert_eq!((ss4.gamma, ss4.components, ss4.seed), (3.3, 200, 2));
+    assert!((ss4.heading - PI).abs() < 1e-15);
+    assert_eq!(ss4.rao, None);
+    let seeds: Vec<u64> = p.sea_states.iter().map(|s| s.seed).collect();
+    assert_eq!(seeds, [1, 2, 3]);
+    let cable = p.cable.as_ref().unwrap();
+    assert_eq!(cable.axial_stiffness, Some(2.0e7));
+    assert_eq!(cable.axial_damping, AxialDamping::Ratio(0.5));
+    assert!(p.scenarios.iter().all(|s| !s.is_cable()));
+}
+
+#[test]
+fn a_cable_run_takes_its_defaults_from_the_cable_and_the_file() {
+    let p = ok(&with_scenario(
+        "mode = \"cable\"\nsea_state = \"ss4\"\nhorizon_s = 600.0",
+    ));
+    let s = p.scenario("sea").unwrap();
+    assert!(s.is_cable());
+    assert_eq!(s.mode, TranslationMode::Free);
+    let run = s.cable_run.as_ref().unwrap();
+    assert_eq!(run.motion, MotionSpec::SeaState("ss4".into()));
+    assert_eq!(
+        (run.cable_length, run.segments, run.warmup),
+        (300.0, 40, 60.0)
+    );
+
+    let p = ok(&with_scenario(
+        "mode = \"cable\"\nheave = { amplitude_m = 1.0, period_s = 8.0 }\ncable_length_m = 200.0\n\
+         segments = 80\nwarmup_s = 30.0\nhorizon_s = 300.0",
+    ));
+    let run = p.scenario("sea").unwrap().cable_run.clone().unwrap();
+    assert_eq!(
+        run.motion,
+        MotionSpec::Regular {
+            amplitude: 1.0,
+            period: 8.0
+        }
+    );
+    assert_eq!(
+        (run.cable_length, run.segments, run.warmup),
+        (200.0, 80, 30.0)
+    );
+
+    let p = ok(&with_scenario("mode = \"cable\"\nhorizon_s = 120.0"));
+    assert_eq!(
+        p.scenario("sea")
+            .unwrap()
+            .cable_run
+            .as_ref()
+            .unwrap()
+            .motion,
+        MotionSpec::Calm
+    );
+}
+
+#[test]
+fn sea_state_keys_are_read_in_si() {
+    let p = ok(&with_ss3(
+        "significant_height_m = 1.0\ngamma = 1.0\nheading_deg = 0.0\ncomponents = 50\n\
+         rao = [[0.0, 1.0], [1.0, 0.8], [2.0, 0.2]]",
+    ));
+    let s = &p.sea_states[0];
+    assert_eq!((s.gamma, s.heading, s.components), (1.0, 0.0, 50));
+    let rao = s.rao.as_ref().unwrap();
+    assert_eq!(rao.rows(), [(0.0, 1.0), (1.0, 0.8), (2.0, 0.2)]);
+    assert!((s.rao_gain(1.5) - 0.5).abs() < 1e-15);
+}
+
+#[test]
+fn the_dynamic_cable_keys_are_read() {
+    let p = ok(&kim2020_edited(
+        "axial_stiffness_n = 2.0e7",
+        "axial_stiffness_n = 2.0e7\nadded_mass_coefficient = 0.8\naxial_damping_ns = 5000.0",
+    ));
+    let c = p.cable.unwrap();
+    assert_eq!(c.added_mass_coefficient, 0.8);
+    assert_eq!(c.axial_damping, AxialDamping::Coefficient(5000.0));
+    assert_eq!(c.mass_per_length, 1.1);
+    // A cable given by its weight in water: m = w/g + ρπd²/4.
+    let p = ok(&kim2020_edited(
+        "mass_kgpm = 1.1",
+        "weight_in_water_npm = 8.5",
+    ));
+    let m = 8.5 / 9.8 + 1024.0 * PI * 0.017f64.powi(2) / 4.0;
+    assert!((p.cable.unwrap().mass_per_length - m).abs() < 1e-12);
+}
+
+#[test]
+fn bad_sea_states_are_refused_naming_the_key_and_the_reason() {
+    let ss3 = "sea_state[0] (ss3)";
+    let cases: Vec<(String, String, &str)> = vec![
+        (
+            with_ss3("significant_height_m = 0.0"),
+            format!("{ss3}.significant_height_m = 0"),
+            "must be in [0.001, 30] m",
+        ),
+        (
+            with_ss3("significant_height_m = -1.0"),
+            format!("{ss3}.significant_height_m = -1"),
+            "must be in [0.001, 30] m",
+        ),
+        (
+            kim2020_edited("peak_period_s = 7.5", "peak_period_s = 0.0"),
+            format!("{ss3}.peak_period_s = 0"),
+            "must be in [0.1, 100] s",
+        ),
+        (
+            kim2020_edited("peak_period_s = 7.5", "peak_period_s = -7.5"),
+            format!("{ss3}.peak_period_s = -7.5"),
+            "must be in [0.1, 100] s",
+        ),
+        (
+            with_ss3("significant_height_m = 0.88\ngamma = 0.5"),
+            format!("{ss3}.gamma = 0.5"),
+            "must be in [1, 10]",
+        ),
+        (
+            with_ss3("significant_height_m = 0.88\ngamma = 12.0"),
+            format!("{ss3}.gamma = 12"),
+            "must be in [1, 10]",
+        ),
+        (
+            with_ss3("significant_height_m = 0.88\ncomponents = 0"),
+            format!("{ss3}.components = 0"),
+            "must be in [1, 10000]",
+        ),
+        (
+            with_ss3("significant_height_m = 0.88\nheading_deg = nan"),
+            format!("{ss3}.heading_deg = NaN"),
+            "must be a finite number",
+        ),
+        (
+            with_ss3("significant_height_m = 0.88\nrao = [[0.5, 1.0], [0.4, 1.0]]"),
+            format!("{ss3}.rao[1] = [0.4, 1]"),
+            "must be above the previous row's 0.5 rad/s (rows strictly ascending)",
+        ),
+        (
+            with_ss3("significant_height_m = 0.88\nrao = [[0.5, 1.0], [0.6, -0.5]]"),
+            format!("{ss3}.rao[1] = [0.6, -0.5]"),
+            "gain -0.5 must not be negative",
+        ),
+        (
+            with_ss3("significant_height_m = 0.88\nrao = [[nan, 1.0]]"),
+            format!("{ss3}.rao[0] = [NaN, 1]"),
+            "must be finite numbers",
+        ),
+        (
+            with_ss3("significant_height_m = 0.88\nrao = [[0.5]]"),
+            format!("{ss3}.rao[0] = [0.5]"),
+            "must be [omega_radps, gain] (2 numbers), got 1",
+        ),
+        (
+            with_ss3("significant_height_m = 0.88\nrao = []"),
+            format!("{ss3}.rao = []"),
+            "needs at least one row",
+        ),
+        (
+            with_ss3("significant_height_m = 0.88\nrao = [[0.5, 1e9]]"),
+            format!("{ss3}.rao[0][1] = 1e9"),
+            "must be in [0, 100]",
+        ),
+        (
+            kim2020_edited("name = \"ss4\"", "name = \"ss3\""),
+            "sea_state[1] (ss3).name = \"ss3\"".into(),
+            "duplicate sea_state name",
+        ),
+        (
+            kim2020_edited("name = \"ss4\"", "name = \" \""),
+            "sea_state[1].name".into(),
+            "must not be empty",
+        ),
+    ];
+    for (text, prefix, reason) in &cases {
+        rejected_with(text, prefix, reason);
+    }
+    // An unknown key names the entry too.
+    match problem::parse(&with_ss3("height_m = 1.0"), "p.toml") {
+        Err(e @ ProblemError::Syntax { .. }) => {
+            let msg = e.to_string();
+            assert!(
+                msg.contains("sea_state[0] (ss3)") && msg.contains("height_m"),
+                "{msg}"
+            );
+        }
+        other => panic!("want a syntax error, got {other:?}"),
+    }
+}
+
+#[test]
+fn bad_cable_runs_are_refused_naming_the_key_and_the_reason() {
+    let sea = "scenario[14] (sea)";
+    let cable = |keys: &str| with_scenario(&format!("mode = \"cable\"\nhorizon_s = 600.0\n{keys}"));
+    let no_cable = format!(
+        "{}[[scenario]]\nname = \"sea\"\nmode = \"cable\"\nhorizon_s = 600.0\n",
+        &problem::KIM2020_TOML[..problem::KIM2020_TOML.find("# The tow cable").unwrap()]
+    );
+    let cases: Vec<(String, String, &str)> = vec![
+        (
+            cable("sea_state = \"ss9\""),
+            format!("{sea}.sea_state = \"ss9\""),
+            "names no [[sea_state]] entry (known: ss3, ss4, ss5)",
+        ),
+        (
+            cable("sea_state = \"ss4\"\nheave = { amplitude_m = 1.0, period_s = 8.0 }"),
+            format!("{sea}.heave"),
+            "give sea_state or heave, not both",
+        ),
+        (
+            cable("heave = { amplitude_m = -1.0, period_s = 8.0 }"),
+            format!("{sea}.heave.amplitude_m = -1"),
+            "must be in [0, 30] m",
+        ),
+        (
+            cable("heave = { amplitude_m = 1.0, period_s = 0.0 }"),
+            format!("{sea}.heave.period_s = 0"),
+            "must be in [0.1, 100] s",
+        ),
+        (
+            with_scenario("horizon_s = 600.0\nwarmup_s = 10.0"),
+            format!("{sea}.warmup_s = 10"),
+            "is only valid with mode = \"cable\"",
+        ),
+        (
+            with_scenario("mode = \"free\"\nsea_state = \"ss4\""),
+            format!("{sea}.sea_state = \"ss4\""),
+            "is only valid with mode = \"cable\"",
+        ),
+        (
+            with_scenario("segments = 10"),
+            format!("{sea}.segments = 10"),
+            "is only valid with mode = \"cable\"",
+        ),
+        (
+            with_scenario("cable_length_m = 100.0"),
+            format!("{sea}.cable_length_m = 100"),
+            "is only valid with mode = \"cable\"",
+        ),
+        (
+            no_cable,
+            format!("{sea}.mode = \"cable\""),
+            "needs a [cable] table with axial_stiffness_n",
+        ),
+        (
+            kim2020_edited("axial_stiffness_n = 2.0e7", "")
+                + "\n[[scenario]]\nname = \"sea\"\nmode = \"cable\"\nhorizon_s = 600.0\n",
+            format!("{sea}.mode = \"cable\""),
+            "needs cable.axial_stiffness_n (EA, N) in [cable]",
+        ),
+        (
+            cable("warmup_s = 600.0"),
+            format!("{sea}.warmup_s = 600"),
+            "must be in [0, horizon_s = 600 s)",
+        ),
+        (
+            with_scenario("mode = \"cable\""),
+            format!("{sea}.warmup_s = 60"),
+            "must be in [0, horizon_s = 60 s): statistics start after the warm-up (default 60 s",
+        ),
+        (
+            cable("warmup_s = -1.0"),
+            format!("{sea}.warmup_s = -1"),
+            "must be in [0, horizon_s = 600 s)",
+        ),
+        (
+            cable("segments = 1"),
+            format!("{sea}.segments = 1"),
+            "must be in [2, 1000]",
+        ),
+        (
+            cable("segments = 5000"),
+            format!("{sea}.segments = 5000"),
+            "must be in [2, 1000]",
+        ),
+        (
+            cable("cable_length_m = 0.0"),
+            format!("{sea}.cable_length_m = 0"),
+            "must be in [0.001, 100000] m",
+        ),
+        (
+            kim2020_edited(
+                "axial_stiffness_n = 2.0e7",
+                "axial_stiffness_n = 2.0e7\nmax_length_m = 500.0",
+            ) + "\n[[scenario]]\nname = \"sea\"\nmode = \"cable\"\nhorizon_s = 600.0\ncable_length_m = 600.0\n",
+            format!("{sea}.cable_length_m = 600"),
+            "is more than the winch holds (max_length_m = 500 m)",
+        ),
+        (
+            kim2020_edited("length_m = 300.0 ", "")
+                + "\n[[scenario]]\nname = \"sea\"\nmode = \"cable\"\nhorizon_s = 600.0\n",
+            format!("{sea}.cable_length_m"),
+            "a cable run needs cable_length_m here or length_m in [cable]",
+        ),
+        (
+            kim2020_edited("mode = \"heave\"", "mode = \"heave\"")
+                .replace("[tuning]\n", "[tuning]\nmode = \"cable\"\n"),
+            "tuning.mode = \"cable\"".into(),
+            "tuning runs the constant-tow-force modes only",
+        ),
+    ];
+    for (text, prefix, reason) in &cases {
+        rejected_with(text, prefix, reason);
+    }
+}
+
+#[test]
+fn bad_dynamic_cable_keys_are_refused_naming_the_key_and_the_reason() {
+    let edit = |keys: &str| {
+        kim2020_edited(
+            "axial_stiffness_n = 2.0e7",
+            &format!("axial_stiffness_n = 2.0e7\n{keys}"),
+        )
+    };
+    rejected_with(
+        &edit("added_mass_coefficient = -1.0"),
+        "cable.added_mass_coefficient = -1",
+        "must be in [0, 10]",
+    );
+    rejected_with(
+        &edit("axial_damping_ns = -5.0"),
+        "cable.axial_damping_ns = -5",
+        "must be in [0, 1e12] N s",
+    );
+    rejected_with(
+        &edit("axial_damping_ratio = 20.0"),
+        "cable.axial_damping_ratio = 20",
+        "must be in [0, 10]",
+    );
+    rejected_with(
+        &edit("axial_damping_ns = 100.0\naxial_damping_ratio = 0.5"),
+        "cable.axial_damping_ratio = 0.5",
+        "give axial_damping_ns or axial_damping_ratio, not both",
+    );
+}
+
+/// Run the binary; assert exit 2, every `needle` in stderr, nothing on stdout.
+#[track_caller]
+fn exits_2(args: &[&str], needles: &[&str]) {
+    let out = cli(args);
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    for needle in needles {
+        assert!(err.contains(needle), "{args:?}: want `{needle}` in: {err}");
+    }
+    assert!(stdout(&out).is_empty(), "{args:?}: {}", stdout(&out));
+}
+
+#[test]
+fn bad_sea_input_through_the_binary_exits_2_naming_the_key() {
+    let (_d, path) = temp_problem(
+        &(with_ss3("significant_height_m = -1.0")
+            + "\n[[scenario]]\nname = \"sea\"\nmode = \"cable\"\nsea_state = \"ss9\"\nhorizon_s = 600.0\n"),
+    );
+    let p = path.to_str().unwrap();
+    for command in ["place", "simulate"] {
+        exits_2(
+            &[command, p],
+            &[
+                "sea_state[0] (ss3).significant_height_m = -1: must be in [0.001, 30] m",
+                "scenario[14] (sea).sea_state = \"ss9\": names no [[sea_state]] entry",
+            ],
+        );
+    }
+}
+
+#[test]
+fn simulate_skips_cable_runs_and_refuses_to_run_one_by_name() {
+    let text = with_scenario("mode = \"cable\"\nsea_state = \"ss4\"\nhorizon_s = 600.0");
+    let (_d, path) = temp_problem(&text);
+    let p = path.to_str().unwrap();
+    let out = cli(&["simulate", p, "--scenario", "h_free", "--scenario", "c"]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    exits_2(
+        &["simulate", p, "--scenario", "sea"],
+        &["--scenario", "sea", "is a cable run (mode = \"cable\")"],
+    );
+    // The library's own list: every scenario but the cable run is a constant-tow-force run.
+    let problem = ok(&text);
+    let runnable: Vec<&str> = problem
+        .scenarios
+        .iter()
+        .filter(|s| !s.is_cable())
+        .map(|s| s.name.as_str())
+        .collect();
+    assert_eq!(runnable.len(), problem.scenarios.len() - 1);
+    assert!(!runnable.contains(&"sea"));
+}
