@@ -5,7 +5,7 @@
 
 mod common;
 
-use towfish_opt::cable::{AxialDampingOf, Cable, LumpedLine, TowedCable};
+use towfish_opt::cable::{AxialDamping, Cable, LumpedLine, TowedCable};
 use towfish_opt::dynamics::SimSetup;
 use towfish_opt::seakeeping::{
     CableRecorder, CableRunSetup, CableRunStatus, STABLE_RATE_STEP, SeaSample, ix, run_cable, start,
@@ -19,6 +19,9 @@ const RHO: f64 = 1024.0;
 fn kim_cable() -> Cable {
     let mut c = common::kim2020().cable.unwrap();
     c.axial_stiffness = Some(2e7);
+    c.axial_damping = AxialDamping::Ratio(0.5);
+    c.added_mass_coefficient = 1.0;
+    assert!((c.mass_per_length - 1.1).abs() < 1e-12);
     c
 }
 
@@ -32,7 +35,7 @@ fn setup(segments: usize, horizon: f64) -> CableRunSetup {
         ..p.design()
     };
     CableRunSetup {
-        line: LumpedLine::new(&c, L, segments, RHO, 1.1, 1.0, AxialDampingOf::Ratio(0.5)).unwrap(),
+        line: LumpedLine::new(&c, L, segments, RHO).unwrap(),
         cable: c,
         sim: SimSetup::nominal(&p, design).with_horizon(horizon),
         warmup: 0.0,

@@ -11,23 +11,13 @@
 //! |v_t| v_t, mass m_c·l plus the transverse added mass ρ C_a (π d²/4) l normal to the tangent;
 //! half a segment's loads and mass at each end node. Loads are per unstretched length.
 
-use super::line::Cable;
+use super::line::{AxialDamping, Cable};
 
 /// Fixed-point iterations per node of [`LumpedLine::steady_shape`], at most.
 const STEADY_ITERATIONS: usize = 100;
 
 /// A point in the vertical plane: (x forward, z down), m (or m/s, N).
 pub type Vec2 = [f64; 2];
-
-/// The axial damping of the segments.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum AxialDampingOf {
-    /// B, N·s: tension B·ε̇.
-    Coefficient(f64),
-    /// ζ, a fraction of critical damping of one segment's axial mode (a node of mass m_c·l on
-    /// a spring EA/l): B = 2ζ·l·√(EA·m_c) (MoorDyn's negative BA).
-    Ratio(f64),
-}
 
 /// One cable discretised into segments, SI, with its per-node constants resolved.
 #[derive(Debug, Clone, PartialEq)]
@@ -75,25 +65,20 @@ fn norm(a: Vec2) -> f64 {
 }
 
 impl LumpedLine {
-    /// `cable` of length `length` in `segments` segments, in water of density `density`, with
-    /// mass per length `mass_per_length` (kg/m), transverse added-mass coefficient
-    /// `added_mass_coefficient` and axial damping `damping`. `None` when the cable is
-    /// inextensible (a lumped line needs EA).
-    pub fn new(
-        cable: &Cable,
-        length: f64,
-        segments: usize,
-        density: f64,
-        mass_per_length: f64,
-        added_mass_coefficient: f64,
-        damping: AxialDampingOf,
-    ) -> Option<Self> {
+    /// `cable` of length `length` in `segments` segments, in water of density `density` (its
+    /// mass per length, transverse added-mass coefficient and axial damping from the cable).
+    /// `None` when the cable is inextensible (a lumped line needs EA).
+    pub fn new(cable: &Cable, length: f64, segments: usize, density: f64) -> Option<Self> {
         let ea = cable.axial_stiffness?;
         let l = length / segments as f64;
         let d = cable.diameter;
-        let b = match damping {
-            AxialDampingOf::Coefficient(b) => b,
-            AxialDampingOf::Ratio(zeta) => 2.0 * zeta * l * (ea * mass_per_length).sqrt(),
+        let mass_per_length = cable.mass_per_length;
+        let added_mass_coefficient = cable.added_mass_coefficient;
+        // ζ of one segment's axial mode (a node m_c·l on a spring EA/l): B = 2ζ·l·√(EA·m_c),
+        // MoorDyn's negative BA.
+        let b = match cable.axial_damping {
+            AxialDamping::Coefficient(b) => b,
+            AxialDamping::Ratio(zeta) => 2.0 * zeta * l * (ea * mass_per_length).sqrt(),
         };
         Some(Self {
             segments,
