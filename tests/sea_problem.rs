@@ -64,7 +64,10 @@ fn kim2020_has_three_head_sea_states_and_an_elastic_cable() {
     let cable = p.cable.as_ref().unwrap();
     assert_eq!(cable.axial_stiffness, Some(2.0e7));
     assert_eq!(cable.axial_damping, AxialDamping::Ratio(0.5));
-    assert!(p.scenarios.iter().all(|s| !s.is_cable()));
+    assert_eq!(
+        p.scenarios.iter().filter(|s| s.is_cable()).map(|s| s.name.as_str()).collect::<Vec<_>>(),
+        ["sea_ss3", "sea_ss4", "sea_ss5", "heave_1m_8s"]
+    );
 }
 
 #[test]

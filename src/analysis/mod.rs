@@ -4,6 +4,7 @@
 
 mod csv;
 mod place;
+mod sea;
 mod simulate;
 mod tow;
 
@@ -11,6 +12,11 @@ pub use csv::{CSV_HEADER, trajectories_csv};
 pub use place::{
     CaseEntry, ConditionCable, ConditionSummary, FixedArea, FoilSummary, PlaceReport, PointCases,
     place,
+};
+pub use sea::{
+    CABLE_CSV_HEADER, CableIntegrationSummary, MotionSummary, SEA_CSV_HEADER, SeaRun, SeaRunOptions,
+    SeaRunSummary, SteadySummary, cable_csv, cable_scenarios, cable_setup, ramp_of,
+    run_cable_scenario, run_cable_scenarios, sea_csv, ship_motion,
 };
 pub use simulate::{
     COARSE_STEP, IntegrationSummary, MetricsSummary, ModeSummary, RunOptions, STIFF_STEP,

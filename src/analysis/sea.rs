@@ -1,0 +1,357 @@
+//! Cable runs (MODEL.md section 10): a problem's `mode = "cable"` scenarios, each the towfish
+//! on the lumped-mass cable behind its ship, the ship's tow point heaving in calm water, a
+//! regular heave or a `[[sea_state]]`'s realisation. Runs in parallel (rayon), results in the
+//! problem's order, bit-identical for any thread count (each run is sequential and seeded).
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use super::simulate::setup_of;
+use crate::cable::{LumpedLine, Vec2};
+use crate::model::{MotionSpec, ScenarioSpec};
+use crate::problem::Problem;
+use crate::sea::{HeaveTrack, Realisation, ShipMotion};
+use crate::seakeeping::{
+    CableRecorder, CableRunError, CableRunSetup, CableRunStatus, STABLE_RATE_STEP, SeaMetrics,
+    SeaSample, run_cable,
+};
+
+/// What to keep of each run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeaRunOptions {
+    /// Keep every `stride`-th grid sample (0: none).
+    pub stride: usize,
+    /// Keep the node positions every `snapshot_stride`-th grid sample (0: none).
+    pub snapshot_stride: usize,
+}
+
+impl Default for SeaRunOptions {
+    fn default() -> Self {
+        Self {
+            stride: 1,
+            snapshot_stride: 0,
+        }
+    }
+}
+
+/// The ship's tow-point heave of a run, as its report names it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum MotionSummary {
+    Calm,
+    Regular {
+        amplitude_m: f64,
+        period_s: f64,
+    },
+    SeaState {
+        name: String,
+        significant_height_m: f64,
+        peak_period_s: f64,
+        gamma: f64,
+        heading_deg: f64,
+        components: usize,
+        seed: u64,
+        /// 4√(Σ a²/2) of the realisation (the RAO and the grid's band included), m.
+        realised_height_m: f64,
+        /// The record repeats after this time, s.
+        repeat_period_s: f64,
+    },
+}
+
+/// One cable run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SeaRun {
+    pub scenario: String,
+    pub description: String,
+    pub motion: MotionSummary,
+    /// U, m/s.
+    pub speed: f64,
+    /// L, m, and N.
+    pub cable_length: f64,
+    pub segments: usize,
+    pub status: CableRunStatus,
+    pub metrics: SeaMetrics,
+    /// The towfish's steady tow force (forward, up), N, and elevator angle, rad, at the start.
+    pub steady_force: (f64, f64),
+    pub steady_delta: f64,
+    /// RK4 sub-steps per grid interval, and the sub-step, s.
+    pub substeps: usize,
+    pub substep: f64,
+    /// Grid interval, s.
+    pub dt: f64,
+    pub samples: Vec<SeaSample>,
+    /// (t, node positions: ξ forward of the ship's mean tow point, z down), m.
+    pub snapshots: Vec<(f64, Vec<Vec2>)>,
+}
+
+/// The ship's motion of scenario `s` of `p` at speed `speed` (a sea state's realisation is
+/// seen at its encounter frequencies).
+pub fn ship_motion(p: &Problem, s: &ScenarioSpec, speed: f64) -> (ShipMotion, MotionSummary) {
+    let Some(run) = &s.cable_run else {
+        return (ShipMotion::Calm, MotionSummary::Calm);
+    };
+    match &run.motion {
+        MotionSpec::Calm => (ShipMotion::Calm, MotionSummary::Calm),
+        MotionSpec::Regular { amplitude, period } => (
+            ShipMotion::Regular {
+                amplitude: *amplitude,
+                period: *period,
+            },
+            MotionSummary::Regular {
+                amplitude_m: *amplitude,
+                period_s: *period,
+            },
+        ),
+        MotionSpec::SeaState(name) => {
+            let sea = p
+                .sea_states
+                .iter()
+                .find(|x| &x.name == name)
+                .expect("validated: the scenario's sea_state names a [[sea_state]]");
+            let r = Realisation::new(sea, speed);
+            let summary = MotionSummary::SeaState {
+                name: sea.name.clone(),
+                significant_height_m: sea.significant_height,
+                peak_period_s: sea.peak_period,
+                gamma: sea.gamma,
+                heading_deg: sea.heading.to_degrees(),
+                components: sea.components,
+                seed: sea.seed,
+                realised_height_m: 4.0 * r.variance().sqrt(),
+                repeat_period_s: sea.repeat_period(),
+            };
+            (ShipMotion::Irregular(r), summary)
+        }
+    }
+}
+
+/// The amplitude ramp of a run's ship motion: half its warm-up, at most 30 s, so that the
+/// waves do not start with a jerk (s).
+pub fn ramp_of(warmup: f64) -> f64 {
+    (0.5 * warmup).min(30.0)
+}
+
+/// The cable-run set-up of scenario `s` of `p` (a `mode = "cable"` scenario).
+pub fn cable_setup(p: &Problem, s: &ScenarioSpec) -> Result<CableRunSetup, CableRunError> {
+    let run = s.cable_run.as_ref().ok_or_else(|| {
+        CableRunError::Invalid(format!("scenario {:?} is not a cable run", s.name))
+    })?;
+    let cable = p.cable.clone().ok_or_else(|| {
+        CableRunError::Invalid("a cable run needs the problem's [cable]".into())
+    })?;
+    let line = LumpedLine::new(&cable, run.cable_length, run.segments, p.water.density)
+        .ok_or_else(|| {
+            CableRunError::Invalid("a cable run needs [cable] axial_stiffness_n".into())
+        })?;
+    Ok(CableRunSetup {
+        sim: setup_of(p, s),
+        cable,
+        line,
+        warmup: run.warmup,
+        rate_step: STABLE_RATE_STEP,
+    })
+}
+
+/// Runs cable scenario `s` of `p`.
+pub fn run_cable_scenario(
+    p: &Problem,
+    s: &ScenarioSpec,
+    opts: SeaRunOptions,
+) -> Result<SeaRun, CableRunError> {
+    let setup = cable_setup(p, s)?;
+    let (motion, summary) = ship_motion(p, s, setup.sim.speed);
+    let track = HeaveTrack::new(
+        &motion,
+        setup.sim.dt,
+        setup.sim.horizon,
+        ramp_of(setup.warmup),
+    );
+    let mut rec = CableRecorder {
+        stride: opts.stride,
+        snapshot_stride: opts.snapshot_stride,
+        ..Default::default()
+    };
+    if opts.stride == 0 {
+        rec.stride = usize::MAX;
+    }
+    let r = run_cable(&setup, &|t| track.at(t), &mut rec)?;
+    Ok(SeaRun {
+        scenario: s.name.clone(),
+        description: s.description.clone(),
+        motion: summary,
+        speed: setup.sim.speed,
+        cable_length: setup.line.segment_length * setup.line.segments as f64,
+        segments: setup.line.segments,
+        status: r.status,
+        metrics: r.metrics,
+        steady_force: (r.steady.f_cx, r.steady.f_cz),
+        steady_delta: r.steady.delta,
+        substeps: r.substeps,
+        substep: r.substep,
+        dt: setup.sim.dt,
+        samples: if opts.stride == 0 { Vec::new() } else { rec.samples },
+        snapshots: rec.snapshots,
+    })
+}
+
+/// The cable scenarios of `p` (those with `mode = "cable"`), in the problem's order.
+pub fn cable_scenarios(p: &Problem) -> Vec<&ScenarioSpec> {
+    p.scenarios.iter().filter(|s| s.is_cable()).collect()
+}
+
+/// Runs `scenarios` of `p` in parallel; results in the given order.
+pub fn run_cable_scenarios(
+    p: &Problem,
+    scenarios: &[&ScenarioSpec],
+    opts: SeaRunOptions,
+) -> Vec<Result<SeaRun, CableRunError>> {
+    scenarios
+        .par_iter()
+        .map(|s| run_cable_scenario(p, s, opts))
+        .collect()
+}
+
+/// The towfish's steady tow at the start of a run, for reports.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SteadySummary {
+    pub force_forward_n: f64,
+    pub force_up_n: f64,
+    pub elevator_deg: f64,
+}
+
+/// How a run was integrated.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CableIntegrationSummary {
+    pub method: &'static str,
+    pub substeps_per_dt: usize,
+    pub substep_s: f64,
+    pub dt_s: f64,
+}
+
+/// A cable run's results with units in the names (MODEL.md section 10): the JSON of
+/// `simulate` for a cable scenario.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SeaRunSummary {
+    pub scenario: String,
+    pub description: String,
+    pub motion: MotionSummary,
+    pub speed_mps: f64,
+    pub cable_length_m: f64,
+    pub segments: usize,
+    /// "ok" or "slack" (the cable slack for good: the run stopped).
+    pub status: &'static str,
+    /// When the run stopped for slack, s.
+    pub stopped_s: Option<f64>,
+    pub warmup_s: f64,
+    pub analysed_s: f64,
+    pub pitch_rms_deg: f64,
+    pub pitch_max_deviation_deg: f64,
+    pub depth_mean_m: f64,
+    pub depth_rms_m: f64,
+    pub towfish_tension_min_n: f64,
+    pub towfish_tension_max_n: f64,
+    pub ship_tension_min_n: f64,
+    pub ship_tension_max_n: f64,
+    pub slack_time_s: f64,
+    pub saturated_time_s: f64,
+    pub stalled_time_s: f64,
+    pub steady: SteadySummary,
+    pub integration: CableIntegrationSummary,
+}
+
+impl SeaRunSummary {
+    pub fn of(r: &SeaRun) -> Self {
+        let m = &r.metrics;
+        Self {
+            scenario: r.scenario.clone(),
+            description: r.description.clone(),
+            motion: r.motion.clone(),
+            speed_mps: r.speed,
+            cable_length_m: r.cable_length,
+            segments: r.segments,
+            status: r.status.as_str(),
+            stopped_s: match r.status {
+                CableRunStatus::SlackForGood { stopped, .. } => Some(stopped),
+                CableRunStatus::Completed => None,
+            },
+            warmup_s: m.warmup,
+            analysed_s: m.analysed,
+            pitch_rms_deg: m.pitch_rms.to_degrees(),
+            pitch_max_deviation_deg: m.pitch_max_deviation.to_degrees(),
+            depth_mean_m: m.depth_mean,
+            depth_rms_m: m.depth_rms,
+            towfish_tension_min_n: m.towfish_tension_min,
+            towfish_tension_max_n: m.towfish_tension_max,
+            ship_tension_min_n: m.ship_tension_min,
+            ship_tension_max_n: m.ship_tension_max,
+            slack_time_s: m.slack_time,
+            saturated_time_s: m.saturated_time,
+            stalled_time_s: m.stalled_time,
+            steady: SteadySummary {
+                force_forward_n: r.steady_force.0,
+                force_up_n: r.steady_force.1,
+                elevator_deg: r.steady_delta.to_degrees(),
+            },
+            integration: CableIntegrationSummary {
+                method: "rk4",
+                substeps_per_dt: r.substeps,
+                substep_s: r.substep,
+                dt_s: r.dt,
+            },
+        }
+    }
+}
+
+/// Header of [`sea_csv`].
+pub const SEA_CSV_HEADER: &str = "scenario,t_s,theta_deg,q_degps,delta_deg,delta_cmd_deg,u_mps,w_mps,x_m,depth_m,layback_m,towfish_tension_n,ship_tension_n,slack_segments,heave_m";
+
+/// The stored samples of `runs` as CSV (one row per sample; x_m is the towfish's CO along the
+/// track from the ship's tow point at t = 0, U·t − layback).
+pub fn sea_csv(runs: &[&SeaRun]) -> String {
+    use std::fmt::Write;
+    let mut out = String::from(SEA_CSV_HEADER);
+    out.push('\n');
+    for r in runs {
+        for s in &r.samples {
+            let _ = writeln!(
+                out,
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                r.scenario,
+                s.t,
+                s.theta.to_degrees(),
+                s.q.to_degrees(),
+                s.delta.to_degrees(),
+                s.delta_cmd.to_degrees(),
+                s.u,
+                s.w,
+                r.speed * s.t - s.layback,
+                s.depth,
+                s.layback,
+                s.towfish_tension,
+                s.ship_tension,
+                s.slack_segments,
+                s.heave
+            );
+        }
+    }
+    out
+}
+
+/// Header of [`cable_csv`].
+pub const CABLE_CSV_HEADER: &str = "scenario,t_s,node,x_m,z_m";
+
+/// The node snapshots of `runs` as CSV: node 0 the towing point … N the ship's tow point;
+/// x_m along the track from the ship's tow point at t = 0, z_m below its mean level.
+pub fn cable_csv(runs: &[&SeaRun]) -> String {
+    use std::fmt::Write;
+    let mut out = String::from(CABLE_CSV_HEADER);
+    out.push('\n');
+    for r in runs {
+        for (t, nodes) in &r.snapshots {
+            for (i, p) in nodes.iter().enumerate() {
+                let _ = writeln!(out, "{},{},{},{},{}", r.scenario, t, i, p[0] + r.speed * t, p[1]);
+            }
+        }
+    }
+    out
+}
