@@ -9,7 +9,7 @@ use towfish_opt::cable::AxialDamping;
 use towfish_opt::model::{MotionSpec, TranslationMode};
 use towfish_opt::problem::{self, Problem, ProblemError};
 
-/// kim2020 with one more scenario (`scenario[14] (sea)`) of these keys.
+/// kim2020 with one more scenario (`scenario[18] (sea)`, after its 18) of these keys.
 fn with_scenario(keys: &str) -> String {
     format!(
         "{}\n[[scenario]]\nname = \"sea\"\n{keys}\n",
@@ -249,7 +249,7 @@ fn bad_sea_states_are_refused_naming_the_key_and_the_reason() {
 
 #[test]
 fn bad_cable_runs_are_refused_naming_the_key_and_the_reason() {
-    let sea = "scenario[14] (sea)";
+    let sea = "scenario[18] (sea)";
     let cable = |keys: &str| with_scenario(&format!("mode = \"cable\"\nhorizon_s = 600.0\n{keys}"));
     let no_cable = format!(
         "{}[[scenario]]\nname = \"sea\"\nmode = \"cable\"\nhorizon_s = 600.0\n",
@@ -417,7 +417,7 @@ fn bad_sea_input_through_the_binary_exits_2_naming_the_key() {
             &[command, p],
             &[
                 "sea_state[0] (ss3).significant_height_m = -1: must be in [0.001, 30] m",
-                "scenario[14] (sea).sea_state = \"ss9\": names no [[sea_state]] entry",
+                "scenario[18] (sea).sea_state = \"ss9\": names no [[sea_state]] entry",
             ],
         );
     }
@@ -442,6 +442,6 @@ fn simulate_skips_cable_runs_and_refuses_to_run_one_by_name() {
         .filter(|s| !s.is_cable())
         .map(|s| s.name.as_str())
         .collect();
-    assert_eq!(runnable.len(), problem.scenarios.len() - 1);
+    assert_eq!(runnable.len(), problem.scenarios.len() - 5);
     assert!(!runnable.contains(&"sea"));
 }
