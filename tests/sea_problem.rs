@@ -298,7 +298,8 @@ fn bad_cable_runs_are_refused_naming_the_key_and_the_reason() {
         ),
         (
             no_cable,
-            format!("{sea}.mode = \"cable\""),
+            // Cut before "# The tow cable", kim2020 keeps its first 14 scenarios.
+            "scenario[14] (sea).mode = \"cable\"".into(),
             "needs a [cable] table with axial_stiffness_n",
         ),
         (
