@@ -125,11 +125,17 @@ pub fn ship_motion(p: &Problem, s: &ScenarioSpec, speed: f64) -> (ShipMotion, Mo
     }
 }
 
-/// The amplitude ramp of a run's ship motion: half its warm-up, at most 30 s, so that the
-/// waves do not start with a jerk (s).
+/// The amplitude ramp of a run's ship motion, s: half its warm-up, within [5, 30] s. The waves
+/// never start with a jump: ζ(0) ≠ 0 at full amplitude would jerk the cable's top (a 0.5 m step
+/// stretches a 7.5 m segment of EA 2·10⁷ N by 7 %, about 1 MN) and leave it kinked and slack.
 pub fn ramp_of(warmup: f64) -> f64 {
-    (0.5 * warmup).min(30.0)
+    (0.5 * warmup).clamp(MIN_RAMP_S, MAX_RAMP_S)
 }
+
+/// Shortest wave ramp, s.
+pub const MIN_RAMP_S: f64 = 5.0;
+/// Longest wave ramp, s.
+pub const MAX_RAMP_S: f64 = 30.0;
 
 /// The cable-run set-up of scenario `s` of `p` (a `mode = "cable"` scenario).
 pub fn cable_setup(p: &Problem, s: &ScenarioSpec) -> Result<CableRunSetup, CableRunError> {

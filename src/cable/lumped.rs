@@ -108,13 +108,14 @@ impl LumpedLine {
     /// EA·ε + B·ε̇ when ε = |Δr|/l − 1 > 0, else 0; with the unit direction Δr/|Δr|.
     pub fn segment_tension(&self, dr: Vec2, dv: Vec2) -> (f64, Vec2) {
         let len = norm(dr);
-        let dir = [dr[0] / len, dr[1] / len];
-        let l = self.segment_length;
-        let strain = len / l - 1.0;
+        let inv = 1.0 / len;
+        let dir = [dr[0] * inv, dr[1] * inv];
+        let inv_l = 1.0 / self.segment_length;
+        let strain = len * inv_l - 1.0;
         if strain <= 0.0 {
             return (0.0, dir);
         }
-        let strain_rate = dot(dir, dv) / l;
+        let strain_rate = dot(dir, dv) * inv_l;
         // Damping cannot push: a segment recoiling fast enough is slack.
         let t = (self.axial_stiffness * strain + self.axial_damping * strain_rate).max(0.0);
         (t, dir)
@@ -175,7 +176,12 @@ impl LumpedLine {
             let (a, b) = (dw[0], dw[1]);
             let s = [a[0] + b[0], a[1] + b[1]];
             let m = norm(s);
-            let t = if m > 0.0 { [s[0] / m, s[1] / m] } else { a };
+            let t = if m > 0.0 {
+                let inv = 1.0 / m;
+                [s[0] * inv, s[1] * inv]
+            } else {
+                a
+            };
             *q = t;
             let drag = self.node_drag(*vi, t, 1.0);
             *f = [
