@@ -284,10 +284,24 @@ def run_moordyn(c, nseg, amplitudes, workdir):
             body = moordyn.GetPoint(system, 2)
             line = moordyn.GetLine(system, 1)
 
-            def sample():
+            seg = c.length / nseg
+
+            def sample(v_top=0.0):
+                """Ship point, body, top and bottom segment tensions. The top one is computed
+                here, EA eps + BA eps', with the tow point's exact velocity v_top (vertical):
+                MoorDyn's own (GetLineNodeTen) has the secant velocity of the last outer step,
+                half a step late, which shifts the damping part (0.6 % and 0.9 deg in the
+                top tension's first harmonic at dt_out 5 ms)."""
                 a = moordyn.GetPointPos(ship)
                 b = moordyn.GetPointPos(body)
-                ts = math.sqrt(sum(v * v for v in moordyn.GetLineNodeTen(line, nseg)))
+                p = moordyn.GetLineNodePos(line, nseg - 1)
+                vp = moordyn.GetLineNodeVel(line, nseg - 1)
+                dr = [a[0] - p[0], a[1] - p[1], a[2] - p[2]]
+                dv = [-vp[0], -vp[1], v_top - vp[2]]
+                lstr = math.sqrt(sum(x * x for x in dr))
+                strain = lstr / seg - 1.0
+                rate = sum(x * y for x, y in zip(dr, dv)) / (lstr * seg)
+                ts = abs((c.ea * strain if strain > 0.0 else 0.0) + c.ba * rate)
                 tb = math.sqrt(sum(v * v for v in moordyn.GetLineNodeTen(line, 0)))
                 return a, b, ts, tb
 
@@ -337,6 +351,16 @@ def run_moordyn(c, nseg, amplitudes, workdir):
                     r = 1.0 if tau >= n_ramp else 0.5 * (1.0 - math.cos(math.pi * tau / n_ramp))
                     return amp * r * math.sin(omega * tau)
 
+                def zeta_rate(tau):
+                    if tau <= 0.0:
+                        return 0.0
+                    if tau >= n_ramp:
+                        return amp * omega * math.cos(omega * tau)
+                    x = math.pi / n_ramp
+                    r = 0.5 * (1.0 - math.cos(x * tau))
+                    return amp * (0.5 * x * math.sin(x * tau) * math.sin(omega * tau)
+                                  + r * omega * math.cos(omega * tau))
+
                 taus, rec = [], {k: [] for k in HEAVE_NAMES}
                 t = t_calm
                 tmin = math.inf
@@ -346,7 +370,7 @@ def run_moordyn(c, nseg, amplitudes, workdir):
                     moordyn.Step(system, [0.0, 0.0, -SHIP_DEPTH + z0],
                                  [0.0, 0.0, (z1 - z0) / dt], t, dt)
                     t += dt
-                    a, b, ts, tb = sample()
+                    a, b, ts, tb = sample(zeta_rate(tau + dt))
                     taus.append(tau + dt)
                     rec["ship_tension_n"].append(ts)
                     rec["body_tension_n"].append(tb)
