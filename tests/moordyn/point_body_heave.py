@@ -29,7 +29,8 @@ Ship frame: the water flows aft at U = 1.5 m/s (Currents = 1, uniform current_pr
 -U in x), as in steady_tow.py. x forward, z up. MoorDyn moves a coupled point linearly over each
 outer step from the position given with the velocity given; the script passes zeta(t) and the
 secant velocity (zeta(t + dt) - zeta(t)) / dt, so the tow point is exact at every outer step
-(dt_out 5 ms) and continuous.
+(dt_out = 0.04 s / N, see outer_step) and continuous; the top tension is computed here from the
+exact tow point velocity (see sample()).
 
 Protocol (the same for our model, which gets the flags): calm water from the quasi-static shape
 (MODEL.md section 9 for the body's forces: the body's position; MoorDyn puts the inner nodes on
@@ -134,7 +135,7 @@ CASE_FLAGS = [
     ("period", 8.0, "heave period T, s"),
     ("g", 9.8, "gravity, m/s^2"),
     ("rho", 1024.0, "water density, kg/m^3"),
-    ("dt-out", 0.005, "outer step (tow point update and sample interval), s"),
+    ("dt-out", 0.0, "outer step (tow point update and sample interval), s; 0: 0.04 s / N"),
     ("ramp-periods", 2.0, "half-cosine ramp of the heave amplitude, periods"),
     ("settle-periods", 40.0, "periods run before the fit window (after the heave start)"),
     ("fit-periods", 5.0, "whole periods in the least-squares fit window"),
@@ -181,6 +182,14 @@ def quasi_static(c, steps=4000):
             "body_tension_n": math.hypot(fx, fz)}
 
 
+def outer_step(c, nseg):
+    """The outer step: --dt-out, or 0.04 s / N (2 ms at 20 segments, 1 ms at 40). MoorDyn moves
+    the coupled tow point at the secant velocity of each outer step; the error that leaves in
+    the top tension's damping part grows like dt_out / l (N40: amplitude +0.4 %, phase +0.6 deg
+    at 5 ms, +0.09 % / +0.1 deg at 1 ms, extrapolating to ours at 0)."""
+    return c.dt_out if c.dt_out > 0.0 else 0.04 / nseg
+
+
 def time_step(c, nseg):
     """RK4 step from the axial node-to-node mode (see the docstring), at most DTM_MAX."""
     seg = c.length / nseg
@@ -210,10 +219,11 @@ def quiet_fds(path):
             os.close(saved[1])
 
 
-def aitken(x0, x1, x2):
+def aitken(x0, x1, x2, tiny):
+    """The geometric limit of three samples; the last one when it no longer moves (< tiny)."""
     d1, d2 = x1 - x0, x2 - x1
     den = d2 - d1
-    if abs(d2) < 1e-12 or den == 0.0:
+    if (abs(d2) < tiny and abs(d1) < tiny) or den == 0.0:
         return x2
     r = d2 / d1 if d1 != 0.0 else 0.0
     if not -0.98 < r < 0.98:  # not a geometric approach (yet)
@@ -272,7 +282,7 @@ def run_moordyn(c, nseg, amplitudes, workdir):
             bcda=c.body_cda, length=c.length, nseg=nseg, dtm=float(f"{dtm:.4g}"), g=c.g,
             rho=c.rho))
     wall0 = time.time()
-    dt = c.dt_out
+    dt = outer_step(c, nseg)
     omega = 2.0 * math.pi / c.period
     result = {"segments": nseg, "dtm_s": float(f"{dtm:.4g}"), "converged": False}
     with quiet_fds(os.path.join(workdir, "moordyn_console.txt")):
@@ -291,7 +301,7 @@ def run_moordyn(c, nseg, amplitudes, workdir):
                 here, EA eps + BA eps', with the tow point's exact velocity v_top (vertical):
                 MoorDyn's own (GetLineNodeTen) has the secant velocity of the last outer step,
                 half a step late, which shifts the damping part (0.6 % and 0.9 deg in the
-                top tension's first harmonic at dt_out 5 ms)."""
+                top tension's first harmonic at dt_out 5 ms, 20 segments)."""
                 a = moordyn.GetPointPos(ship)
                 b = moordyn.GetPointPos(body)
                 p = moordyn.GetLineNodePos(line, nseg - 1)
@@ -320,7 +330,8 @@ def run_moordyn(c, nseg, amplitudes, workdir):
                 samples.append(row)
                 if t < CALM_MIN or len(samples) < 3:
                     continue
-                limits.append([aitken(samples[-3][i], samples[-2][i], samples[-1][i])
+                limits.append([aitken(samples[-3][i], samples[-2][i], samples[-1][i],
+                                      0.1 * (TOL_LIMIT_M if i < 2 else TOL_LIMIT_N))
                                for i in range(4)])
                 recent = limits[-3:]
                 if len(recent) == 3 and all(None not in lim for lim in recent):
@@ -419,7 +430,8 @@ def run_ours(binary, c, nseg, amplitudes):
     cmd = [binary, "--json", "--segments", str(nseg),
            "--amplitudes", ",".join(repr(a) for a in amplitudes)]
     for name, _, _ in CASE_FLAGS:
-        cmd += [f"--{name}", repr(float(getattr(c, flag_attr(name))))]
+        value = outer_step(c, nseg) if name == "dt-out" else getattr(c, flag_attr(name))
+        cmd += [f"--{name}", repr(float(value))]
     t0 = time.time()
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
     if proc.returncode != 0:
