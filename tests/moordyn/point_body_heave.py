@@ -61,6 +61,10 @@ RUN JSON (what --ours must print, and what --json writes per run under "runs"):
    "heave": [{"amplitude_m": A, "period_s": T, "quantities": {NAME: {"mean", "amplitude",
    "phase_deg"}, ...}}, ...]}  (extra keys are ignored; "settle_s", "t_sim_s", "wall_s" shown).
 
+Tolerances (same segment count; defaults well under MoorDyn's own 20/40-segment differences, so
+a formulation difference shows): amplitude 0.3 %, phase 0.3 deg, steady depth/layback and heave
+mean positions 0.01 m, steady and mean tensions 0.1 %. Measured: see tests/moordyn/README.md.
+
 Exit status: 0 all within tolerance (or --moordyn-only ran), 1 a quantity out of tolerance or a
 run failed, 2 `import moordyn` failed (pip install moordyn) or bad usage. Installs nothing;
 MoorDyn's files go to a temporary directory that is removed.
@@ -284,7 +288,7 @@ def run_moordyn(c, nseg, amplitudes, workdir):
     wall0 = time.time()
     dt = outer_step(c, nseg)
     omega = 2.0 * math.pi / c.period
-    result = {"segments": nseg, "dtm_s": float(f"{dtm:.4g}"), "converged": False}
+    result = {"segments": nseg, "dtm_s": float(f"{dtm:.4g}"), "dt_out_s": dt, "converged": False}
     with quiet_fds(os.path.join(workdir, "moordyn_console.txt")):
         system = moordyn.Create(path)
         try:
@@ -454,13 +458,16 @@ def main():
     ap.add_argument("--amplitudes", default="1.0,0.05", help="heave amplitudes, m")
     for name, default, hlp in CASE_FLAGS:
         ap.add_argument(f"--{name}", type=float, default=default, help=f"{hlp} (default {default:g})")
-    ap.add_argument("--tol-amplitude", type=float, default=1.0,
-                    help="first-harmonic amplitude tolerance, %% (default 1)")
-    ap.add_argument("--tol-phase", type=float, default=2.0, help="phase tolerance, deg (default 2)")
-    ap.add_argument("--tol-m", type=float, default=0.05,
-                    help="steady depth/layback and heave mean position tolerance, m (default 0.05)")
-    ap.add_argument("--tol-tension", type=float, default=0.5,
-                    help="steady and mean tension tolerance, %% (default 0.5)")
+    # Measured (README): at most 0.06 % / 0.07 deg / 0.000 m / 0.004 %, against a MoorDyn
+    # 20-vs-40-segment difference of up to 0.86 % / 0.77 deg / 0.009 m / 0.58 %.
+    ap.add_argument("--tol-amplitude", type=float, default=0.3,
+                    help="first-harmonic amplitude tolerance, %% (default 0.3)")
+    ap.add_argument("--tol-phase", type=float, default=0.3,
+                    help="phase tolerance, deg (default 0.3)")
+    ap.add_argument("--tol-m", type=float, default=0.01,
+                    help="steady depth/layback and heave mean position tolerance, m (default 0.01)")
+    ap.add_argument("--tol-tension", type=float, default=0.1,
+                    help="steady and mean tension tolerance, %% (default 0.1)")
     ap.add_argument("--json", metavar="OUT", help="write every number to this JSON file")
     ap.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1))
     ap.add_argument("--keep", action="store_true", help="keep the temporary directory")
@@ -509,13 +516,30 @@ def main():
         t0 = time.time()
         with concurrent.futures.ProcessPoolExecutor(max_workers=max(1, args.jobs)) as pool:
             # the most expensive (finest) run first
-            futs = {pool.submit(moordyn_job, (case, n, amps, os.path.join(tmp, f"md_{n}"))): n
-                    for n in sorted(segs, reverse=True)}
+            # one MoorDyn job per (segments, amplitude), each from its own calm run (they are
+            # identical), the most expensive (finest) first; then ours
+            futs = {pool.submit(moordyn_job, (case, n, [amp],
+                                              os.path.join(tmp, f"md_{n}_{ia}"))): (n, ia)
+                    for n in sorted(segs, reverse=True) for ia, amp in enumerate(amps)}
             ours_futs = {}
             if args.ours:
                 exe = os.path.abspath(args.ours)
-                ours_futs = {pool.submit(run_ours, exe, case, n, amps): n for n in segs}
-            md = {futs[f]: f.result() for f in concurrent.futures.as_completed(futs)}
+                ours_futs = {pool.submit(run_ours, exe, case, n, amps): n
+                             for n in sorted(segs, reverse=True)}
+            parts = {futs[f]: f.result() for f in concurrent.futures.as_completed(futs)}
+            md = {}
+            for n in segs:
+                pieces = [parts[(n, ia)] for ia in range(len(amps))]
+                bad = [p for p in pieces if "error" in p]
+                if bad:
+                    md[n] = bad[0]
+                    continue
+                merged = dict(pieces[0])
+                merged["heave"] = [p["heave"][0] for p in pieces]
+                merged["t_sim_s"] = sum(p["t_sim_s"] for p in pieces)
+                merged["wall_s"] = sum(p["wall_s"] for p in pieces)
+                merged["converged"] = all(p["converged"] for p in pieces)
+                md[n] = merged
             ours = {}
             for f in concurrent.futures.as_completed(ours_futs):
                 n = ours_futs[f]
@@ -539,7 +563,7 @@ def main():
                 print(f"N {n}: MoorDyn calm water did not converge by t = {r['calm_s']:g} s")
                 ok = False
             print(f"N {n}: MoorDyn dtM {r['dtm_s'] * 1e3:.3g} ms, calm {r['calm_s']:g} s, "
-                  f"simulated {r['t_sim_s']:g} s in {r['wall_s']:.1f} s wall")
+                  f"simulated {r['t_sim_s']:g} s in {r['wall_s']:.1f} s wall (all its jobs)")
             if n in ours:
                 print(f"N {n}: ours simulated {ours[n].get('t_sim_s', float('nan')):g} s in "
                       f"{ours[n].get('wall_s', float('nan')):.1f} s wall")
