@@ -122,7 +122,8 @@ fn aitken(x0: f64, x1: f64, x2: f64, tiny: f64) -> Option<f64> {
     Some(x2 - d2 * d2 / den)
 }
 
-/// Steady values from a calm run: the script's Aitken rule. (values, converged, time used).
+/// Steady values from a calm run by the script's Aitken rule: (the limits, None if they never
+/// converged; the time of the last sample used).
 fn calm_limits(samples: &[PointBodySample], dt: f64) -> (Option<[f64; 4]>, f64) {
     let every = (SAMPLE_DT / dt).round() as usize;
     let rows: Vec<(f64, [f64; 4])> = samples
@@ -139,10 +140,10 @@ fn calm_limits(samples: &[PointBodySample], dt: f64) -> (Option<[f64; 4]>, f64) 
         }
         let mut lim = [0.0; 4];
         let mut all = true;
-        for i in 0..4 {
+        for (i, l) in lim.iter_mut().enumerate() {
             let tiny = 0.1 * if i < 2 { TOL_LIMIT_M } else { TOL_LIMIT_N };
             match aitken(rows[k - 2].1[i], rows[k - 1].1[i], rows[k].1[i], tiny) {
-                Some(v) => lim[i] = v,
+                Some(v) => *l = v,
                 None => all = false,
             }
         }
@@ -182,10 +183,11 @@ fn harmonic_fit(taus: &[f64], ys: &[f64], omega: f64) -> (f64, f64, f64) {
             .max_by(|&a, &b| s[a][i].abs().total_cmp(&s[b][i].abs()))
             .unwrap();
         s.swap(i, p);
-        for k in i + 1..3 {
-            let f = s[k][i] / s[i][i];
-            for j in i..4 {
-                s[k][j] -= f * s[i][j];
+        let pivot = s[i];
+        for row in s.iter_mut().skip(i + 1) {
+            let f = row[i] / pivot[i];
+            for (x, p) in row.iter_mut().zip(pivot).skip(i) {
+                *x -= f * p;
             }
         }
     }
@@ -212,7 +214,10 @@ fn fail(msg: &str) -> ! {
 fn main() {
     let a = Args::parse();
     if (a.g - GRAVITY_MPS2).abs() > 1e-12 {
-        fail(&format!("our model's g is {GRAVITY_MPS2} m/s²; --g {} is not supported", a.g));
+        fail(&format!(
+            "our model's g is {GRAVITY_MPS2} m/s²; --g {} is not supported",
+            a.g
+        ));
     }
     if a.caax != 0.0 {
         fail("our model has no axial added mass: --caax must be 0");
@@ -399,7 +404,11 @@ fn main() {
         st[1],
         st[2],
         st[3],
-        if converged { "" } else { " (calm run not converged)" }
+        if converged {
+            ""
+        } else {
+            " (calm run not converged)"
+        }
     );
     for h in out["heave"].as_array().unwrap() {
         for name in HEAVE_NAMES {
