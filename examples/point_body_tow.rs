@@ -23,7 +23,7 @@ use std::time::Instant;
 use clap::Parser;
 use serde_json::{Value, json};
 use towfish_opt::cable::{
-    AxialDampingOf, Cable, GRAVITY_MPS2, LumpedLine, PointBody, PointBodySample, PointBodyTow,
+    AxialDamping, Cable, GRAVITY_MPS2, LumpedLine, PointBody, PointBodySample, PointBodyTow,
     weight_in_water_from_mass,
 };
 
@@ -269,17 +269,11 @@ fn main() {
         length: Some(a.length),
         breaking_load: None,
         max_length: None,
+        mass_per_length: a.mass_per_length,
+        added_mass_coefficient: a.ca,
+        axial_damping: AxialDamping::Coefficient(a.ba),
     };
-    let line = LumpedLine::new(
-        &cable,
-        a.length,
-        a.segments,
-        a.rho,
-        a.mass_per_length,
-        a.ca,
-        AxialDampingOf::Coefficient(a.ba),
-    )
-    .expect("EA is given");
+    let line = LumpedLine::new(&cable, a.length, a.segments, a.rho).expect("EA is given");
     let tow = PointBodyTow {
         line,
         cable,

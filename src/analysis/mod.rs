@@ -14,8 +14,8 @@ pub use place::{
     place,
 };
 pub use sea::{
-    CABLE_CSV_HEADER, CableIntegrationSummary, MotionSummary, SEA_CSV_HEADER, SeaRun, SeaRunOptions,
-    SeaRunSummary, SteadySummary, cable_csv, cable_scenarios, cable_setup, ramp_of,
+    CABLE_CSV_HEADER, CableIntegrationSummary, MotionSummary, SEA_CSV_HEADER, SeaRun,
+    SeaRunOptions, SeaRunSummary, SteadySummary, cable_csv, cable_scenarios, cable_setup, ramp_of,
     run_cable_scenario, run_cable_scenarios, sea_csv, ship_motion,
 };
 pub use simulate::{
