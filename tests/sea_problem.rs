@@ -450,3 +450,24 @@ fn simulate_skips_cable_runs_and_refuses_to_run_one_by_name() {
     assert_eq!(runnable.len(), problem.scenarios.len() - 5);
     assert!(!runnable.contains(&"sea"));
 }
+
+#[test]
+fn a_cable_run_at_a_condition_towing_at_a_depth_takes_its_cable_and_must_span_the_depth() {
+    let deep = format!(
+        "{}\n[[envelope]]\nname = \"deep\"\ndepth_m = 250.0\n\n[[scenario]]\nname = \"sea\"\n\
+         condition = \"deep\"\nmode = \"cable\"\nhorizon_s = 600.0\n",
+        problem::KIM2020_TOML
+    );
+    let p = ok(&deep);
+    let cond = p.envelope.iter().find(|k| k.name == "deep").unwrap();
+    let want = cond.cable.as_ref().unwrap().length;
+    // tow --depth 250 at 1.5 m/s: about 372 m of cable.
+    assert!((want - 372.3).abs() < 1.0, "{want}");
+    let run = p.scenario("sea").unwrap().cable_run.clone().unwrap();
+    assert_eq!(run.cable_length, want);
+    rejected_with(
+        &deep.replace("horizon_s = 600.0\n", "horizon_s = 600.0\ncable_length_m = 240.0\n"),
+        "scenario[18] (sea).cable_length_m = 240",
+        "is shorter than the depth it must span: condition \"deep\" tows at depth_m = 250.000 m",
+    );
+}

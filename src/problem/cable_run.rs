@@ -4,7 +4,7 @@
 use super::bounds::{self as b, Num};
 use super::checker::Checker;
 use super::file::{CableFile, DEFAULT_SEGMENTS, DEFAULT_WARMUP_S, ModeFile, ScenarioFile};
-use crate::model::{CableRunSpec, MotionSpec};
+use crate::model::{CableGiven, CableRunSpec, MotionSpec, OperatingCondition};
 use crate::sea::SeaState;
 
 /// What a cable run refers to outside its scenario.
@@ -22,6 +22,7 @@ pub(super) fn validate_cable_run(
     s: &ScenarioFile,
     ctx: &CableContext,
     horizon: f64,
+    condition: &OperatingCondition,
 ) -> Option<CableRunSpec> {
     if !matches!(s.mode, ModeFile::Cable) {
         only_with_cable_mode(c, key, s);
@@ -42,12 +43,34 @@ pub(super) fn validate_cable_run(
         Some(_) => {}
     }
     let motion = motion(c, key, s, ctx.sea_states);
-    let cable_length = match (s.cable_length_m, ctx.cable.and_then(|f| f.length_m)) {
+    // Unset: the condition's own cable (its cable_length_m, or the length its depth_m needs),
+    // else [cable] length_m.
+    let condition_length = condition.cable.as_ref().map(|k| k.length);
+    let cable_length = match (
+        s.cable_length_m,
+        condition_length.or(ctx.cable.and_then(|f| f.length_m)),
+    ) {
         (Some(l), _) => {
             let at = format!("{key}.cable_length_m");
             let l = c.bounded(&at, l, &b::CABLE_LENGTH_M);
             if let Some(max) = ctx.cable.and_then(|f| f.max_length_m) {
                 super::cable::within_winch(c, &at, l, max);
+            }
+            // A condition towing at a given depth: the cable must at least span it.
+            if let Some(k) = &condition.cable
+                && matches!(k.given, CableGiven::Depth | CableGiven::LengthAndDepth)
+                && l <= k.depth
+            {
+                c.fail(
+                    at,
+                    Num(l),
+                    &format!(
+                        "is shorter than the depth it must span: condition {:?} tows at depth_m = \
+                         {:.3} m below the ship's tow point",
+                        condition.name,
+                        k.depth
+                    ),
+                );
             }
             l
         }

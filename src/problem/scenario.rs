@@ -108,7 +108,8 @@ pub(super) fn validate_scenarios(
             || ctx.actuator.clone(),
             |a| validate_actuator(c, &format!("{key}.actuator"), a),
         );
-        let cable_run = super::cable_run::validate_cable_run(c, &key, s, &ctx.cables, horizon);
+        let cable_run =
+            super::cable_run::validate_cable_run(c, &key, s, &ctx.cables, horizon, &condition);
         let initial_trim = matches!(s.initial, InitialFile::Trim);
         if initial_trim && controller.ki == 0.0 {
             c.fail(
