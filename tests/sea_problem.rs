@@ -466,7 +466,10 @@ fn a_cable_run_at_a_condition_towing_at_a_depth_takes_its_cable_and_must_span_th
     let run = p.scenario("sea").unwrap().cable_run.clone().unwrap();
     assert_eq!(run.cable_length, want);
     rejected_with(
-        &deep.replace("horizon_s = 600.0\n", "horizon_s = 600.0\ncable_length_m = 240.0\n"),
+        &deep.replace(
+            "horizon_s = 600.0\n",
+            "horizon_s = 600.0\ncable_length_m = 240.0\n",
+        ),
         "scenario[18] (sea).cable_length_m = 240",
         "is shorter than the depth it must span: condition \"deep\" tows at depth_m = 250.000 m",
     );

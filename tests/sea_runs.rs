@@ -284,3 +284,72 @@ fn the_response_converges_as_the_segments_halve_and_does_not_depend_on_the_sub_s
     println!("sub-step halved: {a:.12e} → {b:.12e} rad");
     assert!((a / b - 1.0).abs() < 1e-6);
 }
+
+#[test]
+fn a_jerked_cable_that_stays_slack_ends_the_run_with_a_status() {
+    // The ship's tow point jumps 1 m up at t = 0 (no ramp): the snap flings the top nodes,
+    // the lumped cable (no bending stiffness) folds into slack segments that its weight and
+    // drag do not straighten within 30 s, and the run stops with a status, not a NaN.
+    let s = setup(40, 200.0);
+    let (run, status) = samples(&s, &|_| (1.0, 0.0));
+    let CableRunStatus::SlackForGood { since, stopped } = status else {
+        panic!("{status:?}");
+    };
+    assert!(
+        since < 1.0 && (stopped - since - 30.0).abs() < 0.011,
+        "{since} {stopped}"
+    );
+    assert!((run.last().unwrap().t - stopped).abs() < 1e-9);
+    assert!(
+        run.iter()
+            .all(|x| x.theta.is_finite() && x.towfish_tension.is_finite())
+    );
+    // The same tow point ramped up over 30 s stays taut.
+    let (run, status) = samples(&s, &|t| {
+        let [r, rd, _] = towfish_opt::sea::amplitude_ramp(t, 30.0);
+        (r, rd)
+    });
+    assert_eq!(status, CableRunStatus::Completed);
+    assert!(run.iter().skip(1).all(|x| x.slack_segments == 0));
+}
+
+#[test]
+fn cable_runs_are_bit_identical_for_any_thread_count() {
+    let mut p = common::kim2020();
+    for s in p.scenarios.iter_mut().filter(|s| s.is_cable()) {
+        s.horizon = 90.0;
+        s.cable_run.as_mut().unwrap().warmup = 30.0;
+    }
+    let scenarios = towfish_opt::analysis::cable_scenarios(&p);
+    assert_eq!(scenarios.len(), 4);
+    let opts = towfish_opt::analysis::SeaRunOptions {
+        stride: 10,
+        snapshot_stride: 1000,
+    };
+    let runs = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| towfish_opt::analysis::run_cable_scenarios(&p, &scenarios, opts))
+            .into_iter()
+            .map(|r| r.unwrap())
+            .collect::<Vec<_>>()
+    };
+    let (one, two) = (runs(1), runs(2));
+    for (a, b) in one.iter().zip(&two) {
+        assert_eq!(a, b, "{}", a.scenario);
+        assert_eq!(
+            a.samples
+                .iter()
+                .map(|s| s.theta.to_bits())
+                .collect::<Vec<_>>(),
+            b.samples
+                .iter()
+                .map(|s| s.theta.to_bits())
+                .collect::<Vec<_>>()
+        );
+    }
+    // Different sea states give different records.
+    assert_ne!(one[0].metrics.pitch_rms, one[1].metrics.pitch_rms);
+}

@@ -67,8 +67,7 @@ pub(super) fn validate_cable_run(
                     &format!(
                         "is shorter than the depth it must span: condition {:?} tows at depth_m = \
                          {:.3} m below the ship's tow point",
-                        condition.name,
-                        k.depth
+                        condition.name, k.depth
                     ),
                 );
             }
