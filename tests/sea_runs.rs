@@ -304,6 +304,22 @@ fn a_jerked_cable_that_stays_slack_ends_the_run_with_a_status() {
         run.iter()
             .all(|x| x.theta.is_finite() && x.towfish_tension.is_finite())
     );
+    // Stopped inside a 60 s warm-up: its metrics are from t = 0, all finite.
+    let mut warm = setup(40, 200.0);
+    warm.warmup = 60.0;
+    let r = run_cable(&warm, &|_| (1.0, 0.0), &mut ()).unwrap();
+    let m = r.metrics;
+    assert_eq!(m.warmup, 0.0);
+    assert!((m.analysed - 30.0).abs() < 0.05, "{}", m.analysed);
+    for v in [
+        m.pitch_rms,
+        m.depth_mean,
+        m.towfish_tension_min,
+        m.ship_tension_max,
+        m.slack_time,
+    ] {
+        assert!(v.is_finite(), "{m:?}");
+    }
     // The same tow point ramped up over 30 s stays taut.
     let (run, status) = samples(&s, &|t| {
         let [r, rd, _] = towfish_opt::sea::amplitude_ramp(t, 30.0);

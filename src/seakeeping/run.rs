@@ -69,7 +69,8 @@ impl CableRunStatus {
 }
 
 /// The metrics of a cable run over t ≥ warm-up (MODEL.md section 10), SI. Each grid sample
-/// after the warm-up counts for dt.
+/// after the warm-up counts for dt. A run that stopped (slack) before its warm-up ended is
+/// measured from t = 0, and says so with `warmup` = 0: every field is finite.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SeaMetrics {
     /// Warm-up left out, s.
@@ -321,6 +322,8 @@ pub fn run_cable<O: CableObserver>(
     let mut sc = Scratch::default();
     let mut rk = Rk4::new(y.len());
     let mut sums = Sums::new();
+    // From t = 0, for a run that stops (slack) before its warm-up ends.
+    let mut whole = Sums::new();
     let mut slack_since: Option<f64> = None;
     let mut status = CableRunStatus::Completed;
     for k in 0..=grid.steps {
@@ -338,6 +341,7 @@ pub fn run_cable<O: CableObserver>(
         }
         let s = coupled.sample(t, ship(t), &y, &mut sc);
         observer.observe(k, &s, &sc.r);
+        whole.add(&s, theta_d, delta_max, stall);
         if t >= setup.warmup - 1e-9 * dt {
             sums.add(&s, theta_d, delta_max, stall);
         }
@@ -355,7 +359,11 @@ pub fn run_cable<O: CableObserver>(
     }
     Ok(CableRunResult {
         status,
-        metrics: sums.finish(dt, setup.warmup),
+        metrics: if sums.n > 0 {
+            sums.finish(dt, setup.warmup)
+        } else {
+            whole.finish(dt, 0.0)
+        },
         steady,
         substeps: sub,
         substep: h,
