@@ -3,19 +3,8 @@
 //! with a message naming the key or flag, nothing on stdout.
 
 mod common;
+use common::validation::exits_2 as bad_input;
 use common::*;
-
-/// Run the binary; assert exit 2, every `needle` in stderr, no stdout.
-#[track_caller]
-fn bad_input(args: &[&str], needles: &[&str]) {
-    let out = cli(args);
-    let err = stderr(&out);
-    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-    for needle in needles {
-        assert!(err.contains(needle), "{args:?}: want `{needle}` in: {err}");
-    }
-    assert!(stdout(&out).is_empty(), "{args:?}: {}", stdout(&out));
-}
 
 #[test]
 fn implausible_file_values_exit_2_naming_key_and_bound() {

@@ -2,30 +2,9 @@
 //! plausibility bounds, positive definiteness of the mass matrix and the size cap on reading.
 
 mod common;
+use common::validation::{errors_of, rejected_with};
 use common::*;
 use towfish_opt::problem::{self, ProblemError};
-
-/// The messages of a rejected file (one per bad value), or a panic if it was accepted.
-#[track_caller]
-fn errors_of(text: &str) -> Vec<String> {
-    match problem::parse(text, "problem.toml") {
-        Err(ProblemError::Invalid { errors, .. }) => errors.iter().map(|e| e.to_string()).collect(),
-        Err(other) => panic!("expected a validation error, got: {other}"),
-        Ok(_) => panic!("accepted a file that must be rejected"),
-    }
-}
-
-/// `text` is rejected with a message that starts with `prefix` and contains `reason`.
-#[track_caller]
-fn rejected_with(text: &str, prefix: &str, reason: &str) {
-    let errors = errors_of(text);
-    assert!(
-        errors
-            .iter()
-            .any(|e| e.starts_with(prefix) && e.contains(reason)),
-        "want `{prefix} ... {reason}` among {errors:#?}"
-    );
-}
 
 #[test]
 fn kim2020_is_valid() {

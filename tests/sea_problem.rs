@@ -3,11 +3,12 @@
 //! with messages naming the key and the reason (in-process and through the binary, exit 2).
 
 mod common;
+use common::validation::{exits_2, parsed as ok, rejected_with};
 use common::*;
 use std::f64::consts::PI;
 use towfish_opt::cable::AxialDamping;
 use towfish_opt::model::{MotionSpec, TranslationMode};
-use towfish_opt::problem::{self, Problem, ProblemError};
+use towfish_opt::problem::{self, ProblemError};
 
 /// kim2020 with one more scenario (`scenario[18] (sea)`, after its 18) of these keys.
 fn with_scenario(keys: &str) -> String {
@@ -20,33 +21,6 @@ fn with_scenario(keys: &str) -> String {
 /// kim2020 with its first sea state's `significant_height_m = 0.88` line replaced by `keys`.
 fn with_ss3(keys: &str) -> String {
     kim2020_edited("significant_height_m = 0.88", keys)
-}
-
-#[track_caller]
-fn ok(text: &str) -> Problem {
-    problem::parse(text, "problem.toml").unwrap_or_else(|e| panic!("rejected: {e}"))
-}
-
-/// The messages of a rejected file, or a panic if it was accepted.
-#[track_caller]
-fn errors_of(text: &str) -> Vec<String> {
-    match problem::parse(text, "problem.toml") {
-        Err(ProblemError::Invalid { errors, .. }) => errors.iter().map(|e| e.to_string()).collect(),
-        Err(other) => panic!("expected a validation error, got: {other}"),
-        Ok(_) => panic!("accepted a file that must be rejected"),
-    }
-}
-
-/// `text` is rejected with a message that starts with `prefix` and contains `reason`.
-#[track_caller]
-fn rejected_with(text: &str, prefix: &str, reason: &str) {
-    let errors = errors_of(text);
-    assert!(
-        errors
-            .iter()
-            .any(|e| e.starts_with(prefix) && e.contains(reason)),
-        "want `{prefix} ... {reason}` among {errors:#?}"
-    );
 }
 
 #[test]
@@ -396,18 +370,6 @@ fn bad_dynamic_cable_keys_are_refused_naming_the_key_and_the_reason() {
         "cable.axial_damping_ratio = 0.5",
         "give axial_damping_ns or axial_damping_ratio, not both",
     );
-}
-
-/// Run the binary; assert exit 2, every `needle` in stderr, nothing on stdout.
-#[track_caller]
-fn exits_2(args: &[&str], needles: &[&str]) {
-    let out = cli(args);
-    let err = stderr(&out);
-    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-    for needle in needles {
-        assert!(err.contains(needle), "{args:?}: want `{needle}` in: {err}");
-    }
-    assert!(stdout(&out).is_empty(), "{args:?}: {}", stdout(&out));
 }
 
 #[test]

@@ -15,13 +15,8 @@ use crate::dynamics::{ClosedLoop, DisturbanceStep, StateVector, disturbance_at};
 
 /// Positions in the state vector.
 pub mod ix {
-    /// Towfish u, w, q, θ, e_I, δ (as [`crate::dynamics::idx`]).
-    pub const U: usize = 0;
-    pub const W: usize = 1;
-    pub const Q: usize = 2;
-    pub const THETA: usize = 3;
-    pub const E_I: usize = 4;
-    pub const DELTA: usize = 5;
+    /// Towfish u, w, q, θ, e_I, δ: the closed loop's own states, first.
+    pub use crate::dynamics::idx::{DELTA, E_I, Q, THETA, U, W};
     /// The towfish's CO, ξ = x − U t (forward) and z (down), m.
     pub const XI: usize = 6;
     pub const Z: usize = 7;

@@ -9,6 +9,7 @@ pub mod reference_solution;
 pub mod rng;
 pub mod svg;
 pub mod tow;
+pub mod validation;
 
 use std::path::PathBuf;
 use std::process::{Command, Output};
