@@ -2,8 +2,7 @@
 //! steady shape is an exact rest state of the dynamics and tends to §9's cable as N grows.
 
 use towfish_opt::cable::{
-    AxialDamping, Cable, LumpedLine, PointBody, PointBodyTow, TowedCable,
-    weight_in_water_from_mass,
+    AxialDamping, Cable, LumpedLine, PointBody, PointBodyTow, TowedCable, weight_in_water_from_mass,
 };
 
 const RHO: f64 = 1024.0;
@@ -57,9 +56,16 @@ fn the_steady_shape_is_at_rest_and_tends_to_the_quasi_static_cable() {
         );
         assert!((s.depth - s0.depth).abs() < 1e-9 && (s.layback - s0.layback).abs() < 1e-9);
         assert!((s.top_tension - s0.top_tension).abs() < 1e-6);
-        errors.push((s.depth - qs.depth).abs().max((s.layback - qs.layback).abs()));
+        errors.push(
+            (s.depth - qs.depth)
+                .abs()
+                .max((s.layback - qs.layback).abs()),
+        );
     }
     // Measured: 0.040, 0.012, 0.0034 m (layback): about second order in the segment length.
     assert!(errors[2] < 0.005, "{errors:?}");
-    assert!(errors[0] / errors[1] > 3.0 && errors[1] / errors[2] > 3.0, "{errors:?}");
+    assert!(
+        errors[0] / errors[1] > 3.0 && errors[1] / errors[2] > 3.0,
+        "{errors:?}"
+    );
 }

@@ -138,7 +138,10 @@ fn builtin_cable_weight_in_water_follows_from_its_mass() {
     // The dynamic cable's defaults (MODEL.md section 10).
     assert_eq!(c.mass_per_length, 1.1);
     assert_eq!(c.added_mass_coefficient, 1.0);
-    assert_eq!(c.axial_damping, towfish_opt::cable::AxialDamping::Ratio(0.5));
+    assert_eq!(
+        c.axial_damping,
+        towfish_opt::cable::AxialDamping::Ratio(0.5)
+    );
 }
 
 #[test]

@@ -2,8 +2,8 @@
 //! catenary, the critical-angle limit, the inverse problems and the stretch of a finite EA.
 
 use towfish_opt::cable::{
-    AxialDamping, Cable, LengthForDepth, SpeedForDepth, TowedCable, length_for_depth, speed_for_depth,
-    weight_in_water_from_mass,
+    AxialDamping, Cable, LengthForDepth, SpeedForDepth, TowedCable, length_for_depth,
+    speed_for_depth, weight_in_water_from_mass,
 };
 
 const RHO: f64 = 1024.0;

@@ -65,7 +65,11 @@ fn kim2020_has_three_head_sea_states_and_an_elastic_cable() {
     assert_eq!(cable.axial_stiffness, Some(2.0e7));
     assert_eq!(cable.axial_damping, AxialDamping::Ratio(0.5));
     assert_eq!(
-        p.scenarios.iter().filter(|s| s.is_cable()).map(|s| s.name.as_str()).collect::<Vec<_>>(),
+        p.scenarios
+            .iter()
+            .filter(|s| s.is_cable())
+            .map(|s| s.name.as_str())
+            .collect::<Vec<_>>(),
         ["sea_ss3", "sea_ss4", "sea_ss5", "heave_1m_8s"]
     );
 }

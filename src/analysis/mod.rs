@@ -14,9 +14,9 @@ pub use place::{
     place,
 };
 pub use sea::{
-    CABLE_CSV_HEADER, CableIntegrationSummary, MotionSummary, SEA_CSV_HEADER, SeaRun, SeaRunOptions,
-    SeaRunSummary, SteadySummary, cable_csv, cable_scenarios, cable_setup, ramp_of,
-    run_cable_scenario, run_cable_scenarios, sea_csv, ship_motion,
+    CABLE_CSV_HEADER, CableIntegrationSummary, MotionSummary, SEA_CSV_HEADER, SeaRun,
+    SeaRunOptions, SeaRunSummary, SteadySummary, cable_csv, cable_scenarios, cable_setup, ramp_of,
+    run_cable_scenario, run_cable_scenarios, run_cable_scenarios_each, sea_csv, ship_motion,
 };
 pub use simulate::{
     COARSE_STEP, IntegrationSummary, MetricsSummary, ModeSummary, RunOptions, STIFF_STEP,

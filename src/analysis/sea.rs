@@ -136,9 +136,10 @@ pub fn cable_setup(p: &Problem, s: &ScenarioSpec) -> Result<CableRunSetup, Cable
     let run = s.cable_run.as_ref().ok_or_else(|| {
         CableRunError::Invalid(format!("scenario {:?} is not a cable run", s.name))
     })?;
-    let cable = p.cable.clone().ok_or_else(|| {
-        CableRunError::Invalid("a cable run needs the problem's [cable]".into())
-    })?;
+    let cable = p
+        .cable
+        .clone()
+        .ok_or_else(|| CableRunError::Invalid("a cable run needs the problem's [cable]".into()))?;
     let line = LumpedLine::new(&cable, run.cable_length, run.segments, p.water.density)
         .ok_or_else(|| {
             CableRunError::Invalid("a cable run needs [cable] axial_stiffness_n".into())
@@ -189,7 +190,11 @@ pub fn run_cable_scenario(
         substeps: r.substeps,
         substep: r.substep,
         dt: setup.sim.dt,
-        samples: if opts.stride == 0 { Vec::new() } else { rec.samples },
+        samples: if opts.stride == 0 {
+            Vec::new()
+        } else {
+            rec.samples
+        },
         snapshots: rec.snapshots,
     })
 }
@@ -205,9 +210,19 @@ pub fn run_cable_scenarios(
     scenarios: &[&ScenarioSpec],
     opts: SeaRunOptions,
 ) -> Vec<Result<SeaRun, CableRunError>> {
+    let each: Vec<(&ScenarioSpec, SeaRunOptions)> = scenarios.iter().map(|s| (*s, opts)).collect();
+    run_cable_scenarios_each(p, &each)
+}
+
+/// Runs each scenario of `p` with its own options (strides are counted in a scenario's own
+/// grid samples) in parallel; results in the given order.
+pub fn run_cable_scenarios_each(
+    p: &Problem,
+    scenarios: &[(&ScenarioSpec, SeaRunOptions)],
+) -> Vec<Result<SeaRun, CableRunError>> {
     scenarios
         .par_iter()
-        .map(|s| run_cable_scenario(p, s, opts))
+        .map(|(s, opts)| run_cable_scenario(p, s, *opts))
         .collect()
 }
 
@@ -349,7 +364,15 @@ pub fn cable_csv(runs: &[&SeaRun]) -> String {
     for r in runs {
         for (t, nodes) in &r.snapshots {
             for (i, p) in nodes.iter().enumerate() {
-                let _ = writeln!(out, "{},{},{},{},{}", r.scenario, t, i, p[0] + r.speed * t, p[1]);
+                let _ = writeln!(
+                    out,
+                    "{},{},{},{},{}",
+                    r.scenario,
+                    t,
+                    i,
+                    p[0] + r.speed * t,
+                    p[1]
+                );
             }
         }
     }

@@ -90,6 +90,11 @@ pub enum CliError {
         scenario: String,
         source: towfish_opt::dynamics::SimError,
     },
+    #[error("scenario {scenario}: {source}")]
+    CableRun {
+        scenario: String,
+        source: towfish_opt::seakeeping::CableRunError,
+    },
     #[error("the problem has no [tuning] section: tune-gains needs gain bounds and a scenario set")]
     NoTuning,
     #[error(transparent)]
@@ -119,6 +124,8 @@ impl CliError {
             }
             CliError::Simulation { source, .. }
             | CliError::Report(ReportError::Simulation { source, .. }) => sim_exit(source),
+            CliError::CableRun { source, .. }
+            | CliError::Report(ReportError::Sea { source, .. }) => cable_exit(source),
             CliError::Output { .. } | CliError::Report(ReportError::Io { .. }) => {
                 exit::OUTPUT_FAILURE
             }
@@ -146,6 +153,18 @@ fn sim_exit(e: &towfish_opt::dynamics::SimError) -> u8 {
         | SimError::TrimBeyondStall { .. }
         | SimError::NoTrim { .. } => exit::DESIGN_INFEASIBLE,
         _ => exit::SOLVER_FAILURE,
+    }
+}
+
+/// Exit code of a cable run's error: its simulation set-up as [`sim_exit`], an invalid run
+/// (no axial stiffness, a warm-up past the horizon, a steady tow that leaves the cable slack,
+/// too many sub-steps) bad input, a failed quasi-static start or a non-finite state a failure.
+fn cable_exit(e: &towfish_opt::seakeeping::CableRunError) -> u8 {
+    use towfish_opt::seakeeping::CableRunError;
+    match e {
+        CableRunError::Sim(s) => sim_exit(s),
+        CableRunError::Invalid(_) => exit::BAD_INPUT,
+        CableRunError::Cable(_) | CableRunError::NonFinite { .. } => exit::SOLVER_FAILURE,
     }
 }
 

@@ -1,15 +1,20 @@
-//! `towfish-opt simulate`: run scenarios, print the summary table or JSON, optionally a CSV.
+//! `towfish-opt simulate`: run scenarios (constant tow force, and cable runs: MODEL.md §10),
+//! print the summary tables or JSON, optionally CSVs.
 
 use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
-use towfish_opt::analysis::{RunOptions, ScenarioRun, run_scenarios, trajectories_csv};
+use towfish_opt::analysis::{
+    RunOptions, ScenarioRun, SeaRun, SeaRunOptions, SeaRunSummary, cable_csv,
+    run_cable_scenarios_each, run_scenarios, sea_csv, trajectories_csv,
+};
 use towfish_opt::atomic::write_atomic;
 use towfish_opt::dynamics::Integrator;
 use towfish_opt::model::{DisturbanceStep, ScenarioSpec, TranslationMode};
 use towfish_opt::paths::OutputKind;
 use towfish_opt::problem::Problem;
 use towfish_opt::problem::bounds::Num;
+use towfish_opt::seakeeping::{CableRunStatus, SLACK_FOR_GOOD_S};
 
 use super::table::Table;
 use super::{CliError, Outcome, load_problem};
@@ -99,6 +104,12 @@ pub struct SimulateArgs {
         allow_hyphen_values = true
     )]
     csv_interval: f64,
+    /// Write the cable runs' node positions to FILE (CSV: scenario, t_s, node, x_m, z_m).
+    #[arg(long, value_name = "FILE")]
+    cable_csv: Option<PathBuf>,
+    /// Node positions every K grid samples in --cable-csv (default: 1 s worth of samples).
+    #[arg(long, value_name = "K", allow_negative_numbers = true, value_parser = super::whole_number::<usize, 1>)]
+    cable_every: Option<usize>,
 }
 
 fn bad(flag: &'static str, value: impl ToString, reason: &str) -> CliError {
@@ -162,38 +173,24 @@ fn parse_step(text: &str) -> Result<DisturbanceStep, CliError> {
     Ok(DisturbanceStep { magnitude, start })
 }
 
-/// The scenarios to run with the flags' overrides applied.
-fn scenarios(p: &Problem, a: &SimulateArgs) -> Result<Vec<ScenarioSpec>, CliError> {
-    // cable runs: analysis::sea (issue 10); `simulate` runs the constant-tow-force ones.
+/// The scenarios to run with the flags' overrides applied: the constant-tow-force ones and
+/// the cable runs (`mode = "cable"`, MODEL.md §10), each in the problem's (or the flags') order.
+struct Selection {
+    tow: Vec<ScenarioSpec>,
+    cable: Vec<ScenarioSpec>,
+}
+
+fn scenarios(p: &Problem, a: &SimulateArgs) -> Result<Selection, CliError> {
     let mut list: Vec<ScenarioSpec> = if a.scenarios.is_empty() {
         if p.scenarios.is_empty() {
             vec![p.default_scenario()]
         } else {
-            let list: Vec<ScenarioSpec> = p
-                .scenarios
-                .iter()
-                .filter(|s| !s.is_cable())
-                .cloned()
-                .collect();
-            if list.is_empty() {
-                return Err(bad(
-                    "--scenario",
-                    "(all)",
-                    "every scenario of the problem is a cable run (mode = \"cable\"), which \
-                     `simulate` does not run",
-                ));
-            }
-            list
+            p.scenarios.clone()
         }
     } else {
         a.scenarios
             .iter()
             .map(|name| match p.scenario(name) {
-                Some(s) if s.is_cable() => Err(bad(
-                    "--scenario",
-                    name,
-                    "is a cable run (mode = \"cable\"), which `simulate` does not run",
-                )),
                 Some(s) => Ok(s.clone()),
                 None => {
                     let known: Vec<&str> = p.scenarios.iter().map(|s| s.name.as_str()).collect();
@@ -229,14 +226,15 @@ fn scenarios(p: &Problem, a: &SimulateArgs) -> Result<Vec<ScenarioSpec>, CliErro
         if let Some(v) = xg {
             s.design.x_g = v;
         }
-        if let Some(m) = a.mode {
+        // A cable run's towfish is free (MODEL.md §10) and starts from its steady tow.
+        if let Some(m) = a.mode.filter(|_| !s.is_cable()) {
             s.mode = match m {
                 ModeArg::Held => TranslationMode::Held,
                 ModeArg::Heave => TranslationMode::Heave,
                 ModeArg::Free => TranslationMode::Free,
             };
         }
-        if let Some(i) = a.initial {
+        if let Some(i) = a.initial.filter(|_| !s.is_cable()) {
             s.initial_trim = matches!(i, InitialArg::Trim);
         }
         if !steps.is_empty() {
@@ -260,7 +258,37 @@ fn scenarios(p: &Problem, a: &SimulateArgs) -> Result<Vec<ScenarioSpec>, CliErro
         check_grid(s, a.csv.as_ref().map(|_| a.csv_interval))?;
         check_mass_matrix(p, s, a)?;
     }
-    Ok(list)
+    let (cable, tow): (Vec<ScenarioSpec>, Vec<ScenarioSpec>) =
+        list.into_iter().partition(ScenarioSpec::is_cable);
+    if a.csv.is_some() && !cable.is_empty() && !tow.is_empty() {
+        return Err(bad(
+            "--csv",
+            a.csv
+                .as_ref()
+                .map_or(String::new(), |c| c.display().to_string()),
+            &format!(
+                "the selection mixes constant-tow-force runs ({}) and cable runs ({}), whose CSV \
+                 columns differ: select one kind with --scenario",
+                names(&tow),
+                names(&cable)
+            ),
+        ));
+    }
+    if let Some(path) = &a.cable_csv
+        && cable.is_empty()
+    {
+        return Err(bad(
+            "--cable-csv",
+            path.display(),
+            "no cable run (mode = \"cable\") is selected",
+        ));
+    }
+    Ok(Selection { tow, cable })
+}
+
+fn names(list: &[ScenarioSpec]) -> String {
+    let names: Vec<&str> = list.iter().map(|s| s.name.as_str()).collect();
+    names.join(", ")
 }
 
 /// The flags lie inside the problem files' plausibility bounds (README), naming the flag.
@@ -347,8 +375,19 @@ fn check_grid(s: &ScenarioSpec, csv_interval: Option<f64>) -> Result<(), CliErro
 
 pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
     let p = load_problem(&a.problem)?;
-    if let Some(csv) = &a.csv {
-        super::refuse_overwriting_inputs(&a.problem, &p, "--csv", csv, OutputKind::File)?;
+    for (flag, path) in [("--csv", &a.csv), ("--cable-csv", &a.cable_csv)] {
+        if let Some(path) = path {
+            super::refuse_overwriting_inputs(&a.problem, &p, flag, path, OutputKind::File)?;
+        }
+    }
+    if let (Some(c), Some(n)) = (&a.csv, &a.cable_csv)
+        && c == n
+    {
+        return Err(bad(
+            "--cable-csv",
+            n.display(),
+            "is the --csv file too: give each its own file",
+        ));
     }
     let list = scenarios(&p, &a)?;
     let band = checked("--band", a.band, false)?.map_or(p.simulation.band, f64::to_radians);
@@ -363,9 +402,9 @@ pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
         sample_interval: a.csv.as_ref().and(interval),
         integrator,
     };
-    let runs: Vec<ScenarioRun> = run_scenarios(&p, &list, &opts)
+    let runs: Vec<ScenarioRun> = run_scenarios(&p, &list.tow, &opts)
         .into_iter()
-        .zip(&list)
+        .zip(&list.tow)
         .map(|(r, s)| {
             r.map_err(|source| CliError::Simulation {
                 scenario: s.name.clone(),
@@ -373,16 +412,93 @@ pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
             })
         })
         .collect::<Result<_, _>>()?;
+    let sea = cable_runs(&p, &a, &list.cable, interval)?;
+    let sea_refs: Vec<&SeaRun> = sea.iter().collect();
+    let write = |path: &PathBuf, text: String| {
+        write_atomic(path, text.as_bytes()).map_err(|source| CliError::Output {
+            path: path.display().to_string(),
+            source,
+        })
+    };
     if let Some(path) = &a.csv {
-        write_atomic(path, trajectories_csv(&runs).as_bytes()).map_err(|source| {
-            CliError::Output {
-                path: path.display().to_string(),
-                source,
-            }
-        })?;
+        // One kind only (checked in `scenarios`).
+        let text = if list.tow.is_empty() {
+            sea_csv(&sea_refs)
+        } else {
+            trajectories_csv(&runs)
+        };
+        write(path, text)?;
     }
-    super::emit(a.json, &runs, || render(&runs));
-    Ok(Outcome::Ok)
+    if let Some(path) = &a.cable_csv {
+        write(path, cable_csv(&sea_refs))?;
+    }
+    let summaries: Vec<SeaRunSummary> = sea.iter().map(SeaRunSummary::of).collect();
+    if summaries.is_empty() {
+        super::emit(a.json, &runs, || render(&runs));
+    } else {
+        let doc = Output {
+            runs: &runs,
+            cable_runs: &summaries,
+        };
+        super::emit(a.json, &doc, || render_all(&runs, &summaries));
+    }
+    let mut outcome = Outcome::Ok;
+    for r in &sea {
+        if let CableRunStatus::SlackForGood { since, stopped } = r.status {
+            eprintln!(
+                "note: scenario {}: the cable went slack at t = {since} s and stayed slack for \
+                 {SLACK_FOR_GOOD_S} s; the run stopped at t = {stopped} s (exit 1)",
+                r.scenario
+            );
+            outcome = Outcome::DesignInfeasible;
+        }
+    }
+    Ok(outcome)
+}
+
+/// The JSON of a selection with cable runs: the constant-tow runs as before under `runs`, the
+/// cable runs beside them.
+#[derive(serde::Serialize)]
+struct Output<'a> {
+    runs: &'a [ScenarioRun],
+    cable_runs: &'a [SeaRunSummary],
+}
+
+/// Runs the selected cable scenarios (in parallel, in order), keeping the samples the CSV
+/// needs (every `--csv-interval`) and the node positions `--cable-csv` needs.
+fn cable_runs(
+    p: &Problem,
+    a: &SimulateArgs,
+    list: &[ScenarioSpec],
+    interval: Option<f64>,
+) -> Result<Vec<SeaRun>, CliError> {
+    let per_dt = |s: &ScenarioSpec, x: f64| ((x / s.dt).round() as usize).max(1);
+    let each: Vec<(&ScenarioSpec, SeaRunOptions)> = list
+        .iter()
+        .map(|s| {
+            let opts = SeaRunOptions {
+                stride: match (&a.csv, interval) {
+                    (Some(_), Some(i)) => per_dt(s, i),
+                    _ => 0,
+                },
+                snapshot_stride: match &a.cable_csv {
+                    Some(_) => a.cable_every.unwrap_or_else(|| per_dt(s, 1.0)),
+                    None => 0,
+                },
+            };
+            (s, opts)
+        })
+        .collect();
+    run_cable_scenarios_each(p, &each)
+        .into_iter()
+        .zip(list)
+        .map(|(r, s)| {
+            r.map_err(|source| CliError::CableRun {
+                scenario: s.name.clone(),
+                source,
+            })
+        })
+        .collect()
 }
 
 fn render(runs: &[ScenarioRun]) -> String {
@@ -392,4 +508,19 @@ fn render(runs: &[ScenarioRun]) -> String {
         "Settling time t_s: after the last disturbance step, into |theta - theta_d| <= {band} deg for the rest of the horizon.\n{}",
         t.render()
     )
+}
+
+/// The constant-tow table (if any run) and the cable runs' table.
+fn render_all(runs: &[ScenarioRun], sea: &[SeaRunSummary]) -> String {
+    let mut out = if runs.is_empty() {
+        String::new()
+    } else {
+        render(runs) + "\n"
+    };
+    let warmup = sea.first().map_or(0.0, |r| r.warmup_s);
+    out.push_str(&format!(
+        "Cable runs (MODEL.md §10): statistics after the warm-up ({warmup} s); tensions min–max at the towfish's towing point and the ship's tow point.\n{}",
+        Table::from_data(tables::sea_table(sea, false)).render()
+    ));
+    out
 }

@@ -1,7 +1,7 @@
 //! Figures as SVG text: the feasible-region map of the static balance (Kim et al. 2020, Fig. 5), pitch and
 //! elevator time series (Kim et al. 2020, Figs. 6–8), tuner convergence and the elevators' foil table
-//! against the paper's linear model (MODEL.md section 8), and the tow chart and cable shapes
-//! (MODEL.md section 9).
+//! against the paper's linear model (MODEL.md section 8), the tow chart and cable shapes
+//! (MODEL.md section 9), and the sea-state figures (MODEL.md section 10).
 //!
 //! Every figure renders to a `String` through plotters' SVG backend, needs no system fonts
 //! (text is written as SVG `<text>` with a font-family name), and is deterministic: the same
@@ -19,6 +19,7 @@ pub mod geometry;
 mod labels;
 pub use labels::CHAR_WIDTH_EM;
 mod region;
+mod sea;
 mod series;
 mod style;
 mod time_series;
@@ -34,10 +35,12 @@ pub use region::{
     RegionComparison, RegionMapOptions, nominal_index, region_is_empty, region_map,
     region_map_caption, region_map_with,
 };
+pub use sea::{cable_snapshots, pitch_rms_against_height, sea_time_series};
 pub use series::{LineStyle, Series, decimate};
 pub use style::{HEIGHT, WIDTH};
 pub use time_series::{
-    line_figure, pitch_and_elevator, pitch_and_elevator_caption, time_series, time_series_caption,
+    line_figure, pitch_and_elevator, pitch_and_elevator_caption, stacked, time_series,
+    time_series_caption,
 };
 pub use tow::{
     cable_shapes, cable_shapes_caption, shape_from_ship, speed_label, tow_chart, tow_chart_caption,

@@ -226,26 +226,43 @@ pub fn pitch_and_elevator(
     theta: &[Series],
     delta: &[Series],
 ) -> Result<String, FigureError> {
-    validate(title, theta)?;
-    validate(title, delta)?;
-    let all: Vec<Series> = theta.iter().chain(delta).cloned().collect();
+    stacked(
+        title,
+        "t [s]",
+        ("pitch angle θ [deg]", theta),
+        ("elevator angle δ_s [deg]", delta),
+    )
+}
+
+/// Two panels of lines stacked on a shared x axis (described by `x_label` under the lower
+/// one), 800×640 px and one legend strip below both: `top` and `bottom` are (y axis
+/// description, series). Series with the same index in the two lists share a colour.
+pub fn stacked(
+    title: &str,
+    x_label: &str,
+    top: (&str, &[Series]),
+    bottom: (&str, &[Series]),
+) -> Result<String, FigureError> {
+    validate(title, top.1)?;
+    validate(title, bottom.1)?;
+    let all: Vec<Series> = top.1.iter().chain(bottom.1).cloned().collect();
     let (x_range, _) = bounds(&all);
     two_panels(
         &Panel {
             title: Some(title),
             x_desc: None,
-            y_desc: "pitch angle θ [deg]",
+            y_desc: top.0,
             x_range,
-            series: theta,
+            series: top.1,
             marks: &[],
             marks_label: "",
         },
         &Panel {
             title: None,
-            x_desc: Some("t [s]"),
-            y_desc: "elevator angle δ_s [deg]",
+            x_desc: Some(x_label),
+            y_desc: bottom.0,
             x_range,
-            series: delta,
+            series: bottom.1,
             marks: &[],
             marks_label: "",
         },

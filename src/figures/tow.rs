@@ -98,19 +98,23 @@ pub fn cable_shapes(speed: &TowSpeed, shapes: &[Vec<CablePoint>]) -> Result<Stri
             Series::solid(format!("{l} m out"), shape_from_ship(s))
         })
         .collect();
-    let marks: Vec<(f64, f64, usize)> = series
-        .iter()
-        .enumerate()
-        .filter_map(|(i, s)| s.points.first().map(|&(x, z)| (x, z, i)))
-        .collect();
     line_figure(
         &format!("Cable shapes at {} m/s", speed_text(speed.speed)),
         "forward of the ship's tow point [m] (ship moving to the right)",
         "height relative to the ship's tow point [m]",
         &series,
-        &marks,
+        &lower_end_marks(&series),
         "towfish",
     )
+}
+
+/// A dot at each series' first point (a cable's lower end, the towfish), in its colour.
+pub(super) fn lower_end_marks(series: &[Series]) -> Vec<(f64, f64, usize)> {
+    series
+        .iter()
+        .enumerate()
+        .filter_map(|(i, s)| s.points.first().map(|&(x, z)| (x, z, i)))
+        .collect()
 }
 
 /// Caption for [`cable_shapes`].

@@ -8,6 +8,7 @@ mod dynamics;
 mod fmt;
 pub mod foil;
 mod inputs;
+mod sea;
 mod statics;
 pub mod tables;
 mod tow;
@@ -44,6 +45,11 @@ pub enum ReportError {
     Tune(#[from] TuneError),
     #[error("figure: {0}")]
     Figure(#[from] FigureError),
+    #[error("sea state: scenario {scenario}: {source}")]
+    Sea {
+        scenario: String,
+        source: crate::seakeeping::CableRunError,
+    },
     #[error("tow chart: {0}")]
     Tow(#[from] crate::analysis::TowError),
     #[error(
@@ -75,12 +81,15 @@ pub struct Summary {
     /// The tow table (MODEL.md §9), with a `[cable]` that has a length.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tow: Option<crate::analysis::TowReport>,
+    /// The cable runs (MODEL.md §10), when the problem has any.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub sea: Vec<crate::analysis::SeaRunSummary>,
 }
 
 impl Summary {
     /// The design meets its requirements: the placement keeps the required margin, the
     /// tuning (when asked for) ran and its gains settle every scenario, and every tow point is
-    /// within the cable's breaking load.
+    /// within the cable's breaking load, and no cable run stopped for a slack cable.
     pub fn meets_requirements(&self) -> bool {
         self.unmet_requirements().is_empty()
     }
@@ -146,6 +155,7 @@ impl Summary {
                 ));
             }
         }
+        out.extend(sea::unmet(&self.sea));
         out
     }
 }
@@ -178,7 +188,7 @@ pub fn generate(
         sample_interval: Some(SAMPLE_INTERVAL_S),
         integrator: Default::default(),
     };
-    // cable runs: analysis::sea (issue 10); the report runs the constant-tow-force scenarios.
+    // The constant-tow-force scenarios; the cable runs are the sea-state section's.
     let scenarios: Vec<ScenarioSpec> = p
         .scenarios
         .iter()
@@ -271,6 +281,7 @@ pub fn generate(
         doc.para(format!("**Not tuned.** {reason}."));
     }
     let tow = tow::tow_section(&mut doc, p)?;
+    let sea = sea::sea_section(&mut doc, p)?;
     let summary = Summary {
         problem: p.name.clone(),
         problem_sha256: sha,
@@ -281,6 +292,7 @@ pub fn generate(
         tuning_refused,
         scenarios_tuned: retuned.into_iter().map(|(_, a)| a).collect(),
         tow,
+        sea,
     };
     Ok(Report {
         document: doc,

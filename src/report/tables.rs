@@ -3,8 +3,8 @@
 
 use super::fmt::{f, iv, ts};
 use crate::analysis::{
-    CableSummary, ConditionSummary, IntegrationSummary, MetricsSummary, PlaceReport, ScenarioRun,
-    StabilitySummary, TowReport,
+    CableSummary, ConditionSummary, IntegrationSummary, MetricsSummary, MotionSummary, PlaceReport,
+    ScenarioRun, SeaRunSummary, StabilitySummary, TowReport,
 };
 use crate::placement::{AreaResult, MaxMarginResult};
 use crate::tuning::TuneReport;
@@ -519,6 +519,94 @@ pub fn tow_table(r: &TowReport) -> TableData {
                 row.push(p.safety_factor.map_or("—".into(), |s| f(s, 2)));
             }
             row.push(p.status.as_str().replace('_', " "));
+            row
+        })
+        .collect();
+    TableData { header, rows }
+}
+
+/// A cable run's ship motion in a few words: "calm", "1.00 m, 8.0 s" (regular heave amplitude
+/// and period), "ss4 H_s 1.88 m T_p 8.8 s" (a sea state).
+pub fn motion_text(m: &MotionSummary) -> String {
+    match m {
+        MotionSummary::Calm => "calm".into(),
+        MotionSummary::Regular {
+            amplitude_m,
+            period_s,
+        } => format!("{} m, {} s", f(*amplitude_m, 2), f(*period_s, 1)),
+        MotionSummary::SeaState {
+            name,
+            significant_height_m,
+            peak_period_s,
+            ..
+        } => format!(
+            "{name} H_s {} m T_p {} s",
+            f(*significant_height_m, 2),
+            f(*peak_period_s, 1)
+        ),
+    }
+}
+
+/// The realised H_m0 = 4√(Σ a²/2) of a sea-state run's record, "—" for calm water or a regular
+/// heave.
+pub fn realised_height_text(m: &MotionSummary) -> String {
+    match m {
+        MotionSummary::SeaState {
+            realised_height_m, ..
+        } => f(*realised_height_m, 2),
+        _ => "—".into(),
+    }
+}
+
+/// The cable runs (MODEL.md §10): motion, speed, cable, pitch and depth statistics after the
+/// warm-up, tension ranges at both ends, slack, saturation and stall times, status. With
+/// `realised`, a column of the realised H_m0 after the motion.
+pub fn sea_table(runs: &[SeaRunSummary], realised: bool) -> TableData {
+    let mut header = vec!["scenario", "motion"];
+    if realised {
+        header.push("H_m0 [m]");
+    }
+    header.extend([
+        "U [m/s]",
+        "L [m]",
+        "N",
+        "θ RMS [deg]",
+        "max |θ − θ_d| [deg]",
+        "depth [m]",
+        "depth RMS [m]",
+        "T towfish [N]",
+        "T ship [N]",
+        "slack [s]",
+        "saturated [s]",
+        "stalled [s]",
+        "status",
+    ]);
+    let range = |lo: f64, hi: f64| format!("{}–{}", f(lo, 0), f(hi, 0));
+    let rows = runs
+        .iter()
+        .map(|r| {
+            let mut row = vec![r.scenario.clone(), motion_text(&r.motion)];
+            if realised {
+                row.push(realised_height_text(&r.motion));
+            }
+            row.extend([
+                f(r.speed_mps, 2),
+                f(r.cable_length_m, 0),
+                r.segments.to_string(),
+                f(r.pitch_rms_deg, 3),
+                f(r.pitch_max_deviation_deg, 2),
+                f(r.depth_mean_m, 2),
+                f(r.depth_rms_m, 3),
+                range(r.towfish_tension_min_n, r.towfish_tension_max_n),
+                range(r.ship_tension_min_n, r.ship_tension_max_n),
+                f(r.slack_time_s, 1),
+                f(r.saturated_time_s, 1),
+                f(r.stalled_time_s, 1),
+                match r.stopped_s {
+                    Some(t) => format!("slack at {} s", f(t, 1)),
+                    None => r.status.to_string(),
+                },
+            ]);
             row
         })
         .collect();
