@@ -429,17 +429,37 @@ fn bad_sea_input_through_the_binary_exits_2_naming_the_key() {
 }
 
 #[test]
-fn simulate_skips_cable_runs_and_refuses_to_run_one_by_name() {
+fn simulate_runs_cable_scenarios_beside_the_constant_tow_ones() {
     let text = with_scenario("mode = \"cable\"\nsea_state = \"ss4\"\nhorizon_s = 600.0");
     let (_d, path) = temp_problem(&text);
     let p = path.to_str().unwrap();
-    let out = cli(&["simulate", p, "--scenario", "h_free", "--scenario", "c"]);
+    // A constant-tow run and the cable run together: both tables, and JSON with both lists.
+    let args = [
+        "simulate",
+        p,
+        "--scenario",
+        "c",
+        "--scenario",
+        "sea",
+        "--horizon",
+        "90",
+    ];
+    let out = cli(&args);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
-    exits_2(
-        &["simulate", p, "--scenario", "sea"],
-        &["--scenario", "sea", "is a cable run (mode = \"cable\")"],
-    );
-    // The library's own list: every scenario but the cable run is a constant-tow-force run.
+    let text_out = stdout(&out);
+    assert!(text_out.contains("Settling time"), "{text_out}");
+    assert!(text_out.contains("Cable runs (MODEL.md §10)"), "{text_out}");
+    let row = text_out
+        .lines()
+        .find(|l| l.starts_with("sea "))
+        .expect("sea row");
+    assert!(row.contains("ss4 H_s 1.88 m T_p 8.8 s"), "{row}");
+    let out = cli(&[&args[..], &["--json"]].concat());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(v["runs"][0]["name"], "c");
+    assert_eq!(v["cable_runs"][0]["scenario"], "sea");
+    assert_eq!(v["cable_runs"][0]["analysed_s"].as_f64(), Some(30.01));
+    // The library's own list: every scenario but the five cable runs is a constant-tow run.
     let problem = ok(&text);
     let runnable: Vec<&str> = problem
         .scenarios

@@ -446,8 +446,8 @@ pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
     for r in &sea {
         if let CableRunStatus::SlackForGood { since, stopped } = r.status {
             eprintln!(
-                "note: scenario {}: the cable went slack at t = {since} s and stayed slack for \
-                 {SLACK_FOR_GOOD_S} s; the run stopped at t = {stopped} s (exit 1)",
+                "note: scenario {}: the cable went slack at t = {since:.2} s and stayed slack \
+                 for {SLACK_FOR_GOOD_S} s; the run stopped at t = {stopped:.2} s (exit 1)",
                 r.scenario
             );
             outcome = Outcome::DesignInfeasible;

@@ -29,9 +29,9 @@ pub fn pitch_rms_against_height(
     )
 }
 
-/// θ − θ_d (deg, top) and the depth's deviation from its mean (m, bottom, positive deeper)
-/// against t (s), one series each (`label` in the legend), and the ship's heave ζ (m, up) as
-/// a dashed line in the lower panel.
+/// θ − θ_d (deg, top; its axis names it, so no legend entry) and the depth's deviation from
+/// its mean (m, bottom, positive deeper; `label` names the run in the legend) against t (s),
+/// with the ship's heave ζ (m, up) dashed in the lower panel.
 pub fn sea_time_series(
     title: &str,
     label: &str,
@@ -42,7 +42,7 @@ pub fn sea_time_series(
     stacked(
         title,
         "t [s]",
-        ("θ − θ_d [deg]", &[Series::solid(label, pitch)]),
+        ("θ − θ_d [deg]", &[Series::solid("", pitch)]),
         (
             "deviation [m]",
             &[

@@ -60,7 +60,7 @@ pub fn sea_section(doc: &mut Document, p: &Problem) -> Result<Vec<SeaRunSummary>
          with {} sub-steps of {} ms per {} s sample (set by the cable's fastest axial mode). H_m0 is the realised \
          record's 4√(Σ a²/2); tensions are min–max over the analysed time.",
         r0.integration.substeps_per_dt,
-        f(r0.integration.substep_s * 1e3, 3),
+        f(r0.integration.substep_s * 1e3, 2),
         r0.integration.dt_s,
     ));
     doc.table_data(tables::sea_table(&summaries, true));
@@ -267,9 +267,9 @@ fn conclusion(runs: &[SeaRunSummary]) -> String {
         })
         .collect();
     text.push_str(&if slack.is_empty() {
-        ", and no segment of the cable went slack.".to_string()
+        " No segment of the cable went slack.".to_string()
     } else {
-        format!("; the cable had a slack segment in {}.", slack.join(", "))
+        format!(" The cable had a slack segment in {}.", slack.join(", "))
     });
     text
 }

@@ -593,6 +593,10 @@ pub fn sea_table(runs: &[SeaRunSummary], realised: bool) -> TableData {
                 f(r.speed_mps, 2),
                 f(r.cable_length_m, 0),
                 r.segments.to_string(),
+            ]);
+            // A run that stopped before its warm-up ended has no statistics.
+            let none = r.analysed_s == 0.0;
+            let stats = [
                 f(r.pitch_rms_deg, 3),
                 f(r.pitch_max_deviation_deg, 2),
                 f(r.depth_mean_m, 2),
@@ -602,11 +606,12 @@ pub fn sea_table(runs: &[SeaRunSummary], realised: bool) -> TableData {
                 f(r.slack_time_s, 1),
                 f(r.saturated_time_s, 1),
                 f(r.stalled_time_s, 1),
-                match r.stopped_s {
-                    Some(t) => format!("slack at {} s", f(t, 1)),
-                    None => r.status.to_string(),
-                },
-            ]);
+            ];
+            row.extend(stats.into_iter().map(|c| if none { "—".into() } else { c }));
+            row.push(match r.stopped_s {
+                Some(t) => format!("slack at {} s", f(t, 1)),
+                None => r.status.to_string(),
+            });
             row
         })
         .collect();
