@@ -592,3 +592,81 @@ fn every_shared_table_has_as_many_cells_as_header_columns() {
         }
     }
 }
+
+#[test]
+fn sea_state_section_has_its_figures_and_table_numbers_from_summary_json() {
+    let md = committed("report.md");
+    let summary: Value = serde_json::from_str(&committed("summary.json")).unwrap();
+    let at = md
+        .find("## Sea state: the towfish on the dynamic cable")
+        .expect("a Sea state section");
+    // After the tow chart, with its three figures.
+    assert!(md.find("## Tow chart").unwrap() < at);
+    let section = &md[at..];
+    for fig in [
+        "figures/sea_pitch_rms.svg",
+        "figures/sea_time_series.svg",
+        "figures/sea_cable_snapshots.svg",
+    ] {
+        assert!(section.contains(fig), "{fig}");
+        assert!(committed(fig).starts_with("<svg"), "{fig}");
+    }
+    let sea = summary["sea"].as_array().expect("summary.json sea");
+    let names: Vec<&str> = sea
+        .iter()
+        .map(|r| r["scenario"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["sea_ss3", "sea_ss4", "sea_ss5", "heave_1m_8s"]);
+    let num = |r: &Value, k: &str| r[k].as_f64().unwrap();
+    for r in sea {
+        let name = r["scenario"].as_str().unwrap();
+        let row = section
+            .lines()
+            .find(|l| l.starts_with(&format!("| {name} |")))
+            .unwrap_or_else(|| panic!("no row {name}"));
+        let cells: Vec<&str> = row.trim_matches('|').split(" | ").map(str::trim).collect();
+        // scenario, motion, H_m0, U, L, N, θ RMS, max, depth, depth RMS, T towfish, T ship,
+        // slack, saturated, stalled, status.
+        let realised = r["motion"]["realised_height_m"]
+            .as_f64()
+            .map_or("—".to_string(), |h| format!("{h:.2}"));
+        assert_eq!(cells[2], realised, "{name}");
+        assert_eq!(
+            cells[6],
+            format!("{:.3}", num(r, "pitch_rms_deg")),
+            "{name}"
+        );
+        assert_eq!(
+            cells[7],
+            format!("{:.2}", num(r, "pitch_max_deviation_deg")),
+            "{name}"
+        );
+        assert_eq!(cells[8], format!("{:.2}", num(r, "depth_mean_m")), "{name}");
+        assert_eq!(
+            cells[11],
+            format!(
+                "{:.0}–{:.0}",
+                num(r, "ship_tension_min_n"),
+                num(r, "ship_tension_max_n")
+            ),
+            "{name}"
+        );
+        assert_eq!(
+            cells[13],
+            format!("{:.1}", num(r, "saturated_time_s")),
+            "{name}"
+        );
+        assert_eq!(cells[15], "ok", "{name}");
+    }
+    // The brief's numbers: pitch RMS 0.71 / 1.46 / 2.84 / 2.07 deg.
+    for (r, want) in sea.iter().zip([0.71, 1.46, 2.84, 2.07]) {
+        assert_close("pitch RMS", num(r, "pitch_rms_deg"), want, 0.01);
+    }
+    // Pitch RMS grows with H_s, and the text names the largest.
+    assert!(section.contains("The largest pitch RMS is sea_ss5's, 2.84°"));
+    // The naca0018 problem has no cable runs: no section, no `sea` key.
+    let naca: Value =
+        serde_json::from_str(&committed_in("kim2020-naca0018", "summary.json")).unwrap();
+    assert!(naca.get("sea").is_none());
+    assert!(!committed_in("kim2020-naca0018", "report.md").contains("## Sea state"));
+}

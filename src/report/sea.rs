@@ -247,10 +247,10 @@ fn conclusion(runs: &[SeaRunSummary]) -> String {
         .map(|r| format!("{} for {} s", r.scenario, f(r.saturated_time_s, 1)))
         .collect();
     text.push_str(&if saturated.is_empty() {
-        " The elevator command never reached ±δ_max in any run".to_string()
+        " The elevator command never reached ±δ_max.".to_string()
     } else {
         format!(
-            " The elevator command saturated in {}",
+            " The elevator command reached ±δ_max in {}.",
             saturated.join(", ")
         )
     });
