@@ -47,7 +47,7 @@ enum Command {
     /// Static moment balance: analytic limits, case table, max-margin placement, elevator size.
     Place(place::PlaceArgs),
     /// Closed-loop pitch dynamics with PID control: the problem's scenarios, metrics, stability.
-    Simulate(simulate::SimulateArgs),
+    Simulate(Box<simulate::SimulateArgs>),
     /// Robust PID gains minimising the worst-case settling time after a pitching disturbance.
     TuneGains(tune::TuneArgs),
     /// The design report (HTML and Markdown with SVG figures) from placement, scenarios and tuning.
@@ -285,7 +285,7 @@ fn finite_flag(flag: &'static str, v: Option<f64>) -> Result<Option<f64>, CliErr
 pub fn run(cli: Cli) -> Result<Outcome, CliError> {
     match cli.command {
         Command::Place(a) => place::run(a),
-        Command::Simulate(a) => simulate::run(a),
+        Command::Simulate(a) => simulate::run(*a),
         Command::TuneGains(a) => tune::run(a),
         Command::Report(a) => report::run(a),
         Command::Tow(a) => tow::run(a),

@@ -125,6 +125,14 @@ pub fn sea_section(doc: &mut Document, p: &Problem) -> Result<Vec<SeaRunSummary>
     Ok(summaries)
 }
 
+/// Labelled lines of (x, y) points, as the figures take them.
+type Line = (String, Vec<(f64, f64)>);
+type Lines = Vec<Line>;
+
+/// What groups runs on one line of pitch RMS against H_s: r_cx, x_g (m), cable length (m),
+/// segments, speed (m/s).
+type GroupKey = (f64, f64, f64, usize, f64);
+
 /// A run's H_s (m), or −∞ for calm water and a regular heave.
 fn height(m: &MotionSummary) -> f64 {
     match m {
@@ -142,7 +150,7 @@ fn height_groups(
     specs: &[&ScenarioSpec],
     runs: &[SeaRunSummary],
 ) -> Vec<(String, Vec<(f64, f64)>)> {
-    let mut groups: Vec<((f64, f64, f64, usize, f64), String, Vec<(f64, f64)>)> = Vec::new();
+    let mut groups: Vec<(GroupKey, Line)> = Vec::new();
     for (s, r) in specs.iter().zip(runs) {
         let hs = height(&r.motion);
         if !hs.is_finite() {
@@ -157,24 +165,26 @@ fn height_groups(
         );
         let point = (hs, r.pitch_rms_deg);
         match groups.iter_mut().find(|g| g.0 == key) {
-            Some(g) => g.2.push(point),
+            Some(g) => g.1.1.push(point),
             None => groups.push((
                 key,
-                format!(
-                    "r_cx = {} m, x_g = {} m, {} m of cable ({} segments), {} m/s",
-                    key.0,
-                    key.1,
-                    f(key.2, 0),
-                    key.3,
-                    f(key.4, 2)
+                (
+                    format!(
+                        "r_cx = {} m, x_g = {} m, {} m of cable ({} segments), {} m/s",
+                        key.0,
+                        key.1,
+                        f(key.2, 0),
+                        key.3,
+                        f(key.4, 2)
+                    ),
+                    vec![point],
                 ),
-                vec![point],
             )),
         }
     }
     groups
         .into_iter()
-        .map(|(_, label, mut points)| {
+        .map(|(_, (label, mut points))| {
             points.sort_by(|a, b| a.0.total_cmp(&b.0));
             (label, points)
         })
@@ -184,7 +194,7 @@ fn height_groups(
 /// The cable of run `r` at its start (the steady shape) and at the snapshots after the
 /// warm-up where the ship-end tension is highest and lowest, as (forward of the ship's mean
 /// tow point, height relative to it) from the towfish up; and the figure's caption.
-fn snapshots(r: &SeaRun, s: &SeaRunSummary) -> (Vec<(String, Vec<(f64, f64)>)>, String) {
+fn snapshots(r: &SeaRun, s: &SeaRunSummary) -> (Lines, String) {
     let tension_at = |t: f64| r.samples.iter().find(|x| x.t == t).map(|x| x.ship_tension);
     let after: Vec<(f64, f64, usize)> = r
         .snapshots
