@@ -216,9 +216,19 @@ pub fn run_cable_scenarios(
     scenarios: &[&ScenarioSpec],
     opts: SeaRunOptions,
 ) -> Vec<Result<SeaRun, CableRunError>> {
+    let each: Vec<(&ScenarioSpec, SeaRunOptions)> = scenarios.iter().map(|s| (*s, opts)).collect();
+    run_cable_scenarios_each(p, &each)
+}
+
+/// Runs each scenario of `p` with its own options (strides are counted in a scenario's own
+/// grid samples) in parallel; results in the given order.
+pub fn run_cable_scenarios_each(
+    p: &Problem,
+    scenarios: &[(&ScenarioSpec, SeaRunOptions)],
+) -> Vec<Result<SeaRun, CableRunError>> {
     scenarios
         .par_iter()
-        .map(|s| run_cable_scenario(p, s, opts))
+        .map(|(s, opts)| run_cable_scenario(p, s, *opts))
         .collect()
 }
 

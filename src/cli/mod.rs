@@ -47,7 +47,7 @@ enum Command {
     /// Static moment balance: analytic limits, case table, max-margin placement, elevator size.
     Place(place::PlaceArgs),
     /// Closed-loop pitch dynamics with PID control: the problem's scenarios, metrics, stability.
-    Simulate(simulate::SimulateArgs),
+    Simulate(Box<simulate::SimulateArgs>),
     /// Robust PID gains minimising the worst-case settling time after a pitching disturbance.
     TuneGains(tune::TuneArgs),
     /// The design report (HTML and Markdown with SVG figures) from placement, scenarios and tuning.
@@ -90,6 +90,11 @@ pub enum CliError {
         scenario: String,
         source: towfish_opt::dynamics::SimError,
     },
+    #[error("scenario {scenario}: {source}")]
+    CableRun {
+        scenario: String,
+        source: towfish_opt::seakeeping::CableRunError,
+    },
     #[error("the problem has no [tuning] section: tune-gains needs gain bounds and a scenario set")]
     NoTuning,
     #[error(transparent)]
@@ -119,6 +124,8 @@ impl CliError {
             }
             CliError::Simulation { source, .. }
             | CliError::Report(ReportError::Simulation { source, .. }) => sim_exit(source),
+            CliError::CableRun { source, .. }
+            | CliError::Report(ReportError::Sea { source, .. }) => cable_exit(source),
             CliError::Output { .. } | CliError::Report(ReportError::Io { .. }) => {
                 exit::OUTPUT_FAILURE
             }
@@ -146,6 +153,18 @@ fn sim_exit(e: &towfish_opt::dynamics::SimError) -> u8 {
         | SimError::TrimBeyondStall { .. }
         | SimError::NoTrim { .. } => exit::DESIGN_INFEASIBLE,
         _ => exit::SOLVER_FAILURE,
+    }
+}
+
+/// Exit code of a cable run's error: its simulation set-up as [`sim_exit`], an invalid run
+/// (no axial stiffness, a warm-up past the horizon, a steady tow that leaves the cable slack,
+/// too many sub-steps) bad input, a failed quasi-static start or a non-finite state a failure.
+fn cable_exit(e: &towfish_opt::seakeeping::CableRunError) -> u8 {
+    use towfish_opt::seakeeping::CableRunError;
+    match e {
+        CableRunError::Sim(s) => sim_exit(s),
+        CableRunError::Invalid(_) => exit::BAD_INPUT,
+        CableRunError::Cable(_) | CableRunError::NonFinite { .. } => exit::SOLVER_FAILURE,
     }
 }
 
@@ -266,7 +285,7 @@ fn finite_flag(flag: &'static str, v: Option<f64>) -> Result<Option<f64>, CliErr
 pub fn run(cli: Cli) -> Result<Outcome, CliError> {
     match cli.command {
         Command::Place(a) => place::run(a),
-        Command::Simulate(a) => simulate::run(a),
+        Command::Simulate(a) => simulate::run(*a),
         Command::TuneGains(a) => tune::run(a),
         Command::Report(a) => report::run(a),
         Command::Tow(a) => tow::run(a),
