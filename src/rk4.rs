@@ -32,23 +32,22 @@ impl Rk4 {
         y: &mut [f64],
         h: f64,
     ) {
-        let n = y.len();
         f(t, y, &mut self.k1);
-        for i in 0..n {
-            self.stage[i] = y[i] + 0.5 * h * self.k1[i];
+        for ((s, &y), &k) in self.stage.iter_mut().zip(y.iter()).zip(&self.k1) {
+            *s = y + 0.5 * h * k;
         }
         f(t + 0.5 * h, &self.stage, &mut self.k2);
-        for i in 0..n {
-            self.stage[i] = y[i] + 0.5 * h * self.k2[i];
+        for ((s, &y), &k) in self.stage.iter_mut().zip(y.iter()).zip(&self.k2) {
+            *s = y + 0.5 * h * k;
         }
         f(t + 0.5 * h, &self.stage, &mut self.k3);
-        for i in 0..n {
-            self.stage[i] = y[i] + h * self.k3[i];
+        for ((s, &y), &k) in self.stage.iter_mut().zip(y.iter()).zip(&self.k3) {
+            *s = y + h * k;
         }
         f(t + h, &self.stage, &mut self.k4);
         let h6 = h / 6.0;
-        for i in 0..n {
-            y[i] += h6 * (self.k1[i] + 2.0 * (self.k2[i] + self.k3[i]) + self.k4[i]);
+        for (i, y) in y.iter_mut().enumerate() {
+            *y += h6 * (self.k1[i] + 2.0 * (self.k2[i] + self.k3[i]) + self.k4[i]);
         }
     }
 }

@@ -35,10 +35,14 @@ fn kim2020_scenarios_named_like_references_reproduce_them() {
     }
 }
 
+/// The constant-tow runs of `simulate --json` (its `runs`; `cable_runs` beside them is empty
+/// for these selections).
 fn json(args: &[&str]) -> serde_json::Value {
     let out = cli(args);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
-    serde_json::from_slice(&out.stdout).expect("JSON")
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(v["cable_runs"], serde_json::json!([]), "{args:?}");
+    v["runs"].clone()
 }
 
 #[test]

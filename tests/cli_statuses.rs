@@ -12,7 +12,7 @@ fn run_json(args: &[&str]) -> serde_json::Value {
     let out = cli(args);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let v: serde_json::Value = serde_json::from_str(&stdout(&out)).expect("JSON");
-    v[0].clone()
+    v["runs"][0].clone()
 }
 
 #[test]

@@ -433,13 +433,13 @@ pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
         write(path, cable_csv(&sea_refs))?;
     }
     let summaries: Vec<SeaRunSummary> = sea.iter().map(SeaRunSummary::of).collect();
+    let doc = Output {
+        runs: &runs,
+        cable_runs: &summaries,
+    };
     if summaries.is_empty() {
-        super::emit(a.json, &runs, || render(&runs));
+        super::emit(a.json, &doc, || render(&runs));
     } else {
-        let doc = Output {
-            runs: &runs,
-            cable_runs: &summaries,
-        };
         super::emit(a.json, &doc, || render_all(&runs, &summaries));
     }
     let mut outcome = Outcome::Ok;
@@ -456,8 +456,8 @@ pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
     Ok(outcome)
 }
 
-/// The JSON of a selection with cable runs: the constant-tow runs as before under `runs`, the
-/// cable runs beside them.
+/// The JSON of `simulate`, whatever the selection: the constant-tow runs under `runs`, the
+/// cable runs under `cable_runs` (either may be empty), so a script reads one shape.
 #[derive(serde::Serialize)]
 struct Output<'a> {
     runs: &'a [ScenarioRun],

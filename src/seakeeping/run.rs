@@ -117,10 +117,10 @@ pub struct CableRecorder {
 
 impl CableObserver for CableRecorder {
     fn observe(&mut self, k: usize, s: &SeaSample, nodes: &[Vec2]) {
-        if k % self.stride.max(1) == 0 {
+        if k.is_multiple_of(self.stride.max(1)) {
             self.samples.push(*s);
         }
-        if self.snapshot_stride > 0 && k % self.snapshot_stride == 0 {
+        if self.snapshot_stride > 0 && k.is_multiple_of(self.snapshot_stride) {
             self.snapshots.push((s.t, nodes.to_vec()));
         }
     }
