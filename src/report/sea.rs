@@ -55,7 +55,7 @@ pub fn sea_section(doc: &mut Document, p: &Problem) -> Result<Vec<SeaRunSummary>
     doc.para(format!(
         "Beyond the paper: the towfish in free mode on a lumped-mass cable (MODEL.md §10) whose upper end the ship's tow \
          point drives forward at U and heaves with ζ(t), a regular heave or a JONSWAP sea state's realisation seen at \
-         the encounter frequencies. Each run starts from the steady tow on the quasi-static shape (MODEL.md §9); the \
+         the encounter frequencies. Each run starts from the towfish's own steady tow on the lumped cable's steady shape (MODEL.md §9's equations in discrete form); the \
          waves ramp in over half the warm-up (at most 30 s), and the statistics leave the warm-up out. Classical RK4 \
          with {} sub-steps of {} ms per {} s sample (set by the cable's fastest axial mode). H_m0 is the realised \
          record's 4√(Σ a²/2); tensions are min–max over the analysed time.",
@@ -227,7 +227,7 @@ fn snapshots(r: &SeaRun, s: &SeaRunSummary) -> (Lines, String) {
         }
     }
     let caption = format!(
-        "{} ({}): the cable from the towfish (dots) to the ship's tow point at the start, on the quasi-static shape, \
+        "{} ({}): the cable from the towfish (dots) to the ship's tow point at the start, on the lumped cable's steady shape, \
          and at the instants after the warm-up (of those every {SNAPSHOT_S} s) with the highest and the lowest tension \
          at the ship. Positions are relative to the ship's mean tow point (its heave moves the upper end); the axes are \
          not to the same scale. Over 300 m of cable a few metres of heave barely move the shape: the cable passes the \
