@@ -307,7 +307,7 @@ fn a_warm_up_past_the_horizon_exits_2_naming_it() {
     let err = stderr(&out);
     assert!(
         err.contains("scenario heave_1m_8s")
-            && err.contains("warm-up 60 s must be in [0, horizon 30 s)"),
+            && err.contains("warmup_s = 60 s must be in [0, horizon 30 s) (the scenario's horizon_s or --horizon)"),
         "{err}"
     );
     assert!(stdout(&out).is_empty());

@@ -369,3 +369,19 @@ fn cable_runs_are_bit_identical_for_any_thread_count() {
     // Different sea states give different records.
     assert_ne!(one[0].metrics.pitch_rms, one[1].metrics.pitch_rms);
 }
+
+#[test]
+fn a_fast_actuator_lag_sets_the_sub_step_when_it_is_faster_than_the_cable() {
+    // T_a = 0.1 ms: 1/T_a = 10⁴ s⁻¹ beats the cable's 3·10² s⁻¹ (20 segments), so 40 sub-steps
+    // per 0.01 s instead of 3; the run stays finite.
+    let mut s = setup(20, 20.0);
+    s.sim.actuator.time_constant = Some(1e-4);
+    let r = run_cable(&s, &regular(0.5, 8.0), &mut ()).unwrap();
+    assert_eq!(r.substeps, 40);
+    assert!(r.metrics.pitch_rms.is_finite());
+    s.sim.actuator.time_constant = Some(0.05);
+    assert_eq!(
+        run_cable(&s, &regular(0.5, 8.0), &mut ()).unwrap().substeps,
+        3
+    );
+}

@@ -15,6 +15,9 @@ use super::line::{AxialDamping, Cable};
 
 /// Fixed-point iterations per node of [`LumpedLine::steady_shape`], at most.
 const STEADY_ITERATIONS: usize = 100;
+/// Change of a node's direction (sum of |components|) below which its fixed point counts as
+/// found.
+const STEADY_TOLERANCE: f64 = 1e-12;
 
 /// A point in the vertical plane: (x forward, z down), m (or m/s, N).
 pub type Vec2 = [f64; 2];
@@ -74,8 +77,9 @@ impl LumpedLine {
         let d = cable.diameter;
         let mass_per_length = cable.mass_per_length;
         let added_mass_coefficient = cable.added_mass_coefficient;
-        // ζ of one segment's axial mode (a node m_c·l on a spring EA/l): B = 2ζ·l·√(EA·m_c),
-        // MoorDyn's negative BA.
+        // ζ of one segment's axial mode (a node m_c·l on a spring EA/l, critical damping
+        // 2√(EA/l · m_c l) on Δl̇ = l ε̇): B = 2ζ·l·√(EA·m_c). MoorDyn's negative BA is
+        // ζ·l·√(EA·m_c), half of this for the same number.
         let b = match cable.axial_damping {
             AxialDamping::Coefficient(b) => b,
             AxialDamping::Ratio(zeta) => 2.0 * zeta * l * (ea * mass_per_length).sqrt(),
@@ -108,6 +112,10 @@ impl LumpedLine {
     /// EA·ε + B·ε̇ when ε = |Δr|/l − 1 > 0, else 0; with the unit direction Δr/|Δr|.
     pub fn segment_tension(&self, dr: Vec2, dv: Vec2) -> (f64, Vec2) {
         let len = norm(dr);
+        if len == 0.0 {
+            // Two nodes at one point: no direction, no stretch.
+            return (0.0, [0.0, 0.0]);
+        }
         let inv = 1.0 / len;
         let dir = [dr[0] * inv, dr[1] * inv];
         let inv_l = 1.0 / self.segment_length;
@@ -239,7 +247,9 @@ impl LumpedLine {
     /// q_j = (d_{j−1} + d_j)/|…| found by fixed-point iteration, and r_{j+1} = r_j +
     /// l(1 + T_j/EA) d_j. The discrete form of §9's equations (the same shape as N → ∞; at
     /// N = 40 on a 300 m cable within a few cm), so a calm-water run starts exactly at rest.
-    /// Positions with node N at `top`; `None` when a segment would be slack or compressed.
+    /// Positions with node N at `top`; `None` when a segment would be slack, the fixed point is
+    /// not found, or a segment would not climb towards the ship (z falling from node j to
+    /// j + 1): the cable would not hang from the ship to its lower end.
     pub fn steady_shape(&self, speed: f64, bottom_force: Vec2, top: Vec2) -> Option<Vec<Vec2>> {
         let n = self.segments;
         let v = [speed, 0.0];
@@ -263,6 +273,7 @@ impl LumpedLine {
                 [bottom_force[0] / m, bottom_force[1] / m]
             });
             let mut t = 0.0;
+            let mut change = f64::INFINITY;
             for _ in 0..STEADY_ITERATIONS {
                 let drag = self.node_drag(v, start(d), share);
                 let p = [
@@ -274,11 +285,16 @@ impl LumpedLine {
                     return None;
                 }
                 let next = [p[0] / t, p[1] / t];
-                let change = (next[0] - d[0]).abs() + (next[1] - d[1]).abs();
+                change = (next[0] - d[0]).abs() + (next[1] - d[1]).abs();
                 d = next;
                 if change <= 1e-15 {
                     break;
                 }
+            }
+            // Not settled, or a segment that does not climb towards the ship (a towfish
+            // pulled down, a cable hanging below its lower end): no steady tow.
+            if change > STEADY_TOLERANCE || d[1] >= 0.0 {
+                return None;
             }
             let chord = self.segment_length * (1.0 + t / self.axial_stiffness);
             r[j + 1] = [r[j][0] + chord * d[0], r[j][1] + chord * d[1]];

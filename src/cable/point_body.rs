@@ -12,8 +12,9 @@ use super::lumped::{LineForces, LumpedLine, Vec2};
 use super::{Cable, CableError, GRAVITY_MPS2};
 use crate::rk4::{Rk4, substeps};
 
-/// |λ|·h of the fastest axial mode per RK4 step (RK4 is stable to 2.78 on the real axis and
-/// 2.83 on the imaginary one; the margin covers the drag's small extra rates).
+/// |λ|·h of the fastest axial mode per RK4 step. RK4 is stable to 2.78 on the real axis and
+/// 2.83 on the imaginary one, and within a radius of about 2.6 in every direction of the left
+/// half-plane between: 2.5 keeps a few per cent of margin for the drag's small extra rates.
 pub const STABLE_RATE_STEP: f64 = 2.5;
 
 /// A body at the cable's lower end, SI.
@@ -138,10 +139,10 @@ impl PointBodyTow {
         dt: f64,
         steps: usize,
     ) -> Result<Vec<PointBodySample>, CableError> {
-        let mut y = self.steady_state().ok_or(CableError::NonFinite {
-            arc_length: 0.0,
-            tension: 0.0,
-        })?;
+        let (forward, up) = self.steady_force();
+        let mut y = self
+            .steady_state()
+            .ok_or(CableError::NoSteadyShape { forward, up })?;
         let sub = substeps(dt, STABLE_RATE_STEP / self.line.fastest_rate());
         let h = dt / sub as f64;
         let (mut r, mut v, mut forces) = (Vec::new(), Vec::new(), LineForces::default());

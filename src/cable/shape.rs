@@ -27,6 +27,10 @@ pub enum CableError {
     NonFinite { arc_length: f64, tension: f64 },
     #[error("the cable integration needed more than {MAX_STEPS} steps to reach s = {target} m")]
     StepBudget { target: f64 },
+    #[error(
+        "the lumped cable has no steady shape rising from its lower end to the ship for the end force ({forward:.1} N forward, {up:.1} N up)"
+    )]
+    NoSteadyShape { forward: f64, up: f64 },
 }
 
 /// The cable at one arc length s from the towfish.

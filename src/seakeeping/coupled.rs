@@ -7,8 +7,8 @@
 //! fixed point): a position ξ = x − U t has ξ̇ = v_x − U; velocities stay earth-frame ones (the
 //! water is still). The ship's tow point is at (0, −ζ(t)) with velocity (U, −ζ̇). The tow force
 //! on the towfish is the cable's force on node 0 (segment 0's tension and node 0's half
-//! segment of weight and drag); node 0's half-segment mass (≈ 1 % of a towfish's) is not added
-//! to the towfish's inertia.
+//! segment of weight and drag); node 0's half-segment mass is carried by the towfish (added to
+//! its mass and I_y when the run starts, see `run.rs`).
 
 use crate::cable::{LineForces, LumpedLine, Vec2};
 use crate::dynamics::{ClosedLoop, DisturbanceStep, StateVector, disturbance_at};

@@ -2,12 +2,12 @@
 //!
 //! Integration: classical RK4 ([`crate::rk4`]) on the whole coupled state with a fixed
 //! sub-step h = dt/k, k the fewest sub-steps per grid interval dt that keep the cable's
-//! fastest axial mode inside RK4's stability region (|λ|·h ≤ [`STABLE_RATE_STEP`], RK4 is
-//! stable to about 2.8; [`LumpedLine::fastest_rate`]). The axial modes are stiff (a 40-segment
+//! fastest axial mode (and a fast actuator lag) inside RK4's stability region (|λ|·h ≤
+//! [`STABLE_RATE_STEP`]; [`fastest_rate`]). The axial modes are stiff (a 40-segment
 //! 300 m cable of EA 2·10⁷ N: |λ| ≈ 1.2·10³ s⁻¹, h ≈ 1.7 ms) but few and cheap; an explicit
 //! step under them keeps every node's drag, slack and the towfish's switches explicit.
-//! Accuracy: halving h changes a 600 s sea-state run's pitch RMS by < 1e-6 relative
-//! (tests/sea_runs.rs), so the step is set by stability, not accuracy.
+//! Accuracy: halving h changes the pitch RMS of a 400 s, 1 m regular-heave run (20 segments)
+//! by 1e-9 relative (tests/sea_runs.rs), so the step is set by stability, not accuracy.
 
 use super::coupled::{Coupled, Scratch, SeaSample, ix};
 use super::steady::{SteadyTow, steady_tow};
@@ -168,8 +168,9 @@ pub fn start(setup: &CableRunSetup) -> Result<(Coupled, Vec<f64>, SteadyTow), Ca
         .steady_shape(sim.speed, [steady.f_cx, -steady.f_cz], [0.0, 0.0])
         .ok_or_else(|| {
             CableRunError::Invalid(format!(
-                "the towfish's steady tow force ({:.1} N forward, {:.1} N up) leaves a segment \
-                 of the cable slack in steady tow",
+                "the towfish's steady tow force ({:.1} N forward, {:.1} N up) gives the cable no \
+                 steady shape rising from the towfish to the ship (a slack segment or a towfish \
+                 pulled down)",
                 steady.f_cx, steady.f_cz
             ))
         })?;
@@ -202,6 +203,18 @@ fn carry_half_segment(sim: &mut SimSetup, line: &LumpedLine) {
     let d = sim.design;
     sim.vehicle.inertia_y += m * (d.r_cx * d.r_cx + d.h_c * d.h_c);
     sim.vehicle.mass += m;
+}
+
+/// The fastest rate the explicit step must resolve, 1/s: the cable's top axial mode
+/// ([`LumpedLine::fastest_rate`]) or the actuator's lag 1/T_a, whichever is faster.
+pub fn fastest_rate(setup: &CableRunSetup) -> f64 {
+    let lag = setup
+        .sim
+        .actuator
+        .time_constant
+        .filter(|t| *t > 0.0)
+        .map_or(0.0, |t| 1.0 / t);
+    setup.line.fastest_rate().max(lag)
 }
 
 /// Running sums of the metrics.
@@ -290,7 +303,7 @@ pub fn run_cable<O: CableObserver>(
     let grid = setup.sim.grid()?;
     if !(setup.warmup >= 0.0 && setup.warmup < setup.sim.horizon) {
         return Err(CableRunError::Invalid(format!(
-            "warm-up {} s must be in [0, horizon {} s)",
+            "warmup_s = {} s must be in [0, horizon {} s) (the scenario's horizon_s or --horizon)",
             setup.warmup, setup.sim.horizon
         )));
     }
@@ -302,7 +315,7 @@ pub fn run_cable<O: CableObserver>(
             setup.rate_step
         )));
     }
-    let sub = substeps(dt, setup.rate_step / setup.line.fastest_rate());
+    let sub = substeps(dt, setup.rate_step / fastest_rate(setup));
     if grid.steps.saturating_mul(sub) > crate::model::MAX_STEPS {
         return Err(CableRunError::Invalid(format!(
             "{} grid steps of {sub} RK4 sub-steps each is more than MAX_STEPS = 2e8 (a stiffer or \
