@@ -1,0 +1,150 @@
+//! `place`, `tune_gains`, `report`, `tow`: the CLI's library calls, returning its JSON.
+
+use std::path::PathBuf;
+
+use pyo3::prelude::*;
+use towfish_opt::analysis::{TowRequest, place as place_all, tow as tow_all};
+use towfish_opt::paths::{Input, OutputKind, refuse_overwrite};
+use towfish_opt::placement::PlacementStatus;
+use towfish_opt::problem::bounds::{self, Bound as Limit, Num};
+use towfish_opt::report::{check_destination, generate, write};
+use towfish_opt::tuning::{Silent, tune_problem};
+
+use crate::NativeProblem;
+use crate::errors::{self, SolverError};
+
+fn json<T: serde::Serialize>(v: &T) -> String {
+    serde_json::to_string(v).expect("results serialise")
+}
+
+/// `v` inside `bound`, or a `ProblemError` naming the argument.
+pub fn bounded(key: &str, v: f64, bound: &Limit) -> PyResult<f64> {
+    bound.check(v).map_err(|reason| errors::bad_arg(key, Num(v), &reason))
+}
+
+/// A rayon pool of `threads` workers (all cores when `None`).
+fn pool(threads: Option<usize>) -> PyResult<rayon::ThreadPool> {
+    let mut b = rayon::ThreadPoolBuilder::new();
+    match threads {
+        Some(0) => return Err(errors::bad_arg("threads", 0, "must be a whole number >= 1")),
+        Some(n) => b = b.num_threads(n),
+        None => {}
+    }
+    b.build().map_err(|e| SolverError::new_err(e.to_string()))
+}
+
+/// `place --json` (with `--rcx` / `--xg` as `r_cx_m` / `x_g_m`): (JSON, status).
+#[pyfunction]
+#[pyo3(signature = (problem, r_cx_m = None, x_g_m = None))]
+pub fn place(
+    py: Python<'_>,
+    problem: &Bound<'_, NativeProblem>,
+    r_cx_m: Option<f64>,
+    x_g_m: Option<f64>,
+) -> PyResult<(String, &'static str)> {
+    let p = &problem.get().problem;
+    let mut fixed = p.design();
+    if let Some(r) = r_cx_m {
+        fixed.r_cx = bounded("r_cx_m", r, &bounds::POSITION_M)?;
+    }
+    if let Some(x) = x_g_m {
+        fixed.x_g = bounded("x_g_m", x, &bounds::POSITION_M)?;
+    }
+    let report = py
+        .allow_threads(|| place_all(p, Some(fixed)))
+        .map_err(|e| SolverError::new_err(e.to_string()))?;
+    let status = match report.status() {
+        PlacementStatus::Feasible => "feasible",
+        PlacementStatus::BelowRequiredMargin => "below_required_margin",
+        PlacementStatus::Infeasible => "infeasible",
+    };
+    Ok((json(&report), status))
+}
+
+/// `tune-gains --json` on a pool of `threads`, without the GIL.
+#[pyfunction]
+#[pyo3(signature = (problem, seed = None, threads = None))]
+pub fn tune_gains(
+    py: Python<'_>,
+    problem: &Bound<'_, NativeProblem>,
+    seed: Option<u64>,
+    threads: Option<usize>,
+) -> PyResult<String> {
+    let p = &problem.get().problem;
+    let pool = pool(threads)?;
+    let report = py
+        .allow_threads(|| pool.install(|| tune_problem(p, seed, &Silent)))
+        .map_err(|e| errors::tune(&e))?;
+    Ok(json(&report))
+}
+
+/// `report --out DIR`: writes the report, returns (summary JSON, unmet requirements, figures).
+#[pyfunction]
+#[pyo3(signature = (problem, out = None, seed = None, threads = None))]
+pub fn report(
+    py: Python<'_>,
+    problem: &Bound<'_, NativeProblem>,
+    out: Option<PathBuf>,
+    seed: Option<u64>,
+    threads: Option<usize>,
+) -> PyResult<(String, Vec<String>, usize, PathBuf)> {
+    let np = problem.get();
+    let p = &np.problem;
+    let dir = out.unwrap_or_else(|| PathBuf::from("results").join(&p.name));
+    let mut inputs = Input::of_problem(np.path.as_deref());
+    if let Some(foil) = &p.foil_source {
+        inputs.push(Input {
+            path: foil.clone(),
+            role: "foil table",
+        });
+    }
+    refuse_overwrite(&inputs, "out", &dir, OutputKind::Directory)
+        .map_err(|e| errors::bad_arg("out", dir.display(), &e.to_string()))?;
+    check_destination(&dir).map_err(|e| errors::report(&e))?;
+    let pool = pool(threads)?;
+    let r = py
+        .allow_threads(|| {
+            let r = pool.install(|| generate(p, &np.text, seed, &Silent))?;
+            write(&r, &dir).map(|()| r)
+        })
+        .map_err(|e| errors::report(&e))?;
+    Ok((
+        json(&r.summary),
+        r.summary.unmet_requirements(),
+        r.document.figures().len(),
+        dir,
+    ))
+}
+
+/// A repeated argument's values with repeats dropped, in order, each inside `bound`.
+fn distinct(key: &str, values: Vec<f64>, bound: &Limit) -> PyResult<Vec<f64>> {
+    let mut out: Vec<f64> = Vec::with_capacity(values.len());
+    for v in values {
+        bounded(key, v, bound)?;
+        if !out.contains(&v) {
+            out.push(v);
+        }
+    }
+    Ok(out)
+}
+
+/// `tow --json` (`--speed`, `--length`, `--depth` as `speeds_mps`, `lengths_m`, `depth_m`).
+#[pyfunction]
+#[pyo3(signature = (problem, speeds_mps = Vec::new(), lengths_m = Vec::new(), depth_m = None))]
+pub fn tow(
+    problem: &Bound<'_, NativeProblem>,
+    speeds_mps: Vec<f64>,
+    lengths_m: Vec<f64>,
+    depth_m: Option<f64>,
+) -> PyResult<(String, bool)> {
+    let p = &problem.get().problem;
+    let req = TowRequest {
+        speeds: distinct("speeds_mps", speeds_mps, &bounds::SPEED_MPS)?,
+        lengths: distinct("lengths_m", lengths_m, &bounds::CABLE_LENGTH_M)?,
+        depth: depth_m
+            .map(|d| bounded("depth_m", d, &bounds::DEPTH_M))
+            .transpose()?,
+    };
+    let r = tow_all(p, &req).map_err(|e| errors::tow(&e))?;
+    Ok((json(&r), r.all_ok()))
+}
