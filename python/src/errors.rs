@@ -14,22 +14,22 @@ use towfish_opt::report::ReportError;
 use towfish_opt::seakeeping::CableRunError;
 use towfish_opt::tuning::TuneError;
 
-create_exception!(_native, TowfishError, PyException, "Base of every towfish-opt error.");
+create_exception!(towfish_opt, TowfishError, PyException, "Base of every towfish-opt error.");
 create_exception!(
-    _native,
+    towfish_opt,
     ProblemError,
     TowfishError,
     "Bad input: a problem file or dict, or an argument. `keys` lists the key paths rejected, \
      `errors` the (key, value, reason) of each."
 );
 create_exception!(
-    _native,
+    towfish_opt,
     SolverError,
     TowfishError,
     "A solver or integrator failed (clarabel, the tuner's search, a non-finite state)."
 );
 create_exception!(
-    _native,
+    towfish_opt,
     InfeasibleError,
     TowfishError,
     "The analysis has no answer for this design (no unsaturated trim, a statically \
