@@ -19,7 +19,9 @@ fn json<T: serde::Serialize>(v: &T) -> String {
 
 /// `v` inside `bound`, or a `ProblemError` naming the argument.
 pub fn bounded(key: &str, v: f64, bound: &Limit) -> PyResult<f64> {
-    bound.check(v).map_err(|reason| errors::bad_arg(key, Num(v), &reason))
+    bound
+        .check(v)
+        .map_err(|reason| errors::bad_arg(key, Num(v), &reason))
 }
 
 /// A rayon pool of `threads` workers (all cores when `None`).

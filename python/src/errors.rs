@@ -14,7 +14,12 @@ use towfish_opt::report::ReportError;
 use towfish_opt::seakeeping::CableRunError;
 use towfish_opt::tuning::TuneError;
 
-create_exception!(towfish_opt, TowfishError, PyException, "Base of every towfish-opt error.");
+create_exception!(
+    towfish_opt,
+    TowfishError,
+    PyException,
+    "Base of every towfish-opt error."
+);
 create_exception!(
     towfish_opt,
     ProblemError,
@@ -77,15 +82,16 @@ pub fn problem(e: &LibProblemError) -> PyErr {
 pub fn sim(scenario: &str, e: &SimError) -> PyErr {
     let message = format!("scenario {scenario}: {e}");
     match e {
-        SimError::InvalidSetup { field, value, .. } => {
-            bad_input(message.clone(), vec![(field.to_string(), value.to_string(), message)])
-        }
+        SimError::InvalidSetup { field, value, .. } => bad_input(
+            message.clone(),
+            vec![(field.to_string(), value.to_string(), message)],
+        ),
         SimError::RateLimitWithoutLag { .. } | SimError::TrimWithoutIntegral { .. } => {
             bad_input(message, Vec::new())
         }
-        SimError::TrimInfeasible { .. } | SimError::TrimBeyondStall { .. } | SimError::NoTrim { .. } => {
-            InfeasibleError::new_err(message)
-        }
+        SimError::TrimInfeasible { .. }
+        | SimError::TrimBeyondStall { .. }
+        | SimError::NoTrim { .. } => InfeasibleError::new_err(message),
         _ => SolverError::new_err(message),
     }
 }
@@ -103,7 +109,9 @@ pub fn cable(scenario: &str, e: &CableRunError) -> PyErr {
 pub fn tune(e: &TuneError) -> PyErr {
     match e {
         TuneError::StaticallyInfeasible { .. } => InfeasibleError::new_err(e.to_string()),
-        TuneError::Simulation { source, scenario, .. } => sim(scenario, source),
+        TuneError::Simulation {
+            source, scenario, ..
+        } => sim(scenario, source),
         TuneError::Search { .. } | TuneError::Placement(_) => SolverError::new_err(e.to_string()),
         TuneError::NoSpec
         | TuneError::UnknownPoint { .. }

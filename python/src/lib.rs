@@ -42,7 +42,11 @@ impl NativeProblem {
                 text: KIM2020_TOML.to_string(),
                 path: None,
             }),
-            other => Err(errors::bad_arg("name", other, "no such built-in problem (known: kim2020)")),
+            other => Err(errors::bad_arg(
+                "name",
+                other,
+                "no such built-in problem (known: kim2020)",
+            )),
         }
     }
 
@@ -82,7 +86,11 @@ impl NativeProblem {
 
     /// The names of the `[[scenario]]`s, in the file's order.
     fn scenario_names(&self) -> Vec<String> {
-        self.problem.scenarios.iter().map(|s| s.name.clone()).collect()
+        self.problem
+            .scenarios
+            .iter()
+            .map(|s| s.name.clone())
+            .collect()
     }
 
     /// The problem file's TOML as JSON text (tables as objects, keys sorted).

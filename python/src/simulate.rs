@@ -51,7 +51,11 @@ fn step(item: &Bound<'_, PyAny>) -> PyResult<DisturbanceStep> {
     })?;
     let text = format!("({}, {})", Num(magnitude), Num(start));
     if let Err(reason) = b::MOMENT_NM.check(magnitude) {
-        return Err(errors::bad_arg("disturbances", &text, &format!("moment {reason}")));
+        return Err(errors::bad_arg(
+            "disturbances",
+            &text,
+            &format!("moment {reason}"),
+        ));
     }
     if !(0.0..=b::HORIZON_S.hi).contains(&start) {
         let reason = format!("start must be in [0, {:e}] s", b::HORIZON_S.hi);
@@ -76,7 +80,8 @@ impl Overrides {
                 bounded(&key, x, bound).map(Some)
             };
             let flag = || -> PyResult<bool> {
-                v.extract().map_err(|_| errors::bad_arg(&key, &v, "must be True or False"))
+                v.extract()
+                    .map_err(|_| errors::bad_arg(&key, &v, "must be True or False"))
             };
             match key.as_str() {
                 "r_cx_m" => o.r_cx = num(&b::POSITION_M)?,
@@ -92,7 +97,9 @@ impl Overrides {
                 "sample_interval_s" => o.sample_interval = num(&b::DT_S)?,
                 "rtol" => {
                     let (lo, hi) = Integrator::RTOL_RANGE;
-                    let x: f64 = v.extract().map_err(|_| errors::bad_arg(&key, &v, "must be a number"))?;
+                    let x: f64 = v
+                        .extract()
+                        .map_err(|_| errors::bad_arg(&key, &v, "must be a number"))?;
                     if !(lo..=hi).contains(&x) {
                         let reason = format!("must be in [{lo:e}, {hi:e}]");
                         return Err(errors::bad_arg(&key, format!("{x:e}"), &reason));
@@ -102,16 +109,26 @@ impl Overrides {
                 "anti_windup" => o.anti_windup = flag()?,
                 "fixed_step" => o.fixed_step = flag()?,
                 "mode" => {
-                    let m: String = v.extract().map_err(|_| errors::bad_arg(&key, &v, "must be a string"))?;
+                    let m: String = v
+                        .extract()
+                        .map_err(|_| errors::bad_arg(&key, &v, "must be a string"))?;
                     o.mode = Some(match m.as_str() {
                         "held" => TranslationMode::Held,
                         "heave" => TranslationMode::Heave,
                         "free" => TranslationMode::Free,
-                        _ => return Err(errors::bad_arg(&key, m, "must be \"held\", \"heave\" or \"free\"")),
+                        _ => {
+                            return Err(errors::bad_arg(
+                                &key,
+                                m,
+                                "must be \"held\", \"heave\" or \"free\"",
+                            ));
+                        }
                     });
                 }
                 "initial" => {
-                    let i: String = v.extract().map_err(|_| errors::bad_arg(&key, &v, "must be a string"))?;
+                    let i: String = v
+                        .extract()
+                        .map_err(|_| errors::bad_arg(&key, &v, "must be a string"))?;
                     o.initial_trim = Some(match i.as_str() {
                         "zero" => false,
                         "trim" => true,
@@ -119,7 +136,11 @@ impl Overrides {
                     });
                 }
                 "disturbances" => {
-                    o.disturbances = Some(v.try_iter()?.map(|item| step(&item?)).collect::<PyResult<_>>()?);
+                    o.disturbances = Some(
+                        v.try_iter()?
+                            .map(|item| step(&item?))
+                            .collect::<PyResult<_>>()?,
+                    );
                 }
                 _ => {
                     let reason = format!("unknown override (known: {KNOWN})");
@@ -169,7 +190,11 @@ impl Overrides {
 }
 
 /// The scenarios named (all, or the default run when the file has none), overridden.
-fn selection(p: &Problem, names: Option<Vec<String>>, o: &Overrides) -> PyResult<Vec<ScenarioSpec>> {
+fn selection(
+    p: &Problem,
+    names: Option<Vec<String>>,
+    o: &Overrides,
+) -> PyResult<Vec<ScenarioSpec>> {
     let mut list: Vec<ScenarioSpec> = match names {
         None if p.scenarios.is_empty() => vec![p.default_scenario()],
         None => p.scenarios.clone(),
@@ -178,7 +203,11 @@ fn selection(p: &Problem, names: Option<Vec<String>>, o: &Overrides) -> PyResult
             .map(|n| {
                 p.scenario(n).cloned().ok_or_else(|| {
                     let known: Vec<&str> = p.scenarios.iter().map(|s| s.name.as_str()).collect();
-                    errors::bad_arg("scenario", n, &format!("no such scenario (known: {})", known.join(", ")))
+                    errors::bad_arg(
+                        "scenario",
+                        n,
+                        &format!("no such scenario (known: {})", known.join(", ")),
+                    )
                 })
             })
             .collect::<PyResult<_>>()?,
@@ -255,6 +284,9 @@ fn sea_arrays<'py>(py: Python<'py>, r: &SeaRun) -> PyResult<Bound<'py, PyDict>> 
     Ok(d)
 }
 
+/// Each run's arrays by column name, in the runs' order.
+type Series<'py> = Vec<Bound<'py, PyDict>>;
+
 #[derive(serde::Serialize)]
 struct Output<'a> {
     runs: &'a [ScenarioRun],
@@ -270,7 +302,7 @@ pub fn simulate<'py>(
     problem: &Bound<'py, NativeProblem>,
     scenarios: Option<Vec<String>>,
     overrides: Option<&Bound<'py, PyDict>>,
-) -> PyResult<(String, Vec<Bound<'py, PyDict>>, Vec<Bound<'py, PyDict>>)> {
+) -> PyResult<(String, Series<'py>, Series<'py>)> {
     let p = &problem.get().problem;
     let o = Overrides::from_kwargs(overrides)?;
     let list = selection(p, scenarios, &o)?;
@@ -318,7 +350,13 @@ pub fn simulate<'py>(
         cable_runs: &summaries,
     })
     .expect("results serialise");
-    let tow_series = runs.iter().map(|r| tow_arrays(py, r)).collect::<PyResult<_>>()?;
-    let sea_series = sea.iter().map(|r| sea_arrays(py, r)).collect::<PyResult<_>>()?;
+    let tow_series = runs
+        .iter()
+        .map(|r| tow_arrays(py, r))
+        .collect::<PyResult<_>>()?;
+    let sea_series = sea
+        .iter()
+        .map(|r| sea_arrays(py, r))
+        .collect::<PyResult<_>>()?;
     Ok((doc, tow_series, sea_series))
 }
