@@ -7,8 +7,8 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
 use towfish_opt::analysis::{
-    RunOptions, ScenarioRun, SeaRun, SeaRunOptions, SeaRunSummary, run_cable_scenarios_each,
-    run_scenario,
+    GridField, RunOptions, ScenarioOverrides, ScenarioRun, SeaRun, SeaRunOptions, SeaRunSummary,
+    check_grid, run_cable_scenarios_each, run_scenario, select_scenarios,
 };
 use towfish_opt::dynamics::Integrator;
 use towfish_opt::model::{DisturbanceStep, ScenarioSpec, TranslationMode};
@@ -19,22 +19,11 @@ use crate::NativeProblem;
 use crate::analyses::bounded;
 use crate::errors;
 
-/// The keyword overrides, each the CLI flag of the same meaning.
+/// The keyword overrides, each the CLI flag of the same meaning: the scenario changes the
+/// CLI makes too ([`ScenarioOverrides`]) and how the runs are integrated and sampled.
 #[derive(Default)]
 struct Overrides {
-    r_cx: Option<f64>,
-    x_g: Option<f64>,
-    mode: Option<TranslationMode>,
-    initial_trim: Option<bool>,
-    disturbances: Option<Vec<DisturbanceStep>>,
-    kp: Option<f64>,
-    kd: Option<f64>,
-    ki: Option<f64>,
-    anti_windup: bool,
-    time_constant: Option<f64>,
-    rate_limit_degps: Option<f64>,
-    horizon: Option<f64>,
-    dt: Option<f64>,
+    scenario: ScenarioOverrides,
     band_deg: Option<f64>,
     rtol: Option<f64>,
     fixed_step: bool,
@@ -84,15 +73,17 @@ impl Overrides {
                     .map_err(|_| errors::bad_arg(&key, &v, "must be True or False"))
             };
             match key.as_str() {
-                "r_cx_m" => o.r_cx = num(&b::POSITION_M)?,
-                "x_g_m" => o.x_g = num(&b::POSITION_M)?,
-                "kp" => o.kp = num(&b::GAIN)?,
-                "kd" => o.kd = num(&b::GAIN)?,
-                "ki" => o.ki = num(&b::GAIN)?,
-                "time_constant_s" => o.time_constant = num(&b::TIME_CONSTANT_S)?,
-                "rate_limit_degps" => o.rate_limit_degps = num(&b::RATE_LIMIT_DEGPS)?,
-                "horizon_s" => o.horizon = num(&b::HORIZON_S)?,
-                "dt_s" => o.dt = num(&b::DT_S)?,
+                "r_cx_m" => o.scenario.r_cx = num(&b::POSITION_M)?,
+                "x_g_m" => o.scenario.x_g = num(&b::POSITION_M)?,
+                "kp" => o.scenario.kp = num(&b::GAIN)?,
+                "kd" => o.scenario.kd = num(&b::GAIN)?,
+                "ki" => o.scenario.ki = num(&b::GAIN)?,
+                "time_constant_s" => o.scenario.time_constant = num(&b::TIME_CONSTANT_S)?,
+                "rate_limit_degps" => {
+                    o.scenario.rate_limit = num(&b::RATE_LIMIT_DEGPS)?.map(f64::to_radians)
+                }
+                "horizon_s" => o.scenario.horizon = num(&b::HORIZON_S)?,
+                "dt_s" => o.scenario.dt = num(&b::DT_S)?,
                 "band_deg" => o.band_deg = num(&b::BAND_DEG)?,
                 "sample_interval_s" => o.sample_interval = num(&b::DT_S)?,
                 "rtol" => {
@@ -106,13 +97,13 @@ impl Overrides {
                     }
                     o.rtol = Some(x);
                 }
-                "anti_windup" => o.anti_windup = flag()?,
+                "anti_windup" => o.scenario.anti_windup = flag()?,
                 "fixed_step" => o.fixed_step = flag()?,
                 "mode" => {
                     let m: String = v
                         .extract()
                         .map_err(|_| errors::bad_arg(&key, &v, "must be a string"))?;
-                    o.mode = Some(match m.as_str() {
+                    o.scenario.mode = Some(match m.as_str() {
                         "held" => TranslationMode::Held,
                         "heave" => TranslationMode::Heave,
                         "free" => TranslationMode::Free,
@@ -129,14 +120,14 @@ impl Overrides {
                     let i: String = v
                         .extract()
                         .map_err(|_| errors::bad_arg(&key, &v, "must be a string"))?;
-                    o.initial_trim = Some(match i.as_str() {
+                    o.scenario.initial_trim = Some(match i.as_str() {
                         "zero" => false,
                         "trim" => true,
                         _ => return Err(errors::bad_arg(&key, i, "must be \"zero\" or \"trim\"")),
                     });
                 }
                 "disturbances" => {
-                    o.disturbances = Some(
+                    o.scenario.disturbances = Some(
                         v.try_iter()?
                             .map(|item| step(&item?))
                             .collect::<PyResult<_>>()?,
@@ -154,32 +145,6 @@ impl Overrides {
         Ok(o)
     }
 
-    /// Applied to scenario `s` as the CLI applies its flags.
-    fn apply(&self, s: &mut ScenarioSpec) {
-        s.design.r_cx = self.r_cx.unwrap_or(s.design.r_cx);
-        s.design.x_g = self.x_g.unwrap_or(s.design.x_g);
-        // A cable run's towfish is free (MODEL.md §10) and starts from its steady tow.
-        if !s.is_cable() {
-            s.mode = self.mode.unwrap_or(s.mode);
-            s.initial_trim = self.initial_trim.unwrap_or(s.initial_trim);
-        }
-        if let Some(d) = &self.disturbances {
-            s.disturbances = d.clone();
-        }
-        s.controller.kp = self.kp.unwrap_or(s.controller.kp);
-        s.controller.kd = self.kd.unwrap_or(s.controller.kd);
-        s.controller.ki = self.ki.unwrap_or(s.controller.ki);
-        s.controller.anti_windup |= self.anti_windup;
-        if self.time_constant.is_some() {
-            s.actuator.time_constant = self.time_constant;
-        }
-        if let Some(r) = self.rate_limit_degps {
-            s.actuator.rate_limit = Some(r.to_radians());
-        }
-        s.horizon = self.horizon.unwrap_or(s.horizon);
-        s.dt = self.dt.unwrap_or(s.dt);
-    }
-
     fn integrator(&self) -> Integrator {
         match self.rtol {
             Some(rtol) => Integrator::adaptive(rtol),
@@ -195,27 +160,26 @@ fn selection(
     names: Option<Vec<String>>,
     o: &Overrides,
 ) -> PyResult<Vec<ScenarioSpec>> {
-    let mut list: Vec<ScenarioSpec> = match names {
-        None if p.scenarios.is_empty() => vec![p.default_scenario()],
-        None => p.scenarios.clone(),
-        Some(names) => names
-            .iter()
-            .map(|n| {
-                p.scenario(n).cloned().ok_or_else(|| {
-                    let known: Vec<&str> = p.scenarios.iter().map(|s| s.name.as_str()).collect();
-                    errors::bad_arg(
-                        "scenario",
-                        n,
-                        &format!("no such scenario (known: {})", known.join(", ")),
-                    )
-                })
-            })
-            .collect::<PyResult<_>>()?,
-    };
+    let names = names.unwrap_or_default();
+    let mut list = select_scenarios(p, &names).map_err(|u| {
+        errors::bad_arg(
+            "scenario",
+            &u.name,
+            &format!("no such scenario (known: {})", u.known),
+        )
+    })?;
     for s in &mut list {
-        o.apply(s);
+        o.scenario.apply(s);
+        check_grid(s, o.sample_interval).map_err(|e| {
+            let key = match e.field {
+                GridField::Horizon => "horizon_s",
+                GridField::Disturbance => "disturbances",
+                GridField::SampleInterval => "sample_interval_s",
+            };
+            errors::bad_arg(key, &e.value, &e.reason)
+        })?;
         towfish_opt::model::check_mass_matrix(&p.vehicle, &s.design, s.mode).map_err(|e| {
-            let (key, value) = match o.x_g {
+            let (key, value) = match o.scenario.x_g {
                 Some(x) => ("x_g_m", Num(x).to_string()),
                 None => ("mode", s.mode.name().to_string()),
             };

@@ -3,12 +3,16 @@
 //! only here and above.
 
 mod csv;
+mod overrides;
 mod place;
 mod sea;
 mod simulate;
 mod tow;
 
 pub use csv::{CSV_HEADER, trajectories_csv};
+pub use overrides::{
+    GridError, GridField, ScenarioOverrides, UnknownScenario, check_grid, select_scenarios,
+};
 pub use place::{
     CaseEntry, ConditionCable, ConditionSummary, FixedArea, FoilSummary, PlaceReport, PointCases,
     place,

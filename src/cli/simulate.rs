@@ -5,8 +5,9 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 use towfish_opt::analysis::{
-    RunOptions, ScenarioRun, SeaRun, SeaRunOptions, SeaRunSummary, cable_csv,
-    run_cable_scenarios_each, run_scenarios, sea_csv, trajectories_csv,
+    GridField, RunOptions, ScenarioOverrides, ScenarioRun, SeaRun, SeaRunOptions, SeaRunSummary,
+    cable_csv, check_grid, run_cable_scenarios_each, run_scenarios, sea_csv, select_scenarios,
+    trajectories_csv,
 };
 use towfish_opt::atomic::write_atomic;
 use towfish_opt::dynamics::Integrator;
@@ -181,81 +182,48 @@ struct Selection {
 }
 
 fn scenarios(p: &Problem, a: &SimulateArgs) -> Result<Selection, CliError> {
-    let mut list: Vec<ScenarioSpec> = if a.scenarios.is_empty() {
-        if p.scenarios.is_empty() {
-            vec![p.default_scenario()]
-        } else {
-            p.scenarios.clone()
-        }
-    } else {
-        a.scenarios
-            .iter()
-            .map(|name| match p.scenario(name) {
-                Some(s) => Ok(s.clone()),
-                None => {
-                    let known: Vec<&str> = p.scenarios.iter().map(|s| s.name.as_str()).collect();
-                    Err(bad(
-                        "--scenario",
-                        name,
-                        &format!("no such scenario (known: {})", known.join(", ")),
-                    ))
-                }
-            })
-            .collect::<Result<_, _>>()?
-    };
-    let rcx = super::finite_flag("--rcx", a.rcx)?;
-    let xg = super::finite_flag("--xg", a.xg)?;
+    let mut list = select_scenarios(p, &a.scenarios).map_err(|u| {
+        bad(
+            "--scenario",
+            &u.name,
+            &format!("no such scenario (known: {})", u.known),
+        )
+    })?;
     let (kp, kd, ki) = (
         checked("--kp", a.kp, true)?,
         checked("--kd", a.kd, true)?,
         checked("--ki", a.ki, true)?,
     );
-    let horizon = checked("--horizon", a.horizon, false)?;
-    let dt = checked("--dt", a.dt, false)?;
-    let ta = checked("--time-constant", a.time_constant, false)?;
-    let rate = checked("--rate-limit", a.rate_limit, false)?;
     let steps = a
         .disturbances
         .iter()
         .map(|s| parse_step(s))
         .collect::<Result<Vec<_>, _>>()?;
+    let overrides = ScenarioOverrides {
+        r_cx: super::finite_flag("--rcx", a.rcx)?,
+        x_g: super::finite_flag("--xg", a.xg)?,
+        mode: a.mode.map(|m| match m {
+            ModeArg::Held => TranslationMode::Held,
+            ModeArg::Heave => TranslationMode::Heave,
+            ModeArg::Free => TranslationMode::Free,
+        }),
+        initial_trim: a.initial.map(|i| matches!(i, InitialArg::Trim)),
+        disturbances: (!steps.is_empty()).then_some(steps),
+        kp,
+        kd,
+        ki,
+        anti_windup: a.anti_windup,
+        time_constant: checked("--time-constant", a.time_constant, false)?,
+        rate_limit: checked("--rate-limit", a.rate_limit, false)?.map(f64::to_radians),
+        horizon: checked("--horizon", a.horizon, false)?,
+        dt: checked("--dt", a.dt, false)?,
+    };
     for s in &mut list {
-        if let Some(v) = rcx {
-            s.design.r_cx = v;
-        }
-        if let Some(v) = xg {
-            s.design.x_g = v;
-        }
-        // A cable run's towfish is free (MODEL.md §10) and starts from its steady tow.
-        if let Some(m) = a.mode.filter(|_| !s.is_cable()) {
-            s.mode = match m {
-                ModeArg::Held => TranslationMode::Held,
-                ModeArg::Heave => TranslationMode::Heave,
-                ModeArg::Free => TranslationMode::Free,
-            };
-        }
-        if let Some(i) = a.initial.filter(|_| !s.is_cable()) {
-            s.initial_trim = matches!(i, InitialArg::Trim);
-        }
-        if !steps.is_empty() {
-            s.disturbances = steps.clone();
-        }
-        s.controller.kp = kp.unwrap_or(s.controller.kp);
-        s.controller.kd = kd.unwrap_or(s.controller.kd);
-        s.controller.ki = ki.unwrap_or(s.controller.ki);
-        s.controller.anti_windup |= a.anti_windup;
-        if ta.is_some() {
-            s.actuator.time_constant = ta;
-        }
-        if let Some(r) = rate {
-            s.actuator.rate_limit = Some(r.to_radians());
-        }
-        s.horizon = horizon.unwrap_or(s.horizon);
-        s.dt = dt.unwrap_or(s.dt);
+        overrides.apply(s);
     }
     check_bounds(a)?;
     for s in &list {
-        check_grid(s, a.csv.as_ref().map(|_| a.csv_interval))?;
+        check_flag_grid(s, a.csv.as_ref().map(|_| a.csv_interval))?;
         check_mass_matrix(p, s, a)?;
     }
     let (cable, tow): (Vec<ScenarioSpec>, Vec<ScenarioSpec>) =
@@ -324,53 +292,16 @@ fn check_mass_matrix(p: &Problem, s: &ScenarioSpec, a: &SimulateArgs) -> Result<
     })
 }
 
-/// After the overrides: the horizon is a whole number of steps (at most `MAX_STEPS`), every
-/// disturbance starts inside it, and the CSV interval is a whole number of steps. Names the
-/// flags (the file's own values were checked when it was read).
-fn check_grid(s: &ScenarioSpec, csv_interval: Option<f64>) -> Result<(), CliError> {
-    let whole = |x: f64| ((x / s.dt).round() * s.dt - x).abs() <= 1e-9 * x.max(s.dt);
-    if !whole(s.horizon) {
-        return Err(bad(
-            "--horizon",
-            Num(s.horizon),
-            &format!(
-                "scenario {}: must be a whole number of steps of dt = {} s",
-                s.name, s.dt
-            ),
-        ));
-    }
-    if s.horizon / s.dt > towfish_opt::model::MAX_STEPS as f64 {
-        return Err(bad(
-            "--horizon",
-            Num(s.horizon),
-            &format!(
-                "scenario {}: needs more than {} steps of dt = {} s",
-                s.name,
-                towfish_opt::model::MAX_STEPS,
-                s.dt
-            ),
-        ));
-    }
-    if let Some(d) = s.disturbances.iter().find(|d| d.start >= s.horizon) {
-        return Err(bad(
-            "--disturbance or --horizon",
-            format!("{}@{}", Num(d.magnitude), Num(d.start)),
-            &format!(
-                "scenario {}: starts at or after the horizon {} s",
-                s.name, s.horizon
-            ),
-        ));
-    }
-    if let Some(i) = csv_interval
-        && (!whole(i) || i < s.dt)
-    {
-        return Err(bad(
-            "--csv-interval",
-            Num(i),
-            &format!("must be a whole number (>= 1) of steps of dt = {} s", s.dt),
-        ));
-    }
-    Ok(())
+/// [`check_grid`] naming the flags (the file's own values were checked when it was read).
+fn check_flag_grid(s: &ScenarioSpec, csv_interval: Option<f64>) -> Result<(), CliError> {
+    check_grid(s, csv_interval).map_err(|e| {
+        let flag = match e.field {
+            GridField::Horizon => "--horizon",
+            GridField::Disturbance => "--disturbance or --horizon",
+            GridField::SampleInterval => "--csv-interval",
+        };
+        bad(flag, e.value, &e.reason)
+    })
 }
 
 pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
