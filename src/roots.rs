@@ -1,5 +1,5 @@
 //! Bracketed scalar root finding (Illinois regula falsi), shared by the event location of the
-//! adaptive integrator and the trim solve.
+//! adaptive integrator, the trim solves and the cable's inverse problems.
 
 /// A root of `f` in [a, b] given f(a) = `fa` > 0 ≥ f(b) = `fb` (or the reverse signs): the
 /// end `b'` of the final bracket [a', b'] on f(b')'s side, once b' − a' ≤ `tol` or after
@@ -44,4 +44,36 @@ pub fn illinois(
         }
     }
     b
+}
+
+/// The root of `f` nearest `target` from a scan: `values` are f at the ascending `nodes`; of
+/// the intervals where f changes sign (or starts at a zero), the one whose midpoint is nearest
+/// `target`, refined by [`illinois`] to `tol`. `None` when f changes sign nowhere on the scan.
+pub fn nearest_root(
+    f: impl Fn(f64) -> f64,
+    nodes: &[f64],
+    values: &[f64],
+    target: f64,
+    tol: f64,
+    max_iter: usize,
+) -> Option<f64> {
+    let best = (0..nodes.len().saturating_sub(1))
+        .filter(|&i| (values[i] > 0.0) != (values[i + 1] > 0.0) || values[i] == 0.0)
+        .min_by(|&i, &j| {
+            let dist = |k: usize| (0.5 * (nodes[k] + nodes[k + 1]) - target).abs();
+            dist(i).total_cmp(&dist(j))
+        })?;
+    Some(if values[best] == 0.0 {
+        nodes[best]
+    } else {
+        illinois(
+            f,
+            nodes[best],
+            nodes[best + 1],
+            values[best],
+            values[best + 1],
+            tol,
+            max_iter,
+        )
+    })
 }

@@ -159,9 +159,9 @@ fn bad_sea_states_are_refused_naming_the_key_and_the_reason() {
             "must be in [1, 10]",
         ),
         (
-            with_ss3("significant_height_m = 0.88\ncomponents = 0"),
-            format!("{ss3}.components = 0"),
-            "must be in [1, 10000]",
+            with_ss3("significant_height_m = 0.88\ncomponents = 39"),
+            format!("{ss3}.components = 39"),
+            "must be in [40, 10000]",
         ),
         (
             with_ss3("significant_height_m = 0.88\nheading_deg = nan"),

@@ -102,15 +102,15 @@ fn calm_water_stays_steady_and_tends_to_the_quasi_static_cable() {
         let (first, last) = (run[0], *run.last().unwrap());
         for x in &run {
             assert!(
-                x.theta.abs() < 1e-11,
+                x.towfish.theta.abs() < 1e-11,
                 "N {n}: θ {} rad at {} s",
-                x.theta,
-                x.t
+                x.towfish.theta,
+                x.towfish.t
             );
             assert!(
                 (x.depth - first.depth).abs() < 1e-8,
                 "N {n}: depth moved at {} s",
-                x.t
+                x.towfish.t
             );
             assert!((x.ship_tension - first.ship_tension).abs() < 1e-6);
             assert_eq!(x.slack_segments, 0);
@@ -204,14 +204,14 @@ fn tiny_regular_heave_matches_the_linearised_frequency_response() {
     let (run, _) = samples(&s, &regular(amp, period));
     let tail: Vec<_> = run
         .iter()
-        .filter(|x| x.t >= 600.0 - 10.0 * period)
+        .filter(|x| x.towfish.t >= 600.0 - 10.0 * period)
         .collect();
-    let ts: Vec<f64> = tail.iter().map(|x| x.t).collect();
+    let ts: Vec<f64> = tail.iter().map(|x| x.towfish.t).collect();
     for (name, lin, ys) in [
         (
             "θ",
             lin_theta,
-            tail.iter().map(|x| x.theta).collect::<Vec<_>>(),
+            tail.iter().map(|x| x.towfish.theta).collect::<Vec<_>>(),
         ),
         (
             "depth",
@@ -248,9 +248,14 @@ fn pitch_rms(s: &CableRunSetup) -> f64 {
     let (run, _) = samples(s, &regular(1.0, 8.0));
     let tail: Vec<_> = run
         .iter()
-        .filter(|x| x.t >= s.sim.horizon - 200.0)
+        .filter(|x| x.towfish.t >= s.sim.horizon - 200.0)
         .collect();
-    (tail.iter().map(|x| x.theta * x.theta).sum::<f64>() / tail.len() as f64).sqrt()
+    (tail
+        .iter()
+        .map(|x| x.towfish.theta * x.towfish.theta)
+        .sum::<f64>()
+        / tail.len() as f64)
+        .sqrt()
 }
 
 #[test]
@@ -299,10 +304,10 @@ fn a_jerked_cable_that_stays_slack_ends_the_run_with_a_status() {
         since < 1.0 && (stopped - since - 30.0).abs() < 0.011,
         "{since} {stopped}"
     );
-    assert!((run.last().unwrap().t - stopped).abs() < 1e-9);
+    assert!((run.last().unwrap().towfish.t - stopped).abs() < 1e-9);
     assert!(
         run.iter()
-            .all(|x| x.theta.is_finite() && x.towfish_tension.is_finite())
+            .all(|x| x.towfish.theta.is_finite() && x.towfish_tension.is_finite())
     );
     // Stopped inside a 60 s warm-up: its metrics are from t = 0, all finite.
     let mut warm = setup(40, 200.0);
@@ -358,11 +363,11 @@ fn cable_runs_are_bit_identical_for_any_thread_count() {
         assert_eq!(
             a.samples
                 .iter()
-                .map(|s| s.theta.to_bits())
+                .map(|s| s.towfish.theta.to_bits())
                 .collect::<Vec<_>>(),
             b.samples
                 .iter()
-                .map(|s| s.theta.to_bits())
+                .map(|s| s.towfish.theta.to_bits())
                 .collect::<Vec<_>>()
         );
     }

@@ -45,6 +45,15 @@ pub struct LumpedLine {
     tangential_drag: f64,
 }
 
+/// Node positions and velocities of one instant and the forces they give: the scratch space
+/// of an integration (allocation-free after the first evaluation).
+#[derive(Debug, Clone, Default)]
+pub struct Scratch {
+    pub r: Vec<Vec2>,
+    pub v: Vec<Vec2>,
+    pub forces: LineForces,
+}
+
 /// What [`LumpedLine::evaluate`] leaves for one instant (allocation-free after the first).
 #[derive(Debug, Clone, Default)]
 pub struct LineForces {

@@ -22,6 +22,6 @@ pub use inverse::{
 pub use line::{
     AxialDamping, Cable, GRAVITY_MPS2, mass_from_weight_in_water, weight_in_water_from_mass,
 };
-pub use lumped::{LineForces, LumpedLine, Vec2};
+pub use lumped::{LineForces, LumpedLine, Scratch, Vec2};
 pub use point_body::{PointBody, PointBodySample, PointBodyTow};
 pub use shape::{ATOL, CableError, CablePoint, MAX_STEPS, RTOL, TowedCable};

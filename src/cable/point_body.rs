@@ -8,7 +8,7 @@
 //! Integrated with classical RK4 ([`crate::rk4`]) at a step under the line's axial stability
 //! limit ([`LumpedLine::fastest_rate`]).
 
-use super::lumped::{LineForces, LumpedLine, Vec2};
+use super::lumped::{LumpedLine, Scratch};
 use super::{Cable, CableError, GRAVITY_MPS2};
 use crate::rk4::{Rk4, substeps};
 
@@ -87,27 +87,25 @@ impl PointBodyTow {
         Some(y)
     }
 
-    /// ẏ at time t with the ship's heave (ζ, ζ̇) = `ship(t)`; `r`, `v`, `forces` are scratch.
-    fn rate(
-        &self,
-        ship: (f64, f64),
-        y: &[f64],
-        dy: &mut [f64],
-        r: &mut Vec<Vec2>,
-        v: &mut Vec<Vec2>,
-        forces: &mut LineForces,
-    ) {
-        let n = self.line.segments;
-        r.clear();
-        v.clear();
-        for i in 0..n {
-            r.push([y[4 * i], y[4 * i + 1]]);
-            v.push([y[4 * i + 2], y[4 * i + 3]]);
+    /// Node positions and velocities from `y` and the ship's heave (ζ, ζ̇) = `ship` into `sc`,
+    /// then the line's forces.
+    fn evaluate(&self, ship: (f64, f64), y: &[f64], sc: &mut Scratch) {
+        sc.r.clear();
+        sc.v.clear();
+        for node in y.chunks_exact(4) {
+            sc.r.push([node[0], node[1]]);
+            sc.v.push([node[2], node[3]]);
         }
-        r.push([0.0, -ship.0]);
-        v.push([self.speed, -ship.1]);
-        self.line.evaluate(r, v, forces);
-        for i in 0..n {
+        sc.r.push([0.0, -ship.0]);
+        sc.v.push([self.speed, -ship.1]);
+        self.line.evaluate(&sc.r, &sc.v, &mut sc.forces);
+    }
+
+    /// ẏ with the ship's heave (ζ, ζ̇) = `ship`.
+    fn rate(&self, ship: (f64, f64), y: &[f64], dy: &mut [f64], sc: &mut Scratch) {
+        self.evaluate(ship, y, sc);
+        let (v, forces) = (&sc.v, &sc.forces);
+        for i in 0..self.line.segments {
             let a = if i == 0 {
                 let vb = v[0];
                 let c = 0.5 * self.density * self.body.drag_area * vb[0].hypot(vb[1]);
@@ -145,30 +143,26 @@ impl PointBodyTow {
             .ok_or(CableError::NoSteadyShape { forward, up })?;
         let sub = substeps(dt, STABLE_RATE_STEP / self.line.fastest_rate());
         let h = dt / sub as f64;
-        let (mut r, mut v, mut forces) = (Vec::new(), Vec::new(), LineForces::default());
+        let mut sc = Scratch::default();
         let mut rk = Rk4::new(y.len());
         let mut out = Vec::with_capacity(steps + 1);
-        let sample =
-            |t: f64, y: &[f64], r: &mut Vec<Vec2>, v: &mut Vec<Vec2>, forces: &mut LineForces| {
-                let mut scratch = vec![0.0; y.len()];
-                let s = ship(t);
-                self.rate(s, y, &mut scratch, r, v, forces);
-                PointBodySample {
-                    t,
-                    layback: -y[0],
-                    depth: y[1],
-                    bottom_tension: forces.tension[0],
-                    top_tension: forces.tension[self.line.segments - 1],
-                    heave: s.0,
-                }
-            };
-        out.push(sample(0.0, &y, &mut r, &mut v, &mut forces));
+        let sample = |t: f64, y: &[f64], sc: &mut Scratch| {
+            let s = ship(t);
+            self.evaluate(s, y, sc);
+            PointBodySample {
+                t,
+                layback: -y[0],
+                depth: y[1],
+                bottom_tension: sc.forces.tension[0],
+                top_tension: sc.forces.tension[self.line.segments - 1],
+                heave: s.0,
+            }
+        };
+        out.push(sample(0.0, &y, &mut sc));
         for k in 0..steps {
             for j in 0..sub {
                 let t = k as f64 * dt + j as f64 * h;
-                let mut f = |t: f64, y: &[f64], dy: &mut [f64]| {
-                    self.rate(ship(t), y, dy, &mut r, &mut v, &mut forces)
-                };
+                let mut f = |t: f64, y: &[f64], dy: &mut [f64]| self.rate(ship(t), y, dy, &mut sc);
                 rk.step(&mut f, t, &mut y, h);
             }
             let t = (k + 1) as f64 * dt;
@@ -178,7 +172,7 @@ impl PointBodyTow {
                     tension: f64::NAN,
                 });
             }
-            out.push(sample(t, &y, &mut r, &mut v, &mut forces));
+            out.push(sample(t, &y, &mut sc));
         }
         Ok(out)
     }

@@ -181,33 +181,14 @@ fn bracketed(sys: &ClosedLoop, delta_held: f64, m_d: f64) -> Result<Vector3<f64>
     } else {
         0.0
     };
-    let best = (0..SCAN - 1)
-        .filter(|&i| (values[i] > 0.0) != (values[i + 1] > 0.0) || values[i] == 0.0)
-        .min_by(|&i, &j| {
-            let dist = |k: usize| (0.5 * (nodes[k] + nodes[k + 1]) - target).abs();
-            dist(i).total_cmp(&dist(j))
-        })
+    let f = |d: f64| pitch(d).unwrap_or(f64::NAN);
+    let delta = crate::roots::nearest_root(f, &nodes, &values, target, 1e-15, ROOT_ITERATIONS)
         .ok_or_else(|| {
             no_trim(format!(
                 "in {} mode no elevator angle within ±90° balances the pitching moment at θ_d",
                 sys.mode.name()
             ))
         })?;
-    let (a, b) = (nodes[best], nodes[best + 1]);
-    let delta = if values[best] == 0.0 {
-        a
-    } else {
-        let f = |d: f64| pitch(d).unwrap_or(f64::NAN);
-        crate::roots::illinois(
-            f,
-            a,
-            b,
-            values[best],
-            values[best + 1],
-            1e-15,
-            ROOT_ITERATIONS,
-        )
-    };
     let (u, w) = steady_speeds(sys, delta, m_d)?;
     Ok(Vector3::new(u, w, delta))
 }

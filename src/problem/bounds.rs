@@ -218,8 +218,9 @@ pub const WAVE_PERIOD_S: Bound = Bound::closed(0.1, 100.0, "s");
 pub const JONSWAP_GAMMA: Bound = Bound::closed(1.0, 10.0, "");
 /// Wave heading β relative to the ship's course, deg (180: head seas).
 pub const HEADING_DEG: Bound = Bound::closed(-360.0, 360.0, "deg");
-/// Wave components of a sea state.
-pub const SEA_COMPONENTS: (i64, i64) = (1, 10_000);
+/// Wave components of a sea state: from 40 the bins hold ≥ 99.5 % of the variance
+/// ([`crate::sea::SeaState::frequencies`]).
+pub const SEA_COMPONENTS: (i64, i64) = (40, 10_000);
 /// Frequencies of an RAO table, rad/s.
 pub const RAO_FREQUENCY_RADPS: Bound = Bound::closed(0.0, 1000.0, "rad/s");
 /// Gains of an RAO table, m/m.

@@ -90,7 +90,7 @@ pub fn sea_section(doc: &mut Document, p: &Problem) -> Result<Vec<SeaRunSummary>
     let window: Vec<_> = roughest
         .samples
         .iter()
-        .filter(|x| x.t >= t0 - 1e-9 && x.t <= t1 + 1e-9)
+        .filter(|x| x.towfish.t >= t0 - 1e-9 && x.towfish.t <= t1 + 1e-9)
         .collect();
     let label = format!("{} ({})", s.scenario, motion_text(&s.motion));
     doc.figure(
@@ -100,10 +100,10 @@ pub fn sea_section(doc: &mut Document, p: &Problem) -> Result<Vec<SeaRunSummary>
             &label,
             window
                 .iter()
-                .map(|x| (x.t, (x.theta - theta_d).to_degrees()))
+                .map(|x| (x.towfish.t, (x.towfish.theta - theta_d).to_degrees()))
                 .collect(),
-            window.iter().map(|x| (x.t, x.depth - s.depth_mean_m)).collect(),
-            window.iter().map(|x| (x.t, x.heave)).collect(),
+            window.iter().map(|x| (x.towfish.t, x.depth - s.depth_mean_m)).collect(),
+            window.iter().map(|x| (x.towfish.t, x.heave)).collect(),
         )?,
         format!(
             "{label}: θ − θ_d (top) and the towfish's depth about its mean of {} m with the ship's tow-point heave ζ \
@@ -195,7 +195,12 @@ fn height_groups(
 /// warm-up where the ship-end tension is highest and lowest, as (forward of the ship's mean
 /// tow point, height relative to it) from the towfish up; and the figure's caption.
 fn snapshots(r: &SeaRun, s: &SeaRunSummary) -> (Lines, String) {
-    let tension_at = |t: f64| r.samples.iter().find(|x| x.t == t).map(|x| x.ship_tension);
+    let tension_at = |t: f64| {
+        r.samples
+            .iter()
+            .find(|x| x.towfish.t == t)
+            .map(|x| x.ship_tension)
+    };
     let after: Vec<(f64, f64, usize)> = r
         .snapshots
         .iter()

@@ -10,8 +10,9 @@
 //! segment of weight and drag); node 0's half-segment mass is carried by the towfish (added to
 //! its mass and I_y when the run starts, see `run.rs`).
 
-use crate::cable::{LineForces, LumpedLine, Vec2};
-use crate::dynamics::{ClosedLoop, DisturbanceStep, StateVector, disturbance_at};
+pub use crate::cable::Scratch;
+use crate::cable::{LumpedLine, Vec2};
+use crate::dynamics::{ClosedLoop, DisturbanceStep, Sample, StateVector, disturbance_at};
 
 /// Positions in the state vector.
 pub mod ix {
@@ -24,20 +25,12 @@ pub mod ix {
     pub const TOWFISH: usize = 8;
 }
 
-/// One instant of a cable run, SI.
+/// One instant of a cable run, SI: the towfish's closed-loop sample and what the cable adds.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct SeaSample {
-    /// s.
-    pub t: f64,
-    /// Body-axis velocities, m/s, and pitch rate, rad/s.
-    pub u: f64,
-    pub w: f64,
-    pub q: f64,
-    /// θ, rad.
-    pub theta: f64,
-    /// Actual elevator angle and raw command, rad.
-    pub delta: f64,
-    pub delta_cmd: f64,
+    /// t, the towfish's body velocities, pitch, elevator, integral and disturbance, as in a
+    /// constant-tow run.
+    pub towfish: Sample,
     /// How far the ship's mean tow point is ahead of the towfish's CO, m.
     pub layback: f64,
     /// The towfish's CO below the ship's mean tow point, m.
@@ -52,14 +45,6 @@ pub struct SeaSample {
     pub towfish_segment_slack: bool,
     /// ζ, the ship's tow-point heave (up), m.
     pub heave: f64,
-}
-
-/// Scratch space for one evaluation (node positions, velocities, forces).
-#[derive(Debug, Clone, Default)]
-pub struct Scratch {
-    pub r: Vec<Vec2>,
-    pub v: Vec<Vec2>,
-    pub forces: LineForces,
 }
 
 /// The coupled system.
@@ -152,18 +137,11 @@ impl Coupled {
     /// The recorded quantities at time `t` (node positions left in `sc.r`).
     pub fn sample(&self, t: f64, ship: (f64, f64), y: &[f64], sc: &mut Scratch) -> SeaSample {
         self.evaluate(ship, y, sc);
-        let x = towfish_vector(y);
-        let (delta, delta_cmd) = self.sys.elevator(&x);
+        let m_d = disturbance_at(&self.disturbances, t);
         let f = &sc.forces;
         let n = self.line.segments;
         SeaSample {
-            t,
-            u: y[ix::U],
-            w: y[ix::W],
-            q: y[ix::Q],
-            theta: y[ix::THETA],
-            delta,
-            delta_cmd,
+            towfish: self.sys.sample(t, &towfish_vector(y), m_d),
             layback: -y[ix::XI],
             depth: y[ix::Z],
             towfish_tension: f.force[0][0].hypot(f.force[0][1]),

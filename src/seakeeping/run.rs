@@ -121,7 +121,7 @@ impl CableObserver for CableRecorder {
             self.samples.push(*s);
         }
         if self.snapshot_stride > 0 && k.is_multiple_of(self.snapshot_stride) {
-            self.snapshots.push((s.t, nodes.to_vec()));
+            self.snapshots.push((s.towfish.t, nodes.to_vec()));
         }
     }
 }
@@ -252,7 +252,7 @@ impl Sums {
     }
 
     fn add(&mut self, s: &SeaSample, theta_d: f64, delta_max: f64, stall: Option<f64>) {
-        let e = s.theta - theta_d;
+        let e = s.towfish.theta - theta_d;
         self.n += 1;
         self.pitch2 += e * e;
         self.pitch_max = self.pitch_max.max(e.abs());
@@ -268,8 +268,8 @@ impl Sums {
             self.ship.1.max(s.ship_tension),
         );
         self.slack += usize::from(s.slack_segments > 0);
-        self.saturated += usize::from(s.delta_cmd.abs() >= delta_max);
-        self.stalled += usize::from(stall.is_some_and(|a| s.delta.abs() > a));
+        self.saturated += usize::from(s.towfish.delta_cmd.abs() >= delta_max);
+        self.stalled += usize::from(stall.is_some_and(|a| s.towfish.delta.abs() > a));
     }
 
     fn finish(&self, dt: f64, warmup: f64) -> SeaMetrics {

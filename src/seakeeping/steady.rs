@@ -53,33 +53,16 @@ pub fn steady_tow(sys: &ClosedLoop, speed: f64, m_d: f64) -> Result<SteadyTow, S
     if let Some(v) = values.iter().find(|v| !v.is_finite()) {
         return Err(SimError::TrimNonFinite { residual: *v });
     }
-    let best = (0..SCAN - 1)
-        .filter(|&i| (values[i] > 0.0) != (values[i + 1] > 0.0) || values[i] == 0.0)
-        .min_by(|&i, &j| {
-            let dist = |k: usize| (0.5 * (nodes[k] + nodes[k + 1])).abs();
-            dist(i).total_cmp(&dist(j))
-        })
-        .ok_or_else(|| SimError::NoTrim {
-            reason: format!(
-                "towed on the cable at {speed} m/s, no elevator angle within ±δ_max = {:.3}° \
+    let delta =
+        crate::roots::nearest_root(|x| at(x).0, &nodes, &values, 0.0, 1e-15, ROOT_ITERATIONS)
+            .ok_or_else(|| SimError::NoTrim {
+                reason: format!(
+                    "towed on the cable at {speed} m/s, no elevator angle within ±δ_max = {:.3}° \
                  balances the pitching moment at θ_d (the towfish's own steady tow, MODEL.md \
                  section 10)",
-                lim.to_degrees()
-            ),
-        })?;
-    let delta = if values[best] == 0.0 {
-        nodes[best]
-    } else {
-        crate::roots::illinois(
-            |x| at(x).0,
-            nodes[best],
-            nodes[best + 1],
-            values[best],
-            values[best + 1],
-            1e-15,
-            ROOT_ITERATIONS,
-        )
-    };
+                    lim.to_degrees()
+                ),
+            })?;
     let (_, fx, fz) = at(delta);
     let (f_cx, f_cz) = earth_from_body(fx, fz, theta);
     Ok(SteadyTow {
