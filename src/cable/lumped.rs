@@ -209,7 +209,8 @@ impl LumpedLine {
     }
 
     /// The acceleration of a node of mass `mass` and transverse added mass `added` with
-    /// tangent `q` under force `f`: along q f/m, normal to it f/(m + m_a), m/s².
+    /// tangent `q` under force `f` (MODEL.md §10: the added mass acts normal to the tangent):
+    /// along q f/m, normal to it f/(m + m_a), m/s² (kg, N in).
     pub fn accelerate(f: Vec2, q: Vec2, mass: f64, added: f64) -> Vec2 {
         let ft = dot(f, q);
         let (at, an) = (1.0 / mass, 1.0 / (mass + added));

@@ -80,7 +80,8 @@ impl Coupled {
         false
     }
 
-    /// The towing point (r_cx, −h_c in body axes) in the moving earth frame, and its velocity.
+    /// The towing point (r_cx, −h_c in body axes) in the moving earth frame, m, and its
+    /// velocity, m/s: the CO plus R(θ)·r_p, and v_CO + q·dR/dθ·r_p (MODEL.md §1's rotation).
     pub fn towing_point(&self, y: &[f64]) -> (Vec2, Vec2) {
         let d = self.sys.design();
         let (xb, zb) = (d.r_cx, -d.h_c);
