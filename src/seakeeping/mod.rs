@@ -9,10 +9,12 @@
 //! a problem's scenarios.
 
 mod coupled;
+mod linear;
 mod run;
 mod steady;
 
 pub use coupled::{Coupled, Scratch, SeaSample, earth_velocity, ix};
+pub use linear::{Condensed, LinearTow, Response, SpectralRms, TowfishBlock, components};
 pub use run::{
     CableObserver, CableRecorder, CableRunError, CableRunResult, CableRunSetup, CableRunStatus,
     SLACK_FOR_GOOD_S, STABLE_RATE_STEP, SeaMetrics, run_cable, start,

@@ -190,6 +190,37 @@ pub fn scenario_cost(
     Ok((feasible_cost(&m), Some(m)))
 }
 
+/// What a gain search minimises: the cost of gains `g` measured against `bar` (the
+/// incumbent's cost; a candidate may stop early once it is known to exceed it), running the
+/// scenario at index `first` (the incumbent's worst) first.
+pub trait CostModel: Sync {
+    fn evaluate(&self, g: &Gains, bar: f64, first: usize) -> Evaluation;
+}
+
+/// The settling objective (MODEL.md section 6): [`evaluate`] over the step scenarios.
+pub struct Settling<'a> {
+    pub scenarios: &'a [TuneScenario],
+    pub spec: &'a TuningSpec,
+    pub base: &'a Controller,
+}
+
+impl CostModel for Settling<'_> {
+    fn evaluate(&self, g: &Gains, bar: f64, first: usize) -> Evaluation {
+        evaluate(self.scenarios, self.spec, self.base, g, bar, first)
+    }
+}
+
+/// Gains outside the bounds (or not finite): their tier-1 infeasible evaluation.
+pub fn out_of_bounds(spec: &TuningSpec, g: &Gains, first: usize) -> Option<Evaluation> {
+    let v = bound_violation(spec, g);
+    (v > 0.0 || g.iter().any(|x| !x.is_finite())).then(|| Evaluation {
+        cost: infeasible_cost(1, if v.is_finite() { v } else { 1e3 }),
+        worst: first,
+        simulations: 0,
+        pruned: false,
+    })
+}
+
 /// Evaluate gains `g` over `scenarios`: constraints first, then the runs, the one at index
 /// `first` first, stopping once the worst case exceeds `bar`.
 pub fn evaluate(
@@ -200,21 +231,8 @@ pub fn evaluate(
     bar: f64,
     first: usize,
 ) -> Evaluation {
-    let out_of_bounds = bound_violation(spec, g);
-    if out_of_bounds > 0.0 || g.iter().any(|x| !x.is_finite()) {
-        return Evaluation {
-            cost: infeasible_cost(
-                1,
-                if out_of_bounds.is_finite() {
-                    out_of_bounds
-                } else {
-                    1e3
-                },
-            ),
-            worst: first,
-            simulations: 0,
-            pruned: false,
-        };
+    if let Some(e) = out_of_bounds(spec, g, first) {
+        return e;
     }
     let controller = controller_with(base, g);
     // The incumbent's worst scenario first: a candidate that is worse there stops at once

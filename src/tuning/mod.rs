@@ -7,8 +7,9 @@ mod scenarios;
 mod search;
 
 pub use cost::{
-    Evaluation, Gains, INFEASIBLE, OSCILLATION_SWINGS, UNSETTLED_MAX, bound_violation,
-    controller_with, evaluate, feasible_cost, infeasible_cost, scenario_cost, stability_violation,
+    CostModel, Evaluation, Gains, INFEASIBLE, OSCILLATION_SWINGS, Settling, UNSETTLED_MAX,
+    bound_violation, controller_with, evaluate, feasible_cost, infeasible_cost, out_of_bounds,
+    scenario_cost, stability_violation,
 };
 pub use scenarios::{TuneScenario, tuning_scenarios};
 pub use search::{Progress, SearchOutcome, Silent, progress_steps, search};
@@ -170,7 +171,12 @@ pub fn tune(
     }
     let scenarios = tuning_scenarios(p, &spec, max_margin)?;
     let base = p.controller.clone();
-    let found = search(&scenarios, &spec, &base, progress)?;
+    let model = Settling {
+        scenarios: &scenarios,
+        spec: &spec,
+        base: &base,
+    };
+    let found = search(&model, &spec, progress)?;
     let paper = gains_report(&scenarios, &base, &[base.kp, base.kd, base.ki], spec.band)?;
     let tuned = gains_report(&scenarios, &base, &found.gains, spec.band)?;
     Ok(TuneReport {

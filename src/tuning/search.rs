@@ -20,9 +20,9 @@ use rand::SeedableRng;
 use rand::rngs::StdRng;
 use rayon::prelude::*;
 
-use super::cost::{Evaluation, Gains, evaluate};
-use super::{TuneError, TuneScenario};
-use crate::model::{Controller, TuningSpec};
+use super::TuneError;
+use super::cost::{CostModel, Evaluation, Gains};
+use crate::model::TuningSpec;
 
 /// The best gains seen so far, their cost and their worst scenario.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -67,9 +67,8 @@ impl Progress for Silent {
 
 /// The tuning problem as argmin sees it.
 pub struct TuneCost<'a> {
-    scenarios: &'a [TuneScenario],
+    model: &'a dyn CostModel,
     spec: &'a TuningSpec,
-    base: &'a Controller,
     incumbent: Mutex<Option<Incumbent>>,
     simulations: AtomicU64,
     evaluations: AtomicU64,
@@ -83,16 +82,10 @@ pub struct TuneCost<'a> {
 }
 
 impl<'a> TuneCost<'a> {
-    pub fn new(
-        scenarios: &'a [TuneScenario],
-        spec: &'a TuningSpec,
-        base: &'a Controller,
-        progress: &'a dyn Progress,
-    ) -> Self {
+    pub fn new(model: &'a dyn CostModel, spec: &'a TuningSpec, progress: &'a dyn Progress) -> Self {
         Self {
-            scenarios,
+            model,
             spec,
-            base,
             incumbent: Mutex::new(None),
             simulations: AtomicU64::new(0),
             evaluations: AtomicU64::new(0),
@@ -182,7 +175,7 @@ impl TuneCost<'_> {
     fn cost_one(&self, p: &[f64]) -> Result<f64, Error> {
         let (bar, first) = self.bar();
         let g = Self::gains_of(p);
-        let e = evaluate(self.scenarios, self.spec, self.base, &g, bar, first);
+        let e = self.model.evaluate(&g, bar, first);
         let cost = e.cost;
         self.absorb(&[(g, e)]);
         Ok(cost)
@@ -198,10 +191,7 @@ impl TuneCost<'_> {
             .par_iter()
             .map(|p| {
                 let g = Self::gains_of(p.borrow());
-                (
-                    g,
-                    evaluate(self.scenarios, self.spec, self.base, &g, bar, first),
-                )
+                (g, self.model.evaluate(&g, bar, first))
             })
             .collect();
         let costs = evaluated.iter().map(|(_, e)| e.cost).collect();
@@ -220,14 +210,14 @@ pub struct SearchOutcome {
     pub history: Vec<(u64, f64)>,
 }
 
-/// Swarm, then polish. Runs in the current rayon pool.
+/// Swarm, then polish, minimising `model`'s cost over the gain box of `spec`. Runs in the
+/// current rayon pool.
 pub fn search(
-    scenarios: &[TuneScenario],
+    model: &dyn CostModel,
     spec: &TuningSpec,
-    base: &Controller,
     progress: &dyn Progress,
 ) -> Result<SearchOutcome, TuneError> {
-    let problem = TuneCost::new(scenarios, spec, base, progress);
+    let problem = TuneCost::new(model, spec, progress);
     let lower = vec![spec.kp.lo, spec.kd.lo, spec.ki.lo];
     let upper = vec![spec.kp.hi, spec.kd.hi, spec.ki.hi];
     let argmin_err = |e: Error| TuneError::Search {
