@@ -112,8 +112,11 @@ pub fn tune(e: &TuneError) -> PyErr {
         TuneError::Simulation {
             source, scenario, ..
         } => sim(scenario, source),
-        TuneError::Search { .. } | TuneError::Placement(_) => SolverError::new_err(e.to_string()),
-        TuneError::NoSpec
+        TuneError::Search { .. } | TuneError::Placement(_) | TuneError::Sea { .. } => {
+            SolverError::new_err(e.to_string())
+        }
+        TuneError::NoSeaSet
+        | TuneError::NoSpec
         | TuneError::UnknownPoint { .. }
         | TuneError::UnknownCondition { .. }
         | TuneError::MissingMaxMargin => bad_input(e.to_string(), Vec::new()),

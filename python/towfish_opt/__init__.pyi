@@ -160,6 +160,7 @@ class CableRun(Record):
     ship_tension_min_n: Optional[float]
     ship_tension_max_n: Optional[float]
     slack_time_s: float
+    elevator_rate_rms_degps: float
     saturated_time_s: float
     stalled_time_s: float
     steady: Record

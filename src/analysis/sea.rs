@@ -274,6 +274,8 @@ pub struct SeaRunSummary {
     pub ship_tension_min_n: f64,
     pub ship_tension_max_n: f64,
     pub slack_time_s: f64,
+    /// RMS of the elevator rate between grid samples, deg/s.
+    pub elevator_rate_rms_degps: f64,
     pub saturated_time_s: f64,
     pub stalled_time_s: f64,
     pub steady: SteadySummary,
@@ -306,6 +308,7 @@ impl SeaRunSummary {
             ship_tension_min_n: m.ship_tension_min,
             ship_tension_max_n: m.ship_tension_max,
             slack_time_s: m.slack_time,
+            elevator_rate_rms_degps: m.elevator_rate_rms.to_degrees(),
             saturated_time_s: m.saturated_time,
             stalled_time_s: m.stalled_time,
             steady: SteadySummary {

@@ -174,8 +174,11 @@ fn tune_exit(e: &towfish_opt::tuning::TuneError) -> u8 {
     match e {
         TuneError::StaticallyInfeasible { .. } => exit::DESIGN_INFEASIBLE,
         TuneError::Simulation { source, .. } => sim_exit(source),
-        TuneError::Search { .. } | TuneError::Placement(_) => exit::SOLVER_FAILURE,
-        TuneError::NoSpec
+        TuneError::Search { .. } | TuneError::Placement(_) | TuneError::Sea { .. } => {
+            exit::SOLVER_FAILURE
+        }
+        TuneError::NoSeaSet
+        | TuneError::NoSpec
         | TuneError::UnknownPoint { .. }
         | TuneError::UnknownCondition { .. }
         | TuneError::MissingMaxMargin => exit::BAD_INPUT,

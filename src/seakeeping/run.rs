@@ -93,6 +93,8 @@ pub struct SeaMetrics {
     pub ship_tension_max: f64,
     /// Time with at least one segment slack, s.
     pub slack_time: f64,
+    /// RMS of the elevator rate (δ_k − δ_{k−1})/dt between grid samples, rad/s.
+    pub elevator_rate_rms: f64,
     /// Time with the elevator command at or beyond ±δ_max, s.
     pub saturated_time: f64,
     /// Time with |δ| past the foil's stall at U (0 for the linear foil), s.
@@ -232,6 +234,9 @@ struct Sums {
     slack: usize,
     saturated: usize,
     stalled: usize,
+    /// Σ δ̇² and how many samples had a predecessor.
+    rate2: f64,
+    rates: usize,
 }
 
 impl Sums {
@@ -248,10 +253,24 @@ impl Sums {
             slack: 0,
             saturated: 0,
             stalled: 0,
+            rate2: 0.0,
+            rates: 0,
         }
     }
 
-    fn add(&mut self, s: &SeaSample, theta_d: f64, delta_max: f64, stall: Option<f64>) {
+    /// Sample `s`; `rate` is the elevator rate since the previous sample (none at t = 0).
+    fn add(
+        &mut self,
+        s: &SeaSample,
+        rate: Option<f64>,
+        theta_d: f64,
+        delta_max: f64,
+        stall: Option<f64>,
+    ) {
+        if let Some(r) = rate {
+            self.rate2 += r * r;
+            self.rates += 1;
+        }
         let e = s.towfish.theta - theta_d;
         self.n += 1;
         self.pitch2 += e * e;
@@ -287,6 +306,7 @@ impl Sums {
             ship_tension_min: self.ship.0,
             ship_tension_max: self.ship.1,
             slack_time: self.slack as f64 * dt,
+            elevator_rate_rms: (self.rate2 / self.rates.max(1) as f64).sqrt(),
             saturated_time: self.saturated as f64 * dt,
             stalled_time: self.stalled as f64 * dt,
         }
@@ -338,6 +358,7 @@ pub fn run_cable<O: CableObserver>(
     // From t = 0, for a run that stops (slack) before its warm-up ends.
     let mut whole = Sums::new();
     let mut slack_since: Option<f64> = None;
+    let mut last_delta: Option<f64> = None;
     let mut status = CableRunStatus::Completed;
     for k in 0..=grid.steps {
         let t = k as f64 * dt;
@@ -354,9 +375,11 @@ pub fn run_cable<O: CableObserver>(
         }
         let s = coupled.sample(t, ship(t), &y, &mut sc);
         observer.observe(k, &s, &sc.r);
-        whole.add(&s, theta_d, delta_max, stall);
+        let rate = last_delta.map(|d| (s.towfish.delta - d) / dt);
+        last_delta = Some(s.towfish.delta);
+        whole.add(&s, rate, theta_d, delta_max, stall);
         if t >= setup.warmup - 1e-9 * dt {
-            sums.add(&s, theta_d, delta_max, stall);
+            sums.add(&s, rate, theta_d, delta_max, stall);
         }
         slack_since = match (s.slack_segments > 0, slack_since) {
             (false, _) => None,

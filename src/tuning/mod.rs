@@ -4,6 +4,7 @@
 
 mod cost;
 mod scenarios;
+mod sea;
 mod search;
 
 pub use cost::{
@@ -11,13 +12,19 @@ pub use cost::{
     bound_violation, controller_with, evaluate, feasible_cost, infeasible_cost, out_of_bounds,
     scenario_cost, stability_violation,
 };
-pub use scenarios::{TuneScenario, tuning_scenarios};
+pub use scenarios::{TuneScenario, tuning_condition, tuning_designs, tuning_scenarios};
+pub use sea::{
+    SeaCase, SeaCheck, SeaGainSet, SeaLoop, SeaObjective, SeaPerformance, SeaStateWorst,
+    SeaTuning, check_case, sea_gain_set, sea_loops,
+};
 pub use search::{Progress, SearchOutcome, Silent, progress_steps, search};
 
 use serde::Serialize;
 
+use std::sync::atomic::{AtomicU64, Ordering};
+
 use crate::dynamics::{SimError, analyse_stability_at, disturbance_at};
-use crate::model::Controller;
+use crate::model::{Controller, Objective};
 use crate::problem::Problem;
 
 /// Why a tune could not be done. Statically infeasible scenarios are refused here.
@@ -45,6 +52,12 @@ pub enum TuneError {
     Search { message: String },
     #[error("simulating {scenario}: {source}")]
     Simulation { scenario: String, source: SimError },
+    #[error("sea scenario {scenario}: {message}")]
+    Sea { scenario: String, message: String },
+    #[error(
+        "the sea objective needs [[sea_state]]s and a [cable] with axial_stiffness_n (EA, N)"
+    )]
+    NoSeaSet,
 }
 
 /// One scenario's performance under one gain set.
@@ -77,11 +90,17 @@ pub struct GainsReport {
 /// The answer of [`tune`].
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct TuneReport {
+    /// Which objective chose `tuned`: "settling" or "sea".
+    pub objective: &'static str,
     pub seed: u64,
     pub scenario_count: usize,
+    /// The paper's (the file's) and the tuned gains over the step scenarios.
     pub paper: GainsReport,
     pub tuned: GainsReport,
-    /// Simulations the search ran (pruned ones included).
+    /// The sea objective's comparison (paper, settling-tuned and sea-tuned gains in the sea
+    /// states): with `objective = "sea"`, or when asked for ([`tune_with`]).
+    pub sea: Option<SeaTuning>,
+    /// Simulations the settling search ran (pruned ones included).
     pub simulations: u64,
     /// Candidate gain sets evaluated.
     pub evaluations: u64,
@@ -156,13 +175,45 @@ pub fn tune_problem(
     tune(p, mm, seed, progress)
 }
 
-/// Tune the problem's gains: build the scenario set (refusing statically infeasible ones),
-/// search, and report the paper's and the tuned gains side by side. Runs in the current rayon
-/// pool; `seed` overrides the file's.
+/// Tune the problem's gains with the objective of its `[tuning]`. See [`tune_with`].
 pub fn tune(
     p: &Problem,
     max_margin: Option<crate::model::Design>,
     seed: Option<u64>,
+    progress: &dyn Progress,
+) -> Result<TuneReport, TuneError> {
+    let objective = p.tuning.as_ref().ok_or(TuneError::NoSpec)?.objective;
+    tune_with(p, max_margin, seed, objective, false, progress)
+}
+
+/// Progress steps of [`tune_with`]: the settling search's, then (with the sea comparison)
+/// the sea search's and one per time-domain check run (3 gain sets × sea scenarios).
+pub fn tune_progress_steps(p: &Problem, objective: Objective, compare_sea: bool) -> u64 {
+    let Some(spec) = &p.tuning else { return 0 };
+    let one = progress_steps(spec);
+    match (&spec.sea, objective == Objective::Sea || compare_sea) {
+        (Some(sea), true) => {
+            let designs = usize::from(spec.include_max_margin) + spec.points.len();
+            let scenarios =
+                designs * spec.conditions.len() * spec.actuators.len() * sea.sea_states.len();
+            2 * one + 3 * scenarios as u64
+        }
+        _ => one,
+    }
+}
+
+/// Tune the problem's gains: build the scenario set (refusing statically infeasible ones),
+/// search for the settling objective, and report the paper's and the tuned gains side by
+/// side. With `objective` sea (or `compare_sea`) the sea search follows (module [`sea`]), and
+/// the paper's, the settling-tuned and the sea-tuned gains are compared in the sea states;
+/// `tuned` is then the objective's answer. Runs in the current rayon pool; `seed` overrides
+/// the file's.
+pub fn tune_with(
+    p: &Problem,
+    max_margin: Option<crate::model::Design>,
+    seed: Option<u64>,
+    objective: Objective,
+    compare_sea: bool,
     progress: &dyn Progress,
 ) -> Result<TuneReport, TuneError> {
     let mut spec = p.tuning.clone().ok_or(TuneError::NoSpec)?;
@@ -178,14 +229,74 @@ pub fn tune(
     };
     let found = search(&model, &spec, progress)?;
     let paper = gains_report(&scenarios, &base, &[base.kp, base.kd, base.ki], spec.band)?;
-    let tuned = gains_report(&scenarios, &base, &found.gains, spec.band)?;
-    Ok(TuneReport {
+    let settled = gains_report(&scenarios, &base, &found.gains, spec.band)?;
+    let mut report = TuneReport {
+        objective: Objective::Settling.name(),
         seed: spec.seed,
         scenario_count: scenarios.len(),
         paper,
-        tuned,
+        tuned: settled,
+        sea: None,
         simulations: found.simulations,
         evaluations: found.evaluations,
         convergence: found.history,
-    })
+    };
+    if objective == Objective::Sea || compare_sea {
+        let sea = spec.sea.clone().ok_or(TuneError::NoSeaSet)?;
+        let loops = sea_loops(p, &spec, &sea, max_margin)?;
+        let model = SeaObjective {
+            steps: &scenarios,
+            loops: &loops,
+            spec: &spec,
+            sea: &sea,
+            base: &base,
+        };
+        let offset = progress_steps(&spec);
+        let shifted = sea::After {
+            inner: progress,
+            offset,
+        };
+        let found = search(&model, &spec, &shifted)?;
+        let sea_steps = gains_report(&scenarios, &base, &found.gains, spec.band)?;
+        let checked = AtomicU64::new(0);
+        let done = || {
+            let k = checked.fetch_add(1, Ordering::Relaxed) + 1;
+            progress.step("check", 2 * offset + k, f64::NAN);
+        };
+        let g_paper = [base.kp, base.kd, base.ki];
+        let g_settling = [report.tuned.kp, report.tuned.kd, report.tuned.ki];
+        let gain_sets = vec![
+            sea_gain_set("paper", &loops, &base, &g_paper, &report.paper, true, &done)?,
+            sea_gain_set("settling", &loops, &base, &g_settling, &report.tuned, true, &done)?,
+            sea_gain_set("sea", &loops, &base, &found.gains, &sea_steps, true, &done)?,
+        ];
+        report.sea = Some(SeaTuning {
+            sea_states: sea.sea_states.clone(),
+            scenario_count: loops.iter().map(|l| l.seas.len()).sum(),
+            segments: sea.segments,
+            cable_lengths_m: sea.cable_lengths.clone(),
+            max_settling_s: sea.max_settling,
+            max_elevator_rate_rms_degps: sea.max_elevator_rate_rms.map(f64::to_degrees),
+            check_horizon_s: sea.check_horizon,
+            check_warmup_s: sea.check_warmup,
+            check_seeds: sea
+                .sea_states
+                .iter()
+                .filter_map(|n| p.sea_states.iter().find(|s| &s.name == n).map(|s| s.seed))
+                .collect(),
+            gain_sets,
+            evaluations: found.evaluations,
+            simulations: found.simulations,
+            convergence: found
+                .history
+                .iter()
+                .map(|&(n, c)| (n, if c < INFEASIBLE { c.to_degrees() } else { c }))
+                .collect(),
+        });
+        if objective == Objective::Sea {
+            report.objective = Objective::Sea.name();
+            report.tuned = sea_steps;
+        }
+    }
+    Ok(report)
 }

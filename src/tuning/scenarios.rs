@@ -2,7 +2,7 @@
 //! each from trim with the disturbance step at t = 0 (MODEL.md sections 5–6).
 
 use crate::dynamics::{DisturbanceStep, InitialState, SimSetup};
-use crate::model::{Design, TuningSpec};
+use crate::model::{Design, OperatingCondition, TuningSpec};
 use crate::problem::Problem;
 use crate::statics::Balance;
 
@@ -24,29 +24,11 @@ pub fn tuning_scenarios(
     spec: &TuningSpec,
     max_margin: Option<Design>,
 ) -> Result<Vec<TuneScenario>, TuneError> {
-    let mut designs: Vec<(String, Design)> = Vec::new();
-    if spec.include_max_margin {
-        let d = max_margin.ok_or(TuneError::MissingMaxMargin)?;
-        designs.push(("max_margin".into(), d));
-    }
-    for name in &spec.points {
-        let pt = p
-            .points
-            .iter()
-            .find(|q| &q.name == name)
-            .ok_or_else(|| TuneError::UnknownPoint { name: name.clone() })?;
-        designs.push((name.clone(), p.design_at(pt.r_cx, pt.x_g)));
-    }
+    let designs = tuning_designs(p, spec, max_margin)?;
     let mut out = Vec::new();
     for (dname, design) in &designs {
         for cname in &spec.conditions {
-            let cond = p
-                .envelope
-                .iter()
-                .find(|k| &k.name == cname)
-                .ok_or_else(|| TuneError::UnknownCondition {
-                    name: cname.clone(),
-                })?;
+            let cond = tuning_condition(p, cname)?;
             for &m_d in &spec.disturbances {
                 for variant in &spec.actuators {
                     let name = format!("{dname}/{cname}/{m_d:+}/{}", variant.name);
@@ -82,4 +64,35 @@ pub fn tuning_scenarios(
         }
     }
     Ok(out)
+}
+
+/// The designs of the tuning set, named: the max-margin placement (when the spec includes
+/// it), then the spec's `[[point]]`s.
+pub fn tuning_designs(
+    p: &Problem,
+    spec: &TuningSpec,
+    max_margin: Option<Design>,
+) -> Result<Vec<(String, Design)>, TuneError> {
+    let mut designs: Vec<(String, Design)> = Vec::new();
+    if spec.include_max_margin {
+        let d = max_margin.ok_or(TuneError::MissingMaxMargin)?;
+        designs.push(("max_margin".into(), d));
+    }
+    for name in &spec.points {
+        let pt = p
+            .points
+            .iter()
+            .find(|q| &q.name == name)
+            .ok_or_else(|| TuneError::UnknownPoint { name: name.clone() })?;
+        designs.push((name.clone(), p.design_at(pt.r_cx, pt.x_g)));
+    }
+    Ok(designs)
+}
+
+/// The envelope condition `name`.
+pub fn tuning_condition<'a>(p: &'a Problem, name: &str) -> Result<&'a OperatingCondition, TuneError> {
+    p.envelope
+        .iter()
+        .find(|k| k.name == name)
+        .ok_or_else(|| TuneError::UnknownCondition { name: name.into() })
 }
