@@ -23,5 +23,5 @@ pub use scenario::{
     TranslationMode,
 };
 pub use tow::Tow;
-pub use tuning_spec::{ActuatorVariant, TuningSpec};
+pub use tuning_spec::{ActuatorVariant, Objective, SeaTuningSpec, TuningSpec};
 pub use vehicle::{Vehicle, Water};

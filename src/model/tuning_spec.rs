@@ -38,4 +38,48 @@ pub struct TuningSpec {
     /// Nelder–Mead polish iterations.
     pub polish_iterations: u64,
     pub seed: u64,
+    /// What the search minimises (`objective`).
+    pub objective: Objective,
+    /// The sea objective's set and constraints: `Some` exactly when the problem has a
+    /// `[[sea_state]]`, a `[cable]` with `axial_stiffness_n` and a cable length for every one of
+    /// [`Self::conditions`] (so a run may ask for the sea objective whatever the file says).
+    pub sea: Option<SeaTuningSpec>,
+}
+
+/// What `tune-gains` minimises (`[tuning] objective`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Objective {
+    /// The worst settling time after the disturbance steps (MODEL.md section 6), the default.
+    #[default]
+    Settling,
+    /// The worst pitch RMS in the sea states (MODEL.md section 10, linearised about the steady tow).
+    Sea,
+}
+
+impl Objective {
+    /// The name a problem file gives it: `"settling"` or `"sea"`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Objective::Settling => "settling",
+            Objective::Sea => "sea",
+        }
+    }
+}
+
+/// The sea-state set and constraints of the sea objective.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SeaTuningSpec {
+    /// Names of the `[[sea_state]]`s the gains are judged in (file default: every sea state of the problem, in file order).
+    pub sea_states: Vec<String>,
+    /// Cable out for each of `TuningSpec::conditions` (same order), m.
+    pub cable_lengths: Vec<f64>,
+    /// Lumped-mass segments of the cable.
+    pub segments: usize,
+    /// Worst step settling time the gains may have, s.
+    pub max_settling: f64,
+    /// Limit on the RMS elevator rate in any sea scenario, rad/s (None: no limit).
+    pub max_elevator_rate_rms: Option<f64>,
+    /// The time-domain check of the gain sets: record length and warm-up, s.
+    pub check_horizon: f64,
+    pub check_warmup: f64,
 }

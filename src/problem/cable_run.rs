@@ -56,21 +56,7 @@ pub(super) fn validate_cable_run(
             if let Some(max) = ctx.cable.and_then(|f| f.max_length_m) {
                 super::cable::within_winch(c, &at, l, max);
             }
-            // A condition towing at a given depth: the cable must at least span it.
-            if let Some(k) = &condition.cable
-                && matches!(k.given, CableGiven::Depth | CableGiven::LengthAndDepth)
-                && l <= k.depth
-            {
-                c.fail(
-                    at,
-                    Num(l),
-                    &format!(
-                        "is shorter than the depth it must span: condition {:?} tows at depth_m = \
-                         {:.3} m below the ship's tow point",
-                        condition.name, k.depth
-                    ),
-                );
-            }
+            spans_depth(c, &at, l, condition);
             l
         }
         (None, Some(l)) => l,
@@ -112,6 +98,43 @@ pub(super) fn validate_cable_run(
     })
 }
 
+/// A cable length `l` at `key` that spans the depth of a condition towing at a given depth.
+pub(super) fn spans_depth(c: &mut Checker, key: &str, l: f64, condition: &OperatingCondition) {
+    if let Some(k) = &condition.cable
+        && matches!(k.given, CableGiven::Depth | CableGiven::LengthAndDepth)
+        && l <= k.depth
+    {
+        c.fail(
+            key,
+            Num(l),
+            &format!(
+                "is shorter than the depth it must span: condition {:?} tows at depth_m = {:.3} m \
+                 below the ship's tow point",
+                condition.name, k.depth
+            ),
+        );
+    }
+}
+
+/// `name` at `key` names one of the `[[sea_state]]`s `seas`.
+pub(super) fn names_sea_state(c: &mut Checker, key: &str, name: &str, seas: &[SeaState]) {
+    if !seas.iter().any(|q| q.name == name) {
+        let known: Vec<&str> = seas.iter().map(|q| q.name.as_str()).collect();
+        c.fail(
+            key,
+            format!("{name:?}"),
+            &format!(
+                "names no [[sea_state]] entry (known: {})",
+                if known.is_empty() {
+                    "none".to_string()
+                } else {
+                    known.join(", ")
+                }
+            ),
+        );
+    }
+}
+
 /// `sea_state = NAME`, `heave = { amplitude_m, period_s }`, or neither (calm water).
 fn motion(c: &mut Checker, key: &str, s: &ScenarioFile, seas: &[SeaState]) -> MotionSpec {
     match (&s.sea_state, &s.heave) {
@@ -124,21 +147,7 @@ fn motion(c: &mut Checker, key: &str, s: &ScenarioFile, seas: &[SeaState]) -> Mo
             MotionSpec::Calm
         }
         (Some(name), None) => {
-            if !seas.iter().any(|q| &q.name == name) {
-                let known: Vec<&str> = seas.iter().map(|q| q.name.as_str()).collect();
-                c.fail(
-                    format!("{key}.sea_state"),
-                    format!("{name:?}"),
-                    &format!(
-                        "names no [[sea_state]] entry (known: {})",
-                        if known.is_empty() {
-                            "none".to_string()
-                        } else {
-                            known.join(", ")
-                        }
-                    ),
-                );
-            }
+            names_sea_state(c, &format!("{key}.sea_state"), name, seas);
             MotionSpec::SeaState(name.clone())
         }
         (None, Some(h)) => MotionSpec::Regular {

@@ -481,7 +481,40 @@ pub struct TuningFile {
     pub polish_iterations: i64,
     #[serde(default = "default_seed")]
     pub seed: i64,
+    #[serde(default)]
+    pub objective: ObjectiveFile,
+    /// The sea objective's keys (MODEL.md section 10); each unset takes its default.
+    #[serde(default)]
+    pub sea_states: Option<Vec<String>>,
+    #[serde(default)]
+    pub cable_length_m: Option<f64>,
+    #[serde(default)]
+    pub segments: Option<i64>,
+    #[serde(default)]
+    pub max_settling_s: Option<f64>,
+    #[serde(default)]
+    pub max_elevator_rate_rms_degps: Option<f64>,
+    #[serde(default)]
+    pub check_horizon_s: Option<f64>,
+    #[serde(default)]
+    pub check_warmup_s: Option<f64>,
 }
+
+/// `[tuning] objective`: what `tune-gains` minimises.
+#[derive(Debug, Clone, Copy, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ObjectiveFile {
+    #[default]
+    Settling,
+    Sea,
+}
+
+/// Default worst step settling time the sea objective's gains may have, s.
+pub const DEFAULT_MAX_SETTLING_S: f64 = 5.0;
+/// Default record length of the sea objective's time-domain check, s.
+pub const DEFAULT_CHECK_HORIZON_S: f64 = 600.0;
+/// Default warm-up of the sea objective's time-domain check, s.
+pub const DEFAULT_CHECK_WARMUP_S: f64 = 60.0;
 
 /// Default minimum damping ratio of the tuned loop.
 pub const DEFAULT_MIN_DAMPING: f64 = 0.3;

@@ -1,18 +1,26 @@
-//! Validation of `[tuning]`: gain bounds, constraints and the robust scenario set.
+//! Validation of `[tuning]`: gain bounds, constraints, the robust scenario set and the sea
+//! objective's set (MODEL.md section 10).
 
 use super::NamedPoint;
 use super::bounds::{self as b, Num};
+use super::cable_run::{CableContext, names_sea_state, spans_depth};
 use super::checker::Checker;
-use super::file::{ModeFile, TuningFile};
+use super::file::{
+    DEFAULT_CHECK_HORIZON_S, DEFAULT_CHECK_WARMUP_S, DEFAULT_MAX_SETTLING_S, DEFAULT_SEGMENTS,
+    ModeFile, ObjectiveFile, TuningFile,
+};
 use super::validate::validate_actuator;
 use crate::model::*;
+use crate::units::deg_to_rad;
 
+/// `[tuning]`, checked; `cables` gives the sea states and `[cable]` the sea objective needs.
 pub(super) fn validate_tuning(
     c: &mut Checker,
     t: &TuningFile,
     envelope: &[OperatingCondition],
     points: &[NamedPoint],
     sim: &SimulationDefaults,
+    cables: &CableContext,
 ) -> TuningSpec {
     let mut gain = |key: &str, r: &[f64], positive_lo: bool| {
         let i = c.interval(&format!("tuning.{key}"), r, &b::GAIN);
@@ -109,6 +117,27 @@ pub(super) fn validate_tuning(
         c.bounded("tuning.horizon_s", h, &b::HORIZON_S)
     });
     c.whole_steps("tuning.horizon_s", horizon, sim.dt);
+    let conditions = if t.conditions.is_empty() {
+        vec![envelope[0].name.clone()]
+    } else {
+        t.conditions.clone()
+    };
+    let objective = match t.objective {
+        ObjectiveFile::Settling => Objective::Settling,
+        ObjectiveFile::Sea => Objective::Sea,
+    };
+    let sea = validate_sea(
+        c,
+        t,
+        objective,
+        &SeaContext {
+            conditions: &conditions,
+            envelope,
+            cables,
+            horizon,
+            dt: sim.dt,
+        },
+    );
     TuningSpec {
         kp,
         kd,
@@ -117,11 +146,7 @@ pub(super) fn validate_tuning(
         disturbances: t.disturbances_nm.clone(),
         include_max_margin: t.include_max_margin,
         points: t.points.clone(),
-        conditions: if t.conditions.is_empty() {
-            vec![envelope[0].name.clone()]
-        } else {
-            t.conditions.clone()
-        },
+        conditions,
         actuators,
         mode: match t.mode {
             ModeFile::Held => TranslationMode::Held,
@@ -148,5 +173,238 @@ pub(super) fn validate_tuning(
             b::ITERATIONS,
         ) as u64,
         seed: c.integer("tuning.seed", t.seed, b::SEED) as u64,
+        objective,
+        sea,
     }
+}
+
+/// What the sea objective's keys are checked against.
+struct SeaContext<'a> {
+    /// The tuning conditions (`TuningSpec::conditions`).
+    conditions: &'a [String],
+    envelope: &'a [OperatingCondition],
+    cables: &'a CableContext<'a>,
+    /// The tuning horizon and the simulation step, s.
+    horizon: f64,
+    dt: f64,
+}
+
+/// Why a problem has no sea objective set.
+enum NoSeaSet {
+    SeaStates,
+    Stiffness,
+    /// The tuning condition of this name has no cable length.
+    Length(String),
+}
+
+impl NoSeaSet {
+    /// Why `objective = "sea"` is refused.
+    fn needs(&self) -> String {
+        match self {
+            NoSeaSet::SeaStates => {
+                "needs at least one [[sea_state]]: the sea objective judges the gains in them"
+                    .into()
+            }
+            NoSeaSet::Stiffness => "needs [cable] axial_stiffness_n (EA, N): the sea objective \
+                                    tows on the elastic cable (MODEL.md section 10)"
+                .into(),
+            NoSeaSet::Length(name) => format!(
+                "needs cable_length_m here or length_m in [cable]: condition {name:?} gives no \
+                 cable length"
+            ),
+        }
+    }
+
+    /// Why a sea key is refused in a problem without the sea objective.
+    fn no_effect(&self) -> String {
+        let why = match self {
+            NoSeaSet::SeaStates => "the problem has no [[sea_state]]".to_string(),
+            NoSeaSet::Stiffness => "[cable] has no axial_stiffness_n (EA, N)".to_string(),
+            NoSeaSet::Length(name) => format!(
+                "condition {name:?} has no cable length (set cable_length_m here or length_m in \
+                 [cable])"
+            ),
+        };
+        format!("has no effect: {why}, so there is no sea objective")
+    }
+}
+
+/// The sea objective's keys, checked (MODEL.md section 10): `None` when the problem cannot
+/// build its set ([`NoSeaSet`]); then `objective = "sea"` is an error naming it, and so is each
+/// sea key given (it has no effect). Defaults are checked only when the set is built.
+fn validate_sea(
+    c: &mut Checker,
+    t: &TuningFile,
+    objective: Objective,
+    ctx: &SeaContext,
+) -> Option<SeaTuningSpec> {
+    let seas = ctx.cables.sea_states;
+    let sea_states = match &t.sea_states {
+        None => seas.iter().map(|s| s.name.clone()).collect(),
+        Some(names) => {
+            if names.is_empty() {
+                c.fail(
+                    "tuning.sea_states",
+                    "[]",
+                    "must name at least one [[sea_state]] (unset: every one)",
+                );
+            }
+            for (i, name) in names.iter().enumerate() {
+                names_sea_state(c, &format!("tuning.sea_states[{i}]"), name, seas);
+            }
+            names.clone()
+        }
+    };
+    let lengths = cable_lengths(c, t.cable_length_m, ctx);
+    let missing = if seas.is_empty() {
+        Some(NoSeaSet::SeaStates)
+    } else if ctx
+        .cables
+        .cable
+        .is_none_or(|f| f.axial_stiffness_n.is_none())
+    {
+        Some(NoSeaSet::Stiffness)
+    } else {
+        ctx.conditions
+            .iter()
+            .zip(&lengths)
+            .find(|(_, l)| l.is_none())
+            .map(|(name, _)| NoSeaSet::Length(name.clone()))
+    };
+    match (&missing, objective) {
+        (Some(m), Objective::Sea) => c.fail("tuning.objective", "\"sea\"", &m.needs()),
+        (Some(m), Objective::Settling) => {
+            for (key, value) in given_sea_keys(t) {
+                c.fail(format!("tuning.{key}"), value, &m.no_effect());
+            }
+        }
+        (None, _) => {}
+    }
+    // A default is checked only where it is used: when the set is built.
+    let check = |given: bool| given || missing.is_none();
+    let hint = |given: bool, default: &str| {
+        if given {
+            String::new()
+        } else {
+            format!(" (default {default})")
+        }
+    };
+    let segments = c.integer(
+        "tuning.segments",
+        t.segments.unwrap_or(DEFAULT_SEGMENTS),
+        b::SEGMENTS,
+    ) as usize;
+    let max_settling = t.max_settling_s.unwrap_or(DEFAULT_MAX_SETTLING_S);
+    if check(t.max_settling_s.is_some()) {
+        let h = ctx.horizon;
+        c.check(
+            "tuning.max_settling_s",
+            max_settling,
+            |s| s > 0.0 && (s <= h || h.is_nan()),
+            &format!(
+                "must be in (0, the tuning horizon = {} s]: the steps must settle within the runs{}",
+                Num(h),
+                hint(
+                    t.max_settling_s.is_some(),
+                    "5 s; set max_settling_s or a longer horizon_s"
+                )
+            ),
+        );
+    }
+    let max_elevator_rate_rms = t.max_elevator_rate_rms_degps.map(|r| {
+        deg_to_rad(c.bounded(
+            "tuning.max_elevator_rate_rms_degps",
+            r,
+            &b::RATE_LIMIT_DEGPS,
+        ))
+    });
+    let check_horizon = t.check_horizon_s.unwrap_or(DEFAULT_CHECK_HORIZON_S);
+    if check(t.check_horizon_s.is_some()) {
+        c.bounded("tuning.check_horizon_s", check_horizon, &b::HORIZON_S);
+        c.whole_steps("tuning.check_horizon_s", check_horizon, ctx.dt);
+    }
+    let check_warmup = t.check_warmup_s.unwrap_or(DEFAULT_CHECK_WARMUP_S);
+    if check(t.check_warmup_s.is_some()) {
+        c.check(
+            "tuning.check_warmup_s",
+            check_warmup,
+            |w| w >= 0.0 && (w < check_horizon || check_horizon.is_nan()),
+            &format!(
+                "must be in [0, check_horizon_s = {} s): the check's statistics start after the \
+                 warm-up{}",
+                Num(check_horizon),
+                hint(
+                    t.check_warmup_s.is_some(),
+                    "60 s; set check_warmup_s or a longer check_horizon_s"
+                )
+            ),
+        );
+    }
+    missing.is_none().then(|| SeaTuningSpec {
+        sea_states,
+        cable_lengths: lengths.into_iter().flatten().collect(),
+        segments,
+        max_settling,
+        max_elevator_rate_rms,
+        check_horizon,
+        check_warmup,
+    })
+}
+
+/// The cable out at each tuning condition: `cable_length_m` for all (checked like a cable
+/// run's), else the condition's own cable, else `[cable] length_m`; `None` where none is given.
+fn cable_lengths(c: &mut Checker, given: Option<f64>, ctx: &SeaContext) -> Vec<Option<f64>> {
+    let file = ctx.cables.cable;
+    // An unknown condition is an error of tuning.conditions already: NaN, not a missing length.
+    let conditions: Vec<Option<&OperatingCondition>> = ctx
+        .conditions
+        .iter()
+        .map(|n| ctx.envelope.iter().find(|k| &k.name == n))
+        .collect();
+    let Some(l) = given else {
+        return conditions
+            .iter()
+            .map(|k| match k {
+                Some(k) => k
+                    .cable
+                    .as_ref()
+                    .map(|x| x.length)
+                    .or(file.and_then(|f| f.length_m)),
+                None => Some(f64::NAN),
+            })
+            .collect();
+    };
+    let at = "tuning.cable_length_m";
+    let l = c.bounded(at, l, &b::CABLE_LENGTH_M);
+    if let Some(max) = file.and_then(|f| f.max_length_m) {
+        super::cable::within_winch(c, at, l, max);
+    }
+    // A condition towing at a given depth: the cable must at least span it.
+    for k in conditions.iter().flatten() {
+        spans_depth(c, at, l, k);
+    }
+    vec![Some(l); conditions.len()]
+}
+
+/// The sea keys the file gives, with their values as written (for "has no effect").
+fn given_sea_keys(t: &TuningFile) -> Vec<(&'static str, String)> {
+    let num = |v: Option<f64>| v.map(|x| Num(x).to_string());
+    [
+        (
+            "sea_states",
+            t.sea_states.as_ref().map(|n| format!("{n:?}")),
+        ),
+        ("cable_length_m", num(t.cable_length_m)),
+        ("segments", t.segments.map(|v| v.to_string())),
+        ("max_settling_s", num(t.max_settling_s)),
+        (
+            "max_elevator_rate_rms_degps",
+            num(t.max_elevator_rate_rms_degps),
+        ),
+        ("check_horizon_s", num(t.check_horizon_s)),
+        ("check_warmup_s", num(t.check_warmup_s)),
+    ]
+    .into_iter()
+    .filter_map(|(k, v)| v.map(|v| (k, v)))
+    .collect()
 }

@@ -217,10 +217,9 @@ pub fn validate(
         },
     };
     let scenarios = super::scenario::validate_scenarios(&mut c, &f.scenario, &ctx);
-    let tuning = f
-        .tuning
-        .as_ref()
-        .map(|t| super::tuning::validate_tuning(&mut c, t, &envelope, &points, &simulation));
+    let tuning = f.tuning.as_ref().map(|t| {
+        super::tuning::validate_tuning(&mut c, t, &envelope, &points, &simulation, &ctx.cables)
+    });
 
     // Cross-key checks need every value they combine to be valid on its own.
     if c.errors.is_empty() {
