@@ -1,20 +1,15 @@
 //! Scratch: the sea-objective tune of kim2020 (two sea states), timed.
-use towfish_opt::model::{Objective, SeaTuningSpec};
+use towfish_opt::model::Objective;
 use towfish_opt::tuning::{Silent, tune_with};
 
 fn main() {
+    if std::env::var("PLACE").is_ok() { place_sea(); return; }
     let mut p = towfish_opt::problem::kim2020();
     let t = p.tuning.as_mut().unwrap();
     let states: Vec<String> = std::env::args().skip(1).collect();
-    t.sea = Some(SeaTuningSpec {
-        sea_states: if states.is_empty() { vec!["ss4".into(), "ss5".into()] } else { states },
-        cable_lengths: vec![300.0, 300.0],
-        segments: 40,
-        max_settling: 5.0,
-        max_elevator_rate_rms: None,
-        check_horizon: 600.0,
-        check_warmup: 60.0,
-    });
+    let sea = t.sea.as_mut().unwrap();
+    if !states.is_empty() { sea.sea_states = states; }
+    if let Ok(h) = std::env::var("CHECK_S") { sea.check_horizon = h.parse().unwrap(); }
     let t0 = std::time::Instant::now();
     let mm = towfish_opt::analysis::place(&p, None).unwrap().max_margin.design;
     let r = tune_with(&p, Some(mm), None, Objective::Sea, false, &Silent).unwrap();
@@ -27,7 +22,7 @@ fn main() {
         }
     }
     println!("evaluations {} sims {}", s.evaluations, s.simulations);
-    detail(&r);
+    if std::env::var("DETAIL").is_ok() { detail(&r); }
     let l = towfish_opt::tuning::sea_loops(&p, p.tuning.as_ref().unwrap(), p.tuning.as_ref().unwrap().sea.as_ref().unwrap(), Some(mm)).unwrap();
     let b = l[0].linear.towfish_block(&p.controller);
     let t1 = std::time::Instant::now();
@@ -44,4 +39,14 @@ fn detail(r: &towfish_opt::tuning::TuneReport) {
             println!("{:32} spec {:.3} δ {:.2} δ̇ {:.2} re {:?} | td {:.3} max {:.2} δ̇ {:.2} sat {:.1} {}", s.scenario, s.spectral_pitch_rms_deg, s.spectral_elevator_rms_deg, s.spectral_elevator_rate_rms_degps, s.max_real_part_per_s.map(|x| (x*1e4).round()/1e4), c.pitch_rms_deg, c.pitch_max_deviation_deg, c.elevator_rate_rms_degps, c.saturated_time_s, c.status);
         }
     }
+}
+#[allow(dead_code)]
+fn place_sea() {
+    let p = towfish_opt::problem::kim2020();
+    let mm = towfish_opt::analysis::place(&p, None).unwrap().max_margin.design;
+    let t0 = std::time::Instant::now();
+    for r in towfish_opt::tuning::placement_sea(&p, mm).unwrap() {
+        println!("{:10} {:.4} {:.4} {} {:?} {:?} {:?}", r.design, r.r_cx_m, r.x_g_m, r.sea_state, r.spectral_pitch_rms_deg, r.worst_scenario, r.failure);
+    }
+    println!("{:?}", t0.elapsed());
 }

@@ -15,7 +15,7 @@ pub use cost::{
 pub use scenarios::{TuneScenario, tuning_condition, tuning_designs, tuning_scenarios};
 pub use sea::{
     SeaCase, SeaCheck, SeaGainSet, SeaLoop, SeaObjective, SeaPerformance, SeaStateWorst,
-    SeaTuning, check_case, sea_gain_set, sea_loops,
+    SeaTuning, PlacementSea, check_case, placement_sea, sea_gain_set, sea_loops,
 };
 pub use search::{Progress, SearchOutcome, Silent, progress_steps, search};
 

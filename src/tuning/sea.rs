@@ -487,3 +487,96 @@ impl Progress for After<'_> {
         self.inner.step(phase, self.offset + step, best);
     }
 }
+
+/// One placement's spectral pitch RMS in one sea state with the file's gains: the worst over
+/// the tuning conditions and actuators (`place --sea`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PlacementSea {
+    /// "max_margin" or a `[[point]]`'s name.
+    pub design: String,
+    pub r_cx_m: f64,
+    pub x_g_m: f64,
+    pub sea_state: String,
+    /// Worst spectral pitch RMS, deg, and the scenario it is in (`None` on a failure).
+    pub spectral_pitch_rms_deg: Option<f64>,
+    pub worst_scenario: Option<String>,
+    /// The elevator's RMS angle and rate in that scenario, deg and deg/s.
+    pub spectral_elevator_rms_deg: Option<f64>,
+    pub spectral_elevator_rate_rms_degps: Option<f64>,
+    /// `None` when every loop linearises; else why one does not (no steady tow, say).
+    pub failure: Option<String>,
+}
+
+/// The pitch RMS each placement (the max-margin point, then every `[[point]]`) would see in
+/// each sea state of the tuning sea set, with the problem's own controller: the linearised
+/// loops of [`sea_loops`] over the tuning conditions and actuators, worst case per sea state.
+pub fn placement_sea(p: &Problem, max_margin: Design) -> Result<Vec<PlacementSea>, TuneError> {
+    let mut spec = p.tuning.clone().ok_or(TuneError::NoSpec)?;
+    let sea = spec.sea.clone().ok_or(TuneError::NoSeaSet)?;
+    let mut designs = vec![("max_margin".to_string(), max_margin)];
+    designs.extend(
+        p.points
+            .iter()
+            .map(|pt| (pt.name.clone(), p.design_at(pt.r_cx, pt.x_g))),
+    );
+    let mut out = Vec::new();
+    for (name, design) in designs {
+        spec.include_max_margin = true;
+        spec.points = Vec::new();
+        let rows: Vec<PlacementSea> = match sea_loops(p, &spec, &sea, Some(design)) {
+            Ok(loops) => {
+                let blocks = blocks(&loops, &p.controller);
+                let rms = spectral(&loops, &blocks);
+                let mut k = 0;
+                let mut worst: Vec<(f64, String, SpectralRms)> = sea
+                    .sea_states
+                    .iter()
+                    .map(|_| (f64::NEG_INFINITY, String::new(), rms[0]))
+                    .collect();
+                for l in &loops {
+                    for (j, _) in l.seas.iter().enumerate() {
+                        let r = rms[k];
+                        if r.pitch > worst[j].0 {
+                            let scenario = l.scenario(j).replacen("max_margin", &name, 1);
+                            worst[j] = (r.pitch, scenario, r);
+                        }
+                        k += 1;
+                    }
+                }
+                sea.sea_states
+                    .iter()
+                    .zip(worst)
+                    .map(|(s, (_, scenario, r))| PlacementSea {
+                        design: name.clone(),
+                        r_cx_m: design.r_cx,
+                        x_g_m: design.x_g,
+                        sea_state: s.clone(),
+                        spectral_pitch_rms_deg: Some(r.pitch.to_degrees()),
+                        worst_scenario: Some(scenario),
+                        spectral_elevator_rms_deg: Some(r.elevator.to_degrees()),
+                        spectral_elevator_rate_rms_degps: Some(r.elevator_rate.to_degrees()),
+                        failure: None,
+                    })
+                    .collect()
+            }
+            Err(TuneError::Sea { message, .. }) => sea
+                .sea_states
+                .iter()
+                .map(|s| PlacementSea {
+                    design: name.clone(),
+                    r_cx_m: design.r_cx,
+                    x_g_m: design.x_g,
+                    sea_state: s.clone(),
+                    spectral_pitch_rms_deg: None,
+                    worst_scenario: None,
+                    spectral_elevator_rms_deg: None,
+                    spectral_elevator_rate_rms_degps: None,
+                    failure: Some(message.clone()),
+                })
+                .collect(),
+            Err(e) => return Err(e),
+        };
+        out.extend(rows);
+    }
+    Ok(out)
+}
