@@ -5,7 +5,7 @@
 mod common;
 
 use nalgebra::{Complex, DMatrix, DVector};
-use towfish_opt::analysis::{cable_setup, ship_motion};
+use towfish_opt::analysis::{SeaRunOptions, cable_setup, run_cable_scenario, ship_motion};
 use towfish_opt::sea::ShipMotion;
 use towfish_opt::seakeeping::{LinearTow, components, ix};
 
@@ -55,31 +55,83 @@ fn the_condensed_cable_gives_the_dense_solution() {
     }
 }
 
+/// kim2020's sea runs (design (c), paper gains, 300 m, 1.5 m/s, the ship's tow-point RAO):
+/// the linearised loop's spectral pitch RMS against the nonlinear time-domain run on the
+/// seeded realisation (600 s after the warm-up). Measured: pitch 0.416 / 1.038 / 1.879° against
+/// 0.429 / 1.095 / 1.913° in ss3 / ss4 / ss5 (3 %, 5 %, 2 %: a 600 s record's sampling error is
+/// several %, and ss5 saturates for 1.6 s); δ̇ and depth RMS as close.
 #[test]
-fn spectral_rms_against_the_time_domain_runs() {
+fn spectral_rms_agrees_with_the_time_domain_runs() {
     let p = common::kim2020();
-    for (name, td_deg) in [("sea_ss3", 0.709), ("sea_ss4", 1.456), ("sea_ss5", 2.841)] {
+    for (name, tol) in [("sea_ss3", 0.08), ("sea_ss4", 0.08), ("sea_ss5", 0.1)] {
         let setup = scenario_setup(name);
         let s = p.scenarios.iter().find(|s| s.name == name).unwrap();
         let ShipMotion::Irregular(r) = ship_motion(&p, s, setup.sim.speed).0 else {
-            panic!()
+            panic!("{name} is a sea state run")
         };
         let lin = LinearTow::new(&setup).unwrap();
         let (w, a) = components(&r);
-        let t0 = std::time::Instant::now();
-        let cond = lin.condense(&w);
-        let t1 = t0.elapsed();
         let block = lin.towfish_block(&setup.sim.controller);
-        let rms = cond.rms(&block, &a);
-        let t2 = t0.elapsed();
-        let stab = lin.max_real_part(&block).unwrap();
+        let rms = lin.condense(&w).rms(&block, &a);
+        assert!(lin.max_real_part(&block).unwrap() < 0.0);
+        let run = run_cable_scenario(
+            &p,
+            s,
+            SeaRunOptions {
+                stride: 0,
+                snapshot_stride: 0,
+            },
+        )
+        .unwrap();
+        let td = run.metrics.pitch_rms;
         println!(
-            "{name}: spectral pitch {:.3}° (time domain {td_deg}°), δ {:.3}°, δ̇ {:.3}°/s, depth {:.3} m; max Re λ {stab:.4}; condense {t1:?}, rms {:?}",
+            "{name}: spectral pitch {:.4}°, time domain {:.4}°; δ {:.3}°, δ̇ {:.3}°/s (time domain {:.3}°/s), depth {:.3} m (time domain {:.3} m)",
             rms.pitch.to_degrees(),
+            td.to_degrees(),
             rms.elevator.to_degrees(),
             rms.elevator_rate.to_degrees(),
+            run.metrics.elevator_rate_rms.to_degrees(),
             rms.depth,
-            t2 - t1
+            run.metrics.depth_rms,
         );
+        assert!((rms.pitch / td - 1.0).abs() < tol, "{name} pitch");
+        assert!(
+            (rms.elevator_rate / run.metrics.elevator_rate_rms - 1.0).abs() < tol,
+            "{name} δ̇"
+        );
+        assert!(
+            (rms.depth / run.metrics.depth_rms - 1.0).abs() < tol,
+            "{name} depth"
+        );
+    }
+}
+
+/// The towfish's rows for the problem's own controller are the Jacobian's.
+#[test]
+fn the_towfish_block_is_the_jacobians() {
+    let setup = scenario_setup("sea_ss4");
+    let lin = LinearTow::new(&setup).unwrap();
+    let b = lin.towfish_block(&setup.sim.controller);
+    let n = lin.len();
+    let a = lin.jacobian();
+    for i in 0..ix::TOWFISH {
+        for j in 0..ix::TOWFISH {
+            let want = if setup.sim.actuator.time_constant.is_none() && i == ix::DELTA {
+                if j == ix::DELTA { -1.0 } else { 0.0 }
+            } else {
+                a[i * n + j]
+            };
+            assert!(
+                (b.a_ff[(i, j)] - want).abs() <= 1e-9 * want.abs().max(1.0),
+                "A[{i}][{j}]"
+            );
+        }
+        for j in 0..4 {
+            let want = a[i * n + ix::TOWFISH + j];
+            assert!(
+                (b.a_f1[(i, j)] - want).abs() <= 1e-9 * want.abs().max(1.0),
+                "A_f1[{i}][{j}]"
+            );
+        }
     }
 }

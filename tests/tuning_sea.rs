@@ -19,7 +19,10 @@ fn reduced() -> Problem {
     let mut text = common::kim2020_edited("points = [\"c\", \"h\"]", "points = [\"c\"]");
     for (from, to) in [
         ("include_max_margin = true", "include_max_margin = false"),
-        ("conditions = [\"slow\", \"fast\"]", "conditions = [\"fast\"]"),
+        (
+            "conditions = [\"slow\", \"fast\"]",
+            "conditions = [\"fast\"]",
+        ),
         ("particles = 24", "particles = 10"),
         ("iterations = 25", "iterations = 8"),
         ("polish_iterations = 40", "polish_iterations = 20"),
@@ -29,7 +32,9 @@ fn reduced() -> Problem {
         text = text.replacen(from, to, 1);
     }
     // Only the ideal actuator: drop the realistic variant's table.
-    let a = text.find("[[tuning.actuator]]\nname = \"realistic\"").expect("realistic");
+    let a = text
+        .find("[[tuning.actuator]]\nname = \"realistic\"")
+        .expect("realistic");
     let b = a + text[a..].find("\n\n").expect("blank line after it");
     text.replace_range(a..b, "");
     parse(&text, "reduced.toml").expect("reduced problem parses")
@@ -67,11 +72,20 @@ fn sea_tuned_gains_beat_the_settling_tuned_ones_in_the_spectrum_and_the_time_dom
     for g in &r.sea.as_ref().unwrap().gain_sets {
         println!(
             "{:8} ({:.3}, {:.3}, {:.3}): t_s {:?}, spectral {:.4}°, time domain {:?}°",
-            g.label, g.kp, g.kd, g.ki, g.worst_settling_time_s, g.worst_spectral_pitch_rms_deg, g.worst_check_pitch_rms_deg
+            g.label,
+            g.kp,
+            g.kd,
+            g.ki,
+            g.worst_settling_time_s,
+            g.worst_spectral_pitch_rms_deg,
+            g.worst_check_pitch_rms_deg
         );
     }
     // The answer is the sea gain set.
-    assert_eq!([r.tuned.kp, r.tuned.kd, r.tuned.ki], [sea.kp, sea.kd, sea.ki]);
+    assert_eq!(
+        [r.tuned.kp, r.tuned.kd, r.tuned.ki],
+        [sea.kp, sea.kd, sea.ki]
+    );
     // Measured: 0.44° against 0.13° in ss4 (spectral), the time domain within 10 %.
     assert!(sea.worst_spectral_pitch_rms_deg < 0.6 * settling.worst_spectral_pitch_rms_deg);
     let (td_sea, td_settling) = (
@@ -83,7 +97,11 @@ fn sea_tuned_gains_beat_the_settling_tuned_ones_in_the_spectrum_and_the_time_dom
         for s in &g.scenarios {
             let c = s.check.as_ref().unwrap();
             let ratio = c.pitch_rms_deg / s.spectral_pitch_rms_deg;
-            assert!((0.85..1.15).contains(&ratio), "{}: time domain / spectral {ratio}", s.scenario);
+            assert!(
+                (0.85..1.15).contains(&ratio),
+                "{}: time domain / spectral {ratio}",
+                s.scenario
+            );
             assert_eq!(c.status, "ok");
         }
     }
@@ -100,10 +118,18 @@ fn sea_tuned_gains_stay_better_on_fresh_seeds() {
     let loops = sea_loops(&p, &spec, spec.sea.as_ref().unwrap(), None).unwrap();
     let worst = |label: &str| {
         let g = set(r, label);
-        sea_gain_set("x", &loops, &p.controller, &[g.kp, g.kd, g.ki], &r.tuned, true, &|| {})
-            .unwrap()
-            .worst_check_pitch_rms_deg
-            .unwrap()
+        sea_gain_set(
+            "x",
+            &loops,
+            &p.controller,
+            &[g.kp, g.kd, g.ki],
+            &r.tuned,
+            true,
+            &|| {},
+        )
+        .unwrap()
+        .worst_check_pitch_rms_deg
+        .unwrap()
     };
     let (sea, settling) = (worst("sea"), worst("settling"));
     println!("fresh seeds: sea {sea:.4}°, settling {settling:.4}°");
@@ -122,16 +148,21 @@ fn the_constraints_hold_at_the_sea_answer() {
     assert!(sea.worst_settling_time_s.unwrap() <= spec.sea.as_ref().unwrap().max_settling);
     assert_eq!(sea.settled, sea.steps);
     for s in &r.tuned.scenarios {
-        assert!(s.damping_ratio.unwrap() >= spec.min_damping_ratio - 1e-12, "{}", s.scenario);
+        assert!(
+            s.damping_ratio.unwrap() >= spec.min_damping_ratio - 1e-12,
+            "{}",
+            s.scenario
+        );
         assert_eq!(s.stable, Some(true));
     }
     for s in &sea.scenarios {
         assert!(s.max_real_part_per_s.unwrap() < 0.0, "{}", s.scenario);
     }
-    for (g, (lo, hi)) in [sea.kp, sea.kd, sea.ki]
-        .iter()
-        .zip([(spec.kp.lo, spec.kp.hi), (spec.kd.lo, spec.kd.hi), (spec.ki.lo, spec.ki.hi)])
-    {
+    for (g, (lo, hi)) in [sea.kp, sea.kd, sea.ki].iter().zip([
+        (spec.kp.lo, spec.kp.hi),
+        (spec.kd.lo, spec.kd.hi),
+        (spec.ki.lo, spec.ki.hi),
+    ]) {
         assert!((lo..=hi).contains(g));
     }
 }
@@ -157,7 +188,10 @@ fn an_elevator_rate_limit_binds_at_the_answer() {
         .iter()
         .map(|s| s.spectral_elevator_rate_rms_degps)
         .fold(0.0, f64::max);
-    println!("limit {limit:.3}°/s: answer {worst_rate:.3}°/s, pitch {:.4}° (free {:.4}°)", g.worst_spectral_pitch_rms_deg, free.worst_spectral_pitch_rms_deg);
+    println!(
+        "limit {limit:.3}°/s: answer {worst_rate:.3}°/s, pitch {:.4}° (free {:.4}°)",
+        g.worst_spectral_pitch_rms_deg, free.worst_spectral_pitch_rms_deg
+    );
     assert!(worst_rate <= limit * (1.0 + 1e-12));
     assert!(g.worst_spectral_pitch_rms_deg >= free.worst_spectral_pitch_rms_deg);
 }
@@ -170,13 +204,31 @@ fn the_sea_answer_is_the_same_for_1_and_2_threads() {
 #[test]
 fn the_settling_objective_is_untouched_by_the_sea_set() {
     let p = common::kim2020();
-    let plain = tune(&p, Some(towfish_opt::analysis::place(&p, None).unwrap().max_margin.design), None, &Silent).unwrap();
+    let plain = tune(
+        &p,
+        Some(
+            towfish_opt::analysis::place(&p, None)
+                .unwrap()
+                .max_margin
+                .design,
+        ),
+        None,
+        &Silent,
+    )
+    .unwrap();
     assert_eq!(plain.objective, "settling");
     assert!(plain.sea.is_none());
     // Today's answer (tests/tuning.rs asserts its properties).
-    for (got, want) in [(plain.tuned.kp, 11.3358), (plain.tuned.kd, 3.0537), (plain.tuned.ki, 9.9999)] {
+    for (got, want) in [
+        (plain.tuned.kp, 11.3358),
+        (plain.tuned.kd, 3.0537),
+        (plain.tuned.ki, 9.9999),
+    ] {
         assert!((got - want).abs() < 5e-5, "{got} vs {want}");
     }
-    let c = controller_with(&p.controller, &[plain.tuned.kp, plain.tuned.kd, plain.tuned.ki]);
+    let c = controller_with(
+        &p.controller,
+        &[plain.tuned.kp, plain.tuned.kd, plain.tuned.ki],
+    );
     assert_eq!(c.kp, plain.tuned.kp);
 }

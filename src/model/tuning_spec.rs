@@ -79,6 +79,9 @@ pub struct SeaTuningSpec {
     pub max_settling: f64,
     /// Limit on the RMS elevator rate in any sea scenario, rad/s (None: no limit).
     pub max_elevator_rate_rms: Option<f64>,
+    /// For an actuator with a rate limit δ̇_max: the RMS elevator rate may be at most
+    /// δ̇_max / this (None: no such guard).
+    pub rate_limit_sigmas: Option<f64>,
     /// The time-domain check of the gain sets: record length and warm-up, s.
     pub check_horizon: f64,
     pub check_warmup: f64,

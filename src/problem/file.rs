@@ -495,6 +495,8 @@ pub struct TuningFile {
     #[serde(default)]
     pub max_elevator_rate_rms_degps: Option<f64>,
     #[serde(default)]
+    pub rate_limit_sigmas: Option<f64>,
+    #[serde(default)]
     pub check_horizon_s: Option<f64>,
     #[serde(default)]
     pub check_warmup_s: Option<f64>,

@@ -318,6 +318,14 @@ fn validate_sea(
             &b::RATE_LIMIT_DEGPS,
         ))
     });
+    let rate_limit_sigmas = t.rate_limit_sigmas.map(|k| {
+        c.check(
+            "tuning.rate_limit_sigmas",
+            k,
+            |k| k.is_finite() && (1.0..=10.0).contains(&k),
+            "must be in [1, 10]: the rate-limited actuators' limit over the RMS elevator rate",
+        )
+    });
     let check_horizon = t.check_horizon_s.unwrap_or(DEFAULT_CHECK_HORIZON_S);
     if check(t.check_horizon_s.is_some()) {
         c.bounded("tuning.check_horizon_s", check_horizon, &b::HORIZON_S);
@@ -346,6 +354,7 @@ fn validate_sea(
         segments,
         max_settling,
         max_elevator_rate_rms,
+        rate_limit_sigmas,
         check_horizon,
         check_warmup,
     })
@@ -401,6 +410,7 @@ fn given_sea_keys(t: &TuningFile) -> Vec<(&'static str, String)> {
             "max_elevator_rate_rms_degps",
             num(t.max_elevator_rate_rms_degps),
         ),
+        ("rate_limit_sigmas", num(t.rate_limit_sigmas)),
         ("check_horizon_s", num(t.check_horizon_s)),
         ("check_warmup_s", num(t.check_warmup_s)),
     ]

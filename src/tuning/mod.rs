@@ -14,8 +14,8 @@ pub use cost::{
 };
 pub use scenarios::{TuneScenario, tuning_condition, tuning_designs, tuning_scenarios};
 pub use sea::{
-    SeaCase, SeaCheck, SeaGainSet, SeaLoop, SeaObjective, SeaPerformance, SeaStateWorst,
-    SeaTuning, PlacementSea, check_case, placement_sea, sea_gain_set, sea_loops,
+    PlacementSea, SeaCase, SeaCheck, SeaGainSet, SeaLoop, SeaObjective, SeaPerformance,
+    SeaStateWorst, SeaTuning, check_case, placement_sea, sea_gain_set, sea_loops,
 };
 pub use search::{Progress, SearchOutcome, Silent, progress_steps, search};
 
@@ -54,9 +54,7 @@ pub enum TuneError {
     Simulation { scenario: String, source: SimError },
     #[error("sea scenario {scenario}: {message}")]
     Sea { scenario: String, message: String },
-    #[error(
-        "the sea objective needs [[sea_state]]s and a [cable] with axial_stiffness_n (EA, N)"
-    )]
+    #[error("the sea objective needs [[sea_state]]s and a [cable] with axial_stiffness_n (EA, N)")]
     NoSeaSet,
 }
 
@@ -267,7 +265,15 @@ pub fn tune_with(
         let g_settling = [report.tuned.kp, report.tuned.kd, report.tuned.ki];
         let gain_sets = vec![
             sea_gain_set("paper", &loops, &base, &g_paper, &report.paper, true, &done)?,
-            sea_gain_set("settling", &loops, &base, &g_settling, &report.tuned, true, &done)?,
+            sea_gain_set(
+                "settling",
+                &loops,
+                &base,
+                &g_settling,
+                &report.tuned,
+                true,
+                &done,
+            )?,
             sea_gain_set("sea", &loops, &base, &found.gains, &sea_steps, true, &done)?,
         ];
         report.sea = Some(SeaTuning {
@@ -277,6 +283,7 @@ pub fn tune_with(
             cable_lengths_m: sea.cable_lengths.clone(),
             max_settling_s: sea.max_settling,
             max_elevator_rate_rms_degps: sea.max_elevator_rate_rms.map(f64::to_degrees),
+            rate_limit_sigmas: sea.rate_limit_sigmas,
             check_horizon_s: sea.check_horizon,
             check_warmup_s: sea.check_warmup,
             check_seeds: sea

@@ -173,6 +173,32 @@ pub struct SeaObjective<'a> {
     pub base: &'a Controller,
 }
 
+impl SeaObjective<'_> {
+    /// The RMS elevator rate each sea scenario may have, rad/s (loop by loop, as
+    /// [`spectral`]): the file's `max_elevator_rate_rms_degps`, and for an actuator with a
+    /// rate limit δ̇_max at most δ̇_max / `rate_limit_sigmas` when that is set (the Gaussian
+    /// rate the linearised loop asks for then stays inside the limit that many σ).
+    fn rate_limits(&self) -> Vec<Option<f64>> {
+        self.loops
+            .iter()
+            .flat_map(|l| {
+                let own = l
+                    .setup
+                    .sim
+                    .actuator
+                    .rate_limit
+                    .zip(self.sea.rate_limit_sigmas)
+                    .map(|(lim, k)| lim / k);
+                let limit = match (self.sea.max_elevator_rate_rms, own) {
+                    (Some(a), Some(b)) => Some(a.min(b)),
+                    (a, b) => a.or(b),
+                };
+                std::iter::repeat_n(limit, l.seas.len())
+            })
+            .collect()
+    }
+}
+
 impl CostModel for SeaObjective<'_> {
     /// The worst spectral pitch RMS (rad); candidates at or above `bar` stop there
     /// (constraints unchecked: they can never become the incumbent). Then, in order of cost:
@@ -185,16 +211,23 @@ impl CostModel for SeaObjective<'_> {
         let controller = controller_with(self.base, g);
         let blocks = blocks(self.loops, &controller);
         let rms = spectral(self.loops, &blocks);
-        let (worst, cost) = rms
-            .iter()
-            .enumerate()
-            .fold((first, f64::NEG_INFINITY), |(wi, wc), (i, r)| {
-                if r.pitch > wc || !r.pitch.is_finite() {
-                    (i, if r.pitch.is_finite() { r.pitch } else { f64::INFINITY })
-                } else {
-                    (wi, wc)
-                }
-            });
+        let (worst, cost) =
+            rms.iter()
+                .enumerate()
+                .fold((first, f64::NEG_INFINITY), |(wi, wc), (i, r)| {
+                    if r.pitch > wc || !r.pitch.is_finite() {
+                        (
+                            i,
+                            if r.pitch.is_finite() {
+                                r.pitch
+                            } else {
+                                f64::INFINITY
+                            },
+                        )
+                    } else {
+                        (wi, wc)
+                    }
+                });
         let fail = |violation: f64, simulations: u32| Evaluation {
             cost: infeasible_cost(0, violation),
             worst,
@@ -212,14 +245,13 @@ impl CostModel for SeaObjective<'_> {
                 pruned: true,
             };
         }
-        if let Some(limit) = self.sea.max_elevator_rate_rms {
-            let v: f64 = rms
-                .iter()
-                .map(|r| (r.elevator_rate / limit - 1.0).max(0.0))
-                .sum();
-            if v > 0.0 {
-                return fail(v, 0);
-            }
+        let v: f64 = rms
+            .iter()
+            .zip(self.rate_limits())
+            .map(|(r, limit)| limit.map_or(0.0, |l| (r.elevator_rate / l - 1.0).max(0.0)))
+            .sum();
+        if v > 0.0 {
+            return fail(v, 0);
         }
         let max = self.sea.max_settling;
         let steps = evaluate(self.steps, self.spec, self.base, g, max, 0);
@@ -329,6 +361,7 @@ pub struct SeaTuning {
     pub cable_lengths_m: Vec<f64>,
     pub max_settling_s: f64,
     pub max_elevator_rate_rms_degps: Option<f64>,
+    pub rate_limit_sigmas: Option<f64>,
     pub check_horizon_s: f64,
     pub check_warmup_s: f64,
     /// The seeds of the sea states' realisations the check ran on.
@@ -343,15 +376,16 @@ pub struct SeaTuning {
 }
 
 /// Run sea case `k` of `l` in the time domain under `controller`.
-pub fn check_case(
-    l: &SeaLoop,
-    k: usize,
-    controller: &Controller,
-) -> Result<SeaCheck, TuneError> {
+pub fn check_case(l: &SeaLoop, k: usize, controller: &Controller) -> Result<SeaCheck, TuneError> {
     let mut setup = l.setup.clone();
     setup.sim.controller = controller.clone();
     let motion = ShipMotion::Irregular(l.seas[k].realisation.clone());
-    let track = HeaveTrack::new(&motion, setup.sim.dt, setup.sim.horizon, ramp_of(setup.warmup));
+    let track = HeaveTrack::new(
+        &motion,
+        setup.sim.dt,
+        setup.sim.horizon,
+        ramp_of(setup.warmup),
+    );
     let r = run_cable(&setup, &|t| track.at(t), &mut ()).map_err(|e| TuneError::Sea {
         scenario: l.scenario(k),
         message: e.to_string(),
@@ -441,11 +475,10 @@ pub fn sea_gain_set(
             SeaStateWorst {
                 spectral_pitch_rms_deg: max(of.iter().map(|s| s.spectral_pitch_rms_deg).collect())
                     .unwrap_or(f64::NAN),
-                spectral_elevator_rate_rms_degps: max(
-                    of.iter()
-                        .map(|s| s.spectral_elevator_rate_rms_degps)
-                        .collect(),
-                )
+                spectral_elevator_rate_rms_degps: max(of
+                    .iter()
+                    .map(|s| s.spectral_elevator_rate_rms_degps)
+                    .collect())
                 .unwrap_or(f64::NAN),
                 check_pitch_rms_deg: checked(|c| c.pitch_rms_deg),
                 check_pitch_max_deviation_deg: checked(|c| c.pitch_max_deviation_deg),
@@ -464,8 +497,11 @@ pub fn sea_gain_set(
         worst_settling_time_s: steps.worst_settling_time_s,
         settled: steps.settled,
         steps: steps.scenarios.len(),
-        worst_spectral_pitch_rms_deg: max(scenarios.iter().map(|s| s.spectral_pitch_rms_deg).collect())
-            .unwrap_or(f64::NAN),
+        worst_spectral_pitch_rms_deg: max(scenarios
+            .iter()
+            .map(|s| s.spectral_pitch_rms_deg)
+            .collect())
+        .unwrap_or(f64::NAN),
         worst_check_pitch_rms_deg: scenarios
             .iter()
             .map(|s| s.check.as_ref().map(|c| c.pitch_rms_deg))
