@@ -17,7 +17,16 @@ fn with_tuning(keys: &str) -> String {
 /// kim2020 up to the comment that starts `from` (what follows is dropped).
 fn kim2020_before(from: &str) -> String {
     let t = problem::KIM2020_TOML;
-    t[..t.find(from).expect("fixture cut")].to_string()
+    without_sea_keys(&t[..t.find(from).expect("fixture cut")])
+}
+
+/// `text` without kim2020's own sea keys in `[tuning]`.
+fn without_sea_keys(text: &str) -> String {
+    let mut t = text.to_string();
+    for k in KIM2020_SEA_KEYS {
+        t = t.replacen(k, "", 1);
+    }
+    t
 }
 
 /// kim2020 without its cable runs (its sea states and `[cable]`, with EA, stay).
@@ -35,10 +44,17 @@ fn without_cable() -> String {
     kim2020_before("# The tow cable")
 }
 
-/// `text` with these keys added to its `[tuning]`.
+/// kim2020's own sea keys in `[tuning]`.
+const KIM2020_SEA_KEYS: [&str; 3] = [
+    "sea_states = [\"ss3\", \"ss4\"]\n",
+    "max_settling_s = 5.0\n",
+    "check_horizon_s = 400.0\n",
+];
+
+/// `text` without kim2020's own sea keys, with these keys added to its `[tuning]`.
 fn tuning_of(text: &str, keys: &str) -> String {
     assert!(text.contains("seed = 2020"), "fixture edit");
-    text.replacen("seed = 2020", &format!("seed = 2020\n{keys}"), 1)
+    without_sea_keys(text).replacen("seed = 2020", &format!("seed = 2020\n{keys}"), 1)
 }
 
 /// The sea set of a problem that must have one.
@@ -54,13 +70,21 @@ fn kim2020_tunes_for_settling_with_a_sea_set_of_its_three_sea_states_on_300_m() 
     assert_eq!(t.objective.name(), "settling");
     assert_eq!(t.conditions, ["slow", "fast"]);
     let sea = t.sea.expect("kim2020 has sea states and an elastic cable");
-    assert_eq!(sea.sea_states, ["ss3", "ss4", "ss5"]);
+    // Two of its three sea states, as its [tuning] says.
+    assert_eq!(sea.sea_states, ["ss3", "ss4"]);
     // Neither condition gives a cable of its own: both take [cable] length_m.
     assert_eq!(sea.cable_lengths, [300.0, 300.0]);
     assert_eq!(sea.segments, 40);
     assert_eq!(sea.max_settling, 5.0);
     assert_eq!(sea.max_elevator_rate_rms, None);
-    assert_eq!((sea.check_horizon, sea.check_warmup), (600.0, 60.0));
+    assert_eq!((sea.check_horizon, sea.check_warmup), (400.0, 60.0));
+    // The defaults, without kim2020's own sea keys.
+    let d = sea_of(&with_tuning(""));
+    assert_eq!(d.sea_states, ["ss3", "ss4", "ss5"]);
+    assert_eq!(
+        (d.check_horizon, d.check_warmup, d.max_settling),
+        (600.0, 60.0, 5.0)
+    );
 }
 
 #[test]
@@ -303,4 +327,27 @@ fn tune_gains_on_a_bad_sea_key_exits_2_naming_it() {
             "tuning.sea_states[0] = \"ss9\": names no [[sea_state]] entry",
         ],
     );
+}
+
+#[test]
+fn rate_limit_sigmas_is_stored_and_bounded() {
+    let p = ok(&with_tuning("rate_limit_sigmas = 2.5"));
+    let sea = p.tuning.unwrap().sea.unwrap();
+    assert_eq!(sea.rate_limit_sigmas, Some(2.5));
+    assert_eq!(
+        common::kim2020()
+            .tuning
+            .unwrap()
+            .sea
+            .unwrap()
+            .rate_limit_sigmas,
+        None
+    );
+    for bad in ["0.5", "11.0"] {
+        rejected_with(
+            &with_tuning(&format!("rate_limit_sigmas = {bad}")),
+            "tuning.rate_limit_sigmas",
+            "must be in [1, 10]",
+        );
+    }
 }
