@@ -97,6 +97,10 @@ pub enum CliError {
     },
     #[error("the problem has no [tuning] section: tune-gains needs gain bounds and a scenario set")]
     NoTuning,
+    #[error(
+        "place --sea needs [tuning] and a sea set: [[sea_state]]s and [cable] axial_stiffness_n"
+    )]
+    PlaceSeaNeeds,
     #[error(transparent)]
     Tune(#[from] towfish_opt::tuning::TuneError),
     #[error(transparent)]
@@ -117,6 +121,7 @@ impl CliError {
             CliError::Problem(_)
             | CliError::BadFlag { .. }
             | CliError::NoTuning
+            | CliError::PlaceSeaNeeds
             | CliError::Overwrite(_) => exit::BAD_INPUT,
             CliError::Tune(e) | CliError::Report(ReportError::Tune(e)) => tune_exit(e),
             CliError::Placement(_) | CliError::Report(ReportError::Placement(_)) => {

@@ -5,6 +5,7 @@ use std::path::PathBuf;
 use clap::Args;
 use towfish_opt::analysis::{PlaceReport, place};
 use towfish_opt::placement::PlacementStatus;
+use towfish_opt::tuning::{PlacementSea, placement_sea};
 
 use super::table::Table;
 use super::{CliError, Outcome, bounded_flag, load_problem};
@@ -23,6 +24,18 @@ pub struct PlaceArgs {
     /// Fixed CG position x_g (m forward of CB) for the fixed-placement elevator size.
     #[arg(long, allow_hyphen_values = true)]
     xg: Option<f64>,
+    /// Also the spectral pitch RMS each placement (max margin, every [[point]]) sees in the
+    /// tuning sea states with the file's gains (MODEL.md section 10).
+    #[arg(long)]
+    sea: bool,
+}
+
+/// `place --json --sea`: the place report's fields, then `sea`.
+#[derive(serde::Serialize)]
+struct WithSea<'a> {
+    #[serde(flatten)]
+    report: &'a PlaceReport,
+    sea: &'a [PlacementSea],
 }
 
 pub fn run(a: PlaceArgs) -> Result<Outcome, CliError> {
@@ -35,8 +48,20 @@ pub fn run(a: PlaceArgs) -> Result<Outcome, CliError> {
     if let Some(x) = bounded_flag("--xg", a.xg, &POSITION_M)? {
         fixed.x_g = x;
     }
+    if a.sea && p.tuning.as_ref().is_none_or(|t| t.sea.is_none()) {
+        return Err(CliError::PlaceSeaNeeds);
+    }
     let report = place(&p, Some(fixed))?;
-    super::emit(a.json, &report, || render(&report));
+    if a.sea {
+        let sea = placement_sea(&p, report.max_margin.design)?;
+        let both = WithSea {
+            report: &report,
+            sea: &sea,
+        };
+        super::emit(a.json, &both, || render(&report) + &render_sea(&sea));
+    } else {
+        super::emit(a.json, &report, || render(&report));
+    }
     Ok(match report.status() {
         PlacementStatus::Feasible => Outcome::Ok,
         _ => Outcome::DesignInfeasible,
@@ -72,6 +97,78 @@ fn render(r: &PlaceReport) -> String {
     let t = Table::from_data(tables::area_table(r));
     out.push_str(&t.render());
     out
+}
+
+/// `--sea`: one row per design, per sea state its worst spectral pitch RMS and where.
+fn render_sea(rows: &[PlacementSea]) -> String {
+    let mut states: Vec<&str> = Vec::new();
+    for r in rows {
+        if !states.contains(&r.sea_state.as_str()) {
+            states.push(&r.sea_state);
+        }
+    }
+    let mut header = vec!["design".to_string(), "r_cx [m]".into(), "x_g [m]".into()];
+    for s in &states {
+        header.push(format!("{s} θ_rms [deg]"));
+        header.push(format!("{s} worst in"));
+    }
+    let mut table = Vec::new();
+    for r in rows {
+        if !table
+            .last()
+            .is_some_and(|(d, _): &(&str, _)| *d == r.design)
+        {
+            let head = vec![
+                r.design.clone(),
+                format!("{:.5}", r.r_cx_m),
+                format!("{:.5}", r.x_g_m),
+            ];
+            table.push((r.design.as_str(), head));
+        }
+        let row = &mut table.last_mut().expect("pushed").1;
+        match (r.spectral_pitch_rms_deg, &r.worst_scenario, &r.failure) {
+            (Some(rms), Some(s), _) => {
+                row.push(format!("{rms:.4}"));
+                row.push(s.clone());
+            }
+            (_, _, failure) => {
+                row.push("—".into());
+                row.push(short_failure(failure.as_deref().unwrap_or("failed")));
+            }
+        }
+    }
+    let mut out = format!(
+        "\n5. Sea states (MODEL.md section 10): worst spectral pitch RMS over the tuning conditions and actuators, the file's gains\n{}",
+        Table::new(header, table.into_iter().map(|(_, r)| r).collect()).render()
+    );
+    // Each failure in full, once, with the designs it stops.
+    let mut failures: Vec<(&str, Vec<&str>)> = Vec::new();
+    for r in rows {
+        if let Some(f) = &r.failure {
+            match failures.iter_mut().find(|(t, _)| t == f) {
+                Some((_, designs)) if designs.contains(&r.design.as_str()) => {}
+                Some((_, designs)) => designs.push(&r.design),
+                None => failures.push((f, vec![&r.design])),
+            }
+        }
+    }
+    for (text, designs) in failures {
+        out.push_str(&format!("{}: {text}\n", designs.join(", ")));
+    }
+    out
+}
+
+/// A failure's text, short enough for a table cell: its first clause, with the speed when
+/// the text names one ("no trim at 1.2 m/s"); the whole text follows the table.
+fn short_failure(text: &str) -> String {
+    let Some((head, rest)) = text.split_once(':') else {
+        return text.chars().take(40).collect();
+    };
+    let speed = rest.split_once(" at ").and_then(|(_, after)| {
+        let (v, unit) = after.trim_start().split_once(' ')?;
+        unit.starts_with("m/s").then(|| format!(" at {v} m/s"))
+    });
+    format!("{}{}", head.trim(), speed.unwrap_or_default())
 }
 
 fn render_placement(r: &PlaceReport) -> String {

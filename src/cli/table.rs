@@ -25,6 +25,11 @@ impl Table {
         }
     }
 
+    /// A table of `header` (units as in [`split_unit`]) and `rows`.
+    pub fn new(header: Vec<String>, rows: Vec<Vec<String>>) -> Self {
+        Self { header, rows }
+    }
+
     pub fn render(&self) -> String {
         let n = self.header.len();
         let (names, units): (Vec<String>, Vec<String>) = self

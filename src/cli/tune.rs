@@ -3,12 +3,15 @@
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
-use clap::Args;
+use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use towfish_opt::atomic::write_atomic;
+use towfish_opt::model::Objective;
 use towfish_opt::paths::OutputKind;
 use towfish_opt::problem::with_gains;
-use towfish_opt::tuning::{GainsReport, Progress, TuneReport, tune_problem};
+use towfish_opt::tuning::{
+    GainsReport, Progress, SeaGainSet, SeaTuning, TuneError, TuneReport, tune_problem_with,
+};
 
 use super::table::Table;
 use super::{CliError, Outcome, load_problem_text};
@@ -30,9 +33,30 @@ pub struct TuneArgs {
     /// Print one JSON document instead of tables.
     #[arg(long)]
     json: bool,
+    /// What the gains minimise: the worst settling time after the disturbance steps, or the
+    /// worst pitch RMS in the sea states (MODEL.md section 10), which also compares the paper's,
+    /// the settling-tuned and the sea-tuned gains there (default: the file's tuning.objective).
+    #[arg(long, value_enum)]
+    objective: Option<ObjectiveArg>,
     /// Write a copy of the problem file with the tuned gains in [controller] to FILE.
     #[arg(long, value_name = "FILE")]
     write_gains: Option<PathBuf>,
+}
+
+/// `--objective`: [`Objective`] as clap parses it.
+#[derive(ValueEnum, Clone, Copy, Debug)]
+enum ObjectiveArg {
+    Settling,
+    Sea,
+}
+
+impl From<ObjectiveArg> for Objective {
+    fn from(o: ObjectiveArg) -> Self {
+        match o {
+            ObjectiveArg::Settling => Objective::Settling,
+            ObjectiveArg::Sea => Objective::Sea,
+        }
+    }
 }
 
 /// An indicatif bar on stderr, fed by the search's progress.
@@ -41,8 +65,13 @@ struct Bar(ProgressBar);
 impl Progress for Bar {
     fn step(&self, phase: &'static str, step: u64, best: f64) {
         self.0.set_position(step);
-        self.0
-            .set_message(format!("{phase}: best worst-case cost {best:.3}"));
+        if best.is_nan() {
+            // The sea objective's check reports no cost, only its runs.
+            self.0.set_message(format!("{phase}: time-domain runs"));
+        } else {
+            self.0
+                .set_message(format!("{phase}: best worst-case cost {best:.3}"));
+        }
     }
 }
 
@@ -55,7 +84,12 @@ pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
         edited_copy(&text, &p.controller, out)?;
     }
     let spec = p.tuning.as_ref().ok_or(CliError::NoTuning)?;
-    let steps = towfish_opt::tuning::progress_steps(spec);
+    let objective = a.objective.map_or(spec.objective, Objective::from);
+    if objective == Objective::Sea && spec.sea.is_none() {
+        // Refused before the settling search, not after it.
+        return Err(TuneError::NoSeaSet.into());
+    }
+    let steps = towfish_opt::tuning::tune_progress_steps(&p, objective, false);
     let bar = ProgressBar::with_draw_target(
         Some(steps),
         if a.quiet || !std::io::stderr().is_terminal() {
@@ -73,7 +107,7 @@ pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
     );
     let progress = Bar(bar);
     let pool = super::thread_pool(a.threads)?;
-    let report = pool.install(|| tune_problem(&p, a.seed, &progress))?;
+    let report = pool.install(|| tune_problem_with(&p, a.seed, objective, false, &progress))?;
     progress.0.finish_and_clear();
     if let Some(out) = &a.write_gains {
         let t = &report.tuned;
@@ -127,7 +161,108 @@ fn render(r: &TuneReport) -> String {
     ));
     let table = Table::from_data(tables::tuning_table(r));
     out.push_str(&table.render());
+    if let Some(sea) = &r.sea {
+        out.push_str(&render_sea(sea, r.objective));
+    }
     out
+}
+
+/// Sea states a table of [`render_sea`] holds (4 columns each), to stay within ~150 columns.
+const SEA_STATES_PER_TABLE: usize = 3;
+
+/// The sea comparison: the gain sets' worst cases, then their worst per sea state.
+fn render_sea(s: &SeaTuning, objective: &str) -> String {
+    let lengths = if s.cable_lengths_m.windows(2).all(|w| w[0] == w[1]) {
+        s.cable_lengths_m
+            .first()
+            .map_or(String::new(), f64::to_string)
+    } else {
+        join_num(&s.cable_lengths_m)
+    };
+    let seeds: Vec<String> = s.check_seeds.iter().map(u64::to_string).collect();
+    let mut out = format!(
+        "\nSea states (MODEL.md §10): {} sea scenarios (designs × conditions × sea states × actuators) in {}\n\
+         on {lengths} m of cable ({} segments); the sea gains keep t_s ≤ {} s. Answer ({objective} objective): the {objective} gains (*).\n\
+         θ spec: spectral pitch RMS of the linearised loop (the sea search's measure); θ time, δ rate (RMS elevator rate)\n\
+         and sat. (time saturated): the time-domain check, {} s after {} s of warm-up on seeds {}.\n",
+        s.scenario_count,
+        s.sea_states.join(", "),
+        s.segments,
+        s.max_settling_s,
+        s.check_horizon_s,
+        s.check_warmup_s,
+        seeds.join(", "),
+    );
+    let header = [
+        "gains",
+        "K_p",
+        "K_d",
+        "K_i",
+        "worst t_s [s]",
+        "worst θ spec [deg]",
+        "worst θ time [deg]",
+    ]
+    .map(String::from)
+    .to_vec();
+    let mut rows = Vec::new();
+    for g in &s.gain_sets {
+        rows.push(vec![
+            label(g, objective),
+            format!("{:.4}", g.kp),
+            format!("{:.4}", g.kd),
+            format!("{:.4}", g.ki),
+            g.worst_settling_time_s
+                .map_or("not settled".into(), |t| format!("{t:.3}")),
+            format!("{:.4}", g.worst_spectral_pitch_rms_deg),
+            opt(g.worst_check_pitch_rms_deg, 4),
+        ]);
+    }
+    out.push_str(&Table::new(header, rows).render());
+    for (chunk, names) in s.sea_states.chunks(SEA_STATES_PER_TABLE).enumerate() {
+        let mut header = vec!["gains".to_string()];
+        for n in names {
+            header.push(format!("{n} θ spec [deg]"));
+            header.push(format!("{n} θ time [deg]"));
+            header.push(format!("{n} δ rate [deg/s]"));
+            header.push(format!("{n} sat. [s]"));
+        }
+        let mut rows = Vec::new();
+        for g in &s.gain_sets {
+            let mut row = vec![label(g, objective)];
+            for w in g
+                .sea_states
+                .iter()
+                .skip(chunk * SEA_STATES_PER_TABLE)
+                .take(names.len())
+            {
+                row.push(format!("{:.4}", w.spectral_pitch_rms_deg));
+                row.push(opt(w.check_pitch_rms_deg, 4));
+                row.push(opt(w.check_elevator_rate_rms_degps, 3));
+                row.push(opt(w.check_saturated_time_s, 2));
+            }
+            rows.push(row);
+        }
+        out.push('\n');
+        out.push_str(&Table::new(header, rows).render());
+    }
+    out
+}
+
+/// A gain set's label, marked when it is the answer.
+fn label(g: &SeaGainSet, objective: &str) -> String {
+    if g.label == objective {
+        format!("{} *", g.label)
+    } else {
+        g.label.to_string()
+    }
+}
+
+fn opt(v: Option<f64>, digits: usize) -> String {
+    v.map_or("—".into(), |x| format!("{x:.digits$}"))
+}
+
+fn join_num(v: &[f64]) -> String {
+    v.iter().map(f64::to_string).collect::<Vec<_>>().join(", ")
 }
 
 fn worst(g: &GainsReport) -> String {

@@ -14,8 +14,8 @@ pub use cost::{
 };
 pub use scenarios::{TuneScenario, tuning_condition, tuning_designs, tuning_scenarios};
 pub use sea::{
-    SeaCase, SeaCheck, SeaGainSet, SeaLoop, SeaObjective, SeaPerformance, SeaStateWorst,
-    SeaTuning, PlacementSea, check_case, placement_sea, sea_gain_set, sea_loops,
+    PlacementSea, SeaCase, SeaCheck, SeaGainSet, SeaLoop, SeaObjective, SeaPerformance,
+    SeaStateWorst, SeaTuning, check_case, placement_sea, sea_gain_set, sea_loops,
 };
 pub use search::{Progress, SearchOutcome, Silent, progress_steps, search};
 
@@ -54,9 +54,7 @@ pub enum TuneError {
     Simulation { scenario: String, source: SimError },
     #[error("sea scenario {scenario}: {message}")]
     Sea { scenario: String, message: String },
-    #[error(
-        "the sea objective needs [[sea_state]]s and a [cable] with axial_stiffness_n (EA, N)"
-    )]
+    #[error("the sea objective needs [[sea_state]]s and a [cable] with axial_stiffness_n (EA, N)")]
     NoSeaSet,
 }
 
@@ -166,13 +164,26 @@ pub fn tune_problem(
     seed: Option<u64>,
     progress: &dyn Progress,
 ) -> Result<TuneReport, TuneError> {
+    let objective = p.tuning.as_ref().ok_or(TuneError::NoSpec)?.objective;
+    tune_problem_with(p, seed, objective, false, progress)
+}
+
+/// [`tune_problem`] with the objective chosen by the caller (the file's overridden) and the
+/// sea comparison asked for or not: see [`tune_with`]. Shared by the CLI and Python.
+pub fn tune_problem_with(
+    p: &Problem,
+    seed: Option<u64>,
+    objective: Objective,
+    compare_sea: bool,
+    progress: &dyn Progress,
+) -> Result<TuneReport, TuneError> {
     let spec = p.tuning.as_ref().ok_or(TuneError::NoSpec)?;
     let mm = if spec.include_max_margin {
         Some(crate::analysis::place(p, None)?.max_margin.design)
     } else {
         None
     };
-    tune(p, mm, seed, progress)
+    tune_with(p, mm, seed, objective, compare_sea, progress)
 }
 
 /// Tune the problem's gains with the objective of its `[tuning]`. See [`tune_with`].
@@ -267,7 +278,15 @@ pub fn tune_with(
         let g_settling = [report.tuned.kp, report.tuned.kd, report.tuned.ki];
         let gain_sets = vec![
             sea_gain_set("paper", &loops, &base, &g_paper, &report.paper, true, &done)?,
-            sea_gain_set("settling", &loops, &base, &g_settling, &report.tuned, true, &done)?,
+            sea_gain_set(
+                "settling",
+                &loops,
+                &base,
+                &g_settling,
+                &report.tuned,
+                true,
+                &done,
+            )?,
             sea_gain_set("sea", &loops, &base, &found.gains, &sea_steps, true, &done)?,
         ];
         report.sea = Some(SeaTuning {
