@@ -158,15 +158,17 @@ fn sea_objective_without_a_sea_set_is_bad_input() {
 
 #[test]
 fn settling_objective_reports_no_sea_comparison() {
-    // The reduced set keeps the run short; the default objective is kim2020's "settling".
-    let (_dir, path) = temp_problem(&reduced());
-    let o = cli(&["tune-gains", path.to_str().unwrap(), "--json", "--quiet"]);
+    // kim2020's objective is "settling": the default, and the same as asking for it.
+    let o = cli(&["tune-gains", "--json", "--quiet"]);
     assert_eq!(o.status.code(), Some(0), "stderr: {}", stderr(&o));
     let r = json(&o);
     assert_eq!(r["objective"], "settling");
     assert!(r["sea"].is_null());
-    let text = cli(&["tune-gains", path.to_str().unwrap(), "--quiet"]);
-    assert!(!stdout(&text).contains("Sea states"));
+    let asked = cli(&["tune-gains", "--json", "--quiet", "--objective", "settling"]);
+    assert_eq!(asked.stdout, o.stdout);
+    let text = stdout(&cli(&["tune-gains", "--quiet"]));
+    assert!(text.starts_with("Tuned gains: K_p = "), "{text}");
+    assert!(!text.contains("Sea states"), "{text}");
 }
 
 #[test]
