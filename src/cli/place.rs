@@ -114,9 +114,9 @@ fn render_sea(rows: &[PlacementSea]) -> String {
     }
     let mut table = Vec::new();
     for r in rows {
-        if !table
+        if table
             .last()
-            .is_some_and(|(d, _): &(&str, _)| *d == r.design)
+            .is_none_or(|(d, _): &(&str, Vec<String>)| *d != r.design)
         {
             let head = vec![
                 r.design.clone(),
