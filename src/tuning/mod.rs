@@ -164,13 +164,26 @@ pub fn tune_problem(
     seed: Option<u64>,
     progress: &dyn Progress,
 ) -> Result<TuneReport, TuneError> {
+    let objective = p.tuning.as_ref().ok_or(TuneError::NoSpec)?.objective;
+    tune_problem_with(p, seed, objective, false, progress)
+}
+
+/// [`tune_problem`] with the objective chosen by the caller (the file's overridden) and the
+/// sea comparison asked for or not: see [`tune_with`]. Shared by the CLI and Python.
+pub fn tune_problem_with(
+    p: &Problem,
+    seed: Option<u64>,
+    objective: Objective,
+    compare_sea: bool,
+    progress: &dyn Progress,
+) -> Result<TuneReport, TuneError> {
     let spec = p.tuning.as_ref().ok_or(TuneError::NoSpec)?;
     let mm = if spec.include_max_margin {
         Some(crate::analysis::place(p, None)?.max_margin.design)
     } else {
         None
     };
-    tune(p, mm, seed, progress)
+    tune_with(p, mm, seed, objective, compare_sea, progress)
 }
 
 /// Tune the problem's gains with the objective of its `[tuning]`. See [`tune_with`].
