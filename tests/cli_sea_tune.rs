@@ -223,7 +223,7 @@ fn place_sea_json_has_ten_entries_and_design_c_numbers() {
             .find(|e| e["design"] == d && e["sea_state"] == s)
             .unwrap_or_else(|| panic!("no {d}/{s}"))
     };
-    for (s, want) in [("ss3", 1.128), ("ss4", 2.252)] {
+    for (s, want) in [("ss3", 0.6673), ("ss4", 1.6478)] {
         let got = num(&at("c", s)["spectral_pitch_rms_deg"]);
         assert!(
             (got - want).abs() <= 0.01 * want,

@@ -4,11 +4,12 @@ use std::path::PathBuf;
 
 use pyo3::prelude::*;
 use towfish_opt::analysis::{TowRequest, place as place_all, tow as tow_all};
+use towfish_opt::model::Objective;
 use towfish_opt::paths::{Input, OutputKind, refuse_overwrite};
 use towfish_opt::placement::PlacementStatus;
 use towfish_opt::problem::bounds::{self, Bound as Limit, Num};
 use towfish_opt::report::{check_destination, generate, write};
-use towfish_opt::tuning::{Silent, tune_problem};
+use towfish_opt::tuning::{Silent, tune_problem_with};
 
 use crate::NativeProblem;
 use crate::errors::{self, SolverError};
@@ -63,19 +64,36 @@ pub fn place(
     Ok((json(&report), status))
 }
 
-/// `tune-gains --json` on a pool of `threads`, without the GIL.
+/// `tune-gains [--objective settling|sea] --json` on a pool of `threads`, without the GIL
+/// (`objective` None: the file's).
 #[pyfunction]
-#[pyo3(signature = (problem, seed = None, threads = None))]
+#[pyo3(signature = (problem, seed = None, threads = None, objective = None))]
 pub fn tune_gains(
     py: Python<'_>,
     problem: &Bound<'_, NativeProblem>,
     seed: Option<u64>,
     threads: Option<usize>,
+    objective: Option<&str>,
 ) -> PyResult<String> {
     let p = &problem.get().problem;
+    let objective = match objective {
+        None => p.tuning.as_ref().map(|t| t.objective).unwrap_or_default(),
+        Some("settling") => Objective::Settling,
+        Some("sea") => Objective::Sea,
+        Some(other) => {
+            return Err(errors::bad_input(
+                format!("objective = {other:?}: must be \"settling\" or \"sea\""),
+                vec![(
+                    "objective".into(),
+                    format!("{other:?}"),
+                    "must be \"settling\" or \"sea\"".into(),
+                )],
+            ));
+        }
+    };
     let pool = pool(threads)?;
     let report = py
-        .allow_threads(|| pool.install(|| tune_problem(p, seed, &Silent)))
+        .allow_threads(|| pool.install(|| tune_problem_with(p, seed, objective, false, &Silent)))
         .map_err(|e| errors::tune(&e))?;
     Ok(json(&report))
 }

@@ -80,3 +80,39 @@ def test_report_refuses_a_foreign_directory(kim, tmp_path):
     with pytest.raises(tf.ProblemError):
         tf.report(kim, out=tmp_path)
     assert (tmp_path / "mine.txt").read_text() == "keep"
+
+
+def _reduced_sea_problem_text() -> str:
+    """kim2020 with a small sea tuning set: design (c) at 2 m/s, ss3, a short swarm."""
+    text = (REPO / "problems" / "kim2020.toml").read_text()
+    for old, new in [
+        ('points = ["c", "h"]', 'points = ["c"]'),
+        ("include_max_margin = true", "include_max_margin = false"),
+        ('conditions = ["slow", "fast"]', 'conditions = ["fast"]'),
+        ("particles = 24", "particles = 6"),
+        ("iterations = 25", "iterations = 3"),
+        ("polish_iterations = 40", "polish_iterations = 4"),
+        ('sea_states = ["ss3", "ss4"]', 'sea_states = ["ss3"]'),
+        ("check_horizon_s = 400.0", "check_horizon_s = 100.0"),
+    ]:
+        assert old in text, old
+        text = text.replace(old, new, 1)
+    return text
+
+
+def test_tune_gains_sea_objective_equals_cli(tmp_path):
+    text = _reduced_sea_problem_text()
+    path = tmp_path / "sea.toml"
+    path.write_text(text)
+    p = tf.Problem.from_toml(text, str(path), str(tmp_path))
+    r = tf.tune_gains(p, threads=2, objective="sea")
+    want = cli_json("tune-gains", str(path), "--objective", "sea", "--threads", "2", "--quiet")
+    assert_same(r.to_dict(), want)
+    assert r.objective == "sea"
+    labels = [g["label"] for g in r.sea["gain_sets"]]
+    assert labels == ["paper", "settling", "sea"]
+    sea, settling = r.sea["gain_sets"][2], r.sea["gain_sets"][1]
+    assert sea["worst_spectral_pitch_rms_deg"] <= settling["worst_spectral_pitch_rms_deg"]
+    assert (r.tuned.kp, r.tuned.kd, r.tuned.ki) == (sea["kp"], sea["kd"], sea["ki"])
+    with pytest.raises(tf.ProblemError):
+        tf.tune_gains(p, objective="rms")

@@ -241,11 +241,19 @@ def simulate(
 
 
 def tune_gains(
-    problem: Problem, seed: Optional[int] = None, threads: Optional[int] = None
+    problem: Problem,
+    seed: Optional[int] = None,
+    threads: Optional[int] = None,
+    objective: Optional[str] = None,
 ) -> TuneReport:
-    """Robust PID gains (``towfish-opt tune-gains``) on ``threads`` workers (default: all
-    cores; the answer is the same for any number), with the GIL released."""
-    return TuneReport(json.loads(_native.tune_gains(problem._native, seed, threads)))
+    """Robust PID gains (``towfish-opt tune-gains [--objective ...]``) on ``threads`` workers
+    (default: all cores; the answer is the same for any number), with the GIL released.
+    ``objective``: ``"settling"`` or ``"sea"`` (default: the file's ``[tuning] objective``);
+    with ``"sea"`` the report's ``sea`` holds the paper's, settling-tuned and sea-tuned gains
+    in the sea states."""
+    return TuneReport(
+        json.loads(_native.tune_gains(problem._native, seed, threads, objective))
+    )
 
 
 def report(

@@ -185,14 +185,17 @@ class CableRun(Record):
     """The ship's tow-point heave ζ (up), m."""
 
 class TuneReport(Record):
-    """`tune-gains --json`: seed, scenario_count, paper and tuned gain sets (kp, kd, ki,
-    worst_cost, worst_settling_time_s, settled, scenarios), simulations, evaluations,
-    convergence."""
+    """`tune-gains --json`: objective, seed, scenario_count, paper and tuned gain sets (kp, kd,
+    ki, worst_cost, worst_settling_time_s, settled, scenarios), sea (the sea objective's
+    comparison: gain_sets "paper", "settling", "sea" with spectral and time-domain pitch RMS
+    per sea state; None for the settling objective), simulations, evaluations, convergence."""
 
+    objective: Literal["settling", "sea"]
     seed: int
     scenario_count: int
     paper: Record
     tuned: Record
+    sea: Optional[Record]
     simulations: int
     evaluations: int
     convergence: List[List[float]]
@@ -255,9 +258,13 @@ def simulate(
     """Run the named scenarios (all when None), in that order."""
 
 def tune_gains(
-    problem: Problem, seed: Optional[int] = None, threads: Optional[int] = None
+    problem: Problem,
+    seed: Optional[int] = None,
+    threads: Optional[int] = None,
+    objective: Optional[Literal["settling", "sea"]] = None,
 ) -> TuneReport:
-    """Robust PID gains on `threads` workers (the same answer for any number); GIL released."""
+    """Robust PID gains on `threads` workers (the same answer for any number); GIL released.
+    objective: "settling" or "sea" (default: the file's [tuning] objective)."""
 
 def report(
     problem: Problem,

@@ -37,7 +37,10 @@ def simulate(
     problem: NativeProblem, scenarios: Optional[List[str]] = None, **overrides: Any
 ) -> Tuple[str, List[Dict[str, npt.NDArray[Any]]], List[Dict[str, npt.NDArray[Any]]]]: ...
 def tune_gains(
-    problem: NativeProblem, seed: Optional[int] = None, threads: Optional[int] = None
+    problem: NativeProblem,
+    seed: Optional[int] = None,
+    threads: Optional[int] = None,
+    objective: Optional[str] = None,
 ) -> str: ...
 def report(
     problem: NativeProblem,
