@@ -148,14 +148,18 @@ fn blocks(loops: &[SeaLoop], controller: &Controller) -> Vec<TowfishBlock> {
         .collect()
 }
 
-/// The spectral RMS of every (loop, sea case) under `blocks`, loop by loop.
-fn spectral(loops: &[SeaLoop], blocks: &[TowfishBlock]) -> Vec<SpectralRms> {
-    let pairs: Vec<(usize, usize)> = loops
+/// Every (loop, sea case) index pair, loop by loop: the sea scenarios' order.
+fn cases(loops: &[SeaLoop]) -> Vec<(usize, usize)> {
+    loops
         .iter()
         .enumerate()
         .flat_map(|(i, l)| (0..l.seas.len()).map(move |k| (i, k)))
-        .collect();
-    pairs
+        .collect()
+}
+
+/// The spectral RMS of every (loop, sea case) under `blocks`, loop by loop.
+fn spectral(loops: &[SeaLoop], blocks: &[TowfishBlock]) -> Vec<SpectralRms> {
+    cases(loops)
         .par_iter()
         .map(|&(i, k)| {
             let c = &loops[i].seas[k];
@@ -417,11 +421,7 @@ pub fn sea_gain_set(
     let controller = controller_with(base, g);
     let blocks = blocks(loops, &controller);
     let rms = spectral(loops, &blocks);
-    let pairs: Vec<(usize, usize)> = loops
-        .iter()
-        .enumerate()
-        .flat_map(|(i, l)| (0..l.seas.len()).map(move |k| (i, k)))
-        .collect();
+    let pairs = cases(loops);
     let re: Vec<Option<f64>> = loops
         .par_iter()
         .zip(&blocks)
