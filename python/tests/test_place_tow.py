@@ -57,5 +57,7 @@ def test_tow_bad_input(kim):
     del d["cable"]
     d["scenario"] = [s for s in d["scenario"] if s.get("mode") != "cable"]
     d.pop("sea_state", None)
+    for k in ("sea_states", "max_settling_s", "check_horizon_s"):  # the sea objective's keys
+        d["tuning"].pop(k, None)
     with pytest.raises(tf.ProblemError, match="no \\[cable\\]"):
         tf.tow(tf.Problem.from_dict(d))
