@@ -9,6 +9,7 @@ mod fmt;
 pub mod foil;
 mod inputs;
 mod sea;
+mod sea_tuning;
 mod statics;
 pub mod tables;
 mod tow;
@@ -27,7 +28,9 @@ use crate::figures::FigureError;
 use crate::model::ScenarioSpec;
 use crate::placement::PlacementError;
 use crate::problem::Problem;
-use crate::tuning::{Progress, TuneError, TuneReport, tune, tuning_scenarios};
+use crate::tuning::{
+    PlacementSea, Progress, TuneError, TuneReport, placement_sea, tune, tune_with, tuning_scenarios,
+};
 
 /// Sample interval of the stored trajectories drawn in the report, s.
 pub const SAMPLE_INTERVAL_S: f64 = 0.1;
@@ -84,6 +87,10 @@ pub struct Summary {
     /// The cable runs (MODEL.md §10), when the problem has any.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub sea: Vec<crate::analysis::SeaRunSummary>,
+    /// The spectral pitch RMS each placement would see with the file's gains in the tuning
+    /// set's sea states (`place --sea`), when `[tuning]` has a sea set.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub placement_sea: Vec<PlacementSea>,
 }
 
 impl Summary {
@@ -210,13 +217,23 @@ pub fn generate(
     let (tuned, tuning_refused) = match &p.tuning {
         Some(spec) => {
             let mm = Some(placed.max_margin.design);
-            match tune(p, mm, seed, progress) {
+            // With a sea set the report also compares the gains in the sea states.
+            let tuned = if spec.sea.is_some() {
+                tune_with(p, mm, seed, spec.objective, true, progress)
+            } else {
+                tune(p, mm, seed, progress)
+            };
+            match tuned {
                 Ok(report) => (Some((report, tuning_scenarios(p, spec, mm)?)), None),
                 Err(e @ TuneError::StaticallyInfeasible { .. }) => (None, Some(e.to_string())),
                 Err(e) => return Err(e.into()),
             }
         }
         None => (None, None),
+    };
+    let placements_sea: Vec<PlacementSea> = match &p.tuning {
+        Some(spec) if spec.sea.is_some() => placement_sea(p, placed.max_margin.design)?,
+        _ => Vec::new(),
     };
     // The problem's own scenarios (those that use the file's controller) again with the tuned
     // gains: what tuning buys in the paper's cases.
@@ -276,10 +293,14 @@ pub fn generate(
     if let Some((t, scenarios)) = &tuned {
         tuning::tuning_section(&mut doc, p, t, scenarios)?;
         tuning::retuned_section(&mut doc, &retuned);
+        if let Some(sea) = &t.sea {
+            sea_tuning::sea_tuning_section(&mut doc, p, sea, t.evaluations);
+        }
     } else if let Some(reason) = &tuning_refused {
         doc.heading(1, "PID gains tuned for settling time");
         doc.para(format!("**Not tuned.** {reason}."));
     }
+    sea_tuning::placement_sea_section(&mut doc, &placements_sea);
     let tow = tow::tow_section(&mut doc, p)?;
     let sea = sea::sea_section(&mut doc, p)?;
     let summary = Summary {
@@ -293,6 +314,7 @@ pub fn generate(
         scenarios_tuned: retuned.into_iter().map(|(_, a)| a).collect(),
         tow,
         sea,
+        placement_sea: placements_sea,
     };
     Ok(Report {
         document: doc,

@@ -14,8 +14,8 @@ pub use cost::{
 };
 pub use scenarios::{TuneScenario, tuning_condition, tuning_designs, tuning_scenarios};
 pub use sea::{
-    SeaCase, SeaCheck, SeaGainSet, SeaLoop, SeaObjective, SeaPerformance, SeaStateWorst,
-    SeaTuning, PlacementSea, check_case, placement_sea, sea_gain_set, sea_loops,
+    PlacementSea, SeaCase, SeaCheck, SeaGainSet, SeaLoop, SeaObjective, SeaPerformance,
+    SeaStateWorst, SeaTuning, check_case, placement_sea, sea_gain_set, sea_loops,
 };
 pub use search::{Progress, SearchOutcome, Silent, progress_steps, search};
 
@@ -54,9 +54,7 @@ pub enum TuneError {
     Simulation { scenario: String, source: SimError },
     #[error("sea scenario {scenario}: {message}")]
     Sea { scenario: String, message: String },
-    #[error(
-        "the sea objective needs [[sea_state]]s and a [cable] with axial_stiffness_n (EA, N)"
-    )]
+    #[error("the sea objective needs [[sea_state]]s and a [cable] with axial_stiffness_n (EA, N)")]
     NoSeaSet,
 }
 
@@ -267,7 +265,15 @@ pub fn tune_with(
         let g_settling = [report.tuned.kp, report.tuned.kd, report.tuned.ki];
         let gain_sets = vec![
             sea_gain_set("paper", &loops, &base, &g_paper, &report.paper, true, &done)?,
-            sea_gain_set("settling", &loops, &base, &g_settling, &report.tuned, true, &done)?,
+            sea_gain_set(
+                "settling",
+                &loops,
+                &base,
+                &g_settling,
+                &report.tuned,
+                true,
+                &done,
+            )?,
             sea_gain_set("sea", &loops, &base, &found.gains, &sea_steps, true, &done)?,
         ];
         report.sea = Some(SeaTuning {

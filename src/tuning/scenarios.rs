@@ -90,7 +90,10 @@ pub fn tuning_designs(
 }
 
 /// The envelope condition `name`.
-pub fn tuning_condition<'a>(p: &'a Problem, name: &str) -> Result<&'a OperatingCondition, TuneError> {
+pub fn tuning_condition<'a>(
+    p: &'a Problem,
+    name: &str,
+) -> Result<&'a OperatingCondition, TuneError> {
     p.envelope
         .iter()
         .find(|k| k.name == name)

@@ -185,16 +185,23 @@ impl CostModel for SeaObjective<'_> {
         let controller = controller_with(self.base, g);
         let blocks = blocks(self.loops, &controller);
         let rms = spectral(self.loops, &blocks);
-        let (worst, cost) = rms
-            .iter()
-            .enumerate()
-            .fold((first, f64::NEG_INFINITY), |(wi, wc), (i, r)| {
-                if r.pitch > wc || !r.pitch.is_finite() {
-                    (i, if r.pitch.is_finite() { r.pitch } else { f64::INFINITY })
-                } else {
-                    (wi, wc)
-                }
-            });
+        let (worst, cost) =
+            rms.iter()
+                .enumerate()
+                .fold((first, f64::NEG_INFINITY), |(wi, wc), (i, r)| {
+                    if r.pitch > wc || !r.pitch.is_finite() {
+                        (
+                            i,
+                            if r.pitch.is_finite() {
+                                r.pitch
+                            } else {
+                                f64::INFINITY
+                            },
+                        )
+                    } else {
+                        (wi, wc)
+                    }
+                });
         let fail = |violation: f64, simulations: u32| Evaluation {
             cost: infeasible_cost(0, violation),
             worst,
@@ -343,15 +350,16 @@ pub struct SeaTuning {
 }
 
 /// Run sea case `k` of `l` in the time domain under `controller`.
-pub fn check_case(
-    l: &SeaLoop,
-    k: usize,
-    controller: &Controller,
-) -> Result<SeaCheck, TuneError> {
+pub fn check_case(l: &SeaLoop, k: usize, controller: &Controller) -> Result<SeaCheck, TuneError> {
     let mut setup = l.setup.clone();
     setup.sim.controller = controller.clone();
     let motion = ShipMotion::Irregular(l.seas[k].realisation.clone());
-    let track = HeaveTrack::new(&motion, setup.sim.dt, setup.sim.horizon, ramp_of(setup.warmup));
+    let track = HeaveTrack::new(
+        &motion,
+        setup.sim.dt,
+        setup.sim.horizon,
+        ramp_of(setup.warmup),
+    );
     let r = run_cable(&setup, &|t| track.at(t), &mut ()).map_err(|e| TuneError::Sea {
         scenario: l.scenario(k),
         message: e.to_string(),
@@ -441,11 +449,10 @@ pub fn sea_gain_set(
             SeaStateWorst {
                 spectral_pitch_rms_deg: max(of.iter().map(|s| s.spectral_pitch_rms_deg).collect())
                     .unwrap_or(f64::NAN),
-                spectral_elevator_rate_rms_degps: max(
-                    of.iter()
-                        .map(|s| s.spectral_elevator_rate_rms_degps)
-                        .collect(),
-                )
+                spectral_elevator_rate_rms_degps: max(of
+                    .iter()
+                    .map(|s| s.spectral_elevator_rate_rms_degps)
+                    .collect())
                 .unwrap_or(f64::NAN),
                 check_pitch_rms_deg: checked(|c| c.pitch_rms_deg),
                 check_pitch_max_deviation_deg: checked(|c| c.pitch_max_deviation_deg),
@@ -464,8 +471,11 @@ pub fn sea_gain_set(
         worst_settling_time_s: steps.worst_settling_time_s,
         settled: steps.settled,
         steps: steps.scenarios.len(),
-        worst_spectral_pitch_rms_deg: max(scenarios.iter().map(|s| s.spectral_pitch_rms_deg).collect())
-            .unwrap_or(f64::NAN),
+        worst_spectral_pitch_rms_deg: max(scenarios
+            .iter()
+            .map(|s| s.spectral_pitch_rms_deg)
+            .collect())
+        .unwrap_or(f64::NAN),
         worst_check_pitch_rms_deg: scenarios
             .iter()
             .map(|s| s.check.as_ref().map(|c| c.pitch_rms_deg))

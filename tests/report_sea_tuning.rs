@@ -1,0 +1,61 @@
+//! The report's sea comparison of the gain sets and the per-placement spectral pitch RMS, read
+//! from the committed kim2020 results (tests/report.rs checks that they are fresh).
+
+use serde_json::Value;
+
+fn committed(file: &str) -> String {
+    let path = format!("{}/results/kim2020/{file}", env!("CARGO_MANIFEST_DIR"));
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+#[test]
+fn kim2020_report_compares_paper_settling_and_sea_gains_in_the_sea() {
+    let md = committed("report.md");
+    let at = md
+        .find("\n### Gains for the sea: settling-tuned versus sea-tuned\n")
+        .expect("the sea subsection");
+    let section = &md[at..md[at..].find("\n## ").map_or(md.len(), |e| at + e)];
+    for row in ["| paper | 3.0000 |", "| settling-tuned |", "| sea-tuned |"] {
+        assert!(section.contains(row), "the sea subsection lacks {row}");
+    }
+    assert!(
+        section.contains(
+            "**Conclusion.** The sea-tuned gains have the lowest worst spectral pitch RMS"
+        )
+    );
+    assert!(section.contains("lower than the settling-tuned gains'"));
+    // The rate-limited actuator's oscillation is named, not hidden.
+    assert!(
+        section.contains("The linearised objective does not hold for actuator realistic"),
+        "{section}"
+    );
+    assert!(section.contains("a rate-limited oscillation"));
+    assert!(md.contains("\n### Pitch RMS each placement would see (paper gains, spectral)\n"));
+    for line in section.lines().filter(|l| l.starts_with('|')) {
+        assert!(
+            line.chars().count() <= 140,
+            "{} columns: {line}",
+            line.chars().count()
+        );
+    }
+}
+
+#[test]
+fn kim2020_summary_has_the_sea_gain_sets_and_placement_sea() {
+    let s: Value = serde_json::from_str(&committed("summary.json")).unwrap();
+    let sets = s["tuning"]["sea"]["gain_sets"]
+        .as_array()
+        .expect("tuning.sea.gain_sets");
+    let labels: Vec<&str> = sets.iter().map(|g| g["label"].as_str().unwrap()).collect();
+    assert_eq!(labels, ["paper", "settling", "sea"]);
+    // The tuned gains stay the file objective's (settling) answer.
+    assert_eq!(s["tuning"]["objective"], "settling");
+    assert_eq!(s["tuning"]["tuned"]["kp"], sets[1]["kp"]);
+    let spectral = |i: usize| sets[i]["worst_spectral_pitch_rms_deg"].as_f64().unwrap();
+    assert!(spectral(2) < spectral(1) && spectral(2) < spectral(0));
+    let placements = s["placement_sea"].as_array().expect("placement_sea");
+    assert_eq!(placements.len(), 10, "5 designs × 2 sea states");
+    let mm = &placements[0];
+    assert_eq!(mm["design"], "max_margin");
+    assert!(mm["spectral_pitch_rms_deg"].as_f64().unwrap() > 0.0);
+}
