@@ -33,7 +33,7 @@ fn kim2020_report_compares_paper_settling_and_sea_gains_in_the_sea() {
     assert!(md.contains("\n### Pitch RMS each placement would see (paper gains, spectral)\n"));
     for line in section.lines().filter(|l| l.starts_with('|')) {
         assert!(
-            line.chars().count() <= 140,
+            line.chars().count() <= 125,
             "{} columns: {line}",
             line.chars().count()
         );

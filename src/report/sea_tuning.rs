@@ -59,6 +59,10 @@ pub fn sea_tuning_section(doc: &mut Document, p: &Problem, sea: &SeaTuning, eval
         seeds.join(", "),
         f(sea.check_warmup_s, 0),
     ));
+    doc.para(
+        "Pitch RMS values are of θ − θ_d, the worst over the sea scenarios (designs × conditions × actuators) of each sea \
+         state; the third table is the worst per actuator variant over all sea states.",
+    );
     gains_table(doc, sea);
     check_table(doc, sea);
     actuator_table(doc, sea);
@@ -77,11 +81,7 @@ fn gains_table(doc: &mut Document, sea: &SeaTuning) {
     .iter()
     .map(|s| s.to_string())
     .collect();
-    header.extend(
-        sea.sea_states
-            .iter()
-            .map(|n| format!("{n} spectral θ RMS [deg]")),
-    );
+    header.extend(sea.sea_states.iter().map(|n| format!("{n} spectral [deg]")));
     let rows = sea
         .gain_sets
         .iter()
@@ -182,8 +182,8 @@ fn actuator_table(doc: &mut Document, sea: &SeaTuning) {
     let acts = actuators(sea);
     let mut header = vec!["gains".to_string()];
     for a in &acts {
-        header.push(format!("{a}: spectral θ RMS [deg]"));
-        header.push(format!("{a}: time-domain θ RMS [deg]"));
+        header.push(format!("{a}, spectral [deg]"));
+        header.push(format!("{a}, time domain [deg]"));
     }
     let rows = sea
         .gain_sets
