@@ -658,12 +658,13 @@ fn sea_state_section_has_its_figures_and_table_numbers_from_summary_json() {
         );
         assert_eq!(cells[15], "ok", "{name}");
     }
-    // The brief's numbers: pitch RMS 0.71 / 1.46 / 2.84 / 2.07 deg.
-    for (r, want) in sea.iter().zip([0.71, 1.46, 2.84, 2.07]) {
+    // Pitch RMS 0.43 / 1.10 / 1.91 deg in ss3 / ss4 / ss5 with kim2020's tow-point RAO
+    // (0.71 / 1.46 / 2.84 with RAO 1, before issue 11), 2.07 deg in the 1 m, 8 s heave.
+    for (r, want) in sea.iter().zip([0.43, 1.10, 1.91, 2.07]) {
         assert_close("pitch RMS", num(r, "pitch_rms_deg"), want, 0.01);
     }
     // Pitch RMS grows with H_s, and the text names the largest.
-    assert!(section.contains("The largest pitch RMS is sea_ss5's, 2.84°"));
+    assert!(section.contains("The largest pitch RMS is heave_1m_8s's, 2.07°"));
     // The naca0018 problem has no cable runs: no section, no `sea` key.
     let naca: Value =
         serde_json::from_str(&committed_in("kim2020-naca0018", "summary.json")).unwrap();
