@@ -19,8 +19,14 @@ fn with_scenario(keys: &str) -> String {
 }
 
 /// kim2020 with its first sea state's `significant_height_m = 0.88` line replaced by `keys`.
+/// kim2020 with these keys in ss3 in place of its H_s, its tow-point RAO taken out (a key
+/// may give its own).
 fn with_ss3(keys: &str) -> String {
-    kim2020_edited("significant_height_m = 0.88", keys)
+    let rao = "seed = 1\nrao = [[0.0, 1.0], [0.6, 1.0], [0.8, 0.8], [1.0, 0.45], [1.2, 0.2], \
+               [1.5, 0.05], [2.0, 0.0]]\n";
+    let text = kim2020_edited("significant_height_m = 0.88", keys);
+    assert!(text.contains(rao), "fixture: ss3's RAO moved");
+    text.replacen(rao, "seed = 1\n", 1)
 }
 
 #[test]
@@ -32,7 +38,16 @@ fn kim2020_has_three_head_sea_states_and_an_elastic_cable() {
     assert_eq!((ss4.significant_height, ss4.peak_period), (1.88, 8.8));
     assert_eq!((ss4.gamma, ss4.components, ss4.seed), (3.3, 200, 2));
     assert!((ss4.heading - PI).abs() < 1e-15);
-    assert_eq!(ss4.rao, None);
+    // The illustrative tow-point RAO of a ~60 m survey vessel in head seas.
+    let rao = ss4
+        .rao
+        .as_ref()
+        .expect("kim2020's sea states have a tow-point RAO");
+    assert_eq!(rao.rows()[3], (1.0, 0.45));
+    assert_eq!(
+        (ss4.rao_gain(0.3), ss4.rao_gain(0.9), ss4.rao_gain(3.0)),
+        (1.0, 0.625, 0.0)
+    );
     let seeds: Vec<u64> = p.sea_states.iter().map(|s| s.seed).collect();
     assert_eq!(seeds, [1, 2, 3]);
     let cable = p.cable.as_ref().unwrap();

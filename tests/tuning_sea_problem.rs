@@ -176,23 +176,28 @@ fn a_problem_without_sea_states_has_no_sea_set_and_refuses_the_sea_objective() {
 }
 
 #[test]
-fn a_sea_key_without_sea_states_has_no_effect_and_is_refused() {
-    let text = tuning_of(&without_sea_states(), "segments = 20");
+fn sea_keys_without_a_sea_set_are_ignored_by_the_settling_objective() {
+    for text in [
+        tuning_of(&without_sea_states(), "segments = 20"),
+        tuning_of(&without_cable(), "sea_states = [\"ss4\"]"),
+    ] {
+        let t = ok(&text).tuning.unwrap();
+        assert_eq!((t.objective, t.sea), (Objective::Settling, None));
+    }
+    // Their values are still checked.
     rejected_with(
-        &text,
-        "tuning.segments = 20",
-        "has no effect: the problem has no [[sea_state]]",
+        &tuning_of(&without_sea_states(), "segments = 0"),
+        "tuning.segments = 0",
+        "",
     );
-    let text = tuning_of(&without_cable(), "sea_states = [\"ss4\"]");
+}
+
+#[test]
+fn a_sea_state_named_twice_is_refused() {
     rejected_with(
-        &text,
-        "tuning.sea_states = [\"ss4\"]",
-        "has no effect: the problem has no [[sea_state]]",
-    );
-    rejected_with(
-        &text,
-        "tuning.sea_states[0] = \"ss4\"",
-        "names no [[sea_state]] entry (known: none)",
+        &with_tuning("sea_states = [\"ss4\", \"ss4\"]"),
+        "tuning.sea_states[1] = \"ss4\"",
+        "is named twice",
     );
 }
 

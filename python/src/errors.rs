@@ -112,9 +112,8 @@ pub fn tune(e: &TuneError) -> PyErr {
         TuneError::Simulation {
             source, scenario, ..
         } => sim(scenario, source),
-        TuneError::Search { .. } | TuneError::Placement(_) | TuneError::Sea { .. } => {
-            SolverError::new_err(e.to_string())
-        }
+        TuneError::Sea { scenario, source } => cable(scenario, source),
+        TuneError::Search { .. } | TuneError::Placement(_) => SolverError::new_err(e.to_string()),
         TuneError::NoSeaSet
         | TuneError::NoSpec
         | TuneError::UnknownPoint { .. }

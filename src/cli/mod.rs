@@ -179,9 +179,8 @@ fn tune_exit(e: &towfish_opt::tuning::TuneError) -> u8 {
     match e {
         TuneError::StaticallyInfeasible { .. } => exit::DESIGN_INFEASIBLE,
         TuneError::Simulation { source, .. } => sim_exit(source),
-        TuneError::Search { .. } | TuneError::Placement(_) | TuneError::Sea { .. } => {
-            exit::SOLVER_FAILURE
-        }
+        TuneError::Sea { source, .. } => cable_exit(source),
+        TuneError::Search { .. } | TuneError::Placement(_) => exit::SOLVER_FAILURE,
         TuneError::NoSeaSet
         | TuneError::NoSpec
         | TuneError::UnknownPoint { .. }

@@ -124,11 +124,17 @@ pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
         })?;
     }
     super::emit(a.json, &report, || render(&report));
-    Ok(if report.tuned.worst_settling_time_s.is_some() {
-        Outcome::Ok
-    } else {
-        Outcome::DesignInfeasible
-    })
+    // A sea answer that misses a constraint (no gains of the box meet them all) is a negative
+    // answer, like tuned gains that leave a step unsettled.
+    let sea_infeasible =
+        report.objective == "sea" && report.sea.as_ref().is_some_and(|s| !s.feasible);
+    Ok(
+        if report.tuned.worst_settling_time_s.is_some() && !sea_infeasible {
+            Outcome::Ok
+        } else {
+            Outcome::DesignInfeasible
+        },
+    )
 }
 
 /// The problem text with `c`'s gains, validated as a file at `out`.
@@ -182,17 +188,24 @@ fn render_sea(s: &SeaTuning, objective: &str) -> String {
     let seeds: Vec<String> = s.check_seeds.iter().map(u64::to_string).collect();
     let mut out = format!(
         "\nSea states (MODEL.md §10): {} sea scenarios (designs × conditions × sea states × actuators) in {}\n\
-         on {lengths} m of cable ({} segments); the sea gains keep t_s ≤ {} s. Answer ({objective} objective): the {objective} gains (*).\n\
+         on {lengths} m of cable ({} segments); the sea gains {} t_s ≤ {} s. Answer ({objective} objective): the {objective} gains (*).\n\
          θ spec: spectral pitch RMS of the linearised loop (the sea search's measure); θ time, δ rate (RMS elevator rate)\n\
-         and sat. (time saturated): the time-domain check, {} s after {} s of warm-up on seeds {}.\n",
+         and sat. (time saturated): the time-domain check, {} s runs analysed after their first {} s, seeds {}.\n",
         s.scenario_count,
         s.sea_states.join(", "),
         s.segments,
+        if s.feasible { "keep" } else { "were to keep" },
         s.max_settling_s,
         s.check_horizon_s,
         s.check_warmup_s,
         seeds.join(", "),
     );
+    if !s.feasible {
+        out.push_str("INFEASIBLE: no gains of the box meet every sea constraint; the sea gains miss least:\n");
+        for v in &s.violations {
+            out.push_str(&format!("  {v}\n"));
+        }
+    }
     let header = [
         "gains",
         "K_p",

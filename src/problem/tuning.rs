@@ -214,24 +214,12 @@ impl NoSeaSet {
             ),
         }
     }
-
-    /// Why a sea key is refused in a problem without the sea objective.
-    fn no_effect(&self) -> String {
-        let why = match self {
-            NoSeaSet::SeaStates => "the problem has no [[sea_state]]".to_string(),
-            NoSeaSet::Stiffness => "[cable] has no axial_stiffness_n (EA, N)".to_string(),
-            NoSeaSet::Length(name) => format!(
-                "condition {name:?} has no cable length (set cable_length_m here or length_m in \
-                 [cable])"
-            ),
-        };
-        format!("has no effect: {why}, so there is no sea objective")
-    }
 }
 
 /// The sea objective's keys, checked (MODEL.md section 10): `None` when the problem cannot
-/// build its set ([`NoSeaSet`]); then `objective = "sea"` is an error naming it, and so is each
-/// sea key given (it has no effect). Defaults are checked only when the set is built.
+/// build its set ([`NoSeaSet`]); then `objective = "sea"` is an error naming it, and the
+/// settling objective ignores the sea keys (their values are still range-checked). Defaults
+/// are checked only when the set is built.
 fn validate_sea(
     c: &mut Checker,
     t: &TuningFile,
@@ -250,7 +238,18 @@ fn validate_sea(
                 );
             }
             for (i, name) in names.iter().enumerate() {
-                names_sea_state(c, &format!("tuning.sea_states[{i}]"), name, seas);
+                // With no sea states at all there is no sea set: the names are ignored then
+                // (or refused through `objective = "sea"`).
+                if !seas.is_empty() {
+                    names_sea_state(c, &format!("tuning.sea_states[{i}]"), name, seas);
+                }
+                if names[..i].contains(name) {
+                    c.fail(
+                        format!("tuning.sea_states[{i}]"),
+                        format!("{name:?}"),
+                        "is named twice",
+                    );
+                }
             }
             names.clone()
         }
@@ -273,12 +272,9 @@ fn validate_sea(
     };
     match (&missing, objective) {
         (Some(m), Objective::Sea) => c.fail("tuning.objective", "\"sea\"", &m.needs()),
-        (Some(m), Objective::Settling) => {
-            for (key, value) in given_sea_keys(t) {
-                c.fail(format!("tuning.{key}"), value, &m.no_effect());
-            }
-        }
-        (None, _) => {}
+        // Without a sea set the settling objective ignores the sea keys (a problem file can
+        // keep its [tuning] while its sea states or cable are taken out).
+        (Some(_), Objective::Settling) | (None, _) => {}
     }
     // A default is checked only where it is used: when the set is built.
     let check = |given: bool| given || missing.is_none();
@@ -393,28 +389,4 @@ fn cable_lengths(c: &mut Checker, given: Option<f64>, ctx: &SeaContext) -> Vec<O
         spans_depth(c, at, l, k);
     }
     vec![Some(l); conditions.len()]
-}
-
-/// The sea keys the file gives, with their values as written (for "has no effect").
-fn given_sea_keys(t: &TuningFile) -> Vec<(&'static str, String)> {
-    let num = |v: Option<f64>| v.map(|x| Num(x).to_string());
-    [
-        (
-            "sea_states",
-            t.sea_states.as_ref().map(|n| format!("{n:?}")),
-        ),
-        ("cable_length_m", num(t.cable_length_m)),
-        ("segments", t.segments.map(|v| v.to_string())),
-        ("max_settling_s", num(t.max_settling_s)),
-        (
-            "max_elevator_rate_rms_degps",
-            num(t.max_elevator_rate_rms_degps),
-        ),
-        ("rate_limit_sigmas", num(t.rate_limit_sigmas)),
-        ("check_horizon_s", num(t.check_horizon_s)),
-        ("check_warmup_s", num(t.check_warmup_s)),
-    ]
-    .into_iter()
-    .filter_map(|(k, v)| v.map(|v| (k, v)))
-    .collect()
 }

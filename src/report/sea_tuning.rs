@@ -66,6 +66,13 @@ pub fn sea_tuning_section(doc: &mut Document, p: &Problem, sea: &SeaTuning, eval
     gains_table(doc, sea);
     check_table(doc, sea);
     actuator_table(doc, sea);
+    if !sea.feasible {
+        doc.para(format!(
+            "**Infeasible.** No gains of the box meet every sea constraint; the sea-tuned gains \
+             are those that miss least: {}.",
+            sea.violations.join("; ")
+        ));
+    }
     doc.para(conclusion(p, sea));
 }
 

@@ -13,8 +13,9 @@
 //! gain search re-solves only that small system ([`Condensed::response`]).
 //!
 //! Statistics: for ζ = Σ a_i cos(ω_e,i t + ε_i) (a sea state's components, [`Realisation`])
-//! the linear response's mean square over the record's repeat period is Σ a_i²/2 |ŷ(ω_e,i)|²
-//! whatever the phases: the spectral RMS equals the time-domain RMS of the linearised loop.
+//! the linear response's long-time mean square is Σ a_i²/2 |ŷ(ω_e,i)|² whatever the phases
+//! (distinct frequencies: the cross terms average out): the spectral RMS is the time-domain
+//! RMS of the linearised loop over a long record.
 //! It leaves out what is not linear: saturation, the rate limit, stall, slack, and the drag's
 //! growth with the motion (quadratic drag is linearised about the steady flow).
 
@@ -261,14 +262,14 @@ impl LinearTow {
                 let mut s = d(m);
                 let mut r = rhs(m);
                 for k in (1..m).rev() {
-                    let inv = s.try_inverse().unwrap_or_else(Matrix4::zeros);
+                    let inv = s.try_inverse().unwrap_or_else(singular);
                     let u = -self.upper[k - 1].map(C::from);
                     let l = -self.lower[k - 1].map(C::from);
                     let x = u * inv;
                     s = d(k) - x * l;
                     r = rhs(k) - x * r;
                 }
-                let inv = s.try_inverse().unwrap_or_else(Matrix4::zeros);
+                let inv = s.try_inverse().unwrap_or_else(singular);
                 Frequency {
                     omega: w,
                     p: inv * self.a_1f.map(C::from),
@@ -304,6 +305,12 @@ impl LinearTow {
         let eig = mat.eigenvalues().map_err(|e| format!("{e:?}"))?;
         Ok(eig.iter().map(|l| l.re).fold(f64::NEG_INFINITY, f64::max))
     }
+}
+
+/// A block that cannot be inverted (the cable resonant without damping at this frequency):
+/// NaN, so that every response through it is NaN and a search ranks it infeasible.
+fn singular() -> Matrix4<C> {
+    Matrix4::from_element(C::new(f64::NAN, f64::NAN))
 }
 
 /// The cable eliminated at one frequency: node 1 = P ŷ_f + r ζ̂.
@@ -368,7 +375,7 @@ impl Condensed {
                 let y = m
                     .lu()
                     .solve(&rhs)
-                    .unwrap_or_else(|| SVector::from_element(C::new(f64::INFINITY, f64::INFINITY)));
+                    .unwrap_or_else(|| SVector::from_element(C::new(f64::NAN, f64::NAN)));
                 Response {
                     omega: e.omega,
                     pitch: y[ix::THETA],

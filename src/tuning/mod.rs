@@ -52,8 +52,11 @@ pub enum TuneError {
     Search { message: String },
     #[error("simulating {scenario}: {source}")]
     Simulation { scenario: String, source: SimError },
-    #[error("sea scenario {scenario}: {message}")]
-    Sea { scenario: String, message: String },
+    #[error("sea scenario {scenario}: {source}")]
+    Sea {
+        scenario: String,
+        source: crate::seakeeping::CableRunError,
+    },
     #[error("the sea objective needs [[sea_state]]s and a [cable] with axial_stiffness_n (EA, N)")]
     NoSeaSet,
 }
@@ -231,6 +234,9 @@ pub fn tune_with(
     if let Some(s) = seed {
         spec.seed = s;
     }
+    if (objective == Objective::Sea || compare_sea) && spec.sea.is_none() {
+        return Err(TuneError::NoSeaSet);
+    }
     let scenarios = tuning_scenarios(p, &spec, max_margin)?;
     let base = p.controller.clone();
     let model = Settling {
@@ -289,6 +295,15 @@ pub fn tune_with(
             )?,
             sea_gain_set("sea", &loops, &base, &found.gains, &sea_steps, true, &done)?,
         ];
+        let feasible = found.cost < INFEASIBLE;
+        let mut violations = model.violations(&gain_sets[2], &sea_steps);
+        if !feasible && violations.is_empty() {
+            violations.push(
+                "oscillation: a step scenario keeps swinging band to band (a sustained \
+                 oscillation)"
+                    .into(),
+            );
+        }
         report.sea = Some(SeaTuning {
             sea_states: sea.sea_states.clone(),
             scenario_count: loops.iter().map(|l| l.seas.len()).sum(),
@@ -304,6 +319,8 @@ pub fn tune_with(
                 .iter()
                 .filter_map(|n| p.sea_states.iter().find(|s| &s.name == n).map(|s| s.seed))
                 .collect(),
+            feasible,
+            violations: if feasible { Vec::new() } else { violations },
             gain_sets,
             evaluations: found.evaluations,
             simulations: found.simulations,

@@ -14,7 +14,7 @@
 //!
 //! What linearisation leaves out (saturation, the rate limit, stall, slack) is measured by the
 //! **check**: every gain set compared (the paper's, the settling-tuned, the sea-tuned) run in
-//! the time domain on the same seeded realisation of each sea state ([`check_gain_set`]).
+//! the time domain on the same seeded realisation of each sea state ([`sea_gain_set`]).
 
 use rayon::prelude::*;
 use serde::Serialize;
@@ -32,8 +32,8 @@ use crate::model::{Controller, Design, SeaTuningSpec, TuningSpec};
 use crate::problem::Problem;
 use crate::sea::{HeaveTrack, Realisation, ShipMotion};
 use crate::seakeeping::{
-    CableRunSetup, Condensed, LinearTow, STABLE_RATE_STEP, SpectralRms, TowfishBlock, components,
-    run_cable,
+    CableRunError, CableRunSetup, Condensed, LinearTow, STABLE_RATE_STEP, SpectralRms,
+    TowfishBlock, components, run_cable,
 };
 
 /// One sea state met by a sea loop: its realisation and the cable condensed at its
@@ -72,10 +72,7 @@ pub fn sea_loops(
     sea: &SeaTuningSpec,
     max_margin: Option<Design>,
 ) -> Result<Vec<SeaLoop>, TuneError> {
-    let cable = p.cable.clone().ok_or_else(|| TuneError::Sea {
-        scenario: "(all)".into(),
-        message: "the sea objective needs the problem's [cable]".into(),
-    })?;
+    let cable = p.cable.clone().ok_or(TuneError::NoSeaSet)?;
     let designs = tuning_designs(p, spec, max_margin)?;
     let mut jobs = Vec::new();
     for (dname, design) in &designs {
@@ -104,12 +101,8 @@ pub fn sea_loops(
         .collect();
     jobs.into_par_iter()
         .map(|(name, sim, length)| {
-            let fail = |message: String| TuneError::Sea {
-                scenario: name.clone(),
-                message,
-            };
             let line = LumpedLine::new(&cable, length, sea.segments, p.water.density)
-                .ok_or_else(|| fail("the sea objective needs [cable] axial_stiffness_n".into()))?;
+                .ok_or(TuneError::NoSeaSet)?;
             let setup = CableRunSetup {
                 sim,
                 cable: cable.clone(),
@@ -117,7 +110,10 @@ pub fn sea_loops(
                 warmup: sea.check_warmup,
                 rate_step: STABLE_RATE_STEP,
             };
-            let linear = LinearTow::new(&setup).map_err(|e| fail(e.to_string()))?;
+            let linear = LinearTow::new(&setup).map_err(|source| TuneError::Sea {
+                scenario: name.clone(),
+                source,
+            })?;
             let cases = seas
                 .iter()
                 .map(|s| {
@@ -182,7 +178,7 @@ impl SeaObjective<'_> {
     /// [`spectral`]): the file's `max_elevator_rate_rms_degps`, and for an actuator with a
     /// rate limit δ̇_max at most δ̇_max / `rate_limit_sigmas` when that is set (the Gaussian
     /// rate the linearised loop asks for then stays inside the limit that many σ).
-    fn rate_limits(&self) -> Vec<Option<f64>> {
+    pub fn rate_limits(&self) -> Vec<Option<f64>> {
         self.loops
             .iter()
             .flat_map(|l| {
@@ -291,10 +287,61 @@ impl CostModel for SeaObjective<'_> {
     }
 }
 
+impl SeaObjective<'_> {
+    /// What gain set `g` (its step report `steps`) misses of the constraints, in words
+    /// (empty: it meets them all).
+    pub fn violations(&self, g: &SeaGainSet, steps: &GainsReport) -> Vec<String> {
+        let mut out = Vec::new();
+        match steps.worst_settling_time_s {
+            None => out.push(format!(
+                "max_settling_s: {} of {} step scenarios settle",
+                steps.settled,
+                steps.scenarios.len()
+            )),
+            Some(t) if t > self.sea.max_settling => out.push(format!(
+                "max_settling_s: the worst settling time is {t:.3} s > {} s",
+                self.sea.max_settling
+            )),
+            Some(_) => {}
+        }
+        for s in &steps.scenarios {
+            match (s.stable, s.damping_ratio) {
+                (Some(true), Some(z)) if z >= self.spec.min_damping_ratio => {}
+                (_, z) => out.push(format!(
+                    "min_damping_ratio: step scenario {} has ζ = {} (stable: {:?})",
+                    s.scenario,
+                    z.map_or("none".into(), |z| format!("{z:.3}")),
+                    s.stable
+                )),
+            }
+        }
+        for (s, limit) in g.scenarios.iter().zip(self.rate_limits()) {
+            if let Some(l) = limit
+                && s.spectral_elevator_rate_rms_degps > l.to_degrees() * (1.0 + 1e-9)
+            {
+                out.push(format!(
+                    "elevator rate: {} asks for {:.3}°/s RMS > {:.3}°/s",
+                    s.scenario,
+                    s.spectral_elevator_rate_rms_degps,
+                    l.to_degrees()
+                ));
+            }
+            if !s.max_real_part_per_s.is_some_and(|r| r < 0.0) {
+                out.push(format!(
+                    "stability: the linearised sea loop {} is unstable (max Re λ {:?} 1/s)",
+                    s.scenario, s.max_real_part_per_s
+                ));
+            }
+        }
+        out
+    }
+}
+
 /// A time-domain run of one sea scenario (MODEL.md section 10, nonlinear), with units.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SeaCheck {
-    /// "ok", or "slack" (the cable went slack for good and the run stopped).
+    /// "ok", "slack" (the cable went slack for good and the run stopped), or "non-finite" (the
+    /// run diverged; every number is then NaN, null in JSON).
     pub status: &'static str,
     pub pitch_rms_deg: f64,
     pub pitch_max_deviation_deg: f64,
@@ -370,6 +417,10 @@ pub struct SeaTuning {
     pub check_warmup_s: f64,
     /// The seeds of the sea states' realisations the check ran on.
     pub check_seeds: Vec<u64>,
+    /// Whether the sea-tuned gains meet every constraint; if not, what they miss (the search
+    /// then returns the gains that miss least: no gains of the box meet them all).
+    pub feasible: bool,
+    pub violations: Vec<String>,
     /// paper, settling, sea.
     pub gain_sets: Vec<SeaGainSet>,
     /// The sea search: candidates, simulations (step runs), and (evaluations, best worst
@@ -390,10 +441,28 @@ pub fn check_case(l: &SeaLoop, k: usize, controller: &Controller) -> Result<SeaC
         setup.sim.horizon,
         ramp_of(setup.warmup),
     );
-    let r = run_cable(&setup, &|t| track.at(t), &mut ()).map_err(|e| TuneError::Sea {
-        scenario: l.scenario(k),
-        message: e.to_string(),
-    })?;
+    let r = match run_cable(&setup, &|t| track.at(t), &mut ()) {
+        Ok(r) => r,
+        // A gain set that diverges in this sea is an outcome of the check, not a failure.
+        Err(CableRunError::NonFinite { .. }) => {
+            return Ok(SeaCheck {
+                status: "non-finite",
+                pitch_rms_deg: f64::NAN,
+                pitch_max_deviation_deg: f64::NAN,
+                depth_rms_m: f64::NAN,
+                elevator_rate_rms_degps: f64::NAN,
+                saturated_time_s: f64::NAN,
+                stalled_time_s: f64::NAN,
+                slack_time_s: f64::NAN,
+            });
+        }
+        Err(source) => {
+            return Err(TuneError::Sea {
+                scenario: l.scenario(k),
+                source,
+            });
+        }
+    };
     let m = r.metrics;
     Ok(SeaCheck {
         status: r.status.as_str(),
@@ -460,7 +529,16 @@ pub fn sea_gain_set(
             names.push(s.sea_state.clone());
         }
     }
-    let max = |v: Vec<f64>| v.into_iter().reduce(f64::max);
+    // The worst of a set; NaN (a diverged run) if any is.
+    let max = |v: Vec<f64>| {
+        v.into_iter().reduce(|a, b| {
+            if a.is_nan() || b.is_nan() {
+                f64::NAN
+            } else {
+                a.max(b)
+            }
+        })
+    };
     let sea_states = names
         .into_iter()
         .map(|name| {
@@ -563,39 +641,72 @@ pub fn placement_sea(p: &Problem, max_margin: Design) -> Result<Vec<PlacementSea
             Ok(loops) => {
                 let blocks = blocks(&loops, &p.controller);
                 let rms = spectral(&loops, &blocks);
-                let mut k = 0;
-                let mut worst: Vec<(f64, String, SpectralRms)> = sea
-                    .sea_states
-                    .iter()
-                    .map(|_| (f64::NEG_INFINITY, String::new(), rms[0]))
+                let stable: Vec<bool> = loops
+                    .par_iter()
+                    .zip(&blocks)
+                    .map(|(l, b)| l.linear.max_real_part(b).is_ok_and(|r| r < 0.0))
                     .collect();
-                for l in &loops {
-                    for (j, _) in l.seas.iter().enumerate() {
-                        let r = rms[k];
-                        if r.pitch > worst[j].0 {
-                            let scenario = l.scenario(j).replacen("max_margin", &name, 1);
-                            worst[j] = (r.pitch, scenario, r);
-                        }
-                        k += 1;
+                // Per sea state: the worst (RMS, scenario), or why there is none.
+                type Worst = Option<Result<(SpectralRms, String), String>>;
+                let mut worst: Vec<Worst> = vec![None; sea.sea_states.len()];
+                for (&(i, j), r) in cases(&loops).iter().zip(&rms) {
+                    let scenario = loops[i].scenario(j).replacen("max_margin", &name, 1);
+                    let bad = if !stable[i] {
+                        Some(format!(
+                            "unstable: the linearised loop {scenario} with the file's gains"
+                        ))
+                    } else if !r.pitch.is_finite() {
+                        Some(format!("non-finite response in {scenario}"))
+                    } else {
+                        None
+                    };
+                    // A failure sticks; otherwise the larger pitch RMS wins.
+                    let keep = match (&worst[j], &bad) {
+                        (Some(Err(_)), _) => true,
+                        (Some(Ok(w)), None) => w.0.pitch >= r.pitch,
+                        _ => false,
+                    };
+                    if !keep {
+                        worst[j] = Some(match bad {
+                            Some(why) => Err(why),
+                            None => Ok((*r, scenario)),
+                        });
                     }
                 }
                 sea.sea_states
                     .iter()
                     .zip(worst)
-                    .map(|(s, (_, scenario, r))| PlacementSea {
-                        design: name.clone(),
-                        r_cx_m: design.r_cx,
-                        x_g_m: design.x_g,
-                        sea_state: s.clone(),
-                        spectral_pitch_rms_deg: Some(r.pitch.to_degrees()),
-                        worst_scenario: Some(scenario),
-                        spectral_elevator_rms_deg: Some(r.elevator.to_degrees()),
-                        spectral_elevator_rate_rms_degps: Some(r.elevator_rate.to_degrees()),
-                        failure: None,
+                    .map(|(s, w)| {
+                        let row = PlacementSea {
+                            design: name.clone(),
+                            r_cx_m: design.r_cx,
+                            x_g_m: design.x_g,
+                            sea_state: s.clone(),
+                            spectral_pitch_rms_deg: None,
+                            worst_scenario: None,
+                            spectral_elevator_rms_deg: None,
+                            spectral_elevator_rate_rms_degps: None,
+                            failure: None,
+                        };
+                        match w.unwrap_or_else(|| Err("no sea loop".into())) {
+                            Ok((r, scenario)) => PlacementSea {
+                                spectral_pitch_rms_deg: Some(r.pitch.to_degrees()),
+                                worst_scenario: Some(scenario),
+                                spectral_elevator_rms_deg: Some(r.elevator.to_degrees()),
+                                spectral_elevator_rate_rms_degps: Some(
+                                    r.elevator_rate.to_degrees(),
+                                ),
+                                ..row
+                            },
+                            Err(why) => PlacementSea {
+                                failure: Some(why),
+                                ..row
+                            },
+                        }
                     })
                     .collect()
             }
-            Err(TuneError::Sea { message, .. }) => sea
+            Err(TuneError::Sea { source, .. }) => sea
                 .sea_states
                 .iter()
                 .map(|s| PlacementSea {
@@ -607,7 +718,7 @@ pub fn placement_sea(p: &Problem, max_margin: Design) -> Result<Vec<PlacementSea
                     worst_scenario: None,
                     spectral_elevator_rms_deg: None,
                     spectral_elevator_rate_rms_degps: None,
-                    failure: Some(message.clone()),
+                    failure: Some(source.to_string()),
                 })
                 .collect(),
             Err(e) => return Err(e),
