@@ -106,12 +106,17 @@ fn spectral_rms_agrees_with_the_time_domain_runs() {
     }
 }
 
-/// The towfish's rows for the problem's own controller are the Jacobian's.
+/// The towfish's rows for another controller (the steady e_I = δ*/K_i moved with its K_i) are
+/// those of the Jacobian linearised with that controller from the start.
 #[test]
 fn the_towfish_block_is_the_jacobians() {
-    let setup = scenario_setup("sea_ss4");
+    let mut setup = scenario_setup("sea_ss4");
+    let base = LinearTow::new(&setup).unwrap();
+    setup.sim.controller.kp = 11.3;
+    setup.sim.controller.kd = 3.05;
+    setup.sim.controller.ki = 9.9;
     let lin = LinearTow::new(&setup).unwrap();
-    let b = lin.towfish_block(&setup.sim.controller);
+    let b = base.towfish_block(&setup.sim.controller);
     let n = lin.len();
     let a = lin.jacobian();
     for i in 0..ix::TOWFISH {

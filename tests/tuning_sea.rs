@@ -14,7 +14,7 @@ use towfish_opt::tuning::{
 };
 
 /// kim2020 reduced: design (c) at 2 m/s with the ideal actuator, in ss3 and ss4 on 300 m of
-/// cable; a short swarm; a 200 s check.
+/// cable; a short swarm; a 700 s check (640 s analysed).
 fn reduced() -> Problem {
     let mut text = common::kim2020_edited("points = [\"c\", \"h\"]", "points = [\"c\"]");
     for (from, to) in [
@@ -26,7 +26,7 @@ fn reduced() -> Problem {
         ("particles = 24", "particles = 10"),
         ("iterations = 25", "iterations = 8"),
         ("polish_iterations = 40", "polish_iterations = 20"),
-        ("check_horizon_s = 400.0", "check_horizon_s = 200.0"),
+        ("check_horizon_s = 400.0", "check_horizon_s = 700.0"),
     ] {
         assert!(text.contains(from), "{from}");
         text = text.replacen(from, to, 1);
@@ -86,7 +86,8 @@ fn sea_tuned_gains_beat_the_settling_tuned_ones_in_the_spectrum_and_the_time_dom
         [r.tuned.kp, r.tuned.kd, r.tuned.ki],
         [sea.kp, sea.kd, sea.ki]
     );
-    // Measured: 0.44° against 0.13° in ss4 (spectral), the time domain within 10 %.
+    // Measured: 0.041° against 0.107° (spectral), the time domain within 10 %.
+    assert!(r.sea.as_ref().unwrap().feasible);
     assert!(sea.worst_spectral_pitch_rms_deg < 0.6 * settling.worst_spectral_pitch_rms_deg);
     let (td_sea, td_settling) = (
         sea.worst_check_pitch_rms_deg.unwrap(),
@@ -134,9 +135,10 @@ fn sea_tuned_gains_stay_better_on_fresh_seeds() {
     let (sea, settling) = (worst("sea"), worst("settling"));
     println!("fresh seeds: sea {sea:.4}°, settling {settling:.4}°");
     assert!(sea < 0.6 * settling);
-    // And the fresh record's value is within 15 % of the tuning record's (not its noise).
-    let tuned_on = set(r, "sea").worst_check_pitch_rms_deg.unwrap();
-    assert!((sea / tuned_on - 1.0).abs() < 0.15, "{sea} vs {tuned_on}");
+    // And the fresh record's value is within 15 % of the spectral one (not the tuning record's
+    // noise).
+    let spectral = set(r, "sea").worst_spectral_pitch_rms_deg;
+    assert!((sea / spectral - 1.0).abs() < 0.15, "{sea} vs {spectral}");
 }
 
 #[test]
@@ -167,33 +169,63 @@ fn the_constraints_hold_at_the_sea_answer() {
     }
 }
 
+/// A rate limit just below the free answer's RMS elevator rate: the answer either meets it
+/// (and pays in pitch) or says it is infeasible and names a violated constraint. (The rate the
+/// sea asks for hardly depends on the gains that regulate it: 2.43°/s for the sea-tuned, 2.47°/s
+/// for the settling-tuned gains in ss4 at 2 m/s.)
 #[test]
-fn an_elevator_rate_limit_binds_at_the_answer() {
+fn an_elevator_rate_limit_is_met_or_reported() {
     let r = answer();
     let free = set(r, "sea");
-    let rate = free
-        .scenarios
-        .iter()
-        .map(|s| s.spectral_elevator_rate_rms_degps)
-        .fold(0.0, f64::max);
-    let limit = 0.8 * rate;
+    let worst_rate = |g: &SeaGainSet| {
+        g.scenarios
+            .iter()
+            .map(|s| s.spectral_elevator_rate_rms_degps)
+            .fold(0.0, f64::max)
+    };
+    let limit = 0.97 * worst_rate(free);
     let mut p = reduced();
     let t = p.tuning.as_mut().unwrap();
     t.sea.as_mut().unwrap().max_elevator_rate_rms = Some(limit.to_radians());
     t.sea.as_mut().unwrap().check_horizon = 100.0;
     let limited = tune_with(&p, None, None, Objective::Sea, false, &Silent).unwrap();
+    let s = limited.sea.as_ref().unwrap();
     let g = set(&limited, "sea");
-    let worst_rate = g
-        .scenarios
-        .iter()
-        .map(|s| s.spectral_elevator_rate_rms_degps)
-        .fold(0.0, f64::max);
     println!(
-        "limit {limit:.3}°/s: answer {worst_rate:.3}°/s, pitch {:.4}° (free {:.4}°)",
-        g.worst_spectral_pitch_rms_deg, free.worst_spectral_pitch_rms_deg
+        "limit {limit:.3}°/s: answer {:.3}°/s, pitch {:.4}° (free {:.4}°), feasible {}: {:?}",
+        worst_rate(g),
+        g.worst_spectral_pitch_rms_deg,
+        free.worst_spectral_pitch_rms_deg,
+        s.feasible,
+        s.violations
     );
-    assert!(worst_rate <= limit * (1.0 + 1e-12));
+    if s.feasible {
+        assert!(worst_rate(g) <= limit * (1.0 + 1e-9));
+        assert!(s.violations.is_empty());
+    } else {
+        assert!(!s.violations.is_empty());
+    }
     assert!(g.worst_spectral_pitch_rms_deg >= free.worst_spectral_pitch_rms_deg);
+}
+
+/// A guard no gains can meet with the step settling in 5 s: the answer says it is infeasible
+/// and names what binds.
+#[test]
+fn an_impossible_rate_guard_is_an_infeasible_answer_naming_it() {
+    let mut p = reduced();
+    let t = p.tuning.as_mut().unwrap();
+    let sea = t.sea.as_mut().unwrap();
+    sea.max_elevator_rate_rms = Some(0.01_f64.to_radians());
+    sea.check_horizon = 100.0;
+    let r = tune_with(&p, None, None, Objective::Sea, false, &Silent).unwrap();
+    let s = r.sea.as_ref().unwrap();
+    println!("{:?}", s.violations);
+    assert!(!s.feasible);
+    assert!(
+        s.violations.iter().any(|v| v.starts_with("elevator rate:")),
+        "{:?}",
+        s.violations
+    );
 }
 
 #[test]
