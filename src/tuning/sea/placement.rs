@@ -85,17 +85,7 @@ pub fn placement_sea(p: &Problem, max_margin: Design) -> Result<Vec<PlacementSea
                     .iter()
                     .zip(worst)
                     .map(|(s, w)| {
-                        let row = PlacementSea {
-                            design: name.clone(),
-                            r_cx_m: design.r_cx,
-                            x_g_m: design.x_g,
-                            sea_state: s.clone(),
-                            spectral_pitch_rms_deg: None,
-                            worst_scenario: None,
-                            spectral_elevator_rms_deg: None,
-                            spectral_elevator_rate_rms_degps: None,
-                            failure: None,
-                        };
+                        let row = blank(&name, &design, s);
                         match w.unwrap_or_else(|| Err("no sea loop".into())) {
                             Ok((r, scenario)) => PlacementSea {
                                 spectral_pitch_rms_deg: Some(r.pitch.to_degrees()),
@@ -118,15 +108,8 @@ pub fn placement_sea(p: &Problem, max_margin: Design) -> Result<Vec<PlacementSea
                 .sea_states
                 .iter()
                 .map(|s| PlacementSea {
-                    design: name.clone(),
-                    r_cx_m: design.r_cx,
-                    x_g_m: design.x_g,
-                    sea_state: s.clone(),
-                    spectral_pitch_rms_deg: None,
-                    worst_scenario: None,
-                    spectral_elevator_rms_deg: None,
-                    spectral_elevator_rate_rms_degps: None,
                     failure: Some(source.to_string()),
+                    ..blank(&name, &design, s)
                 })
                 .collect(),
             Err(e) => return Err(e),
@@ -134,4 +117,19 @@ pub fn placement_sea(p: &Problem, max_margin: Design) -> Result<Vec<PlacementSea
         out.extend(rows);
     }
     Ok(out)
+}
+
+/// The row of `design` (named `name`) in sea state `sea_state` with no values yet.
+fn blank(name: &str, design: &Design, sea_state: &str) -> PlacementSea {
+    PlacementSea {
+        design: name.to_string(),
+        r_cx_m: design.r_cx,
+        x_g_m: design.x_g,
+        sea_state: sea_state.to_string(),
+        spectral_pitch_rms_deg: None,
+        worst_scenario: None,
+        spectral_elevator_rms_deg: None,
+        spectral_elevator_rate_rms_degps: None,
+        failure: None,
+    }
 }
