@@ -57,6 +57,19 @@ fn json(o: &std::process::Output) -> Value {
     serde_json::from_str(&stdout(o)).unwrap_or_else(|e| panic!("JSON: {e}\n{}", stdout(o)))
 }
 
+/// `tune-gains PATH --objective sea --quiet` plus `extra`.
+fn sea_tune(path: &std::path::Path, extra: &[&str]) -> std::process::Output {
+    let mut args = vec![
+        "tune-gains",
+        path.to_str().unwrap(),
+        "--objective",
+        "sea",
+        "--quiet",
+    ];
+    args.extend_from_slice(extra);
+    cli(&args)
+}
+
 fn num(v: &Value) -> f64 {
     v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
 }
@@ -64,19 +77,7 @@ fn num(v: &Value) -> f64 {
 #[test]
 fn sea_objective_answers_with_the_sea_gains_and_compares_three_sets() {
     let (_dir, path) = temp_problem(&reduced());
-    let path = path.to_str().unwrap();
-    let run = |threads: &str| {
-        cli(&[
-            "tune-gains",
-            path,
-            "--objective",
-            "sea",
-            "--json",
-            "--quiet",
-            "--threads",
-            threads,
-        ])
-    };
+    let run = |threads: &str| sea_tune(&path, &["--json", "--threads", threads]);
     let one = run("1");
     assert_eq!(one.status.code(), Some(0), "stderr: {}", stderr(&one));
     let two = run("2");
@@ -113,13 +114,7 @@ fn sea_objective_answers_with_the_sea_gains_and_compares_three_sets() {
 #[test]
 fn sea_objective_text_prints_the_comparison_tables() {
     let (_dir, path) = temp_problem(&reduced());
-    let o = cli(&[
-        "tune-gains",
-        path.to_str().unwrap(),
-        "--objective",
-        "sea",
-        "--quiet",
-    ]);
+    let o = sea_tune(&path, &[]);
     assert_eq!(o.status.code(), Some(0), "stderr: {}", stderr(&o));
     let text = stdout(&o);
     assert!(text.starts_with("Tuned gains: K_p = "), "{text}");
@@ -143,13 +138,7 @@ fn sea_objective_text_prints_the_comparison_tables() {
 #[test]
 fn sea_objective_without_a_sea_set_is_bad_input() {
     let (_dir, path) = temp_problem(&without_sea());
-    let o = cli(&[
-        "tune-gains",
-        path.to_str().unwrap(),
-        "--objective",
-        "sea",
-        "--quiet",
-    ]);
+    let o = sea_tune(&path, &[]);
     assert_eq!(o.status.code(), Some(2), "stdout: {}", stdout(&o));
     let e = stderr(&o);
     assert!(e.contains("sea objective needs [[sea_state]]s"), "{e}");

@@ -31,6 +31,15 @@ fn kim2020_report_compares_paper_settling_and_sea_gains_in_the_sea() {
     );
     assert!(section.contains("a rate-limited oscillation"));
     assert!(md.contains("\n### Pitch RMS each placement would see (paper gains, spectral)\n"));
+    // (e) and (f) cannot trim on the cable at 1.2 m/s: the cell says so, as `place --sea` does.
+    let placements = md
+        .split("\n### Pitch RMS each placement would see")
+        .nth(1)
+        .expect("placement section");
+    for d in ["| e |", "| f |"] {
+        let row = placements.lines().find(|l| l.starts_with(d)).expect(d);
+        assert_eq!(row.matches("no trim at 1.2 m/s").count(), 2, "{row}");
+    }
     for line in section.lines().filter(|l| l.starts_with('|')) {
         assert!(
             line.chars().count() <= 125,

@@ -140,3 +140,50 @@ fn the_towfish_block_is_the_jacobians() {
         }
     }
 }
+
+/// Following seas (heading 0°): at 1.5 m/s a wave component above g/U = 6.54 rad/s overtakes
+/// the ship backwards, met at a negative encounter frequency ω − ω²U/g. A short sea (H_s
+/// 0.3 m, T_p 3 s: its band reaches 9.4 rad/s) has such components; the spectral RMS folds
+/// them to |ω_e| and must still match the time-domain run (design (c), 300 m, RAO 1).
+#[test]
+fn following_seas_fold_negative_encounter_frequencies() {
+    use towfish_opt::sea::{HeaveTrack, Realisation};
+    use towfish_opt::seakeeping::{CableRecorder, run_cable};
+    let p = common::kim2020();
+    let mut sea = p.sea_states[0].clone();
+    sea.heading = 0.0;
+    sea.rao = None;
+    sea.significant_height = 0.3;
+    sea.peak_period = 3.0;
+    let setup = scenario_setup("sea_ss3");
+    let r = Realisation::new(&sea, setup.sim.speed);
+    let negative = r.omega_e.iter().filter(|w| **w < 0.0).count();
+    println!(
+        "{negative} of {} components met at ω_e < 0",
+        r.omega_e.len()
+    );
+    assert!(negative > 10);
+    let lin = LinearTow::new(&setup).unwrap();
+    let (w, a) = components(&r);
+    assert!(w.iter().all(|w| *w >= 0.0));
+    let rms = lin
+        .condense(&w)
+        .rms(&lin.towfish_block(&setup.sim.controller), &a);
+    let track = HeaveTrack::new(
+        &ShipMotion::Irregular(r),
+        setup.sim.dt,
+        setup.sim.horizon,
+        30.0,
+    );
+    let mut rec = CableRecorder::default();
+    let td = run_cable(&setup, &|t| track.at(t), &mut rec)
+        .unwrap()
+        .metrics;
+    println!(
+        "following seas: spectral pitch {:.4}°, time domain {:.4}°",
+        rms.pitch.to_degrees(),
+        td.pitch_rms.to_degrees()
+    );
+    // Measured: 0.2595° against 0.2605° (70 of 200 components at ω_e < 0).
+    assert!((rms.pitch / td.pitch_rms - 1.0).abs() < 0.05);
+}

@@ -10,7 +10,7 @@ use std::sync::OnceLock;
 use towfish_opt::model::Objective;
 use towfish_opt::problem::{Problem, parse};
 use towfish_opt::tuning::{
-    SeaGainSet, Silent, TuneReport, controller_with, sea_gain_set, sea_loops, tune, tune_with,
+    SeaGainSet, Silent, TuneReport, sea_gain_set, sea_loops, tune, tune_with,
 };
 
 /// kim2020 reduced: design (c) at 2 m/s with the ideal actuator, in ss3 and ss4 on 300 m of
@@ -258,9 +258,10 @@ fn the_settling_objective_is_untouched_by_the_sea_set() {
     ] {
         assert!((got - want).abs() < 5e-5, "{got} vs {want}");
     }
-    let c = controller_with(
-        &p.controller,
-        &[plain.tuned.kp, plain.tuned.kd, plain.tuned.ki],
-    );
-    assert_eq!(c.kp, plain.tuned.kp);
+    // Today's worst settling time (1.826 s, tests/tuning.rs asserts < 5 s).
+    let t = plain
+        .tuned
+        .worst_settling_time_s
+        .expect("every step settles");
+    assert!((t - 1.8255).abs() < 1e-3, "worst settling time {t} s");
 }

@@ -126,14 +126,14 @@ fn render_sea(rows: &[PlacementSea]) -> String {
             table.push((r.design.as_str(), head));
         }
         let row = &mut table.last_mut().expect("pushed").1;
-        match (r.spectral_pitch_rms_deg, &r.worst_scenario, &r.failure) {
-            (Some(rms), Some(s), _) => {
+        match (r.spectral_pitch_rms_deg, &r.worst_scenario) {
+            (Some(rms), Some(s)) => {
                 row.push(format!("{rms:.4}"));
                 row.push(s.clone());
             }
-            (_, _, failure) => {
+            _ => {
                 row.push("—".into());
-                row.push(short_failure(failure.as_deref().unwrap_or("failed")));
+                row.push(r.short_failure().unwrap_or_else(|| "failed".into()));
             }
         }
     }
@@ -156,19 +156,6 @@ fn render_sea(rows: &[PlacementSea]) -> String {
         out.push_str(&format!("{}: {text}\n", designs.join(", ")));
     }
     out
-}
-
-/// A failure's text, short enough for a table cell: its first clause, with the speed when
-/// the text names one ("no trim at 1.2 m/s"); the whole text follows the table.
-fn short_failure(text: &str) -> String {
-    let Some((head, rest)) = text.split_once(':') else {
-        return text.chars().take(40).collect();
-    };
-    let speed = rest.split_once(" at ").and_then(|(_, after)| {
-        let (v, unit) = after.trim_start().split_once(' ')?;
-        unit.starts_with("m/s").then(|| format!(" at {v} m/s"))
-    });
-    format!("{}{}", head.trim(), speed.unwrap_or_default())
 }
 
 fn render_placement(r: &PlaceReport) -> String {

@@ -353,10 +353,9 @@ pub fn placement_sea_section(doc: &mut Document, rows: &[PlacementSea]) {
                 states
                     .iter()
                     .map(|s| match of.iter().find(|r| r.sea_state == *s) {
-                        Some(r) => match (r.spectral_pitch_rms_deg, &r.failure) {
-                            (Some(v), _) => f(v, 3),
-                            (None, Some(why)) => short_failure(why),
-                            (None, None) => "-".into(),
+                        Some(r) => match r.spectral_pitch_rms_deg {
+                            Some(v) => f(v, 3),
+                            None => r.short_failure().unwrap_or_else(|| "-".into()),
                         },
                         None => "-".into(),
                     }),
@@ -371,15 +370,4 @@ pub fn placement_sea_section(doc: &mut Document, rows: &[PlacementSea]) {
          loop with the problem's own gains, as `place --sea` prints it: where in the box the sea is gentlest on the \
          pitch, before any tuning.",
     );
-}
-
-/// A failure reason short enough for a table cell.
-fn short_failure(why: &str) -> String {
-    if why.contains("steady") {
-        "no steady tow".into()
-    } else if why.chars().count() > 30 {
-        format!("{}…", why.chars().take(30).collect::<String>())
-    } else {
-        why.to_string()
-    }
 }

@@ -386,8 +386,9 @@ impl Condensed {
             .collect()
     }
 
-    /// The RMS values for heave components of amplitudes `amplitudes` (m) at these
-    /// frequencies: σ² = Σ a_i²/2 |ŷ(ω_i)|².
+    /// The RMS values (rad, m, rad, rad/s) for heave components of amplitudes `amplitudes`
+    /// (m) at these frequencies: MODEL.md §10's ζ = Σ a_i cos(ω_e,i t + ε_i) through the
+    /// linearised loop has the long-time mean square σ² = Σ a_i²/2 |ŷ(ω_i)|² (δ̇: |iω δ̂|).
     pub fn rms(&self, block: &TowfishBlock, amplitudes: &[f64]) -> SpectralRms {
         assert_eq!(
             amplitudes.len(),
@@ -411,8 +412,9 @@ impl Condensed {
     }
 }
 
-/// A sea state's heave components as the linearised loop sees them: |ω_e,i| (a component
-/// met at a negative encounter frequency is the same cosine at |ω_e|) and a_i.
+/// A sea state's heave components as the linearised loop sees them (MODEL.md §10): |ω_e,i|,
+/// rad/s (a component met at a negative encounter frequency, ω_e = ω − ω²U cos β/g < 0 in
+/// following seas, is the same cosine at |ω_e|), and a_i, m.
 pub fn components(r: &Realisation) -> (Vec<f64>, Vec<f64>) {
     (
         r.omega_e.iter().map(|w| w.abs()).collect(),

@@ -133,3 +133,19 @@ fn blank(name: &str, design: &Design, sea_state: &str) -> PlacementSea {
         failure: None,
     }
 }
+
+impl PlacementSea {
+    /// The failure in a few words for a table cell: the message's head (before its first
+    /// colon) and the speed it names ("no trim at 1.2 m/s"); `None` when there is no failure.
+    pub fn short_failure(&self) -> Option<String> {
+        let text = self.failure.as_deref()?;
+        let Some((head, rest)) = text.split_once(':') else {
+            return Some(text.chars().take(40).collect());
+        };
+        let speed = rest.split_once(" at ").and_then(|(_, after)| {
+            let (v, unit) = after.trim_start().split_once(' ')?;
+            unit.starts_with("m/s").then(|| format!(" at {v} m/s"))
+        });
+        Some(format!("{}{}", head.trim(), speed.unwrap_or_default()))
+    }
+}
