@@ -12,10 +12,12 @@ pub use cost::{
     bound_violation, controller_with, evaluate, feasible_cost, infeasible_cost, out_of_bounds,
     scenario_cost, stability_violation,
 };
-pub use scenarios::{TuneScenario, tuning_condition, tuning_designs, tuning_scenarios};
+pub use scenarios::{
+    TuneScenario, design_scenarios, tuning_condition, tuning_designs, tuning_scenarios,
+};
 pub use sea::{
     PlacementSea, SeaCase, SeaCheck, SeaGainSet, SeaLoop, SeaObjective, SeaPerformance,
-    SeaStateWorst, SeaTuning, check_case, placement_sea, sea_gain_set, sea_loops,
+    SeaStateWorst, SeaTuning, check_case, design_sea, placement_sea, sea_gain_set, sea_loops,
 };
 pub use search::{Progress, SearchOutcome, Silent, progress_steps, search};
 

@@ -24,42 +24,55 @@ pub fn tuning_scenarios(
     spec: &TuningSpec,
     max_margin: Option<Design>,
 ) -> Result<Vec<TuneScenario>, TuneError> {
-    let designs = tuning_designs(p, spec, max_margin)?;
     let mut out = Vec::new();
-    for (dname, design) in &designs {
-        for cname in &spec.conditions {
-            let cond = tuning_condition(p, cname)?;
-            for &m_d in &spec.disturbances {
-                for variant in &spec.actuators {
-                    let name = format!("{dname}/{cname}/{m_d:+}/{}", variant.name);
-                    // Runs start from trim without the disturbance and must end trimmed with
-                    // it: both must be within the elevators' reach (MODEL.md section 3).
-                    for (md, what) in [(0.0, "the trim it starts from"), (m_d, "the disturbance")] {
-                        let mut balance_cond = cond.clone();
-                        balance_cond.disturbance = md;
-                        let b =
-                            Balance::new(&balance_cond, p.vehicle.weight, &p.elevators, &p.water);
-                        let margin = b.margin(design);
-                        if margin <= 0.0 {
-                            return Err(TuneError::StaticallyInfeasible {
-                                scenario: name,
-                                what,
-                                margin_nm: margin,
-                            });
-                        }
+    for (dname, design) in &tuning_designs(p, spec, max_margin)? {
+        out.extend(design_scenarios(p, spec, dname, design)?);
+    }
+    Ok(out)
+}
+
+/// The scenarios of one design (named `dname`): the spec's conditions × disturbances ×
+/// actuators, in that order, refusing the first whose trim or disturbance the elevators
+/// cannot hold statically (margin ≤ 0, MODEL.md section 3). Shared by the tuning set and the
+/// dynamic design map (one design per grid point).
+pub fn design_scenarios(
+    p: &Problem,
+    spec: &TuningSpec,
+    dname: &str,
+    design: &Design,
+) -> Result<Vec<TuneScenario>, TuneError> {
+    let mut out = Vec::new();
+    for cname in &spec.conditions {
+        let cond = tuning_condition(p, cname)?;
+        for &m_d in &spec.disturbances {
+            for variant in &spec.actuators {
+                let name = format!("{dname}/{cname}/{m_d:+}/{}", variant.name);
+                // Runs start from trim without the disturbance and must end trimmed with
+                // it: both must be within the elevators' reach (MODEL.md section 3).
+                for (md, what) in [(0.0, "the trim it starts from"), (m_d, "the disturbance")] {
+                    let mut balance_cond = cond.clone();
+                    balance_cond.disturbance = md;
+                    let b = Balance::new(&balance_cond, p.vehicle.weight, &p.elevators, &p.water);
+                    let margin = b.margin(design);
+                    if margin <= 0.0 {
+                        return Err(TuneError::StaticallyInfeasible {
+                            scenario: name,
+                            what,
+                            margin_nm: margin,
+                        });
                     }
-                    let mut setup = SimSetup::new(p, cond, *design);
-                    setup.disturbances = vec![DisturbanceStep {
-                        magnitude: m_d,
-                        start: 0.0,
-                    }];
-                    setup.initial = InitialState::Trim;
-                    setup.mode = spec.mode;
-                    setup.horizon = spec.horizon;
-                    setup.dt = p.simulation.dt;
-                    setup.actuator = variant.actuator.clone();
-                    out.push(TuneScenario { name, setup });
                 }
+                let mut setup = SimSetup::new(p, cond, *design);
+                setup.disturbances = vec![DisturbanceStep {
+                    magnitude: m_d,
+                    start: 0.0,
+                }];
+                setup.initial = InitialState::Trim;
+                setup.mode = spec.mode;
+                setup.horizon = spec.horizon;
+                setup.dt = p.simulation.dt;
+                setup.actuator = variant.actuator.clone();
+                out.push(TuneScenario { name, setup });
             }
         }
     }

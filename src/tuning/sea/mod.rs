@@ -23,7 +23,7 @@ pub use check::{
     SeaCheck, SeaGainSet, SeaPerformance, SeaStateWorst, SeaTuning, check_case, sea_gain_set,
 };
 pub use objective::SeaObjective;
-pub use placement::{PlacementSea, placement_sea};
+pub use placement::{PlacementSea, design_sea, placement_sea};
 
 use rayon::prelude::*;
 

@@ -5,7 +5,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use super::{blocks, cases, sea_loops, spectral};
-use crate::model::Design;
+use crate::model::{Design, SeaTuningSpec, TuningSpec};
 use crate::problem::Problem;
 use crate::seakeeping::SpectralRms;
 use crate::tuning::TuneError;
@@ -33,7 +33,7 @@ pub struct PlacementSea {
 /// each sea state of the tuning sea set, with the problem's own controller: the linearised
 /// loops of [`sea_loops`] over the tuning conditions and actuators, worst case per sea state.
 pub fn placement_sea(p: &Problem, max_margin: Design) -> Result<Vec<PlacementSea>, TuneError> {
-    let mut spec = p.tuning.clone().ok_or(TuneError::NoSpec)?;
+    let spec = p.tuning.clone().ok_or(TuneError::NoSpec)?;
     let sea = spec.sea.clone().ok_or(TuneError::NoSeaSet)?;
     let mut designs = vec![("max_margin".to_string(), max_margin)];
     designs.extend(
@@ -43,80 +43,93 @@ pub fn placement_sea(p: &Problem, max_margin: Design) -> Result<Vec<PlacementSea
     );
     let mut out = Vec::new();
     for (name, design) in designs {
-        spec.include_max_margin = true;
-        spec.points = Vec::new();
-        let rows: Vec<PlacementSea> = match sea_loops(p, &spec, &sea, Some(design)) {
-            Ok(loops) => {
-                let blocks = blocks(&loops, &p.controller);
-                let rms = spectral(&loops, &blocks);
-                let stable: Vec<bool> = loops
-                    .par_iter()
-                    .zip(&blocks)
-                    .map(|(l, b)| l.linear.max_real_part(b).is_ok_and(|r| r < 0.0))
-                    .collect();
-                // Per sea state: the worst (RMS, scenario), or why there is none.
-                type Worst = Option<Result<(SpectralRms, String), String>>;
-                let mut worst: Vec<Worst> = vec![None; sea.sea_states.len()];
-                for (&(i, j), r) in cases(&loops).iter().zip(&rms) {
-                    let scenario = loops[i].scenario(j).replacen("max_margin", &name, 1);
-                    let bad = if !stable[i] {
-                        Some(format!(
-                            "unstable: the linearised loop {scenario} with the file's gains"
-                        ))
-                    } else if !r.pitch.is_finite() {
-                        Some(format!("non-finite response in {scenario}"))
-                    } else {
-                        None
-                    };
-                    // A failure sticks; otherwise the larger pitch RMS wins.
-                    let keep = match (&worst[j], &bad) {
-                        (Some(Err(_)), _) => true,
-                        (Some(Ok(w)), None) => w.0.pitch >= r.pitch,
-                        _ => false,
-                    };
-                    if !keep {
-                        worst[j] = Some(match bad {
-                            Some(why) => Err(why),
-                            None => Ok((*r, scenario)),
-                        });
-                    }
-                }
-                sea.sea_states
-                    .iter()
-                    .zip(worst)
-                    .map(|(s, w)| {
-                        let row = blank(&name, &design, s);
-                        match w.unwrap_or_else(|| Err("no sea loop".into())) {
-                            Ok((r, scenario)) => PlacementSea {
-                                spectral_pitch_rms_deg: Some(r.pitch.to_degrees()),
-                                worst_scenario: Some(scenario),
-                                spectral_elevator_rms_deg: Some(r.elevator.to_degrees()),
-                                spectral_elevator_rate_rms_degps: Some(
-                                    r.elevator_rate.to_degrees(),
-                                ),
-                                ..row
-                            },
-                            Err(why) => PlacementSea {
-                                failure: Some(why),
-                                ..row
-                            },
-                        }
-                    })
-                    .collect()
-            }
-            Err(TuneError::Sea { source, .. }) => sea
-                .sea_states
-                .iter()
-                .map(|s| PlacementSea {
-                    failure: Some(source.to_string()),
-                    ..blank(&name, &design, s)
-                })
-                .collect(),
-            Err(e) => return Err(e),
-        };
-        out.extend(rows);
+        out.extend(design_sea(p, &spec, &sea, &name, design)?);
     }
     Ok(out)
+}
+
+/// One placement's rows of [`placement_sea`] (named `name`): the tuning conditions and
+/// actuators of `spec` at `design`, worst case per sea state of `sea`, with the problem's own
+/// controller. A loop that does not linearise (no steady tow, say) is a row's `failure`.
+/// Shared by `place --sea` and the design map's pitch-RMS metric.
+pub fn design_sea(
+    p: &Problem,
+    spec: &TuningSpec,
+    sea: &SeaTuningSpec,
+    name: &str,
+    design: Design,
+) -> Result<Vec<PlacementSea>, TuneError> {
+    let mut spec = spec.clone();
+    spec.include_max_margin = true;
+    spec.points = Vec::new();
+    let rows: Vec<PlacementSea> = match sea_loops(p, &spec, sea, Some(design)) {
+        Ok(loops) => {
+            let blocks = blocks(&loops, &p.controller);
+            let rms = spectral(&loops, &blocks);
+            let stable: Vec<bool> = loops
+                .par_iter()
+                .zip(&blocks)
+                .map(|(l, b)| l.linear.max_real_part(b).is_ok_and(|r| r < 0.0))
+                .collect();
+            // Per sea state: the worst (RMS, scenario), or why there is none.
+            type Worst = Option<Result<(SpectralRms, String), String>>;
+            let mut worst: Vec<Worst> = vec![None; sea.sea_states.len()];
+            for (&(i, j), r) in cases(&loops).iter().zip(&rms) {
+                let scenario = loops[i].scenario(j).replacen("max_margin", name, 1);
+                let bad = if !stable[i] {
+                    Some(format!(
+                        "unstable: the linearised loop {scenario} with the file's gains"
+                    ))
+                } else if !r.pitch.is_finite() {
+                    Some(format!("non-finite response in {scenario}"))
+                } else {
+                    None
+                };
+                // A failure sticks; otherwise the larger pitch RMS wins.
+                let keep = match (&worst[j], &bad) {
+                    (Some(Err(_)), _) => true,
+                    (Some(Ok(w)), None) => w.0.pitch >= r.pitch,
+                    _ => false,
+                };
+                if !keep {
+                    worst[j] = Some(match bad {
+                        Some(why) => Err(why),
+                        None => Ok((*r, scenario)),
+                    });
+                }
+            }
+            sea.sea_states
+                .iter()
+                .zip(worst)
+                .map(|(s, w)| {
+                    let row = blank(name, &design, s);
+                    match w.unwrap_or_else(|| Err("no sea loop".into())) {
+                        Ok((r, scenario)) => PlacementSea {
+                            spectral_pitch_rms_deg: Some(r.pitch.to_degrees()),
+                            worst_scenario: Some(scenario),
+                            spectral_elevator_rms_deg: Some(r.elevator.to_degrees()),
+                            spectral_elevator_rate_rms_degps: Some(r.elevator_rate.to_degrees()),
+                            ..row
+                        },
+                        Err(why) => PlacementSea {
+                            failure: Some(why),
+                            ..row
+                        },
+                    }
+                })
+                .collect()
+        }
+        Err(TuneError::Sea { source, .. }) => sea
+            .sea_states
+            .iter()
+            .map(|s| PlacementSea {
+                failure: Some(source.to_string()),
+                ..blank(name, &design, s)
+            })
+            .collect(),
+        Err(e) => return Err(e),
+    };
+    Ok(rows)
 }
 
 /// The row of `design` (named `name`) in sea state `sea_state` with no values yet.
