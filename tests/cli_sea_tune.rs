@@ -36,23 +36,6 @@ fn reduced() -> String {
     ])
 }
 
-/// kim2020 without a sea set: no [[sea_state]]s, no cable scenarios, no sea keys in [tuning].
-fn without_sea() -> String {
-    let cut = KIM2020_TOML
-        .find("# Sea states at the ship")
-        .expect("kim2020.toml has sea states");
-    let mut text = KIM2020_TOML[..cut].to_string();
-    for key in [
-        "sea_states = [\"ss3\", \"ss4\"]\n",
-        "max_settling_s = 5.0\n",
-        "check_horizon_s = 400.0\n",
-    ] {
-        assert!(text.contains(key), "fixture edit: {key:?}");
-        text = text.replacen(key, "", 1);
-    }
-    text
-}
-
 fn json(o: &std::process::Output) -> Value {
     serde_json::from_str(&stdout(o)).unwrap_or_else(|e| panic!("JSON: {e}\n{}", stdout(o)))
 }
@@ -137,7 +120,7 @@ fn sea_objective_text_prints_the_comparison_tables() {
 
 #[test]
 fn sea_objective_without_a_sea_set_is_bad_input() {
-    let (_dir, path) = temp_problem(&without_sea());
+    let (_dir, path) = temp_problem(&common::kim2020_without_sea());
     let o = sea_tune(&path, &[]);
     assert_eq!(o.status.code(), Some(2), "stdout: {}", stdout(&o));
     let e = stderr(&o);
@@ -228,7 +211,7 @@ fn place_sea_json_has_ten_entries_and_design_c_numbers() {
 
 #[test]
 fn place_sea_without_a_sea_set_is_bad_input() {
-    let (_dir, path) = temp_problem(&without_sea());
+    let (_dir, path) = temp_problem(&common::kim2020_without_sea());
     let o = cli(&["place", path.to_str().unwrap(), "--sea"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(

@@ -15,7 +15,7 @@ pub use overrides::{
 };
 pub use place::{
     CaseEntry, ConditionCable, ConditionSummary, FixedArea, FoilSummary, PlaceReport, PointCases,
-    place,
+    case_entry, place,
 };
 pub use sea::{
     CABLE_CSV_HEADER, CableIntegrationSummary, MotionSummary, SEA_CSV_HEADER, SeaRun,

@@ -1,6 +1,8 @@
 //! Flags, dispatch, exit codes. No physics here.
 
+mod map;
 mod place;
+mod progress;
 mod report;
 mod simulate;
 mod table;
@@ -54,6 +56,9 @@ enum Command {
     Report(report::ReportArgs),
     /// The tow cable, quasi-static: towing depth, layback and tensions from speed and cable out.
     Tow(tow::TowArgs),
+    /// The dynamic design map: worst settling time (or pitch RMS) at every point of the
+    /// placement box with one gain set.
+    Map(map::MapArgs),
 }
 
 /// How a successful run ended.
@@ -107,6 +112,8 @@ pub enum CliError {
     Report(#[from] towfish_opt::report::ReportError),
     #[error(transparent)]
     Tow(#[from] towfish_opt::analysis::TowError),
+    #[error(transparent)]
+    Map(#[from] towfish_opt::design_map::MapError),
     #[error("cannot write {path}: {source}")]
     Output {
         path: String,
@@ -142,6 +149,7 @@ impl CliError {
                 exit::BAD_INPUT
             }
             CliError::Tow(_) | CliError::Report(ReportError::Tow(_)) => exit::SOLVER_FAILURE,
+            CliError::Map(e) => map_exit(e),
         })
     }
 }
@@ -186,6 +194,16 @@ fn tune_exit(e: &towfish_opt::tuning::TuneError) -> u8 {
         | TuneError::UnknownPoint { .. }
         | TuneError::UnknownCondition { .. }
         | TuneError::MissingMaxMargin => exit::BAD_INPUT,
+    }
+}
+
+/// Exit code of a design-map error: a bad grid or gains are bad input, a tune's error as
+/// [`tune_exit`].
+fn map_exit(e: &towfish_opt::design_map::MapError) -> u8 {
+    use towfish_opt::design_map::MapError;
+    match e {
+        MapError::Grid(_) | MapError::BadGain { .. } | MapError::NoSeaSet => exit::BAD_INPUT,
+        MapError::Tune(t) => tune_exit(t),
     }
 }
 
@@ -296,5 +314,6 @@ pub fn run(cli: Cli) -> Result<Outcome, CliError> {
         Command::TuneGains(a) => tune::run(a),
         Command::Report(a) => report::run(a),
         Command::Tow(a) => tow::run(a),
+        Command::Map(a) => map::run(a),
     }
 }

@@ -1,18 +1,17 @@
 //! `towfish-opt tune-gains`: robust settling-time-optimal PID gains.
 
-use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use towfish_opt::atomic::write_atomic;
 use towfish_opt::model::Objective;
 use towfish_opt::paths::OutputKind;
 use towfish_opt::problem::with_gains;
 use towfish_opt::tuning::{
-    GainsReport, Progress, SeaGainSet, SeaTuning, TuneError, TuneReport, tune_problem_with,
+    GainsReport, SeaGainSet, SeaTuning, TuneError, TuneReport, tune_problem_with,
 };
 
+use super::progress::Bar;
 use super::table::Table;
 use super::{CliError, Outcome, load_problem_text};
 use towfish_opt::report::tables;
@@ -59,22 +58,6 @@ impl From<ObjectiveArg> for Objective {
     }
 }
 
-/// An indicatif bar on stderr, fed by the search's progress.
-struct Bar(ProgressBar);
-
-impl Progress for Bar {
-    fn step(&self, phase: &'static str, step: u64, best: f64) {
-        self.0.set_position(step);
-        if best.is_nan() {
-            // The sea objective's check reports no cost, only its runs.
-            self.0.set_message(format!("{phase}: time-domain runs"));
-        } else {
-            self.0
-                .set_message(format!("{phase}: best worst-case cost {best:.3}"));
-        }
-    }
-}
-
 pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
     let (p, text) = load_problem_text(&a.problem)?;
     if let Some(out) = &a.write_gains {
@@ -90,22 +73,7 @@ pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
         return Err(TuneError::NoSeaSet.into());
     }
     let steps = towfish_opt::tuning::tune_progress_steps(&p, objective, false);
-    let bar = ProgressBar::with_draw_target(
-        Some(steps),
-        if a.quiet || !std::io::stderr().is_terminal() {
-            ProgressDrawTarget::hidden()
-        } else {
-            ProgressDrawTarget::stderr()
-        },
-    );
-    bar.set_style(
-        ProgressStyle::with_template(
-            "{spinner} tune-gains [{bar:30}] {pos}/{len} {msg} ({elapsed})",
-        )
-        .expect("template")
-        .progress_chars("=> "),
-    );
-    let progress = Bar(bar);
+    let progress = Bar::new("tune-gains", steps, a.quiet);
     let pool = super::thread_pool(a.threads)?;
     let report = pool.install(|| tune_problem_with(&p, a.seed, objective, false, &progress))?;
     progress.0.finish_and_clear();

@@ -19,10 +19,12 @@
 //! actuator's group first, and a point stops at its first unsettled group. Results are
 //! collected in grid order, so the bytes do not depend on the thread count.
 
+mod csv;
 mod grid;
 mod point;
 mod sea;
 
+pub use csv::map_csv;
 pub use grid::{Grid, GridError};
 pub use point::{point_scenarios, settling_point};
 pub use sea::pitch_rms_point;
@@ -198,6 +200,10 @@ pub enum MapError {
     Grid(#[from] GridError),
     #[error(transparent)]
     Tune(#[from] TuneError),
+    #[error(
+        "map --metric pitch-rms needs the sea set of [tuning]: [[sea_state]]s and [cable] axial_stiffness_n (EA, N)"
+    )]
+    NoSeaSet,
     #[error("map --gains: {field} = {value} must be finite and ≥ 0")]
     BadGain { field: &'static str, value: f64 },
 }
@@ -238,7 +244,7 @@ pub fn design_map(
 ) -> Result<DesignMap, MapError> {
     let spec = p.tuning.as_ref().ok_or(TuneError::NoSpec)?;
     if opts.metric == MapMetric::PitchRms && spec.sea.is_none() {
-        return Err(TuneError::NoSeaSet.into());
+        return Err(MapError::NoSeaSet);
     }
     let grid = Grid::new(&p.placement, opts.grid)?;
     let balances = Balance::of_envelope(p);

@@ -36,6 +36,23 @@ pub fn kim2020_edited(from: &str, to: &str) -> String {
     KIM2020_TOML.replacen(from, to, 1)
 }
 
+/// kim2020 without a sea set: no [[sea_state]]s, no cable scenarios, no sea keys in [tuning].
+pub fn kim2020_without_sea() -> String {
+    let cut = KIM2020_TOML
+        .find("# Sea states at the ship")
+        .expect("kim2020.toml has sea states");
+    let mut text = KIM2020_TOML[..cut].to_string();
+    for key in [
+        "sea_states = [\"ss3\", \"ss4\"]\n",
+        "max_settling_s = 5.0\n",
+        "check_horizon_s = 400.0\n",
+    ] {
+        assert!(text.contains(key), "fixture edit: {key:?}");
+        text = text.replacen(key, "", 1);
+    }
+    text
+}
+
 /// Write `text` to a fresh temporary file and return its directory guard and path.
 pub fn temp_problem(text: &str) -> (tempfile::TempDir, PathBuf) {
     let dir = tempfile::tempdir().expect("temp dir");
