@@ -8,7 +8,7 @@ use common::{cli, kim2020, kim2020_edited, stderr, stdout, temp_problem};
 use serde_json::Value;
 use towfish_opt::analysis::case_entry;
 use towfish_opt::design_map::{
-    MapGains, MapMetric, MapOptions, PointStatus, design_map, point_scenarios,
+    MapGains, MapMetric, MapOptions, MapPoint, PointStatus, design_map, point_scenarios,
 };
 use towfish_opt::dynamics::{MetricsSpec, simulate_metrics};
 use towfish_opt::problem::KIM2020_TOML;
@@ -176,19 +176,27 @@ fn every_point_agrees_with_simulate_and_with_places_static_verdict() {
     assert_eq!(m.runs, 8 * 48);
 }
 
-/// The best point is the smallest value (the first in grid order on a tie); the max-margin
-/// point is `place`'s, evaluated the same way.
+/// The best point is the smallest value among the points that keep the required margin (the
+/// first in grid order on a tie); the max-margin point is `place`'s, evaluated the same way.
 #[test]
-fn the_best_point_is_the_smallest_value_and_max_margin_is_places() {
+fn the_best_point_is_the_smallest_value_keeping_the_margin_and_max_margin_is_places() {
     let m = settling_map(11, TUNED);
     let best = m.best.clone().expect("a point settles");
+    assert!(best.meets_required_margin);
+    let keeping = |q: &&MapPoint| q.meets_required_margin;
     let min = m
         .points
         .iter()
+        .filter(keeping)
         .filter_map(|q| q.value)
         .fold(f64::INFINITY, f64::min);
     assert_eq!(best.value, Some(min));
-    let first = m.points.iter().find(|q| q.value == Some(min)).unwrap();
+    let first = m
+        .points
+        .iter()
+        .filter(keeping)
+        .find(|q| q.value == Some(min))
+        .unwrap();
     assert_eq!((best.r_cx_m, best.x_g_m), (first.r_cx_m, first.x_g_m));
     let mm = towfish_opt::analysis::place(&kim2020(), None)
         .unwrap()
@@ -196,9 +204,46 @@ fn the_best_point_is_the_smallest_value_and_max_margin_is_places() {
         .design;
     assert_eq!((m.max_margin.r_cx_m, m.max_margin.x_g_m), (mm.r_cx, mm.x_g));
     assert_eq!(m.max_margin.status, PointStatus::Ok);
-    // README numbers: best (−0.06, −0.08) m at 1.8015 s; max margin 1.826 s.
+    // README numbers: best (−0.06, −0.08) m at 1.8015 s (margin 83 N·m); max margin 1.826 s.
+    assert_eq!((best.r_cx_m, best.x_g_m), (-0.06, -0.08));
     assert!((min - 1.8015).abs() < 1e-3, "best {min}");
     assert!((m.max_margin.value.unwrap() - 1.826).abs() < 1e-3);
+}
+
+/// On the 21 × 21 grid the fastest point, (−0.045, −0.08) m, keeps only 46.6 N·m of the
+/// 50 N·m required: it is not the best. Without any point that keeps the margin the best is
+/// the smallest value of all.
+#[test]
+fn the_best_point_skips_points_below_the_required_margin() {
+    let mut m = settling_map(21, TUNED);
+    let fastest = m
+        .points
+        .iter()
+        .filter(|q| q.value.is_some())
+        .min_by(|a, b| a.value.partial_cmp(&b.value).unwrap())
+        .unwrap()
+        .clone();
+    assert!((fastest.r_cx_m + 0.045).abs() < 1e-12 && fastest.x_g_m == -0.08);
+    assert!(!fastest.meets_required_margin);
+    assert!(
+        (fastest.margin_nm - 46.587).abs() < 1e-2,
+        "{}",
+        fastest.margin_nm
+    );
+    let best = m.best.clone().unwrap();
+    assert!(best.meets_required_margin);
+    assert!(best.value.unwrap() > fastest.value.unwrap());
+    for q in &mut m.points {
+        q.meets_required_margin = false;
+    }
+    let best = towfish_opt::design_map::best_point(&m.points).unwrap();
+    assert_eq!(
+        best,
+        MapPoint {
+            meets_required_margin: false,
+            ..fastest
+        }
+    );
 }
 
 /// With the paper's soft gains no point settles within 60 s: each stops after its first

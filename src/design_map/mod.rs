@@ -157,7 +157,9 @@ pub struct DesignMap {
     /// RMS).
     pub scenarios: Vec<String>,
     pub points: Vec<MapPoint>,
-    /// The grid point with the smallest value (the first in grid order on a tie).
+    /// The grid point with the smallest value among those that keep the required margin
+    /// (among every ok point when none does; its `meets_required_margin` says which), the
+    /// first in grid order on a tie.
     pub best: Option<MapPoint>,
     /// The max-margin placement of `place`, evaluated the same way.
     pub max_margin: MapPoint,
@@ -296,14 +298,7 @@ pub fn design_map(
         .max_margin
         .design;
     let max_margin = evaluate(mm);
-    let best = points
-        .iter()
-        .filter_map(|q| q.value.map(|v| (v, q)))
-        .fold(None::<(f64, &MapPoint)>, |acc, (v, q)| match acc {
-            Some((b, _)) if b <= v => acc,
-            _ => Some((v, q)),
-        })
-        .map(|(_, q)| q.clone());
+    let best = best_point(&points);
     let scenarios = match opts.metric {
         MapMetric::Settling => point::scenario_names(spec),
         MapMetric::PitchRms => sea::scenario_names(spec),
@@ -324,4 +319,21 @@ pub fn design_map(
         max_margin,
         points,
     })
+}
+
+/// The smallest value among the points that keep the required margin, else among every point
+/// with a value; the first in grid order on a tie.
+pub fn best_point(points: &[MapPoint]) -> Option<MapPoint> {
+    let smallest = |keep: &dyn Fn(&MapPoint) -> bool| {
+        points
+            .iter()
+            .filter(|q| keep(q))
+            .filter_map(|q| q.value.map(|v| (v, q)))
+            .fold(None::<(f64, &MapPoint)>, |acc, (v, q)| match acc {
+                Some((b, _)) if b <= v => acc,
+                _ => Some((v, q)),
+            })
+            .map(|(_, q)| q.clone())
+    };
+    smallest(&|q| q.meets_required_margin).or_else(|| smallest(&|_| true))
 }
