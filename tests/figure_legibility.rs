@@ -212,7 +212,7 @@ fn report_figures() -> Vec<(String, String)> {
 }
 
 fn is_region_map(name: &str) -> bool {
-    name.ends_with("region_map.svg")
+    name.ends_with("region_map.svg") || name.ends_with("design_map.svg")
 }
 
 #[test]
@@ -224,8 +224,8 @@ fn no_legend_covers_any_series_or_marker_in_any_report_figure() {
         let els = elements(svg);
         let boxes = legend_boxes(&els);
         // Every line figure with more than one line has a legend box, so the check below is
-        // not vacuous. The region map's legend is a column beside its plot panel, without a
-        // box: there the check has nothing to test.
+        // not vacuous. The region map's and the dynamic map's legends are a column beside the
+        // plot panel, without a box: there the check has nothing to test.
         let lines = !name.ends_with("tuning_convergence.svg") && !is_region_map(name);
         if lines && boxes.is_empty() {
             failures.push(format!("{name}: no legend box found"));

@@ -142,6 +142,7 @@ impl CliError {
                 exit::BAD_INPUT
             }
             CliError::Tow(_) | CliError::Report(ReportError::Tow(_)) => exit::SOLVER_FAILURE,
+            CliError::Report(ReportError::Map(e)) => map_exit(e),
         })
     }
 }
@@ -170,6 +171,15 @@ fn cable_exit(e: &towfish_opt::seakeeping::CableRunError) -> u8 {
         CableRunError::Sim(s) => sim_exit(s),
         CableRunError::Invalid(_) => exit::BAD_INPUT,
         CableRunError::Cable(_) | CableRunError::NonFinite { .. } => exit::SOLVER_FAILURE,
+    }
+}
+
+/// Exit code of a map error: a bad grid or gains are bad input, a tune error as [`tune_exit`].
+fn map_exit(e: &towfish_opt::design_map::MapError) -> u8 {
+    use towfish_opt::design_map::MapError;
+    match e {
+        MapError::Grid(_) | MapError::BadGain { .. } => exit::BAD_INPUT,
+        MapError::Tune(t) => tune_exit(t),
     }
 }
 

@@ -3,8 +3,9 @@
 use std::path::PathBuf;
 
 use clap::Args;
+use towfish_opt::design_map::{DEFAULT_GRID, Grid, GridError};
 use towfish_opt::paths::OutputKind;
-use towfish_opt::report::{check_destination, generate, write};
+use towfish_opt::report::{ReportOptions, check_destination, generate_with, write};
 use towfish_opt::tuning::Silent;
 
 use super::{CliError, Outcome};
@@ -23,6 +24,26 @@ pub struct ReportArgs {
     /// Worker threads (default: all cores). The report is the same for any number.
     #[arg(long, allow_negative_numbers = true, value_parser = super::whole_number::<usize, 1>)]
     threads: Option<usize>,
+    /// Points per axis of the dynamic map (the tuned gains over the placement box).
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_GRID, allow_negative_numbers = true,
+          value_parser = super::whole_number::<usize, 0>)]
+    map_grid: usize,
+}
+
+/// `--map-grid` checked before any work: a size the map's grid accepts.
+fn check_map_grid(p: &towfish_opt::problem::Problem, n: usize) -> Result<(), CliError> {
+    match Grid::new(&p.placement, n) {
+        Err(e @ GridError::Size { .. }) => Err(CliError::BadFlag {
+            flag: "--map-grid",
+            value: n.to_string(),
+            // The grid's message names the map command's flag; keep what it says of the size.
+            reason: e
+                .to_string()
+                .split_once(": ")
+                .map_or_else(|| e.to_string(), |(_, why)| why.to_string()),
+        }),
+        _ => Ok(()),
+    }
 }
 
 pub fn run(a: ReportArgs) -> Result<Outcome, CliError> {
@@ -32,12 +53,22 @@ pub fn run(a: ReportArgs) -> Result<Outcome, CliError> {
         .unwrap_or_else(|| PathBuf::from("results").join(&p.name));
     super::refuse_overwriting_inputs(&a.problem, &p, "--out", &dir, OutputKind::Directory)?;
     check_destination(&dir)?;
+    check_map_grid(&p, a.map_grid)?;
     let pool = super::thread_pool(a.threads)?;
-    let report = pool.install(|| generate(&p, &source, a.seed, &Silent))?;
+    let options = ReportOptions {
+        seed: a.seed,
+        map_grid: a.map_grid,
+    };
+    let report = pool.install(|| generate_with(&p, &source, &options, &Silent))?;
     write(&report, &dir)?;
     println!(
-        "wrote {}/report.html, report.md, summary.json and {} figures",
+        "wrote {}/report.html, report.md, summary.json{} and {} figures",
         dir.display(),
+        if report.design_map.is_some() {
+            ", design_map.csv"
+        } else {
+            ""
+        },
         report.document.figures().len()
     );
     let unmet = report.summary.unmet_requirements();

@@ -19,9 +19,12 @@
 //! actuator's group first, and a point stops at its first unsettled group. Results are
 //! collected in grid order, so the bytes do not depend on the thread count.
 
+mod csv;
 mod grid;
 mod point;
 mod sea;
+
+pub use csv::{CSV_HEADER, map_csv, status_name};
 
 pub use grid::{Grid, GridError};
 pub use point::{point_scenarios, settling_point};

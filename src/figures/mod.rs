@@ -1,7 +1,8 @@
 //! Figures as SVG text: the feasible-region map of the static balance (Kim et al. 2020, Fig. 5), pitch and
 //! elevator time series (Kim et al. 2020, Figs. 6–8), tuner convergence and the elevators' foil table
 //! against the paper's linear model (MODEL.md section 8), the tow chart and cable shapes
-//! (MODEL.md section 9), and the sea-state figures (MODEL.md section 10).
+//! (MODEL.md section 9), the sea-state figures (MODEL.md section 10) and the dynamic design map
+//! (cells of worst settling time or pitch RMS over the placement box).
 //!
 //! Every figure renders to a `String` through plotters' SVG backend, needs no system fonts
 //! (text is written as SVG `<text>` with a font-family name), and is deterministic: the same
@@ -11,13 +12,16 @@
 //! turns a slow decay into a staircase) and the legend in a strip under the plot, where it
 //! cannot cover data.
 
+mod colour_scale;
 mod convergence;
 mod draw;
+mod dynamic_map;
 mod error;
 mod foil;
 pub mod geometry;
 mod labels;
 pub use labels::CHAR_WIDTH_EM;
+mod marching;
 mod region;
 mod sea;
 mod series;
@@ -26,6 +30,7 @@ mod time_series;
 mod tow;
 
 pub use convergence::{CONVERGENCE_X_LABEL, YScale, convergence, convergence_caption};
+pub use dynamic_map::{dynamic_map, dynamic_map_caption, metric_phrase};
 pub use error::FigureError;
 pub use foil::{
     FoilCurves, StallMark, foil_curves, foil_figure, foil_figure_caption, foil_table_name,

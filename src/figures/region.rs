@@ -26,6 +26,7 @@ use std::fmt::Write as _;
 use plotters::prelude::*;
 
 use super::FigureError;
+use super::draw::hex;
 use super::geometry::{PlaneBalance, Pt, View, contour_edges, level_polygon};
 use super::labels::{self, Obb, Obstacles, Px, text_size};
 use super::style::{DESC_SIZE, FONT, HEIGHT, TICK_SIZE, TITLE_SIZE, WIDTH, colour, tick_label};
@@ -34,7 +35,7 @@ use crate::problem::Problem;
 use crate::statics::Balance;
 
 /// Width of the plot panel; the rest of the figure holds the legend, px.
-const PLOT_WIDTH: u32 = 575;
+pub(super) const PLOT_WIDTH: u32 = 575;
 const FEASIBLE: RGBColor = RGBColor(120, 200, 120);
 const CONTOUR: RGBColor = RGBColor(0, 100, 0);
 /// The compared region's boundary: neutral grey, dashed unlike the black zero-elevator line.
@@ -116,7 +117,7 @@ pub fn region_map_with(
             figure: "region map".into(),
         });
     }
-    let view = widened_view(problem, report, &opts.view);
+    let view = widened_view(problem, max_margin_pt(report), &opts.view);
     let compare = opts.compare.as_ref().map(|c| {
         let planes: Vec<PlaneBalance> = c
             .balances
@@ -130,7 +131,11 @@ pub fn region_map_with(
         let root = SVGBackend::with_string(&mut svg, (WIDTH, HEIGHT)).into_drawing_area();
         root.fill(&WHITE).map_err(FigureError::draw)?;
         let (left, _) = root.split_horizontally(PLOT_WIDTH);
-        let corners = draw_frame(&left, problem, &view)?;
+        let corners = draw_frame(
+            &left,
+            &format!("Feasible placements: {}", problem.name),
+            &view,
+        )?;
         root.present().map_err(FigureError::draw)?;
         corners
     };
@@ -167,7 +172,11 @@ pub fn region_is_empty(problem: &Problem, report: &PlaceReport) -> bool {
         .iter()
         .map(|b| PlaneBalance::new(b, &base))
         .collect();
-    let view = widened_view(problem, report, &RegionMapOptions::default().view);
+    let view = widened_view(
+        problem,
+        max_margin_pt(report),
+        &RegionMapOptions::default().view,
+    );
     level_polygon(&planes, 0.0, &view).is_empty()
 }
 
@@ -208,18 +217,24 @@ pub fn region_map_caption(problem: &Problem, report: &PlaceReport) -> String {
     )
 }
 
-/// The requested view grown to hold the padded placement box and every marked point.
-fn widened_view(problem: &Problem, report: &PlaceReport, v: &View) -> View {
+/// The max-margin placement of `report`, (r_cx, x_g) m.
+fn max_margin_pt(report: &PlaceReport) -> Pt {
+    let d = report.max_margin.design;
+    (d.r_cx, d.x_g)
+}
+
+/// The requested view grown to hold the padded placement box, the named points and the
+/// max-margin placement `max_margin` (r_cx, x_g) m.
+pub(super) fn widened_view(problem: &Problem, max_margin: Pt, v: &View) -> View {
     let b = &problem.placement;
     let (pr, px) = (0.1 * b.r_cx.width(), 0.1 * b.x_g.width());
     let mut r = (v.r_cx.0.min(b.r_cx.lo - pr), v.r_cx.1.max(b.r_cx.hi + pr));
     let mut x = (v.x_g.0.min(b.x_g.lo - px), v.x_g.1.max(b.x_g.hi + px));
-    let d = report.max_margin.design;
     for (pr, px) in problem
         .points
         .iter()
         .map(|p| (p.r_cx, p.x_g))
-        .chain([(d.r_cx, d.x_g)])
+        .chain([max_margin])
     {
         r = (r.0.min(pr), r.1.max(pr));
         x = (x.0.min(px), x.1.max(px));
@@ -244,14 +259,14 @@ struct Drawn {
 
 /// Data (r_cx, x_g) to pixels: `lo` is the pixel of the view's (r_cx lo, x_g lo) corner, `hi`
 /// of its (r_cx hi, x_g hi) corner.
-struct PixelMap {
-    view: View,
-    lo: Px,
-    hi: Px,
+pub(super) struct PixelMap {
+    pub(super) view: View,
+    pub(super) lo: Px,
+    pub(super) hi: Px,
 }
 
 impl PixelMap {
-    fn px(&self, p: Pt) -> Px {
+    pub(super) fn px(&self, p: Pt) -> Px {
         let ((r0, r1), (x0, x1)) = (self.view.r_cx, self.view.x_g);
         (
             self.lo.0 + (p.0 - r0) / (r1 - r0) * (self.hi.0 - self.lo.0),
@@ -260,13 +275,13 @@ impl PixelMap {
     }
 
     /// Whether a data point lies in the view.
-    fn shows(&self, p: Pt) -> bool {
+    pub(super) fn shows(&self, p: Pt) -> bool {
         let ((r0, r1), (x0, x1)) = (self.view.r_cx, self.view.x_g);
         p.0.is_finite() && p.1.is_finite() && p.0 >= r0 && p.0 <= r1 && p.1 >= x0 && p.1 <= x1
     }
 
     /// The plot area in pixels, (x0, y0, x1, y1), y0 the top.
-    fn frame(&self) -> (f64, f64, f64, f64) {
+    pub(super) fn frame(&self) -> (f64, f64, f64, f64) {
         (
             self.lo.0.min(self.hi.0),
             self.lo.1.min(self.hi.1),
@@ -277,17 +292,14 @@ impl PixelMap {
 }
 
 /// Title, grid and axes (plotters); returns the pixels of the view's low and high corners.
-fn draw_frame(
+pub(super) fn draw_frame(
     area: &DrawingArea<SVGBackend, plotters::coord::Shift>,
-    problem: &Problem,
+    title: &str,
     view: &View,
 ) -> Result<(Px, Px), FigureError> {
     let err = FigureError::draw;
     let mut chart = ChartBuilder::on(area)
-        .caption(
-            format!("Feasible placements: {}", problem.name),
-            (FONT, TITLE_SIZE),
-        )
+        .caption(title, (FONT, TITLE_SIZE))
         .margin(10)
         .x_label_area_size(45)
         .y_label_area_size(65)
@@ -318,38 +330,38 @@ fn draw_frame(
 /// Contour-label text size, px.
 const CONTOUR_LABEL_SIZE: f64 = 10.0;
 /// Point-label text size, px.
-const POINT_LABEL_SIZE: f64 = 11.5;
+pub(super) const POINT_LABEL_SIZE: f64 = 11.5;
 /// Paper-limit label text size, px.
 const LIMIT_LABEL_SIZE: f64 = 10.0;
 /// Legend text size, px.
-const LEGEND_SIZE: f64 = 10.5;
+pub(super) const LEGEND_SIZE: f64 = 10.5;
 /// Clearance kept between a label's estimated text box and other marks, px.
-const POINT_PAD: f64 = 2.0;
+pub(super) const POINT_PAD: f64 = 2.0;
 const CONTOUR_PAD: f64 = 1.5;
 /// Marker sizes, px: the point dot's radius, the diamond's half-diagonal, the star's radius.
 const DOT_R: f64 = 4.0;
 const DIAMOND_R: f64 = 5.0;
-const STAR_R: f64 = 9.0;
-const STAR: RGBColor = RGBColor(200, 0, 0);
+pub(super) const STAR_R: f64 = 9.0;
+pub(super) const STAR: RGBColor = RGBColor(200, 0, 0);
 
 /// The SVG written over plotters' frame, and the marks labels must keep clear of.
 #[derive(Default)]
-struct Marks {
-    svg: String,
-    obstacles: Obstacles,
+pub(super) struct Marks {
+    pub(super) svg: String,
+    pub(super) obstacles: Obstacles,
 }
 
 /// A line's look: colour, width, opacity, dash (dash, gap) px.
 #[derive(Clone, Copy)]
-struct Stroke {
-    colour: RGBColor,
-    width: f64,
-    opacity: f64,
-    dash: Option<(u32, u32)>,
+pub(super) struct Stroke {
+    pub(super) colour: RGBColor,
+    pub(super) width: f64,
+    pub(super) opacity: f64,
+    pub(super) dash: Option<(u32, u32)>,
 }
 
 impl Stroke {
-    fn solid(colour: RGBColor, width: f64) -> Self {
+    pub(super) fn solid(colour: RGBColor, width: f64) -> Self {
         Self {
             colour,
             width,
@@ -358,7 +370,7 @@ impl Stroke {
         }
     }
 
-    fn attrs(&self) -> String {
+    pub(super) fn attrs(&self) -> String {
         let mut s = format!(
             " stroke=\"{}\" stroke-width=\"{}\"",
             hex(self.colour),
@@ -376,7 +388,7 @@ impl Stroke {
 
 impl Marks {
     /// A line mark of class `class` (extra attributes `attrs`), also an obstacle to labels.
-    fn line(
+    pub(super) fn line(
         &mut self,
         class: &str,
         attrs: &str,
@@ -399,7 +411,7 @@ impl Marks {
 
     /// A label: `text` centred at `c`, turned by `angle_deg`, with a white halo.
     #[allow(clippy::too_many_arguments)]
-    fn label(
+    pub(super) fn label(
         &mut self,
         class: &str,
         attrs: &str,
@@ -434,24 +446,20 @@ impl Marks {
 }
 
 /// A pixel coordinate with one decimal (no "-0.0").
-fn n(v: f64) -> String {
+pub(super) fn n(v: f64) -> String {
     let s = format!("{v:.1}");
     if s == "-0.0" { "0.0".into() } else { s }
 }
 
-fn hex(c: RGBColor) -> String {
-    format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2)
-}
-
 /// Text escaped for SVG content and attribute values.
-fn esc(s: &str) -> String {
+pub(super) fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
         .replace('"', "&quot;")
 }
 
-fn points_attr(pts: &[Px]) -> String {
+pub(super) fn points_attr(pts: &[Px]) -> String {
     pts.iter()
         .map(|p| format!("{},{}", n(p.0), n(p.1)))
         .collect::<Vec<_>>()
@@ -761,7 +769,7 @@ fn diamond(c: Px, r: f64) -> Vec<Px> {
 }
 
 /// The points of a five-pointed star of outer radius `r` px around `c`.
-fn star(c: Px, r: f64) -> Vec<Px> {
+pub(super) fn star(c: Px, r: f64) -> Vec<Px> {
     (0..10)
         .map(|i| {
             let rad = if i % 2 == 0 { r } else { 0.45 * r };

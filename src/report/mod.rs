@@ -1,8 +1,10 @@
 //! Design reports: one run of placement, the problem's scenarios and the tuning, written as
 //! `report.html` (self-contained, inline SVG), `report.md` with the SVGs in `figures/`, and
-//! `summary.json` (the key numbers, for regression checks). The directory is replaced
+//! `summary.json` (the key numbers, for regression checks) and `design_map.csv` (the dynamic
+//! map's points, when the problem is tuned). The directory is replaced
 //! atomically: a failed run leaves the previous report as it was.
 
+pub mod design_map;
 mod document;
 mod dynamics;
 mod fmt;
@@ -36,7 +38,13 @@ use crate::tuning::{
 pub const SAMPLE_INTERVAL_S: f64 = 0.1;
 
 /// Files a report directory holds; anything else in it means it is not ours to replace.
-pub const REPORT_FILES: [&str; 4] = ["report.html", "report.md", "summary.json", "figures"];
+pub const REPORT_FILES: [&str; 5] = [
+    "report.html",
+    "report.md",
+    "summary.json",
+    "design_map.csv",
+    "figures",
+];
 
 #[derive(Debug, thiserror::Error)]
 pub enum ReportError {
@@ -55,6 +63,8 @@ pub enum ReportError {
     },
     #[error("tow chart: {0}")]
     Tow(#[from] crate::analysis::TowError),
+    #[error("dynamic map: {0}")]
+    Map(#[from] crate::design_map::MapError),
     #[error(
         "{path} holds {entry}, which a report does not write: refusing to replace it (choose another --out)"
     )]
@@ -91,6 +101,10 @@ pub struct Summary {
     /// set's sea states (`place --sea`), when `[tuning]` has a sea set.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub placement_sea: Vec<PlacementSea>,
+    /// The dynamic map with the tuned gains, without its points (`design_map.csv` has them),
+    /// when the problem was tuned.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub design_map: Option<design_map::MapSummary>,
 }
 
 impl Summary {
@@ -171,6 +185,26 @@ impl Summary {
 pub struct Report {
     pub document: Document,
     pub summary: Summary,
+    /// The dynamic map (written as `design_map.csv`), when the problem was tuned.
+    pub design_map: Option<crate::design_map::DesignMap>,
+}
+
+/// What a report is generated with besides the problem.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ReportOptions {
+    /// Overrides the tuning seed.
+    pub seed: Option<u64>,
+    /// Points per axis of the dynamic map.
+    pub map_grid: usize,
+}
+
+impl Default for ReportOptions {
+    fn default() -> Self {
+        Self {
+            seed: None,
+            map_grid: crate::design_map::DEFAULT_GRID,
+        }
+    }
 }
 
 /// SHA-256 of the problem file's text, hex.
@@ -181,13 +215,29 @@ pub fn sha256_hex(text: &str) -> String {
         .collect()
 }
 
-/// Run every analysis of `p` (whose file text is `source`) and lay out the report.
+/// Run every analysis of `p` (whose file text is `source`) and lay out the report, with the
+/// default dynamic-map grid.
 pub fn generate(
     p: &Problem,
     source: &str,
     seed: Option<u64>,
     progress: &dyn Progress,
 ) -> Result<Report, ReportError> {
+    let opts = ReportOptions {
+        seed,
+        ..ReportOptions::default()
+    };
+    generate_with(p, source, &opts, progress)
+}
+
+/// [`generate`] with options (the tuning seed, the dynamic map's grid size).
+pub fn generate_with(
+    p: &Problem,
+    source: &str,
+    options: &ReportOptions,
+    progress: &dyn Progress,
+) -> Result<Report, ReportError> {
+    let seed = options.seed;
     let sha = sha256_hex(source);
     let placed = place(p, None)?;
     let opts = RunOptions {
@@ -300,6 +350,14 @@ pub fn generate(
         doc.heading(1, "PID gains tuned for settling time");
         doc.para(format!("**Not tuned.** {reason}."));
     }
+    let map = design_map::report_map(
+        p,
+        tuned.as_ref().map(|(t, _)| t),
+        tuning_refused.as_deref(),
+        options.map_grid,
+    )?;
+    design_map::design_map_section(&mut doc, p, &map)?;
+    let map = map.ok();
     sea_tuning::placement_sea_section(&mut doc, &placements_sea);
     let tow = tow::tow_section(&mut doc, p)?;
     let sea = sea::sea_section(&mut doc, p)?;
@@ -315,10 +373,12 @@ pub fn generate(
         tow,
         sea,
         placement_sea: placements_sea,
+        design_map: map.as_ref().map(design_map::MapSummary::of),
     };
     Ok(Report {
         document: doc,
         summary,
+        design_map: map,
     })
 }
 
@@ -361,6 +421,9 @@ pub fn write(report: &Report, dir: &Path) -> Result<(), ReportError> {
         std::fs::write(tmp.join("report.html"), report.document.to_html())?;
         let json = serde_json::to_string_pretty(&report.summary).expect("summary serialises");
         std::fs::write(tmp.join("summary.json"), json + "\n")?;
+        if let Some(m) = &report.design_map {
+            std::fs::write(tmp.join("design_map.csv"), crate::design_map::map_csv(m))?;
+        }
         let figs = tmp.join("figures");
         std::fs::create_dir(&figs)?;
         for (name, svg) in report.document.figures() {
