@@ -16,6 +16,7 @@ mod colour_scale;
 mod convergence;
 mod draw;
 mod dynamic_map;
+mod dynamic_map_legend;
 mod error;
 mod foil;
 pub mod geometry;
