@@ -149,7 +149,7 @@ impl CliError {
                 exit::BAD_INPUT
             }
             CliError::Tow(_) | CliError::Report(ReportError::Tow(_)) => exit::SOLVER_FAILURE,
-            CliError::Map(e) => map_exit(e),
+            CliError::Map(e) | CliError::Report(ReportError::Map(e)) => map_exit(e),
         })
     }
 }

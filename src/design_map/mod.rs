@@ -24,7 +24,7 @@ mod grid;
 mod point;
 mod sea;
 
-pub use csv::map_csv;
+pub use csv::{CSV_HEADER, map_csv, status_name};
 pub use grid::{Grid, GridError};
 pub use point::{point_scenarios, settling_point};
 pub use sea::pitch_rms_point;
@@ -324,16 +324,21 @@ pub fn design_map(
 /// The smallest value among the points that keep the required margin, else among every point
 /// with a value; the first in grid order on a tie.
 pub fn best_point(points: &[MapPoint]) -> Option<MapPoint> {
-    let smallest = |keep: &dyn Fn(&MapPoint) -> bool| {
-        points
-            .iter()
-            .filter(|q| keep(q))
-            .filter_map(|q| q.value.map(|v| (v, q)))
-            .fold(None::<(f64, &MapPoint)>, |acc, (v, q)| match acc {
-                Some((b, _)) if b <= v => acc,
-                _ => Some((v, q)),
-            })
-            .map(|(_, q)| q.clone())
-    };
-    smallest(&|q| q.meets_required_margin).or_else(|| smallest(&|_| true))
+    smallest_value(points, |q| q.meets_required_margin)
+        .or_else(|| smallest_value(points, |_| true))
+        .cloned()
+}
+
+/// The point with the smallest value among those `keep` accepts (the first in grid order on a
+/// tie).
+pub fn smallest_value(points: &[MapPoint], keep: impl Fn(&MapPoint) -> bool) -> Option<&MapPoint> {
+    points
+        .iter()
+        .filter(|q| keep(q))
+        .filter_map(|q| q.value.map(|v| (v, q)))
+        .fold(None::<(f64, &MapPoint)>, |acc, (v, q)| match acc {
+            Some((b, _)) if b <= v => acc,
+            _ => Some((v, q)),
+        })
+        .map(|(_, q)| q)
 }
