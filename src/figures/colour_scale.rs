@@ -1,8 +1,10 @@
 //! A sequential colour scale for a map's values, and round contour levels over a range.
 //!
-//! The scale runs from yellow (the smallest value) to dark purple (the largest) through the
-//! viridis anchors, logarithmic in the value: a map's values crowd near its best and spread over
-//! an order of magnitude where it degrades, and equal ratios get equal steps of colour.
+//! The scale runs from yellow (`lo`) to dark purple (`hi`) through the viridis anchors, linear
+//! in the value; values above `hi` take its colour. A map's values crowd near its best and a
+//! few edge points are an order of magnitude slower, so the map clips its scale at the 90th
+//! percentile of its values ([`clipped_range`]): the structure of the bulk shows, and the
+//! outliers read as "slow".
 
 use plotters::style::RGBColor;
 
@@ -23,17 +25,17 @@ pub struct ColourScale {
 }
 
 impl ColourScale {
-    /// Whether the scale spans a positive range (else every value sits at its low end).
+    /// Whether the scale spans a range (else every value sits at its low end).
     fn spans(&self) -> bool {
-        self.lo > 0.0 && self.hi > self.lo
+        self.hi > self.lo
     }
 
-    /// Where `v` sits on the scale, 0 at `lo` to 1 at `hi` (clamped), logarithmic.
+    /// Where `v` sits on the scale, 0 at `lo` to 1 at `hi` (clamped), linear.
     pub fn fraction(&self, v: f64) -> f64 {
         if !self.spans() {
             return 0.0;
         }
-        ((v / self.lo).ln() / (self.hi / self.lo).ln()).clamp(0.0, 1.0)
+        ((v - self.lo) / (self.hi - self.lo)).clamp(0.0, 1.0)
     }
 
     /// The value at fraction `t` of the scale (the inverse of [`Self::fraction`]).
@@ -41,7 +43,7 @@ impl ColourScale {
         if !self.spans() {
             return self.lo;
         }
-        self.lo * (self.hi / self.lo).powf(t)
+        self.lo + (self.hi - self.lo) * t
     }
 
     /// The colour of `v`: linear between the anchors.
@@ -55,25 +57,75 @@ impl ColourScale {
     }
 }
 
+/// The fraction of the values below the top of a clipped scale.
+pub const CLIP_QUANTILE: f64 = 0.9;
+
+/// (smallest value, the [`CLIP_QUANTILE`] quantile by nearest rank) of `values`: the range a
+/// map's colour scale spans; `None` without values.
+pub fn clipped_range(values: &[f64]) -> Option<(f64, f64)> {
+    let mut v: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();
+    v.sort_by(f64::total_cmp);
+    let k = ((CLIP_QUANTILE * v.len() as f64).ceil() as usize).clamp(1, v.len().max(1)) - 1;
+    Some((*v.first()?, v[k]))
+}
+
 /// Most contour levels drawn.
 const MAX_LEVELS: usize = 4;
 
-/// Round levels strictly inside `lo..hi`: the 1-2-5 series, thinned to 1-5 and then to the
-/// powers of ten while there are more than [`MAX_LEVELS`]; empty for an empty range.
+/// Round levels strictly inside `lo..hi`: the multiples of the smallest step of the 1-2-5
+/// series (1, 2, 5 × 10^k) that leaves at most [`MAX_LEVELS`] of them; empty for an empty
+/// range.
 pub fn round_levels(lo: f64, hi: f64) -> Vec<f64> {
-    if !(lo > 0.0 && hi > lo && hi.is_finite()) {
+    if !(hi > lo && lo.is_finite() && hi.is_finite()) {
         return Vec::new();
     }
-    let (k0, k1) = (lo.log10().floor() as i32, hi.log10().ceil() as i32);
-    let mut levels = Vec::new();
-    for mantissas in [&[1.0, 2.0, 5.0][..], &[1.0, 5.0], &[1.0]] {
-        levels = (k0..=k1)
-            .flat_map(|k| mantissas.iter().map(move |m| m * 10f64.powi(k)))
-            .filter(|&l| l > lo && l < hi)
-            .collect();
-        if levels.len() <= MAX_LEVELS {
-            break;
+    let k0 = ((hi - lo) / MAX_LEVELS as f64).log10().floor() as i32 - 1;
+    for k in k0..k0 + 4 {
+        for m in [1.0, 2.0, 5.0] {
+            let step = m * 10f64.powi(k);
+            let first = (lo / step).floor() as i64 + 1;
+            let levels: Vec<f64> = (first..)
+                .map(|i| round_to(i as f64 * step, k))
+                .take_while(|&l| l < hi)
+                .filter(|&l| l > lo)
+                .collect();
+            if levels.len() <= MAX_LEVELS {
+                return levels;
+            }
         }
     }
-    levels
+    Vec::new()
+}
+
+/// `x` rounded to the decimal digits a step of 10^k has (so 3 × 0.01 prints as 0.03).
+fn round_to(x: f64, k: i32) -> f64 {
+    if k >= 0 {
+        return x.round();
+    }
+    let f = 10f64.powi(-k);
+    (x * f).round() / f
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn levels_are_round_and_few() {
+        assert_eq!(round_levels(1.801, 1.836), vec![1.81, 1.82, 1.83]);
+        assert_eq!(round_levels(1.8, 16.7), vec![5.0, 10.0, 15.0]);
+        assert_eq!(round_levels(0.41, 2.6), vec![1.0, 2.0]);
+        assert!(round_levels(2.0, 2.0).is_empty());
+    }
+
+    #[test]
+    fn the_scale_clips_at_the_ninetieth_percentile() {
+        let v: Vec<f64> = (1..=10).map(f64::from).collect();
+        assert_eq!(clipped_range(&v), Some((1.0, 9.0)));
+        assert_eq!(clipped_range(&[]), None);
+        let s = ColourScale { lo: 1.0, hi: 9.0 };
+        assert_eq!(s.fraction(5.0), 0.5);
+        assert_eq!(s.fraction(10.0), 1.0);
+        assert_eq!(s.value_at(0.25), 3.0);
+    }
 }

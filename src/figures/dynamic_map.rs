@@ -28,7 +28,7 @@ use std::fmt::Write as _;
 use plotters::prelude::*;
 
 use super::FigureError;
-use super::colour_scale::{ColourScale, round_levels};
+use super::colour_scale::{ColourScale, clipped_range, round_levels};
 use super::draw::hex;
 use super::geometry::{PlaneBalance, Pt, View, contour_edges, level_polygon};
 use super::labels::{self, Obb, Px, text_size};
@@ -72,12 +72,11 @@ pub fn metric_phrase(m: MapMetric) -> &'static str {
     }
 }
 
-/// The colour scale of the map's ok values (`None` when no point has one).
+/// The colour scale of the map's ok values, clipped at their 90th percentile (`None` when no
+/// point has one).
 fn scale_of(map: &DesignMap) -> Option<ColourScale> {
-    let vals = map.points.iter().filter_map(|q| q.value);
-    let lo = vals.clone().fold(f64::INFINITY, f64::min);
-    let hi = vals.fold(f64::NEG_INFINITY, f64::max);
-    lo.is_finite().then_some(ColourScale { lo, hi })
+    let vals: Vec<f64> = map.points.iter().filter_map(|q| q.value).collect();
+    clipped_range(&vals).map(|(lo, hi)| ColourScale { lo, hi })
 }
 
 /// The map's contour levels, in its unit.
@@ -91,7 +90,7 @@ pub(super) fn level_text(l: f64) -> String {
 }
 
 /// The dynamic map of `map` (drawn for `problem`), 800×500 px: cells coloured by value (a
-/// logarithmic yellow-to-purple scale) or by status, contours of the value at round levels,
+/// linear yellow-to-purple scale clipped at the 90th percentile) or by status, contours of the value at round levels,
 /// the static feasible region's edge and the required-margin edge (dashed), the max-margin
 /// placement (star) and the best grid point (circle), each labelled with its value.
 pub fn dynamic_map(problem: &Problem, map: &DesignMap) -> Result<String, FigureError> {
@@ -211,10 +210,10 @@ fn draw_lines(
     }
 }
 
-/// The label of a marked point: its short name and value ("best 1.80 s") or status.
+/// The label of a marked point: its short name and value ("best 1.801 s") or status.
 fn point_text(name: &str, q: &MapPoint, unit: &str) -> String {
     match q.value {
-        Some(v) => format!("{name} {v:.2} {unit}"),
+        Some(v) => format!("{name} {v:.3} {unit}"),
         None => format!("{name} ({})", status_name(q.status)),
     }
 }
@@ -320,7 +319,7 @@ pub fn dynamic_map_caption(map: &DesignMap) -> String {
             q.x_g_m,
             q.value.map_or_else(
                 || status_name(q.status).to_string(),
-                |v| format!("{v:.2} {}", map.unit)
+                |v| format!("{v:.3} {}", map.unit)
             )
         )
     };
@@ -342,7 +341,8 @@ pub fn dynamic_map_caption(map: &DesignMap) -> String {
         "Dynamic map of {}: each cell is one point of a {g} × {g} grid over the placement box \
          (r_cx {:.3} to {:.3} m, x_g {:.3} to {:.3} m), coloured by {what} with the {} gains \
          (K_p, K_d, K_i) = ({:.3}, {:.3}, {:.3}); yellow is fastest, purple slowest, on a \
-         logarithmic scale ({} ok points). Grey: statically infeasible, not simulated ({}); \
+         linear scale from the smallest value to the 90th percentile, anything slower purple \
+         ({} ok points). Grey: statically infeasible, not simulated ({}); \
          red: a scenario did not settle ({}); orange: a trim or step beyond the elevators ({}); \
          black: a failed run ({}){contours}; dashed grey: the static feasible region's edge \
          (worst-case margin 0) and, finer, the required margin. {}; {}. {} runs. Look at how \

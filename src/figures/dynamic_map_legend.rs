@@ -68,7 +68,14 @@ pub(super) fn draw_legend(
         }
         let y_of = |v: f64| by + bh * (1.0 - s.fraction(v));
         // The ends, then the levels; an end's text is left out when it would touch a level's.
-        let ends = [s.lo, s.hi].map(|v| (v, tick_text(v)));
+        // The top end reads "≥ hi" when slower points are clipped to its colour.
+        let clipped = map.points.iter().filter_map(|q| q.value).any(|v| v > s.hi);
+        let top = if clipped {
+            format!("≥ {}", tick_text(s.hi))
+        } else {
+            tick_text(s.hi)
+        };
+        let ends = [(s.lo, tick_text(s.lo)), (s.hi, top)];
         let ticks = ends
             .into_iter()
             .chain(levels.iter().map(|&l| (l, level_text(l))));
