@@ -2,8 +2,10 @@
 //! Shampine's continuous extension (the dense output of Hairer's DOPRI5), for a smooth
 //! autonomous right-hand side f(x) of any fixed dimension N. Shared by the pitch dynamics (the
 //! driver holds the disturbance and the switching regime fixed over a step) and the tow cable
-//! (arc length as the independent variable).
+//! (arc length as the independent variable). The step is written once over [`Lanes`], so a
+//! batch of runs advances its lanes' steps together ([`step_lanes`]).
 
+use crate::lanes::{Lanes, Wide};
 use nalgebra::SVector;
 
 /// Butcher tableau; its last row is the 5th-order solution (FSAL: k₇ = f(x₁)).
@@ -75,39 +77,99 @@ pub fn step<const N: usize>(
     rtol: f64,
     atol: f64,
 ) -> Step<N> {
-    let mut k = [SVector::<f64, N>::zeros(); 7];
+    let s = step_lanes(
+        |y: &[f64; N]| f(&SVector::from(*y)).into(),
+        &(*x0).into(),
+        &(*f0).into(),
+        h,
+        rtol,
+        atol,
+    );
+    Step {
+        x: s.x.into(),
+        f: s.f.into(),
+        error: s.error,
+        r: s.r.map(SVector::from),
+    }
+}
+
+/// The outcome of one trial step over lanes ([`step_lanes`]): per component, the lanes side by
+/// side. The fields mean what [`Step`]'s do.
+#[derive(Debug, Clone, Copy)]
+pub struct LaneStep<L, const N: usize> {
+    /// The 5th-order state at the end.
+    pub x: [L; N],
+    /// f at the end.
+    pub f: [L; N],
+    /// The error norm of each lane (see [`Step::error`]).
+    pub error: L,
+    /// Dense-output coefficients (see [`Step`]).
+    r: [[L; N]; 5],
+}
+
+impl<const W: usize, const N: usize> LaneStep<Wide<W>, N> {
+    /// Lane `l` as a [`Step`]: the bits [`step`] gives on that lane's inputs.
+    pub fn lane(&self, l: usize) -> Step<N> {
+        let pick = |v: &[Wide<W>; N]| SVector::<f64, N>::from_fn(|i, _| v[i].0[l]);
+        Step {
+            x: pick(&self.x),
+            f: pick(&self.f),
+            error: self.error.0[l],
+            r: self.r.each_ref().map(pick),
+        }
+    }
+}
+
+/// One step over lanes: lane by lane, the step of size `h` from `x0` with f(x0) = `f0` and
+/// tolerances `rtol`, `atol` (every lane its own). `f` evaluates the right-hand side of every
+/// lane at once. The single implementation of the step: [`step`] is this on one f64 lane, and
+/// a lane of [`Wide`] gives the same bits ([`crate::lanes`]).
+#[inline(always)]
+pub fn step_lanes<L: Lanes, const N: usize>(
+    mut f: impl FnMut(&[L; N]) -> [L; N],
+    x0: &[L; N],
+    f0: &[L; N],
+    h: L,
+    rtol: L,
+    atol: L,
+) -> LaneStep<L, N> {
+    let zero = [L::splat(0.0); N];
+    let mut k = [zero; 7];
     k[0] = *f0;
     let mut xs = *x0;
     for (s, row) in A.iter().enumerate() {
         xs = *x0;
-        for (kj, aj) in k.iter().zip(row).take(s + 1) {
-            xs += kj * (h * aj);
+        for (kj, &aj) in k.iter().zip(row).take(s + 1) {
+            let c = h * L::splat(aj);
+            for (x, &kji) in xs.iter_mut().zip(kj) {
+                *x = *x + kji * c;
+            }
         }
         k[s + 1] = f(&xs);
     }
-    let mut e = SVector::<f64, N>::zeros();
-    let mut dense = SVector::<f64, N>::zeros();
+    let (mut e, mut dense) = (zero, zero);
     for ((kj, ej), dj) in k.iter().zip(E).zip(D) {
-        e += kj * (h * ej);
-        dense += kj * (h * dj);
+        let (ce, cd) = (h * L::splat(ej), h * L::splat(dj));
+        for i in 0..N {
+            e[i] = e[i] + kj[i] * ce;
+            dense[i] = dense[i] + kj[i] * cd;
+        }
     }
-    let mut error: f64 = 0.0;
+    let mut error = L::splat(0.0);
     for i in 0..N {
         let scale = atol + rtol * x0[i].abs().max(xs[i].abs());
-        let r = (e[i] / scale).abs();
-        // NaN must not pass as a small error.
-        error = if r.is_nan() {
-            f64::INFINITY
-        } else {
-            error.max(r)
-        };
+        error = error.max_error((e[i] / scale).abs());
     }
-    let diff = xs - x0;
-    let bspl = k[0] * h - diff;
-    Step {
+    let (mut diff, mut bspl, mut r3) = (zero, zero, zero);
+    for i in 0..N {
+        diff[i] = xs[i] - x0[i];
+        bspl[i] = k[0][i] * h - diff[i];
+        r3[i] = diff[i] - k[6][i] * h - bspl[i];
+    }
+    LaneStep {
         x: xs,
         f: k[6],
         error,
-        r: [*x0, diff, bspl, diff - k[6] * h - bspl, dense],
+        r: [*x0, diff, bspl, r3, dense],
     }
 }

@@ -22,6 +22,7 @@ pub mod dopri;
 pub mod dynamics;
 pub mod figures;
 pub mod foil;
+pub mod lanes;
 pub mod model;
 pub mod paths;
 pub mod placement;

@@ -53,50 +53,153 @@ pub fn step_budget(grid_steps: usize) -> usize {
 /// Dormand–Prince steps tried.
 pub fn run<O: Observer>(
     sys: &ClosedLoop,
-    mut x: StateVector,
+    x: StateVector,
     disturbances: &[crate::model::DisturbanceStep],
     grid: Grid,
     tol: Tolerance,
     max_steps: usize,
     observer: &mut O,
 ) -> Result<usize, SimError> {
-    let (dt, grid_steps) = (grid.dt, grid.steps);
-    let horizon = grid_steps as f64 * dt;
-    let mut t = 0.0;
-    let mut m_d = disturbance_at(disturbances, 0.0);
-    let mut regime = sys.regime_at(&x);
-    let mut f = sys.derivative_in(&x, m_d, &regime);
-    let mut h = FIRST_STEP.min(horizon);
-    let mut next_k = 1usize;
-    let mut tried = 0usize;
-    let mut switches_here = 0usize;
-    observer.observe(0, &sys.sample(0.0, &x, m_d));
-    while next_k <= grid_steps {
-        let t_stop = next_break(disturbances, t, horizon).unwrap_or(horizon);
-        let landing = h >= t_stop - t;
-        let h_try = if landing { t_stop - t } else { h };
-        tried += 1;
-        if tried > max_steps {
+    let mut machine = Machine::start(sys, x, disturbances, grid, tol, max_steps, observer);
+    while let Some(h) = machine.wanted()? {
+        let rhs = |y: &StateVector| machine.rhs(y);
+        let trial = step(rhs, &machine.x, &machine.f, h, tol.rtol, tol.atol);
+        machine.advance(&trial, observer)?;
+    }
+    Ok(machine.tried)
+}
+
+/// One adaptive run as a resumable state machine: [`Machine::wanted`] says which trial step
+/// it needs next (from [`Machine::x`] with f = [`Machine::f`], of the size it returns, on
+/// [`Machine::rhs`]); [`Machine::advance`] takes the step computed (accept or reject, switch
+/// events and their cuts, grid samples to the observer, disturbance starts). [`run`] drives
+/// one machine; [`super::batch`] drives several, computing their trial steps together.
+#[derive(Debug, Clone)]
+pub(crate) struct Machine<'a> {
+    sys: &'a ClosedLoop,
+    disturbances: &'a [crate::model::DisturbanceStep],
+    grid: Grid,
+    horizon: f64,
+    /// Tolerances of the run's steps.
+    pub(crate) tol: Tolerance,
+    max_steps: usize,
+    t: f64,
+    /// The state at t.
+    pub(crate) x: StateVector,
+    /// f(x) under the current regime and disturbance.
+    pub(crate) f: StateVector,
+    /// The step to try next (before landing on a disturbance start or the horizon).
+    h: f64,
+    m_d: f64,
+    regime: Regime,
+    next_k: usize,
+    /// Dormand–Prince steps tried.
+    pub(crate) tried: usize,
+    switches_here: usize,
+    /// The observer wants no more samples.
+    stopped: bool,
+    /// The trial wanted: its size and where it lands (`t_stop`), if it does.
+    h_try: f64,
+    t_stop: f64,
+    landing: bool,
+}
+
+impl<'a> Machine<'a> {
+    /// The run at t = 0 from `x`, its first sample handed to `observer`.
+    pub(crate) fn start<O: Observer>(
+        sys: &'a ClosedLoop,
+        x: StateVector,
+        disturbances: &'a [crate::model::DisturbanceStep],
+        grid: Grid,
+        tol: Tolerance,
+        max_steps: usize,
+        observer: &mut O,
+    ) -> Self {
+        let horizon = grid.steps as f64 * grid.dt;
+        let m_d = disturbance_at(disturbances, 0.0);
+        let regime = sys.regime_at(&x);
+        let f = sys.derivative_in(&x, m_d, &regime);
+        observer.observe(0, &sys.sample(0.0, &x, m_d));
+        Self {
+            sys,
+            disturbances,
+            grid,
+            horizon,
+            tol,
+            max_steps,
+            t: 0.0,
+            x,
+            f,
+            h: FIRST_STEP.min(horizon),
+            m_d,
+            regime,
+            next_k: 1,
+            tried: 0,
+            switches_here: 0,
+            stopped: false,
+            h_try: 0.0,
+            t_stop: horizon,
+            landing: false,
+        }
+    }
+
+    /// The right-hand side of the trial step wanted: the regime and the disturbance frozen.
+    #[inline(always)]
+    pub(crate) fn rhs(&self, y: &StateVector) -> StateVector {
+        self.sys.derivative_in(y, self.m_d, &self.regime)
+    }
+
+    /// The size of the trial step wanted next, from [`Machine::x`]; `None` when the run is
+    /// over (the horizon reached, or the observer has seen enough). Counts the step as tried.
+    #[inline(always)]
+    pub(crate) fn wanted(&mut self) -> Result<Option<f64>, SimError> {
+        if self.stopped || self.next_k > self.grid.steps {
+            return Ok(None);
+        }
+        let t = self.t;
+        self.t_stop = next_break(self.disturbances, t, self.horizon).unwrap_or(self.horizon);
+        self.landing = self.h >= self.t_stop - t;
+        self.h_try = if self.landing {
+            self.t_stop - t
+        } else {
+            self.h
+        };
+        self.tried += 1;
+        if self.tried > self.max_steps {
             return Err(SimError::TooManySteps {
                 time: t,
-                steps: tried,
+                steps: self.tried,
             });
         }
-        if !f.iter().all(|v| v.is_finite()) {
+        if !self.f.iter().all(|v| v.is_finite()) {
             return Err(SimError::NonFiniteRate {
                 time: t,
-                state: State::from_vector(&x),
+                state: State::from_vector(&self.x),
             });
         }
-        let rhs = |y: &StateVector| sys.derivative_in(y, m_d, &regime);
-        let trial = step(rhs, &x, &f, h_try, tol.rtol, tol.atol);
+        Ok(Some(self.h_try))
+    }
+
+    /// Takes the trial step [`Machine::wanted`] asked for (`trial`, computed on
+    /// [`Machine::rhs`]): rejects it, or cuts it at the earliest switch and accepts it, handing
+    /// the grid samples it covers to `observer`.
+    #[inline(always)]
+    pub(crate) fn advance<O: Observer>(
+        &mut self,
+        trial: &Step,
+        observer: &mut O,
+    ) -> Result<(), SimError> {
+        let (sys, m_d, t, h_try) = (self.sys, self.m_d, self.t, self.h_try);
         let factor = (0.9 * trial.error.powf(-0.2)).clamp(0.2, 5.0);
         if trial.error.is_nan() || trial.error > 1.0 {
-            h = h_try * if trial.error.is_finite() { factor } else { 0.2 };
-            if h < MIN_STEP_REL * t.abs().max(1.0) {
-                return Err(SimError::StepSizeTooSmall { time: t, step: h });
+            self.h = h_try * if trial.error.is_finite() { factor } else { 0.2 };
+            if self.h < MIN_STEP_REL * t.abs().max(1.0) {
+                return Err(SimError::StepSizeTooSmall {
+                    time: t,
+                    step: self.h,
+                });
             }
-            continue;
+            return Ok(());
         }
         if !trial.x.iter().all(|v| v.is_finite()) {
             return Err(SimError::NonFinite {
@@ -104,15 +207,73 @@ pub fn run<O: Observer>(
                 state: State::from_vector(&trial.x),
             });
         }
-        // The earliest switch inside the step, if any: cut the step there. A function already
-        // at or below zero when the step starts (just switched, or grazing) that moves further
-        // down switches at once.
-        let g0 = sys.switching(&x, &regime, f[idx::Q]);
-        let g1 = sys.switching(&trial.x, &regime, trial.f[idx::Q]);
-        let immediate = switches_here < MAX_SWITCHES_AT_ONCE;
-        let crossing = (0..SWITCHES)
+        let crossing = self.earliest_switch(trial);
+        if let Some((s, j)) = crossing
+            && s <= 0.0
+        {
+            self.regime = sys.after_switch(&self.x, m_d, &self.regime, j);
+            self.f = sys.derivative_in(&self.x, m_d, &self.regime);
+            self.switches_here += 1;
+            return Ok(());
+        }
+        let landed = if self.landing { self.t_stop } else { t + h_try };
+        let (accepted, t_end, switch) = match crossing {
+            Some((s, j)) if s < 1.0 => {
+                let h_cut = s * h_try;
+                let rhs = |y: &StateVector| self.rhs(y);
+                let cut = step(rhs, &self.x, &self.f, h_cut, self.tol.rtol, self.tol.atol);
+                (cut, t + h_cut, Some(j))
+            }
+            Some((_, j)) => (*trial, landed, Some(j)),
+            None => (*trial, landed, None),
+        };
+        if !self.sample_grid(&accepted, t_end, observer) {
+            self.stopped = true;
+            return Ok(());
+        }
+        self.x = accepted.x;
+        self.f = accepted.f;
+        self.t = t_end;
+        if switch.is_none() {
+            self.h = if self.landing {
+                self.h.max(h_try * factor)
+            } else {
+                h_try * factor
+            }
+            .min(MAX_STEP);
+        }
+        let before = (self.regime, self.m_d);
+        // Switches are counted per instant: time moved on, so the count starts again.
+        if t_end > t {
+            self.switches_here = 0;
+        }
+        if let Some(j) = switch {
+            self.regime = sys.after_switch(&self.x, m_d, &self.regime, j);
+            self.switches_here += 1;
+        }
+        if self.t >= self.t_stop && self.t_stop < self.horizon {
+            self.m_d = disturbance_at(self.disturbances, self.t);
+            observer.observe_break(&sys.sample(self.t, &self.x, self.m_d));
+            self.regime = settle_regime(sys, &self.x, self.m_d, self.regime);
+        }
+        if (self.regime, self.m_d) != before {
+            self.f = sys.derivative_in(&self.x, self.m_d, &self.regime);
+        }
+        Ok(())
+    }
+
+    /// The earliest switch inside `trial`, if any, as (fraction of the step, switch). A
+    /// function already at or below zero when the step starts (just switched, or grazing)
+    /// that moves further down switches at once (fraction 0).
+    #[inline(always)]
+    fn earliest_switch(&self, trial: &Step) -> Option<(f64, usize)> {
+        let (sys, regime, m_d) = (self.sys, &self.regime, self.m_d);
+        let g0 = sys.switching(&self.x, regime, self.f[idx::Q]);
+        let g1 = sys.switching(&trial.x, regime, trial.f[idx::Q]);
+        let immediate = self.switches_here < MAX_SWITCHES_AT_ONCE;
+        (0..SWITCHES)
             .filter_map(|j| {
-                let g = |s: f64| switching_at(sys, &regime, &trial, m_d, j, s);
+                let g = |s: f64| switching_at(sys, regime, trial, m_d, j, s);
                 if g0[j] > 0.0 && g1[j] <= 0.0 {
                     return Some((locate(&g, 0.0, g0[j], g1[j]), j));
                 }
@@ -128,77 +289,35 @@ pub fn run<O: Observer>(
                     None => None,
                 }
             })
-            .min_by(|a, b| a.0.total_cmp(&b.0));
-        if let Some((s, j)) = crossing
-            && s <= 0.0
-        {
-            regime = sys.after_switch(&x, m_d, &regime, j);
-            f = sys.derivative_in(&x, m_d, &regime);
-            switches_here += 1;
-            continue;
-        }
-        let (accepted, t_end, switch) = match crossing {
-            Some((s, j)) if s < 1.0 => {
-                let h_cut = s * h_try;
-                let cut = step(rhs, &x, &f, h_cut, tol.rtol, tol.atol);
-                (cut, t + h_cut, Some(j))
-            }
-            Some((_, j)) => (trial, if landing { t_stop } else { t + h_try }, Some(j)),
-            None => (trial, if landing { t_stop } else { t + h_try }, None),
-        };
-        // Grid samples covered by the step, from its dense output.
-        let span = t_end - t;
-        while next_k <= grid_steps {
-            let tk = next_k as f64 * dt;
-            let at_end = next_k == grid_steps && t_end >= horizon;
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+    }
+
+    /// Hands `observer` the grid samples the accepted step (from t to `t_end`) covers, from
+    /// its dense output; `false` when the observer wants no more.
+    #[inline(always)]
+    fn sample_grid<O: Observer>(&mut self, accepted: &Step, t_end: f64, observer: &mut O) -> bool {
+        let (dt, grid_steps) = (self.grid.dt, self.grid.steps);
+        let span = t_end - self.t;
+        while self.next_k <= grid_steps {
+            let tk = self.next_k as f64 * dt;
+            let at_end = self.next_k == grid_steps && t_end >= self.horizon;
             if tk > t_end && !at_end {
                 break;
             }
             let xk = if at_end || span <= 0.0 {
                 accepted.x
             } else {
-                accepted.at(((tk - t) / span).clamp(0.0, 1.0))
+                accepted.at(((tk - self.t) / span).clamp(0.0, 1.0))
             };
-            observer.observe(
-                next_k,
-                &sys.sample(tk, &xk, disturbance_at(disturbances, tk)),
-            );
-            next_k += 1;
+            let m_d = disturbance_at(self.disturbances, tk);
+            observer.observe(self.next_k, &self.sys.sample(tk, &xk, m_d));
+            self.next_k += 1;
             if !observer.keep_going() {
-                return Ok(tried);
+                return false;
             }
         }
-        let t_start = t;
-        x = accepted.x;
-        f = accepted.f;
-        t = t_end;
-        if switch.is_none() {
-            h = if landing {
-                h.max(h_try * factor)
-            } else {
-                h_try * factor
-            }
-            .min(MAX_STEP);
-        }
-        let before = (regime, m_d);
-        // Switches are counted per instant: time moved on, so the count starts again.
-        if t_end > t_start {
-            switches_here = 0;
-        }
-        if let Some(j) = switch {
-            regime = sys.after_switch(&x, m_d, &regime, j);
-            switches_here += 1;
-        }
-        if t >= t_stop && t_stop < horizon {
-            m_d = disturbance_at(disturbances, t);
-            observer.observe_break(&sys.sample(t, &x, m_d));
-            regime = settle_regime(sys, &x, m_d, regime);
-        }
-        if (regime, m_d) != before {
-            f = sys.derivative_in(&x, m_d, &regime);
-        }
+        true
     }
-    Ok(tried)
 }
 
 /// After a disturbance jump (which moves q̇, and so the slide's switching functions): take

@@ -3,6 +3,7 @@
 //! ("reference/", copied to tests/data).
 #![allow(dead_code)]
 
+pub mod batch_setups;
 pub mod dop853;
 pub mod random_setup;
 pub mod reference_solution;
