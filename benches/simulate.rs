@@ -4,15 +4,21 @@
 //! - every `[[scenario]]` of kim2020 (14 runs, 60 s to 1500 s, held/heave/free, ideal and
 //!   rate-limited actuators), metrics only, one after another;
 //! - the elevator wrench per evaluation, linear foil and NACA 0018 table (held: one section;
-//!   free: looked up at the current Reynolds number), and the 60 s case (c) run with the table.
+//!   free: looked up at the current Reynolds number), and the 60 s case (c) run with the table;
+//! - the 8 tuning scenarios of the max-margin design (tuned gains), 60 s each, through
+//!   `simulate_metrics_batch` and through `simulate_metrics` one by one.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use towfish_opt::analysis::setup_of;
 use towfish_opt::dynamics::{
     ClosedLoop, Integrator, MetricsSpec, SimSetup, TranslationMode, simulate, simulate_metrics,
+    simulate_metrics_batch,
 };
 use towfish_opt::problem::{kim2020, parse};
+
+#[path = "../tests/common/batch_setups.rs"]
+mod batch_setups;
 
 const NACA: &str = include_str!("../problems/kim2020-naca0018.toml");
 
@@ -81,5 +87,25 @@ fn wrench(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench, wrench);
+/// The 8 tuning scenarios of one design, batched and one by one.
+fn batch(c: &mut Criterion) {
+    let p = kim2020();
+    let design = batch_setups::max_margin_design(&p);
+    let setups = batch_setups::tuning_setups(&p, design, batch_setups::TUNED);
+    assert_eq!(setups.len(), 8);
+    let spec = MetricsSpec::default();
+    c.bench_function("batch 8 scenarios 60 s", |b| {
+        b.iter(|| simulate_metrics_batch(black_box(&setups), &spec))
+    });
+    c.bench_function("batch 8 scenarios 60 s one by one", |b| {
+        b.iter(|| {
+            black_box(&setups)
+                .iter()
+                .map(|s| simulate_metrics(s, &spec))
+                .collect::<Vec<_>>()
+        })
+    });
+}
+
+criterion_group!(benches, bench, wrench, batch);
 criterion_main!(benches);

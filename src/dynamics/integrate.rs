@@ -7,7 +7,7 @@ use super::closed_loop::ClosedLoop;
 use super::disturbance::{disturbance_at, next_break};
 use super::error::SimError;
 use super::metrics::{Metrics, MetricsAccumulator, MetricsSpec};
-use super::setup::{InitialState, Integrator, SimSetup};
+use super::setup::{Grid, InitialState, Integrator, SimSetup};
 use super::state::{State, StateVector, idx};
 use super::trajectory::{Observer, Recorder, Trajectory};
 use super::trim::trim_vector;
@@ -45,10 +45,8 @@ pub fn initial_vector(setup: &SimSetup, sys: &ClosedLoop) -> Result<StateVector,
 /// until the observer no longer wants to [`Observer::keep_going`]. Allocation-free per
 /// step. A non-finite state stops the run with [`SimError::NonFinite`].
 pub fn simulate_with<O: Observer>(setup: &SimSetup, observer: &mut O) -> Result<(), SimError> {
-    let grid = setup.grid()?;
-    let sys = ClosedLoop::new(setup)?;
+    let (grid, sys, x) = prepare(setup)?;
     let steps = setup.disturbances.as_slice();
-    let x = initial_vector(setup, &sys)?;
     match setup.integrator {
         Integrator::DormandPrince { rtol, atol } => {
             adaptive::run(
@@ -64,6 +62,15 @@ pub fn simulate_with<O: Observer>(setup: &SimSetup, observer: &mut O) -> Result<
         }
         Integrator::Rk4 => fixed_step(&sys, x, steps, grid.dt, grid.steps, observer),
     }
+}
+
+/// What a run of `setup` starts from: its checked grid, its closed loop and its initial state
+/// (shared by [`simulate_with`] and the batch, [`super::batch`]).
+pub(crate) fn prepare(setup: &SimSetup) -> Result<(Grid, ClosedLoop, StateVector), SimError> {
+    let grid = setup.grid()?;
+    let sys = ClosedLoop::new(setup)?;
+    let x = initial_vector(setup, &sys)?;
+    Ok((grid, sys, x))
 }
 
 /// Fixed-step RK4 over the grid, each step split at disturbance starts inside it.

@@ -6,9 +6,11 @@
 //! δ_cmd = K_p(θ_d − θ) − K_d q + K_i e_I, ė_I = θ_d − θ, δ = sat(δ_cmd) (or a lag).
 //!
 //! Entry points: build a [`SimSetup`], then [`simulate`] (stored [`Trajectory`]),
-//! [`simulate_metrics`] (metrics only, no storage), [`analyse_stability`].
+//! [`simulate_metrics`] (metrics only, no storage), [`simulate_metrics_batch`] (the same for
+//! many setups, [`LANES`] at a time, same bits), [`analyse_stability`].
 
 mod adaptive;
+mod batch;
 mod closed_loop;
 mod control;
 mod disturbance;
@@ -24,6 +26,7 @@ pub mod terms;
 mod trajectory;
 mod trim;
 
+pub use batch::{LANES, simulate_metrics_batch};
 pub use closed_loop::ClosedLoop;
 pub use control::{ActuatorLaw, pid_command, saturate};
 pub use disturbance::{DisturbanceStep, disturbance_at, last_start};
