@@ -217,17 +217,18 @@ impl<'a> Machine<'a> {
             return Ok(());
         }
         let landed = if self.landing { self.t_stop } else { t + h_try };
+        let cut;
         let (accepted, t_end, switch) = match crossing {
             Some((s, j)) if s < 1.0 => {
                 let h_cut = s * h_try;
                 let rhs = |y: &StateVector| self.rhs(y);
-                let cut = step(rhs, &self.x, &self.f, h_cut, self.tol.rtol, self.tol.atol);
-                (cut, t + h_cut, Some(j))
+                cut = step(rhs, &self.x, &self.f, h_cut, self.tol.rtol, self.tol.atol);
+                (&cut, t + h_cut, Some(j))
             }
-            Some((_, j)) => (*trial, landed, Some(j)),
-            None => (*trial, landed, None),
+            Some((_, j)) => (trial, landed, Some(j)),
+            None => (trial, landed, None),
         };
-        if !self.sample_grid(&accepted, t_end, observer) {
+        if !self.sample_grid(accepted, t_end, observer) {
             self.stopped = true;
             return Ok(());
         }
