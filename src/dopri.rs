@@ -78,7 +78,7 @@ pub fn step<const N: usize>(
     atol: f64,
 ) -> Step<N> {
     let s = step_lanes(
-        |y: &[f64; N]| f(&SVector::from(*y)).into(),
+        |y: &[f64; N], k: &mut [f64; N]| *k = f(&SVector::from(*y)).into(),
         &(*x0).into(),
         &(*f0).into(),
         h,
@@ -121,12 +121,12 @@ impl<const W: usize, const N: usize> LaneStep<Wide<W>, N> {
 }
 
 /// One step over lanes: lane by lane, the step of size `h` from `x0` with f(x0) = `f0` and
-/// tolerances `rtol`, `atol` (every lane its own). `f` evaluates the right-hand side of every
-/// lane at once. The single implementation of the step: [`step`] is this on one f64 lane, and
+/// tolerances `rtol`, `atol` (every lane its own). `f(y, k)` puts the right-hand side of every
+/// lane at `y` into `k`. The single implementation of the step: [`step`] is this on one f64 lane, and
 /// a lane of [`Wide`] gives the same bits ([`crate::lanes`]).
 #[inline(always)]
 pub fn step_lanes<L: Lanes, const N: usize>(
-    mut f: impl FnMut(&[L; N]) -> [L; N],
+    mut f: impl FnMut(&[L; N], &mut [L; N]),
     x0: &[L; N],
     f0: &[L; N],
     h: L,
@@ -136,16 +136,17 @@ pub fn step_lanes<L: Lanes, const N: usize>(
     let zero = [L::splat(0.0); N];
     let mut k = [zero; 7];
     k[0] = *f0;
-    let mut xs = *x0;
+    let mut xs = zero;
     for (s, row) in A.iter().enumerate() {
-        xs = *x0;
-        for (kj, &aj) in k.iter().zip(row).take(s + 1) {
-            let c = h * L::splat(aj);
-            for (x, &kji) in xs.iter_mut().zip(kj) {
-                *x = *x + kji * c;
-            }
+        // x₀ + Σⱼ kⱼ·(h aⱼ), summed in j's order, one component at a time.
+        let c = row.map(|aj| h * L::splat(aj));
+        for (i, x) in xs.iter_mut().enumerate() {
+            *x = k[..=s]
+                .iter()
+                .zip(&c)
+                .fold(x0[i], |acc, (kj, &cj)| acc + kj[i] * cj);
         }
-        k[s + 1] = f(&xs);
+        f(&xs, &mut k[s + 1]);
     }
     let (mut e, mut dense) = (zero, zero);
     for ((kj, ej), dj) in k.iter().zip(E).zip(D) {

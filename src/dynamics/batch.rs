@@ -84,14 +84,12 @@ pub fn simulate_metrics_batch(
                 (rtol.0[l], atol.0[l]) = (m.tol.rtol, m.tol.atol);
             }
         }
-        let rhs = |y: &[Lane; DIM]| {
-            let mut k = zero;
+        let rhs = |y: &[Lane; DIM], k: &mut [Lane; DIM]| {
             for (l, run) in lanes.iter().enumerate() {
                 if let Some(run) = run {
-                    put(&mut k, l, &run.machine.rhs(&pick(y, l)));
+                    put(k, l, &run.machine.rhs(&pick(y, l)));
                 }
             }
-            k
         };
         let trial = step_lanes(rhs, &x0, &f0, Wide(h), rtol, atol);
         for (l, slot) in lanes.iter_mut().enumerate() {
