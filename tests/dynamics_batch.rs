@@ -126,3 +126,64 @@ fn failing_and_fixed_step_setups_match_the_single_path() {
 fn an_empty_batch_is_empty() {
     assert!(simulate_metrics_batch(&[], &MetricsSpec::default()).is_empty());
 }
+
+/// The Dormand–Prince step over lanes is the scalar step lane by lane (bits of x, f, the
+/// error and the dense output), for a dimension other than the dynamics' and lanes with their
+/// own step sizes and tolerances, a NaN lane included (NaN for NaN).
+#[test]
+fn lane_step_is_the_scalar_step_in_every_lane() {
+    use nalgebra::SVector;
+    use towfish_opt::dopri::{step, step_lanes};
+    use towfish_opt::lanes::Wide;
+    type V = SVector<f64, 3>;
+    let f = |y: &V| {
+        V::new(
+            y[1],
+            -y[0].sin() - 0.3 * y[1],
+            (y[0] * y[2]).exp() / (1.0 + y[1] * y[1]),
+        )
+    };
+    let x0 = [
+        V::new(0.3, -1.2, 0.1),
+        V::new(-2.0, 0.5, 1e-3),
+        V::new(1.0, f64::NAN, 0.0),
+        V::new(0.0, 0.0, -0.0),
+    ];
+    let h = [0.1, 1e-3, 0.5, 2.0];
+    let (rtol, atol) = ([1e-10, 1e-6, 1e-3, 1e-13], [1e-13, 1e-9, 1e-6, 1e-16]);
+    let wide = |v: [V; 4]| -> [Wide<4>; 3] { std::array::from_fn(|i| Wide(v.map(|x| x[i]))) };
+    let lanes = step_lanes(
+        |y: &[Wide<4>; 3], k: &mut [Wide<4>; 3]| {
+            for l in 0..4 {
+                let kl = f(&V::from_fn(|i, _| y[i].0[l]));
+                for i in 0..3 {
+                    k[i].0[l] = kl[i];
+                }
+            }
+        },
+        &wide(x0),
+        &wide(x0.map(|x| f(&x))),
+        Wide(h),
+        Wide(rtol),
+        Wide(atol),
+    );
+    // Bits, except that a NaN is a NaN (which NaN the hardware gives depends on operand order).
+    let canon = |x: f64| {
+        if x.is_nan() {
+            f64::NAN.to_bits()
+        } else {
+            x.to_bits()
+        }
+    };
+    let bits = |v: V| v.map(canon);
+    for l in 0..4 {
+        let one = step(f, &x0[l], &f(&x0[l]), h[l], rtol[l], atol[l]);
+        let lane = lanes.lane(l);
+        assert_eq!(bits(one.x), bits(lane.x), "lane {l}");
+        assert_eq!(bits(one.f), bits(lane.f), "lane {l}");
+        assert_eq!(canon(one.error), canon(lane.error), "lane {l}");
+        for s in [0.0, 0.17, 0.5, 0.93] {
+            assert_eq!(bits(one.at(s)), bits(lane.at(s)), "lane {l} at {s}");
+        }
+    }
+}
