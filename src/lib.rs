@@ -13,7 +13,8 @@
 //! [`paths`] keeps outputs off inputs. Beside the model, below it: [`foil`] (elevator section
 //! tables, MODEL.md §8), [`cable`] (the tow cable: quasi-static, MODEL.md §9, on the shared
 //! [`dopri`] step and [`roots`]; and lumped-mass, §10) and [`sea`] (JONSWAP sea states and the
-//! ship's tow-point heave, MODEL.md §10).
+//! ship's tow-point heave, MODEL.md §10). The [`dopri`] step is written once over the f64
+//! [`lanes`], which also let [`dynamics`] advance a batch of runs together.
 
 pub mod analysis;
 pub mod atomic;

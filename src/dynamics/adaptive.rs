@@ -5,6 +5,10 @@
 //! (found on the dense output, then stepped to exactly), the regime changes and integration
 //! goes on. Disturbance starts are landed on exactly. Samples on the dt grid come from the
 //! dense output, so the grid does not limit the step.
+//!
+//! A run is a resumable [`Machine`]: it says which trial step it wants and takes the step once
+//! computed. [`run`] computes each with the scalar step; the batch ([`super::batch`]) computes
+//! the steps of several machines together, so both paths share this one driver.
 
 use super::closed_loop::ClosedLoop;
 use super::disturbance::{disturbance_at, next_break};
