@@ -2,7 +2,7 @@
 //! actuators with the point as the design, run in lanes, worst settling time (MODEL.md
 //! section 6).
 
-use crate::dynamics::{Metrics, MetricsSpec, SimError, SimSetup, simulate_metrics};
+use crate::dynamics::{MetricsSpec, SimSetup, simulate_metrics_batch};
 use crate::model::{Design, TuningSpec};
 use crate::problem::Problem;
 use crate::tuning::{TuneError, TuneScenario, design_scenarios};
@@ -128,12 +128,4 @@ pub fn settling_point(
         scenario: k.map(|k| scenarios[k].name.clone()),
         ..point
     }
-}
-
-// Until the batched path lands: one by one.
-fn simulate_metrics_batch(
-    setups: &[SimSetup],
-    spec: &MetricsSpec,
-) -> Vec<Result<Metrics, SimError>> {
-    setups.iter().map(|s| simulate_metrics(s, spec)).collect()
 }
