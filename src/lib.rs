@@ -9,7 +9,9 @@
 //! Layers, lowest first: [`problem`] (files → validated SI [`model`]), [`statics`] (the static
 //! pitching-moment balance), [`placement`] (linear programs with clarabel), [`dynamics`]
 //! (closed-loop pitch simulation, metrics and stability), [`seakeeping`] (the towfish on the
-//! dynamic cable behind a heaving ship, MODEL.md §10, on the shared slice [`rk4`]);
+//! dynamic cable behind a heaving ship, MODEL.md §10, on the shared slice [`rk4`]); above
+//! them [`tuning`] (the gain search) and [`design_map`] (the dynamic design map: every point
+//! of the placement box simulated);
 //! [`paths`] keeps outputs off inputs. Beside the model, below it: [`foil`] (elevator section
 //! tables, MODEL.md §8), [`cable`] (the tow cable: quasi-static, MODEL.md §9, on the shared
 //! [`dopri`] step and [`roots`]; and lumped-mass, §10) and [`sea`] (JONSWAP sea states and the

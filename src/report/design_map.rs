@@ -170,6 +170,10 @@ pub fn design_map_section(
             verdict(b),
             f(b.margin_nm, 1),
         )),
+        None if c.infeasible == m.points.len() => text.push_str(
+            "; no grid point holds the whole envelope statically (the region map above), so none \
+             was simulated.",
+        ),
         None => text.push_str("; no grid point settles every scenario."),
     }
     text.push_str(&format!(
