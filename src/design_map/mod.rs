@@ -26,7 +26,7 @@ mod sea;
 
 pub use csv::{CSV_HEADER, map_csv, status_name};
 pub use grid::{Grid, GridError};
-pub use point::{point_scenarios, settling_point};
+pub use point::{point_scenarios, settling_point, settling_points};
 pub use sea::pitch_rms_point;
 
 use rayon::prelude::*;
@@ -255,38 +255,52 @@ pub fn design_map(
     problem.controller.kd = gains[1];
     problem.controller.ki = gains[2];
     let p = &problem;
-    let evaluate = |design: Design| -> MapPoint {
+    // `place`'s verdict first (a condition is held when its margin ≥ 0): infeasible points
+    // are not simulated.
+    let statics = |design: Design| -> (Design, MapPoint) {
         let margin = balances
             .iter()
             .map(|b| b.margin(&design))
             .fold(f64::INFINITY, f64::min);
-        let blank = MapPoint {
+        let point = MapPoint {
             r_cx_m: design.r_cx,
             x_g_m: design.x_g,
             margin_nm: margin,
             meets_required_margin: margin >= p.placement.required_margin,
-            status: PointStatus::Infeasible,
+            status: if margin < 0.0 {
+                PointStatus::Infeasible
+            } else {
+                PointStatus::Ok
+            },
             value: None,
             scenario: None,
             failure: None,
             runs: 0,
         };
-        // `place`'s verdict (a condition is held when its margin ≥ 0).
-        if margin < 0.0 {
-            return blank;
-        }
+        (design, point)
+    };
+    // A row of points at once: the settling runs of a row share the lanes.
+    let evaluate = |row: Vec<(Design, MapPoint)>| -> Vec<MapPoint> {
         match opts.metric {
-            MapMetric::Settling => settling_point(p, spec, &design, blank),
-            MapMetric::PitchRms => pitch_rms_point(p, spec, &design, blank),
+            MapMetric::Settling => settling_points(p, spec, row),
+            MapMetric::PitchRms => row
+                .into_iter()
+                .map(|(design, blank)| match blank.status {
+                    PointStatus::Infeasible => blank,
+                    _ => pitch_rms_point(p, spec, &design, blank),
+                })
+                .collect(),
         }
     };
     let done = std::sync::atomic::AtomicU64::new(0);
     let rows: Vec<Vec<MapPoint>> = (0..grid.n)
         .into_par_iter()
         .map(|j| {
-            let row = (0..grid.n)
-                .map(|i| evaluate(p.design_at(grid.r_cx[i], grid.x_g[j])))
-                .collect();
+            let row = evaluate(
+                (0..grid.n)
+                    .map(|i| statics(p.design_at(grid.r_cx[i], grid.x_g[j])))
+                    .collect(),
+            );
             let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
             progress.step("map", k, f64::NAN);
             row
@@ -297,7 +311,9 @@ pub fn design_map(
         .map_err(TuneError::from)?
         .max_margin
         .design;
-    let max_margin = evaluate(mm);
+    let max_margin = evaluate(vec![statics(mm)])
+        .pop()
+        .expect("one point in, one out");
     let best = best_point(&points);
     let scenarios = match opts.metric {
         MapMetric::Settling => point::scenario_names(spec),

@@ -47,85 +47,146 @@ pub fn scenario_names(spec: &TuningSpec) -> Vec<String> {
     v
 }
 
-/// The settling value of the point at `design` (statically feasible over the envelope):
-/// `blank` filled in. The scenarios run grouped by actuator, an actuator with dynamics first
-/// (its runs settle slowest), each group in lanes; the point stops at the first group with a
-/// run that does not settle or fails.
-pub fn settling_point(
+/// One point of a row while its groups run.
+struct Pending {
+    point: MapPoint,
+    scenarios: Vec<TuneScenario>,
+    /// (worst value, its scenario's index) so far.
+    worst: Option<(f64, usize)>,
+    done: bool,
+}
+
+/// The settling values of a row of points (`blanks`, each with its design's static verdict;
+/// infeasible ones come back as they are). A point's scenarios run grouped by actuator, an
+/// actuator with dynamics first (its runs settle slowest); a point stops at the first group
+/// with a run that does not settle or fails. Each group's runs of the whole row go through
+/// the lanes together ([`simulate_metrics_batch`]), so that the lanes stay full; the runs,
+/// and so the values, are those of [`settling_point`] point by point.
+pub fn settling_points(
     p: &Problem,
     spec: &TuningSpec,
-    design: &Design,
-    blank: MapPoint,
-) -> MapPoint {
-    let scenarios = match point_scenarios(p, spec, design) {
-        Ok(s) => s,
-        Err(TuneError::StaticallyInfeasible { scenario, .. }) => {
-            return MapPoint {
-                status: PointStatus::Unholdable,
-                scenario: Some(design_free(&scenario)),
-                ..blank
-            };
-        }
-        Err(e) => {
-            return MapPoint {
-                status: PointStatus::Failed,
-                failure: Some(e.to_string()),
-                ..blank
-            };
-        }
-    };
+    blanks: Vec<(Design, MapPoint)>,
+) -> Vec<MapPoint> {
     let metrics = MetricsSpec {
         band: spec.band,
         ..MetricsSpec::default()
     };
+    let mut pending: Vec<Pending> = blanks
+        .into_iter()
+        .map(|(design, blank)| start(p, spec, &design, blank))
+        .collect();
     let mut order: Vec<usize> = (0..spec.actuators.len()).collect();
     order.sort_by_key(|&a| spec.actuators[a].actuator.time_constant.is_none());
     let per_actuator = spec.actuators.len();
-    let mut point = MapPoint {
-        status: PointStatus::Ok,
-        ..blank
-    };
-    let mut worst: Option<(f64, usize)> = None;
     for a in order {
-        let group: Vec<usize> = (a..scenarios.len()).step_by(per_actuator).collect();
-        let setups: Vec<SimSetup> = group.iter().map(|&k| scenarios[k].setup.clone()).collect();
+        // (point, scenario) of every run of this group in the row.
+        let jobs: Vec<(usize, usize)> = pending
+            .iter()
+            .enumerate()
+            .filter(|(_, q)| !q.done)
+            .flat_map(|(i, q)| {
+                (a..q.scenarios.len())
+                    .step_by(per_actuator)
+                    .map(move |k| (i, k))
+            })
+            .collect();
+        let setups: Vec<SimSetup> = jobs
+            .iter()
+            .map(|&(i, k)| pending[i].scenarios[k].setup.clone())
+            .collect();
         let results = simulate_metrics_batch(&setups, &metrics);
-        point.runs += setups.len() as u32;
-        for (&k, r) in group.iter().zip(results) {
-            let name = || Some(scenarios[k].name.clone());
+        for (&(i, k), r) in jobs.iter().zip(results) {
+            let q = &mut pending[i];
+            // Every run of the group ran, also those after one that stopped the point.
+            q.point.runs += 1;
+            if q.done {
+                continue;
+            }
+            let name = Some(q.scenarios[k].name.clone());
             match r {
                 Err(e) => {
-                    return MapPoint {
-                        status: PointStatus::Failed,
-                        scenario: name(),
-                        failure: Some(e.to_string()),
-                        value: None,
-                        ..point
-                    };
+                    q.point.status = PointStatus::Failed;
+                    q.point.scenario = name;
+                    q.point.failure = Some(e.to_string());
+                    q.done = true;
                 }
                 Ok(m) => match m.settling_time() {
                     None => {
-                        return MapPoint {
-                            status: PointStatus::Unsettled,
-                            scenario: name(),
-                            value: None,
-                            ..point
-                        };
+                        q.point.status = PointStatus::Unsettled;
+                        q.point.scenario = name;
+                        q.done = true;
                     }
                     Some(t) => {
                         let v = t - m.from;
-                        if worst.is_none_or(|(w, i)| v > w || (v == w && k < i)) {
-                            worst = Some((v, k));
+                        if q.worst.is_none_or(|(w, j)| v > w || (v == w && k < j)) {
+                            q.worst = Some((v, k));
                         }
                     }
                 },
             }
         }
     }
-    let (value, k) = worst.map_or((None, None), |(v, k)| (Some(v), Some(k)));
+    pending.into_iter().map(finish).collect()
+}
+
+/// A point's scenarios, or its final status when it has none to run (infeasible, unholdable,
+/// failed to set up).
+fn start(p: &Problem, spec: &TuningSpec, design: &Design, blank: MapPoint) -> Pending {
+    let ended = |point: MapPoint| Pending {
+        point,
+        scenarios: Vec::new(),
+        worst: None,
+        done: true,
+    };
+    if blank.status == PointStatus::Infeasible {
+        return ended(blank);
+    }
+    match point_scenarios(p, spec, design) {
+        Ok(scenarios) => Pending {
+            point: MapPoint {
+                status: PointStatus::Ok,
+                ..blank
+            },
+            scenarios,
+            worst: None,
+            done: false,
+        },
+        Err(TuneError::StaticallyInfeasible { scenario, .. }) => ended(MapPoint {
+            status: PointStatus::Unholdable,
+            scenario: Some(design_free(&scenario)),
+            ..blank
+        }),
+        Err(e) => ended(MapPoint {
+            status: PointStatus::Failed,
+            failure: Some(e.to_string()),
+            ..blank
+        }),
+    }
+}
+
+/// The point with its worst value and scenario (when it is ok).
+fn finish(q: Pending) -> MapPoint {
+    if q.point.status != PointStatus::Ok {
+        return q.point;
+    }
+    let (value, scenario) = q
+        .worst
+        .map_or((None, None), |(v, k)| (Some(v), Some(q.scenarios[k].name.clone())));
     MapPoint {
         value,
-        scenario: k.map(|k| scenarios[k].name.clone()),
-        ..point
+        scenario,
+        ..q.point
     }
+}
+
+/// The settling value of the one point at `design` ([`settling_points`] of a row of one).
+pub fn settling_point(
+    p: &Problem,
+    spec: &TuningSpec,
+    design: &Design,
+    blank: MapPoint,
+) -> MapPoint {
+    settling_points(p, spec, vec![(*design, blank)])
+        .pop()
+        .expect("one point in, one out")
 }
