@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use clap::{Args, ValueEnum};
 use towfish_opt::design_map::{
     DEFAULT_GRID, DesignMap, MapGains, MapMetric, MapOptions, MapPoint, PointStatus, design_map,
-    resolve_gains,
+    resolve_gains, status_name,
 };
 use towfish_opt::paths::OutputKind;
 
@@ -154,17 +154,7 @@ impl towfish_opt::tuning::Progress for Offset<'_> {
 fn value_cell(q: &MapPoint) -> String {
     match (q.status, q.value) {
         (PointStatus::Ok, Some(v)) => format!("{v:.3}"),
-        (s, _) => status_word(s).to_string(),
-    }
-}
-
-fn status_word(s: PointStatus) -> &'static str {
-    match s {
-        PointStatus::Ok => "ok",
-        PointStatus::Unsettled => "unsettled",
-        PointStatus::Infeasible => "infeasible",
-        PointStatus::Unholdable => "unholdable",
-        PointStatus::Failed => "failed",
+        (s, _) => status_name(s).to_string(),
     }
 }
 

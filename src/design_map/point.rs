@@ -169,9 +169,9 @@ fn finish(q: Pending) -> MapPoint {
     if q.point.status != PointStatus::Ok {
         return q.point;
     }
-    let (value, scenario) = q
-        .worst
-        .map_or((None, None), |(v, k)| (Some(v), Some(q.scenarios[k].name.clone())));
+    let (value, scenario) = q.worst.map_or((None, None), |(v, k)| {
+        (Some(v), Some(q.scenarios[k].name.clone()))
+    });
     MapPoint {
         value,
         scenario,
