@@ -16,7 +16,11 @@ use towfish_opt::statics::Balance;
 use towfish_opt::tuning::Silent;
 
 /// The settling-tuned gains of kim2020 (README), so that no test waits for a tune.
-const TUNED: [f64; 3] = [11.3358, 3.0537, 9.9999];
+const TUNED: [f64; 3] = [
+    common::batch_setups::TUNED.0,
+    common::batch_setups::TUNED.1,
+    common::batch_setups::TUNED.2,
+];
 const TUNED_FLAG: &str = "11.3358,3.0537,9.9999";
 
 fn map_json(args: &[&str]) -> Value {
@@ -339,27 +343,48 @@ fn the_map_is_the_same_for_one_and_two_threads() {
 }
 
 /// `--metric pitch-rms`: a point's value is the worst spectral pitch RMS over the sea states
-/// that `place --sea` reports for the same placement and gains (the max-margin point's).
+/// that `place --sea` reports for the same placement and gains — the max-margin point, and a
+/// grid point, (0, 0), given to `place --sea` as a `[[point]]`.
 #[test]
 fn the_pitch_rms_map_agrees_with_place_sea() {
-    let m = map_json(&["--grid", "3", "--gains", "paper", "--metric", "pitch-rms"]);
+    let text = format!("{KIM2020_TOML}\n[[point]]\nname = \"o\"\npoint_x_m = 0.0\ncg_x_m = 0.0\n");
+    let (_dir, path) = temp_problem(&text);
+    let path = path.to_str().unwrap();
+    let m = map_json(&[
+        path,
+        "--grid",
+        "3",
+        "--gains",
+        "paper",
+        "--metric",
+        "pitch-rms",
+    ]);
     assert_eq!(m["metric"], "pitch-rms");
     assert_eq!(m["unit"], "deg");
-    let out = cli(&["place", "--sea", "--json"]);
+    let out = cli(&["place", path, "--sea", "--json"]);
     let place: Value = serde_json::from_str(&stdout(&out)).unwrap();
-    let worst = place["sea"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter(|r| r["design"] == "max_margin")
-        .map(|r| r["spectral_pitch_rms_deg"].as_f64().unwrap())
-        .fold(f64::NEG_INFINITY, f64::max);
+    let worst = |design: &str| {
+        place["sea"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|r| r["design"] == design)
+            .map(|r| r["spectral_pitch_rms_deg"].as_f64().unwrap())
+            .fold(f64::NEG_INFINITY, f64::max)
+    };
     let mm = &m["max_margin"];
     assert_eq!(mm["status"], "ok");
-    assert_eq!(mm["value"].as_f64().unwrap(), worst);
+    assert_eq!(mm["value"].as_f64().unwrap(), worst("max_margin"));
     // README: 1.591° in ss4 at the max-margin point with the paper's gains.
-    assert!((worst - 1.591).abs() < 2e-3, "{worst}");
+    assert!((worst("max_margin") - 1.591).abs() < 2e-3);
     assert!(mm["scenario"].as_str().unwrap().contains("ss4"));
+    let centre = &m["points"][4];
+    assert_eq!(
+        (centre["r_cx_m"].as_f64(), centre["x_g_m"].as_f64()),
+        (Some(0.0), Some(0.0))
+    );
+    assert_eq!(centre["status"], "ok");
+    assert_eq!(centre["value"].as_f64().unwrap(), worst("o"));
     assert_eq!(m["scenarios"].as_array().unwrap().len(), 8);
 }
 
@@ -370,10 +395,21 @@ fn bad_flags_are_refused_with_exit_2() {
     let csv = dir.path().join("map.csv");
     let csv = csv.to_str().unwrap();
     for (args, needle) in [
-        (&["--grid", "1"][..], "--grid 1"),
-        (&["--grid", "1000"][..], "--grid 1000"),
+        (&["--grid", "1"][..], "--grid = 1: must be at least 2"),
+        (
+            &["--grid", "1000"][..],
+            "--grid = 1000: must be at least 2 and at most 401",
+        ),
         (&["--gains", "1,2"][..], "--gains"),
-        (&["--gains", "1,-2,3"][..], ">= 0"),
+        (
+            &["--gains", "1,-2,3"][..],
+            "kd = -2: must be finite and ≥ 0",
+        ),
+        (&["--gains", "1,2,0"][..], "ki = 0: must be > 0"),
+        (
+            &["--gains", "paper", "--seed", "3"][..],
+            "--seed = 3: seeds the tune",
+        ),
         (&["--gains", "soft"][..], "paper, tuned or KP,KD,KI"),
         (&["--gains", "1,nan,3"][..], "finite"),
     ] {
@@ -382,6 +418,10 @@ fn bad_flags_are_refused_with_exit_2() {
         assert!(stderr(&out).contains(needle), "{args:?}: {}", stderr(&out));
         assert!(!std::path::Path::new(csv).exists());
     }
+    // A --csv into a directory that does not exist is refused before the tune and the map.
+    let out = cli(&["map", "--quiet", "--csv", "/nonexistent-dir/map.csv"]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("its directory does not exist"), "{}", stderr(&out));
     // No sea set for --metric pitch-rms; no [tuning] at all.
     let (_d1, p1) = temp_problem(&common::kim2020_without_sea());
     let out = cli(&[

@@ -86,7 +86,7 @@ fn assert_committed_report_is_fresh(problem: Option<&str>, dir: &str, code: i32)
         "results/{dir} is stale; regenerate it with `{regenerate}`:\n{}",
         diffs.join("\n")
     );
-    for file in ["report.md", "report.html"] {
+    for file in ["report.md", "report.html", "design_map.csv"] {
         assert!(
             std::fs::read_to_string(out.join(file)).unwrap() == committed_in(dir, file),
             "results/{dir}/{file} is stale; regenerate it with `{regenerate}`"

@@ -114,8 +114,9 @@ fn kim2020_report_has_the_dynamic_map_its_sentence_and_csv() {
         .find("\n## Dynamic map\n")
         .expect("a Dynamic map section");
     assert!(
-        md.find("\n## PID gains tuned for settling time\n").unwrap() < at,
-        "after the tuning"
+        md.find("\n## Feasible region\n").unwrap() < at
+            && at < md.find("\n## Max-margin placement\n").unwrap(),
+        "next to the region map"
     );
     let section = &md[at..];
     let section = &section[..section[1..].find("\n## ").map_or(section.len(), |e| e + 1)];

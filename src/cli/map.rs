@@ -5,8 +5,8 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 use towfish_opt::design_map::{
-    DEFAULT_GRID, DesignMap, MapGains, MapMetric, MapOptions, MapPoint, PointStatus, design_map,
-    resolve_gains, status_name,
+    DEFAULT_GRID, DesignMap, Grid, GridError, MAX_GRID, MapError, MapGains, MapMetric, MapOptions,
+    MapPoint, PointStatus, design_map, resolve_gains, status_name, validate_gains,
 };
 use towfish_opt::paths::OutputKind;
 
@@ -79,13 +79,19 @@ fn parse_gains(text: &str) -> Result<MapGains, CliError> {
                 .collect::<Result<_, _>>()
                 .map_err(|_| bad("must be paper, tuned or KP,KD,KI (three numbers)"))?;
             match v[..] {
-                [kp, kd, ki] if v.iter().all(|g| g.is_finite() && *g >= 0.0) => {
-                    Ok(MapGains::Given([kp, kd, ki]))
-                }
-                [_, _, _] => Err(bad("each gain must be finite and >= 0")),
+                [kp, kd, ki] => Ok(MapGains::Given([kp, kd, ki])),
                 _ => Err(bad("must be paper, tuned or KP,KD,KI (three numbers)")),
             }
         }
+    }
+}
+
+/// A grid size outside 2 to [`MAX_GRID`] given with `flag` (`--grid`, `--map-grid`).
+pub fn grid_flag(flag: &'static str, n: usize) -> CliError {
+    CliError::BadFlag {
+        flag,
+        value: n.to_string(),
+        reason: format!("must be at least 2 and at most {MAX_GRID} points per axis"),
     }
 }
 
@@ -102,11 +108,34 @@ pub fn run(a: MapArgs) -> Result<Outcome, CliError> {
         gains,
         seed: a.seed,
     };
-    // Bad grids and a missing sea set are refused before any tune runs.
-    towfish_opt::design_map::Grid::new(&p.placement, opts.grid)
-        .map_err(towfish_opt::design_map::MapError::from)?;
+    // Bad grids, gains, seeds and a missing sea set are refused before any tune runs.
+    match Grid::new(&p.placement, opts.grid) {
+        Err(GridError::Size { n }) => return Err(grid_flag("--grid", n)),
+        Err(e) => return Err(MapError::from(e).into()),
+        Ok(_) => {}
+    }
+    if let MapGains::Given(g) = gains {
+        validate_gains(&g)?;
+    }
+    if a.seed.is_some() && gains != MapGains::Tuned {
+        return Err(CliError::BadFlag {
+            flag: "--seed",
+            value: format!("{:?}", a.seed.unwrap_or_default()),
+            reason: "seeds the tune: only with --gains tuned".into(),
+        });
+    }
+    if let Some(csv) = &a.csv {
+        let dir = csv.parent().filter(|d| !d.as_os_str().is_empty());
+        if dir.is_some_and(|d| !d.is_dir()) {
+            return Err(CliError::BadFlag {
+                flag: "--csv",
+                value: csv.display().to_string(),
+                reason: "its directory does not exist".into(),
+            });
+        }
+    }
     if opts.metric == MapMetric::PitchRms && spec.sea.is_none() {
-        return Err(towfish_opt::design_map::MapError::NoSeaSet.into());
+        return Err(MapError::NoSeaSet.into());
     }
     let tune_steps = match gains {
         MapGains::Tuned => towfish_opt::tuning::tune_progress_steps(&p, spec.objective, false),
@@ -131,6 +160,11 @@ pub fn run(a: MapArgs) -> Result<Outcome, CliError> {
             })?;
     }
     super::emit(a.json, &map, || render(&map));
+    let c = &map.counts;
+    if c.ok == 0 && c.unsettled == 0 && c.failed > 0 {
+        // Every point that was simulated failed: the integrator's failure, not an answer.
+        return Ok(Outcome::SolverFailure);
+    }
     Ok(if map.best.is_some() {
         Outcome::Ok
     } else {

@@ -65,6 +65,8 @@ enum Command {
 pub enum Outcome {
     Ok,
     DesignInfeasible,
+    /// The output was written but every run behind the answer failed (`map`).
+    SolverFailure,
 }
 
 impl Outcome {
@@ -72,6 +74,7 @@ impl Outcome {
         ExitCode::from(match self {
             Outcome::Ok => exit::OK,
             Outcome::DesignInfeasible => exit::DESIGN_INFEASIBLE,
+            Outcome::SolverFailure => exit::SOLVER_FAILURE,
         })
     }
 }

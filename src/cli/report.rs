@@ -33,15 +33,7 @@ pub struct ReportArgs {
 /// `--map-grid` checked before any work: a size the map's grid accepts.
 fn check_map_grid(p: &towfish_opt::problem::Problem, n: usize) -> Result<(), CliError> {
     match Grid::new(&p.placement, n) {
-        Err(e @ GridError::Size { .. }) => Err(CliError::BadFlag {
-            flag: "--map-grid",
-            value: n.to_string(),
-            // The grid's message names the map command's flag; keep what it says of the size.
-            reason: e
-                .to_string()
-                .split_once(": ")
-                .map_or_else(|| e.to_string(), |(_, why)| why.to_string()),
-        }),
+        Err(GridError::Size { n }) => Err(super::map::grid_flag("--map-grid", n)),
         _ => Ok(()),
     }
 }

@@ -9,7 +9,7 @@ pub const MAX_GRID: usize = 401;
 /// A bad grid request.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum GridError {
-    #[error("map --grid {n}: must be at least 2 and at most {MAX_GRID} points per axis")]
+    #[error("a grid of {n} points per axis: must be at least 2 and at most {MAX_GRID}")]
     Size { n: usize },
     #[error("map: the placement box's {field} has zero width ({lo} to {hi} m); nothing to map")]
     EmptyBox {

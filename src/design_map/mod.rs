@@ -25,7 +25,8 @@ mod point;
 mod sea;
 
 pub use csv::{CSV_HEADER, map_csv, status_name};
-pub use grid::{Grid, GridError};
+
+pub use grid::{Grid, GridError, MAX_GRID};
 pub use point::{point_scenarios, settling_point, settling_points};
 pub use sea::pitch_rms_point;
 
@@ -51,14 +52,6 @@ pub enum MapMetric {
 }
 
 impl MapMetric {
-    /// The name in flags and JSON.
-    pub fn name(self) -> &'static str {
-        match self {
-            MapMetric::Settling => "settling",
-            MapMetric::PitchRms => "pitch-rms",
-        }
-    }
-
     /// The value's unit.
     pub fn unit(self) -> &'static str {
         match self {
@@ -206,8 +199,34 @@ pub enum MapError {
         "map --metric pitch-rms needs the sea set of [tuning]: [[sea_state]]s and [cable] axial_stiffness_n (EA, N)"
     )]
     NoSeaSet,
-    #[error("map --gains: {field} = {value} must be finite and ≥ 0")]
-    BadGain { field: &'static str, value: f64 },
+    #[error("map --gains: {field} = {value}: {reason}")]
+    BadGain {
+        field: &'static str,
+        value: f64,
+        reason: &'static str,
+    },
+}
+
+/// Gains a map can run: finite, ≥ 0, and K_i > 0 (every run starts from trim, which the
+/// integral holds; the tuning bounds ask the same).
+pub fn validate_gains(g: &Gains) -> Result<(), MapError> {
+    for (field, value) in ["kp", "kd", "ki"].into_iter().zip(*g) {
+        if !(value.is_finite() && value >= 0.0) {
+            return Err(MapError::BadGain {
+                field,
+                value,
+                reason: "must be finite and ≥ 0",
+            });
+        }
+    }
+    if g[2] <= 0.0 {
+        return Err(MapError::BadGain {
+            field: "ki",
+            value: g[2],
+            reason: "must be > 0: every run starts from trim, which the integral holds",
+        });
+    }
+    Ok(())
 }
 
 /// The gains of `opts`, with their source's name; `Tuned` runs the file's tune.
@@ -219,14 +238,7 @@ pub fn resolve_gains(
 ) -> Result<(Gains, &'static str), MapError> {
     match gains {
         MapGains::Paper => Ok(([p.controller.kp, p.controller.kd, p.controller.ki], "paper")),
-        MapGains::Given(g) => {
-            for (field, value) in ["kp", "kd", "ki"].into_iter().zip(g) {
-                if !(value.is_finite() && value >= 0.0) {
-                    return Err(MapError::BadGain { field, value });
-                }
-            }
-            Ok((g, "given"))
-        }
+        MapGains::Given(g) => validate_gains(&g).map(|()| (g, "given")),
         MapGains::Tuned => {
             let spec = p.tuning.as_ref().ok_or(TuneError::NoSpec)?;
             let r = crate::tuning::tune_problem_with(p, seed, spec.objective, false, progress)?;
@@ -245,6 +257,7 @@ pub fn design_map(
     progress: &dyn Progress,
 ) -> Result<DesignMap, MapError> {
     let spec = p.tuning.as_ref().ok_or(TuneError::NoSpec)?;
+    validate_gains(&gains)?;
     if opts.metric == MapMetric::PitchRms && spec.sea.is_none() {
         return Err(MapError::NoSeaSet);
     }

@@ -5,12 +5,12 @@
 use crate::dynamics::{MetricsSpec, SimSetup, simulate_metrics_batch};
 use crate::model::{Design, TuningSpec};
 use crate::problem::Problem;
-use crate::tuning::{TuneError, TuneScenario, design_scenarios};
+use crate::tuning::{TuneError, TuneScenario, design_scenarios, scenario_name};
 
 use super::{MapPoint, PointStatus};
 
 /// The name the point's scenarios are built under (stripped from their names).
-const POINT: &str = "point";
+pub(super) const POINT: &str = "point";
 
 /// The scenarios of the map at `design`, named design-free (`slow/+50/realistic`): the tuning
 /// set's, each from trim with its step at t = 0 and the problem's controller.
@@ -27,7 +27,7 @@ pub fn point_scenarios(
 }
 
 /// `point/slow/+50/ideal` → `slow/+50/ideal`.
-fn design_free(name: &str) -> String {
+pub(super) fn design_free(name: &str) -> String {
     name.strip_prefix(POINT)
         .and_then(|r| r.strip_prefix('/'))
         .unwrap_or(name)
@@ -40,7 +40,7 @@ pub fn scenario_names(spec: &TuningSpec) -> Vec<String> {
     for c in &spec.conditions {
         for m_d in &spec.disturbances {
             for a in &spec.actuators {
-                v.push(format!("{c}/{m_d:+}/{}", a.name));
+                v.push(design_free(&scenario_name(POINT, c, *m_d, &a.name)));
             }
         }
     }

@@ -4,8 +4,9 @@
 
 use crate::model::{Design, TuningSpec};
 use crate::problem::Problem;
-use crate::tuning::design_sea;
+use crate::tuning::{design_sea, sea_scenario_name};
 
+use super::point::{POINT, design_free};
 use super::{MapPoint, PointStatus};
 
 /// The names of a point's sea scenarios (`slow/ss3/ideal`): conditions × sea states ×
@@ -16,7 +17,7 @@ pub fn scenario_names(spec: &TuningSpec) -> Vec<String> {
     for c in &spec.conditions {
         for s in seas {
             for a in &spec.actuators {
-                v.push(format!("{c}/{s}/{}", a.name));
+                v.push(sea_scenario_name(c, s, &a.name));
             }
         }
     }
@@ -40,7 +41,7 @@ pub fn pitch_rms_point(
         };
     };
     let runs = (spec.conditions.len() * spec.actuators.len()) as u32;
-    let rows = match design_sea(p, spec, sea, "point", *design) {
+    let rows = match design_sea(p, spec, sea, POINT, *design) {
         Ok(rows) => rows,
         Err(e) => {
             return MapPoint {
@@ -60,9 +61,7 @@ pub fn pitch_rms_point(
         match (row.spectral_pitch_rms_deg, &row.failure) {
             (Some(v), None) if point.value.is_none_or(|w| v > w) => {
                 point.value = Some(v);
-                point.scenario = row
-                    .worst_scenario
-                    .map(|s| s.strip_prefix("point/").map_or(s.clone(), str::to_string));
+                point.scenario = row.worst_scenario.as_deref().map(design_free);
             }
             (Some(_), None) => {}
             _ => {

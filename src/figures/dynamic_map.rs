@@ -30,7 +30,7 @@ use plotters::prelude::*;
 use super::FigureError;
 use super::colour_scale::{ColourScale, clipped_range, round_levels};
 use super::draw::hex;
-use super::geometry::{PlaneBalance, Pt, View, contour_edges, level_polygon};
+use super::geometry::{PlaneBalance, Pt, contour_edges, level_polygon};
 use super::labels::{self, Obb, Px, text_size};
 use super::marching::grid_contours;
 use super::region::{
@@ -100,16 +100,9 @@ pub fn dynamic_map(problem: &Problem, map: &DesignMap) -> Result<String, FigureE
     if map.points.len() != map.grid * map.grid || map.grid < 2 {
         return Err(no_data());
     }
-    let b = &problem.placement;
     let mm = (map.max_margin.r_cx_m, map.max_margin.x_g_m);
-    let view = widened_view(
-        problem,
-        mm,
-        &View {
-            r_cx: (b.r_cx.lo, b.r_cx.hi),
-            x_g: (b.x_g.lo, b.x_g.hi),
-        },
-    );
+    // The region map's axes: its default view, widened the same way.
+    let view = widened_view(problem, mm, &super::RegionMapOptions::default().view);
     let title = format!(
         "{} [{}]: {}",
         capitalised(metric_phrase(map.metric)),
@@ -340,8 +333,8 @@ pub fn dynamic_map_caption(map: &DesignMap) -> String {
     format!(
         "Dynamic map of {}: each cell is one point of a {g} × {g} grid over the placement box \
          (r_cx {:.3} to {:.3} m, x_g {:.3} to {:.3} m), coloured by {what} with the {} gains \
-         (K_p, K_d, K_i) = ({:.3}, {:.3}, {:.3}); yellow is fastest, purple slowest, on a \
-         linear scale from the smallest value to the 90th percentile, anything slower purple \
+         (K_p, K_d, K_i) = ({:.3}, {:.3}, {:.3}); yellow is the smallest value (the best), purple the largest, on a \
+         linear scale from the smallest value to the 90th percentile, anything larger purple \
          ({} ok points). Grey: statically infeasible, not simulated ({}); \
          red: a scenario did not settle ({}); orange: a trim or step beyond the elevators ({}); \
          black: a failed run ({}){contours}; dashed grey: the static feasible region's edge \

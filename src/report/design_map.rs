@@ -92,7 +92,7 @@ fn verdict(q: &MapPoint) -> String {
         (PointStatus::Ok, Some(v)) => {
             format!(
                 "settles in {} s in its worst scenario ({scenario})",
-                f(v, 2)
+                f(v, 3)
             )
         }
         (PointStatus::Unsettled, _) => format!("does not settle in {scenario}"),
@@ -127,8 +127,8 @@ pub fn design_map_section(
     };
     let c = &m.counts;
     doc.para(format!(
-        "The worst settling time of every point of a {g} × {g} grid over the placement box, with the tuned gains (K_p, K_d, K_i) = \
-         ({}, {}, {}) in the {} scenarios of `[tuning]` (conditions × disturbances × actuators, each from trim with the step at \
+        "The worst settling time of every point of a {g} × {g} grid over the placement box, with the gains tuned later in this report, \
+         (K_p, K_d, K_i) = ({}, {}, {}), in the {} scenarios of `[tuning]` (conditions × disturbances × actuators, each from trim with the step at \
          t = 0; MODEL.md §6). Points whose worst-case static margin is negative are not simulated. The full map is \
          `design_map.csv`.",
         f(m.gains[0], 4),

@@ -323,6 +323,13 @@ pub fn generate_with(
         }
         None => Vec::new(),
     };
+    // The dynamic map with the tuned gains: drawn next to the region map.
+    let map = design_map::report_map(
+        p,
+        tuned.as_ref().map(|(t, _)| t),
+        tuning_refused.as_deref(),
+        options.map_grid,
+    )?;
     let mut doc = Document {
         title: format!("Towfish design report: {}", p.name),
         blocks: Vec::new(),
@@ -337,6 +344,7 @@ pub fn generate_with(
     statics::limits_section(&mut doc, &placed);
     statics::case_section(&mut doc, p, &placed);
     statics::region_section(&mut doc, p, &placed)?;
+    design_map::design_map_section(&mut doc, p, &map)?;
     statics::placement_section(&mut doc, p, &placed);
     foil::foil_section(&mut doc, p, &placed)?;
     dynamics::scenarios_section(&mut doc, p, &runs)?;
@@ -350,13 +358,6 @@ pub fn generate_with(
         doc.heading(1, "PID gains tuned for settling time");
         doc.para(format!("**Not tuned.** {reason}."));
     }
-    let map = design_map::report_map(
-        p,
-        tuned.as_ref().map(|(t, _)| t),
-        tuning_refused.as_deref(),
-        options.map_grid,
-    )?;
-    design_map::design_map_section(&mut doc, p, &map)?;
     let map = map.ok();
     sea_tuning::placement_sea_section(&mut doc, &placements_sea);
     let tow = tow::tow_section(&mut doc, p)?;

@@ -13,11 +13,13 @@ pub use cost::{
     scenario_cost, stability_violation,
 };
 pub use scenarios::{
-    TuneScenario, design_scenarios, tuning_condition, tuning_designs, tuning_scenarios,
+    TuneScenario, design_scenarios, scenario_name, tuning_condition, tuning_designs,
+    tuning_scenarios,
 };
 pub use sea::{
     PlacementSea, SeaCase, SeaCheck, SeaGainSet, SeaLoop, SeaObjective, SeaPerformance,
     SeaStateWorst, SeaTuning, check_case, design_sea, placement_sea, sea_gain_set, sea_loops,
+    sea_scenario_name,
 };
 pub use search::{Progress, SearchOutcome, Silent, progress_steps, search};
 

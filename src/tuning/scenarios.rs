@@ -46,7 +46,7 @@ pub fn design_scenarios(
         let cond = tuning_condition(p, cname)?;
         for &m_d in &spec.disturbances {
             for variant in &spec.actuators {
-                let name = format!("{dname}/{cname}/{m_d:+}/{}", variant.name);
+                let name = scenario_name(dname, cname, m_d, &variant.name);
                 // Runs start from trim without the disturbance and must end trimmed with
                 // it: both must be within the elevators' reach (MODEL.md section 3).
                 for (md, what) in [(0.0, "the trim it starts from"), (m_d, "the disturbance")] {
@@ -77,6 +77,11 @@ pub fn design_scenarios(
         }
     }
     Ok(out)
+}
+
+/// A step scenario's name: `design/condition/disturbance/actuator`, e.g. `c/slow/+50/realistic`.
+pub fn scenario_name(design: &str, condition: &str, disturbance_nm: f64, actuator: &str) -> String {
+    format!("{design}/{condition}/{disturbance_nm:+}/{actuator}")
 }
 
 /// The designs of the tuning set, named: the max-margin placement (when the spec includes

@@ -62,8 +62,14 @@ impl SeaLoop {
     /// The scenario name of sea case `k`: `design/condition/sea_state/actuator`.
     pub fn scenario(&self, k: usize) -> String {
         let (head, actuator) = self.name.rsplit_once('/').unwrap_or((&self.name, ""));
-        format!("{head}/{}/{actuator}", self.seas[k].sea_state)
+        sea_scenario_name(head, &self.seas[k].sea_state, actuator)
     }
+}
+
+/// A sea scenario's name: `head/sea_state/actuator`, `head` being `design/condition` (or, on
+/// the design map, the condition alone).
+pub fn sea_scenario_name(head: &str, sea_state: &str, actuator: &str) -> String {
+    format!("{head}/{sea_state}/{actuator}")
 }
 
 /// The sea loops of the tuning set: designs × conditions × actuators, each meeting every sea
@@ -101,7 +107,10 @@ pub fn sea_loops(
                 .expect("validated: tuning.sea_states name [[sea_state]]s")
         })
         .collect();
-    jobs.into_par_iter()
+    // Collected in order, then the first error in that order: the same error whatever the
+    // thread count (a parallel collect into `Result` stops at whichever fails first in time).
+    let built: Vec<Result<SeaLoop, TuneError>> = jobs
+        .into_par_iter()
         .map(|(name, sim, length)| {
             let line = LumpedLine::new(&cable, length, sea.segments, p.water.density)
                 .ok_or(TuneError::NoSeaSet)?;
@@ -135,7 +144,8 @@ pub fn sea_loops(
                 seas: cases,
             })
         })
-        .collect()
+        .collect();
+    built.into_iter().collect()
 }
 
 /// The linearised loops' towfish rows under `controller`, one per loop.
