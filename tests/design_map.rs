@@ -421,7 +421,11 @@ fn bad_flags_are_refused_with_exit_2() {
     // A --csv into a directory that does not exist is refused before the tune and the map.
     let out = cli(&["map", "--quiet", "--csv", "/nonexistent-dir/map.csv"]);
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
-    assert!(stderr(&out).contains("its directory does not exist"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("its directory does not exist"),
+        "{}",
+        stderr(&out)
+    );
     // No sea set for --metric pitch-rms; no [tuning] at all.
     let (_d1, p1) = temp_problem(&common::kim2020_without_sea());
     let out = cli(&[

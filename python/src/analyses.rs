@@ -4,6 +4,9 @@ use std::path::PathBuf;
 
 use pyo3::prelude::*;
 use towfish_opt::analysis::{TowRequest, place as place_all, tow as tow_all};
+use towfish_opt::design_map::{
+    DEFAULT_GRID, MapGains, MapMetric, MapOptions, design_map as map_of, resolve_gains,
+};
 use towfish_opt::model::Objective;
 use towfish_opt::paths::{Input, OutputKind, refuse_overwrite};
 use towfish_opt::placement::PlacementStatus;
@@ -167,4 +170,68 @@ pub fn tow(
     };
     let r = tow_all(p, &req).map_err(|e| errors::tow(&e))?;
     Ok((json(&r), r.all_ok()))
+}
+
+/// `map --json` (`--grid`, `--gains`, `--metric`, `--seed` as arguments; `gains` "paper",
+/// "tuned" or three numbers) on a pool of `threads`, without the GIL: (JSON, has a best point).
+#[pyfunction]
+#[pyo3(signature = (problem, grid = DEFAULT_GRID, gains = None, kp_kd_ki = None, metric = "settling", seed = None, threads = None))]
+#[allow(clippy::too_many_arguments)]
+pub fn design_map(
+    py: Python<'_>,
+    problem: &Bound<'_, NativeProblem>,
+    grid: usize,
+    gains: Option<&str>,
+    kp_kd_ki: Option<(f64, f64, f64)>,
+    metric: &str,
+    seed: Option<u64>,
+    threads: Option<usize>,
+) -> PyResult<(String, bool)> {
+    let p = &problem.get().problem;
+    let gains = match (gains, kp_kd_ki) {
+        (_, Some((kp, kd, ki))) => MapGains::Given([kp, kd, ki]),
+        (None | Some("tuned"), None) => MapGains::Tuned,
+        (Some("paper"), None) => MapGains::Paper,
+        (Some(other), None) => {
+            return Err(errors::bad_arg(
+                "gains",
+                format!("{other:?}"),
+                "must be \"paper\", \"tuned\" or (kp, kd, ki)",
+            ));
+        }
+    };
+    let metric = match metric {
+        "settling" => MapMetric::Settling,
+        "pitch-rms" => MapMetric::PitchRms,
+        other => {
+            return Err(errors::bad_arg(
+                "metric",
+                format!("{other:?}"),
+                "must be \"settling\" or \"pitch-rms\"",
+            ));
+        }
+    };
+    if seed.is_some() && gains != MapGains::Tuned {
+        return Err(errors::bad_arg(
+            "seed",
+            format!("{seed:?}"),
+            "seeds the tune: only with gains \"tuned\"",
+        ));
+    }
+    let opts = MapOptions {
+        grid,
+        metric,
+        gains,
+        seed,
+    };
+    let pool = pool(threads)?;
+    let map = py
+        .allow_threads(|| {
+            pool.install(|| {
+                let (g, source) = resolve_gains(p, gains, seed, &Silent)?;
+                map_of(p, &opts, g, source, &Silent)
+            })
+        })
+        .map_err(|e| errors::map(&e))?;
+    Ok((json(&map), map.best.is_some()))
 }

@@ -140,5 +140,18 @@ pub fn report(e: &ReportError) -> PyErr {
         ReportError::ForeignDirectory { .. } | ReportError::NotADirectory { .. } => {
             bad_input(e.to_string(), Vec::new())
         }
+        ReportError::Map(m) => map(m),
+    }
+}
+
+/// A design-map error: a bad grid, bad gains or no sea set are bad input, a tune's error as
+/// [`tune`].
+pub fn map(e: &towfish_opt::design_map::MapError) -> PyErr {
+    use towfish_opt::design_map::MapError;
+    match e {
+        MapError::Tune(t) => tune(t),
+        MapError::Grid(_) | MapError::BadGain { .. } | MapError::NoSeaSet => {
+            bad_input(e.to_string(), Vec::new())
+        }
     }
 }

@@ -24,12 +24,14 @@ __all__ = [
     "CableRun",
     "TuneReport",
     "TowReport",
+    "DesignMap",
     "ReportResult",
     "place",
     "simulate",
     "tune_gains",
     "report",
     "tow",
+    "design_map",
     "TowfishError",
     "ProblemError",
     "SolverError",
@@ -188,6 +190,23 @@ class TowReport(Record):
     all_ok: bool
 
 
+class DesignMap(Record):
+    """``map --json``: the dynamic design map. ``points`` row by row (``points[j * grid + i]``
+    at ``r_cx_m[i]``, ``x_g_m[j]``); ``values`` the same as a ``grid`` × ``grid`` NumPy array
+    indexed ``[j, i]`` (x_g row, r_cx column), NaN where a point has no value; ``has_best`` is
+    False when no point has one."""
+
+    has_best: bool
+
+    @property
+    def values(self):
+        import numpy as np
+
+        n = self._data["grid"]
+        v = [np.nan if q["value"] is None else q["value"] for q in self._data["points"]]
+        return np.array(v, dtype=np.float64).reshape(n, n)
+
+
 class ReportResult(Record):
     """``report``: ``summary`` (the report's summary.json), ``unmet_requirements`` (empty
     when the design meets them), ``figures`` (count) and ``out`` (the directory)."""
@@ -274,6 +293,31 @@ def report(
             "out": os.fspath(path),
         }
     )
+
+
+def design_map(
+    problem: Problem,
+    grid: int = 61,
+    gains: Union[str, Sequence[float]] = "tuned",
+    metric: str = "settling",
+    seed: Optional[int] = None,
+    threads: Optional[int] = None,
+) -> DesignMap:
+    """The dynamic design map (``towfish-opt map``): per point of a ``grid`` × ``grid`` grid
+    over the placement box the worst settling time (``metric="settling"``, s) or spectral
+    pitch RMS (``"pitch-rms"``, deg) with ``gains`` ("tuned", "paper" or (kp, kd, ki))."""
+    if isinstance(gains, str):
+        text, has_best = _native.design_map(
+            problem._native, grid, gains, None, metric, seed, threads
+        )
+    else:
+        kp, kd, ki = (float(g) for g in gains)
+        text, has_best = _native.design_map(
+            problem._native, grid, None, (kp, kd, ki), metric, seed, threads
+        )
+    data = json.loads(text)
+    data["has_best"] = has_best
+    return DesignMap(data)
 
 
 def tow(

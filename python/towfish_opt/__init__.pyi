@@ -212,6 +212,28 @@ class TowReport(Record):
     target_depth_m: Optional[float]
     points: List[Record]
 
+class DesignMap(Record):
+    """`map --json`: metric, unit, grid, gains_source, gains, r_cx_m, x_g_m, scenarios, points
+    (r_cx_m, x_g_m, margin_nm, meets_required_margin, status, value, scenario, failure, runs),
+    best, max_margin, counts, runs; `values` the grid × grid array [j, i], NaN without a value."""
+
+    has_best: bool
+    metric: str
+    unit: str
+    grid: int
+    gains_source: str
+    gains: List[float]
+    r_cx_m: List[float]
+    x_g_m: List[float]
+    scenarios: List[str]
+    points: List[Record]
+    best: Optional[Record]
+    max_margin: Record
+    counts: Record
+    runs: int
+    @property
+    def values(self) -> FloatArray: ...
+
 class ReportResult(Record):
     """What `report` wrote: summary (summary.json), unmet_requirements, figures, out."""
 
@@ -273,6 +295,17 @@ def report(
     threads: Optional[int] = None,
 ) -> ReportResult:
     """Write the design report into out (default results/<name>)."""
+
+def design_map(
+    problem: Problem,
+    grid: int = 61,
+    gains: Union[str, Sequence[float]] = "tuned",
+    metric: str = "settling",
+    seed: Optional[int] = None,
+    threads: Optional[int] = None,
+) -> DesignMap:
+    """The dynamic design map: worst settling time (or pitch RMS) at every grid point."""
+    ...
 
 def tow(
     problem: Problem,

@@ -48,6 +48,15 @@ def report(
     seed: Optional[int] = None,
     threads: Optional[int] = None,
 ) -> Tuple[str, List[str], int, str]: ...
+def design_map(
+    problem: NativeProblem,
+    grid: int = 61,
+    gains: Optional[str] = None,
+    kp_kd_ki: Optional[Tuple[float, float, float]] = None,
+    metric: str = "settling",
+    seed: Optional[int] = None,
+    threads: Optional[int] = None,
+) -> Tuple[str, bool]: ...
 def tow(
     problem: NativeProblem,
     speeds_mps: List[float] = ...,
