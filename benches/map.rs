@@ -4,7 +4,7 @@
 //! are the statically feasible ones, about 42 % of the box, 8 runs of 60 s each).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use towfish_opt::design_map::{MapGains, MapMetric, MapOptions, design_map};
+use towfish_opt::design_map::{MapMetric, MapOptions, design_map};
 use towfish_opt::problem::kim2020;
 use towfish_opt::tuning::Silent;
 
@@ -22,8 +22,6 @@ fn bench_map(c: &mut Criterion) {
         let opts = MapOptions {
             grid,
             metric: MapMetric::Settling,
-            gains: MapGains::Given(TUNED),
-            seed: None,
         };
         g.bench_function(format!("grid_{grid}_threads_{threads}"), |b| {
             b.iter(|| {

@@ -8,7 +8,7 @@ use common::{cli, kim2020, kim2020_edited, stderr, stdout, temp_problem};
 use serde_json::Value;
 use towfish_opt::analysis::case_entry;
 use towfish_opt::design_map::{
-    MapGains, MapMetric, MapOptions, MapPoint, PointStatus, design_map, point_scenarios,
+    MapMetric, MapOptions, MapPoint, PointStatus, design_map, point_scenarios,
 };
 use towfish_opt::dynamics::{MetricsSpec, simulate_metrics};
 use towfish_opt::problem::KIM2020_TOML;
@@ -34,8 +34,6 @@ fn settling_map(grid: usize, gains: [f64; 3]) -> towfish_opt::design_map::Design
     let opts = MapOptions {
         grid,
         metric: MapMetric::Settling,
-        gains: MapGains::Given(gains),
-        seed: None,
     };
     design_map(&p, &opts, gains, "given", &Silent).expect("kim2020 maps")
 }
@@ -340,6 +338,30 @@ fn the_map_is_the_same_for_one_and_two_threads() {
     assert_eq!(outs[0], outs[1]);
     let csv = String::from_utf8(outs[0].1.clone()).unwrap();
     assert_eq!(csv.lines().count(), 1 + 81);
+    // The pitch-RMS map too (its loops are built in parallel inside each point).
+    let pitch: Vec<Vec<u8>> = ["1", "2"]
+        .iter()
+        .map(|threads| {
+            let out = cli(&[
+                "map",
+                "--quiet",
+                "--json",
+                "--grid",
+                "5",
+                "--gains",
+                "paper",
+                "--metric",
+                "pitch-rms",
+                "--threads",
+                threads,
+            ]);
+            assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+            out.stdout
+        })
+        .collect();
+    assert_eq!(pitch[0], pitch[1]);
+    let m: Value = serde_json::from_slice(&pitch[0]).unwrap();
+    assert!(m["counts"]["ok"].as_u64().unwrap() > 0);
 }
 
 /// `--metric pitch-rms`: a point's value is the worst spectral pitch RMS over the sea states

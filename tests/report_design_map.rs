@@ -6,7 +6,7 @@ mod common;
 use common::*;
 use serde_json::Value;
 use towfish_opt::design_map::{
-    DesignMap, MapGains, MapMetric, MapOptions, PointStatus, design_map, status_name,
+    DesignMap, MapMetric, MapOptions, PointStatus, design_map, status_name,
 };
 use towfish_opt::figures::{dynamic_map, dynamic_map_caption};
 use towfish_opt::tuning::Silent;
@@ -19,8 +19,6 @@ fn settling_map(grid: usize, g: [f64; 3]) -> DesignMap {
     let opts = MapOptions {
         grid,
         metric: MapMetric::Settling,
-        gains: MapGains::Given(g),
-        seed: None,
     };
     design_map(&kim2020(), &opts, g, "tuned", &Silent).expect("the map draws")
 }

@@ -218,12 +218,7 @@ pub fn design_map(
             "seeds the tune: only with gains \"tuned\"",
         ));
     }
-    let opts = MapOptions {
-        grid,
-        metric,
-        gains,
-        seed,
-    };
+    let opts = MapOptions { grid, metric };
     let pool = pool(threads)?;
     let map = py
         .allow_threads(|| {

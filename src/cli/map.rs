@@ -105,8 +105,6 @@ pub fn run(a: MapArgs) -> Result<Outcome, CliError> {
     let opts = MapOptions {
         grid: a.grid,
         metric: a.metric.into(),
-        gains,
-        seed: a.seed,
     };
     // Bad grids, gains, seeds and a missing sea set are refused before any tune runs.
     match Grid::new(&p.placement, opts.grid) {

@@ -72,15 +72,12 @@ pub enum MapGains {
     Given(Gains),
 }
 
-/// How to draw the map.
+/// How to draw the map (its gains are resolved first, by [`resolve_gains`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MapOptions {
-    /// Points per axis, ≥ 2.
+    /// Points per axis, 2 to [`MAX_GRID`].
     pub grid: usize,
     pub metric: MapMetric,
-    pub gains: MapGains,
-    /// Overrides the tuning seed (for `MapGains::Tuned`).
-    pub seed: Option<u64>,
 }
 
 impl Default for MapOptions {
@@ -88,8 +85,6 @@ impl Default for MapOptions {
         Self {
             grid: DEFAULT_GRID,
             metric: MapMetric::Settling,
-            gains: MapGains::Tuned,
-            seed: None,
         }
     }
 }

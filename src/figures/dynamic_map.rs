@@ -211,6 +211,31 @@ fn point_text(name: &str, q: &MapPoint, unit: &str) -> String {
     }
 }
 
+/// The two marked points' shapes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Marker {
+    Star,
+    Circle,
+}
+
+/// The SVG element of a marker centred on `c` with `attrs`: the max-margin star or the best
+/// point's circle.
+fn shape_svg(shape: Marker, attrs: &str, c: Px) -> String {
+    if shape == Marker::Star {
+        format!(
+            "<polygon class=\"max-margin\"{attrs} points=\"{}\" fill=\"{}\" stroke=\"#FFFFFF\" stroke-width=\"1\"/>",
+            points_attr(&star(c, STAR_R)),
+            hex(STAR)
+        )
+    } else {
+        format!(
+            "<circle class=\"best\"{attrs} cx=\"{}\" cy=\"{}\" r=\"{BEST_R}\" fill=\"#FFFFFF\" stroke=\"#000000\" stroke-width=\"2\"/>",
+            n(c.0),
+            n(c.1)
+        )
+    }
+}
+
 /// The max-margin star and the best point's circle, then their labels.
 fn draw_markers(marks: &mut Marks, px: &PixelMap, map: &DesignMap) {
     let value_attr = |q: &MapPoint| {
@@ -218,46 +243,37 @@ fn draw_markers(marks: &mut Marks, px: &PixelMap, map: &DesignMap) {
             .map_or_else(String::new, |v| format!(" data-value=\"{v:.4}\""))
     };
     let mut labelled: Vec<(Px, f64, String, usize, &str)> = Vec::new();
+    // One marker: its SVG element, its box as an obstacle for labels, and its label to place.
+    let mut mark = |marks: &mut Marks, q: &MapPoint, shape: Marker, r: f64, owner, name, kind| {
+        let c = px.px((q.r_cx_m, q.x_g_m));
+        let _ = writeln!(marks.svg, "{}", shape_svg(shape, &value_attr(q), c));
+        marks
+            .obstacles
+            .add_marker(Obb::rect(c, 2.0 * r, 2.0 * r), Some(owner));
+        labelled.push((c, r, point_text(name, q, map.unit), owner, kind));
+    };
     let mm = &map.max_margin;
     if px.shows((mm.r_cx_m, mm.x_g_m)) {
-        let c = px.px((mm.r_cx_m, mm.x_g_m));
-        let _ = writeln!(
-            marks.svg,
-            "<polygon class=\"max-margin\"{} points=\"{}\" fill=\"{}\" stroke=\"#FFFFFF\" stroke-width=\"1\"/>",
-            value_attr(mm),
-            points_attr(&star(c, STAR_R)),
-            hex(STAR)
-        );
-        marks
-            .obstacles
-            .add_marker(Obb::rect(c, 2.0 * STAR_R, 2.0 * STAR_R), Some(MAX_OWNER));
-        labelled.push((
-            c,
+        mark(
+            marks,
+            mm,
+            Marker::Star,
             STAR_R,
-            point_text("max", mm, map.unit),
             MAX_OWNER,
+            "max",
             "max-margin",
-        ));
+        );
     }
     if let Some(best) = &map.best {
-        let c = px.px((best.r_cx_m, best.x_g_m));
-        let _ = writeln!(
-            marks.svg,
-            "<circle class=\"best\"{} cx=\"{}\" cy=\"{}\" r=\"{BEST_R}\" fill=\"#FFFFFF\" stroke=\"#000000\" stroke-width=\"2\"/>",
-            value_attr(best),
-            n(c.0),
-            n(c.1)
-        );
-        marks
-            .obstacles
-            .add_marker(Obb::rect(c, 2.0 * BEST_R, 2.0 * BEST_R), Some(BEST_OWNER));
-        labelled.push((
-            c,
+        mark(
+            marks,
+            best,
+            Marker::Circle,
             BEST_R,
-            point_text("best", best, map.unit),
             BEST_OWNER,
             "best",
-        ));
+            "best",
+        );
     }
     let (x0, y0, x1, y1) = px.frame();
     let frame = (x0 + 1.0, y0 + 1.0, x1 - 1.0, y1 - 1.0);

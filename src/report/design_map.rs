@@ -8,8 +8,8 @@ use super::ReportError;
 use super::document::Document;
 use super::fmt::f;
 use crate::design_map::{
-    DesignMap, GridError, MapError, MapGains, MapMetric, MapOptions, MapPoint, PointStatus,
-    StatusCounts, design_map, smallest_value,
+    DesignMap, GridError, MapError, MapMetric, MapOptions, MapPoint, PointStatus, StatusCounts,
+    design_map, smallest_value,
 };
 use crate::figures::{dynamic_map, dynamic_map_caption};
 use crate::problem::Problem;
@@ -73,8 +73,6 @@ pub fn report_map(
     let opts = MapOptions {
         grid,
         metric: MapMetric::Settling,
-        gains: MapGains::Given(g),
-        seed: None,
     };
     match design_map(p, &opts, g, "tuned", &Silent) {
         Ok(m) => Ok(Ok(m)),
