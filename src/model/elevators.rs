@@ -136,3 +136,18 @@ impl Elevators {
         }
     }
 }
+
+/// Half-width of the central difference that gives a table foil's lift slope at 0, rad (1°).
+const SLOPE_STEP: f64 = std::f64::consts::PI / 180.0;
+
+impl Elevators {
+    /// C_Lα at α = 0, per rad, at speed `speed` in water of kinematic viscosity `nu`: the
+    /// linear foil's C_L,δ; for a table the central difference of C_L over ±1° at that speed's
+    /// Reynolds number (MODEL.md sections 8 and 11).
+    pub fn lift_slope_at_zero(&self, speed: f64, nu: f64) -> f64 {
+        match self.section(speed, nu) {
+            None => self.lift_slope,
+            Some(s) => (s.lift(SLOPE_STEP) - s.lift(-SLOPE_STEP)) / (2.0 * SLOPE_STEP),
+        }
+    }
+}

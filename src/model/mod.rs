@@ -5,6 +5,7 @@ mod condition;
 mod controller;
 mod design;
 mod elevators;
+mod lateral;
 mod mass_matrix;
 mod placement_spec;
 mod scenario;
@@ -16,6 +17,7 @@ pub use condition::{CableAtCondition, CableGiven, ForwardForceRule, OperatingCon
 pub use controller::{Actuator, Controller};
 pub use design::Design;
 pub use elevators::{ElevatorFoil, Elevators, UsableLift};
+pub use lateral::{KIM2020_ELEVATOR_OFFSET_M, Lateral, RollController, roll_fin_damping};
 pub use mass_matrix::{MassMatrixError, check_mass_matrix};
 pub use placement_spec::{Interval, PlacementSpec};
 pub use scenario::{

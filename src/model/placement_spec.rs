@@ -42,4 +42,7 @@ pub struct PlacementSpec {
     pub preferred: Design,
     /// Points within this much of the best worst-case margin count as optimal, N·m.
     pub margin_tolerance: f64,
+    /// δ_a,res: deflection each elevator keeps for roll control, rad (MODEL.md section 11);
+    /// the pitch capacity is computed at δ_u − δ_a,res. 0: the paper's (no reserve).
+    pub roll_reserve: f64,
 }

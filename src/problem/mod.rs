@@ -49,6 +49,9 @@ pub struct Problem {
     pub water: Water,
     pub tow: Tow,
     pub elevators: Elevators,
+    /// Sway, roll and yaw data, the elevators' lateral offset, the fins and the roll PID
+    /// (MODEL.md section 11), defaults resolved.
+    pub lateral: Lateral,
     pub controller: Controller,
     pub actuator: Actuator,
     pub placement: PlacementSpec,

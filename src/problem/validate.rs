@@ -236,12 +236,14 @@ pub fn validate(
     if !c.errors.is_empty() {
         return Err(c.errors);
     }
+    let lateral = Lateral::symmetric(&vehicle, &elevators, &water, tow.speed, 0.0);
     Ok(Problem {
         name: f.name,
         title: f.title.unwrap_or_default(),
         vehicle,
         water,
         tow,
+        lateral,
         elevators,
         controller,
         actuator,
@@ -366,6 +368,7 @@ fn validate_placement(
             p.margin_tolerance_nm,
             &b::MOMENT_OR_ZERO_NM,
         ),
+        roll_reserve: 0.0,
     }
 }
 
