@@ -36,6 +36,7 @@ pub mod rk4;
 pub mod roots;
 pub mod sea;
 pub mod seakeeping;
+pub mod six_dof;
 pub mod statics;
 pub mod tuning;
 pub mod units;

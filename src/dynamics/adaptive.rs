@@ -12,13 +12,105 @@
 
 use super::closed_loop::ClosedLoop;
 use super::disturbance::{disturbance_at, next_break};
-use crate::dopri::step;
-type Step = crate::dopri::Step<6>;
 use super::error::SimError;
-use super::regime::{Regime, SWITCHES};
+use super::regime::Regime;
 use super::setup::Grid;
 use super::state::{State, StateVector, idx};
-use super::trajectory::Observer;
+use super::trajectory::{Observer, Sample};
+use crate::dopri::{Step, step};
+use crate::model::DisturbanceStep;
+use nalgebra::SVector;
+
+/// A closed loop the driver integrates: a right-hand side that is smooth while its switching
+/// [`Switched::Regime`] and its disturbance [`Switched::Load`] are held, switching functions
+/// that are positive while the regime holds, and what happens when one reaches zero. The
+/// pitch plane ([`ClosedLoop`], MODEL.md section 5) and the six-degree-of-freedom loop
+/// ([`crate::six_dof`], section 11) are its two cases, so both integrate the same way.
+pub trait Switched<const N: usize> {
+    /// Which side of every switch the loop is on.
+    type Regime: Copy + PartialEq;
+    /// The disturbance acting at one instant.
+    type Load: Copy + PartialEq;
+    /// One disturbance step (a load from a start time on).
+    type Step;
+    /// What an observer receives at each grid time.
+    type Sample;
+    /// The switching functions of a regime.
+    type Switches: AsRef<[f64]>;
+
+    /// The load of `steps` at time `t`.
+    fn load_at(steps: &[Self::Step], t: f64) -> Self::Load;
+    /// Where a step starts, s.
+    fn step_start(step: &Self::Step) -> f64;
+    /// The regime the loop is in at `x`.
+    fn regime_at(&self, x: &SVector<f64, N>) -> Self::Regime;
+    /// ẋ with the regime held.
+    fn derivative_in(
+        &self,
+        x: &SVector<f64, N>,
+        load: Self::Load,
+        regime: &Self::Regime,
+    ) -> SVector<f64, N>;
+    /// The switching functions of `regime` at `x`, where ẋ = `f` under the regime.
+    fn switching(
+        &self,
+        x: &SVector<f64, N>,
+        regime: &Self::Regime,
+        f: &SVector<f64, N>,
+    ) -> Self::Switches;
+    /// The regime after switching function `which` of `regime` reached zero at `x`.
+    fn after_switch(
+        &self,
+        x: &SVector<f64, N>,
+        load: Self::Load,
+        regime: &Self::Regime,
+        which: usize,
+    ) -> Self::Regime;
+    /// The sample at time `t`.
+    fn sample(&self, t: f64, x: &SVector<f64, N>, load: Self::Load) -> Self::Sample;
+    /// The pitch-plane state an error reports.
+    fn reported_state(x: &SVector<f64, N>) -> State;
+}
+
+impl Switched<6> for ClosedLoop {
+    type Regime = Regime;
+    type Load = f64;
+    type Step = DisturbanceStep;
+    type Sample = Sample;
+    type Switches = [f64; super::regime::SWITCHES];
+
+    #[inline(always)]
+    fn load_at(steps: &[DisturbanceStep], t: f64) -> f64 {
+        disturbance_at(steps, t)
+    }
+    #[inline(always)]
+    fn step_start(step: &DisturbanceStep) -> f64 {
+        step.start
+    }
+    #[inline(always)]
+    fn regime_at(&self, x: &StateVector) -> Regime {
+        ClosedLoop::regime_at(self, x)
+    }
+    #[inline(always)]
+    fn derivative_in(&self, x: &StateVector, m_d: f64, regime: &Regime) -> StateVector {
+        ClosedLoop::derivative_in(self, x, m_d, regime)
+    }
+    #[inline(always)]
+    fn switching(&self, x: &StateVector, regime: &Regime, f: &StateVector) -> Self::Switches {
+        ClosedLoop::switching(self, x, regime, f[idx::Q])
+    }
+    #[inline(always)]
+    fn after_switch(&self, x: &StateVector, m_d: f64, regime: &Regime, which: usize) -> Regime {
+        ClosedLoop::after_switch(self, x, m_d, regime, which)
+    }
+    #[inline(always)]
+    fn sample(&self, t: f64, x: &StateVector, m_d: f64) -> Sample {
+        ClosedLoop::sample(self, t, x, m_d)
+    }
+    fn reported_state(x: &StateVector) -> State {
+        State::from_vector(x)
+    }
+}
 
 /// Tolerances and limits of one adaptive run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -55,10 +147,10 @@ pub fn step_budget(grid_steps: usize) -> usize {
 /// Integrates `sys` from `x` at t = 0 over the grid's intervals, handing the
 /// grid samples (and one at every disturbance start) to `observer`. Returns the number of
 /// Dormand–Prince steps tried.
-pub fn run<O: Observer>(
-    sys: &ClosedLoop,
-    x: StateVector,
-    disturbances: &[crate::model::DisturbanceStep],
+pub fn run<const N: usize, P: Switched<N>, O: Observer<P::Sample>>(
+    sys: &P,
+    x: SVector<f64, N>,
+    disturbances: &[P::Step],
     grid: Grid,
     tol: Tolerance,
     max_steps: usize,
@@ -66,7 +158,7 @@ pub fn run<O: Observer>(
 ) -> Result<usize, SimError> {
     let mut machine = Machine::start(sys, x, disturbances, grid, tol, max_steps, observer);
     while let Some(h) = machine.wanted()? {
-        let rhs = |y: &StateVector| machine.rhs(y);
+        let rhs = |y: &SVector<f64, N>| machine.rhs(y);
         let trial = step(rhs, &machine.x, &machine.f, h, tol.rtol, tol.atol);
         machine.advance(&trial, observer)?;
     }
@@ -78,10 +170,9 @@ pub fn run<O: Observer>(
 /// [`Machine::rhs`]); [`Machine::advance`] takes the step computed (accept or reject, switch
 /// events and their cuts, grid samples to the observer, disturbance starts). [`run`] drives
 /// one machine; [`super::batch`] drives several, computing their trial steps together.
-#[derive(Debug, Clone)]
-pub(crate) struct Machine<'a> {
-    sys: &'a ClosedLoop,
-    disturbances: &'a [crate::model::DisturbanceStep],
+pub(crate) struct Machine<'a, const N: usize, P: Switched<N>> {
+    sys: &'a P,
+    disturbances: &'a [P::Step],
     grid: Grid,
     horizon: f64,
     /// Tolerances of the run's steps.
@@ -89,13 +180,13 @@ pub(crate) struct Machine<'a> {
     max_steps: usize,
     t: f64,
     /// The state at t.
-    pub(crate) x: StateVector,
+    pub(crate) x: SVector<f64, N>,
     /// f(x) under the current regime and disturbance.
-    pub(crate) f: StateVector,
+    pub(crate) f: SVector<f64, N>,
     /// The step to try next (before landing on a disturbance start or the horizon).
     h: f64,
-    m_d: f64,
-    regime: Regime,
+    m_d: P::Load,
+    regime: P::Regime,
     next_k: usize,
     /// Dormand–Prince steps tried.
     pub(crate) tried: usize,
@@ -108,19 +199,19 @@ pub(crate) struct Machine<'a> {
     landing: bool,
 }
 
-impl<'a> Machine<'a> {
+impl<'a, const N: usize, P: Switched<N>> Machine<'a, N, P> {
     /// The run at t = 0 from `x`, its first sample handed to `observer`.
-    pub(crate) fn start<O: Observer>(
-        sys: &'a ClosedLoop,
-        x: StateVector,
-        disturbances: &'a [crate::model::DisturbanceStep],
+    pub(crate) fn start<O: Observer<P::Sample>>(
+        sys: &'a P,
+        x: SVector<f64, N>,
+        disturbances: &'a [P::Step],
         grid: Grid,
         tol: Tolerance,
         max_steps: usize,
         observer: &mut O,
     ) -> Self {
         let horizon = grid.steps as f64 * grid.dt;
-        let m_d = disturbance_at(disturbances, 0.0);
+        let m_d = P::load_at(disturbances, 0.0);
         let regime = sys.regime_at(&x);
         let f = sys.derivative_in(&x, m_d, &regime);
         observer.observe(0, &sys.sample(0.0, &x, m_d));
@@ -149,7 +240,7 @@ impl<'a> Machine<'a> {
 
     /// The right-hand side of the trial step wanted: the regime and the disturbance frozen.
     #[inline(always)]
-    pub(crate) fn rhs(&self, y: &StateVector) -> StateVector {
+    pub(crate) fn rhs(&self, y: &SVector<f64, N>) -> SVector<f64, N> {
         self.sys.derivative_in(y, self.m_d, &self.regime)
     }
 
@@ -161,7 +252,8 @@ impl<'a> Machine<'a> {
             return Ok(None);
         }
         let t = self.t;
-        self.t_stop = next_break(self.disturbances, t, self.horizon).unwrap_or(self.horizon);
+        let starts = self.disturbances.iter().map(P::step_start);
+        self.t_stop = next_break(starts, t, self.horizon).unwrap_or(self.horizon);
         self.landing = self.h >= self.t_stop - t;
         self.h_try = if self.landing {
             self.t_stop - t
@@ -178,7 +270,7 @@ impl<'a> Machine<'a> {
         if !self.f.iter().all(|v| v.is_finite()) {
             return Err(SimError::NonFiniteRate {
                 time: t,
-                state: State::from_vector(&self.x),
+                state: P::reported_state(&self.x),
             });
         }
         Ok(Some(self.h_try))
@@ -188,9 +280,9 @@ impl<'a> Machine<'a> {
     /// [`Machine::rhs`]): rejects it, or cuts it at the earliest switch and accepts it, handing
     /// the grid samples it covers to `observer`.
     #[inline(always)]
-    pub(crate) fn advance<O: Observer>(
+    pub(crate) fn advance<O: Observer<P::Sample>>(
         &mut self,
-        trial: &Step,
+        trial: &Step<N>,
         observer: &mut O,
     ) -> Result<(), SimError> {
         let (sys, m_d, t, h_try) = (self.sys, self.m_d, self.t, self.h_try);
@@ -208,7 +300,7 @@ impl<'a> Machine<'a> {
         if !trial.x.iter().all(|v| v.is_finite()) {
             return Err(SimError::NonFinite {
                 time: t + h_try,
-                state: State::from_vector(&trial.x),
+                state: P::reported_state(&trial.x),
             });
         }
         let crossing = self.earliest_switch(trial);
@@ -225,7 +317,7 @@ impl<'a> Machine<'a> {
         let (accepted, t_end, switch) = match crossing {
             Some((s, j)) if s < 1.0 => {
                 let h_cut = s * h_try;
-                let rhs = |y: &StateVector| self.rhs(y);
+                let rhs = |y: &SVector<f64, N>| self.rhs(y);
                 cut = step(rhs, &self.x, &self.f, h_cut, self.tol.rtol, self.tol.atol);
                 (&cut, t + h_cut, Some(j))
             }
@@ -257,7 +349,7 @@ impl<'a> Machine<'a> {
             self.switches_here += 1;
         }
         if self.t >= self.t_stop && self.t_stop < self.horizon {
-            self.m_d = disturbance_at(self.disturbances, self.t);
+            self.m_d = P::load_at(self.disturbances, self.t);
             observer.observe_break(&sys.sample(self.t, &self.x, self.m_d));
             self.regime = settle_regime(sys, &self.x, self.m_d, self.regime);
         }
@@ -271,12 +363,13 @@ impl<'a> Machine<'a> {
     /// function already at or below zero when the step starts (just switched, or grazing)
     /// that moves further down switches at once (fraction 0).
     #[inline(always)]
-    fn earliest_switch(&self, trial: &Step) -> Option<(f64, usize)> {
+    fn earliest_switch(&self, trial: &Step<N>) -> Option<(f64, usize)> {
         let (sys, regime, m_d) = (self.sys, &self.regime, self.m_d);
-        let g0 = sys.switching(&self.x, regime, self.f[idx::Q]);
-        let g1 = sys.switching(&trial.x, regime, trial.f[idx::Q]);
+        let g0 = sys.switching(&self.x, regime, &self.f);
+        let g1 = sys.switching(&trial.x, regime, &trial.f);
+        let (g0, g1) = (g0.as_ref(), g1.as_ref());
         let immediate = self.switches_here < MAX_SWITCHES_AT_ONCE;
-        (0..SWITCHES)
+        (0..g0.len())
             .filter_map(|j| {
                 let g = |s: f64| switching_at(sys, regime, trial, m_d, j, s);
                 if g0[j] > 0.0 && g1[j] <= 0.0 {
@@ -300,7 +393,12 @@ impl<'a> Machine<'a> {
     /// Hands `observer` the grid samples the accepted step (from t to `t_end`) covers, from
     /// its dense output; `false` when the observer wants no more.
     #[inline(always)]
-    fn sample_grid<O: Observer>(&mut self, accepted: &Step, t_end: f64, observer: &mut O) -> bool {
+    fn sample_grid<O: Observer<P::Sample>>(
+        &mut self,
+        accepted: &Step<N>,
+        t_end: f64,
+        observer: &mut O,
+    ) -> bool {
         let (dt, grid_steps) = (self.grid.dt, self.grid.steps);
         let span = t_end - self.t;
         while self.next_k <= grid_steps {
@@ -314,7 +412,7 @@ impl<'a> Machine<'a> {
             } else {
                 accepted.at(((tk - self.t) / span).clamp(0.0, 1.0))
             };
-            let m_d = disturbance_at(self.disturbances, tk);
+            let m_d = P::load_at(self.disturbances, tk);
             observer.observe(self.next_k, &self.sys.sample(tk, &xk, m_d));
             self.next_k += 1;
             if !observer.keep_going() {
@@ -328,11 +426,17 @@ impl<'a> Machine<'a> {
 /// After a disturbance jump (which moves q̇, and so the slide's switching functions): take
 /// every switch that is now due, so that the regime is one whose switching functions are all
 /// non-negative.
-fn settle_regime(sys: &ClosedLoop, x: &StateVector, m_d: f64, mut regime: Regime) -> Regime {
+fn settle_regime<const N: usize, P: Switched<N>>(
+    sys: &P,
+    x: &SVector<f64, N>,
+    m_d: P::Load,
+    mut regime: P::Regime,
+) -> P::Regime {
     for _ in 0..MAX_SWITCHES_AT_ONCE {
-        let q_dot = sys.derivative_in(x, m_d, &regime)[idx::Q];
-        let g = sys.switching(x, &regime, q_dot);
-        let Some(j) = (0..SWITCHES).find(|&j| g[j] < 0.0) else {
+        let f = sys.derivative_in(x, m_d, &regime);
+        let g = sys.switching(x, &regime, &f);
+        let g = g.as_ref();
+        let Some(j) = (0..g.len()).find(|&j| g[j] < 0.0) else {
             break;
         };
         regime = sys.after_switch(x, m_d, &regime, j);
@@ -344,17 +448,17 @@ fn settle_regime(sys: &ClosedLoop, x: &StateVector, m_d: f64, mut regime: Regime
 const PROBES: [f64; 5] = [1e-6, 1e-3, 0.03, 0.25, 0.6];
 
 /// Switching function `j` of `regime` at fraction `s` of `trial` (on the dense output).
-fn switching_at(
-    sys: &ClosedLoop,
-    regime: &Regime,
-    trial: &Step,
-    m_d: f64,
+fn switching_at<const N: usize, P: Switched<N>>(
+    sys: &P,
+    regime: &P::Regime,
+    trial: &Step<N>,
+    m_d: P::Load,
     j: usize,
     s: f64,
 ) -> f64 {
     let xs = trial.at(s);
-    let q_dot = sys.derivative_in(&xs, m_d, regime)[idx::Q];
-    sys.switching(&xs, regime, q_dot)[j]
+    let f = sys.derivative_in(&xs, m_d, regime);
+    sys.switching(&xs, regime, &f).as_ref()[j]
 }
 
 /// The fraction in (a, 1] of the step at which `g` crosses zero, given g(a) = `g_a` > 0 ≥

@@ -135,7 +135,7 @@ struct Ready {
 /// The run in one lane: its machine and its metrics.
 struct Run<'a> {
     index: usize,
-    machine: Machine<'a>,
+    machine: Machine<'a, 6, ClosedLoop>,
     acc: MetricsAccumulator,
 }
 

@@ -9,7 +9,7 @@ use super::state::{StateVector, idx};
 use super::terms::*;
 use super::trajectory::Sample;
 use crate::foil::{FoilTable, Section, reynolds_number};
-use crate::model::{Controller, Design, ElevatorFoil, Elevators, Vehicle};
+use crate::model::{Controller, Design, ElevatorFoil, Elevators, Vehicle, Water};
 use nalgebra::{Matrix3, Vector3};
 
 /// Everything the right-hand side needs, resolved once per run.
@@ -37,7 +37,7 @@ pub struct ClosedLoop {
 /// held: held and heave modes), or the table looked up at the current speed's Reynolds number
 /// (free mode).
 #[derive(Debug, Clone)]
-enum RunFoil {
+pub(crate) enum RunFoil {
     Linear,
     Fixed(std::sync::Arc<Section>),
     Varying {
@@ -45,6 +45,46 @@ enum RunFoil {
         chord: f64,
         nu: f64,
     },
+}
+
+impl RunFoil {
+    /// The foil of a run at tow speed `speed`: looked up at the current speed when surge is
+    /// free, at `speed`'s section otherwise (MODEL.md section 8).
+    pub(crate) fn new(e: &Elevators, water: &Water, speed: f64, surge_free: bool) -> Self {
+        match &e.foil {
+            ElevatorFoil::Linear => RunFoil::Linear,
+            ElevatorFoil::Table { table, chord } if surge_free => RunFoil::Varying {
+                table: table.clone(),
+                chord: *chord,
+                nu: water.kinematic_viscosity,
+            },
+            ElevatorFoil::Table { table, chord } => RunFoil::Fixed(std::sync::Arc::new(
+                table.section(reynolds_number(speed, *chord, water.kinematic_viscosity)),
+            )),
+        }
+    }
+
+    /// (C_L, C_D) of one elevator at angle δ and speed `u` (MODEL.md sections 5 and 8): the
+    /// paper's C_L,δ δ and C_D,δ |δ| with |δ| given as `abs_delta` (the adaptive integrator
+    /// freezes its sign within a step), or the table's C_L(δ), C_D(δ).
+    #[inline(always)]
+    pub(crate) fn lift_drag(
+        &self,
+        e: &Elevators,
+        u: f64,
+        delta: f64,
+        abs_delta: f64,
+    ) -> (f64, f64) {
+        match self {
+            RunFoil::Linear => (e.lift_slope * delta, e.drag_slope * abs_delta),
+            // C_D is even, so C_D(|δ|) = C_D(δ): one lookup gives both (`abs_delta` only
+            // carries the frozen drag sign the linear foil's C_D,δ·|δ| needs).
+            RunFoil::Fixed(s) => s.lift_drag(delta),
+            RunFoil::Varying { table, chord, nu } => {
+                table.coefficients(delta, reynolds_number(u, *chord, *nu))
+            }
+        }
+    }
 }
 
 impl ClosedLoop {
@@ -66,21 +106,7 @@ impl ClosedLoop {
             actuator: ActuatorLaw::from_model(&s.actuator)?,
             mode: s.mode,
             m_inv,
-            foil: match &s.elevators.foil {
-                ElevatorFoil::Linear => RunFoil::Linear,
-                ElevatorFoil::Table { table, chord } if s.mode.surge_free() => RunFoil::Varying {
-                    table: table.clone(),
-                    chord: *chord,
-                    nu: s.water.kinematic_viscosity,
-                },
-                ElevatorFoil::Table { table, chord } => {
-                    RunFoil::Fixed(std::sync::Arc::new(table.section(reynolds_number(
-                        s.speed,
-                        *chord,
-                        s.water.kinematic_viscosity,
-                    ))))
-                }
-            },
+            foil: RunFoil::new(&s.elevators, &s.water, s.speed, s.mode.surge_free()),
         })
     }
 
@@ -140,17 +166,10 @@ impl ClosedLoop {
     #[inline(always)]
     pub fn elevator_wrench(&self, u: f64, delta: f64, abs_delta: f64) -> Vector3<f64> {
         let e = &self.elevators;
-        let (cl, cd) = match &self.foil {
-            RunFoil::Linear => {
-                return elevator_wrench_at(e, self.density, u, delta, abs_delta);
-            }
-            // C_D is even, so C_D(|δ|) = C_D(δ): one lookup gives both (`abs_delta` only
-            // carries the frozen drag sign the linear foil's C_D,δ·|δ| needs).
-            RunFoil::Fixed(s) => s.lift_drag(delta),
-            RunFoil::Varying { table, chord, nu } => {
-                table.coefficients(delta, reynolds_number(u, *chord, *nu))
-            }
-        };
+        if let RunFoil::Linear = self.foil {
+            return elevator_wrench_at(e, self.density, u, delta, abs_delta);
+        }
+        let (cl, cd) = self.foil.lift_drag(e, u, delta, abs_delta);
         elevator_wrench_coefficients(e, self.density, u, cl, cd)
     }
 

@@ -11,11 +11,10 @@ pub fn disturbance_at(steps: &[DisturbanceStep], t: f64) -> f64 {
         .sum()
 }
 
-/// The earliest step start strictly inside (t_a, t_b), where a fixed step must be split.
-pub fn next_break(steps: &[DisturbanceStep], t_a: f64, t_b: f64) -> Option<f64> {
-    steps
-        .iter()
-        .map(|s| s.start)
+/// The earliest step start strictly inside (t_a, t_b), where a fixed step must be split: the
+/// earliest of `starts` there.
+pub fn next_break(starts: impl Iterator<Item = f64>, t_a: f64, t_b: f64) -> Option<f64> {
+    starts
         .filter(|&t| t > t_a && t < t_b)
         .min_by(f64::total_cmp)
 }

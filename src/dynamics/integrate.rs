@@ -2,22 +2,36 @@
 //! default), or fixed-step classical RK4 over the grid, landing exactly on disturbance step
 //! times.
 
-use super::adaptive::{self, Tolerance};
+use super::adaptive::{self, Switched, Tolerance};
 use super::closed_loop::ClosedLoop;
-use super::disturbance::{disturbance_at, next_break};
+use super::disturbance::next_break;
 use super::error::SimError;
 use super::metrics::{Metrics, MetricsAccumulator, MetricsSpec};
 use super::setup::{Grid, InitialState, Integrator, SimSetup};
 use super::state::{State, StateVector, idx};
 use super::trajectory::{Observer, Recorder, Trajectory};
 use super::trim::trim_vector;
+use nalgebra::SVector;
 
 /// One classical Runge–Kutta step of size `h` with the disturbance held at `m_d`.
 pub fn rk4_step(sys: &ClosedLoop, x: &StateVector, h: f64, m_d: f64) -> StateVector {
-    let k1 = sys.derivative(x, m_d);
-    let k2 = sys.derivative(&(x + k1 * (0.5 * h)), m_d);
-    let k3 = sys.derivative(&(x + k2 * (0.5 * h)), m_d);
-    let k4 = sys.derivative(&(x + k3 * h), m_d);
+    rk4_step_of(sys, x, h, m_d)
+}
+
+/// One classical Runge–Kutta step of any switched loop, its regime taken afresh at every
+/// stage (the unfrozen right-hand side).
+#[inline(always)]
+fn rk4_step_of<const N: usize, P: Switched<N>>(
+    sys: &P,
+    x: &SVector<f64, N>,
+    h: f64,
+    load: P::Load,
+) -> SVector<f64, N> {
+    let f = |y: &SVector<f64, N>| sys.derivative_in(y, load, &sys.regime_at(y));
+    let k1 = f(x);
+    let k2 = f(&(x + k1 * (0.5 * h)));
+    let k3 = f(&(x + k2 * (0.5 * h)));
+    let k4 = f(&(x + k3 * h));
     x + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0)
 }
 
@@ -73,32 +87,35 @@ pub(crate) fn prepare(setup: &SimSetup) -> Result<(Grid, ClosedLoop, StateVector
     Ok((grid, sys, x))
 }
 
-/// Fixed-step RK4 over the grid, each step split at disturbance starts inside it.
-fn fixed_step<O: Observer>(
-    sys: &ClosedLoop,
-    mut x: StateVector,
-    steps: &[crate::model::DisturbanceStep],
+/// Fixed-step RK4 over the grid, each step split at disturbance starts inside it: any
+/// switched loop (the pitch plane, the six-degree-of-freedom loop).
+pub(crate) fn fixed_step<const N: usize, P: Switched<N>, O: Observer<P::Sample>>(
+    sys: &P,
+    mut x: SVector<f64, N>,
+    steps: &[P::Step],
     dt: f64,
     grid_steps: usize,
     observer: &mut O,
 ) -> Result<(), SimError> {
-    observer.observe(0, &sys.sample(0.0, &x, disturbance_at(steps, 0.0)));
+    let load = |t: f64| P::load_at(steps, t);
+    let starts = || steps.iter().map(P::step_start);
+    observer.observe(0, &sys.sample(0.0, &x, load(0.0)));
     for k in 0..grid_steps {
         let t_end = (k + 1) as f64 * dt;
         let mut t = k as f64 * dt;
-        while let Some(t_break) = next_break(steps, t, t_end) {
-            x = rk4_step(sys, &x, t_break - t, disturbance_at(steps, t));
+        while let Some(t_break) = next_break(starts(), t, t_end) {
+            x = rk4_step_of(sys, &x, t_break - t, load(t));
             t = t_break;
-            observer.observe_break(&sys.sample(t, &x, disturbance_at(steps, t)));
+            observer.observe_break(&sys.sample(t, &x, load(t)));
         }
-        x = rk4_step(sys, &x, t_end - t, disturbance_at(steps, t));
+        x = rk4_step_of(sys, &x, t_end - t, load(t));
         if !x.iter().all(|v| v.is_finite()) {
             return Err(SimError::NonFinite {
                 time: t_end,
-                state: State::from_vector(&x),
+                state: P::reported_state(&x),
             });
         }
-        observer.observe(k + 1, &sys.sample(t_end, &x, disturbance_at(steps, t_end)));
+        observer.observe(k + 1, &sys.sample(t_end, &x, load(t_end)));
         if !observer.keep_going() {
             break;
         }

@@ -26,11 +26,16 @@ pub mod terms;
 mod trajectory;
 mod trim;
 
+pub use adaptive::Switched;
+pub(crate) use adaptive::{Tolerance, run as adaptive_run, step_budget};
 pub use batch::{LANES, simulate_metrics_batch};
 pub use closed_loop::ClosedLoop;
+pub(crate) use closed_loop::RunFoil;
 pub use control::{ActuatorLaw, pid_command, saturate};
+pub(crate) use control::{command_rate_without_integral, sliding_integral_rate};
 pub use disturbance::{DisturbanceStep, disturbance_at, last_start};
 pub use error::SimError;
+pub(crate) use integrate::fixed_step as fixed_step_run;
 pub use integrate::{initial_vector, rk4_step, simulate, simulate_metrics, simulate_with};
 pub use metrics::{
     CHATTER_REVERSALS, Metrics, MetricsAccumulator, MetricsSpec, Settling, evaluate,

@@ -24,7 +24,7 @@ pub struct Eigenmode {
 }
 
 impl Eigenmode {
-    fn new(re: f64, im: f64) -> Self {
+    pub(crate) fn new(re: f64, im: f64) -> Self {
         let wn = re.hypot(im);
         let zeta = if wn > 0.0 { -re / wn } else { 0.0 };
         Self {

@@ -24,12 +24,14 @@ pub struct Sample {
 }
 
 /// Receives the sample at every grid step `k` (t = k·dt), including k = 0.
-pub trait Observer {
-    fn observe(&mut self, k: usize, s: &Sample);
+/// `S` is the sample type: the pitch plane's [`Sample`] by default, the six-degree-of-freedom
+/// loop's [`crate::six_dof::Sample6`].
+pub trait Observer<S = Sample> {
+    fn observe(&mut self, k: usize, s: &S);
 
     /// Receives the state at a disturbance start that falls between grid times (the state
     /// the new disturbance acts on). Not a grid sample: stored trajectories ignore it.
-    fn observe_break(&mut self, _s: &Sample) {}
+    fn observe_break(&mut self, _s: &S) {}
 
     /// Whether the run should go on; checked after every step. An observer that has seen
     /// enough (a tuner that knows the run is already worse than its bar) ends the run early.
@@ -38,13 +40,13 @@ pub trait Observer {
     }
 }
 
-impl<A: Observer, B: Observer> Observer for (A, B) {
-    fn observe(&mut self, k: usize, s: &Sample) {
+impl<S, A: Observer<S>, B: Observer<S>> Observer<S> for (A, B) {
+    fn observe(&mut self, k: usize, s: &S) {
         self.0.observe(k, s);
         self.1.observe(k, s);
     }
 
-    fn observe_break(&mut self, s: &Sample) {
+    fn observe_break(&mut self, s: &S) {
         self.0.observe_break(s);
         self.1.observe_break(s);
     }
@@ -55,9 +57,24 @@ impl<A: Observer, B: Observer> Observer for (A, B) {
 }
 
 /// A stored time series.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct Trajectory {
-    pub samples: Vec<Sample>,
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trajectory<S = Sample> {
+    pub samples: Vec<S>,
+}
+
+impl<S> Default for Trajectory<S> {
+    fn default() -> Self {
+        Self {
+            samples: Vec::new(),
+        }
+    }
+}
+
+impl<S> Trajectory<S> {
+    /// The last sample.
+    pub fn last(&self) -> Option<&S> {
+        self.samples.last()
+    }
 }
 
 impl Trajectory {
@@ -71,21 +88,16 @@ impl Trajectory {
             (b, a) => b.or(a),
         }
     }
-
-    /// The last sample.
-    pub fn last(&self) -> Option<&Sample> {
-        self.samples.last()
-    }
 }
 
 /// Stores every `stride`-th step into a preallocated [`Trajectory`].
 #[derive(Debug, Clone)]
-pub struct Recorder {
+pub struct Recorder<S = Sample> {
     stride: usize,
-    pub trajectory: Trajectory,
+    pub trajectory: Trajectory<S>,
 }
 
-impl Recorder {
+impl<S> Recorder<S> {
     pub fn new(steps: usize, stride: usize) -> Self {
         let stride = stride.max(1);
         Self {
@@ -97,8 +109,8 @@ impl Recorder {
     }
 }
 
-impl Observer for Recorder {
-    fn observe(&mut self, k: usize, s: &Sample) {
+impl<S: Copy> Observer<S> for Recorder<S> {
+    fn observe(&mut self, k: usize, s: &S) {
         if k.is_multiple_of(self.stride) {
             self.trajectory.samples.push(*s);
         }
