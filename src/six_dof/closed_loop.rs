@@ -6,9 +6,16 @@ use super::regime::Regime6;
 use super::setup::SixDofSetup;
 use super::state::{Sample6, StateVector6, idx};
 use super::terms::*;
-use crate::dynamics::{ActuatorLaw, Integration, RunFoil, SimError, pid_command};
+use crate::dynamics::{ActuatorLaw, Integration, RunFoil, SimError, pid_command, saturate};
 use crate::model::{Controller, Design, Elevators, Lateral, RollController, Vehicle};
 use nalgebra::{Matrix6, Vector3, Vector6};
+
+/// The sines and cosines (s, c) of φ and θ, computed once per evaluation.
+#[derive(Debug, Clone, Copy)]
+pub struct Trig {
+    pub phi: (f64, f64),
+    pub theta: (f64, f64),
+}
 
 /// Everything the right-hand side needs, resolved once per run.
 #[derive(Debug, Clone)]
@@ -150,8 +157,8 @@ impl ClosedLoop6 {
     }
 
     /// τ − C(ν)ν − D(ν)ν at state `x` with elevator angles `delta` (|δ| for the drag taken
-    /// with the signs `drag_sign`), load `load` and the earth-frame tow force `tow`
-    /// (MODEL.md section 11), N / N·m.
+    /// with the signs `drag_sign`) and load `load` (MODEL.md section 11), N / N·m. `trig`: the
+    /// sines and cosines of φ and θ at `x`.
     #[inline(always)]
     pub fn generalized_force(
         &self,
@@ -159,15 +166,15 @@ impl ClosedLoop6 {
         delta: [f64; 2],
         drag_sign: [i8; 2],
         load: &Wrench,
+        trig: Trig,
     ) -> Wrench {
         let (v, lat) = (&self.vehicle, &self.lateral);
         let nu = Vector6::from_fn(|i, _| x[i]);
-        let (phi, theta, psi) = (x[idx::PHI], x[idx::THETA], x[idx::PSI]);
-        let rot = body_to_earth(phi, theta, psi);
+        let rot = body_to_earth(x[idx::PHI], x[idx::THETA], x[idx::PSI]);
         let u = nu[0];
         let c0 = self.per_side * self.elevators.dynamic_force(self.density, u);
-        let mut tau =
-            restoring(v, &self.r_g, phi, theta) + tow_wrench(self.tow, &self.design, &rot);
+        let mut tau = restoring(v, &self.r_g, trig.phi, trig.theta)
+            + tow_wrench(self.tow, &self.design, &rot);
         for (i, y_i) in [-lat.elevator_offset, lat.elevator_offset]
             .into_iter()
             .enumerate()
@@ -186,9 +193,13 @@ impl ClosedLoop6 {
         let t = self.targets(x, regime);
         let delta = [self.delta_in(x, 0, t[0]), self.delta_in(x, 1, t[1])];
         let drag = [regime.elevator[0].drag_sign, regime.elevator[1].drag_sign];
-        let nu_dot = self.m_inv * self.generalized_force(x, delta, drag, load);
         let (phi, theta) = (x[idx::PHI], x[idx::THETA]);
-        let rates = euler_rates(phi, theta, x[idx::P], x[idx::Q], x[idx::R]);
+        let trig = Trig {
+            phi: phi.sin_cos(),
+            theta: theta.sin_cos(),
+        };
+        let nu_dot = self.m_inv * self.generalized_force(x, delta, drag, load, trig);
+        let rates = euler_rates(trig.phi, trig.theta, x[idx::P], x[idx::Q], x[idx::R]);
         let e_theta = match regime.pitch {
             Integration::Running => self.theta_d - theta,
             Integration::Clamped => 0.0,
@@ -220,8 +231,9 @@ impl ClosedLoop6 {
 
     /// The recorded quantities at time `t` under load `load` (the regime taken from `x`).
     pub fn sample(&self, t: f64, x: &StateVector6, load: &Wrench) -> Sample6 {
-        let regime = self.regime_at(x);
-        let targets = self.targets(x, &regime);
+        let targets = self
+            .elevator_commands(x)
+            .map(|c| saturate(c, self.delta_max()));
         let (ds, da) = self.commands(x);
         Sample6 {
             t,

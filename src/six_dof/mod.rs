@@ -19,7 +19,7 @@ mod stability;
 mod state;
 pub mod terms;
 
-pub use closed_loop::{ClosedLoop6, roll_command};
+pub use closed_loop::{ClosedLoop6, Trig, roll_command};
 pub use integrate::{
     from_pitch_plane, initial_vector6, pitch_plane_state, simulate6, simulate6_with,
 };

@@ -70,10 +70,14 @@ pub fn damping(v: &Vehicle, lat: &Lateral, nu: &Vector6<f64>) -> Wrench {
 
 /// The restoring wrench −g(η) of seed Eq. 3 with the CB at CO (Fossen 2011, Eq. 4.6), N / N·m:
 /// (−(W−B)sθ, (W−B)cθsφ, (W−B)cθcφ, y_g W cθcφ − z_g W cθsφ, −z_g W sθ − x_g W cθcφ,
-/// x_g W cθsφ + y_g W sθ).
-pub fn restoring(v: &Vehicle, r_g: &Vector3<f64>, phi: f64, theta: f64) -> Wrench {
+/// x_g W cθsφ + y_g W sθ). `(sf, cf)`, `(st, ct)` = sin and cos of φ and θ.
+pub fn restoring(
+    v: &Vehicle,
+    r_g: &Vector3<f64>,
+    (sf, cf): (f64, f64),
+    (st, ct): (f64, f64),
+) -> Wrench {
     let (net, w) = (v.net_weight(), v.weight);
-    let ((sf, cf), (st, ct)) = (phi.sin_cos(), theta.sin_cos());
     Wrench::new(
         -net * st,
         net * ct * sf,
@@ -125,10 +129,15 @@ pub fn fin_wrench(lat: &Lateral, density: f64, lift_slope: f64, nu: &Vector6<f64
 }
 
 /// The Euler-angle rates (φ̇, θ̇, ψ̇) = J₂(Θ)(p, q, r) (seed Eq. 4): φ̇ = p + (q sφ + r cφ) tθ,
-/// θ̇ = q cφ − r sφ, ψ̇ = (q sφ + r cφ)/cθ, rad/s.
-pub fn euler_rates(phi: f64, theta: f64, p: f64, q: f64, r: f64) -> Vector3<f64> {
-    let (sf, cf) = phi.sin_cos();
-    let (st, ct) = theta.sin_cos();
+/// θ̇ = q cφ − r sφ, ψ̇ = (q sφ + r cφ)/cθ, rad/s. `(sf, cf)`, `(st, ct)` = sin and cos of φ
+/// and θ.
+pub fn euler_rates(
+    (sf, cf): (f64, f64),
+    (st, ct): (f64, f64),
+    p: f64,
+    q: f64,
+    r: f64,
+) -> Vector3<f64> {
     let a = q * sf + r * cf;
     Vector3::new(p + a * st / ct, q * cf - r * sf, a / ct)
 }
