@@ -91,13 +91,23 @@ impl Elevators {
         self.moment_per_rad(density, speed) * self.delta_max
     }
 
-    /// Elevator capacity at speed u with the usable lift `usable` (from [`Elevators::usable`]):
-    /// M_e,max = n · l_e · ½ρsu² · C_L,u, N·m (MODEL.md section 8); the linear foil's
-    /// [`Elevators::capacity`] (section 3) when it has no table section.
-    pub fn capacity_at(&self, density: f64, speed: f64, usable: &UsableLift) -> f64 {
-        match usable.section {
-            None => self.capacity(density, speed),
-            Some(_) => self.moment_per_lift(density, speed) * usable.lift,
+    /// Pitch capacity at speed u with the usable lift `usable` (from [`Elevators::usable`])
+    /// when each elevator keeps `roll_reserve` δ_a,res rad for roll control (MODEL.md
+    /// section 11: |δ_s| ≤ δ_u − δ_a,res): M_e,max = n · l_e · ½ρsu² · C_L(δ_u − δ_a,res), N·m
+    /// (MODEL.md sections 3 and 8), with C_L = C_L,δ·δ for the linear foil and the table's
+    /// C_L otherwise. The deflection left for pitch is clamped at 0 (no capacity). A reserve of
+    /// 0 gives [`Elevators::capacity`] (section 3) and n · l_e · C₀ · C_L,u (section 8) exactly.
+    pub fn capacity_at(
+        &self,
+        density: f64,
+        speed: f64,
+        usable: &UsableLift,
+        roll_reserve: f64,
+    ) -> f64 {
+        let pitch = (usable.deflection - roll_reserve).max(0.0);
+        match &usable.section {
+            None => self.moment_per_rad(density, speed) * pitch,
+            Some(s) => self.moment_per_lift(density, speed) * s.lift(pitch),
         }
     }
 

@@ -29,7 +29,8 @@ pub struct Balance {
     pub coeffs: [f64; 4],
     /// M_d, N·m.
     pub disturbance: f64,
-    /// M_e,max at this condition's speed, N·m.
+    /// M_e,max at this condition's speed, N·m: the pitch capacity at δ_u − δ_a,res
+    /// (MODEL.md sections 3, 8 and 11).
     pub capacity: f64,
     /// Elevator moment per radian of deflection at this speed (linear foil), N·m/rad.
     pub moment_per_rad: f64,
@@ -39,6 +40,9 @@ pub struct Balance {
     pub usable_deflection: f64,
     /// C_L,u = C_L(δ_u) (C_L,δ·δ_max for the linear foil).
     pub usable_lift: f64,
+    /// δ_a,res: the deflection each elevator keeps for roll control, rad (MODEL.md section
+    /// 11; 0 for the paper's).
+    pub roll_reserve: f64,
     /// α_s at this condition's Reynolds number, rad (`None` for the linear foil).
     pub stall_angle: Option<f64>,
     /// The foil section at this condition's Reynolds number (`None` for the linear foil).
@@ -46,29 +50,45 @@ pub struct Balance {
 }
 
 impl Balance {
+    /// The balance with no roll reserve: the elevators' whole usable deflection δ_u is there
+    /// for pitch. What a simulation's trim uses (`SimSetup::balance` in the dynamics).
     pub fn new(
         cond: &OperatingCondition,
         weight: f64,
         elevators: &Elevators,
         water: &Water,
     ) -> Self {
-        let moment_per_lift = elevators.moment_per_lift(water.density, cond.speed);
+        Self::with_roll_reserve(cond, weight, elevators, water, 0.0)
+    }
+
+    /// The balance when each elevator keeps `roll_reserve` δ_a,res rad for roll control
+    /// (MODEL.md section 11): the capacity is the pitch capacity at δ_u − δ_a,res
+    /// ([`Elevators::capacity_at`]). A planning margin of the statics: the elevators' limit
+    /// δ_max, δ_u and C_L,u stay as they are, and so does every simulation (which saturates at
+    /// δ_max).
+    pub fn with_roll_reserve(
+        cond: &OperatingCondition,
+        weight: f64,
+        elevators: &Elevators,
+        water: &Water,
+        roll_reserve: f64,
+    ) -> Self {
         let base = Self {
             name: cond.name.clone(),
             coeffs: balance_coefficients(cond, weight),
             disturbance: cond.disturbance,
-            capacity: elevators.capacity(water.density, cond.speed),
+            capacity: 0.0,
             moment_per_rad: elevators.moment_per_rad(water.density, cond.speed),
-            moment_per_lift,
-            usable_deflection: elevators.delta_max,
-            usable_lift: elevators.lift_slope * elevators.delta_max,
+            moment_per_lift: elevators.moment_per_lift(water.density, cond.speed),
+            usable_deflection: 0.0,
+            usable_lift: 0.0,
+            roll_reserve,
             stall_angle: None,
             section: None,
         };
         match elevators.usable(cond.speed, water.kinematic_viscosity) {
-            Ok(u) if u.section.is_none() => base,
             Ok(u) => Self {
-                capacity: elevators.capacity_at(water.density, cond.speed, &u),
+                capacity: elevators.capacity_at(water.density, cond.speed, &u, roll_reserve),
                 usable_deflection: u.deflection,
                 usable_lift: u.lift,
                 stall_angle: u.stall,
@@ -78,9 +98,6 @@ impl Balance {
             // A table without a stall at this Re (refused when a problem file is read; a
             // script can still ask): no usable lift, so nothing can be held.
             Err(_) => Self {
-                capacity: 0.0,
-                usable_deflection: 0.0,
-                usable_lift: 0.0,
                 section: elevators
                     .section(cond.speed, water.kinematic_viscosity)
                     .map(Arc::new),
@@ -89,12 +106,28 @@ impl Balance {
         }
     }
 
-    /// The balances of every condition of a problem's envelope, in order.
+    /// The balances of every condition of a problem's envelope, in order, with the problem's
+    /// roll reserve (`placement.roll_reserve`, MODEL.md section 11): what `place`, the region
+    /// figures and the design map see.
     pub fn of_envelope(p: &Problem) -> Vec<Balance> {
         p.envelope
             .iter()
-            .map(|c| Balance::new(c, p.vehicle.weight, &p.elevators, &p.water))
+            .map(|c| {
+                Balance::with_roll_reserve(
+                    c,
+                    p.vehicle.weight,
+                    &p.elevators,
+                    &p.water,
+                    p.placement.roll_reserve,
+                )
+            })
             .collect()
+    }
+
+    /// δ_u − δ_a,res (at least 0): the deflection each elevator may use for pitch, rad
+    /// (MODEL.md section 11).
+    pub fn pitch_deflection(&self) -> f64 {
+        (self.usable_deflection - self.roll_reserve).max(0.0)
     }
 
     /// The same condition with elevators of `factor` times the area (capacity scales with s).
@@ -146,17 +179,17 @@ impl Balance {
         self.capacity - self.required_moment(d).abs()
     }
 
-    /// The margin as elevator deflection left, rad: margin / (moment per rad) for the linear
-    /// foil, δ_u − |δ_trim| with a table (MODEL.md section 8).
+    /// The margin as elevator deflection left for pitch, rad: margin / (moment per rad) for
+    /// the linear foil, δ_u − δ_a,res − |δ_trim| with a table (MODEL.md sections 8 and 11).
     pub fn margin_angle(&self, d: &Design) -> f64 {
         match self.section {
             None => self.margin(d) / self.moment_per_rad,
-            Some(_) => self.usable_deflection - self.trim_elevator_angle(d).abs(),
+            Some(_) => self.pitch_deflection() - self.trim_elevator_angle(d).abs(),
         }
     }
 
     /// Whether |δ_trim| is past the usable deflection δ_u (a table foil past its stall, or the
-    /// linear foil past δ_max).
+    /// linear foil past δ_max), whatever the roll reserve.
     pub fn beyond_usable(&self, d: &Design) -> bool {
         self.trim_elevator_angle(d).abs() > self.usable_deflection
     }
