@@ -154,7 +154,7 @@ fn place_sea_rows_per_design_with_failures_for_e_and_f() {
         "place --sea begins with place's output"
     );
     let sea = &text[plain.len()..];
-    assert!(sea.contains("5. Sea states (MODEL.md section 10)"), "{sea}");
+    assert!(sea.contains("6. Sea states (MODEL.md section 10)"), "{sea}");
     for d in ["max_margin", "c", "h"] {
         let row = sea
             .lines()

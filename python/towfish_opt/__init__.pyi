@@ -75,7 +75,10 @@ class PlaceReport(Record):
     """`place --json`: conditions (capacity M_e,max in N·m, analytic limits in m), points
     (the case table: trim_moment_nm, trim_elevator_deg, margin_nm, margin_deg, holds),
     max_margin (status, design {r_cx_m, x_g_m, h_c_m, z_g_m}, worst_margin_nm,
-    best_margin_nm, binding, margins), minimum_area (area_m2, placement), fixed_areas."""
+    best_margin_nm, binding, margins), minimum_area (area_m2, placement), fixed_areas, roll
+    (MODEL.md section 11: design, roll_reserve_deg, conditions with stiffness_nm_per_rad,
+    natural_frequency_radps/_hz, damping_ratio, damped_frequency_radps/_hz, stable,
+    capacity_given_up_nm)."""
 
     status: Literal["feasible", "below_required_margin", "infeasible"]
     problem: str
@@ -89,6 +92,7 @@ class PlaceReport(Record):
     max_margin: Record
     minimum_area: Record
     fixed_areas: List[Record]
+    roll: Record
 
 class Run(Record):
     """A constant-tow-force run: `simulate --json` runs[i], its metrics as attributes too,

@@ -5,6 +5,7 @@
 mod csv;
 mod overrides;
 mod place;
+mod roll;
 mod sea;
 mod simulate;
 mod tow;
@@ -17,6 +18,7 @@ pub use place::{
     CaseEntry, ConditionCable, ConditionSummary, FixedArea, FoilSummary, PlaceReport, PointCases,
     case_entry, place,
 };
+pub use roll::{RollEntry, RollSummary, roll_summary};
 pub use sea::{
     CABLE_CSV_HEADER, CableIntegrationSummary, MotionSummary, SEA_CSV_HEADER, SeaRun,
     SeaRunOptions, SeaRunSummary, SteadySummary, cable_csv, cable_scenarios, cable_setup, ramp_of,

@@ -2,6 +2,7 @@
 
 use serde::Serialize;
 
+use super::roll::{RollSummary, roll_summary};
 use crate::model::{Design, Interval};
 use crate::placement::{
     AreaResult, DesignSpace, MaxMarginResult, PlacementError, PlacementStatus, max_margin,
@@ -117,6 +118,9 @@ pub struct PlaceReport {
     pub minimum_area: AreaResult,
     /// Smallest elevator at fixed placements: the given one, then each named point.
     pub fixed_areas: Vec<FixedArea>,
+    /// Roll statics at the max-margin placement and the roll reserve's cost (MODEL.md
+    /// section 11).
+    pub roll: RollSummary,
 }
 
 impl PlaceReport {
@@ -186,6 +190,7 @@ pub fn place(p: &Problem, fixed: Option<Design>) -> Result<PlaceReport, Placemen
             spec.required_margin,
         )?);
     }
+    let roll = roll_summary(p, &mm.design, &balances);
     Ok(PlaceReport {
         problem: p.name.clone(),
         title: p.title.clone(),
@@ -198,6 +203,7 @@ pub fn place(p: &Problem, fixed: Option<Design>) -> Result<PlaceReport, Placemen
         max_margin: mm,
         minimum_area: min_area,
         fixed_areas,
+        roll,
     })
 }
 

@@ -96,6 +96,33 @@ fn render(r: &PlaceReport) -> String {
     ));
     let t = Table::from_data(tables::area_table(r));
     out.push_str(&t.render());
+    out.push_str(&render_roll(r));
+    out
+}
+
+/// The roll block (MODEL.md section 11): the reserve, then per condition K_φ, the frequencies
+/// and the pitch capacity the reserve costs.
+fn render_roll(r: &PlaceReport) -> String {
+    let roll = &r.roll;
+    let mut out = format!(
+        "\n5. Roll statics at the max-margin placement (MODEL.md section 11; h_c = {:.4} m, \
+         z_g = {:.4} m)\nroll reserve: {:.2} deg of each elevator kept for roll; the capacities \
+         above are at δ_u less it\n",
+        roll.design.h_c, roll.design.z_g, roll.roll_reserve_deg
+    );
+    out.push_str(&Table::from_data(tables::roll_table(r)).render());
+    let unstable: Vec<&str> = roll
+        .conditions
+        .iter()
+        .filter(|e| !e.statics.stable)
+        .map(|e| e.statics.condition.as_str())
+        .collect();
+    if !unstable.is_empty() {
+        out.push_str(&format!(
+            "STATICALLY UNSTABLE IN ROLL (K_φ ≤ 0): {}\n",
+            unstable.join(", ")
+        ));
+    }
     out
 }
 
@@ -138,7 +165,7 @@ fn render_sea(rows: &[PlacementSea]) -> String {
         }
     }
     let mut out = format!(
-        "\n5. Sea states (MODEL.md section 10): worst spectral pitch RMS over the tuning conditions and actuators, the file's gains\n{}",
+        "\n6. Sea states (MODEL.md section 10): worst spectral pitch RMS over the tuning conditions and actuators, the file's gains\n{}",
         Table::new(header, table.into_iter().map(|(_, r)| r).collect()).render()
     );
     // Each failure in full, once, with the designs it stops.

@@ -268,6 +268,44 @@ pub fn area_table(r: &PlaceReport) -> TableData {
     }
 }
 
+/// The roll statics per condition at the max-margin placement and the pitch capacity the roll
+/// reserve gives up there (MODEL.md §11); "—" where the roll is statically unstable (K_φ ≤ 0)
+/// or not oscillatory (|ζ| ≥ 1).
+pub fn roll_table(r: &PlaceReport) -> TableData {
+    let opt = |x: Option<f64>, decimals| x.map_or_else(|| "—".into(), |v| f(v, decimals));
+    let rows = r
+        .roll
+        .conditions
+        .iter()
+        .map(|e| {
+            let s = &e.statics;
+            vec![
+                s.condition.clone(),
+                f(s.stiffness, 2),
+                f(s.inertia, 3),
+                opt(s.natural_frequency, 3),
+                opt(e.natural_frequency_hz, 3),
+                opt(s.damping_ratio, 3),
+                opt(s.damped_frequency, 3),
+                f(e.capacity_given_up_nm, 2),
+            ]
+        })
+        .collect();
+    TableData {
+        header: vec![
+            "condition",
+            "K_φ [N·m/rad]",
+            "I_eff [kg·m²]",
+            "ω_φ [rad/s]",
+            "f_φ [Hz]",
+            "ζ",
+            "ω_d [rad/s]",
+            "reserve costs [N·m]",
+        ],
+        rows,
+    }
+}
+
 /// Per-scenario metrics and linear stability (MODEL.md §6).
 pub fn scenarios_table(runs: &[ScenarioRun]) -> TableData {
     let stall = runs.iter().any(|r| r.metrics.stalled_time_s.is_some());
