@@ -251,7 +251,7 @@ fn small_roll_oscillation_frequency() {
     }
     let periods = (ups.len() - 1) as f64;
     let omega = 2.0 * std::f64::consts::PI * periods / (ups[ups.len() - 1] - ups[0]);
-    let k_phi = 0.2 * p.tow.f_cz; // K_φ = z_g W + h_c f_cz with z_g = 0
+    let k_phi = towfish_opt::statics::roll_stiffness(0.0, p.vehicle.weight, 0.2, p.tow.f_cz);
     let expected = (k_phi / (lat.inertia_x - lat.k_pdot)).sqrt();
     assert!((expected - (490.0f64 / 6.0).sqrt()).abs() < 1e-12);
     eprintln!(
