@@ -111,21 +111,24 @@ pub const POSITION_M: Bound = Bound::closed(-100.0, 100.0, "m");
 pub const HULL_SIZE_M: Bound = Bound::closed(1e-3, 1000.0, "m");
 /// Elevator lever arm l_e (aft of CB), m.
 pub const LEVER_ARM_M: Bound = Bound::closed(1e-3, 100.0, "m");
+/// The elevators' lateral offset y_e and the fins' lever arm l_v, m (0 allowed: no roll
+/// authority, fins at CB).
+pub const ARM_OR_ZERO_M: Bound = Bound::closed(0.0, 100.0, "m");
 /// Vehicle mass m, kg (100 g to 10,000 t).
 pub const MASS_KG: Bound = Bound::closed(0.1, 1e7, "kg");
-/// Pitch inertia I_y, kg·m².
+/// Inertias I_x, I_y, I_z about CO, kg·m².
 pub const INERTIA_KGM2: Bound = Bound::closed(1e-6, 1e12, "kg m^2");
-/// Added mass in surge and heave, X_u̇ and Z_ẇ, kg.
+/// Added mass in surge, sway and heave, X_u̇, Y_v̇ and Z_ẇ, kg.
 pub const ADDED_MASS_KG: Bound = Bound::closed(-1e8, 0.0, "kg").because(SIGN);
-/// Added pitch inertia M_q̇, kg·m².
+/// Added roll, pitch and yaw inertia K_ṗ, M_q̇ and N_ṙ, kg·m².
 pub const ADDED_INERTIA_KGM2: Bound = Bound::closed(-1e12, 0.0, "kg m^2").because(SIGN);
-/// Linear damping in surge and heave, X_u and Z_w, kg/s.
+/// Linear damping in surge, sway and heave, X_u, Y_v and Z_w, kg/s.
 pub const DAMPING_KGPS: Bound = Bound::closed(-1e8, 0.0, "kg/s").because(SIGN);
-/// Linear pitch damping M_q, kg·m²/s.
+/// Linear pitch damping M_q, and roll and yaw damping K_p and N_r, kg·m²/s.
 pub const PITCH_DAMPING_KGM2PS: Bound = Bound::closed(-1e12, 0.0, "kg m^2/s").because(SIGN);
-/// Quadratic damping in surge and heave, X_|u|u and Z_|w|w, kg/m.
+/// Quadratic damping in surge, sway and heave, X_|u|u, Y_|v|v and Z_|w|w, kg/m.
 pub const QUAD_DAMPING_KGPM: Bound = Bound::closed(-1e8, 0.0, "kg/m").because(SIGN);
-/// Quadratic pitch damping M_|q|q, kg·m².
+/// Quadratic pitch damping M_|q|q, and roll and yaw K_|p|p and N_|r|r, kg·m².
 pub const QUAD_PITCH_DAMPING_KGM2: Bound = Bound::closed(-1e12, 0.0, "kg m^2").because(SIGN);
 /// Weight W and the upward tow force f_cz, N.
 pub const FORCE_N: Bound = Bound::closed(1e-3, 1e8, "N");
@@ -137,12 +140,16 @@ pub const DENSITY_KGPM3: Bound = Bound::closed(500.0, 2000.0, "kg/m^3");
 pub const SPEED_MPS: Bound = Bound::closed(0.1, 50.0, "m/s");
 /// Area of one elevator, m² (1 mm² up).
 pub const AREA_M2: Bound = Bound::closed(1e-6, 100.0, "m^2");
+/// Total area of the vertical tail fins s_v, m² (0: no fins).
+pub const AREA_OR_ZERO_M2: Bound = Bound::closed(0.0, 100.0, "m^2");
 /// Elevator lift slope C_Lδ, 1/deg (thin-aerofoil theory gives about 0.11).
 pub const LIFT_SLOPE_PER_DEG: Bound = Bound::closed(1e-4, 1.0, "1/deg");
 /// Elevator drag slope C_Dδ, 1/deg.
 pub const DRAG_SLOPE_PER_DEG: Bound = Bound::closed(0.0, 1.0, "1/deg");
 /// Elevator deflection limit δ_max, deg.
 pub const MAX_DEFLECTION_DEG: Bound = Bound::closed(0.1, 90.0, "deg");
+/// Roll-control reserve δ_a,res, deg (and below δ_max, checked against the file's value).
+pub const ROLL_RESERVE_DEG: Bound = Bound::closed(0.0, 90.0, "deg");
 /// Number of elevators.
 pub const ELEVATOR_COUNT: (i64, i64) = (1, 100);
 /// Elevator chord (sets the Reynolds number with a foil table).
@@ -155,7 +162,7 @@ pub const SPAN_EFFICIENCY: Bound = Bound::closed(0.1, 1.0, "");
 /// spans 1.8e-6–0.66e-6).
 pub const KINEMATIC_VISCOSITY_M2PS: Bound = Bound::closed(1e-7, 1e-4, "m^2/s");
 /// PID gains K_p, K_d, K_i (deg/deg, deg/(deg/s), deg/(deg·s)), in files and in
-/// `simulate --kp/--kd/--ki`; tuning ranges lie inside.
+/// `simulate --kp/--kd/--ki`; tuning ranges lie inside. The roll PID's gains too.
 pub const GAIN: Bound = Bound::closed(0.0, 1e4, "");
 /// Actuator lag T_a, s (not below the smallest step).
 pub const TIME_CONSTANT_S: Bound = Bound::closed(1e-6, 1e4, "s");

@@ -20,6 +20,8 @@ pub struct ProblemFile {
     pub tow: TowFile,
     #[serde(deserialize_with = "table")]
     pub elevators: ElevatorsFile,
+    #[serde(default, deserialize_with = "opt_table")]
+    pub fins: Option<FinsFile>,
     #[serde(deserialize_with = "table")]
     pub controller: ControllerFile,
     #[serde(default, deserialize_with = "table")]
@@ -163,6 +165,32 @@ pub struct VehicleFile {
     pub cg_x_m: f64,
     #[serde(default)]
     pub cg_z_m: f64,
+    /// Sway, roll and yaw coefficients (MODEL.md section 11); each unset one takes the
+    /// body-of-revolution default of [`crate::model::Lateral::symmetric`].
+    #[serde(default)]
+    pub added_mass_sway_kg: Option<f64>,
+    #[serde(default)]
+    pub added_mass_roll_kgm2: Option<f64>,
+    #[serde(default)]
+    pub added_mass_yaw_kgm2: Option<f64>,
+    #[serde(default)]
+    pub damping_sway_kgps: Option<f64>,
+    #[serde(default)]
+    pub damping_roll_kgm2ps: Option<f64>,
+    #[serde(default)]
+    pub damping_yaw_kgm2ps: Option<f64>,
+    #[serde(default)]
+    pub quad_damping_sway_kgpm: Option<f64>,
+    #[serde(default)]
+    pub quad_damping_roll_kgm2: Option<f64>,
+    #[serde(default)]
+    pub quad_damping_yaw_kgm2: Option<f64>,
+    #[serde(default)]
+    pub inertia_roll_kgm2: Option<f64>,
+    #[serde(default)]
+    pub inertia_yaw_kgm2: Option<f64>,
+    #[serde(default)]
+    pub cg_y_m: f64,
 }
 
 #[derive(Debug, Deserialize)]
@@ -224,6 +252,23 @@ pub struct ElevatorsFile {
     pub chord_m: Option<f64>,
     pub aspect_ratio: Option<f64>,
     pub span_efficiency: Option<f64>,
+    /// y_e, each elevator's centre from the centreline, m (MODEL.md section 11); 0: the
+    /// elevators have no roll authority.
+    #[serde(default)]
+    pub lateral_offset_m: f64,
+}
+
+/// `[fins]`: the vertical tail fins (MODEL.md section 11); each unset key takes its default
+/// from `[elevators]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FinsFile {
+    /// s_v, total area of the fins, m² (default twice `elevators.area_m2`).
+    #[serde(default)]
+    pub area_m2: Option<f64>,
+    /// l_v, the fins' centre aft of CB, m (default `elevators.lever_arm_m`).
+    #[serde(default)]
+    pub lever_arm_m: Option<f64>,
 }
 
 fn default_count() -> i64 {
@@ -238,6 +283,13 @@ pub struct ControllerFile {
     pub ki: f64,
     #[serde(default)]
     pub anti_windup: bool,
+    /// The roll PID of MODEL.md section 11 (0: the paper's, no roll control).
+    #[serde(default)]
+    pub roll_kp: f64,
+    #[serde(default)]
+    pub roll_kd: f64,
+    #[serde(default)]
+    pub roll_ki: f64,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -272,6 +324,9 @@ pub struct PlacementFile {
     pub preferred_cg_z_m: Option<f64>,
     #[serde(default = "default_tolerance")]
     pub margin_tolerance_nm: f64,
+    /// δ_a,res, deflection each elevator keeps for roll control, deg (MODEL.md section 11).
+    #[serde(default)]
+    pub roll_reserve_deg: f64,
 }
 
 /// Default second-stage tolerance on the worst-case margin, N·m.

@@ -8,6 +8,7 @@ mod checker;
 mod edit;
 mod file;
 mod foil;
+mod lateral;
 mod mass;
 mod scenario;
 mod sea;

@@ -155,8 +155,9 @@ pub fn validate(
         anti_windup: k.anti_windup,
     };
     let actuator = validate_actuator(&mut c, "actuator", &f.actuator);
+    let lateral = super::lateral::validate_lateral(&mut c, &f);
 
-    let placement = validate_placement(&mut c, &f.placement, &tow, &vehicle);
+    let placement = validate_placement(&mut c, &f.placement, &tow, &vehicle, max_defl);
     let cable = f
         .cable
         .as_ref()
@@ -236,7 +237,7 @@ pub fn validate(
     if !c.errors.is_empty() {
         return Err(c.errors);
     }
-    let lateral = Lateral::symmetric(&vehicle, &elevators, &water, tow.speed, 0.0);
+    let lateral = lateral.resolve(&vehicle, &elevators, &water, tow.speed);
     Ok(Problem {
         name: f.name,
         title: f.title.unwrap_or_default(),
@@ -276,6 +277,7 @@ fn validate_placement(
     p: &PlacementFile,
     tow: &Tow,
     vehicle: &Vehicle,
+    max_deflection_deg: f64,
 ) -> PlacementSpec {
     let r_cx = c.interval(
         "placement.point_x_range_m",
@@ -368,7 +370,7 @@ fn validate_placement(
             p.margin_tolerance_nm,
             &b::MOMENT_OR_ZERO_NM,
         ),
-        roll_reserve: 0.0,
+        roll_reserve: super::lateral::roll_reserve(c, p, max_deflection_deg),
     }
 }
 

@@ -1,0 +1,194 @@
+//! The six-degree-of-freedom keys of a problem file (MODEL.md section 11): `[vehicle]`'s sway,
+//! roll and yaw coefficients and `cg_y_m`, `elevators.lateral_offset_m`, `[fins]`, the roll
+//! gains of `[controller]` and `placement.roll_reserve_deg`. Each given value is checked
+//! against its bound; [`LateralKeys::resolve`] then starts from the body-of-revolution defaults
+//! of [`Lateral::symmetric`] and overrides them with the values the file gives.
+
+use super::bounds::{self as b, Bound, Num};
+use super::checker::Checker;
+use super::file::{PlacementFile, ProblemFile};
+use crate::model::{Elevators, Lateral, RollController, Vehicle, Water};
+use crate::units::deg_to_rad;
+
+/// The lateral keys as given (each checked; `None`: unset, the default applies).
+pub(super) struct LateralKeys {
+    y_vdot: Option<f64>,
+    k_pdot: Option<f64>,
+    n_rdot: Option<f64>,
+    y_v: Option<f64>,
+    k_p: Option<f64>,
+    n_r: Option<f64>,
+    y_vv: Option<f64>,
+    k_pp: Option<f64>,
+    n_rr: Option<f64>,
+    inertia_x: Option<f64>,
+    inertia_z: Option<f64>,
+    y_g: f64,
+    elevator_offset: f64,
+    fin_area: Option<f64>,
+    fin_lever: Option<f64>,
+    roll: RollController,
+}
+
+/// Why a roll gain needs an elevator offset.
+const NO_ROLL_AUTHORITY: &str =
+    "needs elevators.lateral_offset_m > 0 (the elevators have no roll authority)";
+
+/// Check every lateral key of `f` against its bound, and the roll gains against the
+/// elevators' offset (a roll PID needs y_e > 0).
+pub(super) fn validate_lateral(c: &mut Checker, f: &ProblemFile) -> LateralKeys {
+    let opt = |c: &mut Checker, key: &str, x: Option<f64>, bound: &Bound| {
+        x.map(|x| c.bounded(key, x, bound))
+    };
+    let v = &f.vehicle;
+    let keys = LateralKeys {
+        y_vdot: opt(
+            c,
+            "vehicle.added_mass_sway_kg",
+            v.added_mass_sway_kg,
+            &b::ADDED_MASS_KG,
+        ),
+        k_pdot: opt(
+            c,
+            "vehicle.added_mass_roll_kgm2",
+            v.added_mass_roll_kgm2,
+            &b::ADDED_INERTIA_KGM2,
+        ),
+        n_rdot: opt(
+            c,
+            "vehicle.added_mass_yaw_kgm2",
+            v.added_mass_yaw_kgm2,
+            &b::ADDED_INERTIA_KGM2,
+        ),
+        y_v: opt(
+            c,
+            "vehicle.damping_sway_kgps",
+            v.damping_sway_kgps,
+            &b::DAMPING_KGPS,
+        ),
+        k_p: opt(
+            c,
+            "vehicle.damping_roll_kgm2ps",
+            v.damping_roll_kgm2ps,
+            &b::PITCH_DAMPING_KGM2PS,
+        ),
+        n_r: opt(
+            c,
+            "vehicle.damping_yaw_kgm2ps",
+            v.damping_yaw_kgm2ps,
+            &b::PITCH_DAMPING_KGM2PS,
+        ),
+        y_vv: opt(
+            c,
+            "vehicle.quad_damping_sway_kgpm",
+            v.quad_damping_sway_kgpm,
+            &b::QUAD_DAMPING_KGPM,
+        ),
+        k_pp: opt(
+            c,
+            "vehicle.quad_damping_roll_kgm2",
+            v.quad_damping_roll_kgm2,
+            &b::QUAD_PITCH_DAMPING_KGM2,
+        ),
+        n_rr: opt(
+            c,
+            "vehicle.quad_damping_yaw_kgm2",
+            v.quad_damping_yaw_kgm2,
+            &b::QUAD_PITCH_DAMPING_KGM2,
+        ),
+        inertia_x: opt(
+            c,
+            "vehicle.inertia_roll_kgm2",
+            v.inertia_roll_kgm2,
+            &b::INERTIA_KGM2,
+        ),
+        inertia_z: opt(
+            c,
+            "vehicle.inertia_yaw_kgm2",
+            v.inertia_yaw_kgm2,
+            &b::INERTIA_KGM2,
+        ),
+        y_g: c.bounded("vehicle.cg_y_m", v.cg_y_m, &b::POSITION_M),
+        elevator_offset: c.bounded(
+            "elevators.lateral_offset_m",
+            f.elevators.lateral_offset_m,
+            &b::ARM_OR_ZERO_M,
+        ),
+        fin_area: f
+            .fins
+            .as_ref()
+            .and_then(|fins| opt(c, "fins.area_m2", fins.area_m2, &b::AREA_OR_ZERO_M2)),
+        fin_lever: f
+            .fins
+            .as_ref()
+            .and_then(|fins| opt(c, "fins.lever_arm_m", fins.lever_arm_m, &b::ARM_OR_ZERO_M)),
+        roll: RollController {
+            kp: c.bounded("controller.roll_kp", f.controller.roll_kp, &b::GAIN),
+            kd: c.bounded("controller.roll_kd", f.controller.roll_kd, &b::GAIN),
+            ki: c.bounded("controller.roll_ki", f.controller.roll_ki, &b::GAIN),
+        },
+    };
+    if keys.elevator_offset == 0.0 {
+        let k = &keys.roll;
+        for (key, gain) in [
+            ("controller.roll_kp", k.kp),
+            ("controller.roll_kd", k.kd),
+            ("controller.roll_ki", k.ki),
+        ] {
+            // An out-of-bounds gain is reported by its bound already.
+            if gain != 0.0 && b::GAIN.contains(gain) {
+                c.fail(key, Num(gain), NO_ROLL_AUTHORITY);
+            }
+        }
+    }
+    keys
+}
+
+impl LateralKeys {
+    /// The resolved lateral data: [`Lateral::symmetric`] at the file's elevator offset and
+    /// tow speed u₀, each given key overriding its default. Needs valid `v`, `e` and `water`
+    /// (the default K_p reads the foil's lift slope at 0).
+    pub(super) fn resolve(&self, v: &Vehicle, e: &Elevators, water: &Water, u0: f64) -> Lateral {
+        let d = Lateral::symmetric(v, e, water, u0, self.elevator_offset);
+        Lateral {
+            y_vdot: self.y_vdot.unwrap_or(d.y_vdot),
+            k_pdot: self.k_pdot.unwrap_or(d.k_pdot),
+            n_rdot: self.n_rdot.unwrap_or(d.n_rdot),
+            y_v: self.y_v.unwrap_or(d.y_v),
+            k_p: self.k_p.unwrap_or(d.k_p),
+            n_r: self.n_r.unwrap_or(d.n_r),
+            y_vv: self.y_vv.unwrap_or(d.y_vv),
+            k_pp: self.k_pp.unwrap_or(d.k_pp),
+            n_rr: self.n_rr.unwrap_or(d.n_rr),
+            inertia_x: self.inertia_x.unwrap_or(d.inertia_x),
+            inertia_z: self.inertia_z.unwrap_or(d.inertia_z),
+            y_g: self.y_g,
+            elevator_offset: self.elevator_offset,
+            fin_area: self.fin_area.unwrap_or(d.fin_area),
+            fin_lever: self.fin_lever.unwrap_or(d.fin_lever),
+            roll: self.roll,
+        }
+    }
+}
+
+/// `placement.roll_reserve_deg` in radians: δ_a,res in [0, δ_max) (MODEL.md section 11), so
+/// each elevator keeps some deflection for pitch. `max_deflection_deg` is the file's δ_max.
+pub(super) fn roll_reserve(c: &mut Checker, p: &PlacementFile, max_deflection_deg: f64) -> f64 {
+    let key = "placement.roll_reserve_deg";
+    let reserve = c.bounded(key, p.roll_reserve_deg, &b::ROLL_RESERVE_DEG);
+    if b::ROLL_RESERVE_DEG.contains(reserve)
+        && b::MAX_DEFLECTION_DEG.contains(max_deflection_deg)
+        && reserve >= max_deflection_deg
+    {
+        c.fail(
+            key,
+            Num(reserve),
+            &format!(
+                "must be below elevators.max_deflection_deg = {} (each elevator keeps some \
+                 deflection for pitch)",
+                Num(max_deflection_deg)
+            ),
+        );
+    }
+    deg_to_rad(reserve)
+}
