@@ -81,7 +81,15 @@ fn the_elevator_offset_changes_no_three_dof_result() {
     let (mut a, b) = (with.clone(), without);
     a.lateral = b.lateral.clone();
     assert_eq!(a, b, "only the lateral data differ");
-    let placed = |p: &Problem| serde_json::to_value(place(p, None).unwrap()).unwrap();
+    // Everything `place` says but its roll block (whose damping is the offset's) is the same.
+    let placed = |p: &Problem| {
+        let mut v = serde_json::to_value(place(p, None).unwrap()).unwrap();
+        v.as_object_mut()
+            .unwrap()
+            .remove("roll")
+            .expect("a roll block");
+        v
+    };
     assert_eq!(placed(&with), placed(&b));
 }
 
@@ -368,4 +376,43 @@ fn unknown_fins_key_is_a_syntax_error_naming_it() {
         }
         other => panic!("expected a syntax error, got {other:?}"),
     }
+}
+
+/// A foil table stalls below δ_max: the reserve must leave pitch some of the usable deflection
+/// at every condition (NACA 0018 at 1.5 m/s: δ_u = 10°), else `place`'s minimum area would have
+/// no capacity to scale.
+#[test]
+fn reserve_beyond_the_stall_is_rejected_naming_the_condition() {
+    let naca = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/problems/kim2020-naca0018.toml"
+    ))
+    .unwrap();
+    let with = |deg: f64| {
+        let text = naca.replacen(
+            "[placement]\n",
+            &format!("[placement]\nroll_reserve_deg = {deg}\n"),
+            1,
+        );
+        problem::parse(&text, "p.toml")
+    };
+    match with(12.0) {
+        Err(ProblemError::Invalid { errors, .. }) => {
+            let e: Vec<String> = errors.iter().map(|e| e.to_string()).collect();
+            assert!(
+                e.iter()
+                    .any(|e| e.starts_with("placement.roll_reserve_deg = 12")
+                        && e.contains("usable deflection 10.000 deg")
+                        && e.contains("\"nominal\"")),
+                "{e:#?}"
+            );
+        }
+        other => panic!("expected rejection, got {other:?}"),
+    }
+    close(
+        with(3.0).unwrap().placement.roll_reserve,
+        3f64.to_radians(),
+        TOL,
+        "3 deg accepted",
+    );
 }

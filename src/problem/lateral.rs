@@ -7,7 +7,7 @@
 use super::bounds::{self as b, Bound, Num};
 use super::checker::Checker;
 use super::file::{PlacementFile, ProblemFile};
-use crate::model::{Elevators, Lateral, RollController, Vehicle, Water};
+use crate::model::{Elevators, Lateral, OperatingCondition, RollController, Vehicle, Water};
 use crate::units::deg_to_rad;
 
 /// The lateral keys as given (each checked; `None`: unset, the default applies).
@@ -191,4 +191,38 @@ pub(super) fn roll_reserve(c: &mut Checker, p: &PlacementFile, max_deflection_de
         );
     }
     deg_to_rad(reserve)
+}
+
+/// The roll reserve leaves pitch some deflection at every condition of the envelope: below the
+/// usable deflection δ_u = min(δ_max, α_s) at each condition's speed (MODEL.md sections 8 and
+/// 11; a foil table can stall below δ_max). A cross-key check.
+pub(super) fn check_reserve_below_usable(
+    c: &mut Checker,
+    reserve: f64,
+    elevators: &Elevators,
+    water: &Water,
+    envelope: &[OperatingCondition],
+) {
+    if reserve <= 0.0 {
+        return;
+    }
+    for cond in envelope {
+        let Ok(u) = elevators.usable(cond.speed, water.kinematic_viscosity) else {
+            continue;
+        };
+        if reserve >= u.deflection {
+            c.fail(
+                "placement.roll_reserve_deg",
+                Num((reserve.to_degrees() * 1e9).round() / 1e9),
+                &format!(
+                    "must be below the usable deflection {:.3} deg at envelope condition {:?} \
+                     ({} m/s: the foil stalls there), so that pitch keeps some",
+                    u.deflection.to_degrees(),
+                    cond.name,
+                    Num(cond.speed)
+                ),
+            );
+            return;
+        }
+    }
 }

@@ -233,6 +233,13 @@ pub fn validate(
             &placement,
             tuning.as_ref(),
         );
+        super::lateral::check_reserve_below_usable(
+            &mut c,
+            placement.roll_reserve,
+            &elevators,
+            &water,
+            &envelope,
+        );
     }
     if !c.errors.is_empty() {
         return Err(c.errors);
