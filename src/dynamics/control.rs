@@ -35,6 +35,17 @@ pub fn saturate(x: f64, delta_max: f64) -> f64 {
     }
 }
 
+/// sat(c) on the side `saturation` (−1, 0, +1) a switching regime holds: c inside, ±δ_max
+/// outside (MODEL.md section 5; the adaptive integrator freezes the side within a step).
+#[inline(always)]
+pub fn saturated_on(raw: f64, saturation: i8, delta_max: f64) -> f64 {
+    if saturation == 0 {
+        raw
+    } else {
+        f64::from(saturation) * delta_max
+    }
+}
+
 /// The elevator actuator law (MODEL.md section 5).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum ActuatorLaw {

@@ -31,7 +31,7 @@ pub(crate) use adaptive::{Tolerance, run as adaptive_run, step_budget};
 pub use batch::{LANES, simulate_metrics_batch};
 pub use closed_loop::ClosedLoop;
 pub(crate) use closed_loop::RunFoil;
-pub use control::{ActuatorLaw, pid_command, saturate};
+pub use control::{ActuatorLaw, pid_command, saturate, saturated_on};
 pub(crate) use control::{command_rate_without_integral, sliding_integral_rate};
 pub use disturbance::{DisturbanceStep, disturbance_at, last_start};
 pub use error::SimError;

@@ -13,7 +13,7 @@
 //! running just fast enough to hold the command there ([`Integration::Sliding`]).
 
 use super::closed_loop::ClosedLoop;
-use super::control::{command_rate_without_integral, pid_command};
+use super::control::{command_rate_without_integral, pid_command, saturated_on};
 use super::state::{StateVector, idx};
 
 /// What the PID integral does (MODEL.md section 5, anti-windup).
@@ -111,11 +111,7 @@ impl ClosedLoop {
     /// sat(δ_cmd) on the regime's side: δ_cmd inside, ±δ_max outside.
     #[inline(always)]
     pub(crate) fn target(&self, raw: f64, saturation: i8) -> f64 {
-        if saturation == 0 {
-            raw
-        } else {
-            f64::from(saturation) * self.delta_max()
-        }
+        saturated_on(raw, saturation, self.delta_max())
     }
 
     /// The elevator angle acting: the actuator state with a lag, the target when ideal.

@@ -6,7 +6,9 @@ use super::regime::Regime6;
 use super::setup::SixDofSetup;
 use super::state::{Sample6, StateVector6, idx};
 use super::terms::*;
-use crate::dynamics::{ActuatorLaw, Integration, RunFoil, SimError, pid_command, saturate};
+use crate::dynamics::{
+    ActuatorLaw, Integration, RunFoil, SimError, pid_command, saturate, saturated_on,
+};
 use crate::model::{Controller, Design, Elevators, Lateral, RollController, Vehicle};
 use nalgebra::{Matrix6, Vector3, Vector6};
 
@@ -128,11 +130,7 @@ impl ClosedLoop6 {
     /// sat(c) on the regime's side: c inside, ±δ_max outside.
     #[inline(always)]
     pub(crate) fn target(&self, raw: f64, saturation: i8) -> f64 {
-        if saturation == 0 {
-            raw
-        } else {
-            f64::from(saturation) * self.delta_max()
-        }
+        saturated_on(raw, saturation, self.delta_max())
     }
 
     /// The saturated targets of both elevators under `regime`.
