@@ -59,8 +59,8 @@ fn committed(file: &str) -> String {
 
 /// Runs `report` on `problem` (a path relative to the crate; the built-in problem when `None`)
 /// into a fresh directory, expects exit code `code`, and checks the fresh report against the
-/// committed results/`dir`: summary.json number by number, report.md, report.html and every
-/// figure byte for byte (output is deterministic, so any change in a table, a sentence or a
+/// committed results/`dir`: summary.json number by number, report.md, report.html, the CSVs
+/// and every figure byte for byte (output is deterministic, so any change in a table, a sentence or a
 /// figure shows here), and the same figure names. Returns the fresh summary.
 fn assert_committed_report_is_fresh(problem: Option<&str>, dir: &str, code: i32) -> Value {
     let regenerate = match problem {
@@ -86,7 +86,12 @@ fn assert_committed_report_is_fresh(problem: Option<&str>, dir: &str, code: i32)
         "results/{dir} is stale; regenerate it with `{regenerate}`:\n{}",
         diffs.join("\n")
     );
-    for file in ["report.md", "report.html", "design_map.csv"] {
+    for file in [
+        "report.md",
+        "report.html",
+        "design_map.csv",
+        "roll_response.csv",
+    ] {
         assert!(
             std::fs::read_to_string(out.join(file)).unwrap() == committed_in(dir, file),
             "results/{dir}/{file} is stale; regenerate it with `{regenerate}`"

@@ -54,12 +54,17 @@ pub fn run(a: ReportArgs) -> Result<Outcome, CliError> {
     let report = pool.install(|| generate_with(&p, &source, &options, &Silent))?;
     write(&report, &dir)?;
     println!(
-        "wrote {}/report.html, report.md, summary.json{} and {} figures",
+        "wrote {}/report.html, report.md, summary.json{}{} and {} figures",
         dir.display(),
         if report.design_map.is_some() {
             ", design_map.csv"
         } else {
             ""
+        },
+        if report.summary.roll.cases.is_empty() {
+            ""
+        } else {
+            ", roll_response.csv"
         },
         report.document.figures().len()
     );

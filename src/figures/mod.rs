@@ -1,8 +1,9 @@
 //! Figures as SVG text: the feasible-region map of the static balance (Kim et al. 2020, Fig. 5), pitch and
 //! elevator time series (Kim et al. 2020, Figs. 6–8), tuner convergence and the elevators' foil table
 //! against the paper's linear model (MODEL.md section 8), the tow chart and cable shapes
-//! (MODEL.md section 9), the sea-state figures (MODEL.md section 10) and the dynamic design map
-//! (cells of worst settling time or pitch RMS over the placement box).
+//! (MODEL.md section 9), the sea-state figures (MODEL.md section 10), the dynamic design map
+//! (cells of worst settling time or pitch RMS over the placement box) and the roll response and
+//! elevators of six-degree-of-freedom runs (MODEL.md section 11).
 //!
 //! Every figure renders to a `String` through plotters' SVG backend, needs no system fonts
 //! (text is written as SVG `<text>` with a font-family name), and is deterministic: the same
@@ -24,6 +25,7 @@ mod labels;
 pub use labels::CHAR_WIDTH_EM;
 mod marching;
 mod region;
+mod roll;
 mod sea;
 mod series;
 mod style;
@@ -40,6 +42,10 @@ pub use foil::{
 pub use region::{
     RegionComparison, RegionMapOptions, nominal_index, region_is_empty, region_map,
     region_map_caption, region_map_with,
+};
+pub use roll::{
+    ROLL_ELEVATORS_TITLE, ROLL_RESPONSE_TITLE, roll_elevators, roll_elevators_caption,
+    roll_response, roll_response_caption,
 };
 pub use sea::{cable_snapshots, pitch_rms_against_height, sea_time_series};
 pub use series::{LineStyle, Series, decimate};

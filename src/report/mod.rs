@@ -1,7 +1,7 @@
 //! Design reports: one run of placement, the problem's scenarios and the tuning, written as
 //! `report.html` (self-contained, inline SVG), `report.md` with the SVGs in `figures/`, and
-//! `summary.json` (the key numbers, for regression checks) and `design_map.csv` (the dynamic
-//! map's points, when the problem is tuned). The directory is replaced
+//! `summary.json` (the key numbers, for regression checks), `design_map.csv` (the dynamic
+//! map's points, when the problem is tuned) and `roll_response.csv` (the Roll section's runs). The directory is replaced
 //! atomically: a failed run leaves the previous report as it was.
 
 pub mod design_map;
@@ -10,6 +10,9 @@ mod dynamics;
 mod fmt;
 pub mod foil;
 mod inputs;
+pub mod roll;
+mod roll_section;
+mod roll_statics;
 mod sea;
 mod sea_tuning;
 mod statics;
@@ -38,11 +41,12 @@ use crate::tuning::{
 pub const SAMPLE_INTERVAL_S: f64 = 0.1;
 
 /// Files a report directory holds; anything else in it means it is not ours to replace.
-pub const REPORT_FILES: [&str; 5] = [
+pub const REPORT_FILES: [&str; 6] = [
     "report.html",
     "report.md",
     "summary.json",
     "design_map.csv",
+    "roll_response.csv",
     "figures",
 ];
 
@@ -105,6 +109,9 @@ pub struct Summary {
     /// when the problem was tuned.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub design_map: Option<design_map::MapSummary>,
+    /// The Roll section's numbers (MODEL.md section 11): K_φ, the roll mode and the heel of each
+    /// case, the reserve's cost (its runs are `roll_response.csv`).
+    pub roll: roll::RollReport,
 }
 
 impl Summary {
@@ -360,6 +367,10 @@ pub fn generate_with(
     }
     let map = map.ok();
     sea_tuning::placement_sea_section(&mut doc, &placements_sea);
+    // wired to tuning::tune_roll by the merge
+    let roll_gains = (!p.lateral.roll.is_off()).then_some(p.lateral.roll);
+    let roll = roll::roll_report(p, placed.max_margin.design, roll_gains, "file's roll gains")?;
+    roll::roll_section(&mut doc, &roll)?;
     let tow = tow::tow_section(&mut doc, p)?;
     let sea = sea::sea_section(&mut doc, p)?;
     let summary = Summary {
@@ -375,6 +386,7 @@ pub fn generate_with(
         sea,
         placement_sea: placements_sea,
         design_map: map.as_ref().map(design_map::MapSummary::of),
+        roll,
     };
     Ok(Report {
         document: doc,
@@ -424,6 +436,9 @@ pub fn write(report: &Report, dir: &Path) -> Result<(), ReportError> {
         std::fs::write(tmp.join("summary.json"), json + "\n")?;
         if let Some(m) = &report.design_map {
             std::fs::write(tmp.join("design_map.csv"), crate::design_map::map_csv(m))?;
+        }
+        if let Some(csv) = roll::roll_csv(&report.summary.roll) {
+            std::fs::write(tmp.join("roll_response.csv"), csv)?;
         }
         let figs = tmp.join("figures");
         std::fs::create_dir(&figs)?;
