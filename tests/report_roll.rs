@@ -104,8 +104,8 @@ fn kim2020_with_offset_elevators_heels_without_roll_control_and_returns_with_gai
 
 #[test]
 fn centreline_elevators_have_no_roll_authority() {
-    let p = kim2020();
-    assert_eq!(p.lateral.elevator_offset, 0.0);
+    let mut p = kim2020();
+    p.lateral = Lateral::symmetric(&p.vehicle, &p.elevators, &p.water, p.tow.speed, 0.0);
     let (r, doc) = section(&p, Some(GAINS));
     assert!(!r.roll_authority && r.gains_not_run);
     assert_eq!(r.cases.len(), 1, "only the paper's case");
@@ -120,6 +120,7 @@ fn centreline_elevators_have_no_roll_authority() {
 fn the_reserve_gives_up_what_the_capacity_at_the_reduced_deflection_loses() {
     for (mut p, reserve_deg) in [(kim2020(), 3.0_f64), (kim2020_naca0018(), 4.0)] {
         // None: the section costs a 5° reserve and says the problem keeps none.
+        p.placement.roll_reserve = 0.0;
         let r = roll_report(&p, max_margin(&p), None, SOURCE).unwrap();
         assert_eq!((r.reserve.reserve_deg, r.reserve.shown_deg), (0.0, 5.0));
         let mut doc = Document::default();
