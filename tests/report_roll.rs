@@ -134,13 +134,16 @@ fn the_reserve_gives_up_what_the_capacity_at_the_reduced_deflection_loses() {
         assert_close("reserve", r.reserve.shown_deg, reserve_deg, 1e-12);
         for (b, row) in Balance::of_envelope(&p).iter().zip(&r.reserve.conditions) {
             assert_eq!(row.condition, b.name);
-            assert_close("capacity", row.capacity_nm, b.capacity, 1e-12);
-            // The capacity with the elevators' usable deflection cut by the reserve.
+            // The problem's balances carry the reserve: their capacity is the one left for
+            // pitch, the capacity with the elevators' usable deflection cut by the reserve.
             let mut e = p.elevators.clone();
             e.delta_max = b.usable_deflection - reserve_deg.to_radians();
             let cond = p.envelope.iter().find(|c| c.name == b.name).unwrap();
             let reduced = Balance::new(cond, p.vehicle.weight, &e, &p.water).capacity;
-            assert_close(&b.name, row.given_up_nm, b.capacity - reduced, 1e-9);
+            let full = Balance::new(cond, p.vehicle.weight, &p.elevators, &p.water).capacity;
+            assert_close("capacity", row.capacity_nm, full, 1e-12);
+            assert_close("capacity left", b.capacity, reduced, 1e-9);
+            assert_close(&b.name, row.given_up_nm, full - reduced, 1e-9);
         }
         let mut doc = Document::default();
         roll_section(&mut doc, &r).unwrap();

@@ -5,7 +5,7 @@ use serde::Serialize;
 
 use crate::model::Design;
 use crate::problem::Problem;
-use crate::statics::{Balance, RollStatics, roll_statics};
+use crate::statics::{Balance, RollStatics, capacity_given_up, roll_statics};
 
 /// One condition's roll statics with the frequencies in Hz too, and its roll reserve's cost.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -43,12 +43,20 @@ pub fn roll_summary(p: &Problem, d: &Design, balances: &[Balance]) -> RollSummar
         .zip(balances)
         .map(|((statics, c), b)| {
             let full = Balance::new(c, p.vehicle.weight, &p.elevators, &p.water).capacity;
+            let reserve = p.placement.roll_reserve;
+            debug_assert_eq!(b.roll_reserve, reserve);
             RollEntry {
                 natural_frequency_hz: statics.natural_frequency.map(hz),
                 damped_frequency_hz: statics.damped_frequency.map(hz),
                 statics,
                 capacity_without_reserve_nm: full,
-                capacity_given_up_nm: full - b.capacity,
+                capacity_given_up_nm: capacity_given_up(
+                    c,
+                    p.vehicle.weight,
+                    &p.elevators,
+                    &p.water,
+                    reserve,
+                ),
             }
         })
         .collect();

@@ -12,7 +12,6 @@ pub mod foil;
 mod inputs;
 pub mod roll;
 mod roll_section;
-mod roll_statics;
 mod sea;
 mod sea_tuning;
 mod statics;

@@ -11,7 +11,6 @@ use serde::Serialize;
 
 use super::ReportError;
 pub use super::roll_section::roll_section;
-use super::roll_statics::{capacity_given_up, roll_stiffness};
 use crate::dynamics::{InitialState, MetricsSpec, Observer, Recorder, SimError, SimSetup};
 use crate::model::{Design, RollController};
 use crate::problem::Problem;
@@ -19,6 +18,7 @@ use crate::six_dof::{
     MetricsAccumulator6, Sample6, SixDofSetup, analyse_stability6, simulate6_with,
 };
 use crate::statics::Balance;
+use crate::statics::{capacity_given_up, roll_stiffness};
 
 /// The report's heading of the section.
 pub const HEADING: &str = "Roll";
@@ -205,12 +205,13 @@ fn reserve_of(p: &Problem) -> RollReserve {
     RollReserve {
         reserve_deg: res.to_degrees(),
         shown_deg: shown.to_degrees(),
-        conditions: Balance::of_envelope(p)
+        conditions: p
+            .envelope
             .iter()
-            .map(|b| ReserveRow {
-                condition: b.name.clone(),
-                capacity_nm: b.capacity,
-                given_up_nm: capacity_given_up(b, shown),
+            .map(|c| ReserveRow {
+                condition: c.name.clone(),
+                capacity_nm: Balance::new(c, p.vehicle.weight, &p.elevators, &p.water).capacity,
+                given_up_nm: capacity_given_up(c, p.vehicle.weight, &p.elevators, &p.water, shown),
             })
             .collect(),
     }
@@ -255,7 +256,7 @@ pub fn roll_report(
         step_start_s: STEP_START_S,
         horizon_s: HORIZON_S,
         band_deg: p.simulation.band.to_degrees(),
-        stiffness_nm_per_rad: roll_stiffness(p.vehicle.weight, design.z_g, design.h_c, cond.f_cz),
+        stiffness_nm_per_rad: roll_stiffness(design.z_g, p.vehicle.weight, design.h_c, cond.f_cz),
         cases,
         not_simulated,
         gains_not_run: !authority && tuned.is_some(),

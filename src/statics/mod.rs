@@ -12,6 +12,6 @@ pub use balance::{Balance, balance_coefficients};
 pub use cases::{Case, CaseRow, case_of, case_table};
 pub use limits::{AnalyticLimits, analytic_limits, band_interval};
 pub use roll::{
-    RollStatics, damped_frequency, roll_damping_ratio, roll_inertia, roll_natural_frequency,
-    roll_statics, roll_stiffness,
+    RollStatics, capacity_given_up, damped_frequency, roll_damping_ratio, roll_inertia,
+    roll_natural_frequency, roll_statics, roll_stiffness,
 };

@@ -5,7 +5,8 @@
 
 use serde::Serialize;
 
-use crate::model::{Design, Lateral, OperatingCondition, Vehicle};
+use super::Balance;
+use crate::model::{Design, Elevators, Lateral, OperatingCondition, Vehicle, Water};
 use crate::problem::Problem;
 
 /// Roll stiffness K_φ = z_g W + h_c f_cz, N·m/rad (MODEL.md section 11), at θ = 0: the CG
@@ -110,4 +111,17 @@ pub fn roll_statics(p: &Problem, d: &Design) -> Vec<RollStatics> {
         .iter()
         .map(|c| RollStatics::new(c, &p.vehicle, &p.lateral, d))
         .collect()
+}
+
+/// The pitch capacity each elevator's roll reserve δ_a,res = `reserve` rad gives up at
+/// condition `cond`: M_e,max at δ_u less M_e,max at δ_u − δ_a,res (MODEL.md section 11), N·m.
+pub fn capacity_given_up(
+    cond: &OperatingCondition,
+    weight: f64,
+    elevators: &Elevators,
+    water: &Water,
+    reserve: f64,
+) -> f64 {
+    let full = Balance::new(cond, weight, elevators, water).capacity;
+    full - Balance::with_roll_reserve(cond, weight, elevators, water, reserve).capacity
 }
