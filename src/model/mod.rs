@@ -9,6 +9,7 @@ mod lateral;
 mod mass_matrix;
 mod placement_spec;
 mod scenario;
+mod six_dof_spec;
 mod tow;
 mod tuning_spec;
 mod vehicle;
@@ -24,6 +25,7 @@ pub use scenario::{
     CableRunSpec, DisturbanceStep, MAX_STEPS, MotionSpec, ScenarioSpec, SimulationDefaults,
     TranslationMode,
 };
+pub use six_dof_spec::{LateralStep, SixDofSpec};
 pub use tow::Tow;
 pub use tuning_spec::{ActuatorVariant, Objective, SeaTuningSpec, TuningSpec};
 pub use vehicle::{Vehicle, Water};

@@ -1,4 +1,4 @@
-use super::{Actuator, Controller, Design, OperatingCondition};
+use super::{Actuator, Controller, Design, OperatingCondition, SixDofSpec};
 
 /// Translation mode of the equations of motion (MODEL.md section 5).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
@@ -83,12 +83,26 @@ pub struct ScenarioSpec {
     /// A run on the dynamic cable behind the ship (`mode = "cable"`, MODEL.md section 10);
     /// its `mode` is then [`TranslationMode::Free`].
     pub cable_run: Option<CableRunSpec>,
+    /// A run in six degrees of freedom (`mode = "6dof"`, MODEL.md section 11); its `mode` is
+    /// then [`TranslationMode::Free`] (all six degrees of freedom are free).
+    pub six_dof: Option<SixDofSpec>,
 }
 
 impl ScenarioSpec {
     /// Whether this is a cable run (MODEL.md section 10) rather than a constant-tow-force run.
     pub fn is_cable(&self) -> bool {
         self.cable_run.is_some()
+    }
+
+    /// Whether this is a six-degree-of-freedom run (MODEL.md section 11).
+    pub fn is_six_dof(&self) -> bool {
+        self.six_dof.is_some()
+    }
+
+    /// Whether this is a run of the pitch plane alone at a constant tow force (MODEL.md
+    /// section 5): neither a cable run nor a six-degree-of-freedom run.
+    pub fn is_pitch_plane(&self) -> bool {
+        !self.is_cable() && !self.is_six_dof()
     }
 }
 

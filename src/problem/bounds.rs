@@ -161,7 +161,7 @@ pub const GAIN: Bound = Bound::closed(0.0, 1e4, "");
 pub const TIME_CONSTANT_S: Bound = Bound::closed(1e-6, 1e4, "s");
 /// Actuator rate limit, deg/s.
 pub const RATE_LIMIT_DEGPS: Bound = Bound::closed(1e-3, 1e6, "deg/s");
-/// Pitching-moment disturbances, N·m: the order of the largest elevator capacity the other
+/// Moment disturbances (pitching, and a 6-DOF run's rolling and yawing), N·m: the order of the largest elevator capacity the other
 /// bounds allow, so a disturbance no design can hold is still an answer (infeasible).
 pub const MOMENT_NM: Bound = Bound::closed(-1e15, 1e15, "N·m");
 /// Required margin and second-stage tolerance, N·m.
@@ -172,6 +172,26 @@ pub const PITCH_TARGET_DEG: Bound = Bound {
     hi_open: true,
     ..Bound::closed(-45.0, 45.0, "deg")
 };
+/// A 6-DOF run's initial roll φ₀, deg (past ±90° the towfish is upside down).
+pub const ROLL_ANGLE_DEG: Bound = Bound {
+    lo_open: true,
+    hi_open: true,
+    ..Bound::closed(-90.0, 90.0, "deg")
+};
+/// A 6-DOF run's roll target φ_d, deg.
+pub const ROLL_TARGET_DEG: Bound = Bound {
+    lo_open: true,
+    hi_open: true,
+    ..Bound::closed(-45.0, 45.0, "deg")
+};
+/// A 6-DOF run's initial yaw ψ₀, deg.
+pub const YAW_ANGLE_DEG: Bound = Bound::closed(-360.0, 360.0, "deg");
+/// A 6-DOF run's initial roll and yaw rates p₀, r₀, deg/s.
+pub const ANGULAR_RATE_DEGPS: Bound = Bound::closed(-1e4, 1e4, "deg/s");
+/// A 6-DOF run's initial sway v₀, m/s (the tow speed's bound, either way).
+pub const SWAY_MPS: Bound = Bound::closed(-50.0, 50.0, "m/s");
+/// A 6-DOF run's side-force steps (body y), N (either way).
+pub const SIDE_FORCE_N: Bound = Bound::closed(-1e8, 1e8, "N");
 /// Cable diameter d, m.
 pub const CABLE_DIAMETER_M: Bound = Bound::closed(1e-4, 1.0, "m");
 /// Cable weight in water w, N/m (positive: the cable sinks; MODEL.md section 9 needs it).

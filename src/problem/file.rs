@@ -370,6 +370,9 @@ pub enum ModeFile {
     Free,
     /// Free mode on the lumped-mass cable behind the ship (MODEL.md section 10).
     Cable,
+    /// All six degrees of freedom, left and right elevators, roll PID (MODEL.md section 11).
+    #[serde(rename = "6dof")]
+    SixDof,
 }
 
 #[derive(Debug, Clone, Copy, Deserialize, Default)]
@@ -384,6 +387,15 @@ pub enum InitialFile {
 #[serde(deny_unknown_fields)]
 pub struct StepFile {
     pub moment_nm: f64,
+    #[serde(default)]
+    pub start_s: f64,
+}
+
+/// A side-force step of a 6-DOF scenario (body-axis Y, to starboard).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ForceStepFile {
+    pub force_n: f64,
     #[serde(default)]
     pub start_s: f64,
 }
@@ -432,6 +444,33 @@ pub struct ScenarioFile {
     pub segments: Option<i64>,
     #[serde(default)]
     pub warmup_s: Option<f64>,
+    /// 6-DOF runs (`mode = "6dof"`) only, MODEL.md section 11: the lateral initial state ...
+    #[serde(default)]
+    pub initial_roll_deg: Option<f64>,
+    #[serde(default)]
+    pub initial_yaw_deg: Option<f64>,
+    #[serde(default)]
+    pub initial_roll_rate_degps: Option<f64>,
+    #[serde(default)]
+    pub initial_yaw_rate_degps: Option<f64>,
+    #[serde(default)]
+    pub initial_sway_mps: Option<f64>,
+    /// ... the lateral load steps (body axes) ...
+    #[serde(default, deserialize_with = "opt_tables")]
+    pub roll_moments: Option<Vec<StepFile>>,
+    #[serde(default, deserialize_with = "opt_tables")]
+    pub yaw_moments: Option<Vec<StepFile>>,
+    #[serde(default, deserialize_with = "opt_tables")]
+    pub side_forces: Option<Vec<ForceStepFile>>,
+    /// ... the roll target and the scenario's roll gains (unset: the problem's).
+    #[serde(default)]
+    pub roll_target_deg: Option<f64>,
+    #[serde(default)]
+    pub roll_kp: Option<f64>,
+    #[serde(default)]
+    pub roll_kd: Option<f64>,
+    #[serde(default)]
+    pub roll_ki: Option<f64>,
 }
 
 /// Default number of cable segments of a cable run.

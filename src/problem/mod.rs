@@ -11,6 +11,7 @@ mod foil;
 mod mass;
 mod scenario;
 mod sea;
+mod six_dof_run;
 mod table;
 mod tuning;
 mod validate;
@@ -107,6 +108,7 @@ impl Problem {
             actuator: self.actuator.clone(),
             figures: Vec::new(),
             cable_run: None,
+            six_dof: None,
         }
     }
 

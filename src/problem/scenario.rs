@@ -110,6 +110,7 @@ pub(super) fn validate_scenarios(
         );
         let cable_run =
             super::cable_run::validate_cable_run(c, &key, s, &ctx.cables, horizon, &condition);
+        let six_dof = super::six_dof_run::validate_six_dof(c, &key, s, horizon);
         let initial_trim = matches!(s.initial, InitialFile::Trim);
         if initial_trim && controller.ki == 0.0 {
             c.fail(
@@ -126,7 +127,7 @@ pub(super) fn validate_scenarios(
             mode: match s.mode {
                 ModeFile::Held => TranslationMode::Held,
                 ModeFile::Heave => TranslationMode::Heave,
-                ModeFile::Free | ModeFile::Cable => TranslationMode::Free,
+                ModeFile::Free | ModeFile::Cable | ModeFile::SixDof => TranslationMode::Free,
             },
             disturbances,
             initial_trim,
@@ -136,6 +137,7 @@ pub(super) fn validate_scenarios(
             actuator,
             figures: s.figures.clone(),
             cable_run,
+            six_dof,
         });
     }
     out

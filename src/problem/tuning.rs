@@ -152,10 +152,14 @@ pub(super) fn validate_tuning(
             ModeFile::Held => TranslationMode::Held,
             ModeFile::Heave => TranslationMode::Heave,
             ModeFile::Free => TranslationMode::Free,
-            ModeFile::Cable => {
+            m @ (ModeFile::Cable | ModeFile::SixDof) => {
                 c.fail(
                     "tuning.mode",
-                    "\"cable\"",
+                    if matches!(m, ModeFile::Cable) {
+                        "\"cable\""
+                    } else {
+                        "\"6dof\""
+                    },
                     "tuning runs the constant-tow-force modes only (held, heave, free)",
                 );
                 TranslationMode::Free
