@@ -154,14 +154,34 @@ impl Overrides {
     }
 }
 
-/// The scenarios named (all, or the default run when the file has none), overridden.
+/// The scenarios named (all, or the default run when the file has none), overridden. The
+/// six-degree-of-freedom runs (`mode = "6dof"`, MODEL.md §11) are the CLI's only for now: left
+/// out of "all", refused by name.
 fn selection(
     p: &Problem,
     names: Option<Vec<String>>,
     o: &Overrides,
 ) -> PyResult<Vec<ScenarioSpec>> {
     let names = names.unwrap_or_default();
-    let mut list = select_scenarios(p, &names).map_err(|u| {
+    if names.is_empty() {
+        let mut list = selection_of(p, &names, o)?;
+        list.retain(|s| !s.is_six_dof());
+        return Ok(list);
+    }
+    let list = selection_of(p, &names, o)?;
+    if let Some(s) = list.iter().find(|s| s.is_six_dof()) {
+        return Err(errors::bad_arg(
+            "scenario",
+            &s.name,
+            "is a 6-DOF run (mode = \"6dof\"), which the Python API does not run yet: use \
+             `towfish-opt simulate`",
+        ));
+    }
+    Ok(list)
+}
+
+fn selection_of(p: &Problem, names: &[String], o: &Overrides) -> PyResult<Vec<ScenarioSpec>> {
+    let mut list = select_scenarios(p, names).map_err(|u| {
         errors::bad_arg(
             "scenario",
             &u.name,
@@ -174,6 +194,7 @@ fn selection(
             let key = match e.field {
                 GridField::Horizon => "horizon_s",
                 GridField::Disturbance => "disturbances",
+                GridField::LateralStep => "horizon_s",
                 GridField::SampleInterval => "sample_interval_s",
             };
             errors::bad_arg(key, &e.value, &e.reason)

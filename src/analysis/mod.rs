@@ -7,11 +7,13 @@ mod overrides;
 mod place;
 mod sea;
 mod simulate;
+mod six_dof;
 mod tow;
 
-pub use csv::{CSV_HEADER, trajectories_csv};
+pub use csv::{CSV_HEADER, SIX_DOF_CSV_HEADER, six_dof_csv, trajectories_csv};
 pub use overrides::{
-    GridError, GridField, ScenarioOverrides, UnknownScenario, check_grid, select_scenarios,
+    GridError, GridField, ScenarioOverrides, SixDofOverrides, UnknownScenario, check_grid,
+    select_scenarios,
 };
 pub use place::{
     CaseEntry, ConditionCable, ConditionSummary, FixedArea, FoilSummary, PlaceReport, PointCases,
@@ -25,6 +27,10 @@ pub use sea::{
 pub use simulate::{
     COARSE_STEP, IntegrationSummary, MetricsSummary, ModeSummary, RunOptions, STIFF_STEP,
     ScenarioRun, StabilitySummary, run_scenario, run_scenarios, setup_of,
+};
+pub use six_dof::{
+    RollModeSummary, RollSummary, SixDofRun, Stability6Summary, run_six_dof_scenario,
+    run_six_dof_scenarios, six_dof_setup_of,
 };
 pub use tow::{
     CableSummary, ChartCurve, LengthForDepthAt, Solved, TowError, TowPoint, TowReport, TowRequest,

@@ -2,7 +2,7 @@
 //! keyword arguments (Python) both come here, so that both run the same set-up.
 
 use crate::dynamics::DisturbanceStep;
-use crate::model::{MAX_STEPS, ScenarioSpec, TranslationMode};
+use crate::model::{LateralStep, MAX_STEPS, ScenarioSpec, SixDofSpec, TranslationMode};
 use crate::problem::Problem;
 use crate::problem::bounds::Num;
 
@@ -11,8 +11,14 @@ use crate::problem::bounds::Num;
 pub struct ScenarioOverrides {
     pub r_cx: Option<f64>,
     pub x_g: Option<f64>,
-    /// Not applied to cable runs (their towfish is free, MODEL.md §10).
+    /// Not applied to cable runs (their towfish is free, MODEL.md §10); on a 6-DOF scenario it
+    /// makes a pitch-plane run of it in that mode.
     pub mode: Option<TranslationMode>,
+    /// Make every scenario but the cable runs a six-degree-of-freedom run (MODEL.md §11),
+    /// whatever `mode` says.
+    pub six_dof: bool,
+    /// Changes to the 6-DOF runs (after `six_dof`); the other runs ignore them.
+    pub lateral: SixDofOverrides,
     /// Not applied to cable runs (they start from their steady tow).
     pub initial_trim: Option<bool>,
     /// Replace the scenario's disturbance steps.
@@ -34,8 +40,17 @@ impl ScenarioOverrides {
         s.design.r_cx = self.r_cx.unwrap_or(s.design.r_cx);
         s.design.x_g = self.x_g.unwrap_or(s.design.x_g);
         if !s.is_cable() {
-            s.mode = self.mode.unwrap_or(s.mode);
+            if self.six_dof {
+                s.mode = TranslationMode::Free;
+                s.six_dof.get_or_insert_with(SixDofSpec::default);
+            } else if let Some(mode) = self.mode {
+                s.mode = mode;
+                s.six_dof = None;
+            }
             s.initial_trim = self.initial_trim.unwrap_or(s.initial_trim);
+        }
+        if let Some(spec) = &mut s.six_dof {
+            self.lateral.apply(spec);
         }
         if let Some(d) = &self.disturbances {
             s.disturbances = d.clone();
@@ -52,6 +67,53 @@ impl ScenarioOverrides {
         }
         s.horizon = self.horizon.unwrap_or(s.horizon);
         s.dt = self.dt.unwrap_or(s.dt);
+    }
+}
+
+/// Changes to a six-degree-of-freedom run, SI (angles in rad, rates in rad/s). Unset fields
+/// leave the scenario's own.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct SixDofOverrides {
+    pub initial_roll: Option<f64>,
+    pub initial_yaw: Option<f64>,
+    pub initial_roll_rate: Option<f64>,
+    pub initial_yaw_rate: Option<f64>,
+    /// Replace the scenario's rolling-moment steps (N·m).
+    pub roll_moments: Option<Vec<LateralStep>>,
+    /// Replace the scenario's yawing-moment steps (N·m).
+    pub yaw_moments: Option<Vec<LateralStep>>,
+    /// Replace the scenario's side-force steps (N).
+    pub side_forces: Option<Vec<LateralStep>>,
+    pub roll_kp: Option<f64>,
+    pub roll_kd: Option<f64>,
+    pub roll_ki: Option<f64>,
+}
+
+impl SixDofOverrides {
+    /// Whether nothing is changed.
+    pub fn is_empty(&self) -> bool {
+        *self == Self::default()
+    }
+
+    /// `s` with these changes.
+    pub fn apply(&self, s: &mut SixDofSpec) {
+        let set = |v: &mut f64, by: Option<f64>| *v = by.unwrap_or(*v);
+        set(&mut s.initial_roll, self.initial_roll);
+        set(&mut s.initial_yaw, self.initial_yaw);
+        set(&mut s.initial_roll_rate, self.initial_roll_rate);
+        set(&mut s.initial_yaw_rate, self.initial_yaw_rate);
+        for (list, by) in [
+            (&mut s.roll_moments, &self.roll_moments),
+            (&mut s.yaw_moments, &self.yaw_moments),
+            (&mut s.side_forces, &self.side_forces),
+        ] {
+            if let Some(steps) = by {
+                list.clone_from(steps);
+            }
+        }
+        s.roll_kp = self.roll_kp.or(s.roll_kp);
+        s.roll_kd = self.roll_kd.or(s.roll_kd);
+        s.roll_ki = self.roll_ki.or(s.roll_ki);
     }
 }
 
@@ -97,6 +159,8 @@ pub fn select_scenarios(
 pub enum GridField {
     Horizon,
     Disturbance,
+    /// A 6-DOF run's roll-moment, yaw-moment or side-force step.
+    LateralStep,
     SampleInterval,
 }
 
@@ -140,12 +204,29 @@ pub fn check_grid(s: &ScenarioSpec, sample_interval: Option<f64>) -> Result<(), 
             ),
         );
     }
-    if let Some(d) = s.disturbances.iter().find(|d| d.start >= s.horizon) {
+    // Every step, pitching and (6-DOF) lateral, with the list it is in ("" for the former).
+    let pitch = s
+        .disturbances
+        .iter()
+        .map(|d| (GridField::Disturbance, "", d.magnitude, d.start));
+    let lateral = s
+        .six_dof
+        .iter()
+        .flat_map(SixDofSpec::steps)
+        .map(|(list, d)| (GridField::LateralStep, list, d.magnitude, d.start));
+    if let Some((field, list, magnitude, start)) =
+        pitch.chain(lateral).find(|step| step.3 >= s.horizon)
+    {
+        let which = if list.is_empty() {
+            String::new()
+        } else {
+            format!("its {list} step ")
+        };
         return err(
-            GridField::Disturbance,
-            format!("{}@{}", Num(d.magnitude), Num(d.start)),
+            field,
+            format!("{}@{}", Num(magnitude), Num(start)),
             format!(
-                "scenario {}: starts at or after the horizon {} s",
+                "scenario {}: {which}starts at or after the horizon {} s",
                 s.name, s.horizon
             ),
         );

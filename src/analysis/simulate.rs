@@ -157,11 +157,7 @@ impl MetricsSummary {
     pub fn of(m: &Metrics) -> Self {
         Self {
             settling_time_s: m.settling_time().map(|t| t - m.from),
-            settling_status: match m.settling {
-                Settling::Settled { .. } => "settled",
-                Settling::NotSettled { .. } => "not_settled",
-                Settling::Chattering { .. } => "chattering",
-            },
+            settling_status: settling_status(&m.settling),
             elevator_reversals: m.elevator_reversals,
             band_deg: m.band.to_degrees(),
             measured_from_s: m.from,
@@ -173,6 +169,33 @@ impl MetricsSummary {
             stalled_time_s: m.stall_angle.map(|_| m.stalled_time),
             final_elevator_deg: m.final_elevator.to_degrees(),
         }
+    }
+
+    /// [`MetricsSummary::of`] a run integrated as `integration` says: RK4 past its stability
+    /// limit on a saturating loop bangs between the limits inside its steps, so a θ that
+    /// looks settled while the elevator saturates is chattering.
+    pub fn checked(m: &Metrics, integration: &IntegrationSummary) -> Self {
+        let mut metrics = Self::of(m);
+        if let IntegrationSummary::FixedStep {
+            verdict: "too_stiff",
+            ..
+        } = integration
+            && metrics.settling_status == "settled"
+            && m.saturated_since_settled > 0.0
+        {
+            metrics.settling_status = "chattering";
+            metrics.settling_time_s = None;
+        }
+        metrics
+    }
+}
+
+/// "settled", "not_settled" or "chattering".
+pub(super) fn settling_status(s: &Settling) -> &'static str {
+    match s {
+        Settling::Settled { .. } => "settled",
+        Settling::NotSettled { .. } => "not_settled",
+        Settling::Chattering { .. } => "chattering",
     }
 }
 
@@ -221,46 +244,17 @@ pub fn run_scenario(
         ..MetricsSpec::default()
     };
     let metrics = MetricsAccumulator::new(&setup, &spec);
-    let (m, trajectory) = match opts.sample_interval {
-        Some(interval) => {
-            setup.output_interval = Some(interval);
-            let grid = setup.grid()?;
-            let mut both = (metrics, Recorder::new(grid.steps, grid.stride));
-            simulate_with(&setup, &mut both)?;
-            (both.0.finish(), Some(both.1.trajectory))
-        }
-        None => {
-            let mut metrics = metrics;
-            simulate_with(&setup, &mut metrics)?;
-            (metrics.finish(), None)
-        }
-    };
+    let mut observers = (metrics, recorder_for(&mut setup, opts.sample_interval)?);
+    simulate_with(&setup, &mut observers)?;
+    let (m, trajectory) = (observers.0.finish(), observers.1.map(|r| r.trajectory));
     let final_md = disturbance_at(&setup.disturbances, f64::INFINITY);
     let stability = analyse_stability_at(&setup, final_md);
-    let integration = match setup.integrator {
-        Integrator::DormandPrince { rtol, atol } => IntegrationSummary::Adaptive { rtol, atol },
-        Integrator::Rk4 => match &stability {
-            Ok(st) => IntegrationSummary::fixed_step(setup.dt, st.max_rate(), "trim"),
-            Err(_) => IntegrationSummary::fixed_step(
-                setup.dt,
-                max_rate_at(&setup, &m.final_state, final_md)?,
-                "end state",
-            ),
-        },
-    };
-    let mut metrics = MetricsSummary::of(&m);
-    if let IntegrationSummary::FixedStep {
-        verdict: "too_stiff",
-        ..
-    } = integration
-        && metrics.settling_status == "settled"
-        && m.saturated_since_settled > 0.0
-    {
-        // RK4 past its stability limit on a saturating loop bangs between the limits inside
-        // its steps: θ looks settled, the elevator is not.
-        metrics.settling_status = "chattering";
-        metrics.settling_time_s = None;
-    }
+    let integration = integration_summary(
+        &setup,
+        stability.as_ref().ok().map(Stability::max_rate),
+        || max_rate_at(&setup, &m.final_state, final_md),
+        "end state",
+    )?;
     Ok(ScenarioRun {
         name: s.name.clone(),
         description: s.description.clone(),
@@ -272,10 +266,42 @@ pub fn run_scenario(
         kd: s.controller.kd,
         ki: s.controller.ki,
         horizon_s: s.horizon,
-        metrics,
+        metrics: MetricsSummary::checked(&m, &integration),
         stability: StabilitySummary::of(stability),
         integration,
         trajectory,
+    })
+}
+
+/// A recorder of the samples every `sample_interval` s (set as `setup`'s output interval), or
+/// none when no samples are asked for.
+pub(super) fn recorder_for<S>(
+    setup: &mut SimSetup,
+    sample_interval: Option<f64>,
+) -> Result<Option<Recorder<S>>, SimError> {
+    let Some(interval) = sample_interval else {
+        return Ok(None);
+    };
+    setup.output_interval = Some(interval);
+    let grid = setup.grid()?;
+    Ok(Some(Recorder::new(grid.steps, grid.stride)))
+}
+
+/// How `setup` was integrated: with a fixed step, the verdict on it for the loop's fastest
+/// mode, `trim_rate` (max |λ| about the trim, 1/s) or, when there is no linearisation about
+/// the trim, `end_rate()`'s, estimated `at_end`.
+pub(super) fn integration_summary(
+    setup: &SimSetup,
+    trim_rate: Option<f64>,
+    end_rate: impl FnOnce() -> Result<f64, SimError>,
+    at_end: &'static str,
+) -> Result<IntegrationSummary, SimError> {
+    Ok(match setup.integrator {
+        Integrator::DormandPrince { rtol, atol } => IntegrationSummary::Adaptive { rtol, atol },
+        Integrator::Rk4 => match trim_rate {
+            Some(rate) => IntegrationSummary::fixed_step(setup.dt, rate, "trim"),
+            None => IntegrationSummary::fixed_step(setup.dt, end_rate()?, at_end),
+        },
     })
 }
 

@@ -24,6 +24,14 @@ pub struct Eigenmode {
 }
 
 impl Eigenmode {
+    /// max |λ| over `modes`, 1/s (0 for none): how fast the fastest is.
+    pub fn max_rate(modes: &[Eigenmode]) -> f64 {
+        modes
+            .iter()
+            .map(|m| m.natural_frequency)
+            .fold(0.0, f64::max)
+    }
+
     pub(crate) fn new(re: f64, im: f64) -> Self {
         let wn = re.hypot(im);
         let zeta = if wn > 0.0 { -re / wn } else { 0.0 };
@@ -104,10 +112,7 @@ pub fn analyse_stability_at(setup: &SimSetup, m_d: f64) -> Result<Stability, Sim
 impl Stability {
     /// max |λ|, 1/s: the fastest mode (what limits a fixed step).
     pub fn max_rate(&self) -> f64 {
-        self.modes
-            .iter()
-            .map(|m| m.natural_frequency)
-            .fold(0.0, f64::max)
+        Eigenmode::max_rate(&self.modes)
     }
 }
 

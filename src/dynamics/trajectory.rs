@@ -56,6 +56,26 @@ impl<S, A: Observer<S>, B: Observer<S>> Observer<S> for (A, B) {
     }
 }
 
+/// An observer that may be absent (a recorder only when samples are asked for): `None`
+/// observes nothing and never stops the run.
+impl<S, O: Observer<S>> Observer<S> for Option<O> {
+    fn observe(&mut self, k: usize, s: &S) {
+        if let Some(o) = self {
+            o.observe(k, s);
+        }
+    }
+
+    fn observe_break(&mut self, s: &S) {
+        if let Some(o) = self {
+            o.observe_break(s);
+        }
+    }
+
+    fn keep_going(&self) -> bool {
+        self.as_ref().is_none_or(O::keep_going)
+    }
+}
+
 /// A stored time series.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Trajectory<S = Sample> {

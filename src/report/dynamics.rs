@@ -94,8 +94,8 @@ pub fn scenarios_section(
     });
     doc.para(text);
     let mut titles: Vec<&str> = Vec::new();
-    // cable runs: analysis::sea (issue 10); their figures are not drawn here.
-    for s in p.scenarios.iter().filter(|s| !s.is_cable()) {
+    // cable runs: analysis::sea (issue 10), 6-DOF runs: not yet; their figures are not drawn here.
+    for s in p.scenarios.iter().filter(|s| s.is_pitch_plane()) {
         for t in &s.figures {
             if !titles.contains(&t.as_str()) {
                 titles.push(t);

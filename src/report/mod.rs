@@ -12,6 +12,7 @@ pub mod foil;
 mod inputs;
 mod sea;
 mod sea_tuning;
+pub mod six_dof_tables;
 mod statics;
 pub mod tables;
 mod tow;
@@ -245,11 +246,12 @@ pub fn generate_with(
         sample_interval: Some(SAMPLE_INTERVAL_S),
         integrator: Default::default(),
     };
-    // The constant-tow-force scenarios; the cable runs are the sea-state section's.
+    // The constant-tow-force scenarios; the cable runs are the sea-state section's, the 6-DOF
+    // runs (MODEL.md §11) are not in the report yet.
     let scenarios: Vec<ScenarioSpec> = p
         .scenarios
         .iter()
-        .filter(|s| !s.is_cable())
+        .filter(|s| s.is_pitch_plane())
         .cloned()
         .collect();
     let runs: Vec<ScenarioRun> = run_scenarios(p, &scenarios, &opts)

@@ -293,20 +293,11 @@ pub fn scenarios_table(runs: &[ScenarioRun]) -> TableData {
         "ζ_min",
         "ω at ζ_min [rad/s]",
     ]);
-    let notes: Vec<String> = runs
-        .iter()
-        .map(|r| integration_note(&r.integration))
-        .collect();
-    let noted = notes.iter().any(|n| !n.is_empty());
-    if noted {
-        header.push("fixed step");
-    }
-    TableData {
+    let table = TableData {
         header,
         rows: runs
             .iter()
-            .zip(notes)
-            .map(|(r, note)| {
+            .map(|r| {
                 let m = &r.metrics;
                 let mut row = vec![
                     r.name.clone(),
@@ -325,13 +316,27 @@ pub fn scenarios_table(runs: &[ScenarioRun]) -> TableData {
                 }
                 row.push(f(m.final_elevator_deg, 2));
                 row.extend(stability_cells(&r.stability));
-                if noted {
-                    row.push(note);
-                }
                 row
             })
             .collect(),
+    };
+    with_integration_notes(table, runs.iter().map(|r| &r.integration))
+}
+
+/// `t` with a last column, "fixed step", of each row's [`integration_note`] (rows and
+/// `integrations` in the same order) when any row has one.
+pub fn with_integration_notes<'a>(
+    mut t: TableData,
+    integrations: impl IntoIterator<Item = &'a IntegrationSummary>,
+) -> TableData {
+    let notes: Vec<String> = integrations.into_iter().map(integration_note).collect();
+    if notes.iter().any(|n| !n.is_empty()) {
+        t.header.push("fixed step");
+        for (row, note) in t.rows.iter_mut().zip(notes) {
+            row.push(note);
+        }
     }
+    t
 }
 
 /// The linear-loop cells of a scenario row: verdict, slowest decay rate, least damping ratio

@@ -39,6 +39,13 @@ pub struct Stability6 {
     pub roll: Option<RollMode>,
 }
 
+impl Stability6 {
+    /// max |λ|, 1/s: how fast the loop's fastest mode is.
+    pub fn max_rate(&self) -> f64 {
+        Eigenmode::max_rate(&self.modes)
+    }
+}
+
 /// Eigenvalues with |Re λ| below this are neutral, 1/s.
 const NEUTRAL: f64 = 1e-9;
 
