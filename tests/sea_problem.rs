@@ -10,7 +10,7 @@ use towfish_opt::cable::AxialDamping;
 use towfish_opt::model::{MotionSpec, TranslationMode};
 use towfish_opt::problem::{self, ProblemError};
 
-/// kim2020 with one more scenario (`scenario[18] (sea)`, after its 18) of these keys.
+/// kim2020 with one more scenario (`scenario[19] (sea)`, after its 19) of these keys.
 fn with_scenario(keys: &str) -> String {
     format!(
         "{}\n[[scenario]]\nname = \"sea\"\n{keys}\n",
@@ -242,7 +242,7 @@ fn bad_sea_states_are_refused_naming_the_key_and_the_reason() {
 
 #[test]
 fn bad_cable_runs_are_refused_naming_the_key_and_the_reason() {
-    let sea = "scenario[18] (sea)";
+    let sea = "scenario[19] (sea)";
     let cable = |keys: &str| with_scenario(&format!("mode = \"cable\"\nhorizon_s = 600.0\n{keys}"));
     let no_cable = format!(
         "{}[[scenario]]\nname = \"sea\"\nmode = \"cable\"\nhorizon_s = 600.0\n",
@@ -399,7 +399,7 @@ fn bad_sea_input_through_the_binary_exits_2_naming_the_key() {
             &[command, p],
             &[
                 "sea_state[0] (ss3).significant_height_m = -1: must be in [0.001, 30] m",
-                "scenario[18] (sea).sea_state = \"ss9\": names no [[sea_state]] entry",
+                "scenario[19] (sea).sea_state = \"ss9\": names no [[sea_state]] entry",
             ],
         );
     }
@@ -436,15 +436,16 @@ fn simulate_runs_cable_scenarios_beside_the_constant_tow_ones() {
     assert_eq!(v["runs"][0]["name"], "c");
     assert_eq!(v["cable_runs"][0]["scenario"], "sea");
     assert_eq!(v["cable_runs"][0]["analysed_s"].as_f64(), Some(30.01));
-    // The library's own list: every scenario but the five cable runs is a constant-tow run.
+    // The library's own list: every scenario but the five cable runs and the 6-DOF run
+    // (c_roll20) is a constant-tow run.
     let problem = ok(&text);
     let runnable: Vec<&str> = problem
         .scenarios
         .iter()
-        .filter(|s| !s.is_cable())
+        .filter(|s| s.is_pitch_plane())
         .map(|s| s.name.as_str())
         .collect();
-    assert_eq!(runnable.len(), problem.scenarios.len() - 5);
+    assert_eq!(runnable.len(), problem.scenarios.len() - 6);
     assert!(!runnable.contains(&"sea"));
 }
 
@@ -467,7 +468,7 @@ fn a_cable_run_at_a_condition_towing_at_a_depth_takes_its_cable_and_must_span_th
             "horizon_s = 600.0\n",
             "horizon_s = 600.0\ncable_length_m = 240.0\n",
         ),
-        "scenario[18] (sea).cable_length_m = 240",
+        "scenario[19] (sea).cable_length_m = 240",
         "is shorter than the depth it must span: condition \"deep\" tows at depth_m = 250.000 m",
     );
 }

@@ -25,7 +25,11 @@ def test_every_scenario_equals_cli_json(kim, all_runs):
     assert len(runs) == len(want["runs"]) and len(cable) == len(want["cable_runs"])
     assert_same([r.to_dict() for r in runs], want["runs"])
     assert_same([r.to_dict() for r in cable], want["cable_runs"])
-    assert [r.name for r in runs] + [r.scenario for r in cable] == kim.scenario_names
+    # The 6-DOF runs (mode = "6dof") are the CLI's only: left out of simulate(kim).
+    six_dof = {r["name"] for r in want["six_dof_runs"]}
+    assert six_dof == {"c_roll20"}
+    names = [n for n in kim.scenario_names if n not in six_dof]
+    assert [r.name for r in runs] + [r.scenario for r in cable] == names
 
 
 def test_metrics_are_attributes(all_runs):

@@ -5,6 +5,7 @@ mod place;
 mod progress;
 mod report;
 mod simulate;
+mod six_dof_flags;
 mod table;
 mod tow;
 mod tune;

@@ -1,13 +1,13 @@
-//! `towfish-opt simulate`: run scenarios (constant tow force, and cable runs: MODEL.md §10),
-//! print the summary tables or JSON, optionally CSVs.
+//! `towfish-opt simulate`: run scenarios (constant tow force, cable runs: MODEL.md §10, and
+//! six-degree-of-freedom runs: MODEL.md §11), print the summary tables or JSON, optionally CSVs.
 
 use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 use towfish_opt::analysis::{
     GridField, RunOptions, ScenarioOverrides, ScenarioRun, SeaRun, SeaRunOptions, SeaRunSummary,
-    cable_csv, check_grid, run_cable_scenarios_each, run_scenarios, sea_csv, select_scenarios,
-    trajectories_csv,
+    SixDofRun, cable_csv, check_grid, run_cable_scenarios_each, run_scenarios,
+    run_six_dof_scenarios, sea_csv, select_scenarios, six_dof_csv, trajectories_csv,
 };
 use towfish_opt::atomic::write_atomic;
 use towfish_opt::dynamics::Integrator;
@@ -17,15 +17,19 @@ use towfish_opt::problem::Problem;
 use towfish_opt::problem::bounds::Num;
 use towfish_opt::seakeeping::{CableRunStatus, SLACK_FOR_GOOD_S};
 
+use super::six_dof_flags::SixDofFlags;
 use super::table::Table;
 use super::{CliError, Outcome, load_problem};
-use towfish_opt::report::tables;
+use towfish_opt::report::{six_dof_tables, tables};
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
 enum ModeArg {
     Held,
     Heave,
     Free,
+    /// All six degrees of freedom (MODEL.md §11).
+    #[value(name = "6dof")]
+    SixDof,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -47,7 +51,7 @@ pub struct SimulateArgs {
     /// CG x_g, m forward of CB.
     #[arg(long, allow_hyphen_values = true)]
     xg: Option<f64>,
-    /// Translation mode.
+    /// Translation mode, or 6dof: every selected scenario in six degrees of freedom.
     #[arg(long, value_enum)]
     mode: Option<ModeArg>,
     /// Initial state.
@@ -111,6 +115,8 @@ pub struct SimulateArgs {
     /// Node positions every K grid samples in --cable-csv (default: 1 s worth of samples).
     #[arg(long, value_name = "K", allow_negative_numbers = true, value_parser = super::whole_number::<usize, 1>)]
     cable_every: Option<usize>,
+    #[command(flatten)]
+    six_dof: SixDofFlags,
 }
 
 fn bad(flag: &'static str, value: impl ToString, reason: &str) -> CliError {
@@ -151,34 +157,50 @@ fn rtol_flag(v: Option<f64>) -> Result<Option<f64>, CliError> {
     }
 }
 
-fn parse_step(text: &str) -> Result<DisturbanceStep, CliError> {
+/// A step `VALUE@START_S` (`@START_S` may be left off: 0) of flag `flag`: the `quantity`
+/// ("moment", written `unit`, e.g. MOMENT_NM) inside `bound`, the start in [0, max horizon].
+pub(super) fn parse_at(
+    flag: &'static str,
+    text: &str,
+    quantity: &str,
+    unit: &str,
+    bound: &towfish_opt::problem::bounds::Bound,
+) -> Result<(f64, f64), CliError> {
     let (m, t) = text.split_once('@').unwrap_or((text, "0"));
     let (Ok(magnitude), Ok(start)) = (m.trim().parse::<f64>(), t.trim().parse::<f64>()) else {
         return Err(bad(
-            "--disturbance",
+            flag,
             text,
-            "expected MOMENT_NM@START_S, e.g. 50@0",
+            &format!("expected {unit}@START_S, e.g. 50@0"),
         ));
     };
-    use towfish_opt::problem::bounds::{HORIZON_S, MOMENT_NM};
-    if let Err(reason) = MOMENT_NM.check(magnitude) {
-        return Err(bad("--disturbance", text, &format!("moment {reason}")));
+    use towfish_opt::problem::bounds::HORIZON_S;
+    if let Err(reason) = bound.check(magnitude) {
+        return Err(bad(flag, text, &format!("{quantity} {reason}")));
     }
     if !(0.0..=HORIZON_S.hi).contains(&start) {
         return Err(bad(
-            "--disturbance",
+            flag,
             text,
             &format!("start must be in [0, {:e}] s", HORIZON_S.hi),
         ));
     }
+    Ok((magnitude, start))
+}
+
+fn parse_step(text: &str) -> Result<DisturbanceStep, CliError> {
+    use towfish_opt::problem::bounds::MOMENT_NM;
+    let (magnitude, start) = parse_at("--disturbance", text, "moment", "MOMENT_NM", &MOMENT_NM)?;
     Ok(DisturbanceStep { magnitude, start })
 }
 
-/// The scenarios to run with the flags' overrides applied: the constant-tow-force ones and
-/// the cable runs (`mode = "cable"`, MODEL.md §10), each in the problem's (or the flags') order.
+/// The scenarios to run with the flags' overrides applied: the constant-tow-force ones, the
+/// cable runs (`mode = "cable"`, MODEL.md §10) and the six-degree-of-freedom runs (`mode =
+/// "6dof"` or `--mode 6dof`, MODEL.md §11), each in the problem's (or the flags') order.
 struct Selection {
     tow: Vec<ScenarioSpec>,
     cable: Vec<ScenarioSpec>,
+    six_dof: Vec<ScenarioSpec>,
 }
 
 fn scenarios(p: &Problem, a: &SimulateArgs) -> Result<Selection, CliError> {
@@ -202,11 +224,14 @@ fn scenarios(p: &Problem, a: &SimulateArgs) -> Result<Selection, CliError> {
     let overrides = ScenarioOverrides {
         r_cx: super::finite_flag("--rcx", a.rcx)?,
         x_g: super::finite_flag("--xg", a.xg)?,
-        mode: a.mode.map(|m| match m {
-            ModeArg::Held => TranslationMode::Held,
-            ModeArg::Heave => TranslationMode::Heave,
-            ModeArg::Free => TranslationMode::Free,
+        mode: a.mode.and_then(|m| match m {
+            ModeArg::Held => Some(TranslationMode::Held),
+            ModeArg::Heave => Some(TranslationMode::Heave),
+            ModeArg::Free => Some(TranslationMode::Free),
+            ModeArg::SixDof => None,
         }),
+        six_dof: matches!(a.mode, Some(ModeArg::SixDof)),
+        lateral: a.six_dof.overrides()?,
         initial_trim: a.initial.map(|i| matches!(i, InitialArg::Trim)),
         disturbances: (!steps.is_empty()).then_some(steps),
         kp,
@@ -218,27 +243,64 @@ fn scenarios(p: &Problem, a: &SimulateArgs) -> Result<Selection, CliError> {
         horizon: checked("--horizon", a.horizon, false)?,
         dt: checked("--dt", a.dt, false)?,
     };
+    if overrides.six_dof
+        && let Some(c) = list.iter().find(|s| s.is_cable())
+    {
+        return Err(bad(
+            "--mode",
+            "6dof",
+            &format!(
+                "scenario {} is a cable run (mode = \"cable\", MODEL.md §10), which has no 6-DOF \
+                 form: select the others with --scenario",
+                c.name
+            ),
+        ));
+    }
     for s in &mut list {
         overrides.apply(s);
+    }
+    if let Some((flag, value)) = a.six_dof.given().into_iter().next()
+        && !list.iter().any(ScenarioSpec::is_six_dof)
+    {
+        return Err(bad(
+            flag,
+            value,
+            &format!(
+                "acts on 6-DOF runs only: give --mode 6dof or select a mode = \"6dof\" scenario \
+                 (selected: {})",
+                names(&list)
+            ),
+        ));
     }
     check_bounds(a)?;
     for s in &list {
         check_flag_grid(s, a.csv.as_ref().map(|_| a.csv_interval))?;
         check_mass_matrix(p, s, a)?;
     }
-    let (cable, tow): (Vec<ScenarioSpec>, Vec<ScenarioSpec>) =
+    let (cable, rest): (Vec<ScenarioSpec>, Vec<ScenarioSpec>) =
         list.into_iter().partition(ScenarioSpec::is_cable);
-    if a.csv.is_some() && !cable.is_empty() && !tow.is_empty() {
+    let (six_dof, tow): (Vec<ScenarioSpec>, Vec<ScenarioSpec>) =
+        rest.into_iter().partition(ScenarioSpec::is_six_dof);
+    let kinds: Vec<String> = [
+        ("constant-tow-force runs", &tow),
+        ("cable runs", &cable),
+        ("6-DOF runs", &six_dof),
+    ]
+    .iter()
+    .filter(|(_, l)| !l.is_empty())
+    .map(|(kind, l)| format!("{kind} ({})", names(l)))
+    .collect();
+    if let Some(path) = &a.csv
+        && let [first @ .., last] = &kinds[..]
+        && !first.is_empty()
+    {
         return Err(bad(
             "--csv",
-            a.csv
-                .as_ref()
-                .map_or(String::new(), |c| c.display().to_string()),
+            path.display(),
             &format!(
-                "the selection mixes constant-tow-force runs ({}) and cable runs ({}), whose CSV \
-                 columns differ: select one kind with --scenario",
-                names(&tow),
-                names(&cable)
+                "the selection mixes {} and {last}, whose CSV columns differ: select one kind \
+                 with --scenario",
+                first.join(", ")
             ),
         ));
     }
@@ -251,7 +313,11 @@ fn scenarios(p: &Problem, a: &SimulateArgs) -> Result<Selection, CliError> {
             "no cable run (mode = \"cable\") is selected",
         ));
     }
-    Ok(Selection { tow, cable })
+    Ok(Selection {
+        tow,
+        cable,
+        six_dof,
+    })
 }
 
 fn names(list: &[ScenarioSpec]) -> String {
@@ -298,6 +364,7 @@ fn check_flag_grid(s: &ScenarioSpec, csv_interval: Option<f64>) -> Result<(), Cl
         let flag = match e.field {
             GridField::Horizon => "--horizon",
             GridField::Disturbance => "--disturbance or --horizon",
+            GridField::LateralStep => "--roll-moment, --yaw-moment, --side-force or --horizon",
             GridField::SampleInterval => "--csv-interval",
         };
         bad(flag, e.value, &e.reason)
@@ -343,6 +410,16 @@ pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
             })
         })
         .collect::<Result<_, _>>()?;
+    let six: Vec<SixDofRun> = run_six_dof_scenarios(&p, &list.six_dof, &opts)
+        .into_iter()
+        .zip(&list.six_dof)
+        .map(|(r, s)| {
+            r.map_err(|source| CliError::Simulation {
+                scenario: s.name.clone(),
+                source,
+            })
+        })
+        .collect::<Result<_, _>>()?;
     let sea = cable_runs(&p, &a, &list.cable, interval)?;
     let sea_refs: Vec<&SeaRun> = sea.iter().collect();
     let write = |path: &PathBuf, text: String| {
@@ -353,7 +430,9 @@ pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
     };
     if let Some(path) = &a.csv {
         // One kind only (checked in `scenarios`).
-        let text = if list.tow.is_empty() {
+        let text = if !list.six_dof.is_empty() {
+            six_dof_csv(&six)
+        } else if list.tow.is_empty() {
             sea_csv(&sea_refs)
         } else {
             trajectories_csv(&runs)
@@ -367,12 +446,9 @@ pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
     let doc = Output {
         runs: &runs,
         cable_runs: &summaries,
+        six_dof_runs: &six,
     };
-    if summaries.is_empty() {
-        super::emit(a.json, &doc, || render(&runs));
-    } else {
-        super::emit(a.json, &doc, || render_all(&runs, &summaries));
-    }
+    super::emit(a.json, &doc, || render_all(&runs, &summaries, &six));
     let mut outcome = Outcome::Ok;
     for r in &sea {
         if let CableRunStatus::SlackForGood { since, stopped } = r.status {
@@ -388,11 +464,13 @@ pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
 }
 
 /// The JSON of `simulate`, whatever the selection: the constant-tow runs under `runs`, the
-/// cable runs under `cable_runs` (either may be empty), so a script reads one shape.
+/// cable runs under `cable_runs`, the 6-DOF runs under `six_dof_runs` (any may be empty), so a
+/// script reads one shape.
 #[derive(serde::Serialize)]
 struct Output<'a> {
     runs: &'a [ScenarioRun],
     cable_runs: &'a [SeaRunSummary],
+    six_dof_runs: &'a [SixDofRun],
 }
 
 /// Runs the selected cable scenarios (in parallel, in order), keeping the samples the CSV
@@ -441,17 +519,26 @@ fn render(runs: &[ScenarioRun]) -> String {
     )
 }
 
-/// The constant-tow table (if any run) and the cable runs' table.
-fn render_all(runs: &[ScenarioRun], sea: &[SeaRunSummary]) -> String {
-    let mut out = if runs.is_empty() {
-        String::new()
-    } else {
-        render(runs) + "\n"
-    };
-    let warmup = sea.first().map_or(0.0, |r| r.warmup_s);
-    out.push_str(&format!(
-        "Cable runs (MODEL.md §10): statistics after the warm-up ({warmup} s); tensions min–max at the towfish's towing point and the ship's tow point.\n{}",
-        Table::from_data(tables::sea_table(sea, false)).render()
-    ));
-    out
+/// The constant-tow table (if any run, or no run of another kind), the cable runs' table and
+/// the 6-DOF runs' table (each if any).
+fn render_all(runs: &[ScenarioRun], sea: &[SeaRunSummary], six: &[SixDofRun]) -> String {
+    let mut parts = Vec::new();
+    if !runs.is_empty() || (sea.is_empty() && six.is_empty()) {
+        parts.push(render(runs));
+    }
+    if !sea.is_empty() {
+        let warmup = sea.first().map_or(0.0, |r| r.warmup_s);
+        parts.push(format!(
+            "Cable runs (MODEL.md §10): statistics after the warm-up ({warmup} s); tensions min–max at the towfish's towing point and the ship's tow point.\n{}",
+            Table::from_data(tables::sea_table(sea, false)).render()
+        ));
+    }
+    if !six.is_empty() {
+        let band = six.first().map_or(0.1, |r| r.roll.band_deg);
+        parts.push(format!(
+            "6-DOF runs (MODEL.md §11): t_s after the last step of any kind, into |theta - theta_d| and |phi - phi_d| <= {band} deg for the rest of the horizon; phi RMS from that step on; roll mode of the loop linearised about its trim.\n{}",
+            Table::from_data(six_dof_tables::six_dof_table(six)).render()
+        ));
+    }
+    parts.join("\n")
 }
