@@ -12,6 +12,7 @@ mod lateral;
 mod mass;
 mod scenario;
 mod sea;
+mod six_dof_run;
 mod table;
 mod tuning;
 mod validate;
@@ -108,6 +109,7 @@ impl Problem {
             actuator: self.actuator.clone(),
             figures: Vec::new(),
             cable_run: None,
+            six_dof: None,
         }
     }
 
