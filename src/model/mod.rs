@@ -25,5 +25,5 @@ pub use scenario::{
     TranslationMode,
 };
 pub use tow::Tow;
-pub use tuning_spec::{ActuatorVariant, Objective, SeaTuningSpec, TuningSpec};
+pub use tuning_spec::{ActuatorVariant, Objective, RollTuningSpec, SeaTuningSpec, TuningSpec};
 pub use vehicle::{Vehicle, Water};

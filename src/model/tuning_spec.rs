@@ -38,12 +38,42 @@ pub struct TuningSpec {
     /// Nelder–Mead polish iterations.
     pub polish_iterations: u64,
     pub seed: u64,
+    /// The roll loop's tune, after the pitch gains (`roll*` keys; MODEL.md section 11).
+    pub roll: RollTuningSpec,
     /// What the search minimises (`objective`).
     pub objective: Objective,
     /// The sea objective's set and constraints: `Some` exactly when the problem has a
     /// `[[sea_state]]`, a `[cable]` with `axial_stiffness_n` and a cable length for every one of
     /// [`Self::conditions`] (so a run may ask for the sea objective whatever the file says).
     pub sea: Option<SeaTuningSpec>,
+}
+
+/// The roll loop's tune (`[tuning] roll*` keys, MODEL.md section 11): roll PID gains that
+/// minimise the worst roll settling time after rolling-moment steps, over the tuning set's
+/// designs × conditions × actuators, with the pitch gains held at the tuned ones. Angle ratios
+/// like the pitch gains (the same numbers in radians).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RollTuningSpec {
+    /// Run the roll tune after the pitch one (`roll`; the paper has no roll control).
+    pub enabled: bool,
+    /// K_pφ bounds, dimensionless.
+    pub kp: Interval,
+    /// K_dφ bounds, s.
+    pub kd: Interval,
+    /// K_iφ bounds, 1/s; the lower end is > 0 (φ must return to φ_d under a held moment).
+    pub ki: Interval,
+    /// Rolling-moment steps at t = 0 from trim (starboard down positive), one scenario each, N·m.
+    pub disturbances: Vec<f64>,
+    /// Every scenario's roll mode must have at least this damping ratio.
+    pub min_damping_ratio: f64,
+    /// Every mode of each scenario's linearised loop must be stable (`roll_loop_stable`, the
+    /// default), or only its roll mode (another unstable mode, such as a slowly diverging
+    /// heading mode no elevator gain can stabilise, is then reported, not refused).
+    pub loop_stable: bool,
+    /// Particle swarm size and iterations, Nelder–Mead polish iterations of the roll search.
+    pub particles: usize,
+    pub iterations: u64,
+    pub polish_iterations: u64,
 }
 
 /// What `tune-gains` minimises (`[tuning] objective`).

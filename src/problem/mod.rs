@@ -13,6 +13,7 @@ mod scenario;
 mod sea;
 mod table;
 mod tuning;
+mod tuning_roll;
 mod validate;
 
 pub use checker::FieldError;

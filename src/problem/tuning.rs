@@ -22,27 +22,10 @@ pub(super) fn validate_tuning(
     sim: &SimulationDefaults,
     cables: &CableContext,
 ) -> TuningSpec {
-    let mut gain = |key: &str, r: &[f64], positive_lo: bool| {
-        let i = c.interval(&format!("tuning.{key}"), r, &b::GAIN);
-        if positive_lo && i.lo.is_finite() && i.lo <= 0.0 {
-            c.fail(
-                format!("tuning.{key}[0]"),
-                Num(i.lo),
-                "must be > 0 (runs start from trim, which needs K_i > 0)",
-            );
-        }
-        if i.lo.is_finite() && i.hi.is_finite() && i.lo == i.hi {
-            c.fail(
-                format!("tuning.{key}"),
-                format!("[{}, {}]", Num(i.lo), Num(i.hi)),
-                "must have a positive width",
-            );
-        }
-        i
-    };
-    let kp = gain("kp_range", &t.kp_range, false);
-    let kd = gain("kd_range", &t.kd_range, false);
-    let ki = gain("ki_range", &t.ki_range, true);
+    let trim = "runs start from trim, which needs K_i > 0";
+    let kp = gain_range(c, "kp_range", &t.kp_range, None);
+    let kd = gain_range(c, "kd_range", &t.kd_range, None);
+    let ki = gain_range(c, "ki_range", &t.ki_range, Some(trim));
     let min_damping_ratio = c.bounded(
         "tuning.min_damping_ratio",
         t.min_damping_ratio,
@@ -173,9 +156,39 @@ pub(super) fn validate_tuning(
             b::ITERATIONS,
         ) as u64,
         seed: c.integer("tuning.seed", t.seed, b::SEED) as u64,
+        roll: super::tuning_roll::validate_roll(c, t, min_damping_ratio),
         objective,
         sea,
     }
+}
+
+/// A gain range `tuning.{key}`: [lo, hi] within the gain bounds with a positive width; with
+/// `positive_lo` (why) its lower end must be > 0.
+pub(super) fn gain_range(
+    c: &mut Checker,
+    key: &str,
+    r: &[f64],
+    positive_lo: Option<&str>,
+) -> Interval {
+    let i = c.interval(&format!("tuning.{key}"), r, &b::GAIN);
+    if let Some(why) = positive_lo
+        && i.lo.is_finite()
+        && i.lo <= 0.0
+    {
+        c.fail(
+            format!("tuning.{key}[0]"),
+            Num(i.lo),
+            &format!("must be > 0 ({why})"),
+        );
+    }
+    if i.lo.is_finite() && i.hi.is_finite() && i.lo == i.hi {
+        c.fail(
+            format!("tuning.{key}"),
+            format!("[{}, {}]", Num(i.lo), Num(i.hi)),
+            "must have a positive width",
+        );
+    }
+    i
 }
 
 /// What the sea objective's keys are checked against.
