@@ -12,7 +12,7 @@ use towfish_opt::paths::{Input, OutputKind, refuse_overwrite};
 use towfish_opt::placement::PlacementStatus;
 use towfish_opt::problem::bounds::{self, Bound as Limit, Num};
 use towfish_opt::report::{check_destination, generate, write};
-use towfish_opt::tuning::{Silent, tune_problem_with};
+use towfish_opt::tuning::{Silent, tune_gains as tune_all};
 
 use crate::NativeProblem;
 use crate::errors::{self, SolverError};
@@ -94,9 +94,11 @@ pub fn tune_gains(
             ));
         }
     };
+    // The roll tune when the file asks for it (`[tuning] roll = true`), as the CLI does.
+    let roll = p.tuning.as_ref().is_some_and(|t| t.roll.enabled);
     let pool = pool(threads)?;
     let report = py
-        .allow_threads(|| pool.install(|| tune_problem_with(p, seed, objective, false, &Silent)))
+        .allow_threads(|| pool.install(|| tune_all(p, seed, objective, false, roll, &Silent)))
         .map_err(|e| errors::tune(&e))?;
     Ok(json(&report))
 }

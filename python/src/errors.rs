@@ -118,7 +118,8 @@ pub fn tune(e: &TuneError) -> PyErr {
         | TuneError::NoSpec
         | TuneError::UnknownPoint { .. }
         | TuneError::UnknownCondition { .. }
-        | TuneError::MissingMaxMargin => bad_input(e.to_string(), Vec::new()),
+        | TuneError::MissingMaxMargin
+        | TuneError::NoRollAuthority { .. } => bad_input(e.to_string(), Vec::new()),
     }
 }
 

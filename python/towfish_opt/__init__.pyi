@@ -188,7 +188,9 @@ class TuneReport(Record):
     """`tune-gains --json`: objective, seed, scenario_count, paper and tuned gain sets (kp, kd,
     ki, worst_cost, worst_settling_time_s, settled, scenarios), sea (the sea objective's
     comparison: gain_sets "paper", "settling", "sea" with spectral and time-domain pitch RMS
-    per sea state; None for the settling objective), simulations, evaluations, convergence."""
+    per sea state; None for the settling objective), roll (the roll gains tuned after the pitch
+    ones when the file's [tuning] roll = true: paper and tuned roll gain sets, feasible,
+    violations, roll_mode_damping; None otherwise), simulations, evaluations, convergence."""
 
     objective: Literal["settling", "sea"]
     seed: int
@@ -196,6 +198,7 @@ class TuneReport(Record):
     paper: Record
     tuned: Record
     sea: Optional[Record]
+    roll: Optional[Record]
     simulations: int
     evaluations: int
     convergence: List[List[float]]

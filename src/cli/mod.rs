@@ -196,7 +196,8 @@ fn tune_exit(e: &towfish_opt::tuning::TuneError) -> u8 {
         | TuneError::NoSpec
         | TuneError::UnknownPoint { .. }
         | TuneError::UnknownCondition { .. }
-        | TuneError::MissingMaxMargin => exit::BAD_INPUT,
+        | TuneError::MissingMaxMargin
+        | TuneError::NoRollAuthority { .. } => exit::BAD_INPUT,
     }
 }
 

@@ -8,7 +8,8 @@ use towfish_opt::model::Objective;
 use towfish_opt::paths::OutputKind;
 use towfish_opt::problem::with_gains;
 use towfish_opt::tuning::{
-    GainsReport, SeaGainSet, SeaTuning, TuneError, TuneReport, tune_problem_with,
+    GainsReport, RollTuneReport, SeaGainSet, SeaTuning, TuneError, TuneReport, roll_progress_steps,
+    tune_gains,
 };
 
 use super::progress::Bar;
@@ -37,6 +38,10 @@ pub struct TuneArgs {
     /// the settling-tuned and the sea-tuned gains there (default: the file's tuning.objective).
     #[arg(long, value_enum)]
     objective: Option<ObjectiveArg>,
+    /// Tune the roll gains too, after the pitch gains and with them held (MODEL.md section 11;
+    /// default: the file's tuning.roll). Needs elevators.lateral_offset_m > 0.
+    #[arg(long)]
+    roll: bool,
     /// Write a copy of the problem file with the tuned gains in [controller] to FILE.
     #[arg(long, value_name = "FILE")]
     write_gains: Option<PathBuf>,
@@ -72,10 +77,16 @@ pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
         // Refused before the settling search, not after it.
         return Err(TuneError::NoSeaSet.into());
     }
-    let steps = towfish_opt::tuning::tune_progress_steps(&p, objective, false);
+    let roll = a.roll || spec.roll.enabled;
+    if roll {
+        // Refused before the pitch search, not after it.
+        towfish_opt::tuning::roll::roll_authority(&p)?;
+    }
+    let steps = towfish_opt::tuning::tune_progress_steps(&p, objective, false)
+        + if roll { roll_progress_steps(spec) } else { 0 };
     let progress = Bar::new("tune-gains", steps, a.quiet);
     let pool = super::thread_pool(a.threads)?;
-    let report = pool.install(|| tune_problem_with(&p, a.seed, objective, false, &progress))?;
+    let report = pool.install(|| tune_gains(&p, a.seed, objective, false, roll, &progress))?;
     progress.0.finish_and_clear();
     if let Some(out) = &a.write_gains {
         let t = &report.tuned;
@@ -96,8 +107,13 @@ pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
     // answer, like tuned gains that leave a step unsettled.
     let sea_infeasible =
         report.objective == "sea" && report.sea.as_ref().is_some_and(|s| !s.feasible);
+    // So are roll gains that miss a constraint or leave a roll step unsettled.
+    let roll_negative = report
+        .roll
+        .as_ref()
+        .is_some_and(|r| !r.feasible || r.tuned.worst_settling_time_s.is_none());
     Ok(
-        if report.tuned.worst_settling_time_s.is_some() && !sea_infeasible {
+        if report.tuned.worst_settling_time_s.is_some() && !sea_infeasible && !roll_negative {
             Outcome::Ok
         } else {
             Outcome::DesignInfeasible
@@ -138,7 +154,81 @@ fn render(r: &TuneReport) -> String {
     if let Some(sea) = &r.sea {
         out.push_str(&render_sea(sea, r.objective));
     }
+    if let Some(roll) = &r.roll {
+        out.push_str(&render_roll(roll));
+    }
     out
+}
+
+/// The roll tune: the held pitch gains, the file's (the paper's: no roll control) and the
+/// tuned roll gains, then scenario by scenario.
+fn render_roll(r: &RollTuneReport) -> String {
+    let steps: Vec<String> = r.disturbances_nm.iter().map(|k| format!("{k:+}")).collect();
+    let (p, t) = (&r.paper, &r.tuned);
+    let mut out = format!(
+        "\nRoll (MODEL.md §11), tuned after the pitch gains and with them held (K_p = {:.4}, K_d = {:.4}, K_i = {:.4}):\n\
+         {} roll scenarios (designs × conditions × rolling moments {} N·m × actuators), swarm seed {}, {} candidates, {} simulations\n",
+        r.pitch.kp,
+        r.pitch.kd,
+        r.pitch.ki,
+        r.scenario_count,
+        steps.join(", "),
+        r.seed,
+        r.evaluations,
+        r.simulations,
+    );
+    let heel = |g: &towfish_opt::tuning::RollGainsReport| {
+        let fin = g.scenarios.iter().map(|s| s.final_heel_deg.abs());
+        let peak = g.scenarios.iter().map(|s| s.peak_heel_deg);
+        (fin.fold(0.0, f64::max), peak.fold(0.0, f64::max))
+    };
+    let (p_final, p_peak) = heel(p);
+    let paper = if p.controller().is_off() {
+        "paper (no roll control)".to_string()
+    } else {
+        format!("file's ({}, {}, {})", p.kp, p.kd, p.ki)
+    };
+    out.push_str(&format!(
+        "{paper}: worst roll settling time {}; heel at the horizon up to {p_final:.3}°, peak {p_peak:.3}°\n",
+        worst_roll(p),
+    ));
+    out.push_str(&format!(
+        "tuned: K_pφ = {:.4}, K_dφ = {:.4}, K_iφ = {:.4}: worst roll settling time {}; least roll-mode damping ratio {} (min {})\n",
+        t.kp,
+        t.kd,
+        t.ki,
+        worst_roll(t),
+        opt(r.roll_mode_damping, 3),
+        r.min_damping_ratio,
+    ));
+    if !r.feasible {
+        out.push_str(
+            "INFEASIBLE: no roll gains of the box meet every constraint; the tuned gains miss least:\n",
+        );
+        for v in &r.violations {
+            out.push_str(&format!("  {v}\n"));
+        }
+    }
+    let unstable: Vec<&str> = t
+        .scenarios
+        .iter()
+        .filter(|s| s.stable == Some(false))
+        .map(|s| s.scenario.as_str())
+        .collect();
+    if !r.loop_stable && !unstable.is_empty() {
+        out.push_str(&format!(
+            "note: roll_loop_stable = false: {} of {} linearised loops have an unstable mode other than roll (max Re λ > 0 below)\n",
+            unstable.len(),
+            t.scenarios.len()
+        ));
+    }
+    out.push('\n');
+    out.push_str(&Table::from_data(tables::roll_tuning_table(r)).render());
+    out
+}
+
+fn worst_roll(g: &towfish_opt::tuning::RollGainsReport) -> String {
+    worst_of(g.worst_settling_time_s, g.settled, g.scenarios.len())
 }
 
 /// Sea states a table of [`render_sea`] holds (4 columns each), to stay within ~150 columns.
@@ -247,12 +337,13 @@ fn join_num(v: &[f64]) -> String {
 }
 
 fn worst(g: &GainsReport) -> String {
-    match g.worst_settling_time_s {
+    worst_of(g.worst_settling_time_s, g.settled, g.scenarios.len())
+}
+
+/// The worst settling time, or how many of `n` scenarios settle.
+fn worst_of(worst: Option<f64>, settled: usize, n: usize) -> String {
+    match worst {
         Some(t) => format!("{t:.3} s"),
-        None => format!(
-            "not settled ({} of {} settle)",
-            g.settled,
-            g.scenarios.len()
-        ),
+        None => format!("not settled ({settled} of {n} settle)"),
     }
 }

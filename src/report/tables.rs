@@ -7,7 +7,7 @@ use crate::analysis::{
     ScenarioRun, SeaRunSummary, StabilitySummary, TowReport,
 };
 use crate::placement::{AreaResult, MaxMarginResult};
-use crate::tuning::TuneReport;
+use crate::tuning::{RollTuneReport, TuneReport};
 
 /// A header and rows of cells.
 #[derive(Debug, Clone, PartialEq)]
@@ -441,6 +441,48 @@ pub fn tuning_table(t: &TuneReport) -> TableData {
                     f(b.peak_deviation_deg, 3),
                     f(b.saturated_time_s, 2),
                     z(b.damping_ratio),
+                ]
+            })
+            .collect(),
+    }
+}
+
+/// The file's (the paper's: no roll control) and the tuned roll gains, roll scenario by roll
+/// scenario (MODEL.md §11): settling time, peak and final heel, roll-mode damping ratio and
+/// the linearised loop's largest Re λ.
+pub fn roll_tuning_table(r: &RollTuneReport) -> TableData {
+    let z = |x: Option<f64>| x.map_or("-".into(), |v| f(v, 3));
+    let re = |x: Option<f64>| x.map_or("-".into(), |v| format!("{v:+.4}"));
+    TableData {
+        header: vec![
+            "scenario",
+            "paper t_s [s]",
+            "paper peak [deg]",
+            "paper final [deg]",
+            "paper roll ζ",
+            "tuned t_s [s]",
+            "tuned peak [deg]",
+            "tuned final [deg]",
+            "tuned roll ζ",
+            "tuned max Re λ [1/s]",
+        ],
+        rows: r
+            .paper
+            .scenarios
+            .iter()
+            .zip(&r.tuned.scenarios)
+            .map(|(a, b)| {
+                vec![
+                    a.scenario.clone(),
+                    ts(a.settling_time_s),
+                    f(a.peak_heel_deg, 3),
+                    f(a.final_heel_deg, 3),
+                    z(a.roll_damping_ratio),
+                    ts(b.settling_time_s),
+                    f(b.peak_heel_deg, 3),
+                    f(b.final_heel_deg, 3),
+                    z(b.roll_damping_ratio),
+                    re(b.max_real_per_s),
                 ]
             })
             .collect(),

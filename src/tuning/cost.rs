@@ -11,14 +11,15 @@
 //! feasible gain set.
 
 use crate::dynamics::{
-    Metrics, MetricsAccumulator, MetricsSpec, Observer, Sample, SimError, analyse_stability_at,
-    disturbance_at, simulate_with,
+    Metrics, MetricsAccumulator, MetricsSpec, SimError, analyse_stability_at, disturbance_at,
+    simulate_with,
 };
 use crate::model::{Controller, TuningSpec};
 
 use rayon::prelude::*;
 
 use super::TuneScenario;
+use super::watch::Watch;
 
 /// Costs at or above this are infeasible gains.
 pub const INFEASIBLE: f64 = 1e16;
@@ -95,57 +96,22 @@ pub fn stability_violation(s: &TuneScenario, controller: &Controller, min_zeta: 
     setup.controller = controller.clone();
     let m_d = disturbance_at(&setup.disturbances, f64::INFINITY);
     match analyse_stability_at(&setup, m_d) {
-        Ok(st) => {
-            let unstable = if st.stable {
-                0.0
-            } else {
-                1.0 + st.decay_rate.abs()
-            };
-            unstable + (min_zeta - st.least_damped.damping_ratio).max(0.0)
-        }
+        Ok(st) => loop_violation(
+            st.stable,
+            st.decay_rate,
+            st.least_damped.damping_ratio,
+            min_zeta,
+        ),
         Err(_) => 10.0,
     }
 }
 
-/// Watches a run: stops it once θ is outside the band later than `bar` after t_d (the run's
-/// settling time then exceeds the bar), and counts band-to-band swings over the last third.
-struct Watch {
-    theta_d: f64,
-    band: f64,
-    from: f64,
-    bar: f64,
-    pruned_at: Option<f64>,
-    tail_start: f64,
-    last_side: i8,
-    swings: u32,
-}
-
-impl Observer for Watch {
-    fn observe(&mut self, _k: usize, s: &Sample) {
-        let e = s.theta - self.theta_d;
-        if e.abs() > self.band && s.t - self.from > self.bar && self.pruned_at.is_none() {
-            self.pruned_at = Some(s.t - self.from);
-        }
-        if s.t >= self.tail_start {
-            let side = if e > self.band {
-                1
-            } else if e < -self.band {
-                -1
-            } else {
-                0
-            };
-            if side != 0 && side != self.last_side {
-                if self.last_side != 0 {
-                    self.swings += 1;
-                }
-                self.last_side = side;
-            }
-        }
-    }
-
-    fn keep_going(&self) -> bool {
-        self.pruned_at.is_none()
-    }
+/// How much a linearised loop misses its constraints by: 1 + |rate| when unstable (`rate` its
+/// least-stable eigenvalue's real part or decay rate, 1/s), plus the damping ratio `zeta`'s
+/// shortfall below `min_zeta`; 0 when it meets both.
+pub fn loop_violation(stable: bool, rate: f64, zeta: f64, min_zeta: f64) -> f64 {
+    let unstable = if stable { 0.0 } else { 1.0 + rate.abs() };
+    unstable + (min_zeta - zeta).max(0.0)
 }
 
 /// Swings between +band and −band over the last third of the horizon that count as a
@@ -167,27 +133,11 @@ pub fn scenario_cost(
     };
     let acc = MetricsAccumulator::new(&setup, &spec);
     let from = crate::dynamics::last_start(&setup.disturbances);
-    let watch = Watch {
-        theta_d: setup.pitch_target,
-        band,
-        from,
-        bar,
-        pruned_at: None,
-        tail_start: setup.horizon * 2.0 / 3.0,
-        last_side: 0,
-        swings: 0,
-    };
+    let watch = Watch::new(setup.pitch_target, band, from, bar, setup.horizon);
     let mut both = (acc, watch);
     simulate_with(&setup, &mut both)?;
     let (acc, watch) = both;
-    if let Some(lower) = watch.pruned_at {
-        return Ok((lower, None));
-    }
-    let m = acc.finish();
-    if m.settling_time().is_none() && watch.swings >= OSCILLATION_SWINGS {
-        return Ok((infeasible_cost(0, f64::from(watch.swings)), Some(m)));
-    }
-    Ok((feasible_cost(&m), Some(m)))
+    Ok(watch.cost(|| acc.finish()))
 }
 
 /// What a gain search minimises: the cost of gains `g` measured against `bar` (the
@@ -235,28 +185,43 @@ pub fn evaluate(
         return e;
     }
     let controller = controller_with(base, g);
-    // The incumbent's worst scenario first: a candidate that is worse there stops at once
-    // (its cost is then a lower bound above the bar, so it can never become the incumbent).
     // (cost, stopped early)
     let run = |i: usize| match scenario_cost(&scenarios[i], &controller, spec.band, bar) {
         Ok((c, m)) => (c, m.is_none()),
         Err(_) => (infeasible_cost(0, 1e3), false),
     };
+    let violation =
+        |i: usize| stability_violation(&scenarios[i], &controller, spec.min_damping_ratio);
+    evaluate_runs(scenarios.len(), first, bar, run, violation)
+}
+
+/// The evaluation of one candidate over `n` scenarios, shared by the pitch and the roll
+/// objectives: `run(i)` gives scenario i's cost and whether it stopped early, `violation(i)`
+/// how much its linearised loop misses the constraints by (0: none). The run at index
+/// `first` goes first, alone; a candidate worse than `bar` there stops. Then every
+/// scenario's constraints, then the other runs, both in parallel (collected in order: the
+/// same bits whatever the thread count).
+pub fn evaluate_runs(
+    n: usize,
+    first: usize,
+    bar: f64,
+    run: impl Fn(usize) -> (f64, bool) + Sync,
+    violation: impl Fn(usize) -> f64 + Sync,
+) -> Evaluation {
+    // The incumbent's worst scenario first: a candidate that is worse there stops at once
+    // (its cost is then a lower bound above the bar, so it can never become the incumbent).
     let (first_cost, _) = run(first);
     if first_cost > bar {
         return Evaluation {
             cost: first_cost,
             worst: first,
             simulations: 1,
-            pruned: scenarios.len() > 1,
+            pruned: n > 1,
         };
     }
     // Then the constraints: every scenario's linearised loop stable and damped enough.
     // (Collected, then summed in order: the same bits whatever the thread count.)
-    let violations: Vec<f64> = scenarios
-        .par_iter()
-        .map(|s| stability_violation(s, &controller, spec.min_damping_ratio))
-        .collect();
+    let violations: Vec<f64> = (0..n).into_par_iter().map(&violation).collect();
     let violation: f64 = violations.iter().sum();
     if violation > 0.0 {
         return Evaluation {
@@ -267,7 +232,7 @@ pub fn evaluate(
         };
     }
     // The rest in parallel: each run still stops once it is worse than the bar.
-    let rest: Vec<(usize, (f64, bool))> = (0..scenarios.len())
+    let rest: Vec<(usize, (f64, bool))> = (0..n)
         .into_par_iter()
         .filter(|&i| i != first)
         .map(|i| (i, run(i)))
@@ -283,7 +248,7 @@ pub fn evaluate(
     Evaluation {
         cost: worst_cost,
         worst,
-        simulations: scenarios.len() as u32,
+        simulations: n as u32,
         pruned,
     }
 }

@@ -1,16 +1,23 @@
 //! `tune-gains`: PID gains that minimise the worst-case settling time after a pitching
 //! disturbance over a robust scenario set (MODEL.md section 6), found with argmin
-//! (ParticleSwarm, then NelderMead) and evaluated in parallel with rayon.
+//! (ParticleSwarm, then NelderMead) and evaluated in parallel with rayon; optionally the roll
+//! gains after them (module [`roll`], MODEL.md section 11).
 
 mod cost;
+pub mod roll;
 mod scenarios;
 mod sea;
 mod search;
+mod watch;
 
 pub use cost::{
     CostModel, Evaluation, Gains, INFEASIBLE, OSCILLATION_SWINGS, Settling, UNSETTLED_MAX,
-    bound_violation, controller_with, evaluate, feasible_cost, infeasible_cost, out_of_bounds,
-    scenario_cost, stability_violation,
+    bound_violation, controller_with, evaluate, evaluate_runs, feasible_cost, infeasible_cost,
+    loop_violation, out_of_bounds, scenario_cost, stability_violation,
+};
+pub use roll::{
+    RollGainsReport, RollScenario, RollScenarioPerformance, RollTuneReport, roll_progress_steps,
+    roll_scenarios, tune_roll, tune_roll_with,
 };
 pub use scenarios::{
     TuneScenario, design_scenarios, scenario_name, tuning_condition, tuning_designs,
@@ -63,6 +70,10 @@ pub enum TuneError {
     },
     #[error("the sea objective needs [[sea_state]]s and a [cable] with axial_stiffness_n (EA, N)")]
     NoSeaSet,
+    #[error(
+        "the roll tune needs elevators with roll authority: elevators.lateral_offset_m (y_e) is {elevator_offset} m, it must be > 0"
+    )]
+    NoRollAuthority { elevator_offset: f64 },
 }
 
 /// One scenario's performance under one gain set.
@@ -105,12 +116,28 @@ pub struct TuneReport {
     /// The sea objective's comparison (paper, settling-tuned and sea-tuned gains in the sea
     /// states): with `objective = "sea"`, or when asked for ([`tune_with`]).
     pub sea: Option<SeaTuning>,
+    /// The roll gains tuned after the pitch ones with the pitch answer held (`tune-gains
+    /// --roll` or `[tuning] roll = true`; `None` when not run).
+    pub roll: Option<RollTuneReport>,
     /// Simulations the settling search ran (pruned ones included).
     pub simulations: u64,
     /// Candidate gain sets evaluated.
     pub evaluations: u64,
     /// (evaluations, best cost) after each swarm iteration and polish step.
     pub convergence: Vec<(u64, f64)>,
+}
+
+/// How many of the settling times are settled (`Some`), and the worst of them when all are.
+pub fn settled_and_worst(times: impl Iterator<Item = Option<f64>> + Clone) -> (usize, Option<f64>) {
+    let (n, settled) = times
+        .clone()
+        .fold((0, 0), |(n, k), t| (n + 1, k + usize::from(t.is_some())));
+    let worst = if settled == n {
+        times.flatten().reduce(f64::max)
+    } else {
+        None
+    };
+    (settled, worst)
 }
 
 /// Full evaluation (no early stopping) of a gain set over the scenarios.
@@ -145,14 +172,8 @@ pub fn gains_report(
             stable: st.as_ref().map(|s| s.stable),
         });
     }
-    let settled = rows.iter().filter(|r| r.settling_time_s.is_some()).count();
-    let worst_settling_time_s = if settled == rows.len() {
-        rows.iter()
-            .filter_map(|r| r.settling_time_s)
-            .reduce(f64::max)
-    } else {
-        None
-    };
+    let (settled, worst_settling_time_s) =
+        settled_and_worst(rows.iter().map(|r| r.settling_time_s));
     Ok(GainsReport {
         kp: g[0],
         kd: g[1],
@@ -176,7 +197,8 @@ pub fn tune_problem(
 }
 
 /// [`tune_problem`] with the objective chosen by the caller (the file's overridden) and the
-/// sea comparison asked for or not: see [`tune_with`]. Shared by the CLI and Python.
+/// sea comparison asked for or not: see [`tune_with`]. The dynamic map tunes with it; the CLI
+/// and Python with [`tune_gains`].
 pub fn tune_problem_with(
     p: &Problem,
     seed: Option<u64>,
@@ -184,13 +206,41 @@ pub fn tune_problem_with(
     compare_sea: bool,
     progress: &dyn Progress,
 ) -> Result<TuneReport, TuneError> {
+    tune_gains(p, seed, objective, compare_sea, false, progress)
+}
+
+/// `tune-gains`: [`tune_problem_with`], then with `roll` the roll tune ([`roll`]) with the
+/// answer's pitch gains held and the same seed, its progress steps after the pitch ones
+/// ([`tune_progress_steps`], then [`roll_progress_steps`]). A problem whose elevators have no
+/// roll authority is refused before the pitch search. Shared by the CLI and Python.
+pub fn tune_gains(
+    p: &Problem,
+    seed: Option<u64>,
+    objective: Objective,
+    compare_sea: bool,
+    roll: bool,
+    progress: &dyn Progress,
+) -> Result<TuneReport, TuneError> {
     let spec = p.tuning.as_ref().ok_or(TuneError::NoSpec)?;
+    if roll {
+        roll::roll_authority(p)?;
+    }
     let mm = if spec.include_max_margin {
         Some(crate::analysis::place(p, None)?.max_margin.design)
     } else {
         None
     };
-    tune_with(p, mm, seed, objective, compare_sea, progress)
+    let mut report = tune_with(p, mm, seed, objective, compare_sea, progress)?;
+    if roll {
+        let t = &report.tuned;
+        let pitch = controller_with(&p.controller, &[t.kp, t.kd, t.ki]);
+        let after = sea::After {
+            inner: progress,
+            offset: tune_progress_steps(p, objective, compare_sea),
+        };
+        report.roll = Some(tune_roll_with(p, mm, &pitch, report.seed, &after)?);
+    }
+    Ok(report)
 }
 
 /// Tune the problem's gains with the objective of its `[tuning]`. See [`tune_with`].
@@ -258,6 +308,7 @@ pub fn tune_with(
         paper,
         tuned: settled,
         sea: None,
+        roll: None,
         simulations: found.simulations,
         evaluations: found.evaluations,
         convergence: found.history,
