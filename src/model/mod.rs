@@ -27,5 +27,5 @@ pub use scenario::{
 };
 pub use six_dof_spec::{LateralStep, SixDofSpec};
 pub use tow::Tow;
-pub use tuning_spec::{ActuatorVariant, Objective, SeaTuningSpec, TuningSpec};
+pub use tuning_spec::{ActuatorVariant, Objective, RollTuningSpec, SeaTuningSpec, TuningSpec};
 pub use vehicle::{Vehicle, Water};

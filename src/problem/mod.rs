@@ -15,6 +15,7 @@ mod sea;
 mod six_dof_run;
 mod table;
 mod tuning;
+mod tuning_roll;
 mod validate;
 
 pub use checker::FieldError;
