@@ -16,6 +16,8 @@ fn kim_roll(steps_nm: f64) -> Problem {
     p.lateral = Lateral::symmetric(&p.vehicle, &p.elevators, &p.water, p.tow.speed, 0.35);
     let roll = &mut p.tuning.as_mut().expect("[tuning]").roll;
     roll.disturbances = vec![steps_nm, -steps_nm];
+    // The strict default (kim2020.toml relaxes it: see below).
+    roll.loop_stable = true;
     roll.particles = 12;
     roll.iterations = 8;
     roll.polish_iterations = 20;
@@ -161,19 +163,24 @@ fn default_fins_heading_mode_leaves_no_feasible_roll_gains_unless_only_roll_is_c
 
 #[test]
 fn elevators_without_lateral_offset_are_refused_naming_the_key() {
-    let p = kim2020();
-    assert_eq!(p.lateral.elevator_offset, 0.0, "until the file keys land");
+    let centred = kim2020_edited("lateral_offset_m = 0.35", "lateral_offset_m = 0.0");
+    let p = towfish_opt::problem::parse(&centred, "p.toml").unwrap();
+    assert_eq!(p.lateral.elevator_offset, 0.0);
     let e = tune_roll(&p, &pitch(), 1, &Silent).expect_err("no roll authority");
     assert!(matches!(e, TuneError::NoRollAuthority { .. }), "{e}");
     assert!(e.to_string().contains("elevators.lateral_offset_m"), "{e}");
+    let (_c, centred_path) = temp_problem(&centred);
     exits_2(
-        &["tune-gains", "--roll", "--quiet"],
+        &[
+            "tune-gains",
+            centred_path.to_str().unwrap(),
+            "--roll",
+            "--quiet",
+        ],
         &["elevators.lateral_offset_m"],
     );
-    let (_d, path) = temp_problem(&kim2020_edited(
-        "seed = 2020\n",
-        "seed = 2020\nroll = true\n",
-    ));
+    let (_d, path) =
+        temp_problem(&centred.replacen("seed = 2020\n", "seed = 2020\nroll = true\n", 1));
     exits_2(
         &["tune-gains", path.to_str().unwrap(), "--json", "--quiet"],
         &["elevators.lateral_offset_m"],
@@ -182,7 +189,19 @@ fn elevators_without_lateral_offset_are_refused_naming_the_key() {
 
 #[test]
 fn roll_keys_take_their_defaults_and_bad_ones_are_refused_naming_the_key() {
-    let r = kim2020().tuning.unwrap().roll;
+    // kim2020.toml sets two roll keys; without them every key takes its default.
+    let own = kim2020().tuning.unwrap().roll;
+    assert_eq!(own.disturbances, [15.0, -15.0]);
+    assert!(!own.loop_stable);
+    let plain = kim2020_edited(
+        "roll_disturbances_nm = [15.0, -15.0]\nroll_loop_stable = false\n",
+        "",
+    );
+    let r = towfish_opt::problem::parse(&plain, "p.toml")
+        .unwrap()
+        .tuning
+        .unwrap()
+        .roll;
     assert!(!r.enabled, "off by default: the paper has no roll control");
     assert_eq!((r.kp.lo, r.kp.hi, r.kd.lo, r.kd.hi), (0.0, 10.0, 0.0, 5.0));
     assert_eq!((r.ki.lo, r.ki.hi), (0.05, 20.0));
@@ -193,7 +212,7 @@ fn roll_keys_take_their_defaults_and_bad_ones_are_refused_naming_the_key() {
         (r.particles, r.iterations, r.polish_iterations),
         (24, 25, 40)
     );
-    let with = |keys: &str| kim2020_edited("seed = 2020\n", &format!("seed = 2020\n{keys}\n"));
+    let with = |keys: &str| plain.replacen("seed = 2020\n", &format!("seed = 2020\n{keys}\n"), 1);
     for (keys, key, reason) in [
         (
             "roll_ki_range = [0.0, 5.0]",
@@ -269,13 +288,9 @@ fn tune_gains_json_has_a_null_roll_without_the_roll_tune() {
 /// Needs `[elevators] lateral_offset_m` (the lateral file keys, another branch): until then no
 /// problem file gives the elevators roll authority.
 #[test]
-#[ignore = "needs [elevators] lateral_offset_m in problem files"]
 fn tune_gains_roll_json_has_the_roll_tune_and_keeps_the_pitch_answer() {
-    let text = small_problem_text("").replacen(
-        "[elevators]\n",
-        "[elevators]\nlateral_offset_m = 0.35\n",
-        1,
-    );
+    let text = small_problem_text("");
+    assert!(text.contains("lateral_offset_m = 0.35"));
     let (_d, path) = temp_problem(&text);
     let p = path.to_str().unwrap();
     let plain = cli(&["tune-gains", p, "--json", "--quiet"]);

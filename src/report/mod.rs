@@ -368,9 +368,39 @@ pub fn generate_with(
     }
     let map = map.ok();
     sea_tuning::placement_sea_section(&mut doc, &placements_sea);
-    // wired to tuning::tune_roll by the merge
-    let roll_gains = (!p.lateral.roll.is_off()).then_some(p.lateral.roll);
-    let roll = roll::roll_report(p, placed.max_margin.design, roll_gains, "file's roll gains")?;
+    // The roll gains of case (b): tuned after the pitch gains (with them held) whenever the
+    // elevators have roll authority and the pitch gains were tuned; else the file's, if any.
+    let roll_tune = match &tuned {
+        Some((t, _)) if p.lateral.elevator_offset > 0.0 => {
+            let pitch = crate::tuning::controller_with(
+                &p.controller,
+                &[t.tuned.kp, t.tuned.kd, t.tuned.ki],
+            );
+            Some(crate::tuning::tune_roll_with(
+                p,
+                Some(placed.max_margin.design),
+                &pitch,
+                t.seed,
+                progress,
+            )?)
+        }
+        _ => None,
+    };
+    let (roll_gains, roll_source) = match &roll_tune {
+        Some(r) if r.feasible => (Some(r.tuned.controller()), "tuned roll gains".to_string()),
+        Some(r) => (
+            Some(r.tuned.controller()),
+            format!(
+                "the roll tune's least-violating gains (no gains of the box meet every constraint: {})",
+                r.violations.first().map_or("", String::as_str)
+            ),
+        ),
+        None => (
+            (!p.lateral.roll.is_off()).then_some(p.lateral.roll),
+            "file's roll gains".to_string(),
+        ),
+    };
+    let roll = roll::roll_report(p, placed.max_margin.design, roll_gains, &roll_source)?;
     roll::roll_section(&mut doc, &roll)?;
     let tow = tow::tow_section(&mut doc, p)?;
     let sea = sea::sea_section(&mut doc, p)?;

@@ -15,9 +15,13 @@ use crate::six_dof::Sample6;
 /// Below this damping ratio the conclusion calls a roll mode barely damped.
 const LIGHT_DAMPING: f64 = 0.05;
 
-/// "(2, 0.5, 1)".
+/// "(2, 0.5, 1)": each gain to 4 decimals, trailing zeros dropped.
 fn gains_text(g: &[f64; 3]) -> String {
-    format!("({}, {}, {})", g[0], g[1], g[2])
+    let one = |x: f64| {
+        let s = format!("{x:.4}");
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    };
+    format!("({}, {}, {})", one(g[0]), one(g[1]), one(g[2]))
 }
 
 /// The section: the set-up, K_φ, the two tables, the figures, the reserve and a conclusion.
