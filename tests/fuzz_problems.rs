@@ -25,11 +25,24 @@ const SEED: u64 = 0x7f15_2020;
 const SIM_SPAN_S: f64 = 2.0;
 const MAX_SIM_STEPS: f64 = 20_000.0;
 
+/// The roll block's fields that are null where the roll has no frequency (statically unstable,
+/// no roll inertia) or does not oscillate (MODEL.md section 11).
+const ROLL_OPTIONAL: [&str; 5] = [
+    ".natural_frequency_radps",
+    ".natural_frequency_hz",
+    ".damping_ratio",
+    ".damped_frequency_radps",
+    ".damped_frequency_hz",
+];
+
 /// Paths of the non-finite numbers in a serialised result: serde_json writes NaN and ±inf as
-/// null, and the only field that may be null is a settling time that was not reached.
+/// null, and the only fields that may be null are a settling time that was not reached and the
+/// roll block's frequencies.
 fn non_finite(v: &serde_json::Value, path: &str, out: &mut Vec<String>) {
+    let may_be_null = path.ends_with(".settling_time_s")
+        || (path.contains(".roll.conditions[") && ROLL_OPTIONAL.iter().any(|f| path.ends_with(f)));
     match v {
-        serde_json::Value::Null if !path.ends_with(".settling_time_s") => out.push(path.into()),
+        serde_json::Value::Null if !may_be_null => out.push(path.into()),
         serde_json::Value::Array(a) => {
             for (i, x) in a.iter().enumerate() {
                 non_finite(x, &format!("{path}[{i}]"), out);
