@@ -8,7 +8,9 @@
 //!
 //! Layers, lowest first: [`problem`] (files → validated SI [`model`]), [`statics`] (the static
 //! pitching-moment balance), [`placement`] (linear programs with clarabel), [`dynamics`]
-//! (closed-loop pitch simulation, metrics and stability), [`seakeeping`] (the towfish on the
+//! (closed-loop pitch simulation, metrics and stability) and [`six_dof`] above it (the seed's
+//! full six-degree-of-freedom equations with left and right elevators and roll control, MODEL.md
+//! §11, on the same adaptive driver), [`seakeeping`] (the towfish on the
 //! dynamic cable behind a heaving ship, MODEL.md §10, on the shared slice [`rk4`]); above
 //! them [`tuning`] (the gain search) and [`design_map`] (the dynamic design map: every point
 //! of the placement box simulated);
