@@ -407,3 +407,46 @@ fn roll_gains_zero_move_the_elevators_together() {
     }
     assert!(heel > 0.05, "{heel}");
 }
+
+/// With the clamping anti-windup and the roll PID on, the roll integral stays frozen while both
+/// elevators are saturated on one side, from the instant they saturate with φ = 0 exactly
+/// through a rolling-moment step (the clamp holds for either sign of the roll error then).
+#[test]
+fn roll_integral_is_clamped_while_both_elevators_are_saturated() {
+    let p = kim();
+    let controller = towfish_opt::model::Controller {
+        kp: 3.0,
+        kd: 5.0,
+        ki: 1.0,
+        anti_windup: true,
+    };
+    let base = SimSetup::nominal(&p, design_c())
+        .with_controller(controller)
+        .with_initial(InitialState::Trim)
+        .with_disturbance(600.0, 0.5)
+        .with_horizon(6.0);
+    let roll = towfish_opt::model::RollController {
+        kp: 0.5,
+        kd: 0.1,
+        ki: 1.0,
+    };
+    let s = SixDofSetup::new(base, p.lateral.clone())
+        .with_roll_gains(roll)
+        .with_roll_moment(20.0, 1.0);
+    let tr = simulate6(&s).unwrap();
+    let dm = p.elevators.delta_max;
+    let both = |x: &Sample6| {
+        x.delta
+            .iter()
+            .all(|d| (d.abs() - dm).abs() < 1e-12 && d.signum() == x.delta[0].signum())
+    };
+    let mut frozen = 0;
+    for w in tr.samples.windows(2) {
+        if both(&w[0]) && both(&w[1]) {
+            assert_eq!(w[0].integrals[1], w[1].integrals[1], "t = {}", w[1].t);
+            frozen += 1;
+        }
+    }
+    let heeled = tr.samples.iter().any(|x| both(x) && x.phi().abs() > 1e-3);
+    assert!(frozen > 10 && heeled, "{frozen} {heeled}");
+}

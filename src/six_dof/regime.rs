@@ -128,9 +128,13 @@ impl ClosedLoop6 {
             && (rt.saturation == e_sign || l.saturation == -e_sign)
     }
 
+    /// The roll integral's side under `r`: clamped when integrating the error pushes an elevator
+    /// further out — whatever the error's sign when both are saturated on one side (then no
+    /// switching function is needed until a saturation switch), else by the error's sign.
     fn roll_integration(&self, x: &StateVector6, r: &Regime6) -> Integration {
         let e = self.phi_d - x[idx::PHI];
-        if e != 0.0 && self.roll_clamps(r, sign(e)) {
+        let either = self.roll_clamps(r, 1) && self.roll_clamps(r, -1);
+        if either || (e != 0.0 && self.roll_clamps(r, sign(e))) {
             Integration::Clamped
         } else {
             Integration::Running
