@@ -450,3 +450,25 @@ fn roll_integral_is_clamped_while_both_elevators_are_saturated() {
     let heeled = tr.samples.iter().any(|x| both(x) && x.phi().abs() > 1e-3);
     assert!(frozen > 10 && heeled, "{frozen} {heeled}");
 }
+
+/// A 6-DOF mass matrix that is not positive definite (a yaw inertia below the yaw added mass's
+/// magnitude) is refused naming the matrix and its smallest eigenvalue, before any step.
+#[test]
+fn an_indefinite_mass_matrix_is_refused_naming_it() {
+    let p = kim();
+    let mut lat = p.lateral.clone();
+    lat.inertia_z = -200.0; // I_z − N_ṙ = −200 + 144.4516 < 0
+    // CG at CB: the yaw row is uncoupled, so the smallest eigenvalue is I_z − N_ṙ itself.
+    let centred = Design {
+        x_g: 0.0,
+        ..design_c()
+    };
+    let s = SixDofSetup::new(SimSetup::nominal(&p, centred), lat);
+    match simulate6(&s) {
+        Err(towfish_opt::dynamics::SimError::InvalidSetup { field, value, .. }) => {
+            assert!(field.starts_with("6-DOF mass matrix"), "{field}");
+            assert!((value - (-200.0 + 144.4516)).abs() < 1e-9, "{value}");
+        }
+        other => panic!("expected refusal, got {other:?}"),
+    }
+}

@@ -57,10 +57,11 @@ impl ClosedLoop6 {
         let m_inv = mass
             .cholesky()
             .map(|c| c.inverse())
-            .ok_or(SimError::InvalidSetup {
-                field: "vehicle",
-                value: f64::NAN,
-                reason: "the 6-DOF mass matrix M_RB + M_A is not positive definite",
+            .ok_or_else(|| SimError::InvalidSetup {
+                field: "6-DOF mass matrix M_RB + M_A (smallest eigenvalue)",
+                value: mass.symmetric_eigenvalues().min(),
+                reason: "must be positive definite: check the added masses, \
+                         inertia_roll_kgm2 / inertia_yaw_kgm2 and the CG offsets",
             })?;
         Ok(Self {
             vehicle: b.vehicle.clone(),
