@@ -15,7 +15,7 @@ use towfish_opt::problem::KIM2020_TOML;
 use towfish_opt::statics::Balance;
 use towfish_opt::tuning::Silent;
 
-/// The settling-tuned gains of kim2020 (README), so that no test waits for a tune.
+/// The settling-tuned gains of kim2020 (docs/cli.md, `tune-gains`), so that no test waits for a tune.
 const TUNED: [f64; 3] = [
     common::batch_setups::TUNED.0,
     common::batch_setups::TUNED.1,
@@ -125,7 +125,7 @@ fn a_points_value_is_the_worst_of_simulate_on_its_scenarios() {
         "map vs simulate: {runs:?}"
     );
     assert_eq!(pt["scenario"].as_str().unwrap(), worst_name);
-    // Today's number (README): 1.8186 s, the slow condition's +50 N·m step, ideal actuator.
+    // Today's number (docs/validation.md): 1.8186 s, the slow condition's +50 N·m step, ideal actuator.
     assert!((worst - 1.8186).abs() < 1e-3, "worst {worst}");
 }
 
@@ -206,7 +206,7 @@ fn the_best_point_is_the_smallest_value_keeping_the_margin_and_max_margin_is_pla
         .design;
     assert_eq!((m.max_margin.r_cx_m, m.max_margin.x_g_m), (mm.r_cx, mm.x_g));
     assert_eq!(m.max_margin.status, PointStatus::Ok);
-    // README numbers: best (−0.06, −0.08) m at 1.8015 s (margin 83 N·m); max margin 1.826 s.
+    // docs/cli.md's numbers (`map`): best (−0.06, −0.08) m at 1.8015 s (margin 83 N·m); max margin 1.826 s.
     assert_eq!((best.r_cx_m, best.x_g_m), (-0.06, -0.08));
     assert!((min - 1.8015).abs() < 1e-3, "best {min}");
     assert!((m.max_margin.value.unwrap() - 1.826).abs() < 1e-3);
@@ -397,7 +397,7 @@ fn the_pitch_rms_map_agrees_with_place_sea() {
     let mm = &m["max_margin"];
     assert_eq!(mm["status"], "ok");
     assert_eq!(mm["value"].as_f64().unwrap(), worst("max_margin"));
-    // README: 1.591° in ss4 at the max-margin point with the paper's gains.
+    // docs/cli.md (`map`): 1.591° in ss4 at the max-margin point with the paper's gains.
     assert!((worst("max_margin") - 1.591).abs() < 2e-3);
     assert!(mm["scenario"].as_str().unwrap().contains("ss4"));
     let centre = &m["points"][4];

@@ -91,8 +91,7 @@ fn is_whole_file(text: &str) -> bool {
         .iter()
         .position(|l| l.starts_with('['))
         .unwrap_or(lines.len());
-    lines[..first_table].iter().any(|l| l.starts_with("name ="))
-        && lines.iter().any(|l| *l == "[vehicle]")
+    lines[..first_table].iter().any(|l| l.starts_with("name =")) && lines.contains(&"[vehicle]")
 }
 
 /// The problem a fragment is added to: `# added to problems/NAME.toml` on its first line, else

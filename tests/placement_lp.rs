@@ -169,10 +169,10 @@ fn max_margin_lp_equals_grid_search_on_200_random_problems() {
 
 /// How far below its target margin the reported point may be, as a fraction of the moment
 /// scale: twice the second stage's widening δ (at most 1e-8 on these problems) plus the
-/// stage-1 LP's accuracy (README, `place`).
+/// stage-1 LP's accuracy (docs/cli.md, `place`).
 const STAGE2_ACCURACY_REL: f64 = 3e-8;
 
-/// The second stage's promise (README, `place`): with the target t* − tol, raised to the
+/// The second stage's promise (docs/cli.md, `place`): with the target t* − tol, raised to the
 /// required margin when t* reaches it, the reported point keeps the target to within
 /// [`STAGE2_ACCURACY_REL`] of the moment scale, and no point of the box keeping the target (or
 /// the point's own margin, when that is lower) is nearer the preferred point (against the

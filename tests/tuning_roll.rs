@@ -32,7 +32,7 @@ fn kim_roll_fins(steps_nm: f64) -> Problem {
     p
 }
 
-/// kim2020's tuned pitch gains (README, `tune-gains`).
+/// kim2020's tuned pitch gains (docs/cli.md, `tune-gains`).
 fn pitch() -> Controller {
     Controller {
         kp: 11.3358,

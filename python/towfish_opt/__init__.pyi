@@ -34,7 +34,7 @@ class Problem:
 
     @classmethod
     def load(cls, path: PathLike) -> Problem:
-        """Read and validate a problem file (TOML; README "Problem files")."""
+        """Read and validate a problem file (TOML; docs/problem-file.md)."""
     @classmethod
     def builtin(cls, name: str = "kim2020") -> Problem:
         """A built-in problem: "kim2020", the paper's vehicle."""

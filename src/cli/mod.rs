@@ -18,7 +18,7 @@ use towfish_opt::paths::{Input, OutputKind, OverwriteError, refuse_overwrite};
 use towfish_opt::placement::PlacementError;
 use towfish_opt::problem::{self, KIM2020_TOML, Problem, ProblemError};
 
-/// Exit codes (documented in the README).
+/// Exit codes (documented in docs/cli.md, "Exit codes").
 pub mod exit {
     /// The analysis ran and the design meets its requirements.
     pub const OK: u8 = 0;
@@ -280,7 +280,7 @@ fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, CliError> {
     })
 }
 
-/// A flag value inside its plausibility bound (README "Plausibility bounds"), or a message
+/// A flag value inside its plausibility bound (docs/problem-file.md, "Plausibility bounds"), or a message
 /// naming the flag and the bound.
 fn bounded_flag(
     flag: &'static str,

@@ -4,7 +4,7 @@
 //! body of 10,000 t — and exist so that a mistyped exponent is bad input naming its key
 //! rather than a 300-digit table, a solver failure or a NaN state. Quantities that divide or
 //! scale others (speed, the upward tow force, areas, slopes) have a positive lower end too,
-//! so 1e-300 cannot underflow a capacity to zero. The README's "Plausibility bounds" table
+//! so 1e-300 cannot underflow a capacity to zero. docs/problem-file.md ("Key reference")
 //! lists them.
 
 /// An interval a value must lie in, with the unit for messages (`(0, 50] m/s`).

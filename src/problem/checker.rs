@@ -69,7 +69,7 @@ impl Checker {
         v
     }
 
-    /// Finite and inside `bound` (README "Plausibility bounds"); returns the value.
+    /// Finite and inside `bound` (docs/problem-file.md, "Plausibility bounds"); returns the value.
     pub(super) fn bounded(&mut self, key: &str, v: f64, bound: &Bound) -> f64 {
         if let Err(reason) = bound.check(v) {
             self.fail(key, Num(v), &reason);

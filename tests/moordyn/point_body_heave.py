@@ -458,7 +458,7 @@ def main():
     ap.add_argument("--amplitudes", default="1.0,0.05", help="heave amplitudes, m")
     for name, default, hlp in CASE_FLAGS:
         ap.add_argument(f"--{name}", type=float, default=default, help=f"{hlp} (default {default:g})")
-    # Measured (README): at most 0.06 % / 0.07 deg / 0.000 m / 0.004 %, against a MoorDyn
+    # Measured (docs/validation.md): at most 0.06 % / 0.07 deg / 0.000 m / 0.004 %, against a MoorDyn
     # 20-vs-40-segment difference of up to 0.86 % / 0.77 deg / 0.009 m / 0.58 %.
     ap.add_argument("--tol-amplitude", type=float, default=0.3,
                     help="first-harmonic amplitude tolerance, %% (default 0.3)")
