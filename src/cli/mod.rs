@@ -280,8 +280,8 @@ fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, CliError> {
     })
 }
 
-/// A flag value inside its plausibility bound (docs/problem-file.md, "Plausibility bounds"), or a message
-/// naming the flag and the bound.
+/// A flag value inside its plausibility bound (docs/problem-file.md, "Plausibility bounds"),
+/// or a message naming the flag and the bound.
 fn bounded_flag(
     flag: &'static str,
     v: Option<f64>,

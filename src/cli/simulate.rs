@@ -325,7 +325,8 @@ fn names(list: &[ScenarioSpec]) -> String {
     names.join(", ")
 }
 
-/// The flags lie inside the problem files' plausibility bounds (docs/problem-file.md), naming the flag.
+/// The flags lie inside the problem files' plausibility bounds (docs/problem-file.md),
+/// naming the flag.
 fn check_bounds(a: &SimulateArgs) -> Result<(), CliError> {
     use towfish_opt::problem::bounds as b;
     let flags = [
