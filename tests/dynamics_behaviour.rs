@@ -160,8 +160,8 @@ fn paper_gains_do_not_settle_in_60s_and_say_so() {
         s => panic!("{s:?}"),
     }
     assert!(m.settling_cost() > 60.0);
-    assert!((m.final_pitch.to_degrees() - 1.2867).abs() < 1e-3);
-    assert!((m.final_elevator.to_degrees() + 4.6585).abs() < 1e-3);
+    assert!((m.final_angle.to_degrees() - 1.2867).abs() < 1e-3);
+    assert!((m.final_deflection.to_degrees() + 4.6585).abs() < 1e-3);
     assert_eq!(m.saturated_time, 0.0);
 }
 

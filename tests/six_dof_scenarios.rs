@@ -138,8 +138,8 @@ fn every_six_dof_key_reaches_the_setup_to_the_bit() {
         },
     )
     .unwrap();
-    assert_eq!(run.roll.final_roll_deg, m.roll.final_pitch.to_degrees());
-    assert_eq!(run.roll.rms_deg, m.roll_rms.to_degrees());
+    assert_eq!(run.roll.final_roll_deg, m.roll.final_angle.to_degrees());
+    assert_eq!(run.roll.rms_deg, m.roll.rms_deviation.to_degrees());
     assert_eq!(
         run.final_right_elevator_deg,
         m.final_elevators[1].to_degrees()

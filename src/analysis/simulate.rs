@@ -163,11 +163,11 @@ impl MetricsSummary {
             measured_from_s: m.from,
             peak_deviation_deg: m.peak_deviation.to_degrees(),
             tail_max_deviation_deg: m.tail_max_deviation.to_degrees(),
-            final_pitch_deg: m.final_pitch.to_degrees(),
+            final_pitch_deg: m.final_angle.to_degrees(),
             iae_deg_s: m.iae.to_degrees(),
             saturated_time_s: m.saturated_time,
             stalled_time_s: m.stall_angle.map(|_| m.stalled_time),
-            final_elevator_deg: m.final_elevator.to_degrees(),
+            final_elevator_deg: m.final_deflection.to_degrees(),
         }
     }
 
@@ -246,13 +246,14 @@ pub fn run_scenario(
     let metrics = MetricsAccumulator::new(&setup, &spec);
     let mut observers = (metrics, recorder_for(&mut setup, opts.sample_interval)?);
     simulate_with(&setup, &mut observers)?;
-    let (m, trajectory) = (observers.0.finish(), observers.1.map(|r| r.trajectory));
+    let (m, end) = (observers.0.finish(), observers.0.final_state());
+    let trajectory = observers.1.map(|r| r.trajectory);
     let final_md = disturbance_at(&setup.disturbances, f64::INFINITY);
     let stability = analyse_stability_at(&setup, final_md);
     let integration = integration_summary(
         &setup,
         stability.as_ref().ok().map(Stability::max_rate),
-        || max_rate_at(&setup, &m.final_state, final_md),
+        || max_rate_at(&setup, &end, final_md),
         "end state",
     )?;
     Ok(ScenarioRun {

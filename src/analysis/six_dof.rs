@@ -92,9 +92,9 @@ impl RollResponse {
             measured_from_s: r.from,
             peak_deviation_deg: r.peak_deviation.to_degrees(),
             tail_max_deviation_deg: r.tail_max_deviation.to_degrees(),
-            final_roll_deg: r.final_pitch.to_degrees(),
-            final_heel_deg: r.final_pitch.abs().to_degrees(),
-            rms_deg: m.roll_rms.to_degrees(),
+            final_roll_deg: r.final_angle.to_degrees(),
+            final_heel_deg: r.final_angle.abs().to_degrees(),
+            rms_deg: r.rms_deviation.to_degrees(),
             iae_deg_s: r.iae.to_degrees(),
         }
     }
@@ -226,7 +226,7 @@ pub fn run_six_dof_scenario(
         stability.as_ref().ok().map(Stability6::max_rate),
         || {
             let final_md = disturbance_at(&base.disturbances, f64::INFINITY);
-            max_rate_at(&base, &m.pitch.final_state, final_md)
+            max_rate_at(&base, &m.final_pitch_plane, final_md)
         },
         "end state (pitch plane)",
     )?;

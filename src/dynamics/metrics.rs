@@ -1,4 +1,7 @@
-//! Closed-loop performance metrics (MODEL.md section 6), computed online from the samples.
+//! Closed-loop performance metrics (MODEL.md section 6), computed online from the samples, on
+//! one angle channel: θ about θ_d driven by the elevator (the pitch plane), or φ about φ_d
+//! driven by the elevators' differential deflection (the 6-DOF roll, section 11). Both use the
+//! same settling, peak, IAE, saturation and RMS code ([`ChannelAccumulator`]).
 
 use super::disturbance::last_start;
 use super::setup::SimSetup;
@@ -8,7 +11,7 @@ use super::trajectory::{Observer, Sample, Trajectory};
 /// What to measure.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MetricsSpec {
-    /// Settling band on |θ − θ_d|, rad (default 0.1°).
+    /// Settling band on the angle's deviation |θ − θ_d| (|φ − φ_d|), rad (default 0.1°).
     pub band: f64,
     /// Settling is measured from this time, s; `None`: the start of the last disturbance step
     /// (0 when there is none).
@@ -27,7 +30,7 @@ impl Default for MetricsSpec {
     }
 }
 
-/// Whether θ settled into the band (MODEL.md section 6).
+/// Whether the angle (θ, or φ) settled into the band (MODEL.md section 6).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Settling {
     /// Earliest sample time t_s ≥ t_from after which |θ − θ_d| ≤ band to the horizon, s.
@@ -60,7 +63,68 @@ fn at_limit(v: f64, delta_max: f64) -> i8 {
     }
 }
 
-/// The metrics of one run. Angles in rad, times in s.
+/// The angle a [`ChannelAccumulator`] measures and the deflection that drives it: θ about θ_d
+/// and the elevator δ of the pitch plane ([`AngleChannel::pitch`]), or φ about φ_d and the
+/// elevators' differential deflection (the 6-DOF roll, `crate::six_dof`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AngleChannel {
+    /// The target angle (θ_d, φ_d), rad.
+    pub target: f64,
+    /// The deflection's limit ±δ_max, rad.
+    pub delta_max: f64,
+    /// α_s of the elevators' foil table at the run's speed, rad (`None`: the linear foil).
+    pub stall_angle: Option<f64>,
+    /// The start of the last step that disturbs the angle (the default t_from), s.
+    pub last_step: f64,
+    /// The run's horizon, s.
+    pub horizon: f64,
+}
+
+impl AngleChannel {
+    /// θ about θ_d, the elevator δ and its command δ_cmd of the pitch-plane run `setup`.
+    pub fn pitch(setup: &SimSetup) -> Self {
+        Self {
+            target: setup.pitch_target,
+            delta_max: setup.elevators.delta_max,
+            stall_angle: setup
+                .elevators
+                .usable(setup.speed, setup.water.kinematic_viscosity)
+                .ok()
+                .and_then(|u| u.stall),
+            last_step: last_start(&setup.disturbances),
+            horizon: setup.horizon,
+        }
+    }
+}
+
+/// One instant of an angle channel. SI, radians.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ChannelSample {
+    /// t, s.
+    pub t: f64,
+    /// The angle (θ, φ), rad.
+    pub angle: f64,
+    /// The actual deflection driving it (δ, (δ_r − δ_l)/2), rad.
+    pub deflection: f64,
+    /// The raw command before saturation (δ_cmd, δ_a), rad.
+    pub command: f64,
+}
+
+impl From<&Sample> for ChannelSample {
+    /// The pitch channel of a pitch-plane sample: θ, δ, δ_cmd.
+    fn from(s: &Sample) -> Self {
+        Self {
+            t: s.t,
+            angle: s.theta,
+            deflection: s.delta,
+            command: s.delta_cmd,
+        }
+    }
+}
+
+/// The metrics of one angle channel of one run (θ about θ_d, or φ about φ_d; "deviation" is
+/// the angle minus its target, "deflection" the elevator angle driving it). Angles in rad,
+/// times in s.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Metrics {
     pub settling: Settling,
@@ -70,29 +134,29 @@ pub struct Metrics {
     pub horizon: f64,
     /// Settling band, rad.
     pub band: f64,
-    /// max |θ − θ_d| for t ≥ t_from, rad.
+    /// max |deviation| for t ≥ t_from, rad.
     pub peak_deviation: f64,
-    /// max |θ − θ_d| over the final `tail` seconds, rad.
+    /// max |deviation| over the final `tail` seconds, rad.
     pub tail_max_deviation: f64,
-    /// ∫|θ − θ_d| dt over the whole run (trapezoidal on the steps), rad·s.
+    /// ∫|deviation| dt over the whole run (trapezoidal on the steps), rad·s.
     pub iae: f64,
+    /// √(mean deviation²) over the grid samples from t_from on, rad.
+    pub rms_deviation: f64,
     /// Time during which the raw command is beyond ±δ_max, s.
     pub saturated_time: f64,
     /// α_s of the elevators' foil table at the run's speed, rad (`None`: the linear foil).
     pub stall_angle: Option<f64>,
-    /// Time with the elevator past its stall, |δ| > α_s, s (0 for the linear foil).
+    /// Time with the deflection past its stall, |δ| > α_s, s (0 for the linear foil).
     pub stalled_time: f64,
-    /// θ at the horizon, rad.
-    pub final_pitch: f64,
-    /// Actual δ at the horizon, rad.
-    pub final_elevator: f64,
-    /// The state at the horizon.
-    pub final_state: State,
-    /// Limit-to-limit elevator reversals since θ last entered the band (0 when it is outside
-    /// at the end).
+    /// The angle at the horizon (θ, φ), rad.
+    pub final_angle: f64,
+    /// The actual deflection at the horizon, rad.
+    pub final_deflection: f64,
+    /// Limit-to-limit deflection reversals since the angle last entered the band (0 when it
+    /// is outside at the end).
     pub elevator_reversals: usize,
-    /// Time with the command beyond ±δ_max since θ last entered the band, s (0 when it is
-    /// outside at the end): a settled run that is still saturated is suspect.
+    /// Time with the command beyond ±δ_max since the angle last entered the band, s (0 when
+    /// it is outside at the end): a settled run that is still saturated is suspect.
     pub saturated_since_settled: f64,
 }
 
@@ -122,12 +186,12 @@ impl Metrics {
     }
 }
 
-/// Builds [`Metrics`] from the samples as they arrive (an [`Observer`]).
+/// Builds the [`Metrics`] of one [`AngleChannel`] from its samples as they arrive (an
+/// [`Observer`] of [`ChannelSample`]s).
 #[derive(Debug, Clone)]
-pub struct MetricsAccumulator {
+pub struct ChannelAccumulator {
     spec: MetricsSpec,
-    theta_d: f64,
-    delta_max: f64,
+    channel: AngleChannel,
     from: f64,
     tail_start: f64,
     candidate: Option<f64>,
@@ -135,35 +199,33 @@ pub struct MetricsAccumulator {
     peak: f64,
     tail_max: f64,
     iae: f64,
+    sum_sq: f64,
+    count: usize,
     saturated: f64,
-    stall_angle: Option<f64>,
     stalled: f64,
-    /// The limit (±1) the elevator was last seen at, and the reversals since the candidate.
+    /// The limit (±1) the deflection was last seen at, and the reversals since the candidate.
     last_limit: i8,
     reversals: usize,
     saturated_in_band: f64,
-    prev: Option<Sample>,
+    prev: Option<ChannelSample>,
 }
 
-impl MetricsAccumulator {
-    pub fn new(setup: &SimSetup, spec: &MetricsSpec) -> Self {
+impl ChannelAccumulator {
+    /// Settling is measured from `spec.from` or, by default, the channel's last step.
+    pub fn new(channel: AngleChannel, spec: &MetricsSpec) -> Self {
         Self {
             spec: *spec,
-            theta_d: setup.pitch_target,
-            delta_max: setup.elevators.delta_max,
-            from: spec.from.unwrap_or_else(|| last_start(&setup.disturbances)),
-            tail_start: setup.horizon - spec.tail,
+            channel,
+            from: spec.from.unwrap_or(channel.last_step),
+            tail_start: channel.horizon - spec.tail,
             candidate: None,
             last_outside: None,
             peak: 0.0,
             tail_max: 0.0,
             iae: 0.0,
+            sum_sq: 0.0,
+            count: 0,
             saturated: 0.0,
-            stall_angle: setup
-                .elevators
-                .usable(setup.speed, setup.water.kinematic_viscosity)
-                .ok()
-                .and_then(|u| u.stall),
             stalled: 0.0,
             last_limit: 0,
             reversals: 0,
@@ -195,19 +257,16 @@ impl MetricsAccumulator {
             peak_deviation: self.peak,
             tail_max_deviation: self.tail_max,
             iae: self.iae,
-            saturated_time: self.saturated,
-            stall_angle: self.stall_angle,
-            stalled_time: self.stalled,
-            final_pitch: last.theta,
-            final_elevator: last.delta,
-            final_state: State {
-                u: last.u,
-                w: last.w,
-                q: last.q,
-                theta: last.theta,
-                e_i: last.e_i,
-                delta: last.delta,
+            rms_deviation: if self.count > 0 {
+                (self.sum_sq / self.count as f64).sqrt()
+            } else {
+                0.0
             },
+            saturated_time: self.saturated,
+            stall_angle: self.channel.stall_angle,
+            stalled_time: self.stalled,
+            final_angle: last.angle,
+            final_deflection: last.deflection,
             elevator_reversals: if settled.is_some() { self.reversals } else { 0 },
             saturated_since_settled: if settled.is_some() {
                 self.saturated_in_band
@@ -216,17 +275,15 @@ impl MetricsAccumulator {
             },
         }
     }
-}
 
-impl MetricsAccumulator {
-    /// When θ entered the band on the way to sample `s` (|θ − θ_d| = `dev` ≤ band there): the
-    /// crossing interpolated linearly from the previous sample when that one was outside, so
-    /// that the settling time of MODEL.md section 6 is continuous in the gains rather than
-    /// quantised to dt; otherwise the sample's own time.
-    fn band_entry(&self, s: &Sample, dev: f64) -> f64 {
+    /// When the angle entered the band on the way to sample `s` (|deviation| = `dev` ≤ band
+    /// there): the crossing interpolated linearly from the previous sample when that one was
+    /// outside, so that the settling time of MODEL.md section 6 is continuous in the gains
+    /// rather than quantised to dt; otherwise the sample's own time.
+    fn band_entry(&self, s: &ChannelSample, dev: f64) -> f64 {
         match self.prev {
             Some(p) if p.t >= self.from => {
-                let dev_p = (p.theta - self.theta_d).abs();
+                let dev_p = (p.angle - self.channel.target).abs();
                 if dev_p > self.spec.band && dev_p > dev {
                     (p.t + (s.t - p.t) * (dev_p - self.spec.band) / (dev_p - dev)).max(self.from)
                 } else {
@@ -236,20 +293,24 @@ impl MetricsAccumulator {
             _ => s.t,
         }
     }
-}
 
-impl Observer for MetricsAccumulator {
-    fn observe(&mut self, _k: usize, s: &Sample) {
-        let dev = (s.theta - self.theta_d).abs();
+    /// Every measure but the RMS (which counts grid samples only) of sample `s`.
+    fn see(&mut self, s: &ChannelSample) {
+        let (target, delta_max) = (self.channel.target, self.channel.delta_max);
+        let dev = (s.angle - target).abs();
         if let Some(p) = self.prev {
             let h = s.t - p.t;
-            self.iae += 0.5 * h * (dev + (p.theta - self.theta_d).abs());
-            if self.stall_angle.is_some_and(|a| p.delta.abs() > a) {
+            self.iae += 0.5 * h * (dev + (p.angle - target).abs());
+            if self
+                .channel
+                .stall_angle
+                .is_some_and(|a| p.deflection.abs() > a)
+            {
                 self.stalled += h;
             }
             // A command sliding on the limit (the clamp's Filippov slide) is saturated too,
             // whatever its rounding: 1e-9 relative.
-            if at_limit(p.delta_cmd, self.delta_max) != 0 {
+            if at_limit(p.command, delta_max) != 0 {
                 self.saturated += h;
                 if self.candidate.is_some() {
                     self.saturated_in_band += h;
@@ -269,7 +330,7 @@ impl Observer for MetricsAccumulator {
                 self.saturated_in_band = 0.0;
             }
         }
-        let limit = at_limit(s.delta, self.delta_max);
+        let limit = at_limit(s.deflection, delta_max);
         if limit != 0 {
             if self.last_limit == -limit && self.candidate.is_some() {
                 self.reversals += 1;
@@ -281,11 +342,60 @@ impl Observer for MetricsAccumulator {
         }
         self.prev = Some(*s);
     }
+}
 
-    /// A disturbance start between grid times counts as a sample: settling is measured from
-    /// it, so a θ that never leaves the band settles in 0 s, not at the next grid time.
+impl Observer<ChannelSample> for ChannelAccumulator {
+    fn observe(&mut self, _k: usize, s: &ChannelSample) {
+        self.see(s);
+        if s.t >= self.from {
+            self.sum_sq += (s.angle - self.channel.target).powi(2);
+            self.count += 1;
+        }
+    }
+
+    /// A disturbance start between grid times counts as a sample (not for the RMS): settling
+    /// is measured from it, so an angle that never leaves the band settles in 0 s, not at the
+    /// next grid time.
+    fn observe_break(&mut self, s: &ChannelSample) {
+        self.see(s);
+    }
+}
+
+/// The pitch-plane run's metrics: its θ channel ([`AngleChannel::pitch`]) and its end state.
+#[derive(Debug, Clone)]
+pub struct MetricsAccumulator {
+    theta: ChannelAccumulator,
+    last: Option<Sample>,
+}
+
+impl MetricsAccumulator {
+    pub fn new(setup: &SimSetup, spec: &MetricsSpec) -> Self {
+        Self {
+            theta: ChannelAccumulator::new(AngleChannel::pitch(setup), spec),
+            last: None,
+        }
+    }
+
+    /// The θ metrics of the samples seen so far (the last one is the horizon).
+    pub fn finish(&self) -> Metrics {
+        self.theta.finish()
+    }
+
+    /// The state at the last sample seen (the horizon's once the run is over).
+    pub fn final_state(&self) -> State {
+        self.last.as_ref().map(State::from).unwrap_or_default()
+    }
+}
+
+impl Observer for MetricsAccumulator {
+    fn observe(&mut self, k: usize, s: &Sample) {
+        self.theta.observe(k, &s.into());
+        self.last = Some(*s);
+    }
+
     fn observe_break(&mut self, s: &Sample) {
-        self.observe(usize::MAX, s);
+        self.theta.observe_break(&s.into());
+        self.last = Some(*s);
     }
 }
 

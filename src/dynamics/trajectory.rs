@@ -23,6 +23,20 @@ pub struct Sample {
     pub disturbance: f64,
 }
 
+impl From<&Sample> for super::state::State {
+    /// The state a sample records (δ the actual elevator angle).
+    fn from(s: &Sample) -> Self {
+        Self {
+            u: s.u,
+            w: s.w,
+            q: s.q,
+            theta: s.theta,
+            e_i: s.e_i,
+            delta: s.delta,
+        }
+    }
+}
+
 /// Receives the sample at every grid step `k` (t = k·dt), including k = 0.
 /// `S` is the sample type: the pitch plane's [`Sample`] by default, the six-degree-of-freedom
 /// loop's [`crate::six_dof::Sample6`].

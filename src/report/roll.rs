@@ -174,9 +174,9 @@ fn run_case(
         stable: stability.stable,
         max_real_per_s: stability.max_real,
         peak_heel_deg: m.roll.peak_deviation.to_degrees(),
-        final_heel_deg: m.roll.final_pitch.to_degrees(),
+        final_heel_deg: m.roll.final_angle.to_degrees(),
         settling_time_s: m.roll.settling_time().map(|t| t - m.roll.from),
-        rms_heel_deg: m.roll_rms.to_degrees(),
+        rms_heel_deg: m.roll.rms_deviation.to_degrees(),
         max_elevator_split_deg: obs.1.1.0.to_degrees(),
         samples: obs.0.trajectory.samples,
     })

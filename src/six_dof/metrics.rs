@@ -1,35 +1,68 @@
-//! The metrics of a six-degree-of-freedom run (MODEL.md sections 6 and 11): the pitch metrics
-//! of section 6 on its pitch-plane part, the same metrics of the roll angle about φ_d (peak,
-//! settling into the band, final roll), and the RMS roll after the last step.
+//! The metrics of a six-degree-of-freedom run (MODEL.md sections 6 and 11): the metrics of
+//! section 6 on two angle channels, θ about θ_d (the pitch plane's, δ the left elevator) and
+//! φ about φ_d (peak, settling into the same band, final roll, RMS after the last step), both
+//! measured from the last step of any kind.
 
 use super::setup::SixDofSetup;
 use super::state::Sample6;
-use crate::dynamics::{Metrics, MetricsAccumulator, MetricsSpec, Observer, Sample};
+use crate::dynamics::{
+    AngleChannel, ChannelAccumulator, ChannelSample, Metrics, MetricsSpec, Observer, State,
+};
 
 /// What a six-degree-of-freedom run measured. Angles in rad, times in s.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Metrics6 {
-    /// θ about θ_d (MODEL.md section 6; δ the left elevator, δ_cmd the pitch command).
+    /// θ about θ_d (MODEL.md section 6; the deflection δ_l, the command the pitch command).
     pub pitch: Metrics,
-    /// φ about φ_d, measured as θ is: `peak_deviation` the peak |φ − φ_d| after the last step,
-    /// `settling` into the same band, `final_pitch` the final φ (δ = (δ_r − δ_l)/2, δ_cmd =
-    /// the roll command δ_a).
+    /// φ about φ_d: the deflection the elevators' differential (δ_r − δ_l)/2, the command the
+    /// roll command δ_a; `rms_deviation` the RMS roll after the last step.
     pub roll: Metrics,
-    /// √(mean (φ − φ_d)²) over the samples from the last step on, rad.
-    pub roll_rms: f64,
     /// The elevators' angles at the horizon (left, right), rad.
     pub final_elevators: [f64; 2],
+    /// The pitch-plane part of the state at the horizon (δ the left elevator).
+    pub final_pitch_plane: State,
+}
+
+impl AngleChannel {
+    /// φ about φ_d of the run `setup`, driven by the elevators' differential deflection,
+    /// from the last step of any kind.
+    pub fn roll(setup: &SixDofSetup) -> Self {
+        Self {
+            target: setup.roll_target,
+            last_step: last_step(setup),
+            ..Self::pitch(&setup.base)
+        }
+    }
+
+    /// θ about θ_d of the run `setup` (its pitch plane's), from the last step of any kind.
+    pub fn pitch_in_6dof(setup: &SixDofSetup) -> Self {
+        Self {
+            last_step: last_step(setup),
+            ..Self::pitch(&setup.base)
+        }
+    }
+}
+
+/// The start of the last step of any kind, s (0 without steps).
+fn last_step(setup: &SixDofSetup) -> f64 {
+    setup.steps().iter().map(|s| s.start).fold(0.0, f64::max)
+}
+
+/// The roll channel of `s`: φ, (δ_r − δ_l)/2 and the roll command δ_a.
+fn roll_sample(s: &Sample6) -> ChannelSample {
+    ChannelSample {
+        t: s.t,
+        angle: s.phi(),
+        deflection: 0.5 * (s.delta[1] - s.delta[0]),
+        command: s.command[1],
+    }
 }
 
 /// Accumulates [`Metrics6`] online from the samples.
 #[derive(Debug, Clone)]
 pub struct MetricsAccumulator6 {
-    pitch: MetricsAccumulator,
-    roll: MetricsAccumulator,
-    phi_d: f64,
-    from: f64,
-    sum_sq: f64,
-    count: usize,
+    pitch: ChannelAccumulator,
+    roll: ChannelAccumulator,
     last: Option<Sample6>,
 }
 
@@ -37,22 +70,9 @@ impl MetricsAccumulator6 {
     /// Settling is measured from `spec.from` or, by default, the start of the last step of
     /// any kind.
     pub fn new(setup: &SixDofSetup, spec: &MetricsSpec) -> Self {
-        let from = spec
-            .from
-            .unwrap_or_else(|| setup.steps().iter().map(|s| s.start).fold(0.0, f64::max));
-        let spec = MetricsSpec {
-            from: Some(from),
-            ..*spec
-        };
-        let mut roll_setup = setup.base.clone();
-        roll_setup.pitch_target = setup.roll_target;
         Self {
-            pitch: MetricsAccumulator::new(&setup.base, &spec),
-            roll: MetricsAccumulator::new(&roll_setup, &spec),
-            phi_d: setup.roll_target,
-            from,
-            sum_sq: 0.0,
-            count: 0,
+            pitch: ChannelAccumulator::new(AngleChannel::pitch_in_6dof(setup), spec),
+            roll: ChannelAccumulator::new(AngleChannel::roll(setup), spec),
             last: None,
         }
     }
@@ -61,44 +81,24 @@ impl MetricsAccumulator6 {
         Metrics6 {
             pitch: self.pitch.finish(),
             roll: self.roll.finish(),
-            roll_rms: if self.count > 0 {
-                (self.sum_sq / self.count as f64).sqrt()
-            } else {
-                0.0
-            },
             final_elevators: self.last.map_or([0.0; 2], |s| s.delta),
+            final_pitch_plane: self
+                .last
+                .map(|s| State::from(&s.pitch_plane()))
+                .unwrap_or_default(),
         }
-    }
-}
-
-/// The roll of `s` as a pitch-plane sample, for the section 6 metrics of φ.
-fn roll_sample(s: &Sample6) -> Sample {
-    Sample {
-        t: s.t,
-        u: s.nu[0],
-        w: s.nu[1],
-        q: s.nu[3],
-        theta: s.angles[0],
-        delta: 0.5 * (s.delta[1] - s.delta[0]),
-        delta_cmd: s.command[1],
-        e_i: s.integrals[1],
-        disturbance: s.load[3],
     }
 }
 
 impl Observer<Sample6> for MetricsAccumulator6 {
     fn observe(&mut self, k: usize, s: &Sample6) {
-        self.pitch.observe(k, &s.pitch_plane());
+        self.pitch.observe(k, &(&s.pitch_plane()).into());
         self.roll.observe(k, &roll_sample(s));
-        if k != usize::MAX && s.t >= self.from {
-            self.sum_sq += (s.phi() - self.phi_d).powi(2);
-            self.count += 1;
-        }
         self.last = Some(*s);
     }
 
     fn observe_break(&mut self, s: &Sample6) {
-        self.pitch.observe_break(&s.pitch_plane());
+        self.pitch.observe_break(&(&s.pitch_plane()).into());
         self.roll.observe_break(&roll_sample(s));
     }
 }

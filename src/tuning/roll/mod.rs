@@ -154,7 +154,7 @@ pub fn roll_gains_report(
             scenario: s.name.clone(),
             settling_time_s: m.settling_time().map(|t| t - m.from),
             peak_heel_deg: m.peak_deviation.to_degrees(),
-            final_heel_deg: (m.final_pitch - s.setup.roll_target).to_degrees(),
+            final_heel_deg: (m.final_angle - s.setup.roll_target).to_degrees(),
             saturated_time_s: m.saturated_time,
             roll_damping_ratio: mode.map(|r| r.mode.damping_ratio),
             roll_frequency_radps: mode.map(|r| r.mode.natural_frequency),
