@@ -72,16 +72,16 @@ fn tuned_roll_gains_settle_every_scenario_and_the_papers_never_do() {
     assert!(r.paper.controller().is_off());
     assert_eq!(r.paper.settled, 0);
     for s in &r.paper.scenarios {
-        assert_close(&s.scenario, s.final_heel_deg.abs(), 1.77, 0.05);
-        assert_close(&s.scenario, s.peak_heel_deg, 2.47, 0.01);
+        assert_close(&s.scenario, s.final_deviation_deg.abs(), 1.77, 0.05);
+        assert_close(&s.scenario, s.peak_deviation_deg, 2.47, 0.01);
     }
     assert!(r.paper.worst_cost > 100.0 * r.tuned.worst_cost);
     for s in &r.tuned.scenarios {
         assert!(
-            s.final_heel_deg.abs() < 0.1,
+            s.final_deviation_deg.abs() < 0.1,
             "{}: {}",
             s.scenario,
-            s.final_heel_deg
+            s.final_deviation_deg
         );
     }
     // The peak heel falls from 2.47° to at most 1.73° (the rate-limited actuator at 1.2 m/s).
@@ -89,7 +89,7 @@ fn tuned_roll_gains_settle_every_scenario_and_the_papers_never_do() {
         .tuned
         .scenarios
         .iter()
-        .map(|s| s.peak_heel_deg)
+        .map(|s| s.peak_deviation_deg)
         .fold(0.0, f64::max);
     assert_close("worst tuned peak heel [deg]", peak, 1.727, 0.05);
 }
@@ -105,7 +105,7 @@ fn tuned_roll_gains_respect_the_box_the_stability_and_the_roll_damping_constrain
     assert_eq!(r.min_damping_ratio, 0.3, "defaults to min_damping_ratio");
     for s in &t.scenarios {
         assert_eq!(s.stable, Some(true), "{}", s.scenario);
-        let z = s.roll_damping_ratio.expect("a roll mode");
+        let z = s.damping_ratio.expect("a roll mode");
         assert!(z >= r.min_damping_ratio - 1e-12, "{}: ζ {z}", s.scenario);
     }
     let least = r.roll_mode_damping.expect("roll modes");
@@ -156,7 +156,7 @@ fn default_fins_heading_mode_leaves_no_feasible_roll_gains_unless_only_roll_is_c
             .any(|s| s.stable == Some(false))
     );
     for s in &relaxed.tuned.scenarios {
-        let z = s.roll_damping_ratio.expect("a roll mode");
+        let z = s.damping_ratio.expect("a roll mode");
         assert!(z >= 0.3 - 1e-12, "{}: ζ {z}", s.scenario);
     }
 }

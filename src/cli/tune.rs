@@ -178,8 +178,8 @@ fn render_roll(r: &RollTuneReport) -> String {
         r.simulations,
     );
     let heel = |g: &towfish_opt::tuning::RollGainsReport| {
-        let fin = g.scenarios.iter().map(|s| s.final_heel_deg.abs());
-        let peak = g.scenarios.iter().map(|s| s.peak_heel_deg);
+        let fin = g.scenarios.iter().map(|s| s.final_deviation_deg.abs());
+        let peak = g.scenarios.iter().map(|s| s.peak_deviation_deg);
         (fin.fold(0.0, f64::max), peak.fold(0.0, f64::max))
     };
     let (p_final, p_peak) = heel(p);

@@ -518,13 +518,13 @@ pub fn roll_tuning_table(r: &RollTuneReport) -> TableData {
                 vec![
                     a.scenario.clone(),
                     ts(a.settling_time_s),
-                    f(a.peak_heel_deg, 3),
-                    f(a.final_heel_deg, 3),
-                    z(a.roll_damping_ratio),
+                    f(a.peak_deviation_deg, 3),
+                    f(a.final_deviation_deg, 3),
+                    z(a.damping_ratio),
                     ts(b.settling_time_s),
-                    f(b.peak_heel_deg, 3),
-                    f(b.final_heel_deg, 3),
-                    z(b.roll_damping_ratio),
+                    f(b.peak_deviation_deg, 3),
+                    f(b.final_deviation_deg, 3),
+                    z(b.damping_ratio),
                     re(b.max_real_per_s),
                 ]
             })

@@ -97,12 +97,7 @@ pub fn tuning_section(
     })
     .map(|(n, g, _)| format!("{n} = {g:.4}"))
     .collect();
-    let zeta_min = t
-        .tuned
-        .scenarios
-        .iter()
-        .filter_map(|s| s.damping_ratio)
-        .fold(f64::INFINITY, f64::min);
+    let zeta_min = t.tuned.least_damping_ratio.unwrap_or(f64::INFINITY);
     let mut limits = Vec::new();
     if !at_bounds.is_empty() {
         limits.push(format!(

@@ -4,6 +4,7 @@
 //! gains after them (module [`roll`], MODEL.md section 11).
 
 mod cost;
+mod gains_report;
 pub mod roll;
 mod scenarios;
 mod sea;
@@ -15,12 +16,15 @@ pub use cost::{
     bound_violation, controller_with, evaluate, evaluate_runs, feasible_cost, infeasible_cost,
     loop_violation, out_of_bounds, scenario_cost, stability_violation,
 };
+pub use gains_report::{
+    AngleLoop, GainsReport, Linearised, Pitch, Roll, ScenarioPerformance, settled_and_worst,
+};
 pub use roll::{
     RollGainsReport, RollScenario, RollScenarioPerformance, RollTuneReport, roll_progress_steps,
     roll_scenarios, tune_roll, tune_roll_with,
 };
 pub use scenarios::{
-    TuneScenario, design_scenarios, scenario_name, tuning_condition, tuning_designs,
+    Scenario, TuneScenario, design_scenarios, scenario_name, tuning_condition, tuning_designs,
     tuning_scenarios,
 };
 pub use sea::{
@@ -76,31 +80,14 @@ pub enum TuneError {
     NoRollAuthority { elevator_offset: f64 },
 }
 
-/// One scenario's performance under one gain set.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct ScenarioPerformance {
-    pub scenario: String,
-    /// t_s − t_d, s; `None` if not settled within the horizon.
-    pub settling_time_s: Option<f64>,
-    pub peak_deviation_deg: f64,
-    pub saturated_time_s: f64,
-    /// Least damping ratio of the linearised loop about the final trim (`None`: no trim).
-    pub damping_ratio: Option<f64>,
-    pub stable: Option<bool>,
-}
-
-/// A gain set's performance over the whole scenario set.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct GainsReport {
-    pub kp: f64,
-    pub kd: f64,
-    pub ki: f64,
-    /// Worst-case cost (settling time when every scenario settles), s.
-    pub worst_cost: f64,
-    /// Worst settling time, s; `None` unless every scenario settles.
-    pub worst_settling_time_s: Option<f64>,
-    pub settled: usize,
-    pub scenarios: Vec<ScenarioPerformance>,
+impl TuneError {
+    /// Simulating scenario `scenario` failed with `source`.
+    pub fn simulating(scenario: &str, source: SimError) -> Self {
+        TuneError::Simulation {
+            scenario: scenario.to_string(),
+            source,
+        }
+    }
 }
 
 /// The answer of [`tune`].
@@ -127,19 +114,6 @@ pub struct TuneReport {
     pub convergence: Vec<(u64, f64)>,
 }
 
-/// How many of the settling times are settled (`Some`), and the worst of them when all are.
-pub fn settled_and_worst(times: impl Iterator<Item = Option<f64>> + Clone) -> (usize, Option<f64>) {
-    let (n, settled) = times
-        .clone()
-        .fold((0, 0), |(n, k), t| (n + 1, k + usize::from(t.is_some())));
-    let worst = if settled == n {
-        times.flatten().reduce(f64::max)
-    } else {
-        None
-    };
-    (settled, worst)
-}
-
 /// Full evaluation (no early stopping) of a gain set over the scenarios.
 pub fn gains_report(
     scenarios: &[TuneScenario],
@@ -148,41 +122,25 @@ pub fn gains_report(
     band: f64,
 ) -> Result<GainsReport, TuneError> {
     let controller = controller_with(base, g);
-    let mut rows = Vec::with_capacity(scenarios.len());
-    let mut worst_cost = f64::NEG_INFINITY;
-    for s in scenarios {
-        let (cost, m) = scenario_cost(s, &controller, band, f64::INFINITY).map_err(|source| {
-            TuneError::Simulation {
-                scenario: s.name.clone(),
-                source,
-            }
-        })?;
-        let m = m.expect("never pruned against an infinite bar");
-        worst_cost = worst_cost.max(cost);
-        let mut setup = s.setup.clone();
-        setup.controller = controller.clone();
-        let st =
-            analyse_stability_at(&setup, disturbance_at(&setup.disturbances, f64::INFINITY)).ok();
-        rows.push(ScenarioPerformance {
-            scenario: s.name.clone(),
-            settling_time_s: m.settling_time().map(|t| t - m.from),
-            peak_deviation_deg: m.peak_deviation.to_degrees(),
-            saturated_time_s: m.saturated_time,
-            damping_ratio: st.as_ref().map(|s| s.least_damped.damping_ratio),
-            stable: st.as_ref().map(|s| s.stable),
-        });
-    }
-    let (settled, worst_settling_time_s) =
-        settled_and_worst(rows.iter().map(|r| r.settling_time_s));
-    Ok(GainsReport {
-        kp: g[0],
-        kd: g[1],
-        ki: g[2],
-        worst_cost,
-        worst_settling_time_s,
-        settled,
-        scenarios: rows,
-    })
+    GainsReport::collect(
+        g,
+        scenarios.iter().map(|s| {
+            let (cost, m) = scenario_cost(s, &controller, band, f64::INFINITY)
+                .map_err(|source| TuneError::simulating(&s.name, source))?;
+            let m = m.expect("never pruned against an infinite bar");
+            let mut setup = s.setup.clone();
+            setup.controller = controller.clone();
+            let md = disturbance_at(&setup.disturbances, f64::INFINITY);
+            let lin = analyse_stability_at(&setup, md).ok().map(|st| Linearised {
+                damping_ratio: Some(st.least_damped.damping_ratio),
+                frequency: Some(st.least_damped.natural_frequency),
+                max_real: -st.decay_rate,
+                stable: st.stable,
+            });
+            let row = ScenarioPerformance::new(&s.name, &m, setup.pitch_target, lin);
+            Ok((cost, row))
+        }),
+    )
 }
 
 /// Tune the problem's gains with the scenario set of its `[tuning]`, placing the max-margin
@@ -232,8 +190,7 @@ pub fn tune_gains(
     };
     let mut report = tune_with(p, mm, seed, objective, compare_sea, progress)?;
     if roll {
-        let t = &report.tuned;
-        let pitch = controller_with(&p.controller, &[t.kp, t.kd, t.ki]);
+        let pitch = controller_with(&p.controller, &report.tuned.gains());
         let after = sea::After {
             inner: progress,
             offset: tune_progress_steps(p, objective, compare_sea),
@@ -336,7 +293,7 @@ pub fn tune_with(
             progress.step("check", 2 * offset + k, f64::NAN);
         };
         let g_paper = [base.kp, base.kd, base.ki];
-        let g_settling = [report.tuned.kp, report.tuned.kd, report.tuned.ki];
+        let g_settling = report.tuned.gains();
         let gain_sets = vec![
             sea_gain_set("paper", &loops, &base, &g_paper, &report.paper, true, &done)?,
             sea_gain_set(

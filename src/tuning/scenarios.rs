@@ -8,13 +8,17 @@ use crate::statics::Balance;
 
 use super::TuneError;
 
-/// One scenario the gains must settle.
+/// One scenario a loop's gains must settle: its run `setup` (a pitch-plane [`SimSetup`], or
+/// a six-degree-of-freedom one for the roll loop) and its name.
 #[derive(Debug, Clone, PartialEq)]
-pub struct TuneScenario {
+pub struct Scenario<S> {
     /// `design/condition/disturbance/actuator`, e.g. `c/slow/+50/realistic`.
     pub name: String,
-    pub setup: SimSetup,
+    pub setup: S,
 }
+
+/// One scenario the pitch gains must settle.
+pub type TuneScenario = Scenario<SimSetup>;
 
 /// Build the scenario set; `max_margin` is the placement of `place` (used when the spec
 /// includes it). A scenario whose design cannot statically hold its disturbance, or the trim it

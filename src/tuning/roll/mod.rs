@@ -19,57 +19,19 @@ pub use scenarios::{RollScenario, roll_authority, roll_scenarios};
 
 use serde::Serialize;
 
+use super::TuneError;
 use super::cost::{Gains, INFEASIBLE};
+use super::gains_report::{GainsReport, Linearised, Roll, ScenarioPerformance};
 use super::search::{Progress, search};
-use super::{TuneError, settled_and_worst};
-use crate::model::{Controller, Design, RollController, TuningSpec};
+use crate::model::{Controller, Design, TuningSpec};
 use crate::problem::Problem;
 
-/// One roll scenario's performance under one roll gain set. Heel = φ − φ_d.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct RollScenarioPerformance {
-    pub scenario: String,
-    /// t_s − t_d into the band, s; `None` if not settled within the horizon.
-    pub settling_time_s: Option<f64>,
-    /// Peak |heel| after the step, deg.
-    pub peak_heel_deg: f64,
-    /// Heel at the horizon, deg.
-    pub final_heel_deg: f64,
-    /// Time with the roll command δ_a beyond ±δ_max, s.
-    pub saturated_time_s: f64,
-    /// The roll mode's damping ratio and natural frequency (rad/s) of the linearised loop
-    /// about the trim (`None`: no linearisation, or no oscillatory roll mode).
-    pub roll_damping_ratio: Option<f64>,
-    pub roll_frequency_radps: Option<f64>,
-    /// The linearised loop's largest Re λ, 1/s, and whether it is stable (`None`: no
-    /// linearisation).
-    pub max_real_per_s: Option<f64>,
-    pub stable: Option<bool>,
-}
+/// One roll scenario's performance under one roll gain set (the deviation is the heel).
+pub type RollScenarioPerformance = ScenarioPerformance<Roll>;
 
-/// A roll gain set's performance over the roll scenarios.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct RollGainsReport {
-    /// K_pφ (dimensionless), K_dφ (s), K_iφ (1/s).
-    pub kp: f64,
-    pub kd: f64,
-    pub ki: f64,
-    /// Worst-case cost (the worst roll settling time when every scenario settles), s.
-    pub worst_cost: f64,
-    /// Worst roll settling time, s; `None` unless every scenario settles.
-    pub worst_settling_time_s: Option<f64>,
-    pub settled: usize,
-    /// The least roll-mode damping ratio over the scenarios (`None`: none has a roll mode).
-    pub least_roll_damping_ratio: Option<f64>,
-    pub scenarios: Vec<RollScenarioPerformance>,
-}
-
-impl RollGainsReport {
-    /// The roll PID of these gains.
-    pub fn controller(&self) -> RollController {
-        roll_controller(&[self.kp, self.kd, self.ki])
-    }
-}
+/// A roll gain set's performance over the roll scenarios (K_pφ dimensionless, K_dφ s, K_iφ
+/// 1/s); its least damping ratio is the roll mode's.
+pub type RollGainsReport = GainsReport<Roll>;
 
 /// The pitch gains the roll tune held.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -137,46 +99,22 @@ pub fn roll_gains_report(
     band: f64,
 ) -> Result<RollGainsReport, TuneError> {
     let roll = roll_controller(g);
-    let mut rows = Vec::with_capacity(scenarios.len());
-    let mut worst_cost = f64::NEG_INFINITY;
-    for s in scenarios {
-        let (cost, m) = roll_scenario_cost(s, roll, band, f64::INFINITY).map_err(|source| {
-            TuneError::Simulation {
-                scenario: s.name.clone(),
-                source,
-            }
-        })?;
-        let m = m.expect("never pruned against an infinite bar");
-        worst_cost = worst_cost.max(cost);
-        let st = roll_stability(s, roll).ok();
-        let mode = st.as_ref().and_then(|s| s.roll);
-        rows.push(RollScenarioPerformance {
-            scenario: s.name.clone(),
-            settling_time_s: m.settling_time().map(|t| t - m.from),
-            peak_heel_deg: m.peak_deviation.to_degrees(),
-            final_heel_deg: (m.final_angle - s.setup.roll_target).to_degrees(),
-            saturated_time_s: m.saturated_time,
-            roll_damping_ratio: mode.map(|r| r.mode.damping_ratio),
-            roll_frequency_radps: mode.map(|r| r.mode.natural_frequency),
-            max_real_per_s: st.as_ref().map(|s| s.max_real),
-            stable: st.as_ref().map(|s| s.stable),
-        });
-    }
-    let (settled, worst_settling_time_s) =
-        settled_and_worst(rows.iter().map(|r| r.settling_time_s));
-    Ok(RollGainsReport {
-        kp: g[0],
-        kd: g[1],
-        ki: g[2],
-        worst_cost,
-        worst_settling_time_s,
-        settled,
-        least_roll_damping_ratio: rows
-            .iter()
-            .filter_map(|r| r.roll_damping_ratio)
-            .reduce(f64::min),
-        scenarios: rows,
-    })
+    GainsReport::collect(
+        g,
+        scenarios.iter().map(|s| {
+            let (cost, m) = roll_scenario_cost(s, roll, band, f64::INFINITY)
+                .map_err(|source| TuneError::simulating(&s.name, source))?;
+            let m = m.expect("never pruned against an infinite bar");
+            let lin = roll_stability(s, roll).ok().map(|st| Linearised {
+                damping_ratio: st.roll.map(|r| r.mode.damping_ratio),
+                frequency: st.roll.map(|r| r.mode.natural_frequency),
+                max_real: st.max_real,
+                stable: st.stable,
+            });
+            let row = ScenarioPerformance::new(&s.name, &m, s.setup.roll_target, lin);
+            Ok((cost, row))
+        }),
+    )
 }
 
 /// What the tuned roll gains miss, scenario by scenario (empty when they meet everything);
@@ -192,7 +130,7 @@ fn violations(r: &RollGainsReport, min_zeta: f64, whole_loop: bool) -> Vec<Strin
             (None, _) | (_, None) => out.push(format!("{}: no linearisation", s.scenario)),
             _ => {}
         }
-        if let Some(z) = s.roll_damping_ratio.filter(|&z| z < min_zeta) {
+        if let Some(z) = s.damping_ratio.filter(|&z| z < min_zeta) {
             out.push(format!(
                 "{}: roll-mode damping ratio {z:.3} < roll_min_damping_ratio {min_zeta}",
                 s.scenario
@@ -266,7 +204,7 @@ pub fn tune_roll_with(
             kd: pitch.kd,
             ki: pitch.ki,
         },
-        roll_mode_damping: tuned.least_roll_damping_ratio,
+        roll_mode_damping: tuned.least_damping_ratio,
         paper,
         tuned,
         feasible,

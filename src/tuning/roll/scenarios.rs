@@ -6,15 +6,11 @@ use crate::dynamics::SimSetup;
 use crate::model::{Controller, Design, TuningSpec};
 use crate::problem::Problem;
 use crate::six_dof::SixDofSetup;
-use crate::tuning::{TuneError, design_scenarios, scenario_name, tuning_designs};
+use crate::tuning::{Scenario, TuneError, design_scenarios, scenario_name, tuning_designs};
 
-/// One scenario the roll gains must settle.
-#[derive(Debug, Clone, PartialEq)]
-pub struct RollScenario {
-    /// `design/condition/rolling moment/actuator`, e.g. `c/slow/+20/realistic`.
-    pub name: String,
-    pub setup: SixDofSetup,
-}
+/// One scenario the roll gains must settle, named `design/condition/rolling
+/// moment/actuator`, e.g. `c/slow/+20/realistic`.
+pub type RollScenario = Scenario<SixDofSetup>;
 
 /// Refuses a problem whose elevators have no roll authority (y_e = 0): no roll gains can
 /// change anything.
