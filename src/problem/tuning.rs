@@ -22,25 +22,18 @@ pub(super) fn validate_tuning(
     sim: &SimulationDefaults,
     cables: &CableContext,
 ) -> TuningSpec {
-    let trim = "runs start from trim, which needs K_i > 0";
-    let kp = gain_range(c, "kp_range", &t.kp_range, None);
-    let kd = gain_range(c, "kd_range", &t.kd_range, None);
-    let ki = gain_range(c, "ki_range", &t.ki_range, Some(trim));
+    let [kp, kd, ki] = gain_box(
+        c,
+        PITCH_KEYS,
+        [&t.kp_range, &t.kd_range, &t.ki_range],
+        "runs start from trim, which needs K_i > 0",
+    );
     let min_damping_ratio = c.bounded(
         "tuning.min_damping_ratio",
         t.min_damping_ratio,
         &b::DAMPING_RATIO,
     );
-    if t.disturbances_nm.is_empty() {
-        c.fail(
-            "tuning.disturbances_nm",
-            "[]",
-            "must list at least one disturbance",
-        );
-    }
-    for (i, &m) in t.disturbances_nm.iter().enumerate() {
-        c.bounded(&format!("tuning.disturbances_nm[{i}]"), m, &b::MOMENT_NM);
-    }
+    load_steps(c, PITCH_KEYS, &t.disturbances_nm, "disturbance");
     for (i, name) in t.points.iter().enumerate() {
         if !points.iter().any(|p| &p.name == name) {
             c.fail(
@@ -121,6 +114,31 @@ pub(super) fn validate_tuning(
             dt: sim.dt,
         },
     );
+    let mode = match t.mode {
+        ModeFile::Held => TranslationMode::Held,
+        ModeFile::Heave => TranslationMode::Heave,
+        ModeFile::Free => TranslationMode::Free,
+        m @ (ModeFile::Cable | ModeFile::SixDof) => {
+            c.fail(
+                "tuning.mode",
+                if matches!(m, ModeFile::Cable) {
+                    "\"cable\""
+                } else {
+                    "\"6dof\""
+                },
+                "tuning runs the constant-tow-force modes only (held, heave, free)",
+            );
+            TranslationMode::Free
+        }
+    };
+    let band = t.band_deg.map_or(sim.band, |x| {
+        c.bounded("tuning.band_deg", x, &b::BAND_DEG).to_radians()
+    });
+    let swarm = swarm(
+        c,
+        PITCH_KEYS,
+        [t.particles, t.iterations, t.polish_iterations],
+    );
     TuningSpec {
         kp,
         kd,
@@ -131,34 +149,12 @@ pub(super) fn validate_tuning(
         points: t.points.clone(),
         conditions,
         actuators,
-        mode: match t.mode {
-            ModeFile::Held => TranslationMode::Held,
-            ModeFile::Heave => TranslationMode::Heave,
-            ModeFile::Free => TranslationMode::Free,
-            m @ (ModeFile::Cable | ModeFile::SixDof) => {
-                c.fail(
-                    "tuning.mode",
-                    if matches!(m, ModeFile::Cable) {
-                        "\"cable\""
-                    } else {
-                        "\"6dof\""
-                    },
-                    "tuning runs the constant-tow-force modes only (held, heave, free)",
-                );
-                TranslationMode::Free
-            }
-        },
+        mode,
         horizon,
-        band: t.band_deg.map_or(sim.band, |x| {
-            c.bounded("tuning.band_deg", x, &b::BAND_DEG).to_radians()
-        }),
-        particles: c.integer("tuning.particles", t.particles, b::PARTICLES) as usize,
-        iterations: c.integer("tuning.iterations", t.iterations, b::ITERATIONS) as u64,
-        polish_iterations: c.integer(
-            "tuning.polish_iterations",
-            t.polish_iterations,
-            b::ITERATIONS,
-        ) as u64,
+        band,
+        particles: swarm.particles,
+        iterations: swarm.iterations,
+        polish_iterations: swarm.polish_iterations,
         seed: c.integer("tuning.seed", t.seed, b::SEED) as u64,
         roll: super::tuning_roll::validate_roll(c, t, min_damping_ratio),
         objective,
@@ -166,14 +162,62 @@ pub(super) fn validate_tuning(
     }
 }
 
+/// The pitch loop's search keys: `tuning.kp_range`, `tuning.particles`, …
+pub(super) const PITCH_KEYS: &str = "";
+/// The roll loop's: `tuning.roll_kp_range`, `tuning.roll_particles`, …
+pub(super) const ROLL_KEYS: &str = "roll_";
+
+/// One loop's gain box (K_p, K_d, K_i), keys `tuning.{prefix}kp_range`, … (`prefix`:
+/// [`PITCH_KEYS`] or [`ROLL_KEYS`]): each within the gain bounds with a positive width, K_i's
+/// lower end > 0 (`ki_positive` says why).
+pub(super) fn gain_box(
+    c: &mut Checker,
+    prefix: &str,
+    ranges: [&[f64]; 3],
+    ki_positive: &str,
+) -> [Interval; 3] {
+    let [kp, kd, ki] = ranges;
+    [
+        gain_range(c, &format!("{prefix}kp_range"), kp, None),
+        gain_range(c, &format!("{prefix}kd_range"), kd, None),
+        gain_range(c, &format!("{prefix}ki_range"), ki, Some(ki_positive)),
+    ]
+}
+
+/// One loop's load steps `tuning.{prefix}disturbances_nm`: at least one (a `what` each),
+/// each within the moment bounds.
+pub(super) fn load_steps(c: &mut Checker, prefix: &str, steps: &[f64], what: &str) {
+    let key = format!("tuning.{prefix}disturbances_nm");
+    if steps.is_empty() {
+        c.fail(&key, "[]", &format!("must list at least one {what}"));
+    }
+    for (i, &m) in steps.iter().enumerate() {
+        c.bounded(&format!("{key}[{i}]"), m, &b::MOMENT_NM);
+    }
+}
+
+/// One loop's swarm: particles, iterations and Nelder–Mead polish iterations.
+pub(super) struct Swarm {
+    pub particles: usize,
+    pub iterations: u64,
+    pub polish_iterations: u64,
+}
+
+/// One loop's swarm keys `tuning.{prefix}particles`, `…iterations`, `…polish_iterations`
+/// (given in that order), checked.
+pub(super) fn swarm(c: &mut Checker, prefix: &str, given: [i64; 3]) -> Swarm {
+    let [particles, iterations, polish] = given;
+    let key = |name: &str| format!("tuning.{prefix}{name}");
+    Swarm {
+        particles: c.integer(&key("particles"), particles, b::PARTICLES) as usize,
+        iterations: c.integer(&key("iterations"), iterations, b::ITERATIONS) as u64,
+        polish_iterations: c.integer(&key("polish_iterations"), polish, b::ITERATIONS) as u64,
+    }
+}
+
 /// A gain range `tuning.{key}`: [lo, hi] within the gain bounds with a positive width; with
 /// `positive_lo` (why) its lower end must be > 0.
-pub(super) fn gain_range(
-    c: &mut Checker,
-    key: &str,
-    r: &[f64],
-    positive_lo: Option<&str>,
-) -> Interval {
+fn gain_range(c: &mut Checker, key: &str, r: &[f64], positive_lo: Option<&str>) -> Interval {
     let i = c.interval(&format!("tuning.{key}"), r, &b::GAIN);
     if let Some(why) = positive_lo
         && i.lo.is_finite()
