@@ -2,6 +2,7 @@
 //! path, value, reason) and carries on, so one run reports every bad value at once.
 
 use super::bounds::{Bound, Num};
+use super::keys::Key;
 use crate::model::Interval;
 
 /// One rejected value: `key = value: reason`.
@@ -75,6 +76,32 @@ impl Checker {
             self.fail(key, Num(v), &reason);
         }
         v
+    }
+
+    /// Key `k` (at its own path) finite and inside its bound; returns the value.
+    pub(super) fn key(&mut self, k: &Key, v: f64) -> f64 {
+        self.bounded(k.path, v, k.bound())
+    }
+
+    /// An optional key: checked when given.
+    pub(super) fn opt_key(&mut self, k: &Key, v: Option<f64>) -> Option<f64> {
+        v.map(|v| self.key(k, v))
+    }
+
+    /// Key `k` of the table or entry at `at` (`scenario[2] (x)`, `tuning.actuator[0]`): its
+    /// message names `{at}.{leaf}`.
+    pub(super) fn key_at(&mut self, at: &str, k: &Key, v: f64) -> f64 {
+        self.bounded(&format!("{at}.{}", k.leaf()), v, k.bound())
+    }
+
+    /// Integer key `k` inside its range; returns it clamped into range.
+    pub(super) fn int_key(&mut self, k: &Key, v: i64) -> i64 {
+        self.integer(k.path, v, k.int_range())
+    }
+
+    /// Interval key `k` (`[lo, hi]`, each end inside its bound).
+    pub(super) fn interval_key(&mut self, k: &Key, r: &[f64]) -> Interval {
+        self.interval(k.path, r, k.bound())
     }
 
     /// An integer inside [lo, hi]; returns it clamped into range (only used when valid).

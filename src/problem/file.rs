@@ -4,7 +4,19 @@
 
 use serde::Deserialize;
 
+use super::keys::{self, defaults};
 use super::table::{opt_table, opt_tables, table, tables};
+
+/// The serde defaults of the keys of tables that also have required keys: each returns the
+/// default its key declares.
+mod d {
+    use super::{defaults, keys::vehicle as v};
+    defaults! {
+        cg_x_m: f64 = v::CG_X_M;
+        cg_z_m: f64 = v::CG_Z_M;
+        cg_y_m: f64 = v::CG_Y_M;
+    }
+}
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -161,9 +173,9 @@ pub struct VehicleFile {
     pub quad_damping_pitch_kgm2: f64,
     pub weight_n: f64,
     pub buoyancy_n: f64,
-    #[serde(default)]
+    #[serde(default = "d::cg_x_m")]
     pub cg_x_m: f64,
-    #[serde(default)]
+    #[serde(default = "d::cg_z_m")]
     pub cg_z_m: f64,
     /// Sway, roll and yaw coefficients (MODEL.md section 11); each unset one takes the
     /// body-of-revolution default of [`crate::model::Lateral::symmetric`].
@@ -189,7 +201,7 @@ pub struct VehicleFile {
     pub inertia_roll_kgm2: Option<f64>,
     #[serde(default)]
     pub inertia_yaw_kgm2: Option<f64>,
-    #[serde(default)]
+    #[serde(default = "d::cg_y_m")]
     pub cg_y_m: f64,
 }
 

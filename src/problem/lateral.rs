@@ -7,6 +7,7 @@
 use super::bounds::{self as b, Bound, Num};
 use super::checker::Checker;
 use super::file::{PlacementFile, ProblemFile};
+use super::keys::vehicle as V;
 use crate::model::{Elevators, Lateral, OperatingCondition, RollController, Vehicle, Water};
 use crate::units::deg_to_rad;
 
@@ -42,73 +43,18 @@ pub(super) fn validate_lateral(c: &mut Checker, f: &ProblemFile) -> LateralKeys 
     };
     let v = &f.vehicle;
     let keys = LateralKeys {
-        y_vdot: opt(
-            c,
-            "vehicle.added_mass_sway_kg",
-            v.added_mass_sway_kg,
-            &b::ADDED_MASS_KG,
-        ),
-        k_pdot: opt(
-            c,
-            "vehicle.added_mass_roll_kgm2",
-            v.added_mass_roll_kgm2,
-            &b::ADDED_INERTIA_KGM2,
-        ),
-        n_rdot: opt(
-            c,
-            "vehicle.added_mass_yaw_kgm2",
-            v.added_mass_yaw_kgm2,
-            &b::ADDED_INERTIA_KGM2,
-        ),
-        y_v: opt(
-            c,
-            "vehicle.damping_sway_kgps",
-            v.damping_sway_kgps,
-            &b::DAMPING_KGPS,
-        ),
-        k_p: opt(
-            c,
-            "vehicle.damping_roll_kgm2ps",
-            v.damping_roll_kgm2ps,
-            &b::PITCH_DAMPING_KGM2PS,
-        ),
-        n_r: opt(
-            c,
-            "vehicle.damping_yaw_kgm2ps",
-            v.damping_yaw_kgm2ps,
-            &b::PITCH_DAMPING_KGM2PS,
-        ),
-        y_vv: opt(
-            c,
-            "vehicle.quad_damping_sway_kgpm",
-            v.quad_damping_sway_kgpm,
-            &b::QUAD_DAMPING_KGPM,
-        ),
-        k_pp: opt(
-            c,
-            "vehicle.quad_damping_roll_kgm2",
-            v.quad_damping_roll_kgm2,
-            &b::QUAD_PITCH_DAMPING_KGM2,
-        ),
-        n_rr: opt(
-            c,
-            "vehicle.quad_damping_yaw_kgm2",
-            v.quad_damping_yaw_kgm2,
-            &b::QUAD_PITCH_DAMPING_KGM2,
-        ),
-        inertia_x: opt(
-            c,
-            "vehicle.inertia_roll_kgm2",
-            v.inertia_roll_kgm2,
-            &b::INERTIA_KGM2,
-        ),
-        inertia_z: opt(
-            c,
-            "vehicle.inertia_yaw_kgm2",
-            v.inertia_yaw_kgm2,
-            &b::INERTIA_KGM2,
-        ),
-        y_g: c.bounded("vehicle.cg_y_m", v.cg_y_m, &b::POSITION_M),
+        y_vdot: c.opt_key(&V::ADDED_MASS_SWAY_KG, v.added_mass_sway_kg),
+        k_pdot: c.opt_key(&V::ADDED_MASS_ROLL_KGM2, v.added_mass_roll_kgm2),
+        n_rdot: c.opt_key(&V::ADDED_MASS_YAW_KGM2, v.added_mass_yaw_kgm2),
+        y_v: c.opt_key(&V::DAMPING_SWAY_KGPS, v.damping_sway_kgps),
+        k_p: c.opt_key(&V::DAMPING_ROLL_KGM2PS, v.damping_roll_kgm2ps),
+        n_r: c.opt_key(&V::DAMPING_YAW_KGM2PS, v.damping_yaw_kgm2ps),
+        y_vv: c.opt_key(&V::QUAD_DAMPING_SWAY_KGPM, v.quad_damping_sway_kgpm),
+        k_pp: c.opt_key(&V::QUAD_DAMPING_ROLL_KGM2, v.quad_damping_roll_kgm2),
+        n_rr: c.opt_key(&V::QUAD_DAMPING_YAW_KGM2, v.quad_damping_yaw_kgm2),
+        inertia_x: c.opt_key(&V::INERTIA_ROLL_KGM2, v.inertia_roll_kgm2),
+        inertia_z: c.opt_key(&V::INERTIA_YAW_KGM2, v.inertia_yaw_kgm2),
+        y_g: c.key(&V::CG_Y_M, v.cg_y_m),
         elevator_offset: c.bounded(
             "elevators.lateral_offset_m",
             f.elevators.lateral_offset_m,

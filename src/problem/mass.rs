@@ -49,13 +49,13 @@ pub(super) fn check_mass_matrices(
     placement: &PlacementSpec,
     tuning: Option<&TuningSpec>,
 ) {
-    let z_g = || ("vehicle.cg_z_m".to_string(), vehicle.z_g);
+    let z_g = || (super::keys::vehicle::CG_Z_M.path.to_string(), vehicle.z_g);
     for (i, (file, s)) in files.iter().zip(scenarios).enumerate() {
         if let Err(e) = check_mass_matrix(vehicle, &s.design, s.mode) {
             let key = super::checker::entry_key("scenario", i, &s.name);
             let x_g_key = match file.cg_x_m {
                 Some(_) => format!("{key}.cg_x_m"),
-                None => "vehicle.cg_x_m".into(),
+                None => super::keys::vehicle::CG_X_M.path.into(),
             };
             let (z_g_key, z_g) = z_g();
             let who = Culprit {

@@ -8,6 +8,7 @@ mod checker;
 mod edit;
 mod file;
 mod foil;
+pub mod keys;
 mod lateral;
 mod mass;
 mod scenario;

@@ -4,6 +4,7 @@
 use super::bounds::{self as b, Num};
 use super::checker::Checker;
 use super::file::*;
+use super::keys::vehicle as V;
 use super::{FieldError, NamedPoint, Problem};
 use crate::model::*;
 use crate::units::{deg_to_rad, per_deg_to_per_rad};
@@ -21,74 +22,30 @@ pub fn validate(
 
     let v = &f.vehicle;
     let vehicle = Vehicle {
-        mass: c.bounded("vehicle.mass_kg", v.mass_kg, &b::MASS_KG),
-        length: v
-            .length_m
-            .map_or(0.0, |x| c.bounded("vehicle.length_m", x, &b::HULL_SIZE_M)),
-        diameter: v
-            .diameter_m
-            .map_or(0.0, |x| c.bounded("vehicle.diameter_m", x, &b::HULL_SIZE_M)),
-        inertia_y: c.bounded(
-            "vehicle.inertia_pitch_kgm2",
-            v.inertia_pitch_kgm2,
-            &b::INERTIA_KGM2,
-        ),
-        x_udot: c.bounded(
-            "vehicle.added_mass_surge_kg",
-            v.added_mass_surge_kg,
-            &b::ADDED_MASS_KG,
-        ),
-        z_wdot: c.bounded(
-            "vehicle.added_mass_heave_kg",
-            v.added_mass_heave_kg,
-            &b::ADDED_MASS_KG,
-        ),
-        m_qdot: c.bounded(
-            "vehicle.added_mass_pitch_kgm2",
-            v.added_mass_pitch_kgm2,
-            &b::ADDED_INERTIA_KGM2,
-        ),
-        x_u: c.bounded(
-            "vehicle.damping_surge_kgps",
-            v.damping_surge_kgps,
-            &b::DAMPING_KGPS,
-        ),
-        z_w: c.bounded(
-            "vehicle.damping_heave_kgps",
-            v.damping_heave_kgps,
-            &b::DAMPING_KGPS,
-        ),
-        m_q: c.bounded(
-            "vehicle.damping_pitch_kgm2ps",
-            v.damping_pitch_kgm2ps,
-            &b::PITCH_DAMPING_KGM2PS,
-        ),
-        x_uu: c.bounded(
-            "vehicle.quad_damping_surge_kgpm",
-            v.quad_damping_surge_kgpm,
-            &b::QUAD_DAMPING_KGPM,
-        ),
-        z_ww: c.bounded(
-            "vehicle.quad_damping_heave_kgpm",
-            v.quad_damping_heave_kgpm,
-            &b::QUAD_DAMPING_KGPM,
-        ),
-        m_qq: c.bounded(
-            "vehicle.quad_damping_pitch_kgm2",
-            v.quad_damping_pitch_kgm2,
-            &b::QUAD_PITCH_DAMPING_KGM2,
-        ),
-        weight: c.bounded("vehicle.weight_n", v.weight_n, &b::FORCE_N),
-        buoyancy: c.bounded("vehicle.buoyancy_n", v.buoyancy_n, &b::FORCE_OR_ZERO_N),
-        x_g: c.bounded("vehicle.cg_x_m", v.cg_x_m, &b::POSITION_M),
-        z_g: c.bounded("vehicle.cg_z_m", v.cg_z_m, &b::POSITION_M),
+        mass: c.key(&V::MASS_KG, v.mass_kg),
+        length: c.opt_key(&V::LENGTH_M, v.length_m).unwrap_or(0.0),
+        diameter: c.opt_key(&V::DIAMETER_M, v.diameter_m).unwrap_or(0.0),
+        inertia_y: c.key(&V::INERTIA_PITCH_KGM2, v.inertia_pitch_kgm2),
+        x_udot: c.key(&V::ADDED_MASS_SURGE_KG, v.added_mass_surge_kg),
+        z_wdot: c.key(&V::ADDED_MASS_HEAVE_KG, v.added_mass_heave_kg),
+        m_qdot: c.key(&V::ADDED_MASS_PITCH_KGM2, v.added_mass_pitch_kgm2),
+        x_u: c.key(&V::DAMPING_SURGE_KGPS, v.damping_surge_kgps),
+        z_w: c.key(&V::DAMPING_HEAVE_KGPS, v.damping_heave_kgps),
+        m_q: c.key(&V::DAMPING_PITCH_KGM2PS, v.damping_pitch_kgm2ps),
+        x_uu: c.key(&V::QUAD_DAMPING_SURGE_KGPM, v.quad_damping_surge_kgpm),
+        z_ww: c.key(&V::QUAD_DAMPING_HEAVE_KGPM, v.quad_damping_heave_kgpm),
+        m_qq: c.key(&V::QUAD_DAMPING_PITCH_KGM2, v.quad_damping_pitch_kgm2),
+        weight: c.key(&V::WEIGHT_N, v.weight_n),
+        buoyancy: c.key(&V::BUOYANCY_N, v.buoyancy_n),
+        x_g: c.key(&V::CG_X_M, v.cg_x_m),
+        z_g: c.key(&V::CG_Z_M, v.cg_z_m),
     };
     if v.mass_kg.is_finite() && v.weight_n.is_finite() && v.mass_kg > 0.0 {
         // W = m g with g between the poles' and the equator's values (±1 %).
         let g = v.weight_n / v.mass_kg;
         if !(9.7..=9.9).contains(&g) {
             c.fail(
-                "vehicle.weight_n",
+                V::WEIGHT_N.path,
                 Num(v.weight_n),
                 "must equal mass_kg x g (g = 9.7..9.9 m/s^2)",
             );

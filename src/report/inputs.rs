@@ -3,6 +3,20 @@
 use super::document::Document;
 use super::fmt::f;
 use crate::problem::Problem;
+use crate::problem::keys::{Key, joined_name, vehicle as V};
+
+/// A row of the inputs table for one or more keys of one unit: their name and symbols from
+/// the declarations (`added mass surge / heave`, `X_u̇ / Z_ẇ`), the value cell as given.
+fn keyed(keys: &[&Key], value: String) -> Vec<String> {
+    debug_assert!(keys.iter().all(|k| k.unit == keys[0].unit));
+    let symbols: Vec<&str> = keys.iter().map(|k| k.symbol).collect();
+    vec![
+        joined_name(keys),
+        symbols.join(" / "),
+        value,
+        keys[0].unit.to_string(),
+    ]
+}
 
 pub fn inputs_section(doc: &mut Document, p: &Problem, sha256: &str) {
     doc.heading(1, "Inputs");
@@ -20,46 +34,28 @@ pub fn inputs_section(doc: &mut Document, p: &Problem, sha256: &str) {
         vec![name.to_string(), sym.to_string(), value, unit.to_string()]
     };
     let mut rows = vec![
-        row("mass", "m", f(v.mass, 2), "kg"),
-        row("pitch inertia about CB", "I_y", f(v.inertia_y, 2), "kg·m²"),
-        row(
-            "added mass surge / heave",
-            "X_u̇ / Z_ẇ",
+        keyed(&[&V::MASS_KG], f(v.mass, 2)),
+        keyed(&[&V::INERTIA_PITCH_KGM2], f(v.inertia_y, 2)),
+        keyed(
+            &[&V::ADDED_MASS_SURGE_KG, &V::ADDED_MASS_HEAVE_KG],
             format!("{} / {}", v.x_udot, v.z_wdot),
-            "kg",
         ),
-        row("added inertia pitch", "M_q̇", v.m_qdot.to_string(), "kg·m²"),
-        row(
-            "linear damping surge / heave",
-            "X_u / Z_w",
+        keyed(&[&V::ADDED_MASS_PITCH_KGM2], v.m_qdot.to_string()),
+        keyed(
+            &[&V::DAMPING_SURGE_KGPS, &V::DAMPING_HEAVE_KGPS],
             format!("{} / {}", v.x_u, v.z_w),
-            "kg/s",
         ),
-        row("linear damping pitch", "M_q", v.m_q.to_string(), "kg·m²/s"),
-        row(
-            "quadratic damping surge / heave",
-            "X_|u|u / Z_|w|w",
+        keyed(&[&V::DAMPING_PITCH_KGM2PS], v.m_q.to_string()),
+        keyed(
+            &[&V::QUAD_DAMPING_SURGE_KGPM, &V::QUAD_DAMPING_HEAVE_KGPM],
             format!("{} / {}", v.x_uu, v.z_ww),
-            "kg/m",
         ),
-        row(
-            "quadratic damping pitch",
-            "M_|q|q",
-            v.m_qq.to_string(),
-            "kg·m²",
-        ),
-        row(
-            "weight / buoyancy",
-            "W / B",
+        keyed(&[&V::QUAD_DAMPING_PITCH_KGM2], v.m_qq.to_string()),
+        keyed(
+            &[&V::WEIGHT_N, &V::BUOYANCY_N],
             format!("{} / {}", v.weight, v.buoyancy),
-            "N",
         ),
-        row(
-            "CG forward of / below CB",
-            "x_g / z_g",
-            format!("{} / {}", v.x_g, v.z_g),
-            "m",
-        ),
+        keyed(&[&V::CG_X_M, &V::CG_Z_M], format!("{} / {}", v.x_g, v.z_g)),
         row("water density", "ρ", f(p.water.density, 1), "kg/m³"),
         row("tow speed", "u₀", f(p.tow.speed, 2), "m/s"),
         row(
