@@ -10,11 +10,19 @@ use super::table::{opt_table, opt_tables, table, tables};
 /// The serde defaults of the keys of tables that also have required keys: each returns the
 /// default its key declares.
 mod d {
-    use super::{defaults, keys::vehicle as v};
+    use super::defaults;
+    use super::keys::{controller as k, elevators as e, tow as t, vehicle as v};
     defaults! {
         cg_x_m: f64 = v::CG_X_M;
         cg_z_m: f64 = v::CG_Z_M;
         cg_y_m: f64 = v::CG_Y_M;
+        point_x_m: f64 = t::POINT_X_M;
+        count: i64 = e::COUNT;
+        lateral_offset_m: f64 = e::LATERAL_OFFSET_M;
+        anti_windup: bool = k::ANTI_WINDUP;
+        roll_kp: f64 = k::ROLL_KP;
+        roll_kd: f64 = k::ROLL_KD;
+        roll_ki: f64 = k::ROLL_KI;
     }
 }
 
@@ -206,36 +214,23 @@ pub struct VehicleFile {
 }
 
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct WaterFile {
-    #[serde(default = "default_density")]
     pub density_kgpm3: f64,
-    #[serde(default = "default_viscosity")]
     pub kinematic_viscosity_m2ps: f64,
 }
 
 impl Default for WaterFile {
     fn default() -> Self {
         Self {
-            density_kgpm3: default_density(),
-            kinematic_viscosity_m2ps: default_viscosity(),
+            density_kgpm3: DEFAULT_DENSITY_KGPM3,
+            kinematic_viscosity_m2ps: keys::water::KINEMATIC_VISCOSITY_M2PS.real_default(),
         }
     }
 }
 
-/// Sea water at 15 °C, m²/s (MODEL.md section 8).
-pub const DEFAULT_KINEMATIC_VISCOSITY_M2PS: f64 = 1.19e-6;
-
-fn default_viscosity() -> f64 {
-    DEFAULT_KINEMATIC_VISCOSITY_M2PS
-}
-
 /// Sea water, kg/m³.
-pub const DEFAULT_DENSITY_KGPM3: f64 = 1025.0;
-
-fn default_density() -> f64 {
-    DEFAULT_DENSITY_KGPM3
-}
+pub const DEFAULT_DENSITY_KGPM3: f64 = keys::water::DENSITY_KGPM3.real_default();
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -243,7 +238,7 @@ pub struct TowFile {
     pub speed_mps: f64,
     pub force_forward_n: f64,
     pub force_up_n: f64,
-    #[serde(default)]
+    #[serde(default = "d::point_x_m")]
     pub point_x_m: f64,
     pub point_height_m: f64,
 }
@@ -251,7 +246,7 @@ pub struct TowFile {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ElevatorsFile {
-    #[serde(default = "default_count")]
+    #[serde(default = "d::count")]
     pub count: i64,
     pub area_m2: f64,
     /// Required with the linear foil, not used with a table.
@@ -266,25 +261,19 @@ pub struct ElevatorsFile {
     pub span_efficiency: Option<f64>,
     /// y_e, each elevator's centre from the centreline, m (MODEL.md section 11); 0: the
     /// elevators have no roll authority.
-    #[serde(default)]
+    #[serde(default = "d::lateral_offset_m")]
     pub lateral_offset_m: f64,
 }
 
 /// `[fins]`: the vertical tail fins (MODEL.md section 11); each unset key takes its default
 /// from `[elevators]`.
 #[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct FinsFile {
     /// s_v, total area of the fins, m² (default twice `elevators.area_m2`).
-    #[serde(default)]
     pub area_m2: Option<f64>,
     /// l_v, the fins' centre aft of CB, m (default `elevators.lever_arm_m`).
-    #[serde(default)]
     pub lever_arm_m: Option<f64>,
-}
-
-fn default_count() -> i64 {
-    2
 }
 
 #[derive(Debug, Deserialize)]
@@ -293,23 +282,21 @@ pub struct ControllerFile {
     pub kp: f64,
     pub kd: f64,
     pub ki: f64,
-    #[serde(default)]
+    #[serde(default = "d::anti_windup")]
     pub anti_windup: bool,
     /// The roll PID of MODEL.md section 11 (0: the paper's, no roll control).
-    #[serde(default)]
+    #[serde(default = "d::roll_kp")]
     pub roll_kp: f64,
-    #[serde(default)]
+    #[serde(default = "d::roll_kd")]
     pub roll_kd: f64,
-    #[serde(default)]
+    #[serde(default = "d::roll_ki")]
     pub roll_ki: f64,
 }
 
 #[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct ActuatorFile {
-    #[serde(default)]
     pub time_constant_s: Option<f64>,
-    #[serde(default)]
     pub rate_limit_degps: Option<f64>,
 }
 

@@ -4,14 +4,15 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use super::bounds::{self as b, Num};
+use super::bounds::Num;
 use super::checker::Checker;
 use super::file::ElevatorsFile;
+use super::keys::elevators as E;
 use crate::foil::FoilTable;
 use crate::model::ElevatorFoil;
 
 /// The default span efficiency of the finite-span transform (MODEL.md section 8).
-pub const DEFAULT_SPAN_EFFICIENCY: f64 = 0.9;
+pub const DEFAULT_SPAN_EFFICIENCY: f64 = E::SPAN_EFFICIENCY.real_default();
 
 /// The foil of `[elevators]`, and the file it was read from (an input of the run). Errors are
 /// reported on `c`; `Linear` is returned in their place.
@@ -24,17 +25,17 @@ pub fn validate_foil(
     let name = e.foil.as_deref().unwrap_or("linear");
     if name == "linear" {
         for (key, v) in [
-            ("elevators.chord_m", e.chord_m),
-            ("elevators.aspect_ratio", e.aspect_ratio),
-            ("elevators.span_efficiency", e.span_efficiency),
+            (E::CHORD_M.path, e.chord_m),
+            (E::ASPECT_RATIO.path, e.aspect_ratio),
+            (E::SPAN_EFFICIENCY.path, e.span_efficiency),
         ] {
             if let Some(v) = v {
                 c.fail(key, Num(v), "only with a foil table (elevators.foil)");
             }
         }
         for (key, v) in [
-            ("elevators.lift_slope_per_deg", e.lift_slope_per_deg),
-            ("elevators.drag_slope_per_deg", e.drag_slope_per_deg),
+            (E::LIFT_SLOPE_PER_DEG.path, e.lift_slope_per_deg),
+            (E::DRAG_SLOPE_PER_DEG.path, e.drag_slope_per_deg),
         ] {
             if v.is_none() {
                 c.fail(key, "(missing)", "required with the linear foil");
@@ -43,8 +44,8 @@ pub fn validate_foil(
         return (ElevatorFoil::Linear, None);
     }
     for (key, v) in [
-        ("elevators.lift_slope_per_deg", e.lift_slope_per_deg),
-        ("elevators.drag_slope_per_deg", e.drag_slope_per_deg),
+        (E::LIFT_SLOPE_PER_DEG.path, e.lift_slope_per_deg),
+        (E::DRAG_SLOPE_PER_DEG.path, e.drag_slope_per_deg),
     ] {
         if let Some(v) = v {
             c.fail(
@@ -63,18 +64,18 @@ pub fn validate_foil(
     };
     let Some(chord) = e.chord_m else {
         c.fail(
-            "elevators.chord_m",
+            E::CHORD_M.path,
             "(missing)",
             "required with a foil table (Re = u·c/ν)",
         );
         return (ElevatorFoil::Linear, source);
     };
-    let chord = c.bounded("elevators.chord_m", chord, &b::CHORD_M);
+    let chord = c.key(&E::CHORD_M, chord);
     let table = match e.aspect_ratio {
         None => {
             if let Some(v) = e.span_efficiency {
                 c.fail(
-                    "elevators.span_efficiency",
+                    E::SPAN_EFFICIENCY.path,
                     v,
                     "only with elevators.aspect_ratio",
                 );
@@ -82,13 +83,13 @@ pub fn validate_foil(
             table
         }
         Some(a) => {
-            let a = c.bounded("elevators.aspect_ratio", a, &b::ASPECT_RATIO);
+            let a = c.key(&E::ASPECT_RATIO, a);
             let eff = e.span_efficiency.unwrap_or(DEFAULT_SPAN_EFFICIENCY);
-            let eff = c.bounded("elevators.span_efficiency", eff, &b::SPAN_EFFICIENCY);
+            let eff = c.key(&E::SPAN_EFFICIENCY, eff);
             match table.with_finite_span(a, eff) {
                 Ok(t) => Arc::new(t),
                 Err(err) => {
-                    c.fail("elevators.aspect_ratio", Num(a), &err.to_string());
+                    c.fail(E::ASPECT_RATIO.path, Num(a), &err.to_string());
                     table
                 }
             }

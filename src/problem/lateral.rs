@@ -4,10 +4,10 @@
 //! against its bound; [`LateralKeys::resolve`] then starts from the body-of-revolution defaults
 //! of [`Lateral::symmetric`] and overrides them with the values the file gives.
 
-use super::bounds::{self as b, Bound, Num};
+use super::bounds::{self as b, Num};
 use super::checker::Checker;
 use super::file::{PlacementFile, ProblemFile};
-use super::keys::vehicle as V;
+use super::keys::{controller as K, elevators as E, fins as F, vehicle as V};
 use crate::model::{Elevators, Lateral, OperatingCondition, RollController, Vehicle, Water};
 use crate::units::deg_to_rad;
 
@@ -38,9 +38,6 @@ const NO_ROLL_AUTHORITY: &str =
 /// Check every lateral key of `f` against its bound, and the roll gains against the
 /// elevators' offset (a roll PID needs y_e > 0).
 pub(super) fn validate_lateral(c: &mut Checker, f: &ProblemFile) -> LateralKeys {
-    let opt = |c: &mut Checker, key: &str, x: Option<f64>, bound: &Bound| {
-        x.map(|x| c.bounded(key, x, bound))
-    };
     let v = &f.vehicle;
     let keys = LateralKeys {
         y_vdot: c.opt_key(&V::ADDED_MASS_SWAY_KG, v.added_mass_sway_kg),
@@ -55,31 +52,27 @@ pub(super) fn validate_lateral(c: &mut Checker, f: &ProblemFile) -> LateralKeys 
         inertia_x: c.opt_key(&V::INERTIA_ROLL_KGM2, v.inertia_roll_kgm2),
         inertia_z: c.opt_key(&V::INERTIA_YAW_KGM2, v.inertia_yaw_kgm2),
         y_g: c.key(&V::CG_Y_M, v.cg_y_m),
-        elevator_offset: c.bounded(
-            "elevators.lateral_offset_m",
-            f.elevators.lateral_offset_m,
-            &b::ARM_OR_ZERO_M,
-        ),
+        elevator_offset: c.key(&E::LATERAL_OFFSET_M, f.elevators.lateral_offset_m),
         fin_area: f
             .fins
             .as_ref()
-            .and_then(|fins| opt(c, "fins.area_m2", fins.area_m2, &b::AREA_OR_ZERO_M2)),
+            .and_then(|fins| c.opt_key(&F::AREA_M2, fins.area_m2)),
         fin_lever: f
             .fins
             .as_ref()
-            .and_then(|fins| opt(c, "fins.lever_arm_m", fins.lever_arm_m, &b::ARM_OR_ZERO_M)),
+            .and_then(|fins| c.opt_key(&F::LEVER_ARM_M, fins.lever_arm_m)),
         roll: RollController {
-            kp: c.bounded("controller.roll_kp", f.controller.roll_kp, &b::GAIN),
-            kd: c.bounded("controller.roll_kd", f.controller.roll_kd, &b::GAIN),
-            ki: c.bounded("controller.roll_ki", f.controller.roll_ki, &b::GAIN),
+            kp: c.key(&K::ROLL_KP, f.controller.roll_kp),
+            kd: c.key(&K::ROLL_KD, f.controller.roll_kd),
+            ki: c.key(&K::ROLL_KI, f.controller.roll_ki),
         },
     };
     if keys.elevator_offset == 0.0 {
         let k = &keys.roll;
         for (key, gain) in [
-            ("controller.roll_kp", k.kp),
-            ("controller.roll_kd", k.kd),
-            ("controller.roll_ki", k.ki),
+            (K::ROLL_KP.path, k.kp),
+            (K::ROLL_KD.path, k.kd),
+            (K::ROLL_KI.path, k.ki),
         ] {
             // An out-of-bounds gain is reported by its bound already.
             if gain != 0.0 && b::GAIN.contains(gain) {

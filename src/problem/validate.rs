@@ -4,7 +4,9 @@
 use super::bounds::{self as b, Num};
 use super::checker::Checker;
 use super::file::*;
-use super::keys::vehicle as V;
+use super::keys::{
+    actuator as A, controller as K, elevators as E, tow as T, vehicle as V, water as W,
+};
 use super::{FieldError, NamedPoint, Problem};
 use crate::model::*;
 use crate::units::{deg_to_rad, per_deg_to_per_rad};
@@ -52,53 +54,40 @@ pub fn validate(
         }
     }
     let water = Water {
-        density: c.bounded(
-            "water.density_kgpm3",
-            f.water.density_kgpm3,
-            &b::DENSITY_KGPM3,
-        ),
-        kinematic_viscosity: c.bounded(
-            "water.kinematic_viscosity_m2ps",
+        density: c.key(&W::DENSITY_KGPM3, f.water.density_kgpm3),
+        kinematic_viscosity: c.key(
+            &W::KINEMATIC_VISCOSITY_M2PS,
             f.water.kinematic_viscosity_m2ps,
-            &b::KINEMATIC_VISCOSITY_M2PS,
         ),
     };
 
     let t = &f.tow;
     let tow = Tow {
-        speed: c.bounded("tow.speed_mps", t.speed_mps, &b::SPEED_MPS),
-        f_cx: c.bounded(
-            "tow.force_forward_n",
-            t.force_forward_n,
-            &b::FORCE_OR_ZERO_N,
-        ),
-        f_cz: c.bounded("tow.force_up_n", t.force_up_n, &b::FORCE_N),
-        r_cx: c.bounded("tow.point_x_m", t.point_x_m, &b::POSITION_M),
-        h_c: c.bounded("tow.point_height_m", t.point_height_m, &b::POSITION_M),
+        speed: c.key(&T::SPEED_MPS, t.speed_mps),
+        f_cx: c.key(&T::FORCE_FORWARD_N, t.force_forward_n),
+        f_cz: c.key(&T::FORCE_UP_N, t.force_up_n),
+        r_cx: c.key(&T::POINT_X_M, t.point_x_m),
+        h_c: c.key(&T::POINT_HEIGHT_M, t.point_height_m),
     };
 
     let e = &f.elevators;
-    let count = c.integer("elevators.count", e.count, b::ELEVATOR_COUNT);
-    let max_defl = c.bounded(
-        "elevators.max_deflection_deg",
-        e.max_deflection_deg,
-        &b::MAX_DEFLECTION_DEG,
-    );
+    let count = c.int_key(&E::COUNT, e.count);
+    let max_defl = c.key(&E::MAX_DEFLECTION_DEG, e.max_deflection_deg);
     let mut elevators = Elevators {
         count: count as u32,
-        area: c.bounded("elevators.area_m2", e.area_m2, &b::AREA_M2),
-        lift_slope: per_deg_to_per_rad(c.bounded(
-            "elevators.lift_slope_per_deg",
-            e.lift_slope_per_deg.unwrap_or(b::LIFT_SLOPE_PER_DEG.lo),
-            &b::LIFT_SLOPE_PER_DEG,
-        )),
-        drag_slope: per_deg_to_per_rad(c.bounded(
-            "elevators.drag_slope_per_deg",
-            e.drag_slope_per_deg.unwrap_or(0.0),
-            &b::DRAG_SLOPE_PER_DEG,
-        )),
+        area: c.key(&E::AREA_M2, e.area_m2),
+        lift_slope: per_deg_to_per_rad(
+            c.key(
+                &E::LIFT_SLOPE_PER_DEG,
+                e.lift_slope_per_deg
+                    .unwrap_or(E::LIFT_SLOPE_PER_DEG.bound().lo),
+            ),
+        ),
+        drag_slope: per_deg_to_per_rad(
+            c.key(&E::DRAG_SLOPE_PER_DEG, e.drag_slope_per_deg.unwrap_or(0.0)),
+        ),
         delta_max: deg_to_rad(max_defl),
-        lever_arm: c.bounded("elevators.lever_arm_m", e.lever_arm_m, &b::LEVER_ARM_M),
+        lever_arm: c.key(&E::LEVER_ARM_M, e.lever_arm_m),
         foil: ElevatorFoil::Linear,
     };
     let (foil, foil_source) = super::foil::validate_foil(&mut c, e, base, elevators.delta_max);
@@ -106,9 +95,9 @@ pub fn validate(
 
     let k = &f.controller;
     let controller = Controller {
-        kp: c.bounded("controller.kp", k.kp, &b::GAIN),
-        kd: c.bounded("controller.kd", k.kd, &b::GAIN),
-        ki: c.bounded("controller.ki", k.ki, &b::GAIN),
+        kp: c.key(&K::KP, k.kp),
+        kd: c.key(&K::KD, k.kd),
+        ki: c.key(&K::KI, k.ki),
         anti_windup: k.anti_windup,
     };
     let actuator = validate_actuator(&mut c, "actuator", &f.actuator);
@@ -229,10 +218,10 @@ pub(super) fn validate_actuator(c: &mut Checker, key: &str, a: &ActuatorFile) ->
     Actuator {
         time_constant: a
             .time_constant_s
-            .map(|x| c.bounded(&format!("{key}.time_constant_s"), x, &b::TIME_CONSTANT_S)),
-        rate_limit: a.rate_limit_degps.map(|x| {
-            deg_to_rad(c.bounded(&format!("{key}.rate_limit_degps"), x, &b::RATE_LIMIT_DEGPS))
-        }),
+            .map(|x| c.key_at(key, &A::TIME_CONSTANT_S, x)),
+        rate_limit: a
+            .rate_limit_degps
+            .map(|x| deg_to_rad(c.key_at(key, &A::RATE_LIMIT_DEGPS, x))),
     }
 }
 

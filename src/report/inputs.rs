@@ -3,7 +3,9 @@
 use super::document::Document;
 use super::fmt::f;
 use crate::problem::Problem;
-use crate::problem::keys::{Key, joined_name, vehicle as V};
+use crate::problem::keys::{
+    Key, controller as K, elevators as E, joined_name, tow as T, vehicle as V, water as W,
+};
 
 /// A row of the inputs table for one or more keys of one unit: their name and symbols from
 /// the declarations (`added mass surge / heave`, `X_u̇ / Z_ẇ`), the value cell as given.
@@ -16,6 +18,11 @@ fn keyed(keys: &[&Key], value: String) -> Vec<String> {
         value,
         keys[0].unit.to_string(),
     ]
+}
+
+/// One field of each key, joined by ", " (`K_p, K_d, K_i`).
+fn listed(keys: &[&Key], field: fn(&Key) -> &'static str) -> String {
+    keys.iter().map(|k| field(k)).collect::<Vec<_>>().join(", ")
 }
 
 pub fn inputs_section(doc: &mut Document, p: &Problem, sha256: &str) {
@@ -56,64 +63,48 @@ pub fn inputs_section(doc: &mut Document, p: &Problem, sha256: &str) {
             format!("{} / {}", v.weight, v.buoyancy),
         ),
         keyed(&[&V::CG_X_M, &V::CG_Z_M], format!("{} / {}", v.x_g, v.z_g)),
-        row("water density", "ρ", f(p.water.density, 1), "kg/m³"),
-        row("tow speed", "u₀", f(p.tow.speed, 2), "m/s"),
-        row(
-            "tow force forward / up",
-            "f_cx / f_cz",
+        keyed(&[&W::DENSITY_KGPM3], f(p.water.density, 1)),
+        keyed(&[&T::SPEED_MPS], f(p.tow.speed, 2)),
+        keyed(
+            &[&T::FORCE_FORWARD_N, &T::FORCE_UP_N],
             format!("{} / {}", p.tow.f_cx, p.tow.f_cz),
-            "N",
         ),
-        row(
-            "towing point forward of / above CB",
-            "r_cx / h_c",
+        keyed(
+            &[&T::POINT_X_M, &T::POINT_HEIGHT_M],
             format!("{} / {}", p.tow.r_cx, p.tow.h_c),
-            "m",
         ),
         row(
             "elevators",
-            "n × s",
+            &format!("{} × {}", E::COUNT.symbol, E::AREA_M2.symbol),
             format!("{} × {}", e.count, e.area),
-            "m²",
+            E::AREA_M2.unit,
         ),
         match &e.foil {
-            crate::model::ElevatorFoil::Linear => row(
-                "lift / drag slope",
-                "C_Lδ / C_Dδ",
+            crate::model::ElevatorFoil::Linear => keyed(
+                &[&E::LIFT_SLOPE_PER_DEG, &E::DRAG_SLOPE_PER_DEG],
                 format!(
                     "{:.4} / {:.4}",
                     e.lift_slope.to_radians(),
                     e.drag_slope.to_radians()
                 ),
-                "1/deg",
             ),
             crate::model::ElevatorFoil::Table { chord, .. } => row(
-                "foil table, chord",
-                "c",
+                &format!("foil table, {}", E::CHORD_M.name),
+                E::CHORD_M.symbol,
                 format!(
                     "{}, {chord}",
                     crate::figures::foil_table_name(p).unwrap_or_default()
                 ),
-                "m",
+                E::CHORD_M.unit,
             ),
         },
-        row(
-            "deflection limit",
-            "δ_max",
-            f(e.delta_max.to_degrees(), 1),
-            "deg",
-        ),
-        row(
-            "elevator lever arm aft of CB",
-            "l_e",
-            e.lever_arm.to_string(),
-            "m",
-        ),
+        keyed(&[&E::MAX_DEFLECTION_DEG], f(e.delta_max.to_degrees(), 1)),
+        keyed(&[&E::LEVER_ARM_M], e.lever_arm.to_string()),
         row(
             "PID gains",
-            "K_p, K_d, K_i",
+            &listed(&[&K::KP, &K::KD, &K::KI], |k| k.symbol),
             format!("{}, {}, {}", k.kp, k.kd, k.ki),
-            "deg/deg, deg/(deg/s), deg/(deg·s)",
+            &listed(&[&K::KP, &K::KD, &K::KI], |k| k.unit),
         ),
     ];
     let b = &p.placement;

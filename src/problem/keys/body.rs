@@ -200,3 +200,197 @@ pub mod vehicle {
         &CG_Y_M,
     ];
 }
+
+/// `[water]` (both keys have defaults: the table may be left out).
+pub mod water {
+    use super::super::Default::Real;
+    use super::super::Key;
+    use crate::problem::bounds as b;
+
+    pub const DENSITY_KGPM3: Key = Key::real("water.density_kgpm3", b::DENSITY_KGPM3, "kg/m³")
+        .or(Real(1025.0))
+        .shown("water density", "ρ")
+        .doc("Water density (sea water by default).");
+    pub const KINEMATIC_VISCOSITY_M2PS: Key = Key::real(
+        "water.kinematic_viscosity_m2ps",
+        b::KINEMATIC_VISCOSITY_M2PS,
+        "m²/s",
+    )
+    .or(Real(1.19e-6))
+    .shown("kinematic viscosity", "ν")
+    .doc(
+        "Kinematic viscosity (sea water at 15 °C by default); sets a foil table's Reynolds number.",
+    );
+
+    pub const ALL: &[&Key] = &[&DENSITY_KGPM3, &KINEMATIC_VISCOSITY_M2PS];
+}
+
+/// `[tow]`: the nominal tow and the design's towing point (MODEL.md sections 2–4).
+pub mod tow {
+    use super::super::Default::Real;
+    use super::super::Key;
+    use crate::problem::bounds as b;
+
+    pub const SPEED_MPS: Key = Key::real("tow.speed_mps", b::SPEED_MPS, "m/s")
+        .shown("tow speed", "u₀")
+        .doc("Nominal tow speed.");
+    pub const FORCE_FORWARD_N: Key = Key::real("tow.force_forward_n", b::FORCE_OR_ZERO_N, "N")
+        .shown("tow force forward", "f_cx")
+        .doc("Forward component of the cable force at the towing point.");
+    pub const FORCE_UP_N: Key = Key::real("tow.force_up_n", b::FORCE_N, "N")
+        .shown("tow force up", "f_cz")
+        .doc("Upward component of the cable force at the towing point.");
+    pub const POINT_X_M: Key = Key::real("tow.point_x_m", b::POSITION_M, "m")
+        .or(Real(0.0))
+        .shown("towing point forward of CB", "r_cx")
+        .doc("The design's towing point, forward of CB.");
+    pub const POINT_HEIGHT_M: Key = Key::real("tow.point_height_m", b::POSITION_M, "m")
+        .shown("towing point above CB", "h_c")
+        .doc("The design's towing point, above CB.");
+
+    pub const ALL: &[&Key] = &[
+        &SPEED_MPS,
+        &FORCE_FORWARD_N,
+        &FORCE_UP_N,
+        &POINT_X_M,
+        &POINT_HEIGHT_M,
+    ];
+}
+
+/// `[elevators]`: the pitch (and roll) control surfaces (MODEL.md sections 3, 8, 11).
+pub mod elevators {
+    use super::super::Default::{Int, Real};
+    use super::super::Key;
+    use crate::problem::bounds as b;
+
+    pub const COUNT: Key = Key::int("elevators.count", b::ELEVATOR_COUNT)
+        .or(Int(2))
+        .shown("elevator count", "n")
+        .doc("Number of elevators (left and right in a 6-DOF run).");
+    pub const AREA_M2: Key = Key::real("elevators.area_m2", b::AREA_M2, "m²")
+        .shown("elevator area", "s")
+        .doc("Area of one elevator.");
+    pub const LIFT_SLOPE_PER_DEG: Key = Key::real(
+        "elevators.lift_slope_per_deg",
+        b::LIFT_SLOPE_PER_DEG,
+        "1/deg",
+    )
+    .unset("required with the linear foil; not used with a foil table")
+    .shown("lift slope", "C_Lδ")
+    .doc("Lift slope of the linear foil.");
+    pub const DRAG_SLOPE_PER_DEG: Key = Key::real(
+        "elevators.drag_slope_per_deg",
+        b::DRAG_SLOPE_PER_DEG,
+        "1/deg",
+    )
+    .unset("required with the linear foil; not used with a foil table")
+    .shown("drag slope", "C_Dδ")
+    .doc("Drag slope of the linear foil.");
+    pub const MAX_DEFLECTION_DEG: Key =
+        Key::real("elevators.max_deflection_deg", b::MAX_DEFLECTION_DEG, "deg")
+            .shown("deflection limit", "δ_max")
+            .doc("Elevator deflection limit, either way.");
+    pub const LEVER_ARM_M: Key = Key::real("elevators.lever_arm_m", b::LEVER_ARM_M, "m")
+        .shown("elevator lever arm aft of CB", "l_e")
+        .doc("The elevators' centre of pressure, aft of CB.");
+    pub const CHORD_M: Key = Key::real("elevators.chord_m", b::CHORD_M, "m")
+        .unset("required with a foil table; not used with the linear foil")
+        .shown("chord", "c")
+        .doc("Elevator chord (sets the Reynolds number u·c/ν of a foil table).");
+    pub const ASPECT_RATIO: Key = Key::real("elevators.aspect_ratio", b::ASPECT_RATIO, "")
+        .unset("no finite-span transform")
+        .shown("aspect ratio", "A")
+        .doc("Effective aspect ratio of a foil table's finite-span transform (MODEL.md §8).");
+    pub const SPAN_EFFICIENCY: Key = Key::real("elevators.span_efficiency", b::SPAN_EFFICIENCY, "")
+        .or(Real(0.9))
+        .shown("span efficiency", "e")
+        .doc("Span efficiency of the finite-span transform (only with aspect_ratio).");
+    pub const LATERAL_OFFSET_M: Key =
+        Key::real("elevators.lateral_offset_m", b::ARM_OR_ZERO_M, "m")
+            .or(Real(0.0))
+            .shown("elevator offset from the centreline", "y_e")
+            .doc(
+                "Each elevator's centre from the centreline (0: no roll authority; MODEL.md §11).",
+            );
+
+    pub const ALL: &[&Key] = &[
+        &COUNT,
+        &AREA_M2,
+        &LIFT_SLOPE_PER_DEG,
+        &DRAG_SLOPE_PER_DEG,
+        &MAX_DEFLECTION_DEG,
+        &LEVER_ARM_M,
+        &CHORD_M,
+        &ASPECT_RATIO,
+        &SPAN_EFFICIENCY,
+        &LATERAL_OFFSET_M,
+    ];
+}
+
+/// `[fins]`: the vertical tail fins (MODEL.md section 11).
+pub mod fins {
+    use super::super::Key;
+    use crate::problem::bounds as b;
+
+    pub const AREA_M2: Key = Key::real("fins.area_m2", b::AREA_OR_ZERO_M2, "m²")
+        .unset("2 × elevators.area_m2")
+        .shown("fin area", "s_v")
+        .doc("Total area of the vertical fins (0: no fins).");
+    pub const LEVER_ARM_M: Key = Key::real("fins.lever_arm_m", b::ARM_OR_ZERO_M, "m")
+        .unset("elevators.lever_arm_m")
+        .shown("fin lever arm aft of CB", "l_v")
+        .doc("The fins' centre, aft of CB.");
+
+    pub const ALL: &[&Key] = &[&AREA_M2, &LEVER_ARM_M];
+}
+
+/// `[controller]`: the pitch PID and the roll PID (MODEL.md sections 6, 11).
+pub mod controller {
+    use super::super::Default::Real;
+    use super::super::Key;
+    use crate::problem::bounds as b;
+
+    pub const KP: Key = Key::real("controller.kp", b::GAIN, "deg/deg")
+        .shown("proportional gain", "K_p")
+        .doc("Pitch PID proportional gain.");
+    pub const KD: Key = Key::real("controller.kd", b::GAIN, "deg/(deg/s)")
+        .shown("derivative gain", "K_d")
+        .doc("Pitch PID derivative gain.");
+    pub const KI: Key = Key::real("controller.ki", b::GAIN, "deg/(deg·s)")
+        .shown("integral gain", "K_i")
+        .doc("Pitch PID integral gain.");
+    pub const ANTI_WINDUP: Key = Key::flag("controller.anti_windup", false)
+        .doc("Clamp the integral while the elevators are saturated.");
+    pub const ROLL_KP: Key = Key::real("controller.roll_kp", b::GAIN, "deg/deg")
+        .or(Real(0.0))
+        .shown("roll proportional gain", "K_p,φ")
+        .doc("Roll PID proportional gain (0: the paper's, no roll control).");
+    pub const ROLL_KD: Key = Key::real("controller.roll_kd", b::GAIN, "deg/(deg/s)")
+        .or(Real(0.0))
+        .shown("roll derivative gain", "K_d,φ")
+        .doc("Roll PID derivative gain.");
+    pub const ROLL_KI: Key = Key::real("controller.roll_ki", b::GAIN, "deg/(deg·s)")
+        .or(Real(0.0))
+        .shown("roll integral gain", "K_i,φ")
+        .doc("Roll PID integral gain.");
+
+    pub const ALL: &[&Key] = &[&KP, &KD, &KI, &ANTI_WINDUP, &ROLL_KP, &ROLL_KD, &ROLL_KI];
+}
+
+/// `[actuator]` (also a scenario's `actuator = {..}` and `[[tuning.actuator]]`).
+pub mod actuator {
+    use super::super::Key;
+    use crate::problem::bounds as b;
+
+    pub const TIME_CONSTANT_S: Key = Key::real("actuator.time_constant_s", b::TIME_CONSTANT_S, "s")
+        .unset("no lag: the elevators follow the command at once")
+        .shown("actuator lag", "T_a")
+        .doc("First-order lag of the elevator actuator.");
+    pub const RATE_LIMIT_DEGPS: Key =
+        Key::real("actuator.rate_limit_degps", b::RATE_LIMIT_DEGPS, "deg/s")
+            .unset("no rate limit")
+            .shown("actuator rate limit", "")
+            .doc("Largest elevator rate.");
+
+    pub const ALL: &[&Key] = &[&TIME_CONSTANT_S, &RATE_LIMIT_DEGPS];
+}

@@ -11,7 +11,7 @@
 mod body;
 mod reference;
 
-pub use body::vehicle;
+pub use body::{actuator, controller, elevators, fins, tow, vehicle, water};
 pub use reference::{REFERENCE_BEGIN, REFERENCE_END, joined_name, reference};
 
 use super::bounds::Bound;
@@ -204,4 +204,12 @@ macro_rules! defaults {
 pub(super) use defaults;
 
 /// Every table of keys in file order, with its heading in the reference.
-pub const TABLES: &[(&str, &[&Key])] = &[("[vehicle]", vehicle::ALL)];
+pub const TABLES: &[(&str, &[&Key])] = &[
+    ("[vehicle]", vehicle::ALL),
+    ("[water]", water::ALL),
+    ("[tow]", tow::ALL),
+    ("[elevators]", elevators::ALL),
+    ("[fins]", fins::ALL),
+    ("[controller]", controller::ALL),
+    ("[actuator]", actuator::ALL),
+];
