@@ -148,10 +148,10 @@ pub(super) fn entry_keys(
 ) -> (Option<f64>, Option<f64>) {
     let length = k
         .cable_length_m
-        .map(|l| c.bounded(&format!("{key}.cable_length_m"), l, &b::CABLE_LENGTH_M));
+        .map(|l| c.key_at(key, &super::keys::envelope::CABLE_LENGTH_M, l));
     let depth = k
         .depth_m
-        .map(|d| c.bounded(&format!("{key}.depth_m"), d, &b::DEPTH_M));
+        .map(|d| c.key_at(key, &super::keys::envelope::DEPTH_M, d));
     if let (Some(l), Some(max)) = (length, cable.and_then(|f| f.max_length_m)) {
         within_winch(c, &format!("{key}.cable_length_m"), l, max);
     }

@@ -11,7 +11,8 @@ use super::table::{opt_table, opt_tables, table, tables};
 /// default its key declares.
 mod d {
     use super::defaults;
-    use super::keys::{controller as k, elevators as e, tow as t, vehicle as v};
+    use super::keys::{controller as k, elevators as e, envelope as n, placement as p};
+    use super::keys::{tow as t, vehicle as v};
     defaults! {
         cg_x_m: f64 = v::CG_X_M;
         cg_z_m: f64 = v::CG_Z_M;
@@ -23,6 +24,11 @@ mod d {
         roll_kp: f64 = k::ROLL_KP;
         roll_kd: f64 = k::ROLL_KD;
         roll_ki: f64 = k::ROLL_KI;
+        required_margin_nm: f64 = p::REQUIRED_MARGIN_NM;
+        margin_tolerance_nm: f64 = p::MARGIN_TOLERANCE_NM;
+        roll_reserve_deg: f64 = p::ROLL_RESERVE_DEG;
+        pitch_target_deg: f64 = n::PITCH_TARGET_DEG;
+        disturbance_nm: f64 = n::DISTURBANCE_NM;
     }
 }
 
@@ -303,7 +309,7 @@ pub struct ActuatorFile {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PlacementFile {
-    #[serde(default)]
+    #[serde(default = "d::required_margin_nm")]
     pub required_margin_nm: f64,
     /// `[lo, hi]` ranges are read as any-length arrays so that the validator can name the key
     /// when the length is wrong (serde's `[f64; 2]` silently ignores extra elements).
@@ -321,19 +327,15 @@ pub struct PlacementFile {
     pub preferred_point_height_m: Option<f64>,
     #[serde(default)]
     pub preferred_cg_z_m: Option<f64>,
-    #[serde(default = "default_tolerance")]
+    #[serde(default = "d::margin_tolerance_nm")]
     pub margin_tolerance_nm: f64,
     /// δ_a,res, deflection each elevator keeps for roll control, deg (MODEL.md section 11).
-    #[serde(default)]
+    #[serde(default = "d::roll_reserve_deg")]
     pub roll_reserve_deg: f64,
 }
 
 /// Default second-stage tolerance on the worst-case margin, N·m.
-pub const DEFAULT_MARGIN_TOLERANCE_NM: f64 = 1.0;
-
-fn default_tolerance() -> f64 {
-    DEFAULT_MARGIN_TOLERANCE_NM
-}
+pub const DEFAULT_MARGIN_TOLERANCE_NM: f64 = keys::placement::MARGIN_TOLERANCE_NM.real_default();
 
 #[derive(Debug, Clone, Copy, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
@@ -355,9 +357,9 @@ pub struct ConditionFile {
     pub force_forward_rule: ForwardRuleFile,
     #[serde(default)]
     pub force_up_n: Option<f64>,
-    #[serde(default)]
+    #[serde(default = "d::pitch_target_deg")]
     pub pitch_target_deg: f64,
-    #[serde(default)]
+    #[serde(default = "d::disturbance_nm")]
     pub disturbance_nm: f64,
     /// Cable out at this condition (needs `[cable]`).
     #[serde(default)]
@@ -376,44 +378,29 @@ pub struct PointFile {
 }
 
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct SimulationFile {
-    #[serde(default = "default_dt")]
     pub dt_s: f64,
-    #[serde(default = "default_horizon")]
     pub horizon_s: f64,
-    #[serde(default = "default_band")]
     pub band_deg: f64,
 }
 
 impl Default for SimulationFile {
     fn default() -> Self {
         Self {
-            dt_s: default_dt(),
-            horizon_s: default_horizon(),
-            band_deg: default_band(),
+            dt_s: DEFAULT_DT_S,
+            horizon_s: DEFAULT_HORIZON_S,
+            band_deg: DEFAULT_BAND_DEG,
         }
     }
 }
 
 /// Default RK4 step, s.
-pub const DEFAULT_DT_S: f64 = 0.01;
+pub const DEFAULT_DT_S: f64 = keys::simulation::DT_S.real_default();
 /// Default scenario horizon, s.
-pub const DEFAULT_HORIZON_S: f64 = 60.0;
+pub const DEFAULT_HORIZON_S: f64 = keys::simulation::HORIZON_S.real_default();
 /// Default settling band, deg.
-pub const DEFAULT_BAND_DEG: f64 = 0.1;
-
-fn default_dt() -> f64 {
-    DEFAULT_DT_S
-}
-
-fn default_horizon() -> f64 {
-    DEFAULT_HORIZON_S
-}
-
-fn default_band() -> f64 {
-    DEFAULT_BAND_DEG
-}
+pub const DEFAULT_BAND_DEG: f64 = keys::simulation::BAND_DEG.real_default();
 
 #[derive(Debug, Clone, Copy, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]

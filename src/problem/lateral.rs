@@ -7,7 +7,7 @@
 use super::bounds::{self as b, Num};
 use super::checker::Checker;
 use super::file::{PlacementFile, ProblemFile};
-use super::keys::{controller as K, elevators as E, fins as F, vehicle as V};
+use super::keys::{controller as K, elevators as E, fins as F, placement as P, vehicle as V};
 use crate::model::{Elevators, Lateral, OperatingCondition, RollController, Vehicle, Water};
 use crate::units::deg_to_rad;
 
@@ -113,8 +113,8 @@ impl LateralKeys {
 /// `placement.roll_reserve_deg` in radians: δ_a,res in [0, δ_max) (MODEL.md section 11), so
 /// each elevator keeps some deflection for pitch. `max_deflection_deg` is the file's δ_max.
 pub(super) fn roll_reserve(c: &mut Checker, p: &PlacementFile, max_deflection_deg: f64) -> f64 {
-    let key = "placement.roll_reserve_deg";
-    let reserve = c.bounded(key, p.roll_reserve_deg, &b::ROLL_RESERVE_DEG);
+    let key = P::ROLL_RESERVE_DEG.path;
+    let reserve = c.key(&P::ROLL_RESERVE_DEG, p.roll_reserve_deg);
     if b::ROLL_RESERVE_DEG.contains(reserve)
         && b::MAX_DEFLECTION_DEG.contains(max_deflection_deg)
         && reserve >= max_deflection_deg
@@ -151,7 +151,7 @@ pub(super) fn check_reserve_below_usable(
         };
         if reserve >= u.deflection {
             c.fail(
-                "placement.roll_reserve_deg",
+                P::ROLL_RESERVE_DEG.path,
                 Num((reserve.to_degrees() * 1e9).round() / 1e9),
                 &format!(
                     "must be below the usable deflection {:.3} deg at envelope condition {:?} \

@@ -1,12 +1,12 @@
 //! Range checks and conversion of a parsed [`ProblemFile`] into the validated SI [`Problem`].
 //! Every rejected value is reported with its key path, the value, and the reason.
 
-use super::bounds::{self as b, Num};
+use super::bounds::Num;
 use super::checker::Checker;
 use super::file::*;
-use super::keys::{
-    actuator as A, controller as K, elevators as E, tow as T, vehicle as V, water as W,
-};
+use super::keys::{Key, actuator as A, controller as K, elevators as E, envelope as N};
+use super::keys::{placement as P, point as PT, simulation as S};
+use super::keys::{tow as T, vehicle as V, water as W};
 use super::{FieldError, NamedPoint, Problem};
 use crate::model::*;
 use crate::units::{deg_to_rad, per_deg_to_per_rad};
@@ -131,19 +131,15 @@ pub fn validate(
         }
         points.push(NamedPoint {
             name: p.name.clone(),
-            r_cx: c.bounded(&format!("{key}.point_x_m"), p.point_x_m, &b::POSITION_M),
-            x_g: c.bounded(&format!("{key}.cg_x_m"), p.cg_x_m, &b::POSITION_M),
+            r_cx: c.key_at(&key, &PT::POINT_X_M, p.point_x_m),
+            x_g: c.key_at(&key, &PT::CG_X_M, p.cg_x_m),
         });
     }
 
     let simulation = SimulationDefaults {
-        dt: c.bounded("simulation.dt_s", f.simulation.dt_s, &b::DT_S),
-        horizon: c.bounded(
-            "simulation.horizon_s",
-            f.simulation.horizon_s,
-            &b::HORIZON_S,
-        ),
-        band: deg_to_rad(c.bounded("simulation.band_deg", f.simulation.band_deg, &b::BAND_DEG)),
+        dt: c.key(&S::DT_S, f.simulation.dt_s),
+        horizon: c.key(&S::HORIZON_S, f.simulation.horizon_s),
+        band: deg_to_rad(c.key(&S::BAND_DEG, f.simulation.band_deg)),
     };
     let base = Design {
         r_cx: tow.r_cx,
@@ -232,27 +228,24 @@ fn validate_placement(
     vehicle: &Vehicle,
     max_deflection_deg: f64,
 ) -> PlacementSpec {
-    let r_cx = c.interval(
-        "placement.point_x_range_m",
-        &p.point_x_range_m,
-        &b::POSITION_M,
-    );
-    let x_g = c.interval("placement.cg_x_range_m", &p.cg_x_range_m, &b::POSITION_M);
+    let r_cx = c.interval_key(&P::POINT_X_RANGE_M, &p.point_x_range_m);
+    let x_g = c.interval_key(&P::CG_X_RANGE_M, &p.cg_x_range_m);
     let h_c = p
         .point_height_range_m
         .as_ref()
-        .map(|r| c.interval("placement.point_height_range_m", r, &b::POSITION_M));
+        .map(|r| c.interval_key(&P::POINT_HEIGHT_RANGE_M, r));
     let z_g = p
         .cg_z_range_m
         .as_ref()
-        .map(|r| c.interval("placement.cg_z_range_m", r, &b::POSITION_M));
+        .map(|r| c.interval_key(&P::CG_Z_RANGE_M, r));
     let pick = |c: &mut Checker,
-                key: &str,
+                key: &Key,
                 given: Option<f64>,
                 range: Option<Interval>,
                 fixed: f64| match (given, range) {
         (Some(v), Some(r)) => {
-            let v = c.bounded(key, v, &b::POSITION_M);
+            let v = c.key(key, v);
+            let key = key.path;
             if v.is_finite() && r.lo <= r.hi && !r.contains(v) {
                 c.fail(
                     key,
@@ -268,7 +261,7 @@ fn validate_placement(
         }
         (Some(v), None) => {
             c.fail(
-                key,
+                key.path,
                 Num(v),
                 "has no placement range to lie in (set the matching *_range_m)",
             );
@@ -280,49 +273,41 @@ fn validate_placement(
     let preferred = Design {
         r_cx: pick(
             c,
-            "placement.preferred_point_x_m",
+            &P::PREFERRED_POINT_X_M,
             p.preferred_point_x_m,
             Some(r_cx),
             tow.r_cx,
         ),
         x_g: pick(
             c,
-            "placement.preferred_cg_x_m",
+            &P::PREFERRED_CG_X_M,
             p.preferred_cg_x_m,
             Some(x_g),
             vehicle.x_g,
         ),
         h_c: pick(
             c,
-            "placement.preferred_point_height_m",
+            &P::PREFERRED_POINT_HEIGHT_M,
             p.preferred_point_height_m,
             h_c,
             tow.h_c,
         ),
         z_g: pick(
             c,
-            "placement.preferred_cg_z_m",
+            &P::PREFERRED_CG_Z_M,
             p.preferred_cg_z_m,
             z_g,
             vehicle.z_g,
         ),
     };
     PlacementSpec {
-        required_margin: c.bounded(
-            "placement.required_margin_nm",
-            p.required_margin_nm,
-            &b::MOMENT_OR_ZERO_NM,
-        ),
+        required_margin: c.key(&P::REQUIRED_MARGIN_NM, p.required_margin_nm),
         r_cx,
         x_g,
         h_c,
         z_g,
         preferred,
-        margin_tolerance: c.bounded(
-            "placement.margin_tolerance_nm",
-            p.margin_tolerance_nm,
-            &b::MOMENT_OR_ZERO_NM,
-        ),
+        margin_tolerance: c.key(&P::MARGIN_TOLERANCE_NM, p.margin_tolerance_nm),
         roll_reserve: super::lateral::roll_reserve(c, p, max_deflection_deg),
     }
 }
@@ -397,10 +382,10 @@ fn validate_envelope(
         };
         let f_cx_given = k
             .force_forward_n
-            .map(|f| c.bounded(&format!("{key}.force_forward_n"), f, &b::FORCE_OR_ZERO_N));
-        let f_cz = k.force_up_n.map_or(tow.f_cz, |f| {
-            c.bounded(&format!("{key}.force_up_n"), f, &b::FORCE_N)
-        });
+            .map(|f| c.key_at(&key, &N::FORCE_FORWARD_N, f));
+        let f_cz = k
+            .force_up_n
+            .map_or(tow.f_cz, |f| c.key_at(&key, &N::FORCE_UP_N, f));
         let cable_keys = super::cable::entry_keys(c, &key, k, cables.file);
         let speed = match (k.speed_mps, cable_keys, cables.usable(c)) {
             (None, (Some(length), Some(depth)), Some(cable)) => {
@@ -408,9 +393,7 @@ fn validate_envelope(
                     (f_cx_given.unwrap_or(forward_force_at(rule, tow, u)), f_cz)
                 })
             }
-            (given, ..) => given.map_or(tow.speed, |u| {
-                c.bounded(&format!("{key}.speed_mps"), u, &b::SPEED_MPS)
-            }),
+            (given, ..) => given.map_or(tow.speed, |u| c.key_at(&key, &N::SPEED_MPS, u)),
         };
         let f_cx = match f_cx_given {
             Some(f) => f,
@@ -419,9 +402,9 @@ fn validate_envelope(
                 // it out of range (a bad tow.force_forward_n is reported on its own key).
                 let f = forward_force_at(rule, tow, speed);
                 if rule == ForwardForceRule::SpeedSquared
-                    && b::FORCE_OR_ZERO_N.contains(tow.f_cx)
+                    && T::FORCE_FORWARD_N.bound().contains(tow.f_cx)
                     && f.is_finite()
-                    && !b::FORCE_OR_ZERO_N.contains(f)
+                    && !T::FORCE_FORWARD_N.bound().contains(f)
                 {
                     c.fail(
                         format!("{key}.speed_mps"),
@@ -430,23 +413,15 @@ fn validate_envelope(
                             "scales tow.force_forward_n to f_cx = {} N by the speed-squared \
                              rule; f_cx must be in {}",
                             Num(f),
-                            b::FORCE_OR_ZERO_N
+                            T::FORCE_FORWARD_N.bound()
                         ),
                     );
                 }
                 f
             }
         };
-        let pitch = c.bounded(
-            &format!("{key}.pitch_target_deg"),
-            k.pitch_target_deg,
-            &b::PITCH_TARGET_DEG,
-        );
-        let disturbance = c.bounded(
-            &format!("{key}.disturbance_nm"),
-            k.disturbance_nm,
-            &b::MOMENT_NM,
-        );
+        let pitch = c.key_at(&key, &N::PITCH_TARGET_DEG, k.pitch_target_deg);
+        let disturbance = c.key_at(&key, &N::DISTURBANCE_NM, k.disturbance_nm);
         let cable = cables.usable(c).and_then(|cable| {
             super::cable::cable_at(
                 c,

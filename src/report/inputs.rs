@@ -4,7 +4,8 @@ use super::document::Document;
 use super::fmt::f;
 use crate::problem::Problem;
 use crate::problem::keys::{
-    Key, controller as K, elevators as E, joined_name, tow as T, vehicle as V, water as W,
+    Key, controller as K, elevators as E, envelope as N, joined_name, placement as P, tow as T,
+    vehicle as V, water as W,
 };
 
 /// A row of the inputs table for one or more keys of one unit: their name and symbols from
@@ -108,29 +109,25 @@ pub fn inputs_section(doc: &mut Document, p: &Problem, sha256: &str) {
         ),
     ];
     let b = &p.placement;
-    rows.push(row(
-        "placement box r_cx",
-        "",
+    rows.push(keyed(
+        &[&P::POINT_X_RANGE_M],
         format!("[{}, {}]", b.r_cx.lo, b.r_cx.hi),
-        "m",
     ));
-    rows.push(row(
-        "placement box x_g",
-        "",
+    rows.push(keyed(
+        &[&P::CG_X_RANGE_M],
         format!("[{}, {}]", b.x_g.lo, b.x_g.hi),
-        "m",
     ));
-    rows.push(row("required margin", "", f(b.required_margin, 1), "N·m"));
+    rows.push(keyed(&[&P::REQUIRED_MARGIN_NM], f(b.required_margin, 1)));
     doc.table(&["quantity", "symbol", "value", "unit"], rows);
     doc.heading(2, "Operating envelope");
     doc.table(
         &[
             "condition",
-            "u [m/s]",
-            "f_cx [N]",
-            "f_cz [N]",
-            "θ_d [deg]",
-            "M_d [N·m]",
+            &N::SPEED_MPS.head(),
+            &N::FORCE_FORWARD_N.head(),
+            &N::FORCE_UP_N.head(),
+            &N::PITCH_TARGET_DEG.head(),
+            &N::DISTURBANCE_NM.head(),
         ],
         p.envelope
             .iter()

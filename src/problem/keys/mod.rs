@@ -9,9 +9,11 @@
 //! reference test with `TOWFISH_BLESS=1`.
 
 mod body;
+mod design;
 mod reference;
 
 pub use body::{actuator, controller, elevators, fins, tow, vehicle, water};
+pub use design::{envelope, placement, point, simulation};
 pub use reference::{REFERENCE_BEGIN, REFERENCE_END, joined_name, reference};
 
 use super::bounds::Bound;
@@ -145,6 +147,11 @@ impl Key {
         }
     }
 
+    /// A table column's head: symbol and unit (`u [m/s]`).
+    pub fn head(&self) -> String {
+        format!("{} [{}]", self.symbol, self.unit)
+    }
+
     /// The key's name inside its table (`mass_kg`).
     pub fn leaf(&self) -> &'static str {
         self.path.rsplit('.').next().unwrap_or(self.path)
@@ -212,4 +219,8 @@ pub const TABLES: &[(&str, &[&Key])] = &[
     ("[fins]", fins::ALL),
     ("[controller]", controller::ALL),
     ("[actuator]", actuator::ALL),
+    ("[placement]", placement::ALL),
+    ("[[envelope]]", envelope::ALL),
+    ("[[point]]", point::ALL),
+    ("[simulation]", simulation::ALL),
 ];
