@@ -5,6 +5,7 @@
 use super::bounds::{self as b, Num};
 use super::checker::Checker;
 use super::file::{CableFile, ConditionFile};
+use super::keys::cable as K;
 use crate::cable::{
     AxialDamping, Cable, LengthForDepth, SpeedForDepth, TowedCable, length_for_depth,
     mass_from_weight_in_water, speed_for_depth, weight_in_water_from_mass,
@@ -14,11 +15,11 @@ use crate::model::{CableAtCondition, CableGiven, Water};
 /// `[cable]`, checked; `None` when any of its values is rejected (or the water it needs is).
 pub(super) fn validate_cable(c: &mut Checker, f: &CableFile, water: &Water) -> Option<Cable> {
     let before = c.errors.len();
-    let diameter = c.bounded("cable.diameter_m", f.diameter_m, &b::CABLE_DIAMETER_M);
+    let diameter = c.key(&K::DIAMETER_M, f.diameter_m);
     let weight_in_water = match (f.weight_in_water_npm, f.mass_kgpm) {
-        (Some(w), None) => c.bounded("cable.weight_in_water_npm", w, &b::CABLE_WEIGHT_NPM),
+        (Some(w), None) => c.key(&K::WEIGHT_IN_WATER_NPM, w),
         (None, Some(m)) => {
-            let m = c.bounded("cable.mass_kgpm", m, &b::CABLE_MASS_KGPM);
+            let m = c.key(&K::MASS_KGPM, m);
             let w = weight_in_water_from_mass(m, diameter, water.density);
             if c.errors.len() == before
                 && b::DENSITY_KGPM3.contains(water.density)
@@ -54,45 +55,23 @@ pub(super) fn validate_cable(c: &mut Checker, f: &CableFile, water: &Water) -> O
             f64::NAN
         }
     };
-    let opt = |c: &mut Checker, key: &str, v: Option<f64>, bound: &b::Bound| {
-        v.map(|x| c.bounded(key, x, bound))
-    };
     let mass_per_length = f
         .mass_kgpm
         .unwrap_or_else(|| mass_from_weight_in_water(weight_in_water, diameter, water.density));
     let cable = Cable {
         diameter,
         weight_in_water,
-        normal_drag_coefficient: c.bounded(
-            "cable.normal_drag_coefficient",
-            f.normal_drag_coefficient,
-            &b::CABLE_DRAG_COEFFICIENT,
-        ),
-        tangential_drag_coefficient: c.bounded(
-            "cable.tangential_drag_coefficient",
+        normal_drag_coefficient: c.key(&K::NORMAL_DRAG_COEFFICIENT, f.normal_drag_coefficient),
+        tangential_drag_coefficient: c.key(
+            &K::TANGENTIAL_DRAG_COEFFICIENT,
             f.tangential_drag_coefficient,
-            &b::CABLE_DRAG_COEFFICIENT,
         ),
-        axial_stiffness: opt(
-            c,
-            "cable.axial_stiffness_n",
-            f.axial_stiffness_n,
-            &b::AXIAL_STIFFNESS_N,
-        ),
-        length: opt(c, "cable.length_m", f.length_m, &b::CABLE_LENGTH_M),
-        breaking_load: opt(
-            c,
-            "cable.breaking_load_n",
-            f.breaking_load_n,
-            &b::BREAKING_LOAD_N,
-        ),
-        max_length: opt(c, "cable.max_length_m", f.max_length_m, &b::CABLE_LENGTH_M),
+        axial_stiffness: c.opt_key(&K::AXIAL_STIFFNESS_N, f.axial_stiffness_n),
+        length: c.opt_key(&K::LENGTH_M, f.length_m),
+        breaking_load: c.opt_key(&K::BREAKING_LOAD_N, f.breaking_load_n),
+        max_length: c.opt_key(&K::MAX_LENGTH_M, f.max_length_m),
         mass_per_length,
-        added_mass_coefficient: c.bounded(
-            "cable.added_mass_coefficient",
-            f.added_mass_coefficient,
-            &b::ADDED_MASS_COEFFICIENT,
-        ),
+        added_mass_coefficient: c.key(&K::ADDED_MASS_COEFFICIENT, f.added_mass_coefficient),
         axial_damping: axial_damping(c, f),
     };
     if let (Some(l), Some(max)) = (cable.length, cable.max_length) {
@@ -104,13 +83,10 @@ pub(super) fn validate_cable(c: &mut Checker, f: &CableFile, water: &Water) -> O
 /// `axial_damping_ns` (B) or `axial_damping_ratio` (ζ; the default when neither is given).
 fn axial_damping(c: &mut Checker, f: &CableFile) -> AxialDamping {
     match (f.axial_damping_ns, f.axial_damping_ratio) {
-        (Some(ns), None) => {
-            AxialDamping::Coefficient(c.bounded("cable.axial_damping_ns", ns, &b::AXIAL_DAMPING_NS))
-        }
-        (None, ratio) => AxialDamping::Ratio(c.bounded(
-            "cable.axial_damping_ratio",
+        (Some(ns), None) => AxialDamping::Coefficient(c.key(&K::AXIAL_DAMPING_NS, ns)),
+        (None, ratio) => AxialDamping::Ratio(c.key(
+            &K::AXIAL_DAMPING_RATIO,
             ratio.unwrap_or(super::file::DEFAULT_AXIAL_DAMPING_RATIO),
-            &b::AXIAL_DAMPING_RATIO,
         )),
         (Some(_), Some(r)) => {
             c.fail(

@@ -99,6 +99,11 @@ impl Checker {
         self.integer(k.path, v, k.int_range())
     }
 
+    /// Integer key `k` of the entry at `at`.
+    pub(super) fn int_key_at(&mut self, at: &str, k: &Key, v: i64) -> i64 {
+        self.integer(&format!("{at}.{}", k.leaf()), v, k.int_range())
+    }
+
     /// Interval key `k` (`[lo, hi]`, each end inside its bound).
     pub(super) fn interval_key(&mut self, k: &Key, r: &[f64]) -> Interval {
         self.interval(k.path, r, k.bound())

@@ -11,8 +11,8 @@ use super::table::{opt_table, opt_tables, table, tables};
 /// default its key declares.
 mod d {
     use super::defaults;
+    use super::keys::{cable as c, sea_state as s, tow as t, vehicle as v};
     use super::keys::{controller as k, elevators as e, envelope as n, placement as p};
-    use super::keys::{tow as t, vehicle as v};
     defaults! {
         cg_x_m: f64 = v::CG_X_M;
         cg_z_m: f64 = v::CG_Z_M;
@@ -29,6 +29,13 @@ mod d {
         roll_reserve_deg: f64 = p::ROLL_RESERVE_DEG;
         pitch_target_deg: f64 = n::PITCH_TARGET_DEG;
         disturbance_nm: f64 = n::DISTURBANCE_NM;
+        gamma: f64 = s::GAMMA;
+        heading_deg: f64 = s::HEADING_DEG;
+        components: i64 = s::COMPONENTS;
+        sea_seed: i64 = s::SEED;
+        normal_drag_coefficient: f64 = c::NORMAL_DRAG_COEFFICIENT;
+        tangential_drag_coefficient: f64 = c::TANGENTIAL_DRAG_COEFFICIENT;
+        added_mass_coefficient: f64 = c::ADDED_MASS_COEFFICIENT;
     }
 }
 
@@ -77,32 +84,17 @@ pub struct SeaStateFile {
     pub name: String,
     pub significant_height_m: f64,
     pub peak_period_s: f64,
-    #[serde(default = "default_gamma")]
+    #[serde(default = "d::gamma")]
     pub gamma: f64,
-    #[serde(default = "default_heading")]
+    #[serde(default = "d::heading_deg")]
     pub heading_deg: f64,
-    #[serde(default = "default_components")]
+    #[serde(default = "d::components")]
     pub components: i64,
-    #[serde(default)]
+    #[serde(default = "d::sea_seed")]
     pub seed: i64,
     /// Rows `[omega_radps, gain]`, read as any-length arrays so a short row is named.
     #[serde(default)]
     pub rao: Option<Vec<Vec<f64>>>,
-}
-
-/// Default heading of a sea state, deg: head seas.
-pub const DEFAULT_HEADING_DEG: f64 = 180.0;
-
-fn default_gamma() -> f64 {
-    crate::sea::DEFAULT_GAMMA
-}
-
-fn default_heading() -> f64 {
-    DEFAULT_HEADING_DEG
-}
-
-fn default_components() -> i64 {
-    crate::sea::DEFAULT_COMPONENTS as i64
 }
 
 /// A scenario's regular ship heave, `heave = { amplitude_m, period_s }`.
@@ -123,9 +115,9 @@ pub struct CableFile {
     pub weight_in_water_npm: Option<f64>,
     #[serde(default)]
     pub mass_kgpm: Option<f64>,
-    #[serde(default = "default_normal_drag")]
+    #[serde(default = "d::normal_drag_coefficient")]
     pub normal_drag_coefficient: f64,
-    #[serde(default = "default_tangential_drag")]
+    #[serde(default = "d::tangential_drag_coefficient")]
     pub tangential_drag_coefficient: f64,
     #[serde(default)]
     pub axial_stiffness_n: Option<f64>,
@@ -136,7 +128,7 @@ pub struct CableFile {
     #[serde(default)]
     pub breaking_load_n: Option<f64>,
     /// C_a, transverse added mass (MODEL.md section 10).
-    #[serde(default = "default_added_mass")]
+    #[serde(default = "d::added_mass_coefficient")]
     pub added_mass_coefficient: f64,
     /// B, N·s; or `axial_damping_ratio` (not both).
     #[serde(default)]
@@ -145,27 +137,8 @@ pub struct CableFile {
     pub axial_damping_ratio: Option<f64>,
 }
 
-/// Default transverse added-mass coefficient C_a of a cable (MODEL.md section 10).
-pub const DEFAULT_CABLE_ADDED_MASS: f64 = 1.0;
 /// Default damping ratio of one segment's axial mode (MODEL.md section 10).
-pub const DEFAULT_AXIAL_DAMPING_RATIO: f64 = 0.5;
-
-fn default_added_mass() -> f64 {
-    DEFAULT_CABLE_ADDED_MASS
-}
-
-/// Default normal drag coefficient of a cable (on d; MODEL.md section 9).
-pub const DEFAULT_CABLE_NORMAL_DRAG: f64 = 1.5;
-/// Default tangential drag coefficient of a cable (on π d; MODEL.md section 9).
-pub const DEFAULT_CABLE_TANGENTIAL_DRAG: f64 = 0.01;
-
-fn default_normal_drag() -> f64 {
-    DEFAULT_CABLE_NORMAL_DRAG
-}
-
-fn default_tangential_drag() -> f64 {
-    DEFAULT_CABLE_TANGENTIAL_DRAG
-}
+pub const DEFAULT_AXIAL_DAMPING_RATIO: f64 = keys::cable::AXIAL_DAMPING_RATIO.real_default();
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]

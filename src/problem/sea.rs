@@ -3,6 +3,7 @@
 use super::bounds::{self as b, Num};
 use super::checker::{Checker, entry_key};
 use super::file::SeaStateFile;
+use super::keys::sea_state as K;
 use crate::sea::{RaoTable, SeaState};
 use crate::units::deg_to_rad;
 
@@ -22,20 +23,18 @@ pub(super) fn validate_sea_states(c: &mut Checker, entries: &[SeaStateFile]) -> 
                 "duplicate sea_state name",
             );
         }
-        let k = |name: &str| format!("{key}.{name}");
         out.push(SeaState {
             name: s.name.clone(),
-            significant_height: c.bounded(
-                &k("significant_height_m"),
-                s.significant_height_m,
-                &b::SIGNIFICANT_HEIGHT_M,
-            ),
-            peak_period: c.bounded(&k("peak_period_s"), s.peak_period_s, &b::WAVE_PERIOD_S),
-            gamma: c.bounded(&k("gamma"), s.gamma, &b::JONSWAP_GAMMA),
-            heading: deg_to_rad(c.bounded(&k("heading_deg"), s.heading_deg, &b::HEADING_DEG)),
-            components: c.integer(&k("components"), s.components, b::SEA_COMPONENTS) as usize,
-            seed: c.integer(&k("seed"), s.seed, b::SEED) as u64,
-            rao: s.rao.as_ref().and_then(|rows| rao(c, &k("rao"), rows)),
+            significant_height: c.key_at(&key, &K::SIGNIFICANT_HEIGHT_M, s.significant_height_m),
+            peak_period: c.key_at(&key, &K::PEAK_PERIOD_S, s.peak_period_s),
+            gamma: c.key_at(&key, &K::GAMMA, s.gamma),
+            heading: deg_to_rad(c.key_at(&key, &K::HEADING_DEG, s.heading_deg)),
+            components: c.int_key_at(&key, &K::COMPONENTS, s.components) as usize,
+            seed: c.int_key_at(&key, &K::SEED, s.seed) as u64,
+            rao: s
+                .rao
+                .as_ref()
+                .and_then(|rows| rao(c, &format!("{key}.rao"), rows)),
         });
     }
     out
