@@ -104,6 +104,11 @@ impl Checker {
         self.integer(&format!("{at}.{}", k.leaf()), v, k.int_range())
     }
 
+    /// Element `i` of array key `k`, inside the key's bound.
+    pub(super) fn element_key(&mut self, k: &Key, i: usize, v: f64) -> f64 {
+        self.bounded(&format!("{}[{i}]", k.path), v, k.bound())
+    }
+
     /// Interval key `k` (`[lo, hi]`, each end inside its bound).
     pub(super) fn interval_key(&mut self, k: &Key, r: &[f64]) -> Interval {
         self.interval(k.path, r, k.bound())

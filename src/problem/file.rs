@@ -11,7 +11,7 @@ use super::table::{opt_table, opt_tables, table, tables};
 /// default its key declares.
 mod d {
     use super::defaults;
-    use super::keys::{cable as c, sea_state as s, tow as t, vehicle as v};
+    use super::keys::{cable as c, sea_state as s, tow as t, tuning as u, vehicle as v};
     use super::keys::{controller as k, elevators as e, envelope as n, placement as p};
     defaults! {
         cg_x_m: f64 = v::CG_X_M;
@@ -36,6 +36,22 @@ mod d {
         normal_drag_coefficient: f64 = c::NORMAL_DRAG_COEFFICIENT;
         tangential_drag_coefficient: f64 = c::TANGENTIAL_DRAG_COEFFICIENT;
         added_mass_coefficient: f64 = c::ADDED_MASS_COEFFICIENT;
+        min_damping_ratio: f64 = u::MIN_DAMPING_RATIO;
+        disturbances_nm: Vec<f64> = u::DISTURBANCES_NM;
+        include_max_margin: bool = u::INCLUDE_MAX_MARGIN;
+        particles: i64 = u::PARTICLES;
+        iterations: i64 = u::ITERATIONS;
+        polish_iterations: i64 = u::POLISH_ITERATIONS;
+        seed: i64 = u::SEED;
+        roll: bool = u::ROLL;
+        roll_kp_range: Vec<f64> = u::ROLL_KP_RANGE;
+        roll_kd_range: Vec<f64> = u::ROLL_KD_RANGE;
+        roll_ki_range: Vec<f64> = u::ROLL_KI_RANGE;
+        roll_disturbances_nm: Vec<f64> = u::ROLL_DISTURBANCES_NM;
+        roll_loop_stable: bool = u::ROLL_LOOP_STABLE;
+        roll_particles: i64 = u::ROLL_PARTICLES;
+        roll_iterations: i64 = u::ROLL_ITERATIONS;
+        roll_polish_iterations: i64 = u::ROLL_POLISH_ITERATIONS;
     }
 }
 
@@ -487,8 +503,8 @@ pub struct ScenarioFile {
     pub roll_ki: Option<f64>,
 }
 
-/// Default number of cable segments of a cable run.
-pub const DEFAULT_SEGMENTS: i64 = 40;
+/// Default number of cable segments of a cable run (and of the sea objective's).
+pub const DEFAULT_SEGMENTS: i64 = keys::tuning::SEGMENTS.int_default();
 /// Default warm-up of a cable run before its statistics start, s.
 pub const DEFAULT_WARMUP_S: f64 = 60.0;
 
@@ -508,11 +524,11 @@ pub struct TuningFile {
     pub kp_range: Vec<f64>,
     pub kd_range: Vec<f64>,
     pub ki_range: Vec<f64>,
-    #[serde(default = "default_min_damping")]
+    #[serde(default = "d::min_damping_ratio")]
     pub min_damping_ratio: f64,
-    #[serde(default = "default_tuning_disturbances")]
+    #[serde(default = "d::disturbances_nm")]
     pub disturbances_nm: Vec<f64>,
-    #[serde(default = "default_true")]
+    #[serde(default = "d::include_max_margin")]
     pub include_max_margin: bool,
     #[serde(default)]
     pub points: Vec<String>,
@@ -526,13 +542,13 @@ pub struct TuningFile {
     pub horizon_s: Option<f64>,
     #[serde(default)]
     pub band_deg: Option<f64>,
-    #[serde(default = "default_particles")]
+    #[serde(default = "d::particles")]
     pub particles: i64,
-    #[serde(default = "default_iterations")]
+    #[serde(default = "d::iterations")]
     pub iterations: i64,
-    #[serde(default = "default_polish")]
+    #[serde(default = "d::polish_iterations")]
     pub polish_iterations: i64,
-    #[serde(default = "default_seed")]
+    #[serde(default = "d::seed")]
     pub seed: i64,
     #[serde(default)]
     pub objective: ObjectiveFile,
@@ -554,26 +570,26 @@ pub struct TuningFile {
     #[serde(default)]
     pub check_warmup_s: Option<f64>,
     /// The roll loop's keys (MODEL.md section 11); each unset takes its default.
-    #[serde(default)]
+    #[serde(default = "d::roll")]
     pub roll: bool,
-    #[serde(default = "default_roll_kp_range")]
+    #[serde(default = "d::roll_kp_range")]
     pub roll_kp_range: Vec<f64>,
-    #[serde(default = "default_roll_kd_range")]
+    #[serde(default = "d::roll_kd_range")]
     pub roll_kd_range: Vec<f64>,
-    #[serde(default = "default_roll_ki_range")]
+    #[serde(default = "d::roll_ki_range")]
     pub roll_ki_range: Vec<f64>,
-    #[serde(default = "default_roll_disturbances")]
+    #[serde(default = "d::roll_disturbances_nm")]
     pub roll_disturbances_nm: Vec<f64>,
     /// Unset: `min_damping_ratio`.
     #[serde(default)]
     pub roll_min_damping_ratio: Option<f64>,
-    #[serde(default = "default_true")]
+    #[serde(default = "d::roll_loop_stable")]
     pub roll_loop_stable: bool,
-    #[serde(default = "default_roll_particles")]
+    #[serde(default = "d::roll_particles")]
     pub roll_particles: i64,
-    #[serde(default = "default_roll_iterations")]
+    #[serde(default = "d::roll_iterations")]
     pub roll_iterations: i64,
-    #[serde(default = "default_roll_polish")]
+    #[serde(default = "d::roll_polish_iterations")]
     pub roll_polish_iterations: i64,
 }
 
@@ -587,75 +603,8 @@ pub enum ObjectiveFile {
 }
 
 /// Default worst step settling time the sea objective's gains may have, s.
-pub const DEFAULT_MAX_SETTLING_S: f64 = 5.0;
+pub const DEFAULT_MAX_SETTLING_S: f64 = keys::tuning::MAX_SETTLING_S.real_default();
 /// Default record length of the sea objective's time-domain check, s.
-pub const DEFAULT_CHECK_HORIZON_S: f64 = 600.0;
+pub const DEFAULT_CHECK_HORIZON_S: f64 = keys::tuning::CHECK_HORIZON_S.real_default();
 /// Default warm-up of the sea objective's time-domain check, s.
-pub const DEFAULT_CHECK_WARMUP_S: f64 = 60.0;
-
-/// Default minimum damping ratio of the tuned loop.
-pub const DEFAULT_MIN_DAMPING: f64 = 0.3;
-
-fn default_min_damping() -> f64 {
-    DEFAULT_MIN_DAMPING
-}
-
-fn default_tuning_disturbances() -> Vec<f64> {
-    vec![50.0, -50.0]
-}
-
-fn default_true() -> bool {
-    true
-}
-
-fn default_particles() -> i64 {
-    24
-}
-
-fn default_iterations() -> i64 {
-    25
-}
-
-fn default_polish() -> i64 {
-    40
-}
-
-fn default_seed() -> i64 {
-    1
-}
-
-fn default_roll_kp_range() -> Vec<f64> {
-    vec![0.0, 10.0]
-}
-
-fn default_roll_kd_range() -> Vec<f64> {
-    vec![0.0, 5.0]
-}
-
-fn default_roll_ki_range() -> Vec<f64> {
-    vec![0.05, 20.0]
-}
-
-fn default_roll_disturbances() -> Vec<f64> {
-    vec![20.0, -20.0]
-}
-
-/// Default swarm of the roll search (the pitch search's defaults; its own keys, as a
-/// six-degree-of-freedom run costs about ten pitch-plane runs).
-pub const DEFAULT_ROLL_PARTICLES: i64 = 24;
-/// Default swarm iterations of the roll search.
-pub const DEFAULT_ROLL_ITERATIONS: i64 = 25;
-/// Default Nelder–Mead iterations of the roll search.
-pub const DEFAULT_ROLL_POLISH: i64 = 40;
-
-fn default_roll_particles() -> i64 {
-    DEFAULT_ROLL_PARTICLES
-}
-
-fn default_roll_iterations() -> i64 {
-    DEFAULT_ROLL_ITERATIONS
-}
-
-fn default_roll_polish() -> i64 {
-    DEFAULT_ROLL_POLISH
-}
+pub const DEFAULT_CHECK_WARMUP_S: f64 = keys::tuning::CHECK_WARMUP_S.real_default();

@@ -2,13 +2,14 @@
 //! objective's set (MODEL.md section 10).
 
 use super::NamedPoint;
-use super::bounds::{self as b, Num};
+use super::bounds::Num;
 use super::cable_run::{CableContext, names_sea_state, spans_depth};
 use super::checker::Checker;
 use super::file::{
     DEFAULT_CHECK_HORIZON_S, DEFAULT_CHECK_WARMUP_S, DEFAULT_MAX_SETTLING_S, DEFAULT_SEGMENTS,
     ModeFile, ObjectiveFile, TuningFile,
 };
+use super::keys::{Key, tuning as K};
 use super::validate::validate_actuator;
 use crate::model::*;
 use crate::units::deg_to_rad;
@@ -23,23 +24,19 @@ pub(super) fn validate_tuning(
     cables: &CableContext,
 ) -> TuningSpec {
     let trim = "runs start from trim, which needs K_i > 0";
-    let kp = gain_range(c, "kp_range", &t.kp_range, None);
-    let kd = gain_range(c, "kd_range", &t.kd_range, None);
-    let ki = gain_range(c, "ki_range", &t.ki_range, Some(trim));
-    let min_damping_ratio = c.bounded(
-        "tuning.min_damping_ratio",
-        t.min_damping_ratio,
-        &b::DAMPING_RATIO,
-    );
+    let kp = gain_range(c, &K::KP_RANGE, &t.kp_range, None);
+    let kd = gain_range(c, &K::KD_RANGE, &t.kd_range, None);
+    let ki = gain_range(c, &K::KI_RANGE, &t.ki_range, Some(trim));
+    let min_damping_ratio = c.key(&K::MIN_DAMPING_RATIO, t.min_damping_ratio);
     if t.disturbances_nm.is_empty() {
         c.fail(
-            "tuning.disturbances_nm",
+            K::DISTURBANCES_NM.path,
             "[]",
             "must list at least one disturbance",
         );
     }
     for (i, &m) in t.disturbances_nm.iter().enumerate() {
-        c.bounded(&format!("tuning.disturbances_nm[{i}]"), m, &b::MOMENT_NM);
+        c.element_key(&K::DISTURBANCES_NM, i, m);
     }
     for (i, name) in t.points.iter().enumerate() {
         if !points.iter().any(|p| &p.name == name) {
@@ -96,10 +93,8 @@ pub(super) fn validate_tuning(
             })
             .collect()
     };
-    let horizon = t.horizon_s.map_or(sim.horizon, |h| {
-        c.bounded("tuning.horizon_s", h, &b::HORIZON_S)
-    });
-    c.whole_steps("tuning.horizon_s", horizon, sim.dt);
+    let horizon = t.horizon_s.map_or(sim.horizon, |h| c.key(&K::HORIZON_S, h));
+    c.whole_steps(K::HORIZON_S.path, horizon, sim.dt);
     let conditions = if t.conditions.is_empty() {
         vec![envelope[0].name.clone()]
     } else {
@@ -149,45 +144,42 @@ pub(super) fn validate_tuning(
             }
         },
         horizon,
-        band: t.band_deg.map_or(sim.band, |x| {
-            c.bounded("tuning.band_deg", x, &b::BAND_DEG).to_radians()
-        }),
-        particles: c.integer("tuning.particles", t.particles, b::PARTICLES) as usize,
-        iterations: c.integer("tuning.iterations", t.iterations, b::ITERATIONS) as u64,
-        polish_iterations: c.integer(
-            "tuning.polish_iterations",
-            t.polish_iterations,
-            b::ITERATIONS,
-        ) as u64,
-        seed: c.integer("tuning.seed", t.seed, b::SEED) as u64,
+        band: t
+            .band_deg
+            .map_or(sim.band, |x| c.key(&K::BAND_DEG, x).to_radians()),
+        particles: c.int_key(&K::PARTICLES, t.particles) as usize,
+        iterations: c.int_key(&K::ITERATIONS, t.iterations) as u64,
+        polish_iterations: c.int_key(&K::POLISH_ITERATIONS, t.polish_iterations) as u64,
+        seed: c.int_key(&K::SEED, t.seed) as u64,
         roll: super::tuning_roll::validate_roll(c, t, min_damping_ratio),
         objective,
         sea,
     }
 }
 
-/// A gain range `tuning.{key}`: [lo, hi] within the gain bounds with a positive width; with
+/// A gain range `key`: [lo, hi] within the gain bounds with a positive width; with
 /// `positive_lo` (why) its lower end must be > 0.
 pub(super) fn gain_range(
     c: &mut Checker,
-    key: &str,
+    key: &Key,
     r: &[f64],
     positive_lo: Option<&str>,
 ) -> Interval {
-    let i = c.interval(&format!("tuning.{key}"), r, &b::GAIN);
+    let i = c.interval_key(key, r);
+    let key = key.path;
     if let Some(why) = positive_lo
         && i.lo.is_finite()
         && i.lo <= 0.0
     {
         c.fail(
-            format!("tuning.{key}[0]"),
+            format!("{key}[0]"),
             Num(i.lo),
             &format!("must be > 0 ({why})"),
         );
     }
     if i.lo.is_finite() && i.hi.is_finite() && i.lo == i.hi {
         c.fail(
-            format!("tuning.{key}"),
+            key,
             format!("[{}, {}]", Num(i.lo), Num(i.hi)),
             "must have a positive width",
         );
@@ -302,16 +294,12 @@ fn validate_sea(
             format!(" (default {default})")
         }
     };
-    let segments = c.integer(
-        "tuning.segments",
-        t.segments.unwrap_or(DEFAULT_SEGMENTS),
-        b::SEGMENTS,
-    ) as usize;
+    let segments = c.int_key(&K::SEGMENTS, t.segments.unwrap_or(DEFAULT_SEGMENTS)) as usize;
     let max_settling = t.max_settling_s.unwrap_or(DEFAULT_MAX_SETTLING_S);
     if check(t.max_settling_s.is_some()) {
         let h = ctx.horizon;
         c.check(
-            "tuning.max_settling_s",
+            K::MAX_SETTLING_S.path,
             max_settling,
             |s| s > 0.0 && (s <= h || h.is_nan()),
             &format!(
@@ -324,30 +312,29 @@ fn validate_sea(
             ),
         );
     }
-    let max_elevator_rate_rms = t.max_elevator_rate_rms_degps.map(|r| {
-        deg_to_rad(c.bounded(
-            "tuning.max_elevator_rate_rms_degps",
-            r,
-            &b::RATE_LIMIT_DEGPS,
-        ))
-    });
+    let max_elevator_rate_rms = t
+        .max_elevator_rate_rms_degps
+        .map(|r| deg_to_rad(c.key(&K::MAX_ELEVATOR_RATE_RMS_DEGPS, r)));
     let rate_limit_sigmas = t.rate_limit_sigmas.map(|k| {
         c.check(
-            "tuning.rate_limit_sigmas",
+            K::RATE_LIMIT_SIGMAS.path,
             k,
-            |k| k.is_finite() && (1.0..=10.0).contains(&k),
-            "must be in [1, 10]: the rate-limited actuators' limit over the RMS elevator rate",
+            |k| K::RATE_LIMIT_SIGMAS.bound().contains(k),
+            &format!(
+                "must be in {}: the rate-limited actuators' limit over the RMS elevator rate",
+                K::RATE_LIMIT_SIGMAS.bound()
+            ),
         )
     });
     let check_horizon = t.check_horizon_s.unwrap_or(DEFAULT_CHECK_HORIZON_S);
     if check(t.check_horizon_s.is_some()) {
-        c.bounded("tuning.check_horizon_s", check_horizon, &b::HORIZON_S);
-        c.whole_steps("tuning.check_horizon_s", check_horizon, ctx.dt);
+        c.key(&K::CHECK_HORIZON_S, check_horizon);
+        c.whole_steps(K::CHECK_HORIZON_S.path, check_horizon, ctx.dt);
     }
     let check_warmup = t.check_warmup_s.unwrap_or(DEFAULT_CHECK_WARMUP_S);
     if check(t.check_warmup_s.is_some()) {
         c.check(
-            "tuning.check_warmup_s",
+            K::CHECK_WARMUP_S.path,
             check_warmup,
             |w| w >= 0.0 && (w < check_horizon || check_horizon.is_nan()),
             &format!(
@@ -396,8 +383,8 @@ fn cable_lengths(c: &mut Checker, given: Option<f64>, ctx: &SeaContext) -> Vec<O
             })
             .collect();
     };
-    let at = "tuning.cable_length_m";
-    let l = c.bounded(at, l, &b::CABLE_LENGTH_M);
+    let at = K::CABLE_LENGTH_M.path;
+    let l = c.key(&K::CABLE_LENGTH_M, l);
     if let Some(max) = file.and_then(|f| f.max_length_m) {
         super::cable::within_winch(c, at, l, max);
     }

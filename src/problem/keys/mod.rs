@@ -11,11 +11,13 @@
 mod body;
 mod design;
 mod reference;
+mod search;
 mod tether;
 
 pub use body::{actuator, controller, elevators, fins, tow, vehicle, water};
 pub use design::{envelope, placement, point, simulation};
 pub use reference::{REFERENCE_BEGIN, REFERENCE_END, joined_name, reference};
+pub use search::tuning;
 pub use tether::{cable, sea_state};
 
 use super::bounds::Bound;
@@ -225,6 +227,7 @@ pub const TABLES: &[(&str, &[&Key])] = &[
     ("[[envelope]]", envelope::ALL),
     ("[[point]]", point::ALL),
     ("[simulation]", simulation::ALL),
+    ("[tuning]", tuning::ALL),
     ("[cable]", cable::ALL),
     ("[[sea_state]]", sea_state::ALL),
 ];
