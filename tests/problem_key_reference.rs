@@ -70,3 +70,76 @@ fn a_row_of_several_keys_names_the_common_words_once() {
     );
     assert_eq!(joined_name(&[&v::MASS_KG]), "mass");
 }
+
+/// The fields serde accepts in `table` of kim2020.toml: an unknown key there is refused with
+/// the list of the expected ones.
+fn fields_of(table: &str) -> Vec<String> {
+    let text = towfish_opt::problem::KIM2020_TOML;
+    let header = format!("\n[{table}]");
+    let line_end = |at: usize| at + text[at..].find('\n').map_or(text.len() - at, |e| e + 1);
+    let text = if let Some(at) = text
+        .find(&format!("{header}\n"))
+        .or(text.find(&format!("{header} ")))
+    {
+        let at = line_end(at + 1);
+        format!("{}zz_unknown = 1\n{}", &text[..at], &text[at..])
+    } else if table.starts_with('[') {
+        format!("{text}\n[{table}]\nname = \"zz\"\nzz_unknown = 1\n")
+    } else {
+        format!("{text}\n[{table}]\nzz_unknown = 1\n")
+    };
+    let err = towfish_opt::problem::parse(&text, "probe.toml")
+        .expect_err("an unknown key is refused")
+        .to_string();
+    let expected = err
+        .split_once(", expected ")
+        .map(|(_, rest)| rest.split(" (at key").next().unwrap_or(rest))
+        .unwrap_or_else(|| panic!("[{table}]: no list of fields in {err:?}"));
+    // `a`, `b` or `c`: every other piece between backticks is a field.
+    expected
+        .split('`')
+        .skip(1)
+        .step_by(2)
+        .map(str::to_string)
+        .collect()
+}
+
+/// Keys that are not numbers (names, strings, lists of names, sub-tables), so not declared.
+const NOT_NUMERIC: &[&str] = &[
+    "name",
+    "foil",
+    "force_forward_rule",
+    "rao",
+    "points",
+    "conditions",
+    "actuator",
+    "mode",
+    "objective",
+    "sea_states",
+];
+
+#[test]
+fn every_numeric_field_of_each_table_is_declared_and_every_declared_key_is_a_field() {
+    for (heading, table) in keys::TABLES {
+        let name = heading.trim_matches(|c| c == '[' || c == ']');
+        let probe = if heading.starts_with("[[") {
+            format!("[{name}]")
+        } else {
+            name.to_string()
+        };
+        let fields = fields_of(&probe);
+        let declared: Vec<&str> = table.iter().map(|k| k.leaf()).collect();
+        for f in &fields {
+            assert!(
+                declared.contains(&f.as_str()) || NOT_NUMERIC.contains(&f.as_str()),
+                "{heading} {f} is a field with no declaration in src/problem/keys/"
+            );
+        }
+        for k in declared {
+            assert!(
+                fields.iter().any(|f| f == k),
+                "{heading} {k} is declared but not a field ({fields:?})"
+            );
+        }
+    }
+}
