@@ -1,11 +1,12 @@
-//! Physical plausibility bounds of every numeric problem-file key: the one place they live.
-//! The validator checks file values against them, and the CLI checks its overriding flags
-//! against the same constants. They are generous — a towfish of a few kilograms to a ship-sized
+//! Physical plausibility bounds of the numeric problem-file keys, the intervals the key
+//! declarations of [`super::keys`] share (every position takes [`POSITION_M`]). The validator
+//! checks file values against a key's bound, and the CLI checks its overriding flags against
+//! the same constants. They are generous — a towfish of a few kilograms to a ship-sized
 //! body of 10,000 t — and exist so that a mistyped exponent is bad input naming its key
 //! rather than a 300-digit table, a solver failure or a NaN state. Quantities that divide or
 //! scale others (speed, the upward tow force, areas, slopes) have a positive lower end too,
-//! so 1e-300 cannot underflow a capacity to zero. The README's "Plausibility bounds" table
-//! lists them.
+//! so 1e-300 cannot underflow a capacity to zero. The key reference of `docs/problem-file.md`,
+//! generated from the declarations, lists each key's.
 
 /// An interval a value must lie in, with the unit for messages (`(0, 50] m/s`).
 #[derive(Debug, Clone, Copy, PartialEq)]

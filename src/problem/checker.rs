@@ -70,7 +70,7 @@ impl Checker {
         v
     }
 
-    /// Finite and inside `bound` (README "Plausibility bounds"); returns the value.
+    /// Finite and inside `bound`; returns the value.
     pub(super) fn bounded(&mut self, key: &str, v: f64, bound: &Bound) -> f64 {
         if let Err(reason) = bound.check(v) {
             self.fail(key, Num(v), &reason);
