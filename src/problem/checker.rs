@@ -2,6 +2,7 @@
 //! path, value, reason) and carries on, so one run reports every bad value at once.
 
 use super::bounds::{Bound, Num};
+use super::keys::Key;
 use crate::model::Interval;
 
 /// One rejected value: `key = value: reason`.
@@ -69,12 +70,48 @@ impl Checker {
         v
     }
 
-    /// Finite and inside `bound` (docs/problem-file.md, "Plausibility bounds"); returns the value.
+    /// Finite and inside `bound`; returns the value.
     pub(super) fn bounded(&mut self, key: &str, v: f64, bound: &Bound) -> f64 {
         if let Err(reason) = bound.check(v) {
             self.fail(key, Num(v), &reason);
         }
         v
+    }
+
+    /// Key `k` (at its own path) finite and inside its bound; returns the value.
+    pub(super) fn key(&mut self, k: &Key, v: f64) -> f64 {
+        self.bounded(k.path, v, k.bound())
+    }
+
+    /// An optional key: checked when given.
+    pub(super) fn opt_key(&mut self, k: &Key, v: Option<f64>) -> Option<f64> {
+        v.map(|v| self.key(k, v))
+    }
+
+    /// Key `k` of the table or entry at `at` (`scenario[2] (x)`, `tuning.actuator[0]`): its
+    /// message names `{at}.{leaf}`.
+    pub(super) fn key_at(&mut self, at: &str, k: &Key, v: f64) -> f64 {
+        self.bounded(&format!("{at}.{}", k.leaf()), v, k.bound())
+    }
+
+    /// Integer key `k` inside its range; returns it clamped into range.
+    pub(super) fn int_key(&mut self, k: &Key, v: i64) -> i64 {
+        self.integer(k.path, v, k.int_range())
+    }
+
+    /// Integer key `k` of the entry at `at`.
+    pub(super) fn int_key_at(&mut self, at: &str, k: &Key, v: i64) -> i64 {
+        self.integer(&format!("{at}.{}", k.leaf()), v, k.int_range())
+    }
+
+    /// Element `i` of array key `k`, inside the key's bound.
+    pub(super) fn element_key(&mut self, k: &Key, i: usize, v: f64) -> f64 {
+        self.bounded(&format!("{}[{i}]", k.path), v, k.bound())
+    }
+
+    /// Interval key `k` (`[lo, hi]`, each end inside its bound).
+    pub(super) fn interval_key(&mut self, k: &Key, r: &[f64]) -> Interval {
+        self.interval(k.path, r, k.bound())
     }
 
     /// An integer inside [lo, hi]; returns it clamped into range (only used when valid).

@@ -4,7 +4,56 @@
 
 use serde::Deserialize;
 
+use super::keys::{self, defaults};
 use super::table::{opt_table, opt_tables, table, tables};
+
+/// The serde defaults of the keys of tables that also have required keys: each returns the
+/// default its key declares.
+mod d {
+    use super::defaults;
+    use super::keys::{cable as c, sea_state as s, tow as t, tuning as u, vehicle as v};
+    use super::keys::{controller as k, elevators as e, envelope as n, placement as p};
+    defaults! {
+        cg_x_m: f64 = v::CG_X_M;
+        cg_z_m: f64 = v::CG_Z_M;
+        cg_y_m: f64 = v::CG_Y_M;
+        point_x_m: f64 = t::POINT_X_M;
+        count: i64 = e::COUNT;
+        lateral_offset_m: f64 = e::LATERAL_OFFSET_M;
+        anti_windup: bool = k::ANTI_WINDUP;
+        roll_kp: f64 = k::ROLL_KP;
+        roll_kd: f64 = k::ROLL_KD;
+        roll_ki: f64 = k::ROLL_KI;
+        required_margin_nm: f64 = p::REQUIRED_MARGIN_NM;
+        margin_tolerance_nm: f64 = p::MARGIN_TOLERANCE_NM;
+        roll_reserve_deg: f64 = p::ROLL_RESERVE_DEG;
+        pitch_target_deg: f64 = n::PITCH_TARGET_DEG;
+        disturbance_nm: f64 = n::DISTURBANCE_NM;
+        gamma: f64 = s::GAMMA;
+        heading_deg: f64 = s::HEADING_DEG;
+        components: i64 = s::COMPONENTS;
+        sea_seed: i64 = s::SEED;
+        normal_drag_coefficient: f64 = c::NORMAL_DRAG_COEFFICIENT;
+        tangential_drag_coefficient: f64 = c::TANGENTIAL_DRAG_COEFFICIENT;
+        added_mass_coefficient: f64 = c::ADDED_MASS_COEFFICIENT;
+        min_damping_ratio: f64 = u::MIN_DAMPING_RATIO;
+        disturbances_nm: Vec<f64> = u::DISTURBANCES_NM;
+        include_max_margin: bool = u::INCLUDE_MAX_MARGIN;
+        particles: i64 = u::PARTICLES;
+        iterations: i64 = u::ITERATIONS;
+        polish_iterations: i64 = u::POLISH_ITERATIONS;
+        seed: i64 = u::SEED;
+        roll: bool = u::ROLL;
+        roll_kp_range: Vec<f64> = u::ROLL_KP_RANGE;
+        roll_kd_range: Vec<f64> = u::ROLL_KD_RANGE;
+        roll_ki_range: Vec<f64> = u::ROLL_KI_RANGE;
+        roll_disturbances_nm: Vec<f64> = u::ROLL_DISTURBANCES_NM;
+        roll_loop_stable: bool = u::ROLL_LOOP_STABLE;
+        roll_particles: i64 = u::ROLL_PARTICLES;
+        roll_iterations: i64 = u::ROLL_ITERATIONS;
+        roll_polish_iterations: i64 = u::ROLL_POLISH_ITERATIONS;
+    }
+}
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -51,32 +100,17 @@ pub struct SeaStateFile {
     pub name: String,
     pub significant_height_m: f64,
     pub peak_period_s: f64,
-    #[serde(default = "default_gamma")]
+    #[serde(default = "d::gamma")]
     pub gamma: f64,
-    #[serde(default = "default_heading")]
+    #[serde(default = "d::heading_deg")]
     pub heading_deg: f64,
-    #[serde(default = "default_components")]
+    #[serde(default = "d::components")]
     pub components: i64,
-    #[serde(default)]
+    #[serde(default = "d::sea_seed")]
     pub seed: i64,
     /// Rows `[omega_radps, gain]`, read as any-length arrays so a short row is named.
     #[serde(default)]
     pub rao: Option<Vec<Vec<f64>>>,
-}
-
-/// Default heading of a sea state, deg: head seas.
-pub const DEFAULT_HEADING_DEG: f64 = 180.0;
-
-fn default_gamma() -> f64 {
-    crate::sea::DEFAULT_GAMMA
-}
-
-fn default_heading() -> f64 {
-    DEFAULT_HEADING_DEG
-}
-
-fn default_components() -> i64 {
-    crate::sea::DEFAULT_COMPONENTS as i64
 }
 
 /// A scenario's regular ship heave, `heave = { amplitude_m, period_s }`.
@@ -97,9 +131,9 @@ pub struct CableFile {
     pub weight_in_water_npm: Option<f64>,
     #[serde(default)]
     pub mass_kgpm: Option<f64>,
-    #[serde(default = "default_normal_drag")]
+    #[serde(default = "d::normal_drag_coefficient")]
     pub normal_drag_coefficient: f64,
-    #[serde(default = "default_tangential_drag")]
+    #[serde(default = "d::tangential_drag_coefficient")]
     pub tangential_drag_coefficient: f64,
     #[serde(default)]
     pub axial_stiffness_n: Option<f64>,
@@ -110,7 +144,7 @@ pub struct CableFile {
     #[serde(default)]
     pub breaking_load_n: Option<f64>,
     /// C_a, transverse added mass (MODEL.md section 10).
-    #[serde(default = "default_added_mass")]
+    #[serde(default = "d::added_mass_coefficient")]
     pub added_mass_coefficient: f64,
     /// B, N·s; or `axial_damping_ratio` (not both).
     #[serde(default)]
@@ -119,27 +153,8 @@ pub struct CableFile {
     pub axial_damping_ratio: Option<f64>,
 }
 
-/// Default transverse added-mass coefficient C_a of a cable (MODEL.md section 10).
-pub const DEFAULT_CABLE_ADDED_MASS: f64 = 1.0;
 /// Default damping ratio of one segment's axial mode (MODEL.md section 10).
-pub const DEFAULT_AXIAL_DAMPING_RATIO: f64 = 0.5;
-
-fn default_added_mass() -> f64 {
-    DEFAULT_CABLE_ADDED_MASS
-}
-
-/// Default normal drag coefficient of a cable (on d; MODEL.md section 9).
-pub const DEFAULT_CABLE_NORMAL_DRAG: f64 = 1.5;
-/// Default tangential drag coefficient of a cable (on π d; MODEL.md section 9).
-pub const DEFAULT_CABLE_TANGENTIAL_DRAG: f64 = 0.01;
-
-fn default_normal_drag() -> f64 {
-    DEFAULT_CABLE_NORMAL_DRAG
-}
-
-fn default_tangential_drag() -> f64 {
-    DEFAULT_CABLE_TANGENTIAL_DRAG
-}
+pub const DEFAULT_AXIAL_DAMPING_RATIO: f64 = keys::cable::AXIAL_DAMPING_RATIO.real_default();
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -161,9 +176,9 @@ pub struct VehicleFile {
     pub quad_damping_pitch_kgm2: f64,
     pub weight_n: f64,
     pub buoyancy_n: f64,
-    #[serde(default)]
+    #[serde(default = "d::cg_x_m")]
     pub cg_x_m: f64,
-    #[serde(default)]
+    #[serde(default = "d::cg_z_m")]
     pub cg_z_m: f64,
     /// Sway, roll and yaw coefficients (MODEL.md section 11); each unset one takes the
     /// body-of-revolution default of [`crate::model::Lateral::symmetric`].
@@ -189,41 +204,28 @@ pub struct VehicleFile {
     pub inertia_roll_kgm2: Option<f64>,
     #[serde(default)]
     pub inertia_yaw_kgm2: Option<f64>,
-    #[serde(default)]
+    #[serde(default = "d::cg_y_m")]
     pub cg_y_m: f64,
 }
 
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct WaterFile {
-    #[serde(default = "default_density")]
     pub density_kgpm3: f64,
-    #[serde(default = "default_viscosity")]
     pub kinematic_viscosity_m2ps: f64,
 }
 
 impl Default for WaterFile {
     fn default() -> Self {
         Self {
-            density_kgpm3: default_density(),
-            kinematic_viscosity_m2ps: default_viscosity(),
+            density_kgpm3: DEFAULT_DENSITY_KGPM3,
+            kinematic_viscosity_m2ps: keys::water::KINEMATIC_VISCOSITY_M2PS.real_default(),
         }
     }
 }
 
-/// Sea water at 15 °C, m²/s (MODEL.md section 8).
-pub const DEFAULT_KINEMATIC_VISCOSITY_M2PS: f64 = 1.19e-6;
-
-fn default_viscosity() -> f64 {
-    DEFAULT_KINEMATIC_VISCOSITY_M2PS
-}
-
 /// Sea water, kg/m³.
-pub const DEFAULT_DENSITY_KGPM3: f64 = 1025.0;
-
-fn default_density() -> f64 {
-    DEFAULT_DENSITY_KGPM3
-}
+pub const DEFAULT_DENSITY_KGPM3: f64 = keys::water::DENSITY_KGPM3.real_default();
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -231,7 +233,7 @@ pub struct TowFile {
     pub speed_mps: f64,
     pub force_forward_n: f64,
     pub force_up_n: f64,
-    #[serde(default)]
+    #[serde(default = "d::point_x_m")]
     pub point_x_m: f64,
     pub point_height_m: f64,
 }
@@ -239,7 +241,7 @@ pub struct TowFile {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ElevatorsFile {
-    #[serde(default = "default_count")]
+    #[serde(default = "d::count")]
     pub count: i64,
     pub area_m2: f64,
     /// Required with the linear foil, not used with a table.
@@ -254,25 +256,19 @@ pub struct ElevatorsFile {
     pub span_efficiency: Option<f64>,
     /// y_e, each elevator's centre from the centreline, m (MODEL.md section 11); 0: the
     /// elevators have no roll authority.
-    #[serde(default)]
+    #[serde(default = "d::lateral_offset_m")]
     pub lateral_offset_m: f64,
 }
 
 /// `[fins]`: the vertical tail fins (MODEL.md section 11); each unset key takes its default
 /// from `[elevators]`.
 #[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct FinsFile {
     /// s_v, total area of the fins, m² (default twice `elevators.area_m2`).
-    #[serde(default)]
     pub area_m2: Option<f64>,
     /// l_v, the fins' centre aft of CB, m (default `elevators.lever_arm_m`).
-    #[serde(default)]
     pub lever_arm_m: Option<f64>,
-}
-
-fn default_count() -> i64 {
-    2
 }
 
 #[derive(Debug, Deserialize)]
@@ -281,30 +277,28 @@ pub struct ControllerFile {
     pub kp: f64,
     pub kd: f64,
     pub ki: f64,
-    #[serde(default)]
+    #[serde(default = "d::anti_windup")]
     pub anti_windup: bool,
     /// The roll PID of MODEL.md section 11 (0: the paper's, no roll control).
-    #[serde(default)]
+    #[serde(default = "d::roll_kp")]
     pub roll_kp: f64,
-    #[serde(default)]
+    #[serde(default = "d::roll_kd")]
     pub roll_kd: f64,
-    #[serde(default)]
+    #[serde(default = "d::roll_ki")]
     pub roll_ki: f64,
 }
 
 #[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct ActuatorFile {
-    #[serde(default)]
     pub time_constant_s: Option<f64>,
-    #[serde(default)]
     pub rate_limit_degps: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PlacementFile {
-    #[serde(default)]
+    #[serde(default = "d::required_margin_nm")]
     pub required_margin_nm: f64,
     /// `[lo, hi]` ranges are read as any-length arrays so that the validator can name the key
     /// when the length is wrong (serde's `[f64; 2]` silently ignores extra elements).
@@ -322,19 +316,15 @@ pub struct PlacementFile {
     pub preferred_point_height_m: Option<f64>,
     #[serde(default)]
     pub preferred_cg_z_m: Option<f64>,
-    #[serde(default = "default_tolerance")]
+    #[serde(default = "d::margin_tolerance_nm")]
     pub margin_tolerance_nm: f64,
     /// δ_a,res, deflection each elevator keeps for roll control, deg (MODEL.md section 11).
-    #[serde(default)]
+    #[serde(default = "d::roll_reserve_deg")]
     pub roll_reserve_deg: f64,
 }
 
 /// Default second-stage tolerance on the worst-case margin, N·m.
-pub const DEFAULT_MARGIN_TOLERANCE_NM: f64 = 1.0;
-
-fn default_tolerance() -> f64 {
-    DEFAULT_MARGIN_TOLERANCE_NM
-}
+pub const DEFAULT_MARGIN_TOLERANCE_NM: f64 = keys::placement::MARGIN_TOLERANCE_NM.real_default();
 
 #[derive(Debug, Clone, Copy, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
@@ -356,9 +346,9 @@ pub struct ConditionFile {
     pub force_forward_rule: ForwardRuleFile,
     #[serde(default)]
     pub force_up_n: Option<f64>,
-    #[serde(default)]
+    #[serde(default = "d::pitch_target_deg")]
     pub pitch_target_deg: f64,
-    #[serde(default)]
+    #[serde(default = "d::disturbance_nm")]
     pub disturbance_nm: f64,
     /// Cable out at this condition (needs `[cable]`).
     #[serde(default)]
@@ -377,44 +367,29 @@ pub struct PointFile {
 }
 
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct SimulationFile {
-    #[serde(default = "default_dt")]
     pub dt_s: f64,
-    #[serde(default = "default_horizon")]
     pub horizon_s: f64,
-    #[serde(default = "default_band")]
     pub band_deg: f64,
 }
 
 impl Default for SimulationFile {
     fn default() -> Self {
         Self {
-            dt_s: default_dt(),
-            horizon_s: default_horizon(),
-            band_deg: default_band(),
+            dt_s: DEFAULT_DT_S,
+            horizon_s: DEFAULT_HORIZON_S,
+            band_deg: DEFAULT_BAND_DEG,
         }
     }
 }
 
 /// Default RK4 step, s.
-pub const DEFAULT_DT_S: f64 = 0.01;
+pub const DEFAULT_DT_S: f64 = keys::simulation::DT_S.real_default();
 /// Default scenario horizon, s.
-pub const DEFAULT_HORIZON_S: f64 = 60.0;
+pub const DEFAULT_HORIZON_S: f64 = keys::simulation::HORIZON_S.real_default();
 /// Default settling band, deg.
-pub const DEFAULT_BAND_DEG: f64 = 0.1;
-
-fn default_dt() -> f64 {
-    DEFAULT_DT_S
-}
-
-fn default_horizon() -> f64 {
-    DEFAULT_HORIZON_S
-}
-
-fn default_band() -> f64 {
-    DEFAULT_BAND_DEG
-}
+pub const DEFAULT_BAND_DEG: f64 = keys::simulation::BAND_DEG.real_default();
 
 #[derive(Debug, Clone, Copy, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
@@ -528,8 +503,8 @@ pub struct ScenarioFile {
     pub roll_ki: Option<f64>,
 }
 
-/// Default number of cable segments of a cable run.
-pub const DEFAULT_SEGMENTS: i64 = 40;
+/// Default number of cable segments of a cable run (and of the sea objective's).
+pub const DEFAULT_SEGMENTS: i64 = keys::tuning::SEGMENTS.int_default();
 /// Default warm-up of a cable run before its statistics start, s.
 pub const DEFAULT_WARMUP_S: f64 = 60.0;
 
@@ -549,11 +524,11 @@ pub struct TuningFile {
     pub kp_range: Vec<f64>,
     pub kd_range: Vec<f64>,
     pub ki_range: Vec<f64>,
-    #[serde(default = "default_min_damping")]
+    #[serde(default = "d::min_damping_ratio")]
     pub min_damping_ratio: f64,
-    #[serde(default = "default_tuning_disturbances")]
+    #[serde(default = "d::disturbances_nm")]
     pub disturbances_nm: Vec<f64>,
-    #[serde(default = "default_true")]
+    #[serde(default = "d::include_max_margin")]
     pub include_max_margin: bool,
     #[serde(default)]
     pub points: Vec<String>,
@@ -567,13 +542,13 @@ pub struct TuningFile {
     pub horizon_s: Option<f64>,
     #[serde(default)]
     pub band_deg: Option<f64>,
-    #[serde(default = "default_particles")]
+    #[serde(default = "d::particles")]
     pub particles: i64,
-    #[serde(default = "default_iterations")]
+    #[serde(default = "d::iterations")]
     pub iterations: i64,
-    #[serde(default = "default_polish")]
+    #[serde(default = "d::polish_iterations")]
     pub polish_iterations: i64,
-    #[serde(default = "default_seed")]
+    #[serde(default = "d::seed")]
     pub seed: i64,
     #[serde(default)]
     pub objective: ObjectiveFile,
@@ -595,26 +570,26 @@ pub struct TuningFile {
     #[serde(default)]
     pub check_warmup_s: Option<f64>,
     /// The roll loop's keys (MODEL.md section 11); each unset takes its default.
-    #[serde(default)]
+    #[serde(default = "d::roll")]
     pub roll: bool,
-    #[serde(default = "default_roll_kp_range")]
+    #[serde(default = "d::roll_kp_range")]
     pub roll_kp_range: Vec<f64>,
-    #[serde(default = "default_roll_kd_range")]
+    #[serde(default = "d::roll_kd_range")]
     pub roll_kd_range: Vec<f64>,
-    #[serde(default = "default_roll_ki_range")]
+    #[serde(default = "d::roll_ki_range")]
     pub roll_ki_range: Vec<f64>,
-    #[serde(default = "default_roll_disturbances")]
+    #[serde(default = "d::roll_disturbances_nm")]
     pub roll_disturbances_nm: Vec<f64>,
     /// Unset: `min_damping_ratio`.
     #[serde(default)]
     pub roll_min_damping_ratio: Option<f64>,
-    #[serde(default = "default_true")]
+    #[serde(default = "d::roll_loop_stable")]
     pub roll_loop_stable: bool,
-    #[serde(default = "default_roll_particles")]
+    #[serde(default = "d::roll_particles")]
     pub roll_particles: i64,
-    #[serde(default = "default_roll_iterations")]
+    #[serde(default = "d::roll_iterations")]
     pub roll_iterations: i64,
-    #[serde(default = "default_roll_polish")]
+    #[serde(default = "d::roll_polish_iterations")]
     pub roll_polish_iterations: i64,
 }
 
@@ -628,75 +603,8 @@ pub enum ObjectiveFile {
 }
 
 /// Default worst step settling time the sea objective's gains may have, s.
-pub const DEFAULT_MAX_SETTLING_S: f64 = 5.0;
+pub const DEFAULT_MAX_SETTLING_S: f64 = keys::tuning::MAX_SETTLING_S.real_default();
 /// Default record length of the sea objective's time-domain check, s.
-pub const DEFAULT_CHECK_HORIZON_S: f64 = 600.0;
+pub const DEFAULT_CHECK_HORIZON_S: f64 = keys::tuning::CHECK_HORIZON_S.real_default();
 /// Default warm-up of the sea objective's time-domain check, s.
-pub const DEFAULT_CHECK_WARMUP_S: f64 = 60.0;
-
-/// Default minimum damping ratio of the tuned loop.
-pub const DEFAULT_MIN_DAMPING: f64 = 0.3;
-
-fn default_min_damping() -> f64 {
-    DEFAULT_MIN_DAMPING
-}
-
-fn default_tuning_disturbances() -> Vec<f64> {
-    vec![50.0, -50.0]
-}
-
-fn default_true() -> bool {
-    true
-}
-
-fn default_particles() -> i64 {
-    24
-}
-
-fn default_iterations() -> i64 {
-    25
-}
-
-fn default_polish() -> i64 {
-    40
-}
-
-fn default_seed() -> i64 {
-    1
-}
-
-fn default_roll_kp_range() -> Vec<f64> {
-    vec![0.0, 10.0]
-}
-
-fn default_roll_kd_range() -> Vec<f64> {
-    vec![0.0, 5.0]
-}
-
-fn default_roll_ki_range() -> Vec<f64> {
-    vec![0.05, 20.0]
-}
-
-fn default_roll_disturbances() -> Vec<f64> {
-    vec![20.0, -20.0]
-}
-
-/// Default swarm of the roll search (the pitch search's defaults; its own keys, as a
-/// six-degree-of-freedom run costs about ten pitch-plane runs).
-pub const DEFAULT_ROLL_PARTICLES: i64 = 24;
-/// Default swarm iterations of the roll search.
-pub const DEFAULT_ROLL_ITERATIONS: i64 = 25;
-/// Default Nelder–Mead iterations of the roll search.
-pub const DEFAULT_ROLL_POLISH: i64 = 40;
-
-fn default_roll_particles() -> i64 {
-    DEFAULT_ROLL_PARTICLES
-}
-
-fn default_roll_iterations() -> i64 {
-    DEFAULT_ROLL_ITERATIONS
-}
-
-fn default_roll_polish() -> i64 {
-    DEFAULT_ROLL_POLISH
-}
+pub const DEFAULT_CHECK_WARMUP_S: f64 = keys::tuning::CHECK_WARMUP_S.real_default();

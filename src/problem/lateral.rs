@@ -4,9 +4,10 @@
 //! against its bound; [`LateralKeys::resolve`] then starts from the body-of-revolution defaults
 //! of [`Lateral::symmetric`] and overrides them with the values the file gives.
 
-use super::bounds::{self as b, Bound, Num};
+use super::bounds::{self as b, Num};
 use super::checker::Checker;
 use super::file::{PlacementFile, ProblemFile};
+use super::keys::{controller as K, elevators as E, fins as F, placement as P, vehicle as V};
 use crate::model::{Elevators, Lateral, OperatingCondition, RollController, Vehicle, Water};
 use crate::units::deg_to_rad;
 
@@ -37,103 +38,41 @@ const NO_ROLL_AUTHORITY: &str =
 /// Check every lateral key of `f` against its bound, and the roll gains against the
 /// elevators' offset (a roll PID needs y_e > 0).
 pub(super) fn validate_lateral(c: &mut Checker, f: &ProblemFile) -> LateralKeys {
-    let opt = |c: &mut Checker, key: &str, x: Option<f64>, bound: &Bound| {
-        x.map(|x| c.bounded(key, x, bound))
-    };
     let v = &f.vehicle;
     let keys = LateralKeys {
-        y_vdot: opt(
-            c,
-            "vehicle.added_mass_sway_kg",
-            v.added_mass_sway_kg,
-            &b::ADDED_MASS_KG,
-        ),
-        k_pdot: opt(
-            c,
-            "vehicle.added_mass_roll_kgm2",
-            v.added_mass_roll_kgm2,
-            &b::ADDED_INERTIA_KGM2,
-        ),
-        n_rdot: opt(
-            c,
-            "vehicle.added_mass_yaw_kgm2",
-            v.added_mass_yaw_kgm2,
-            &b::ADDED_INERTIA_KGM2,
-        ),
-        y_v: opt(
-            c,
-            "vehicle.damping_sway_kgps",
-            v.damping_sway_kgps,
-            &b::DAMPING_KGPS,
-        ),
-        k_p: opt(
-            c,
-            "vehicle.damping_roll_kgm2ps",
-            v.damping_roll_kgm2ps,
-            &b::PITCH_DAMPING_KGM2PS,
-        ),
-        n_r: opt(
-            c,
-            "vehicle.damping_yaw_kgm2ps",
-            v.damping_yaw_kgm2ps,
-            &b::PITCH_DAMPING_KGM2PS,
-        ),
-        y_vv: opt(
-            c,
-            "vehicle.quad_damping_sway_kgpm",
-            v.quad_damping_sway_kgpm,
-            &b::QUAD_DAMPING_KGPM,
-        ),
-        k_pp: opt(
-            c,
-            "vehicle.quad_damping_roll_kgm2",
-            v.quad_damping_roll_kgm2,
-            &b::QUAD_PITCH_DAMPING_KGM2,
-        ),
-        n_rr: opt(
-            c,
-            "vehicle.quad_damping_yaw_kgm2",
-            v.quad_damping_yaw_kgm2,
-            &b::QUAD_PITCH_DAMPING_KGM2,
-        ),
-        inertia_x: opt(
-            c,
-            "vehicle.inertia_roll_kgm2",
-            v.inertia_roll_kgm2,
-            &b::INERTIA_KGM2,
-        ),
-        inertia_z: opt(
-            c,
-            "vehicle.inertia_yaw_kgm2",
-            v.inertia_yaw_kgm2,
-            &b::INERTIA_KGM2,
-        ),
-        y_g: c.bounded("vehicle.cg_y_m", v.cg_y_m, &b::POSITION_M),
-        elevator_offset: c.bounded(
-            "elevators.lateral_offset_m",
-            f.elevators.lateral_offset_m,
-            &b::ARM_OR_ZERO_M,
-        ),
+        y_vdot: c.opt_key(&V::ADDED_MASS_SWAY_KG, v.added_mass_sway_kg),
+        k_pdot: c.opt_key(&V::ADDED_MASS_ROLL_KGM2, v.added_mass_roll_kgm2),
+        n_rdot: c.opt_key(&V::ADDED_MASS_YAW_KGM2, v.added_mass_yaw_kgm2),
+        y_v: c.opt_key(&V::DAMPING_SWAY_KGPS, v.damping_sway_kgps),
+        k_p: c.opt_key(&V::DAMPING_ROLL_KGM2PS, v.damping_roll_kgm2ps),
+        n_r: c.opt_key(&V::DAMPING_YAW_KGM2PS, v.damping_yaw_kgm2ps),
+        y_vv: c.opt_key(&V::QUAD_DAMPING_SWAY_KGPM, v.quad_damping_sway_kgpm),
+        k_pp: c.opt_key(&V::QUAD_DAMPING_ROLL_KGM2, v.quad_damping_roll_kgm2),
+        n_rr: c.opt_key(&V::QUAD_DAMPING_YAW_KGM2, v.quad_damping_yaw_kgm2),
+        inertia_x: c.opt_key(&V::INERTIA_ROLL_KGM2, v.inertia_roll_kgm2),
+        inertia_z: c.opt_key(&V::INERTIA_YAW_KGM2, v.inertia_yaw_kgm2),
+        y_g: c.key(&V::CG_Y_M, v.cg_y_m),
+        elevator_offset: c.key(&E::LATERAL_OFFSET_M, f.elevators.lateral_offset_m),
         fin_area: f
             .fins
             .as_ref()
-            .and_then(|fins| opt(c, "fins.area_m2", fins.area_m2, &b::AREA_OR_ZERO_M2)),
+            .and_then(|fins| c.opt_key(&F::AREA_M2, fins.area_m2)),
         fin_lever: f
             .fins
             .as_ref()
-            .and_then(|fins| opt(c, "fins.lever_arm_m", fins.lever_arm_m, &b::ARM_OR_ZERO_M)),
+            .and_then(|fins| c.opt_key(&F::LEVER_ARM_M, fins.lever_arm_m)),
         roll: RollController {
-            kp: c.bounded("controller.roll_kp", f.controller.roll_kp, &b::GAIN),
-            kd: c.bounded("controller.roll_kd", f.controller.roll_kd, &b::GAIN),
-            ki: c.bounded("controller.roll_ki", f.controller.roll_ki, &b::GAIN),
+            kp: c.key(&K::ROLL_KP, f.controller.roll_kp),
+            kd: c.key(&K::ROLL_KD, f.controller.roll_kd),
+            ki: c.key(&K::ROLL_KI, f.controller.roll_ki),
         },
     };
     if keys.elevator_offset == 0.0 {
         let k = &keys.roll;
         for (key, gain) in [
-            ("controller.roll_kp", k.kp),
-            ("controller.roll_kd", k.kd),
-            ("controller.roll_ki", k.ki),
+            (K::ROLL_KP.path, k.kp),
+            (K::ROLL_KD.path, k.kd),
+            (K::ROLL_KI.path, k.ki),
         ] {
             // An out-of-bounds gain is reported by its bound already.
             if gain != 0.0 && b::GAIN.contains(gain) {
@@ -174,8 +113,8 @@ impl LateralKeys {
 /// `placement.roll_reserve_deg` in radians: δ_a,res in [0, δ_max) (MODEL.md section 11), so
 /// each elevator keeps some deflection for pitch. `max_deflection_deg` is the file's δ_max.
 pub(super) fn roll_reserve(c: &mut Checker, p: &PlacementFile, max_deflection_deg: f64) -> f64 {
-    let key = "placement.roll_reserve_deg";
-    let reserve = c.bounded(key, p.roll_reserve_deg, &b::ROLL_RESERVE_DEG);
+    let key = P::ROLL_RESERVE_DEG.path;
+    let reserve = c.key(&P::ROLL_RESERVE_DEG, p.roll_reserve_deg);
     if b::ROLL_RESERVE_DEG.contains(reserve)
         && b::MAX_DEFLECTION_DEG.contains(max_deflection_deg)
         && reserve >= max_deflection_deg
@@ -212,7 +151,7 @@ pub(super) fn check_reserve_below_usable(
         };
         if reserve >= u.deflection {
             c.fail(
-                "placement.roll_reserve_deg",
+                P::ROLL_RESERVE_DEG.path,
                 Num((reserve.to_degrees() * 1e9).round() / 1e9),
                 &format!(
                     "must be below the usable deflection {:.3} deg at envelope condition {:?} \

@@ -2,13 +2,14 @@
 //! objective's set (MODEL.md section 10).
 
 use super::NamedPoint;
-use super::bounds::{self as b, Num};
+use super::bounds::Num;
 use super::cable_run::{CableContext, names_sea_state, spans_depth};
 use super::checker::Checker;
 use super::file::{
     DEFAULT_CHECK_HORIZON_S, DEFAULT_CHECK_WARMUP_S, DEFAULT_MAX_SETTLING_S, DEFAULT_SEGMENTS,
     ModeFile, ObjectiveFile, TuningFile,
 };
+use super::keys::{Key, tuning as K};
 use super::validate::validate_actuator;
 use crate::model::*;
 use crate::units::deg_to_rad;
@@ -24,16 +25,12 @@ pub(super) fn validate_tuning(
 ) -> TuningSpec {
     let [kp, kd, ki] = gain_box(
         c,
-        PITCH_KEYS,
+        &PITCH_KEYS,
         [&t.kp_range, &t.kd_range, &t.ki_range],
         "runs start from trim, which needs K_i > 0",
     );
-    let min_damping_ratio = c.bounded(
-        "tuning.min_damping_ratio",
-        t.min_damping_ratio,
-        &b::DAMPING_RATIO,
-    );
-    load_steps(c, PITCH_KEYS, &t.disturbances_nm, "disturbance");
+    let min_damping_ratio = c.key(&K::MIN_DAMPING_RATIO, t.min_damping_ratio);
+    load_steps(c, &PITCH_KEYS, &t.disturbances_nm, "disturbance");
     for (i, name) in t.points.iter().enumerate() {
         if !points.iter().any(|p| &p.name == name) {
             c.fail(
@@ -89,10 +86,8 @@ pub(super) fn validate_tuning(
             })
             .collect()
     };
-    let horizon = t.horizon_s.map_or(sim.horizon, |h| {
-        c.bounded("tuning.horizon_s", h, &b::HORIZON_S)
-    });
-    c.whole_steps("tuning.horizon_s", horizon, sim.dt);
+    let horizon = t.horizon_s.map_or(sim.horizon, |h| c.key(&K::HORIZON_S, h));
+    c.whole_steps(K::HORIZON_S.path, horizon, sim.dt);
     let conditions = if t.conditions.is_empty() {
         vec![envelope[0].name.clone()]
     } else {
@@ -131,12 +126,12 @@ pub(super) fn validate_tuning(
             TranslationMode::Free
         }
     };
-    let band = t.band_deg.map_or(sim.band, |x| {
-        c.bounded("tuning.band_deg", x, &b::BAND_DEG).to_radians()
-    });
+    let band = t
+        .band_deg
+        .map_or(sim.band, |x| c.key(&K::BAND_DEG, x).to_radians());
     let swarm = swarm(
         c,
-        PITCH_KEYS,
+        &PITCH_KEYS,
         [t.particles, t.iterations, t.polish_iterations],
     );
     TuningSpec {
@@ -155,44 +150,62 @@ pub(super) fn validate_tuning(
         particles: swarm.particles,
         iterations: swarm.iterations,
         polish_iterations: swarm.polish_iterations,
-        seed: c.integer("tuning.seed", t.seed, b::SEED) as u64,
+        seed: c.int_key(&K::SEED, t.seed) as u64,
         roll: super::tuning_roll::validate_roll(c, t, min_damping_ratio),
         objective,
         sea,
     }
 }
 
-/// The pitch loop's search keys: `tuning.kp_range`, `tuning.particles`, …
-pub(super) const PITCH_KEYS: &str = "";
-/// The roll loop's: `tuning.roll_kp_range`, `tuning.roll_particles`, …
-pub(super) const ROLL_KEYS: &str = "roll_";
+/// The declarations of one loop's search keys: its gain box, load steps and swarm.
+pub(super) struct LoopKeys {
+    pub gains: [&'static Key; 3],
+    pub steps: &'static Key,
+    pub swarm: [&'static Key; 3],
+}
 
-/// One loop's gain box (K_p, K_d, K_i), keys `tuning.{prefix}kp_range`, … (`prefix`:
-/// [`PITCH_KEYS`] or [`ROLL_KEYS`]): each within the gain bounds with a positive width, K_i's
-/// lower end > 0 (`ki_positive` says why).
+/// The pitch loop's search keys: `tuning.kp_range`, `tuning.particles`, …
+pub(super) const PITCH_KEYS: LoopKeys = LoopKeys {
+    gains: [&K::KP_RANGE, &K::KD_RANGE, &K::KI_RANGE],
+    steps: &K::DISTURBANCES_NM,
+    swarm: [&K::PARTICLES, &K::ITERATIONS, &K::POLISH_ITERATIONS],
+};
+
+/// The roll loop's: `tuning.roll_kp_range`, `tuning.roll_particles`, …
+pub(super) const ROLL_KEYS: LoopKeys = LoopKeys {
+    gains: [&K::ROLL_KP_RANGE, &K::ROLL_KD_RANGE, &K::ROLL_KI_RANGE],
+    steps: &K::ROLL_DISTURBANCES_NM,
+    swarm: [
+        &K::ROLL_PARTICLES,
+        &K::ROLL_ITERATIONS,
+        &K::ROLL_POLISH_ITERATIONS,
+    ],
+};
+
+/// One loop's gain box (K_p, K_d, K_i): each within the gain bounds with a positive width,
+/// K_i's lower end > 0 (`ki_positive` says why).
 pub(super) fn gain_box(
     c: &mut Checker,
-    prefix: &str,
+    keys: &LoopKeys,
     ranges: [&[f64]; 3],
     ki_positive: &str,
 ) -> [Interval; 3] {
     let [kp, kd, ki] = ranges;
+    let [kp_key, kd_key, ki_key] = keys.gains;
     [
-        gain_range(c, &format!("{prefix}kp_range"), kp, None),
-        gain_range(c, &format!("{prefix}kd_range"), kd, None),
-        gain_range(c, &format!("{prefix}ki_range"), ki, Some(ki_positive)),
+        gain_range(c, kp_key, kp, None),
+        gain_range(c, kd_key, kd, None),
+        gain_range(c, ki_key, ki, Some(ki_positive)),
     ]
 }
 
-/// One loop's load steps `tuning.{prefix}disturbances_nm`: at least one (a `what` each),
-/// each within the moment bounds.
-pub(super) fn load_steps(c: &mut Checker, prefix: &str, steps: &[f64], what: &str) {
-    let key = format!("tuning.{prefix}disturbances_nm");
+/// One loop's load steps: at least one (a `what` each), each within the moment bounds.
+pub(super) fn load_steps(c: &mut Checker, keys: &LoopKeys, steps: &[f64], what: &str) {
     if steps.is_empty() {
-        c.fail(&key, "[]", &format!("must list at least one {what}"));
+        c.fail(keys.steps.path, "[]", &format!("must list at least one {what}"));
     }
     for (i, &m) in steps.iter().enumerate() {
-        c.bounded(&format!("{key}[{i}]"), m, &b::MOMENT_NM);
+        c.element_key(keys.steps, i, m);
     }
 }
 
@@ -203,35 +216,36 @@ pub(super) struct Swarm {
     pub polish_iterations: u64,
 }
 
-/// One loop's swarm keys `tuning.{prefix}particles`, `…iterations`, `…polish_iterations`
-/// (given in that order), checked.
-pub(super) fn swarm(c: &mut Checker, prefix: &str, given: [i64; 3]) -> Swarm {
+/// One loop's swarm keys (particles, iterations, polish iterations, given in that order),
+/// checked.
+pub(super) fn swarm(c: &mut Checker, keys: &LoopKeys, given: [i64; 3]) -> Swarm {
     let [particles, iterations, polish] = given;
-    let key = |name: &str| format!("tuning.{prefix}{name}");
+    let [p, i, n] = keys.swarm;
     Swarm {
-        particles: c.integer(&key("particles"), particles, b::PARTICLES) as usize,
-        iterations: c.integer(&key("iterations"), iterations, b::ITERATIONS) as u64,
-        polish_iterations: c.integer(&key("polish_iterations"), polish, b::ITERATIONS) as u64,
+        particles: c.int_key(p, particles) as usize,
+        iterations: c.int_key(i, iterations) as u64,
+        polish_iterations: c.int_key(n, polish) as u64,
     }
 }
 
-/// A gain range `tuning.{key}`: [lo, hi] within the gain bounds with a positive width; with
+/// A gain range `key`: [lo, hi] within the gain bounds with a positive width; with
 /// `positive_lo` (why) its lower end must be > 0.
-fn gain_range(c: &mut Checker, key: &str, r: &[f64], positive_lo: Option<&str>) -> Interval {
-    let i = c.interval(&format!("tuning.{key}"), r, &b::GAIN);
+fn gain_range(c: &mut Checker, key: &Key, r: &[f64], positive_lo: Option<&str>) -> Interval {
+    let i = c.interval_key(key, r);
+    let key = key.path;
     if let Some(why) = positive_lo
         && i.lo.is_finite()
         && i.lo <= 0.0
     {
         c.fail(
-            format!("tuning.{key}[0]"),
+            format!("{key}[0]"),
             Num(i.lo),
             &format!("must be > 0 ({why})"),
         );
     }
     if i.lo.is_finite() && i.hi.is_finite() && i.lo == i.hi {
         c.fail(
-            format!("tuning.{key}"),
+            key,
             format!("[{}, {}]", Num(i.lo), Num(i.hi)),
             "must have a positive width",
         );
@@ -346,16 +360,12 @@ fn validate_sea(
             format!(" (default {default})")
         }
     };
-    let segments = c.integer(
-        "tuning.segments",
-        t.segments.unwrap_or(DEFAULT_SEGMENTS),
-        b::SEGMENTS,
-    ) as usize;
+    let segments = c.int_key(&K::SEGMENTS, t.segments.unwrap_or(DEFAULT_SEGMENTS)) as usize;
     let max_settling = t.max_settling_s.unwrap_or(DEFAULT_MAX_SETTLING_S);
     if check(t.max_settling_s.is_some()) {
         let h = ctx.horizon;
         c.check(
-            "tuning.max_settling_s",
+            K::MAX_SETTLING_S.path,
             max_settling,
             |s| s > 0.0 && (s <= h || h.is_nan()),
             &format!(
@@ -368,30 +378,29 @@ fn validate_sea(
             ),
         );
     }
-    let max_elevator_rate_rms = t.max_elevator_rate_rms_degps.map(|r| {
-        deg_to_rad(c.bounded(
-            "tuning.max_elevator_rate_rms_degps",
-            r,
-            &b::RATE_LIMIT_DEGPS,
-        ))
-    });
+    let max_elevator_rate_rms = t
+        .max_elevator_rate_rms_degps
+        .map(|r| deg_to_rad(c.key(&K::MAX_ELEVATOR_RATE_RMS_DEGPS, r)));
     let rate_limit_sigmas = t.rate_limit_sigmas.map(|k| {
         c.check(
-            "tuning.rate_limit_sigmas",
+            K::RATE_LIMIT_SIGMAS.path,
             k,
-            |k| k.is_finite() && (1.0..=10.0).contains(&k),
-            "must be in [1, 10]: the rate-limited actuators' limit over the RMS elevator rate",
+            |k| K::RATE_LIMIT_SIGMAS.bound().contains(k),
+            &format!(
+                "must be in {}: the rate-limited actuators' limit over the RMS elevator rate",
+                K::RATE_LIMIT_SIGMAS.bound()
+            ),
         )
     });
     let check_horizon = t.check_horizon_s.unwrap_or(DEFAULT_CHECK_HORIZON_S);
     if check(t.check_horizon_s.is_some()) {
-        c.bounded("tuning.check_horizon_s", check_horizon, &b::HORIZON_S);
-        c.whole_steps("tuning.check_horizon_s", check_horizon, ctx.dt);
+        c.key(&K::CHECK_HORIZON_S, check_horizon);
+        c.whole_steps(K::CHECK_HORIZON_S.path, check_horizon, ctx.dt);
     }
     let check_warmup = t.check_warmup_s.unwrap_or(DEFAULT_CHECK_WARMUP_S);
     if check(t.check_warmup_s.is_some()) {
         c.check(
-            "tuning.check_warmup_s",
+            K::CHECK_WARMUP_S.path,
             check_warmup,
             |w| w >= 0.0 && (w < check_horizon || check_horizon.is_nan()),
             &format!(
@@ -440,8 +449,8 @@ fn cable_lengths(c: &mut Checker, given: Option<f64>, ctx: &SeaContext) -> Vec<O
             })
             .collect();
     };
-    let at = "tuning.cable_length_m";
-    let l = c.bounded(at, l, &b::CABLE_LENGTH_M);
+    let at = K::CABLE_LENGTH_M.path;
+    let l = c.key(&K::CABLE_LENGTH_M, l);
     if let Some(max) = file.and_then(|f| f.max_length_m) {
         super::cable::within_winch(c, at, l, max);
     }

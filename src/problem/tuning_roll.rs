@@ -2,9 +2,9 @@
 //! rolling-moment steps, the roll-mode damping constraint and the roll search's swarm, through
 //! the same checks as the pitch loop's keys (`roll_` before each name).
 
-use super::bounds as b;
 use super::checker::Checker;
 use super::file::TuningFile;
+use super::keys::tuning as K;
 use super::tuning::{ROLL_KEYS, gain_box, load_steps, swarm};
 use crate::model::RollTuningSpec;
 
@@ -18,17 +18,17 @@ pub(super) fn validate_roll(
 ) -> RollTuningSpec {
     let [kp, kd, ki] = gain_box(
         c,
-        ROLL_KEYS,
+        &ROLL_KEYS,
         [&t.roll_kp_range, &t.roll_kd_range, &t.roll_ki_range],
         "the roll must return to φ_d under a held rolling moment, which needs K_iφ > 0",
     );
-    load_steps(c, ROLL_KEYS, &t.roll_disturbances_nm, "rolling-moment step");
-    let min_damping_ratio = t.roll_min_damping_ratio.map_or(min_damping_ratio, |z| {
-        c.bounded("tuning.roll_min_damping_ratio", z, &b::DAMPING_RATIO)
-    });
+    load_steps(c, &ROLL_KEYS, &t.roll_disturbances_nm, "rolling-moment step");
+    let min_damping_ratio = t
+        .roll_min_damping_ratio
+        .map_or(min_damping_ratio, |z| c.key(&K::ROLL_MIN_DAMPING_RATIO, z));
     let swarm = swarm(
         c,
-        ROLL_KEYS,
+        &ROLL_KEYS,
         [
             t.roll_particles,
             t.roll_iterations,

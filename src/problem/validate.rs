@@ -1,9 +1,12 @@
 //! Range checks and conversion of a parsed [`ProblemFile`] into the validated SI [`Problem`].
 //! Every rejected value is reported with its key path, the value, and the reason.
 
-use super::bounds::{self as b, Num};
+use super::bounds::Num;
 use super::checker::Checker;
 use super::file::*;
+use super::keys::{Key, actuator as A, controller as K, elevators as E, envelope as N};
+use super::keys::{placement as P, point as PT, simulation as S};
+use super::keys::{tow as T, vehicle as V, water as W};
 use super::{FieldError, NamedPoint, Problem};
 use crate::model::*;
 use crate::units::{deg_to_rad, per_deg_to_per_rad};
@@ -21,127 +24,70 @@ pub fn validate(
 
     let v = &f.vehicle;
     let vehicle = Vehicle {
-        mass: c.bounded("vehicle.mass_kg", v.mass_kg, &b::MASS_KG),
-        length: v
-            .length_m
-            .map_or(0.0, |x| c.bounded("vehicle.length_m", x, &b::HULL_SIZE_M)),
-        diameter: v
-            .diameter_m
-            .map_or(0.0, |x| c.bounded("vehicle.diameter_m", x, &b::HULL_SIZE_M)),
-        inertia_y: c.bounded(
-            "vehicle.inertia_pitch_kgm2",
-            v.inertia_pitch_kgm2,
-            &b::INERTIA_KGM2,
-        ),
-        x_udot: c.bounded(
-            "vehicle.added_mass_surge_kg",
-            v.added_mass_surge_kg,
-            &b::ADDED_MASS_KG,
-        ),
-        z_wdot: c.bounded(
-            "vehicle.added_mass_heave_kg",
-            v.added_mass_heave_kg,
-            &b::ADDED_MASS_KG,
-        ),
-        m_qdot: c.bounded(
-            "vehicle.added_mass_pitch_kgm2",
-            v.added_mass_pitch_kgm2,
-            &b::ADDED_INERTIA_KGM2,
-        ),
-        x_u: c.bounded(
-            "vehicle.damping_surge_kgps",
-            v.damping_surge_kgps,
-            &b::DAMPING_KGPS,
-        ),
-        z_w: c.bounded(
-            "vehicle.damping_heave_kgps",
-            v.damping_heave_kgps,
-            &b::DAMPING_KGPS,
-        ),
-        m_q: c.bounded(
-            "vehicle.damping_pitch_kgm2ps",
-            v.damping_pitch_kgm2ps,
-            &b::PITCH_DAMPING_KGM2PS,
-        ),
-        x_uu: c.bounded(
-            "vehicle.quad_damping_surge_kgpm",
-            v.quad_damping_surge_kgpm,
-            &b::QUAD_DAMPING_KGPM,
-        ),
-        z_ww: c.bounded(
-            "vehicle.quad_damping_heave_kgpm",
-            v.quad_damping_heave_kgpm,
-            &b::QUAD_DAMPING_KGPM,
-        ),
-        m_qq: c.bounded(
-            "vehicle.quad_damping_pitch_kgm2",
-            v.quad_damping_pitch_kgm2,
-            &b::QUAD_PITCH_DAMPING_KGM2,
-        ),
-        weight: c.bounded("vehicle.weight_n", v.weight_n, &b::FORCE_N),
-        buoyancy: c.bounded("vehicle.buoyancy_n", v.buoyancy_n, &b::FORCE_OR_ZERO_N),
-        x_g: c.bounded("vehicle.cg_x_m", v.cg_x_m, &b::POSITION_M),
-        z_g: c.bounded("vehicle.cg_z_m", v.cg_z_m, &b::POSITION_M),
+        mass: c.key(&V::MASS_KG, v.mass_kg),
+        length: c.opt_key(&V::LENGTH_M, v.length_m).unwrap_or(0.0),
+        diameter: c.opt_key(&V::DIAMETER_M, v.diameter_m).unwrap_or(0.0),
+        inertia_y: c.key(&V::INERTIA_PITCH_KGM2, v.inertia_pitch_kgm2),
+        x_udot: c.key(&V::ADDED_MASS_SURGE_KG, v.added_mass_surge_kg),
+        z_wdot: c.key(&V::ADDED_MASS_HEAVE_KG, v.added_mass_heave_kg),
+        m_qdot: c.key(&V::ADDED_MASS_PITCH_KGM2, v.added_mass_pitch_kgm2),
+        x_u: c.key(&V::DAMPING_SURGE_KGPS, v.damping_surge_kgps),
+        z_w: c.key(&V::DAMPING_HEAVE_KGPS, v.damping_heave_kgps),
+        m_q: c.key(&V::DAMPING_PITCH_KGM2PS, v.damping_pitch_kgm2ps),
+        x_uu: c.key(&V::QUAD_DAMPING_SURGE_KGPM, v.quad_damping_surge_kgpm),
+        z_ww: c.key(&V::QUAD_DAMPING_HEAVE_KGPM, v.quad_damping_heave_kgpm),
+        m_qq: c.key(&V::QUAD_DAMPING_PITCH_KGM2, v.quad_damping_pitch_kgm2),
+        weight: c.key(&V::WEIGHT_N, v.weight_n),
+        buoyancy: c.key(&V::BUOYANCY_N, v.buoyancy_n),
+        x_g: c.key(&V::CG_X_M, v.cg_x_m),
+        z_g: c.key(&V::CG_Z_M, v.cg_z_m),
     };
     if v.mass_kg.is_finite() && v.weight_n.is_finite() && v.mass_kg > 0.0 {
         // W = m g with g between the poles' and the equator's values (±1 %).
         let g = v.weight_n / v.mass_kg;
         if !(9.7..=9.9).contains(&g) {
             c.fail(
-                "vehicle.weight_n",
+                V::WEIGHT_N.path,
                 Num(v.weight_n),
                 "must equal mass_kg x g (g = 9.7..9.9 m/s^2)",
             );
         }
     }
     let water = Water {
-        density: c.bounded(
-            "water.density_kgpm3",
-            f.water.density_kgpm3,
-            &b::DENSITY_KGPM3,
-        ),
-        kinematic_viscosity: c.bounded(
-            "water.kinematic_viscosity_m2ps",
+        density: c.key(&W::DENSITY_KGPM3, f.water.density_kgpm3),
+        kinematic_viscosity: c.key(
+            &W::KINEMATIC_VISCOSITY_M2PS,
             f.water.kinematic_viscosity_m2ps,
-            &b::KINEMATIC_VISCOSITY_M2PS,
         ),
     };
 
     let t = &f.tow;
     let tow = Tow {
-        speed: c.bounded("tow.speed_mps", t.speed_mps, &b::SPEED_MPS),
-        f_cx: c.bounded(
-            "tow.force_forward_n",
-            t.force_forward_n,
-            &b::FORCE_OR_ZERO_N,
-        ),
-        f_cz: c.bounded("tow.force_up_n", t.force_up_n, &b::FORCE_N),
-        r_cx: c.bounded("tow.point_x_m", t.point_x_m, &b::POSITION_M),
-        h_c: c.bounded("tow.point_height_m", t.point_height_m, &b::POSITION_M),
+        speed: c.key(&T::SPEED_MPS, t.speed_mps),
+        f_cx: c.key(&T::FORCE_FORWARD_N, t.force_forward_n),
+        f_cz: c.key(&T::FORCE_UP_N, t.force_up_n),
+        r_cx: c.key(&T::POINT_X_M, t.point_x_m),
+        h_c: c.key(&T::POINT_HEIGHT_M, t.point_height_m),
     };
 
     let e = &f.elevators;
-    let count = c.integer("elevators.count", e.count, b::ELEVATOR_COUNT);
-    let max_defl = c.bounded(
-        "elevators.max_deflection_deg",
-        e.max_deflection_deg,
-        &b::MAX_DEFLECTION_DEG,
-    );
+    let count = c.int_key(&E::COUNT, e.count);
+    let max_defl = c.key(&E::MAX_DEFLECTION_DEG, e.max_deflection_deg);
     let mut elevators = Elevators {
         count: count as u32,
-        area: c.bounded("elevators.area_m2", e.area_m2, &b::AREA_M2),
-        lift_slope: per_deg_to_per_rad(c.bounded(
-            "elevators.lift_slope_per_deg",
-            e.lift_slope_per_deg.unwrap_or(b::LIFT_SLOPE_PER_DEG.lo),
-            &b::LIFT_SLOPE_PER_DEG,
-        )),
-        drag_slope: per_deg_to_per_rad(c.bounded(
-            "elevators.drag_slope_per_deg",
-            e.drag_slope_per_deg.unwrap_or(0.0),
-            &b::DRAG_SLOPE_PER_DEG,
-        )),
+        area: c.key(&E::AREA_M2, e.area_m2),
+        lift_slope: per_deg_to_per_rad(
+            c.key(
+                &E::LIFT_SLOPE_PER_DEG,
+                e.lift_slope_per_deg
+                    .unwrap_or(E::LIFT_SLOPE_PER_DEG.bound().lo),
+            ),
+        ),
+        drag_slope: per_deg_to_per_rad(
+            c.key(&E::DRAG_SLOPE_PER_DEG, e.drag_slope_per_deg.unwrap_or(0.0)),
+        ),
         delta_max: deg_to_rad(max_defl),
-        lever_arm: c.bounded("elevators.lever_arm_m", e.lever_arm_m, &b::LEVER_ARM_M),
+        lever_arm: c.key(&E::LEVER_ARM_M, e.lever_arm_m),
         foil: ElevatorFoil::Linear,
     };
     let (foil, foil_source) = super::foil::validate_foil(&mut c, e, base, elevators.delta_max);
@@ -149,9 +95,9 @@ pub fn validate(
 
     let k = &f.controller;
     let controller = Controller {
-        kp: c.bounded("controller.kp", k.kp, &b::GAIN),
-        kd: c.bounded("controller.kd", k.kd, &b::GAIN),
-        ki: c.bounded("controller.ki", k.ki, &b::GAIN),
+        kp: c.key(&K::KP, k.kp),
+        kd: c.key(&K::KD, k.kd),
+        ki: c.key(&K::KI, k.ki),
         anti_windup: k.anti_windup,
     };
     let actuator = validate_actuator(&mut c, "actuator", &f.actuator);
@@ -185,19 +131,15 @@ pub fn validate(
         }
         points.push(NamedPoint {
             name: p.name.clone(),
-            r_cx: c.bounded(&format!("{key}.point_x_m"), p.point_x_m, &b::POSITION_M),
-            x_g: c.bounded(&format!("{key}.cg_x_m"), p.cg_x_m, &b::POSITION_M),
+            r_cx: c.key_at(&key, &PT::POINT_X_M, p.point_x_m),
+            x_g: c.key_at(&key, &PT::CG_X_M, p.cg_x_m),
         });
     }
 
     let simulation = SimulationDefaults {
-        dt: c.bounded("simulation.dt_s", f.simulation.dt_s, &b::DT_S),
-        horizon: c.bounded(
-            "simulation.horizon_s",
-            f.simulation.horizon_s,
-            &b::HORIZON_S,
-        ),
-        band: deg_to_rad(c.bounded("simulation.band_deg", f.simulation.band_deg, &b::BAND_DEG)),
+        dt: c.key(&S::DT_S, f.simulation.dt_s),
+        horizon: c.key(&S::HORIZON_S, f.simulation.horizon_s),
+        band: deg_to_rad(c.key(&S::BAND_DEG, f.simulation.band_deg)),
     };
     let base = Design {
         r_cx: tow.r_cx,
@@ -272,10 +214,10 @@ pub(super) fn validate_actuator(c: &mut Checker, key: &str, a: &ActuatorFile) ->
     Actuator {
         time_constant: a
             .time_constant_s
-            .map(|x| c.bounded(&format!("{key}.time_constant_s"), x, &b::TIME_CONSTANT_S)),
-        rate_limit: a.rate_limit_degps.map(|x| {
-            deg_to_rad(c.bounded(&format!("{key}.rate_limit_degps"), x, &b::RATE_LIMIT_DEGPS))
-        }),
+            .map(|x| c.key_at(key, &A::TIME_CONSTANT_S, x)),
+        rate_limit: a
+            .rate_limit_degps
+            .map(|x| deg_to_rad(c.key_at(key, &A::RATE_LIMIT_DEGPS, x))),
     }
 }
 
@@ -286,27 +228,24 @@ fn validate_placement(
     vehicle: &Vehicle,
     max_deflection_deg: f64,
 ) -> PlacementSpec {
-    let r_cx = c.interval(
-        "placement.point_x_range_m",
-        &p.point_x_range_m,
-        &b::POSITION_M,
-    );
-    let x_g = c.interval("placement.cg_x_range_m", &p.cg_x_range_m, &b::POSITION_M);
+    let r_cx = c.interval_key(&P::POINT_X_RANGE_M, &p.point_x_range_m);
+    let x_g = c.interval_key(&P::CG_X_RANGE_M, &p.cg_x_range_m);
     let h_c = p
         .point_height_range_m
         .as_ref()
-        .map(|r| c.interval("placement.point_height_range_m", r, &b::POSITION_M));
+        .map(|r| c.interval_key(&P::POINT_HEIGHT_RANGE_M, r));
     let z_g = p
         .cg_z_range_m
         .as_ref()
-        .map(|r| c.interval("placement.cg_z_range_m", r, &b::POSITION_M));
+        .map(|r| c.interval_key(&P::CG_Z_RANGE_M, r));
     let pick = |c: &mut Checker,
-                key: &str,
+                key: &Key,
                 given: Option<f64>,
                 range: Option<Interval>,
                 fixed: f64| match (given, range) {
         (Some(v), Some(r)) => {
-            let v = c.bounded(key, v, &b::POSITION_M);
+            let v = c.key(key, v);
+            let key = key.path;
             if v.is_finite() && r.lo <= r.hi && !r.contains(v) {
                 c.fail(
                     key,
@@ -322,7 +261,7 @@ fn validate_placement(
         }
         (Some(v), None) => {
             c.fail(
-                key,
+                key.path,
                 Num(v),
                 "has no placement range to lie in (set the matching *_range_m)",
             );
@@ -334,49 +273,41 @@ fn validate_placement(
     let preferred = Design {
         r_cx: pick(
             c,
-            "placement.preferred_point_x_m",
+            &P::PREFERRED_POINT_X_M,
             p.preferred_point_x_m,
             Some(r_cx),
             tow.r_cx,
         ),
         x_g: pick(
             c,
-            "placement.preferred_cg_x_m",
+            &P::PREFERRED_CG_X_M,
             p.preferred_cg_x_m,
             Some(x_g),
             vehicle.x_g,
         ),
         h_c: pick(
             c,
-            "placement.preferred_point_height_m",
+            &P::PREFERRED_POINT_HEIGHT_M,
             p.preferred_point_height_m,
             h_c,
             tow.h_c,
         ),
         z_g: pick(
             c,
-            "placement.preferred_cg_z_m",
+            &P::PREFERRED_CG_Z_M,
             p.preferred_cg_z_m,
             z_g,
             vehicle.z_g,
         ),
     };
     PlacementSpec {
-        required_margin: c.bounded(
-            "placement.required_margin_nm",
-            p.required_margin_nm,
-            &b::MOMENT_OR_ZERO_NM,
-        ),
+        required_margin: c.key(&P::REQUIRED_MARGIN_NM, p.required_margin_nm),
         r_cx,
         x_g,
         h_c,
         z_g,
         preferred,
-        margin_tolerance: c.bounded(
-            "placement.margin_tolerance_nm",
-            p.margin_tolerance_nm,
-            &b::MOMENT_OR_ZERO_NM,
-        ),
+        margin_tolerance: c.key(&P::MARGIN_TOLERANCE_NM, p.margin_tolerance_nm),
         roll_reserve: super::lateral::roll_reserve(c, p, max_deflection_deg),
     }
 }
@@ -451,10 +382,10 @@ fn validate_envelope(
         };
         let f_cx_given = k
             .force_forward_n
-            .map(|f| c.bounded(&format!("{key}.force_forward_n"), f, &b::FORCE_OR_ZERO_N));
-        let f_cz = k.force_up_n.map_or(tow.f_cz, |f| {
-            c.bounded(&format!("{key}.force_up_n"), f, &b::FORCE_N)
-        });
+            .map(|f| c.key_at(&key, &N::FORCE_FORWARD_N, f));
+        let f_cz = k
+            .force_up_n
+            .map_or(tow.f_cz, |f| c.key_at(&key, &N::FORCE_UP_N, f));
         let cable_keys = super::cable::entry_keys(c, &key, k, cables.file);
         let speed = match (k.speed_mps, cable_keys, cables.usable(c)) {
             (None, (Some(length), Some(depth)), Some(cable)) => {
@@ -462,9 +393,7 @@ fn validate_envelope(
                     (f_cx_given.unwrap_or(forward_force_at(rule, tow, u)), f_cz)
                 })
             }
-            (given, ..) => given.map_or(tow.speed, |u| {
-                c.bounded(&format!("{key}.speed_mps"), u, &b::SPEED_MPS)
-            }),
+            (given, ..) => given.map_or(tow.speed, |u| c.key_at(&key, &N::SPEED_MPS, u)),
         };
         let f_cx = match f_cx_given {
             Some(f) => f,
@@ -473,9 +402,9 @@ fn validate_envelope(
                 // it out of range (a bad tow.force_forward_n is reported on its own key).
                 let f = forward_force_at(rule, tow, speed);
                 if rule == ForwardForceRule::SpeedSquared
-                    && b::FORCE_OR_ZERO_N.contains(tow.f_cx)
+                    && T::FORCE_FORWARD_N.bound().contains(tow.f_cx)
                     && f.is_finite()
-                    && !b::FORCE_OR_ZERO_N.contains(f)
+                    && !T::FORCE_FORWARD_N.bound().contains(f)
                 {
                     c.fail(
                         format!("{key}.speed_mps"),
@@ -484,23 +413,15 @@ fn validate_envelope(
                             "scales tow.force_forward_n to f_cx = {} N by the speed-squared \
                              rule; f_cx must be in {}",
                             Num(f),
-                            b::FORCE_OR_ZERO_N
+                            T::FORCE_FORWARD_N.bound()
                         ),
                     );
                 }
                 f
             }
         };
-        let pitch = c.bounded(
-            &format!("{key}.pitch_target_deg"),
-            k.pitch_target_deg,
-            &b::PITCH_TARGET_DEG,
-        );
-        let disturbance = c.bounded(
-            &format!("{key}.disturbance_nm"),
-            k.disturbance_nm,
-            &b::MOMENT_NM,
-        );
+        let pitch = c.key_at(&key, &N::PITCH_TARGET_DEG, k.pitch_target_deg);
+        let disturbance = c.key_at(&key, &N::DISTURBANCE_NM, k.disturbance_nm);
         let cable = cables.usable(c).and_then(|cable| {
             super::cable::cable_at(
                 c,

@@ -3,6 +3,28 @@
 use super::document::Document;
 use super::fmt::f;
 use crate::problem::Problem;
+use crate::problem::keys::{
+    Key, controller as K, elevators as E, envelope as N, joined_name, placement as P, tow as T,
+    vehicle as V, water as W,
+};
+
+/// A row of the inputs table for one or more keys of one unit: their name and symbols from
+/// the declarations (`added mass surge / heave`, `X_u̇ / Z_ẇ`), the value cell as given.
+fn keyed(keys: &[&Key], value: String) -> Vec<String> {
+    debug_assert!(keys.iter().all(|k| k.unit == keys[0].unit));
+    let symbols: Vec<&str> = keys.iter().map(|k| k.symbol).collect();
+    vec![
+        joined_name(keys),
+        symbols.join(" / "),
+        value,
+        keys[0].unit.to_string(),
+    ]
+}
+
+/// One field of each key, joined by ", " (`K_p, K_d, K_i`).
+fn listed(keys: &[&Key], field: fn(&Key) -> &'static str) -> String {
+    keys.iter().map(|k| field(k)).collect::<Vec<_>>().join(", ")
+}
 
 pub fn inputs_section(doc: &mut Document, p: &Problem, sha256: &str) {
     doc.heading(1, "Inputs");
@@ -20,130 +42,92 @@ pub fn inputs_section(doc: &mut Document, p: &Problem, sha256: &str) {
         vec![name.to_string(), sym.to_string(), value, unit.to_string()]
     };
     let mut rows = vec![
-        row("mass", "m", f(v.mass, 2), "kg"),
-        row("pitch inertia about CB", "I_y", f(v.inertia_y, 2), "kg·m²"),
-        row(
-            "added mass surge / heave",
-            "X_u̇ / Z_ẇ",
+        keyed(&[&V::MASS_KG], f(v.mass, 2)),
+        keyed(&[&V::INERTIA_PITCH_KGM2], f(v.inertia_y, 2)),
+        keyed(
+            &[&V::ADDED_MASS_SURGE_KG, &V::ADDED_MASS_HEAVE_KG],
             format!("{} / {}", v.x_udot, v.z_wdot),
-            "kg",
         ),
-        row("added inertia pitch", "M_q̇", v.m_qdot.to_string(), "kg·m²"),
-        row(
-            "linear damping surge / heave",
-            "X_u / Z_w",
+        keyed(&[&V::ADDED_MASS_PITCH_KGM2], v.m_qdot.to_string()),
+        keyed(
+            &[&V::DAMPING_SURGE_KGPS, &V::DAMPING_HEAVE_KGPS],
             format!("{} / {}", v.x_u, v.z_w),
-            "kg/s",
         ),
-        row("linear damping pitch", "M_q", v.m_q.to_string(), "kg·m²/s"),
-        row(
-            "quadratic damping surge / heave",
-            "X_|u|u / Z_|w|w",
+        keyed(&[&V::DAMPING_PITCH_KGM2PS], v.m_q.to_string()),
+        keyed(
+            &[&V::QUAD_DAMPING_SURGE_KGPM, &V::QUAD_DAMPING_HEAVE_KGPM],
             format!("{} / {}", v.x_uu, v.z_ww),
-            "kg/m",
         ),
-        row(
-            "quadratic damping pitch",
-            "M_|q|q",
-            v.m_qq.to_string(),
-            "kg·m²",
-        ),
-        row(
-            "weight / buoyancy",
-            "W / B",
+        keyed(&[&V::QUAD_DAMPING_PITCH_KGM2], v.m_qq.to_string()),
+        keyed(
+            &[&V::WEIGHT_N, &V::BUOYANCY_N],
             format!("{} / {}", v.weight, v.buoyancy),
-            "N",
         ),
-        row(
-            "CG forward of / below CB",
-            "x_g / z_g",
-            format!("{} / {}", v.x_g, v.z_g),
-            "m",
-        ),
-        row("water density", "ρ", f(p.water.density, 1), "kg/m³"),
-        row("tow speed", "u₀", f(p.tow.speed, 2), "m/s"),
-        row(
-            "tow force forward / up",
-            "f_cx / f_cz",
+        keyed(&[&V::CG_X_M, &V::CG_Z_M], format!("{} / {}", v.x_g, v.z_g)),
+        keyed(&[&W::DENSITY_KGPM3], f(p.water.density, 1)),
+        keyed(&[&T::SPEED_MPS], f(p.tow.speed, 2)),
+        keyed(
+            &[&T::FORCE_FORWARD_N, &T::FORCE_UP_N],
             format!("{} / {}", p.tow.f_cx, p.tow.f_cz),
-            "N",
         ),
-        row(
-            "towing point forward of / above CB",
-            "r_cx / h_c",
+        keyed(
+            &[&T::POINT_X_M, &T::POINT_HEIGHT_M],
             format!("{} / {}", p.tow.r_cx, p.tow.h_c),
-            "m",
         ),
         row(
             "elevators",
-            "n × s",
+            &format!("{} × {}", E::COUNT.symbol, E::AREA_M2.symbol),
             format!("{} × {}", e.count, e.area),
-            "m²",
+            E::AREA_M2.unit,
         ),
         match &e.foil {
-            crate::model::ElevatorFoil::Linear => row(
-                "lift / drag slope",
-                "C_Lδ / C_Dδ",
+            crate::model::ElevatorFoil::Linear => keyed(
+                &[&E::LIFT_SLOPE_PER_DEG, &E::DRAG_SLOPE_PER_DEG],
                 format!(
                     "{:.4} / {:.4}",
                     e.lift_slope.to_radians(),
                     e.drag_slope.to_radians()
                 ),
-                "1/deg",
             ),
             crate::model::ElevatorFoil::Table { chord, .. } => row(
-                "foil table, chord",
-                "c",
+                &format!("foil table, {}", E::CHORD_M.name),
+                E::CHORD_M.symbol,
                 format!(
                     "{}, {chord}",
                     crate::figures::foil_table_name(p).unwrap_or_default()
                 ),
-                "m",
+                E::CHORD_M.unit,
             ),
         },
-        row(
-            "deflection limit",
-            "δ_max",
-            f(e.delta_max.to_degrees(), 1),
-            "deg",
-        ),
-        row(
-            "elevator lever arm aft of CB",
-            "l_e",
-            e.lever_arm.to_string(),
-            "m",
-        ),
+        keyed(&[&E::MAX_DEFLECTION_DEG], f(e.delta_max.to_degrees(), 1)),
+        keyed(&[&E::LEVER_ARM_M], e.lever_arm.to_string()),
         row(
             "PID gains",
-            "K_p, K_d, K_i",
+            &listed(&[&K::KP, &K::KD, &K::KI], |k| k.symbol),
             format!("{}, {}, {}", k.kp, k.kd, k.ki),
-            "deg/deg, deg/(deg/s), deg/(deg·s)",
+            &listed(&[&K::KP, &K::KD, &K::KI], |k| k.unit),
         ),
     ];
     let b = &p.placement;
-    rows.push(row(
-        "placement box r_cx",
-        "",
+    rows.push(keyed(
+        &[&P::POINT_X_RANGE_M],
         format!("[{}, {}]", b.r_cx.lo, b.r_cx.hi),
-        "m",
     ));
-    rows.push(row(
-        "placement box x_g",
-        "",
+    rows.push(keyed(
+        &[&P::CG_X_RANGE_M],
         format!("[{}, {}]", b.x_g.lo, b.x_g.hi),
-        "m",
     ));
-    rows.push(row("required margin", "", f(b.required_margin, 1), "N·m"));
+    rows.push(keyed(&[&P::REQUIRED_MARGIN_NM], f(b.required_margin, 1)));
     doc.table(&["quantity", "symbol", "value", "unit"], rows);
     doc.heading(2, "Operating envelope");
     doc.table(
         &[
             "condition",
-            "u [m/s]",
-            "f_cx [N]",
-            "f_cz [N]",
-            "θ_d [deg]",
-            "M_d [N·m]",
+            &N::SPEED_MPS.head(),
+            &N::FORCE_FORWARD_N.head(),
+            &N::FORCE_UP_N.head(),
+            &N::PITCH_TARGET_DEG.head(),
+            &N::DISTURBANCE_NM.head(),
         ],
         p.envelope
             .iter()
