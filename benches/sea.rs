@@ -19,7 +19,7 @@ fn bench(c: &mut Criterion) {
     let with = |segments: usize, horizon: f64| {
         let mut s = base.clone();
         s.horizon = horizon;
-        let run = s.cable_run.as_mut().unwrap();
+        let run = s.cable_run_mut().unwrap();
         run.segments = segments;
         s
     };

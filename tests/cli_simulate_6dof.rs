@@ -8,7 +8,8 @@ use common::validation::exits_2;
 use common::*;
 
 use towfish_opt::analysis::{
-    RunOptions, SIX_DOF_CSV_HEADER, ScenarioOverrides, SixDofOverrides, run_six_dof_scenario,
+    ModeOverride, RunOptions, SIX_DOF_CSV_HEADER, ScenarioOverrides, SixDofOverrides,
+    run_six_dof_scenario,
 };
 use towfish_opt::model::LateralStep;
 
@@ -114,7 +115,7 @@ fn mode_6dof_runs_a_pitch_plane_scenario_in_six_degrees_of_freedom() {
     // Settling from the last step of any kind: the roll moment at 1 s after M_d at 0.
     assert_eq!(r["metrics"]["measured_from_s"], 1.0);
     let overrides = ScenarioOverrides {
-        six_dof: true,
+        mode: Some(ModeOverride::SixDof),
         horizon: Some(60.0),
         lateral: SixDofOverrides {
             roll_moments: Some(vec![LateralStep {

@@ -70,8 +70,8 @@ fn a_cable_run_takes_its_defaults_from_the_cable_and_the_file() {
     ));
     let s = p.scenario("sea").unwrap();
     assert!(s.is_cable());
-    assert_eq!(s.mode, TranslationMode::Free);
-    let run = s.cable_run.as_ref().unwrap();
+    assert_eq!(s.mode(), TranslationMode::Free);
+    let run = s.cable_run().unwrap();
     assert_eq!(run.motion, MotionSpec::SeaState("ss4".into()));
     assert_eq!(
         (run.cable_length, run.segments, run.warmup),
@@ -82,7 +82,7 @@ fn a_cable_run_takes_its_defaults_from_the_cable_and_the_file() {
         "mode = \"cable\"\nheave = { amplitude_m = 1.0, period_s = 8.0 }\ncable_length_m = 200.0\n\
          segments = 80\nwarmup_s = 30.0\nhorizon_s = 300.0",
     ));
-    let run = p.scenario("sea").unwrap().cable_run.clone().unwrap();
+    let run = p.scenario("sea").unwrap().cable_run().cloned().unwrap();
     assert_eq!(
         run.motion,
         MotionSpec::Regular {
@@ -97,12 +97,7 @@ fn a_cable_run_takes_its_defaults_from_the_cable_and_the_file() {
 
     let p = ok(&with_scenario("mode = \"cable\"\nhorizon_s = 120.0"));
     assert_eq!(
-        p.scenario("sea")
-            .unwrap()
-            .cable_run
-            .as_ref()
-            .unwrap()
-            .motion,
+        p.scenario("sea").unwrap().cable_run().unwrap().motion,
         MotionSpec::Calm
     );
 }
@@ -461,7 +456,7 @@ fn a_cable_run_at_a_condition_towing_at_a_depth_takes_its_cable_and_must_span_th
     let want = cond.cable.as_ref().unwrap().length;
     // tow --depth 250 at 1.5 m/s: about 372 m of cable.
     assert!((want - 372.3).abs() < 1.0, "{want}");
-    let run = p.scenario("sea").unwrap().cable_run.clone().unwrap();
+    let run = p.scenario("sea").unwrap().cable_run().cloned().unwrap();
     assert_eq!(run.cable_length, want);
     rejected_with(
         &deep.replace(

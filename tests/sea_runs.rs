@@ -339,7 +339,7 @@ fn cable_runs_are_bit_identical_for_any_thread_count() {
     let mut p = common::kim2020();
     for s in p.scenarios.iter_mut().filter(|s| s.is_cable()) {
         s.horizon = 90.0;
-        s.cable_run.as_mut().unwrap().warmup = 30.0;
+        s.cable_run_mut().unwrap().warmup = 30.0;
     }
     let scenarios = towfish_opt::analysis::cable_scenarios(&p);
     assert_eq!(scenarios.len(), 4);

@@ -52,7 +52,7 @@ fn c_roll20(p: &Problem) -> SixDofRun {
 fn c_roll20_is_the_hand_built_setup_to_the_bit() {
     let p = kim();
     let s = p.scenario("c_roll20").expect("kim2020 has c_roll20");
-    assert!(s.is_six_dof() && !s.is_pitch_plane() && s.mode == TranslationMode::Free);
+    assert!(s.is_six_dof() && !s.is_pitch_plane() && s.mode() == TranslationMode::Free);
     let from_file = six_dof_setup_of(&p, s);
     let base = SimSetup::nominal(&p, p.design_at(0.05, 0.03))
         .with_mode(TranslationMode::Free)
@@ -91,7 +91,7 @@ fn every_six_dof_key_reaches_the_setup_to_the_bit() {
         roll_kd: Some(0.5),
         roll_ki: Some(1.0),
     };
-    assert_eq!(s.six_dof.as_ref(), Some(&want));
+    assert_eq!(s.six_dof(), Some(&want));
     let from_file = six_dof_setup_of(&p, s);
     let base = SimSetup::nominal(&p, p.design_at(0.05, 0.03))
         .with_mode(TranslationMode::Free)
@@ -285,7 +285,7 @@ const PEAK_DEG: f64 = 3.297_094_181;
 fn roll_gains_take_the_heel_out_of_c_roll20() {
     let p = kim();
     let mut s = p.scenario("c_roll20").unwrap().clone();
-    let spec = s.six_dof.as_mut().unwrap();
+    let spec = s.six_dof_mut().unwrap();
     (spec.roll_kp, spec.roll_kd, spec.roll_ki) = (Some(2.0), Some(0.5), Some(1.0));
     let r = run_six_dof_scenario(&p, &s, &opts(None)).unwrap();
     assert_eq!(r.roll.settling_status, "settled");
@@ -311,7 +311,7 @@ fn six_dof_runs_are_in_order_and_the_same_on_any_thread_count() {
     let mut other = c.clone();
     other.name = "c_roll_minus10".into();
     other.horizon = 20.0;
-    other.six_dof.as_mut().unwrap().roll_moments[0].magnitude = -10.0;
+    other.six_dof_mut().unwrap().roll_moments[0].magnitude = -10.0;
     let list = vec![other, c];
     let run = |threads| {
         let pool = rayon::ThreadPoolBuilder::new()

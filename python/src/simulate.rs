@@ -7,8 +7,8 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
 use towfish_opt::analysis::{
-    GridField, RunOptions, ScenarioOverrides, ScenarioRun, SeaRun, SeaRunOptions, SeaRunSummary,
-    check_grid, run_cable_scenarios_each, run_scenario, select_scenarios,
+    ByKind, GridField, ModeOverride, RunOptions, RunnableError, ScenarioOverrides, ScenarioRun,
+    SeaRun, SeaRunOptions, SeaRunSummary, check_runnable, run_cable_scenarios_each, run_scenario, select_scenarios,
 };
 use towfish_opt::dynamics::Integrator;
 use towfish_opt::model::{DisturbanceStep, ScenarioSpec, TranslationMode};
@@ -103,7 +103,7 @@ impl Overrides {
                     let m: String = v
                         .extract()
                         .map_err(|_| errors::bad_arg(&key, &v, "must be a string"))?;
-                    o.scenario.mode = Some(match m.as_str() {
+                    o.scenario.mode = Some(ModeOverride::PitchPlane(match m.as_str() {
                         "held" => TranslationMode::Held,
                         "heave" => TranslationMode::Heave,
                         "free" => TranslationMode::Free,
@@ -114,7 +114,7 @@ impl Overrides {
                                 "must be \"held\", \"heave\" or \"free\"",
                             ));
                         }
-                    });
+                    }));
                 }
                 "initial" => {
                     let i: String = v
@@ -188,23 +188,26 @@ fn selection_of(p: &Problem, names: &[String], o: &Overrides) -> PyResult<Vec<Sc
             &format!("no such scenario (known: {})", u.known),
         )
     })?;
+    // No keyword asks for a 6-DOF run or changes one: nothing `override_scenarios` would refuse.
     for s in &mut list {
         o.scenario.apply(s);
-        check_grid(s, o.sample_interval).map_err(|e| {
-            let key = match e.field {
-                GridField::Horizon => "horizon_s",
-                GridField::Disturbance => "disturbances",
-                GridField::LateralStep => "horizon_s",
-                GridField::SampleInterval => "sample_interval_s",
-            };
-            errors::bad_arg(key, &e.value, &e.reason)
-        })?;
-        towfish_opt::model::check_mass_matrix(&p.vehicle, &s.design, s.mode).map_err(|e| {
-            let (key, value) = match o.scenario.x_g {
-                Some(x) => ("x_g_m", Num(x).to_string()),
-                None => ("mode", s.mode.name().to_string()),
-            };
-            errors::bad_arg(key, value, &format!("scenario {}: {e}", s.name))
+        check_runnable(p, s, o.sample_interval).map_err(|e| match e {
+            RunnableError::Grid(e) => {
+                let key = match e.field {
+                    GridField::Horizon => "horizon_s",
+                    GridField::Disturbance => "disturbances",
+                    GridField::LateralStep => "horizon_s",
+                    GridField::SampleInterval => "sample_interval_s",
+                };
+                errors::bad_arg(key, &e.value, &e.reason)
+            }
+            RunnableError::MassMatrix { scenario, error } => {
+                let (key, value) = match o.scenario.x_g {
+                    Some(x) => ("x_g_m", Num(x).to_string()),
+                    None => ("mode", error.mode.name().to_string()),
+                };
+                errors::bad_arg(key, value, &format!("scenario {scenario}: {error}"))
+            }
         })?;
     }
     Ok(list)
@@ -291,8 +294,12 @@ pub fn simulate<'py>(
     let p = &problem.get().problem;
     let o = Overrides::from_kwargs(overrides)?;
     let list = selection(p, scenarios, &o)?;
-    let (cable, tow): (Vec<ScenarioSpec>, Vec<ScenarioSpec>) =
-        list.into_iter().partition(ScenarioSpec::is_cable);
+    // `selection` leaves out the 6-DOF runs.
+    let ByKind {
+        pitch_plane: tow,
+        cable,
+        ..
+    } = ByKind::of(list);
     let band = o.band_deg.map_or(p.simulation.band, f64::to_radians);
     let integrator = o.integrator();
     let (runs, sea) = py.allow_threads(|| {

@@ -7,14 +7,15 @@ mod overrides;
 mod place;
 mod roll;
 mod sea;
+mod selection;
 mod simulate;
 mod six_dof;
 mod tow;
 
 pub use csv::{CSV_HEADER, SIX_DOF_CSV_HEADER, six_dof_csv, trajectories_csv};
 pub use overrides::{
-    GridError, GridField, ScenarioOverrides, SixDofOverrides, UnknownScenario, check_grid,
-    select_scenarios,
+    GridError, GridField, ModeOverride, ScenarioOverrides, SixDofOverrides, UnknownScenario,
+    check_grid, select_scenarios,
 };
 pub use place::{
     CaseEntry, ConditionCable, ConditionSummary, FixedArea, FoilSummary, PlaceReport, PointCases,
@@ -25,6 +26,9 @@ pub use sea::{
     CABLE_CSV_HEADER, CableIntegrationSummary, MotionSummary, SEA_CSV_HEADER, SeaRun,
     SeaRunOptions, SeaRunSummary, SteadySummary, cable_csv, cable_scenarios, cable_setup, ramp_of,
     run_cable_scenario, run_cable_scenarios, run_cable_scenarios_each, sea_csv, ship_motion,
+};
+pub use selection::{
+    ByKind, OverrideError, RunnableError, check_runnable, names, override_scenarios,
 };
 pub use simulate::{
     COARSE_STEP, IntegrationSummary, MetricsSummary, ModeSummary, RunOptions, STIFF_STEP,

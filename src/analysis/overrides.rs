@@ -2,22 +2,31 @@
 //! keyword arguments (Python) both come here, so that both run the same set-up.
 
 use crate::dynamics::DisturbanceStep;
-use crate::model::{LateralStep, MAX_STEPS, ScenarioSpec, SixDofSpec, TranslationMode};
+use crate::model::{
+    LateralStep, MAX_STEPS, ScenarioKind, ScenarioSpec, SixDofSpec, TranslationMode,
+};
 use crate::problem::Problem;
 use crate::problem::bounds::Num;
+
+/// The kind of run an override asks for (`simulate --mode`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ModeOverride {
+    /// The pitch plane alone in this mode: a 6-DOF scenario becomes a pitch-plane run.
+    PitchPlane(TranslationMode),
+    /// Six degrees of freedom (MODEL.md §11): a pitch-plane scenario becomes a 6-DOF run with
+    /// the lateral state zero and no lateral steps.
+    SixDof,
+}
 
 /// Changes to a scenario, SI (the rate limit in rad/s). Unset fields leave the scenario's own.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct ScenarioOverrides {
     pub r_cx: Option<f64>,
     pub x_g: Option<f64>,
-    /// Not applied to cable runs (their towfish is free, MODEL.md §10); on a 6-DOF scenario it
-    /// makes a pitch-plane run of it in that mode.
-    pub mode: Option<TranslationMode>,
-    /// Make every scenario but the cable runs a six-degree-of-freedom run (MODEL.md §11),
-    /// whatever `mode` says.
-    pub six_dof: bool,
-    /// Changes to the 6-DOF runs (after `six_dof`); the other runs ignore them.
+    /// Not applied to cable runs (their towfish is free, MODEL.md §10, and they have no 6-DOF
+    /// form: [`super::override_scenarios`] refuses [`ModeOverride::SixDof`] on one).
+    pub mode: Option<ModeOverride>,
+    /// Changes to the 6-DOF runs (after `mode`); the other runs ignore them.
     pub lateral: SixDofOverrides,
     /// Not applied to cable runs (they start from their steady tow).
     pub initial_trim: Option<bool>,
@@ -39,17 +48,22 @@ impl ScenarioOverrides {
     pub fn apply(&self, s: &mut ScenarioSpec) {
         s.design.r_cx = self.r_cx.unwrap_or(s.design.r_cx);
         s.design.x_g = self.x_g.unwrap_or(s.design.x_g);
-        if !s.is_cable() {
-            if self.six_dof {
-                s.mode = TranslationMode::Free;
-                s.six_dof.get_or_insert_with(SixDofSpec::default);
-            } else if let Some(mode) = self.mode {
-                s.mode = mode;
-                s.six_dof = None;
+        match &mut s.kind {
+            ScenarioKind::Cable(_) => {}
+            kind => {
+                match self.mode {
+                    Some(ModeOverride::SixDof) if !matches!(kind, ScenarioKind::SixDof(_)) => {
+                        *kind = ScenarioKind::SixDof(SixDofSpec::default());
+                    }
+                    Some(ModeOverride::PitchPlane(mode)) => {
+                        *kind = ScenarioKind::PitchPlane { mode };
+                    }
+                    Some(ModeOverride::SixDof) | None => {}
+                }
+                s.initial_trim = self.initial_trim.unwrap_or(s.initial_trim);
             }
-            s.initial_trim = self.initial_trim.unwrap_or(s.initial_trim);
         }
-        if let Some(spec) = &mut s.six_dof {
+        if let ScenarioKind::SixDof(spec) = &mut s.kind {
             self.lateral.apply(spec);
         }
         if let Some(d) = &self.disturbances {
@@ -210,8 +224,8 @@ pub fn check_grid(s: &ScenarioSpec, sample_interval: Option<f64>) -> Result<(), 
         .iter()
         .map(|d| (GridField::Disturbance, "", d.magnitude, d.start));
     let lateral = s
-        .six_dof
-        .iter()
+        .six_dof()
+        .into_iter()
         .flat_map(SixDofSpec::steps)
         .map(|(list, d)| (GridField::LateralStep, list, d.magnitude, d.start));
     if let Some((field, list, magnitude, start)) =

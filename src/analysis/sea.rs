@@ -8,7 +8,7 @@ use serde::Serialize;
 
 use super::simulate::setup_of;
 use crate::cable::{LumpedLine, Vec2};
-use crate::model::{MotionSpec, ScenarioSpec};
+use crate::model::{MotionSpec, ScenarioKind, ScenarioSpec};
 use crate::problem::Problem;
 use crate::sea::{HeaveTrack, Realisation, ShipMotion};
 use crate::seakeeping::{
@@ -87,7 +87,7 @@ pub struct SeaRun {
 /// The ship's motion of scenario `s` of `p` at speed `speed` (a sea state's realisation is
 /// seen at its encounter frequencies).
 pub fn ship_motion(p: &Problem, s: &ScenarioSpec, speed: f64) -> (ShipMotion, MotionSummary) {
-    let Some(run) = &s.cable_run else {
+    let ScenarioKind::Cable(run) = &s.kind else {
         return (ShipMotion::Calm, MotionSummary::Calm);
     };
     match &run.motion {
@@ -139,9 +139,12 @@ pub const MAX_RAMP_S: f64 = 30.0;
 
 /// The cable-run set-up of scenario `s` of `p` (a `mode = "cable"` scenario).
 pub fn cable_setup(p: &Problem, s: &ScenarioSpec) -> Result<CableRunSetup, CableRunError> {
-    let run = s.cable_run.as_ref().ok_or_else(|| {
-        CableRunError::Invalid(format!("scenario {:?} is not a cable run", s.name))
-    })?;
+    let ScenarioKind::Cable(run) = &s.kind else {
+        return Err(CableRunError::Invalid(format!(
+            "scenario {:?} is not a cable run",
+            s.name
+        )));
+    };
     let cable = p
         .cable
         .clone()

@@ -16,7 +16,7 @@ use crate::problem::Problem;
 pub fn setup_of(p: &Problem, s: &ScenarioSpec) -> SimSetup {
     let mut setup = SimSetup::new(p, &s.condition, s.design);
     setup.disturbances = s.disturbances.clone();
-    setup.mode = s.mode;
+    setup.mode = s.mode();
     setup.initial = if s.initial_trim {
         InitialState::Trim
     } else {
@@ -258,7 +258,7 @@ pub fn run_scenario(
     Ok(ScenarioRun {
         name: s.name.clone(),
         description: s.description.clone(),
-        mode: s.mode.name(),
+        mode: s.mode().name(),
         condition: s.condition.name.clone(),
         r_cx_m: s.design.r_cx,
         x_g_m: s.design.x_g,

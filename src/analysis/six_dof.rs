@@ -11,7 +11,7 @@ use super::simulate::{
     settling_status, setup_of,
 };
 use crate::dynamics::{MetricsSpec, SimError, Trajectory, disturbance_at, max_rate_at};
-use crate::model::{LateralStep, ScenarioSpec};
+use crate::model::{LateralStep, ScenarioKind, ScenarioSpec, SixDofSpec};
 use crate::problem::Problem;
 use crate::six_dof::{
     LateralInitial, Metrics6, MetricsAccumulator6, Sample6, SixDofSetup, Stability6, Wrench,
@@ -29,7 +29,10 @@ const YAW_MOMENT: usize = 5;
 /// order). A scenario that is not a 6-DOF run gets the defaults: lateral state zero, no
 /// lateral steps, the problem's roll PID.
 pub fn six_dof_setup_of(p: &Problem, s: &ScenarioSpec) -> SixDofSetup {
-    let spec = s.six_dof.clone().unwrap_or_default();
+    let spec = match &s.kind {
+        ScenarioKind::SixDof(spec) => spec.clone(),
+        ScenarioKind::PitchPlane { .. } | ScenarioKind::Cable(_) => SixDofSpec::default(),
+    };
     let mut setup = SixDofSetup::new(setup_of(p, s), p.lateral.clone())
         .with_roll_gains(spec.roll_gains(p.lateral.roll))
         .with_initial_lateral(LateralInitial {

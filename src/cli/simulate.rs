@@ -5,8 +5,9 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 use towfish_opt::analysis::{
-    GridField, RunOptions, ScenarioOverrides, ScenarioRun, SeaRun, SeaRunOptions, SeaRunSummary,
-    SixDofRun, cable_csv, check_grid, run_cable_scenarios_each, run_scenarios,
+    ByKind, GridError, GridField, ModeOverride, OverrideError, RunOptions, RunnableError,
+    ScenarioOverrides, ScenarioRun, SeaRun, SeaRunOptions, SeaRunSummary, SixDofRun, cable_csv,
+    check_runnable, override_scenarios, run_cable_scenarios_each, run_scenarios,
     run_six_dof_scenarios, sea_csv, select_scenarios, six_dof_csv, trajectories_csv,
 };
 use towfish_opt::atomic::write_atomic;
@@ -194,23 +195,8 @@ fn parse_step(text: &str) -> Result<DisturbanceStep, CliError> {
     Ok(DisturbanceStep { magnitude, start })
 }
 
-/// The scenarios to run with the flags' overrides applied: the constant-tow-force ones, the
-/// cable runs (`mode = "cable"`, MODEL.md §10) and the six-degree-of-freedom runs (`mode =
-/// "6dof"` or `--mode 6dof`, MODEL.md §11), each in the problem's (or the flags') order.
-struct Selection {
-    tow: Vec<ScenarioSpec>,
-    cable: Vec<ScenarioSpec>,
-    six_dof: Vec<ScenarioSpec>,
-}
-
-fn scenarios(p: &Problem, a: &SimulateArgs) -> Result<Selection, CliError> {
-    let mut list = select_scenarios(p, &a.scenarios).map_err(|u| {
-        bad(
-            "--scenario",
-            &u.name,
-            &format!("no such scenario (known: {})", u.known),
-        )
-    })?;
+/// `simulate`'s changes to the scenarios, each value checked naming its flag.
+fn overrides(a: &SimulateArgs) -> Result<ScenarioOverrides, CliError> {
     let (kp, kd, ki) = (
         checked("--kp", a.kp, true)?,
         checked("--kd", a.kd, true)?,
@@ -221,16 +207,15 @@ fn scenarios(p: &Problem, a: &SimulateArgs) -> Result<Selection, CliError> {
         .iter()
         .map(|s| parse_step(s))
         .collect::<Result<Vec<_>, _>>()?;
-    let overrides = ScenarioOverrides {
+    Ok(ScenarioOverrides {
         r_cx: super::finite_flag("--rcx", a.rcx)?,
         x_g: super::finite_flag("--xg", a.xg)?,
-        mode: a.mode.and_then(|m| match m {
-            ModeArg::Held => Some(TranslationMode::Held),
-            ModeArg::Heave => Some(TranslationMode::Heave),
-            ModeArg::Free => Some(TranslationMode::Free),
-            ModeArg::SixDof => None,
+        mode: a.mode.map(|m| match m {
+            ModeArg::Held => ModeOverride::PitchPlane(TranslationMode::Held),
+            ModeArg::Heave => ModeOverride::PitchPlane(TranslationMode::Heave),
+            ModeArg::Free => ModeOverride::PitchPlane(TranslationMode::Free),
+            ModeArg::SixDof => ModeOverride::SixDof,
         }),
-        six_dof: matches!(a.mode, Some(ModeArg::SixDof)),
         lateral: a.six_dof.overrides()?,
         initial_trim: a.initial.map(|i| matches!(i, InitialArg::Trim)),
         disturbances: (!steps.is_empty()).then_some(steps),
@@ -242,56 +227,59 @@ fn scenarios(p: &Problem, a: &SimulateArgs) -> Result<Selection, CliError> {
         rate_limit: checked("--rate-limit", a.rate_limit, false)?.map(f64::to_radians),
         horizon: checked("--horizon", a.horizon, false)?,
         dt: checked("--dt", a.dt, false)?,
-    };
-    if overrides.six_dof
-        && let Some(c) = list.iter().find(|s| s.is_cable())
-    {
-        return Err(bad(
+    })
+}
+
+/// The scenarios to run with the flags' overrides applied, by kind: the constant-tow-force
+/// ones, the cable runs (`mode = "cable"`, MODEL.md §10) and the six-degree-of-freedom runs
+/// (`mode = "6dof"` or `--mode 6dof`, MODEL.md §11), each in the problem's (or the flags')
+/// order.
+fn scenarios(p: &Problem, a: &SimulateArgs) -> Result<ByKind, CliError> {
+    let mut list = select_scenarios(p, &a.scenarios).map_err(|u| {
+        bad(
+            "--scenario",
+            &u.name,
+            &format!("no such scenario (known: {})", u.known),
+        )
+    })?;
+    override_scenarios(&mut list, &overrides(a)?).map_err(|e| match e {
+        OverrideError::CableHasNoSixDofForm { scenario } => bad(
             "--mode",
             "6dof",
             &format!(
-                "scenario {} is a cable run (mode = \"cable\", MODEL.md §10), which has no 6-DOF \
-                 form: select the others with --scenario",
-                c.name
+                "scenario {scenario} is a cable run (mode = \"cable\", MODEL.md §10), which has no \
+                 6-DOF form: select the others with --scenario"
             ),
-        ));
-    }
-    for s in &mut list {
-        overrides.apply(s);
-    }
-    if let Some((flag, value)) = a.six_dof.given().into_iter().next()
-        && !list.iter().any(ScenarioSpec::is_six_dof)
-    {
-        return Err(bad(
-            flag,
-            value,
-            &format!(
-                "acts on 6-DOF runs only: give --mode 6dof or select a mode = \"6dof\" scenario \
-                 (selected: {})",
-                names(&list)
-            ),
-        ));
-    }
+        ),
+        OverrideError::LateralWithoutSixDof { selected } => {
+            let (flag, value) = a.six_dof.given().into_iter().next().unwrap_or_default();
+            bad(
+                flag,
+                value,
+                &format!(
+                    "acts on 6-DOF runs only: give --mode 6dof or select a mode = \"6dof\" \
+                     scenario (selected: {selected})"
+                ),
+            )
+        }
+    })?;
     check_bounds(a)?;
     for s in &list {
-        check_flag_grid(s, a.csv.as_ref().map(|_| a.csv_interval))?;
-        check_mass_matrix(p, s, a)?;
+        check_runnable(p, s, a.csv.as_ref().map(|_| a.csv_interval)).map_err(|e| match e {
+            RunnableError::Grid(e) => grid_error(e),
+            RunnableError::MassMatrix { scenario, error } => {
+                // The file's own scenarios were checked when it was read: the flags did it.
+                let reason = format!("scenario {scenario}: {error}");
+                match a.xg {
+                    Some(x) => bad("--xg", Num(x), &reason),
+                    None => bad("--mode", error.mode.name(), &reason),
+                }
+            }
+        })?;
     }
-    let (cable, rest): (Vec<ScenarioSpec>, Vec<ScenarioSpec>) =
-        list.into_iter().partition(ScenarioSpec::is_cable);
-    let (six_dof, tow): (Vec<ScenarioSpec>, Vec<ScenarioSpec>) =
-        rest.into_iter().partition(ScenarioSpec::is_six_dof);
-    let kinds: Vec<String> = [
-        ("constant-tow-force runs", &tow),
-        ("cable runs", &cable),
-        ("6-DOF runs", &six_dof),
-    ]
-    .iter()
-    .filter(|(_, l)| !l.is_empty())
-    .map(|(kind, l)| format!("{kind} ({})", names(l)))
-    .collect();
+    let list = ByKind::of(list);
     if let Some(path) = &a.csv
-        && let [first @ .., last] = &kinds[..]
+        && let [first @ .., last] = &list.present()[..]
         && !first.is_empty()
     {
         return Err(bad(
@@ -305,7 +293,7 @@ fn scenarios(p: &Problem, a: &SimulateArgs) -> Result<Selection, CliError> {
         ));
     }
     if let Some(path) = &a.cable_csv
-        && cable.is_empty()
+        && list.cable.is_empty()
     {
         return Err(bad(
             "--cable-csv",
@@ -313,16 +301,7 @@ fn scenarios(p: &Problem, a: &SimulateArgs) -> Result<Selection, CliError> {
             "no cable run (mode = \"cable\") is selected",
         ));
     }
-    Ok(Selection {
-        tow,
-        cable,
-        six_dof,
-    })
-}
-
-fn names(list: &[ScenarioSpec]) -> String {
-    let names: Vec<&str> = list.iter().map(|s| s.name.as_str()).collect();
-    names.join(", ")
+    Ok(list)
 }
 
 /// The flags lie inside the problem files' plausibility bounds (README), naming the flag.
@@ -346,29 +325,16 @@ fn check_bounds(a: &SimulateArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-/// After the overrides, the mass-matrix block of the run's mode is positive definite; a
-/// failure names `--xg` (or `--mode`): the file's own scenarios were checked when it was read.
-fn check_mass_matrix(p: &Problem, s: &ScenarioSpec, a: &SimulateArgs) -> Result<(), CliError> {
-    towfish_opt::model::check_mass_matrix(&p.vehicle, &s.design, s.mode).map_err(|e| {
-        let reason = format!("scenario {}: {e}", s.name);
-        match a.xg {
-            Some(x) => bad("--xg", towfish_opt::problem::bounds::Num(x), &reason),
-            None => bad("--mode", s.mode.name(), &reason),
-        }
-    })
-}
-
-/// [`check_grid`] naming the flags (the file's own values were checked when it was read).
-fn check_flag_grid(s: &ScenarioSpec, csv_interval: Option<f64>) -> Result<(), CliError> {
-    check_grid(s, csv_interval).map_err(|e| {
-        let flag = match e.field {
-            GridField::Horizon => "--horizon",
-            GridField::Disturbance => "--disturbance or --horizon",
-            GridField::LateralStep => "--roll-moment, --yaw-moment, --side-force or --horizon",
-            GridField::SampleInterval => "--csv-interval",
-        };
-        bad(flag, e.value, &e.reason)
-    })
+/// A [`towfish_opt::analysis::check_grid`] error naming the flags (the file's own values were checked when it was
+/// read).
+fn grid_error(e: GridError) -> CliError {
+    let flag = match e.field {
+        GridField::Horizon => "--horizon",
+        GridField::Disturbance => "--disturbance or --horizon",
+        GridField::LateralStep => "--roll-moment, --yaw-moment, --side-force or --horizon",
+        GridField::SampleInterval => "--csv-interval",
+    };
+    bad(flag, e.value, &e.reason)
 }
 
 pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
@@ -400,9 +366,9 @@ pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
         sample_interval: a.csv.as_ref().and(interval),
         integrator,
     };
-    let runs: Vec<ScenarioRun> = run_scenarios(&p, &list.tow, &opts)
+    let runs: Vec<ScenarioRun> = run_scenarios(&p, &list.pitch_plane, &opts)
         .into_iter()
-        .zip(&list.tow)
+        .zip(&list.pitch_plane)
         .map(|(r, s)| {
             r.map_err(|source| CliError::Simulation {
                 scenario: s.name.clone(),
@@ -432,7 +398,7 @@ pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
         // One kind only (checked in `scenarios`).
         let text = if !list.six_dof.is_empty() {
             six_dof_csv(&six)
-        } else if list.tow.is_empty() {
+        } else if list.pitch_plane.is_empty() {
             sea_csv(&sea_refs)
         } else {
             trajectories_csv(&runs)

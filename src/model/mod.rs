@@ -22,8 +22,8 @@ pub use lateral::{KIM2020_ELEVATOR_OFFSET_M, Lateral, RollController, roll_fin_d
 pub use mass_matrix::{MassMatrixError, check_mass_matrix};
 pub use placement_spec::{Interval, PlacementSpec};
 pub use scenario::{
-    CableRunSpec, DisturbanceStep, MAX_STEPS, MotionSpec, ScenarioSpec, SimulationDefaults,
-    TranslationMode,
+    CableRunSpec, DisturbanceStep, MAX_STEPS, MotionSpec, ScenarioKind, ScenarioSpec,
+    SimulationDefaults, TranslationMode,
 };
 pub use six_dof_spec::{LateralStep, SixDofSpec};
 pub use tow::Tow;

@@ -58,16 +58,18 @@ pub struct SimulationDefaults {
     pub band: f64,
 }
 
-/// A named closed-loop scenario of a problem file (`[[scenario]]`), resolved to SI.
+/// A named closed-loop scenario of a problem file (`[[scenario]]`), resolved to SI. What is
+/// common to every kind of run is here; what one kind adds is in its [`ScenarioKind`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct ScenarioSpec {
     pub name: String,
     pub description: String,
+    /// What is run: the pitch plane at a constant tow force, a cable run or a 6-DOF run.
+    pub kind: ScenarioKind,
     /// Towing point and CG (h_c, z_g from the problem unless given).
     pub design: Design,
     /// The operating condition it runs at (speed, tow force, pitch target).
     pub condition: OperatingCondition,
-    pub mode: TranslationMode,
     /// Pitching-moment steps.
     pub disturbances: Vec<DisturbanceStep>,
     /// Start from trim (true) or from the paper's zero state.
@@ -80,29 +82,93 @@ pub struct ScenarioSpec {
     pub actuator: Actuator,
     /// Titles of the report figures this scenario is drawn in.
     pub figures: Vec<String>,
-    /// A run on the dynamic cable behind the ship (`mode = "cable"`, MODEL.md section 10);
-    /// its `mode` is then [`TranslationMode::Free`].
-    pub cable_run: Option<CableRunSpec>,
-    /// A run in six degrees of freedom (`mode = "6dof"`, MODEL.md section 11); its `mode` is
-    /// then [`TranslationMode::Free`] (all six degrees of freedom are free).
-    pub six_dof: Option<SixDofSpec>,
+}
+
+/// What a scenario runs, with what that kind of run adds. The problem file writes it as
+/// `mode = "held" | "heave" | "free"` (the pitch plane), `"cable"` or `"6dof"`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ScenarioKind {
+    /// The pitch plane alone at a constant tow force (MODEL.md section 5), in `mode`.
+    PitchPlane { mode: TranslationMode },
+    /// A run on the dynamic cable behind the ship (MODEL.md section 10); the towfish is free in
+    /// surge, heave and pitch.
+    Cable(CableRunSpec),
+    /// A run in six degrees of freedom (MODEL.md section 11), all of them free.
+    SixDof(SixDofSpec),
+}
+
+impl ScenarioKind {
+    /// The translation mode of the pitch-plane equations: the pitch plane's own, and
+    /// [`TranslationMode::Free`] for a cable or 6-DOF run.
+    pub fn mode(&self) -> TranslationMode {
+        match self {
+            ScenarioKind::PitchPlane { mode } => *mode,
+            ScenarioKind::Cable(_) | ScenarioKind::SixDof(_) => TranslationMode::Free,
+        }
+    }
+
+    /// The `mode` key of the problem file that asks for this kind.
+    pub fn name(&self) -> &'static str {
+        match self {
+            ScenarioKind::PitchPlane { mode } => mode.name(),
+            ScenarioKind::Cable(_) => "cable",
+            ScenarioKind::SixDof(_) => "6dof",
+        }
+    }
 }
 
 impl ScenarioSpec {
+    /// The translation mode of its pitch-plane equations ([`ScenarioKind::mode`]).
+    pub fn mode(&self) -> TranslationMode {
+        self.kind.mode()
+    }
+
     /// Whether this is a cable run (MODEL.md section 10) rather than a constant-tow-force run.
     pub fn is_cable(&self) -> bool {
-        self.cable_run.is_some()
+        matches!(self.kind, ScenarioKind::Cable(_))
     }
 
     /// Whether this is a six-degree-of-freedom run (MODEL.md section 11).
     pub fn is_six_dof(&self) -> bool {
-        self.six_dof.is_some()
+        matches!(self.kind, ScenarioKind::SixDof(_))
     }
 
     /// Whether this is a run of the pitch plane alone at a constant tow force (MODEL.md
     /// section 5): neither a cable run nor a six-degree-of-freedom run.
     pub fn is_pitch_plane(&self) -> bool {
-        !self.is_cable() && !self.is_six_dof()
+        matches!(self.kind, ScenarioKind::PitchPlane { .. })
+    }
+
+    /// The cable run, when it is one.
+    pub fn cable_run(&self) -> Option<&CableRunSpec> {
+        match &self.kind {
+            ScenarioKind::Cable(run) => Some(run),
+            _ => None,
+        }
+    }
+
+    /// The cable run, when it is one, to change.
+    pub fn cable_run_mut(&mut self) -> Option<&mut CableRunSpec> {
+        match &mut self.kind {
+            ScenarioKind::Cable(run) => Some(run),
+            _ => None,
+        }
+    }
+
+    /// The six-degree-of-freedom run, when it is one.
+    pub fn six_dof(&self) -> Option<&SixDofSpec> {
+        match &self.kind {
+            ScenarioKind::SixDof(spec) => Some(spec),
+            _ => None,
+        }
+    }
+
+    /// The six-degree-of-freedom run, when it is one, to change.
+    pub fn six_dof_mut(&mut self) -> Option<&mut SixDofSpec> {
+        match &mut self.kind {
+            ScenarioKind::SixDof(spec) => Some(spec),
+            _ => None,
+        }
     }
 }
 

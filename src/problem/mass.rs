@@ -51,7 +51,7 @@ pub(super) fn check_mass_matrices(
 ) {
     let z_g = || ("vehicle.cg_z_m".to_string(), vehicle.z_g);
     for (i, (file, s)) in files.iter().zip(scenarios).enumerate() {
-        if let Err(e) = check_mass_matrix(vehicle, &s.design, s.mode) {
+        if let Err(e) = check_mass_matrix(vehicle, &s.design, s.mode()) {
             let key = super::checker::entry_key("scenario", i, &s.name);
             let x_g_key = match file.cg_x_m {
                 Some(_) => format!("{key}.cg_x_m"),

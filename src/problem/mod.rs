@@ -100,8 +100,10 @@ impl Problem {
             name: "default".into(),
             description: "the problem's design at its first operating condition".into(),
             design: self.design(),
+            kind: ScenarioKind::PitchPlane {
+                mode: TranslationMode::Held,
+            },
             condition,
-            mode: TranslationMode::Held,
             disturbances,
             initial_trim: false,
             horizon: self.simulation.horizon,
@@ -109,8 +111,6 @@ impl Problem {
             controller: self.controller.clone(),
             actuator: self.actuator.clone(),
             figures: Vec::new(),
-            cable_run: None,
-            six_dof: None,
         }
     }
 

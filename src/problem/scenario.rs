@@ -119,16 +119,26 @@ pub(super) fn validate_scenarios(
                 "needs ki > 0 (the integrator holds the trim elevator angle)",
             );
         }
+        let pitch_plane = |mode| ScenarioKind::PitchPlane { mode };
+        // A cable or 6-DOF run whose keys were rejected (`None`) stands as a free pitch-plane
+        // run: the problem is refused with their errors anyway.
+        let kind = match s.mode {
+            ModeFile::Held => pitch_plane(TranslationMode::Held),
+            ModeFile::Heave => pitch_plane(TranslationMode::Heave),
+            ModeFile::Free => pitch_plane(TranslationMode::Free),
+            ModeFile::Cable => {
+                cable_run.map_or(pitch_plane(TranslationMode::Free), ScenarioKind::Cable)
+            }
+            ModeFile::SixDof => {
+                six_dof.map_or(pitch_plane(TranslationMode::Free), ScenarioKind::SixDof)
+            }
+        };
         out.push(ScenarioSpec {
             name: s.name.clone(),
             description: s.description.clone().unwrap_or_default(),
+            kind,
             design,
             condition,
-            mode: match s.mode {
-                ModeFile::Held => TranslationMode::Held,
-                ModeFile::Heave => TranslationMode::Heave,
-                ModeFile::Free | ModeFile::Cable | ModeFile::SixDof => TranslationMode::Free,
-            },
             disturbances,
             initial_trim,
             horizon,
@@ -136,8 +146,6 @@ pub(super) fn validate_scenarios(
             controller,
             actuator,
             figures: s.figures.clone(),
-            cable_run,
-            six_dof,
         });
     }
     out
