@@ -325,8 +325,8 @@ fn six_dof_runs_are_in_order_and_the_same_on_any_thread_count() {
     };
     let (one, two) = (run(1), run(2));
     assert_eq!(one, two);
-    assert_eq!(one[0].name, "c_roll_minus10");
-    assert_eq!(one[1].name, "c_roll20");
+    assert_eq!(one[0].header.name, "c_roll_minus10");
+    assert_eq!(one[1].header.name, "c_roll20");
     assert!(one[0].roll.final_roll_deg < 0.0 && one[1].roll.final_roll_deg > 0.0);
     let csv = six_dof_csv(&one);
     assert_eq!(csv, six_dof_csv(&two));

@@ -24,7 +24,7 @@ pub fn trajectories_csv(runs: &[ScenarioRun]) -> String {
                 fixed(s.e_i.to_degrees(), 9),
                 fixed(s.disturbance, 6),
             ];
-            let _ = writeln!(out, "{},{}", r.name, cells.join(","));
+            let _ = writeln!(out, "{},{}", r.header.name, cells.join(","));
         }
     }
     out
@@ -53,7 +53,7 @@ pub fn six_dof_csv(runs: &[SixDofRun]) -> String {
             cells.extend(s.command.map(deg));
             cells.extend(s.integrals.map(deg));
             cells.extend(s.load.map(|v| fixed(v, 6)));
-            let _ = writeln!(out, "{},{}", r.name, cells.join(","));
+            let _ = writeln!(out, "{},{}", r.header.name, cells.join(","));
         }
     }
     out

@@ -3,6 +3,7 @@
 //! only here and above.
 
 mod csv;
+mod header;
 mod overrides;
 mod place;
 mod roll;
@@ -13,6 +14,7 @@ mod six_dof;
 mod tow;
 
 pub use csv::{CSV_HEADER, SIX_DOF_CSV_HEADER, six_dof_csv, trajectories_csv};
+pub use header::{RunHeader, RunKind};
 pub use overrides::{
     GridError, GridField, ModeOverride, ScenarioOverrides, SixDofOverrides, UnknownScenario,
     check_grid, select_scenarios,

@@ -6,6 +6,7 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
+use super::header::{RunHeader, RunKind};
 use super::simulate::setup_of;
 use crate::cable::{LumpedLine, Vec2};
 use crate::model::{MotionSpec, ScenarioKind, ScenarioSpec};
@@ -253,17 +254,16 @@ pub struct CableIntegrationSummary {
 }
 
 /// A cable run's results with units in the names (MODEL.md section 10): the JSON of
-/// `simulate` for a cable scenario.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// `simulate` for a cable scenario (serialised by hand, below).
+#[derive(Debug, Clone, PartialEq)]
 pub struct SeaRunSummary {
-    pub scenario: String,
-    pub description: String,
+    /// Its kind [`RunKind::Cable`], its status "ok" or "slack" (the cable slack for good: the
+    /// run stopped).
+    pub header: RunHeader,
     pub motion: MotionSummary,
     pub speed_mps: f64,
     pub cable_length_m: f64,
     pub segments: usize,
-    /// "ok" or "slack" (the cable slack for good: the run stopped).
-    pub status: &'static str,
     /// When the run stopped for slack, s.
     pub stopped_s: Option<f64>,
     pub warmup_s: f64,
@@ -285,17 +285,55 @@ pub struct SeaRunSummary {
     pub integration: CableIntegrationSummary,
 }
 
+/// By hand, to keep the bytes the cable runs' JSON had before the shared [`RunHeader`]: the
+/// scenario's name under the historical key `scenario` (the other runs say `name`), no key for
+/// the kind, and `status` after `segments`; every other field under its own name, in order.
+impl Serialize for SeaRunSummary {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut m = serializer.serialize_struct("SeaRunSummary", 25)?;
+        m.serialize_field("scenario", &self.header.name)?;
+        m.serialize_field("description", &self.header.description)?;
+        m.serialize_field("motion", &self.motion)?;
+        m.serialize_field("speed_mps", &self.speed_mps)?;
+        m.serialize_field("cable_length_m", &self.cable_length_m)?;
+        m.serialize_field("segments", &self.segments)?;
+        m.serialize_field("status", self.header.status)?;
+        m.serialize_field("stopped_s", &self.stopped_s)?;
+        m.serialize_field("warmup_s", &self.warmup_s)?;
+        m.serialize_field("analysed_s", &self.analysed_s)?;
+        m.serialize_field("pitch_rms_deg", &self.pitch_rms_deg)?;
+        m.serialize_field("pitch_max_deviation_deg", &self.pitch_max_deviation_deg)?;
+        m.serialize_field("depth_mean_m", &self.depth_mean_m)?;
+        m.serialize_field("depth_rms_m", &self.depth_rms_m)?;
+        m.serialize_field("towfish_tension_min_n", &self.towfish_tension_min_n)?;
+        m.serialize_field("towfish_tension_max_n", &self.towfish_tension_max_n)?;
+        m.serialize_field("ship_tension_min_n", &self.ship_tension_min_n)?;
+        m.serialize_field("ship_tension_max_n", &self.ship_tension_max_n)?;
+        m.serialize_field("slack_time_s", &self.slack_time_s)?;
+        m.serialize_field("elevator_rate_rms_degps", &self.elevator_rate_rms_degps)?;
+        m.serialize_field("saturated_time_s", &self.saturated_time_s)?;
+        m.serialize_field("stalled_time_s", &self.stalled_time_s)?;
+        m.serialize_field("steady", &self.steady)?;
+        m.serialize_field("integration", &self.integration)?;
+        m.end()
+    }
+}
+
 impl SeaRunSummary {
     pub fn of(r: &SeaRun) -> Self {
         let m = &r.metrics;
         Self {
-            scenario: r.scenario.clone(),
-            description: r.description.clone(),
+            header: RunHeader {
+                name: r.scenario.clone(),
+                description: r.description.clone(),
+                kind: RunKind::Cable,
+                status: r.status.as_str(),
+            },
             motion: r.motion.clone(),
             speed_mps: r.speed,
             cable_length_m: r.cable_length,
             segments: r.segments,
-            status: r.status.as_str(),
             stopped_s: match r.status {
                 CableRunStatus::SlackForGood { stopped, .. } => Some(stopped),
                 CableRunStatus::Completed => None,

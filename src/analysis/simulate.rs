@@ -4,6 +4,7 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
+use super::header::{RunHeader, RunKind};
 use crate::dynamics::{
     InitialState, Integrator, Metrics, MetricsAccumulator, MetricsSpec, Recorder, Settling,
     SimError, SimSetup, Stability, Trajectory, analyse_stability_at, disturbance_at, max_rate_at,
@@ -202,9 +203,9 @@ pub(super) fn settling_status(s: &Settling) -> &'static str {
 /// One scenario's answer.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ScenarioRun {
-    pub name: String,
-    pub description: String,
-    pub mode: &'static str,
+    /// Its status is `metrics.settling_status`.
+    #[serde(flatten)]
+    pub header: RunHeader,
     pub condition: String,
     pub r_cx_m: f64,
     pub x_g_m: f64,
@@ -255,10 +256,14 @@ pub fn run_scenario(
         || max_rate_at(&setup, &m.final_state, final_md),
         "end state",
     )?;
+    let metrics = MetricsSummary::checked(&m, &integration);
     Ok(ScenarioRun {
-        name: s.name.clone(),
-        description: s.description.clone(),
-        mode: s.mode().name(),
+        header: RunHeader {
+            name: s.name.clone(),
+            description: s.description.clone(),
+            kind: RunKind::of(&s.kind),
+            status: metrics.settling_status,
+        },
         condition: s.condition.name.clone(),
         r_cx_m: s.design.r_cx,
         x_g_m: s.design.x_g,
@@ -266,7 +271,7 @@ pub fn run_scenario(
         kd: s.controller.kd,
         ki: s.controller.ki,
         horizon_s: s.horizon,
-        metrics: MetricsSummary::checked(&m, &integration),
+        metrics,
         stability: StabilitySummary::of(stability),
         integration,
         trajectory,

@@ -6,6 +6,7 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
+use super::header::{RunHeader, RunKind};
 use super::simulate::{
     IntegrationSummary, MetricsSummary, RunOptions, integration_summary, recorder_for,
     settling_status, setup_of,
@@ -168,10 +169,9 @@ impl Stability6Summary {
 /// One six-degree-of-freedom scenario's answer.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SixDofRun {
-    pub name: String,
-    pub description: String,
-    /// "6dof".
-    pub mode: &'static str,
+    /// Its kind [`RunKind::SixDof`], its status θ's (`metrics.settling_status`).
+    #[serde(flatten)]
+    pub header: RunHeader,
     pub condition: String,
     pub r_cx_m: f64,
     pub x_g_m: f64,
@@ -234,10 +234,14 @@ pub fn run_six_dof_scenario(
         "end state (pitch plane)",
     )?;
     let roll = setup.lateral.roll;
+    let metrics = MetricsSummary::checked(&m.pitch, &integration);
     Ok(SixDofRun {
-        name: s.name.clone(),
-        description: s.description.clone(),
-        mode: "6dof",
+        header: RunHeader {
+            name: s.name.clone(),
+            description: s.description.clone(),
+            kind: RunKind::SixDof,
+            status: metrics.settling_status,
+        },
         condition: s.condition.name.clone(),
         r_cx_m: s.design.r_cx,
         x_g_m: s.design.x_g,
@@ -248,7 +252,7 @@ pub fn run_six_dof_scenario(
         roll_kd: roll.kd,
         roll_ki: roll.ki,
         horizon_s: s.horizon,
-        metrics: MetricsSummary::checked(&m.pitch, &integration),
+        metrics,
         roll: RollResponse::of(&m, setup.roll_target),
         final_left_elevator_deg: m.final_elevators[0].to_degrees(),
         final_right_elevator_deg: m.final_elevators[1].to_degrees(),

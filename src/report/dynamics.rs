@@ -3,7 +3,7 @@
 use super::ReportError;
 use super::document::Document;
 use super::tables;
-use crate::analysis::ScenarioRun;
+use crate::analysis::{RunKind, ScenarioRun};
 use crate::figures::{Series, pitch_and_elevator, pitch_and_elevator_caption};
 use crate::problem::Problem;
 
@@ -57,19 +57,19 @@ pub fn scenarios_section(
         .map(|r| {
             format!(
                 "`{}` (θ ends {:.2}° off target, {:.0} s saturated)",
-                r.name, r.metrics.final_pitch_deg, r.metrics.saturated_time_s
+                r.header.name, r.metrics.final_pitch_deg, r.metrics.saturated_time_s
             )
         })
         .collect();
     let near: Vec<String> = runs
         .iter()
         .filter(|r| !lost(r) && r.metrics.final_elevator_deg.abs() >= 0.85 * limit)
-        .map(|r| format!("`{}` ({:.1}°)", r.name, r.metrics.final_elevator_deg))
+        .map(|r| format!("`{}` ({:.1}°)", r.header.name, r.metrics.final_elevator_deg))
         .collect();
     let settled: Vec<&str> = runs
         .iter()
         .filter(|r| r.metrics.settling_time_s.is_some())
-        .map(|r| r.name.as_str())
+        .map(|r| r.header.name.as_str())
         .collect();
     let mut text = format!(
         "**Conclusion.** {} of {} scenarios settle within their horizon{}.",
@@ -106,7 +106,7 @@ pub fn scenarios_section(
         let members: Vec<&ScenarioRun> = runs
             .iter()
             .filter(|r| {
-                p.scenario(&r.name)
+                p.scenario(&r.header.name)
                     .is_some_and(|s| s.figures.iter().any(|t| t == title))
             })
             .collect();
@@ -153,9 +153,9 @@ pub fn limit_lines(limit_deg: f64, t_end: f64) -> [Series; 2] {
 }
 
 fn label_of(r: &ScenarioRun) -> String {
-    if r.mode == "held" {
-        r.name.clone()
+    if r.header.kind == RunKind::Held {
+        r.header.name.clone()
     } else {
-        format!("{} ({})", r.name, r.mode)
+        format!("{} ({})", r.header.name, r.header.kind)
     }
 }

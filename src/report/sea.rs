@@ -92,11 +92,11 @@ pub fn sea_section(doc: &mut Document, p: &Problem) -> Result<Vec<SeaRunSummary>
         .iter()
         .filter(|x| x.towfish.t >= t0 - 1e-9 && x.towfish.t <= t1 + 1e-9)
         .collect();
-    let label = format!("{} ({})", s.scenario, motion_text(&s.motion));
+    let label = format!("{} ({})", s.header.name, motion_text(&s.motion));
     doc.figure(
         "sea_time_series.svg",
         sea_time_series(
-            &format!("{}: pitch and depth after the warm-up", s.scenario),
+            &format!("{}: pitch and depth after the warm-up", s.header.name),
             &label,
             window
                 .iter()
@@ -119,7 +119,7 @@ pub fn sea_section(doc: &mut Document, p: &Problem) -> Result<Vec<SeaRunSummary>
     let (shapes, caption) = snapshots(roughest, s);
     doc.figure(
         "sea_cable_snapshots.svg",
-        cable_snapshots(&format!("{}: the cable's shape", s.scenario), &shapes)?,
+        cable_snapshots(&format!("{}: the cable's shape", s.header.name), &shapes)?,
         caption,
     );
     Ok(summaries)
@@ -237,7 +237,7 @@ fn snapshots(r: &SeaRun, s: &SeaRunSummary) -> (Lines, String) {
          at the ship. Positions are relative to the ship's mean tow point (its heave moves the upper end); the axes are \
          not to the same scale. Over 300 m of cable a few metres of heave barely move the shape: the cable passes the \
          heave down as a change of tension more than of geometry.",
-        s.scenario,
+        s.header.name,
         motion_text(&s.motion)
     );
     (out, caption)
@@ -251,7 +251,7 @@ fn conclusion(runs: &[SeaRunSummary]) -> String {
         .expect("at least one run");
     let mut text = format!(
         "**Conclusion.** The largest pitch RMS is {}'s, {}° (max |θ − θ_d| {}°, {}).",
-        worst.scenario,
+        worst.header.name,
         f(worst.pitch_rms_deg, 2),
         f(worst.pitch_max_deviation_deg, 2),
         motion_text(&worst.motion)
@@ -259,7 +259,7 @@ fn conclusion(runs: &[SeaRunSummary]) -> String {
     let saturated: Vec<String> = runs
         .iter()
         .filter(|r| r.saturated_time_s > 0.0)
-        .map(|r| format!("{} for {} s", r.scenario, f(r.saturated_time_s, 1)))
+        .map(|r| format!("{} for {} s", r.header.name, f(r.saturated_time_s, 1)))
         .collect();
     text.push_str(&if saturated.is_empty() {
         " The elevator command never reached ±δ_max.".to_string()
@@ -275,10 +275,10 @@ fn conclusion(runs: &[SeaRunSummary]) -> String {
         .map(|r| match r.stopped_s {
             Some(t) => format!(
                 "{} (slack for {SLACK_FOR_GOOD_S} s on end: the run stopped at {} s)",
-                r.scenario,
+                r.header.name,
                 f(t, 1)
             ),
-            None => format!("{} for {} s", r.scenario, f(r.slack_time_s, 1)),
+            None => format!("{} for {} s", r.header.name, f(r.slack_time_s, 1)),
         })
         .collect();
     text.push_str(&if slack.is_empty() {
@@ -296,7 +296,7 @@ pub fn unmet(runs: &[SeaRunSummary]) -> Vec<String> {
             r.stopped_s.map(|t| {
                 format!(
                     "sea: {}: the cable went slack for good; the run stopped at {} s",
-                    r.scenario,
+                    r.header.name,
                     f(t, 1)
                 )
             })

@@ -33,7 +33,7 @@ pub fn six_dof_table(runs: &[SixDofRun]) -> TableData {
         .iter()
         .map(|r| {
             let mut row = vec![
-                r.name.clone(),
+                r.header.name.clone(),
                 f(r.r_cx_m, 5),
                 f(r.x_g_m, 3),
                 f(r.roll_kp, 3),

@@ -338,8 +338,8 @@ pub fn scenarios_table(runs: &[ScenarioRun]) -> TableData {
             .map(|r| {
                 let m = &r.metrics;
                 let mut row = vec![
-                    r.name.clone(),
-                    r.mode.to_string(),
+                    r.header.name.clone(),
+                    r.header.kind.to_string(),
                     f(r.r_cx_m, 5),
                     f(r.x_g_m, 3),
                     f(r.horizon_s, 0),
@@ -670,7 +670,7 @@ pub fn sea_table(runs: &[SeaRunSummary], realised: bool) -> TableData {
     let rows = runs
         .iter()
         .map(|r| {
-            let mut row = vec![r.scenario.clone(), motion_text(&r.motion)];
+            let mut row = vec![r.header.name.clone(), motion_text(&r.motion)];
             if realised {
                 row.push(realised_height_text(&r.motion));
             }
@@ -695,7 +695,7 @@ pub fn sea_table(runs: &[SeaRunSummary], realised: bool) -> TableData {
             row.extend(stats.into_iter().map(|c| if none { "—".into() } else { c }));
             row.push(match r.stopped_s {
                 Some(t) => format!("slack at {} s", f(t, 1)),
-                None => r.status.to_string(),
+                None => r.header.status.to_string(),
             });
             row
         })

@@ -221,7 +221,7 @@ pub fn retuned_section(
         .iter()
         .map(|(a, b)| {
             vec![
-                a.name.clone(),
+                a.header.name.clone(),
                 ts(a.metrics.settling_time_s),
                 ts(b.metrics.settling_time_s),
                 f(a.metrics.peak_deviation_deg, 3),
@@ -262,7 +262,7 @@ pub fn retuned_section(
                     crate::analysis::StabilitySummary::NoTrim { .. }
                 )
         })
-        .map(|(_, b)| b.name.as_str())
+        .map(|(_, b)| b.header.name.as_str())
         .collect();
     doc.para(format!(
         "**Conclusion.** With the paper's gains {} of {} of these scenarios settle within their horizon; with the tuned gains {}.{}",
