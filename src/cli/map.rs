@@ -10,14 +10,29 @@ use towfish_opt::design_map::{
 };
 use towfish_opt::paths::OutputKind;
 
+use super::args::{OutputArgs, ProblemArg, QuietArg, RunArgs};
 use super::progress::Bar;
 use super::table::Table;
 use super::{CliError, Outcome, load_problem};
 
 #[derive(Args, Debug)]
+#[command(
+    mut_arg("problem", |a| a.help(
+        "Problem file (TOML) with a [tuning]; the built-in paper problem (kim2020) when omitted"
+    )),
+    mut_arg("seed", |a| a.help(
+        "Seed of the gain tuning (with --gains tuned; default: the file's tuning.seed)"
+    )),
+    mut_arg("threads", |a| a.help(
+        "Worker threads (default: all cores). The map is the same for any number"
+    )),
+    mut_arg("json", |a| a.help(
+        "Print one JSON document (every point) instead of the tables and the character map"
+    ))
+)]
 pub struct MapArgs {
-    /// Problem file (TOML) with a [tuning]; the built-in paper problem (kim2020) when omitted.
-    problem: Option<PathBuf>,
+    #[command(flatten)]
+    problem: ProblemArg,
     /// Points per axis of the grid over the placement box (2 to 401).
     #[arg(long, default_value_t = DEFAULT_GRID, allow_negative_numbers = true, value_parser = super::whole_number::<usize, 0>)]
     grid: usize,
@@ -29,18 +44,12 @@ pub struct MapArgs {
     /// spectral pitch RMS in the tuning sea states (MODEL.md section 10).
     #[arg(long, value_enum, default_value_t = MetricArg::Settling)]
     metric: MetricArg,
-    /// Seed of the gain tuning (with --gains tuned; default: the file's tuning.seed).
-    #[arg(long, allow_negative_numbers = true, value_parser = super::whole_number::<u64, 0>)]
-    seed: Option<u64>,
-    /// Worker threads (default: all cores). The map is the same for any number.
-    #[arg(long, allow_negative_numbers = true, value_parser = super::whole_number::<usize, 1>)]
-    threads: Option<usize>,
-    /// No progress bar.
-    #[arg(long)]
-    quiet: bool,
-    /// Print one JSON document (every point) instead of the tables and the character map.
-    #[arg(long)]
-    json: bool,
+    #[command(flatten)]
+    run: RunArgs,
+    #[command(flatten)]
+    progress: QuietArg,
+    #[command(flatten)]
+    output: OutputArgs,
     /// Also write every point as CSV to FILE (atomically).
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
@@ -96,9 +105,9 @@ pub fn grid_flag(flag: &'static str, n: usize) -> CliError {
 }
 
 pub fn run(a: MapArgs) -> Result<Outcome, CliError> {
-    let p = load_problem(&a.problem)?;
+    let p = load_problem(&a.problem.path)?;
     if let Some(csv) = &a.csv {
-        super::refuse_overwriting_inputs(&a.problem, &p, "--csv", csv, OutputKind::File)?;
+        super::refuse_overwriting_inputs(&a.problem.path, &p, "--csv", csv, OutputKind::File)?;
     }
     let gains = parse_gains(&a.gains)?;
     let spec = p.tuning.as_ref().ok_or(CliError::NoTuning)?;
@@ -115,10 +124,10 @@ pub fn run(a: MapArgs) -> Result<Outcome, CliError> {
     if let MapGains::Given(g) = gains {
         validate_gains(&g)?;
     }
-    if a.seed.is_some() && gains != MapGains::Tuned {
+    if a.run.seed.is_some() && gains != MapGains::Tuned {
         return Err(CliError::BadFlag {
             flag: "--seed",
-            value: format!("{:?}", a.seed.unwrap_or_default()),
+            value: format!("{:?}", a.run.seed.unwrap_or_default()),
             reason: "seeds the tune: only with --gains tuned".into(),
         });
     }
@@ -139,14 +148,14 @@ pub fn run(a: MapArgs) -> Result<Outcome, CliError> {
         MapGains::Tuned => towfish_opt::tuning::tune_progress_steps(&p, spec.objective, false),
         _ => 0,
     };
-    let bar = Bar::new("map", tune_steps + opts.grid as u64, a.quiet);
+    let bar = Bar::new("map", tune_steps + opts.grid as u64, a.progress.quiet);
     let offset = Offset {
         inner: &bar,
         offset: tune_steps,
     };
-    let pool = super::thread_pool(a.threads)?;
+    let pool = super::thread_pool(a.run.threads)?;
     let map = pool.install(|| {
-        let (g, source) = resolve_gains(&p, gains, a.seed, &bar)?;
+        let (g, source) = resolve_gains(&p, gains, a.run.seed, &bar)?;
         design_map(&p, &opts, g, source, &offset)
     })?;
     bar.0.finish_and_clear();
@@ -157,7 +166,7 @@ pub fn run(a: MapArgs) -> Result<Outcome, CliError> {
                 source,
             })?;
     }
-    super::emit(a.json, &map, || render(&map));
+    super::emit(a.output.json, &map, || render(&map));
     let c = &map.counts;
     if c.ok == 0 && c.unsettled == 0 && c.failed > 0 {
         // Every point that was simulated failed: the integrator's failure, not an answer.

@@ -1,5 +1,6 @@
 //! Flags, dispatch, exit codes. No physics here.
 
+mod args;
 mod map;
 mod place;
 mod progress;

@@ -1,23 +1,21 @@
 //! `towfish-opt place`: print the [`PlaceReport`] as tables or JSON.
 
-use std::path::PathBuf;
-
 use clap::Args;
 use towfish_opt::analysis::{PlaceReport, place};
 use towfish_opt::placement::PlacementStatus;
 use towfish_opt::tuning::{PlacementSea, placement_sea};
 
+use super::args::{OutputArgs, ProblemArg};
 use super::table::Table;
 use super::{CliError, Outcome, bounded_flag, load_problem};
 use towfish_opt::report::tables;
 
 #[derive(Args, Debug)]
 pub struct PlaceArgs {
-    /// Problem file (TOML); the built-in paper problem (kim2020) when omitted.
-    problem: Option<PathBuf>,
-    /// Print one JSON document instead of tables.
-    #[arg(long)]
-    json: bool,
+    #[command(flatten)]
+    problem: ProblemArg,
+    #[command(flatten)]
+    output: OutputArgs,
     /// Fixed towing-point position r_cx (m forward of CB) for the fixed-placement elevator size.
     #[arg(long, allow_hyphen_values = true)]
     rcx: Option<f64>,
@@ -39,7 +37,7 @@ struct WithSea<'a> {
 }
 
 pub fn run(a: PlaceArgs) -> Result<Outcome, CliError> {
-    let p = load_problem(&a.problem)?;
+    let p = load_problem(&a.problem.path)?;
     let mut fixed = p.design();
     use towfish_opt::problem::bounds::POSITION_M;
     if let Some(r) = bounded_flag("--rcx", a.rcx, &POSITION_M)? {
@@ -58,9 +56,9 @@ pub fn run(a: PlaceArgs) -> Result<Outcome, CliError> {
             report: &report,
             sea: &sea,
         };
-        super::emit(a.json, &both, || render(&report) + &render_sea(&sea));
+        super::emit(a.output.json, &both, || render(&report) + &render_sea(&sea));
     } else {
-        super::emit(a.json, &report, || render(&report));
+        super::emit(a.output.json, &report, || render(&report));
     }
     Ok(match report.status() {
         PlacementStatus::Feasible => Outcome::Ok,

@@ -8,22 +8,22 @@ use towfish_opt::paths::OutputKind;
 use towfish_opt::report::{ReportOptions, check_destination, generate_with, write};
 use towfish_opt::tuning::Silent;
 
+use super::args::{ProblemArg, RunArgs};
 use super::{CliError, Outcome};
 
 #[derive(Args, Debug)]
+#[command(mut_arg("threads", |a| a.help(
+    "Worker threads (default: all cores). The report is the same for any number"
+)))]
 pub struct ReportArgs {
-    /// Problem file (TOML); the built-in paper problem (kim2020) when omitted.
-    problem: Option<PathBuf>,
+    #[command(flatten)]
+    problem: ProblemArg,
     /// Output directory (default: results/<problem name>/). Replaced atomically; refused if it
     /// holds files a report does not write or the problem file (at any depth).
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
-    /// Seed of the gain tuning (default: the file's tuning.seed).
-    #[arg(long, allow_negative_numbers = true, value_parser = super::whole_number::<u64, 0>)]
-    seed: Option<u64>,
-    /// Worker threads (default: all cores). The report is the same for any number.
-    #[arg(long, allow_negative_numbers = true, value_parser = super::whole_number::<usize, 1>)]
-    threads: Option<usize>,
+    #[command(flatten)]
+    run: RunArgs,
     /// Points per axis of the dynamic map (the tuned gains over the placement box).
     #[arg(long, value_name = "N", default_value_t = DEFAULT_GRID, allow_negative_numbers = true,
           value_parser = super::whole_number::<usize, 0>)]
@@ -39,16 +39,16 @@ fn check_map_grid(p: &towfish_opt::problem::Problem, n: usize) -> Result<(), Cli
 }
 
 pub fn run(a: ReportArgs) -> Result<Outcome, CliError> {
-    let (p, source) = super::load_problem_text(&a.problem)?;
+    let (p, source) = super::load_problem_text(&a.problem.path)?;
     let dir = a
         .out
         .unwrap_or_else(|| PathBuf::from("results").join(&p.name));
-    super::refuse_overwriting_inputs(&a.problem, &p, "--out", &dir, OutputKind::Directory)?;
+    super::refuse_overwriting_inputs(&a.problem.path, &p, "--out", &dir, OutputKind::Directory)?;
     check_destination(&dir)?;
     check_map_grid(&p, a.map_grid)?;
-    let pool = super::thread_pool(a.threads)?;
+    let pool = super::thread_pool(a.run.threads)?;
     let options = ReportOptions {
-        seed: a.seed,
+        seed: a.run.seed,
         map_grid: a.map_grid,
     };
     let report = pool.install(|| generate_with(&p, &source, &options, &Silent))?;

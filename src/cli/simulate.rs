@@ -18,6 +18,7 @@ use towfish_opt::problem::Problem;
 use towfish_opt::problem::bounds::Num;
 use towfish_opt::seakeeping::{CableRunStatus, SLACK_FOR_GOOD_S};
 
+use super::args::{OutputArgs, ProblemArg};
 use super::six_dof_flags::SixDofFlags;
 use super::table::Table;
 use super::{CliError, Outcome, load_problem};
@@ -40,9 +41,10 @@ enum InitialArg {
 }
 
 #[derive(Args, Debug)]
+#[command(mut_arg("json", |a| a.help("Print one JSON document instead of the table")))]
 pub struct SimulateArgs {
-    /// Problem file (TOML); the built-in paper problem (kim2020) when omitted.
-    problem: Option<PathBuf>,
+    #[command(flatten)]
+    problem: ProblemArg,
     /// Scenario to run (repeatable); all of the problem's scenarios when omitted.
     #[arg(long = "scenario", value_name = "NAME")]
     scenarios: Vec<String>,
@@ -96,9 +98,8 @@ pub struct SimulateArgs {
     /// 1e-3 of it; default 1e-10, absolute 1e-13).
     #[arg(long, value_name = "RTOL", allow_hyphen_values = true)]
     rtol: Option<f64>,
-    /// Print one JSON document instead of the table.
-    #[arg(long)]
-    json: bool,
+    #[command(flatten)]
+    output: OutputArgs,
     /// Write the time series of every run to FILE (CSV, units in the header).
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
@@ -338,10 +339,10 @@ fn grid_error(e: GridError) -> CliError {
 }
 
 pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
-    let p = load_problem(&a.problem)?;
+    let p = load_problem(&a.problem.path)?;
     for (flag, path) in [("--csv", &a.csv), ("--cable-csv", &a.cable_csv)] {
         if let Some(path) = path {
-            super::refuse_overwriting_inputs(&a.problem, &p, flag, path, OutputKind::File)?;
+            super::refuse_overwriting_inputs(&a.problem.path, &p, flag, path, OutputKind::File)?;
         }
     }
     if let (Some(c), Some(n)) = (&a.csv, &a.cable_csv)
@@ -414,7 +415,7 @@ pub fn run(a: SimulateArgs) -> Result<Outcome, CliError> {
         cable_runs: &summaries,
         six_dof_runs: &six,
     };
-    super::emit(a.json, &doc, || render_all(&runs, &summaries, &six));
+    super::emit(a.output.json, &doc, || render_all(&runs, &summaries, &six));
     let mut outcome = Outcome::Ok;
     for r in &sea {
         if let CableRunStatus::SlackForGood { since, stopped } = r.status {

@@ -10,13 +10,20 @@ use towfish_opt::paths::OutputKind;
 use towfish_opt::problem::bounds::{self, Bound};
 use towfish_opt::report::tables;
 
+use super::args::{OutputArgs, ProblemArg};
 use super::table::Table;
 use super::{CliError, Outcome, bounded_flag, load_problem};
 
 #[derive(Args, Debug)]
+#[command(
+    mut_arg("problem", |a| a.help(
+        "Problem file (TOML) with a [cable]; the built-in paper problem (kim2020) when omitted"
+    )),
+    mut_arg("json", |a| a.help("Print one JSON document instead of the table"))
+)]
 pub struct TowArgs {
-    /// Problem file (TOML) with a [cable]; the built-in paper problem (kim2020) when omitted.
-    problem: Option<PathBuf>,
+    #[command(flatten)]
+    problem: ProblemArg,
     /// Ship speed, m/s (repeatable, repeats dropped; default: the envelope's conditions).
     #[arg(long = "speed", value_name = "MPS", allow_hyphen_values = true)]
     speeds: Vec<f64>,
@@ -28,9 +35,8 @@ pub struct TowArgs {
     /// --length and no --speed, for the speed).
     #[arg(long, value_name = "M", allow_hyphen_values = true)]
     depth: Option<f64>,
-    /// Print one JSON document instead of the table.
-    #[arg(long)]
-    json: bool,
+    #[command(flatten)]
+    output: OutputArgs,
     /// Also write the points as CSV to FILE (atomically).
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
@@ -55,9 +61,9 @@ fn bounded_all(flag: &'static str, values: &[f64], bound: &Bound) -> Result<(), 
 }
 
 pub fn run(a: TowArgs) -> Result<Outcome, CliError> {
-    let p = load_problem(&a.problem)?;
+    let p = load_problem(&a.problem.path)?;
     if let Some(csv) = &a.csv {
-        super::refuse_overwriting_inputs(&a.problem, &p, "--csv", csv, OutputKind::File)?;
+        super::refuse_overwriting_inputs(&a.problem.path, &p, "--csv", csv, OutputKind::File)?;
     }
     bounded_all("--speed", &a.speeds, &bounds::SPEED_MPS)?;
     bounded_all("--length", &a.lengths, &bounds::CABLE_LENGTH_M)?;
@@ -74,7 +80,7 @@ pub fn run(a: TowArgs) -> Result<Outcome, CliError> {
             source,
         })?;
     }
-    super::emit(a.json, &report, || render(&report));
+    super::emit(a.output.json, &report, || render(&report));
     Ok(if report.all_ok() {
         Outcome::Ok
     } else {

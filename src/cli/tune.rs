@@ -12,27 +12,23 @@ use towfish_opt::tuning::{
     tune_gains,
 };
 
+use super::args::{OutputArgs, ProblemArg, QuietArg, RunArgs};
 use super::progress::Bar;
 use super::table::Table;
 use super::{CliError, Outcome, load_problem_text};
 use towfish_opt::report::tables;
 
 #[derive(Args, Debug)]
+#[command(mut_arg("seed", |a| a.help("Seed of the particle swarm (default: the file's tuning.seed)")))]
 pub struct TuneArgs {
-    /// Problem file (TOML); the built-in paper problem (kim2020) when omitted.
-    problem: Option<PathBuf>,
-    /// Seed of the particle swarm (default: the file's tuning.seed).
-    #[arg(long, allow_negative_numbers = true, value_parser = super::whole_number::<u64, 0>)]
-    seed: Option<u64>,
-    /// Worker threads (default: all cores). The result is the same for any number.
-    #[arg(long, allow_negative_numbers = true, value_parser = super::whole_number::<usize, 1>)]
-    threads: Option<usize>,
-    /// No progress bar.
-    #[arg(long)]
-    quiet: bool,
-    /// Print one JSON document instead of tables.
-    #[arg(long)]
-    json: bool,
+    #[command(flatten)]
+    problem: ProblemArg,
+    #[command(flatten)]
+    run: RunArgs,
+    #[command(flatten)]
+    progress: QuietArg,
+    #[command(flatten)]
+    output: OutputArgs,
     /// What the gains minimise: the worst settling time after the disturbance steps, or the
     /// worst pitch RMS in the sea states (MODEL.md section 10), which also compares the paper's,
     /// the settling-tuned and the sea-tuned gains there (default: the file's tuning.objective).
@@ -64,9 +60,15 @@ impl From<ObjectiveArg> for Objective {
 }
 
 pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
-    let (p, text) = load_problem_text(&a.problem)?;
+    let (p, text) = load_problem_text(&a.problem.path)?;
     if let Some(out) = &a.write_gains {
-        super::refuse_overwriting_inputs(&a.problem, &p, "--write-gains", out, OutputKind::File)?;
+        super::refuse_overwriting_inputs(
+            &a.problem.path,
+            &p,
+            "--write-gains",
+            out,
+            OutputKind::File,
+        )?;
         // The copy must be a valid problem where it is written (a relative foil table is
         // looked up from there): find out before tuning, not after.
         edited_copy(&text, &p.controller, out)?;
@@ -84,9 +86,9 @@ pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
     }
     let steps = towfish_opt::tuning::tune_progress_steps(&p, objective, false)
         + if roll { roll_progress_steps(spec) } else { 0 };
-    let progress = Bar::new("tune-gains", steps, a.quiet);
-    let pool = super::thread_pool(a.threads)?;
-    let report = pool.install(|| tune_gains(&p, a.seed, objective, false, roll, &progress))?;
+    let progress = Bar::new("tune-gains", steps, a.progress.quiet);
+    let pool = super::thread_pool(a.run.threads)?;
+    let report = pool.install(|| tune_gains(&p, a.run.seed, objective, false, roll, &progress))?;
     progress.0.finish_and_clear();
     if let Some(out) = &a.write_gains {
         let t = &report.tuned;
@@ -102,7 +104,7 @@ pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
             source,
         })?;
     }
-    super::emit(a.json, &report, || render(&report));
+    super::emit(a.output.json, &report, || render(&report));
     // A sea answer that misses a constraint (no gains of the box meet them all) is a negative
     // answer, like tuned gains that leave a step unsettled.
     let sea_infeasible =
