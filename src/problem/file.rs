@@ -594,28 +594,30 @@ pub struct TuningFile {
     pub check_horizon_s: Option<f64>,
     #[serde(default)]
     pub check_warmup_s: Option<f64>,
-    /// The roll loop's keys (MODEL.md section 11); each unset takes its default.
+    /// The roll loop's keys (MODEL.md section 11), flat (`roll = true`, `roll_kp_range = …`)
+    /// or as a `[tuning.roll]` table (`enabled`, `kp_range`, …); each unset takes its default
+    /// (see `tuning_roll::RollKeys`).
     #[serde(default)]
-    pub roll: bool,
-    #[serde(default = "default_roll_kp_range")]
-    pub roll_kp_range: Vec<f64>,
-    #[serde(default = "default_roll_kd_range")]
-    pub roll_kd_range: Vec<f64>,
-    #[serde(default = "default_roll_ki_range")]
-    pub roll_ki_range: Vec<f64>,
-    #[serde(default = "default_roll_disturbances")]
-    pub roll_disturbances_nm: Vec<f64>,
+    pub roll: super::tuning_roll::RollKey,
+    #[serde(default)]
+    pub roll_kp_range: Option<Vec<f64>>,
+    #[serde(default)]
+    pub roll_kd_range: Option<Vec<f64>>,
+    #[serde(default)]
+    pub roll_ki_range: Option<Vec<f64>>,
+    #[serde(default)]
+    pub roll_disturbances_nm: Option<Vec<f64>>,
     /// Unset: `min_damping_ratio`.
     #[serde(default)]
     pub roll_min_damping_ratio: Option<f64>,
-    #[serde(default = "default_true")]
-    pub roll_loop_stable: bool,
-    #[serde(default = "default_roll_particles")]
-    pub roll_particles: i64,
-    #[serde(default = "default_roll_iterations")]
-    pub roll_iterations: i64,
-    #[serde(default = "default_roll_polish")]
-    pub roll_polish_iterations: i64,
+    #[serde(default)]
+    pub roll_loop_stable: Option<bool>,
+    #[serde(default)]
+    pub roll_particles: Option<i64>,
+    #[serde(default)]
+    pub roll_iterations: Option<i64>,
+    #[serde(default)]
+    pub roll_polish_iterations: Option<i64>,
 }
 
 /// `[tuning] objective`: what `tune-gains` minimises.
@@ -665,19 +667,19 @@ fn default_seed() -> i64 {
     1
 }
 
-fn default_roll_kp_range() -> Vec<f64> {
+pub(super) fn default_roll_kp_range() -> Vec<f64> {
     vec![0.0, 10.0]
 }
 
-fn default_roll_kd_range() -> Vec<f64> {
+pub(super) fn default_roll_kd_range() -> Vec<f64> {
     vec![0.0, 5.0]
 }
 
-fn default_roll_ki_range() -> Vec<f64> {
+pub(super) fn default_roll_ki_range() -> Vec<f64> {
     vec![0.05, 20.0]
 }
 
-fn default_roll_disturbances() -> Vec<f64> {
+pub(super) fn default_roll_disturbances() -> Vec<f64> {
     vec![20.0, -20.0]
 }
 
@@ -689,14 +691,14 @@ pub const DEFAULT_ROLL_ITERATIONS: i64 = 25;
 /// Default Nelder–Mead iterations of the roll search.
 pub const DEFAULT_ROLL_POLISH: i64 = 40;
 
-fn default_roll_particles() -> i64 {
+pub(super) fn default_roll_particles() -> i64 {
     DEFAULT_ROLL_PARTICLES
 }
 
-fn default_roll_iterations() -> i64 {
+pub(super) fn default_roll_iterations() -> i64 {
     DEFAULT_ROLL_ITERATIONS
 }
 
-fn default_roll_polish() -> i64 {
+pub(super) fn default_roll_polish() -> i64 {
     DEFAULT_ROLL_POLISH
 }
