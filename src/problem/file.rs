@@ -9,7 +9,7 @@ use super::table::{opt_table, opt_tables, table, tables};
 
 /// The serde defaults of the keys of tables that also have required keys: each returns the
 /// default its key declares.
-mod d {
+pub(super) mod d {
     use super::defaults;
     use super::keys::{cable as c, sea_state as s, tow as t, tuning as u, vehicle as v};
     use super::keys::{controller as k, elevators as e, envelope as n, placement as p};
@@ -569,28 +569,30 @@ pub struct TuningFile {
     pub check_horizon_s: Option<f64>,
     #[serde(default)]
     pub check_warmup_s: Option<f64>,
-    /// The roll loop's keys (MODEL.md section 11); each unset takes its default.
-    #[serde(default = "d::roll")]
-    pub roll: bool,
-    #[serde(default = "d::roll_kp_range")]
-    pub roll_kp_range: Vec<f64>,
-    #[serde(default = "d::roll_kd_range")]
-    pub roll_kd_range: Vec<f64>,
-    #[serde(default = "d::roll_ki_range")]
-    pub roll_ki_range: Vec<f64>,
-    #[serde(default = "d::roll_disturbances_nm")]
-    pub roll_disturbances_nm: Vec<f64>,
+    /// The roll loop's keys (MODEL.md section 11), flat (`roll = true`, `roll_kp_range = …`)
+    /// or as a `[tuning.roll]` table (`enabled`, `kp_range`, …); each unset takes its default
+    /// (see `tuning_roll::RollKeys`).
+    #[serde(default)]
+    pub roll: super::tuning_roll::RollKey,
+    #[serde(default)]
+    pub roll_kp_range: Option<Vec<f64>>,
+    #[serde(default)]
+    pub roll_kd_range: Option<Vec<f64>>,
+    #[serde(default)]
+    pub roll_ki_range: Option<Vec<f64>>,
+    #[serde(default)]
+    pub roll_disturbances_nm: Option<Vec<f64>>,
     /// Unset: `min_damping_ratio`.
     #[serde(default)]
     pub roll_min_damping_ratio: Option<f64>,
-    #[serde(default = "d::roll_loop_stable")]
-    pub roll_loop_stable: bool,
-    #[serde(default = "d::roll_particles")]
-    pub roll_particles: i64,
-    #[serde(default = "d::roll_iterations")]
-    pub roll_iterations: i64,
-    #[serde(default = "d::roll_polish_iterations")]
-    pub roll_polish_iterations: i64,
+    #[serde(default)]
+    pub roll_loop_stable: Option<bool>,
+    #[serde(default)]
+    pub roll_particles: Option<i64>,
+    #[serde(default)]
+    pub roll_iterations: Option<i64>,
+    #[serde(default)]
+    pub roll_polish_iterations: Option<i64>,
 }
 
 /// `[tuning] objective`: what `tune-gains` minimises.

@@ -26,11 +26,12 @@ pub(super) fn validate_tuning(
     let [kp, kd, ki] = gain_box(
         c,
         &PITCH_KEYS,
+        &own_path,
         [&t.kp_range, &t.kd_range, &t.ki_range],
         "runs start from trim, which needs K_i > 0",
     );
     let min_damping_ratio = c.key(&K::MIN_DAMPING_RATIO, t.min_damping_ratio);
-    load_steps(c, &PITCH_KEYS, &t.disturbances_nm, "disturbance");
+    load_steps(c, &PITCH_KEYS, &own_path, &t.disturbances_nm, "disturbance");
     for (i, name) in t.points.iter().enumerate() {
         if !points.iter().any(|p| &p.name == name) {
             c.fail(
@@ -132,6 +133,7 @@ pub(super) fn validate_tuning(
     let swarm = swarm(
         c,
         &PITCH_KEYS,
+        &own_path,
         [t.particles, t.iterations, t.polish_iterations],
     );
     TuningSpec {
@@ -182,30 +184,47 @@ pub(super) const ROLL_KEYS: LoopKeys = LoopKeys {
     ],
 };
 
+/// Names a key in messages: the path it was given under (its own, or another spelling of it,
+/// such as `[tuning.roll]`'s `tuning.roll.kp_range`).
+pub(super) type Spelling<'a> = &'a dyn Fn(&Key) -> String;
+
+/// A key named by its own path.
+pub(super) fn own_path(k: &Key) -> String {
+    k.path.to_string()
+}
+
 /// One loop's gain box (K_p, K_d, K_i): each within the gain bounds with a positive width,
 /// K_i's lower end > 0 (`ki_positive` says why).
 pub(super) fn gain_box(
     c: &mut Checker,
     keys: &LoopKeys,
+    at: Spelling,
     ranges: [&[f64]; 3],
     ki_positive: &str,
 ) -> [Interval; 3] {
     let [kp, kd, ki] = ranges;
     let [kp_key, kd_key, ki_key] = keys.gains;
     [
-        gain_range(c, kp_key, kp, None),
-        gain_range(c, kd_key, kd, None),
-        gain_range(c, ki_key, ki, Some(ki_positive)),
+        gain_range(c, kp_key, &at(kp_key), kp, None),
+        gain_range(c, kd_key, &at(kd_key), kd, None),
+        gain_range(c, ki_key, &at(ki_key), ki, Some(ki_positive)),
     ]
 }
 
 /// One loop's load steps: at least one (a `what` each), each within the moment bounds.
-pub(super) fn load_steps(c: &mut Checker, keys: &LoopKeys, steps: &[f64], what: &str) {
+pub(super) fn load_steps(
+    c: &mut Checker,
+    keys: &LoopKeys,
+    at: Spelling,
+    steps: &[f64],
+    what: &str,
+) {
+    let path = at(keys.steps);
     if steps.is_empty() {
-        c.fail(keys.steps.path, "[]", &format!("must list at least one {what}"));
+        c.fail(&path, "[]", &format!("must list at least one {what}"));
     }
     for (i, &m) in steps.iter().enumerate() {
-        c.element_key(keys.steps, i, m);
+        c.bounded(&format!("{path}[{i}]"), m, keys.steps.bound());
     }
 }
 
@@ -218,21 +237,28 @@ pub(super) struct Swarm {
 
 /// One loop's swarm keys (particles, iterations, polish iterations, given in that order),
 /// checked.
-pub(super) fn swarm(c: &mut Checker, keys: &LoopKeys, given: [i64; 3]) -> Swarm {
+pub(super) fn swarm(c: &mut Checker, keys: &LoopKeys, at: Spelling, given: [i64; 3]) -> Swarm {
     let [particles, iterations, polish] = given;
     let [p, i, n] = keys.swarm;
+    let mut integer = |k: &Key, v| c.integer(&at(k), v, k.int_range());
     Swarm {
-        particles: c.int_key(p, particles) as usize,
-        iterations: c.int_key(i, iterations) as u64,
-        polish_iterations: c.int_key(n, polish) as u64,
+        particles: integer(p, particles) as usize,
+        iterations: integer(i, iterations) as u64,
+        polish_iterations: integer(n, polish) as u64,
     }
 }
 
-/// A gain range `key`: [lo, hi] within the gain bounds with a positive width; with
-/// `positive_lo` (why) its lower end must be > 0.
-fn gain_range(c: &mut Checker, key: &Key, r: &[f64], positive_lo: Option<&str>) -> Interval {
-    let i = c.interval_key(key, r);
-    let key = key.path;
+/// A gain range given at `path` (the key `key`'s own or another spelling): [lo, hi] within
+/// the gain bounds with a positive width; with `positive_lo` (why) its lower end must be > 0.
+fn gain_range(
+    c: &mut Checker,
+    key: &Key,
+    path: &str,
+    r: &[f64],
+    positive_lo: Option<&str>,
+) -> Interval {
+    let i = c.interval(path, r, key.bound());
+    let key = path;
     if let Some(why) = positive_lo
         && i.lo.is_finite()
         && i.lo <= 0.0

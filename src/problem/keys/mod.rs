@@ -207,7 +207,7 @@ impl FromDefault for bool {
 /// with one `Default` impl instead). Each returns the key's declared default.
 macro_rules! defaults {
     ($($f:ident: $t:ty = $key:expr;)*) => {
-        $(pub(super) fn $f() -> $t {
+        $(pub(in crate::problem) fn $f() -> $t {
             <$t as $crate::problem::keys::FromDefault>::from_default(&$key)
         })*
     };
