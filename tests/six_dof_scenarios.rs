@@ -11,7 +11,7 @@ use towfish_opt::analysis::{
     RunOptions, SIX_DOF_CSV_HEADER, SixDofRun, Stability6Summary, run_six_dof_scenario,
     run_six_dof_scenarios, six_dof_csv, six_dof_setup_of,
 };
-use towfish_opt::dynamics::{InitialState, MetricsSpec, SimSetup, TranslationMode};
+use towfish_opt::dynamics::{InitialState, MetricsSpec, SettlingStatus, SimSetup, TranslationMode};
 use towfish_opt::model::{Lateral, LateralStep, RollController, SixDofSpec};
 use towfish_opt::problem::{KIM2020_TOML, Problem};
 use towfish_opt::six_dof::{
@@ -265,11 +265,11 @@ fn c_roll20_heels_and_rings_at_the_roll_mode() {
     assert_close("final roll", r.roll.final_roll_deg, HEEL_DEG, 1e-6);
     assert_close("peak", r.roll.peak_deviation_deg, PEAK_DEG, 1e-6);
     assert_eq!(r.roll.measured_from_s, 1.0);
-    assert_eq!(r.roll.settling_status, "not_settled");
+    assert_eq!(r.roll.settling_status, SettlingStatus::NotSettled);
     assert!(r.roll.settling_time_s.is_none());
     // Both elevators follow the pitch command: the same final angle, the pitch plane's trim.
     assert_eq!(r.final_left_elevator_deg, r.final_right_elevator_deg);
-    assert_eq!(r.metrics.settling_status, "settled");
+    assert_eq!(r.metrics.settling_status, SettlingStatus::Settled);
     assert!(
         r.metrics.final_pitch_deg.abs() < 0.01,
         "{}",
@@ -288,7 +288,7 @@ fn roll_gains_take_the_heel_out_of_c_roll20() {
     let spec = s.six_dof.as_mut().unwrap();
     (spec.roll_kp, spec.roll_kd, spec.roll_ki) = (Some(2.0), Some(0.5), Some(1.0));
     let r = run_six_dof_scenario(&p, &s, &opts(None)).unwrap();
-    assert_eq!(r.roll.settling_status, "settled");
+    assert_eq!(r.roll.settling_status, SettlingStatus::Settled);
     assert_close(
         "roll t_s",
         r.roll.settling_time_s.unwrap(),

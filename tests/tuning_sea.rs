@@ -10,7 +10,8 @@ use std::sync::OnceLock;
 use towfish_opt::model::Objective;
 use towfish_opt::problem::{Problem, parse};
 use towfish_opt::tuning::{
-    SeaGainSet, Silent, TuneReport, sea_gain_set, sea_loops, tune, tune_with,
+    GainSetLabel, SeaCheckStatus, SeaGainSet, Silent, TuneReport, sea_gain_set, sea_loops, tune,
+    tune_with,
 };
 
 /// kim2020 reduced: design (c) at 2 m/s with the ideal actuator, in ss3 and ss4 on 300 m of
@@ -60,14 +61,14 @@ fn set<'a>(r: &'a TuneReport, label: &str) -> &'a SeaGainSet {
         .unwrap()
         .gain_sets
         .iter()
-        .find(|g| g.label == label)
+        .find(|g| g.label.as_str() == label)
         .unwrap()
 }
 
 #[test]
 fn sea_tuned_gains_beat_the_settling_tuned_ones_in_the_spectrum_and_the_time_domain() {
     let r = answer();
-    assert_eq!(r.objective, "sea");
+    assert_eq!(r.objective, Objective::Sea);
     let (settling, sea) = (set(r, "settling"), set(r, "sea"));
     for g in &r.sea.as_ref().unwrap().gain_sets {
         println!(
@@ -103,7 +104,7 @@ fn sea_tuned_gains_beat_the_settling_tuned_ones_in_the_spectrum_and_the_time_dom
                 "{}: time domain / spectral {ratio}",
                 s.scenario
             );
-            assert_eq!(c.status, "ok");
+            assert_eq!(c.status, SeaCheckStatus::Ok);
         }
     }
 }
@@ -120,7 +121,7 @@ fn sea_tuned_gains_stay_better_on_fresh_seeds() {
     let worst = |label: &str| {
         let g = set(r, label);
         sea_gain_set(
-            "x",
+            GainSetLabel::Sea,
             &loops,
             &p.controller,
             &[g.kp, g.kd, g.ki],
@@ -248,7 +249,7 @@ fn the_settling_objective_is_untouched_by_the_sea_set() {
         &Silent,
     )
     .unwrap();
-    assert_eq!(plain.objective, "settling");
+    assert_eq!(plain.objective, Objective::Settling);
     assert!(plain.sea.is_none());
     // Today's answer (tests/tuning.rs asserts its properties).
     for (got, want) in [

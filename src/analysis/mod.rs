@@ -27,8 +27,8 @@ pub use sea::{
     run_cable_scenario, run_cable_scenarios, run_cable_scenarios_each, sea_csv, ship_motion,
 };
 pub use simulate::{
-    COARSE_STEP, IntegrationSummary, MetricsSummary, ModeSummary, RunOptions, STIFF_STEP,
-    ScenarioRun, StabilitySummary, run_scenario, run_scenarios, setup_of,
+    COARSE_STEP, EstimatedAt, IntegrationSummary, MetricsSummary, ModeSummary, RunOptions,
+    STIFF_STEP, ScenarioRun, StabilitySummary, StepVerdict, run_scenario, run_scenarios, setup_of,
 };
 pub use six_dof::{
     RollModeSummary, RollResponse, SixDofRun, Stability6Summary, run_six_dof_scenario,

@@ -12,8 +12,8 @@ use crate::model::{MotionSpec, ScenarioSpec};
 use crate::problem::Problem;
 use crate::sea::{HeaveTrack, Realisation, ShipMotion};
 use crate::seakeeping::{
-    CableRecorder, CableRunError, CableRunSetup, CableRunStatus, STABLE_RATE_STEP, SeaMetrics,
-    SeaSample, run_cable,
+    CableRecorder, CableRunError, CableRunOutcome, CableRunSetup, CableRunStatus, STABLE_RATE_STEP,
+    SeaMetrics, SeaSample, run_cable,
 };
 
 /// What to keep of each run.
@@ -259,8 +259,8 @@ pub struct SeaRunSummary {
     pub speed_mps: f64,
     pub cable_length_m: f64,
     pub segments: usize,
-    /// "ok" or "slack" (the cable slack for good: the run stopped).
-    pub status: &'static str,
+    /// Slack: the cable slack for good, the run stopped.
+    pub status: CableRunOutcome,
     /// When the run stopped for slack, s.
     pub stopped_s: Option<f64>,
     pub warmup_s: f64,
@@ -292,7 +292,7 @@ impl SeaRunSummary {
             speed_mps: r.speed,
             cable_length_m: r.cable_length,
             segments: r.segments,
-            status: r.status.as_str(),
+            status: r.status.outcome(),
             stopped_s: match r.status {
                 CableRunStatus::SlackForGood { stopped, .. } => Some(stopped),
                 CableRunStatus::Completed => None,

@@ -5,11 +5,11 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::dynamics::{
-    InitialState, Integrator, Metrics, MetricsAccumulator, MetricsSpec, Recorder, Settling,
+    InitialState, Integrator, Metrics, MetricsAccumulator, MetricsSpec, Recorder, SettlingStatus,
     SimError, SimSetup, Stability, Trajectory, analyse_stability_at, disturbance_at, max_rate_at,
     simulate_with,
 };
-use crate::model::ScenarioSpec;
+use crate::model::{ScenarioSpec, TranslationMode};
 use crate::problem::Problem;
 
 /// The simulation set-up of a scenario of `p`.
@@ -101,28 +101,69 @@ pub enum IntegrationSummary {
         /// max |λ|·dt of the linearised loop (about the trim, or about the run's end state
         /// when there is no unsaturated trim).
         max_eigenvalue_times_dt: f64,
-        /// Where λ comes from: "trim" or "end state".
-        estimated_at: &'static str,
-        /// "fine", "coarse" (≥ [`COARSE_STEP`]: visible error) or "too_stiff" (>
-        /// [`STIFF_STEP`]: RK4 near or past its stability limit).
-        verdict: &'static str,
+        /// Where λ comes from.
+        estimated_at: EstimatedAt,
+        verdict: StepVerdict,
     },
+}
+
+/// Where the fastest mode of a fixed-step run's loop was linearised.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
+pub enum EstimatedAt {
+    /// About the unsaturated trim.
+    #[serde(rename = "trim")]
+    Trim,
+    /// About the run's end state (no unsaturated trim).
+    #[serde(rename = "end state")]
+    EndState,
+    /// About a 6-DOF run's end state, in its pitch plane.
+    #[serde(rename = "end state (pitch plane)")]
+    EndStatePitchPlane,
+}
+
+impl EstimatedAt {
+    /// The words `--json` writes, for text.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            EstimatedAt::Trim => "trim",
+            EstimatedAt::EndState => "end state",
+            EstimatedAt::EndStatePitchPlane => "end state (pitch plane)",
+        }
+    }
+}
+
+impl std::fmt::Display for EstimatedAt {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.pad(self.as_str())
+    }
+}
+
+/// How well a fixed step resolves the loop's fastest mode.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StepVerdict {
+    /// max |λ|·dt < [`COARSE_STEP`].
+    Fine,
+    /// max |λ|·dt ≥ [`COARSE_STEP`]: visible error.
+    Coarse,
+    /// max |λ|·dt > [`STIFF_STEP`]: RK4 near or past its stability limit.
+    TooStiff,
 }
 
 impl IntegrationSummary {
     /// The verdict on a fixed step `dt` for a loop whose fastest mode is `rate` 1/s.
-    pub fn fixed_step(dt: f64, rate: f64, estimated_at: &'static str) -> Self {
+    pub fn fixed_step(dt: f64, rate: f64, estimated_at: EstimatedAt) -> Self {
         let z = rate * dt;
         IntegrationSummary::FixedStep {
             dt_s: dt,
             max_eigenvalue_times_dt: z,
             estimated_at,
             verdict: if z > STIFF_STEP {
-                "too_stiff"
+                StepVerdict::TooStiff
             } else if z >= COARSE_STEP {
-                "coarse"
+                StepVerdict::Coarse
             } else {
-                "fine"
+                StepVerdict::Fine
             },
         }
     }
@@ -133,9 +174,9 @@ impl IntegrationSummary {
 pub struct MetricsSummary {
     /// t_s − t_d, s; `None` when θ did not settle within the horizon.
     pub settling_time_s: Option<f64>,
-    /// "settled", "not_settled" or "chattering" (θ in the band, the elevator slamming
-    /// between its limits: see [`crate::dynamics::Settling::Chattering`]).
-    pub settling_status: &'static str,
+    /// Chattering: θ in the band, the elevator slamming between its limits (see
+    /// [`crate::dynamics::Settling::Chattering`]).
+    pub settling_status: SettlingStatus,
     /// Limit-to-limit elevator reversals while θ was in the band at the end.
     pub elevator_reversals: usize,
     pub band_deg: f64,
@@ -157,7 +198,7 @@ impl MetricsSummary {
     pub fn of(m: &Metrics) -> Self {
         Self {
             settling_time_s: m.settling_time().map(|t| t - m.from),
-            settling_status: settling_status(&m.settling),
+            settling_status: m.settling.status(),
             elevator_reversals: m.elevator_reversals,
             band_deg: m.band.to_degrees(),
             measured_from_s: m.from,
@@ -177,25 +218,16 @@ impl MetricsSummary {
     pub fn checked(m: &Metrics, integration: &IntegrationSummary) -> Self {
         let mut metrics = Self::of(m);
         if let IntegrationSummary::FixedStep {
-            verdict: "too_stiff",
+            verdict: StepVerdict::TooStiff,
             ..
         } = integration
-            && metrics.settling_status == "settled"
+            && metrics.settling_status == SettlingStatus::Settled
             && m.saturated_since_settled > 0.0
         {
-            metrics.settling_status = "chattering";
+            metrics.settling_status = SettlingStatus::Chattering;
             metrics.settling_time_s = None;
         }
         metrics
-    }
-}
-
-/// "settled", "not_settled" or "chattering".
-pub(super) fn settling_status(s: &Settling) -> &'static str {
-    match s {
-        Settling::Settled { .. } => "settled",
-        Settling::NotSettled { .. } => "not_settled",
-        Settling::Chattering { .. } => "chattering",
     }
 }
 
@@ -204,7 +236,7 @@ pub(super) fn settling_status(s: &Settling) -> &'static str {
 pub struct ScenarioRun {
     pub name: String,
     pub description: String,
-    pub mode: &'static str,
+    pub mode: TranslationMode,
     pub condition: String,
     pub r_cx_m: f64,
     pub x_g_m: f64,
@@ -253,12 +285,12 @@ pub fn run_scenario(
         &setup,
         stability.as_ref().ok().map(Stability::max_rate),
         || max_rate_at(&setup, &m.final_state, final_md),
-        "end state",
+        EstimatedAt::EndState,
     )?;
     Ok(ScenarioRun {
         name: s.name.clone(),
         description: s.description.clone(),
-        mode: s.mode.name(),
+        mode: s.mode,
         condition: s.condition.name.clone(),
         r_cx_m: s.design.r_cx,
         x_g_m: s.design.x_g,
@@ -294,12 +326,12 @@ pub(super) fn integration_summary(
     setup: &SimSetup,
     trim_rate: Option<f64>,
     end_rate: impl FnOnce() -> Result<f64, SimError>,
-    at_end: &'static str,
+    at_end: EstimatedAt,
 ) -> Result<IntegrationSummary, SimError> {
     Ok(match setup.integrator {
         Integrator::DormandPrince { rtol, atol } => IntegrationSummary::Adaptive { rtol, atol },
         Integrator::Rk4 => match trim_rate {
-            Some(rate) => IntegrationSummary::fixed_step(setup.dt, rate, "trim"),
+            Some(rate) => IntegrationSummary::fixed_step(setup.dt, rate, EstimatedAt::Trim),
             None => IntegrationSummary::fixed_step(setup.dt, end_rate()?, at_end),
         },
     })

@@ -7,10 +7,12 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use super::simulate::{
-    IntegrationSummary, MetricsSummary, RunOptions, integration_summary, recorder_for,
-    settling_status, setup_of,
+    EstimatedAt, IntegrationSummary, MetricsSummary, RunOptions, integration_summary, recorder_for,
+    setup_of,
 };
-use crate::dynamics::{MetricsSpec, SimError, Trajectory, disturbance_at, max_rate_at};
+use crate::dynamics::{
+    MetricsSpec, SettlingStatus, SimError, Trajectory, disturbance_at, max_rate_at,
+};
 use crate::model::{LateralStep, ScenarioSpec};
 use crate::problem::Problem;
 use crate::six_dof::{
@@ -63,8 +65,7 @@ pub struct RollResponse {
     pub target_deg: f64,
     /// t_s − t_d into |φ − φ_d| ≤ band, s; `None` when φ did not settle within the horizon.
     pub settling_time_s: Option<f64>,
-    /// "settled", "not_settled" or "chattering".
-    pub settling_status: &'static str,
+    pub settling_status: SettlingStatus,
     pub band_deg: f64,
     /// Where settling is measured from (the last step of any kind), s.
     pub measured_from_s: f64,
@@ -87,7 +88,7 @@ impl RollResponse {
         Self {
             target_deg: target.to_degrees(),
             settling_time_s: r.settling_time().map(|t| t - r.from),
-            settling_status: settling_status(&r.settling),
+            settling_status: r.settling.status(),
             band_deg: r.band.to_degrees(),
             measured_from_s: r.from,
             peak_deviation_deg: r.peak_deviation.to_degrees(),
@@ -228,7 +229,7 @@ pub fn run_six_dof_scenario(
             let final_md = disturbance_at(&base.disturbances, f64::INFINITY);
             max_rate_at(&base, &m.pitch.final_state, final_md)
         },
-        "end state (pitch plane)",
+        EstimatedAt::EndStatePitchPlane,
     )?;
     let roll = setup.lateral.roll;
     Ok(SixDofRun {

@@ -54,7 +54,8 @@ pub enum Solved {
 }
 
 /// How one point came out.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum TowStatus {
     Ok,
     /// The depth needs more cable than the winch holds (the point shows the full winch).
@@ -65,12 +66,6 @@ pub enum TowStatus {
     TooShallow,
     /// The top tension exceeds the breaking load.
     Overloaded,
-}
-
-impl Serialize for TowStatus {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_str(self.as_str())
-    }
 }
 
 impl TowStatus {

@@ -8,8 +8,8 @@ use towfish_opt::model::Objective;
 use towfish_opt::paths::OutputKind;
 use towfish_opt::problem::with_gains;
 use towfish_opt::tuning::{
-    GainsReport, RollTuneReport, SeaGainSet, SeaTuning, TuneError, TuneReport, roll_progress_steps,
-    tune_gains,
+    GainSetLabel, GainsReport, RollTuneReport, SeaGainSet, SeaTuning, TuneError, TuneReport,
+    roll_progress_steps, tune_gains,
 };
 
 use super::progress::Bar;
@@ -106,7 +106,7 @@ pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
     // A sea answer that misses a constraint (no gains of the box meet them all) is a negative
     // answer, like tuned gains that leave a step unsettled.
     let sea_infeasible =
-        report.objective == "sea" && report.sea.as_ref().is_some_and(|s| !s.feasible);
+        report.objective == Objective::Sea && report.sea.as_ref().is_some_and(|s| !s.feasible);
     // So are roll gains that miss a constraint or leave a roll step unsettled.
     let roll_negative = report
         .roll
@@ -235,7 +235,7 @@ fn worst_roll(g: &towfish_opt::tuning::RollGainsReport) -> String {
 const SEA_STATES_PER_TABLE: usize = 3;
 
 /// The sea comparison: the gain sets' worst cases, then their worst per sea state.
-fn render_sea(s: &SeaTuning, objective: &str) -> String {
+fn render_sea(s: &SeaTuning, objective: Objective) -> String {
     let lengths = if s.cable_lengths_m.windows(2).all(|w| w[0] == w[1]) {
         s.cable_lengths_m
             .first()
@@ -320,8 +320,8 @@ fn render_sea(s: &SeaTuning, objective: &str) -> String {
 }
 
 /// A gain set's label, marked when it is the answer.
-fn label(g: &SeaGainSet, objective: &str) -> String {
-    if g.label == objective {
+fn label(g: &SeaGainSet, objective: Objective) -> String {
+    if g.label == GainSetLabel::from(objective) {
         format!("{} *", g.label)
     } else {
         g.label.to_string()

@@ -44,6 +44,27 @@ pub enum Settling {
     Chattering { since: f64, reversals: usize },
 }
 
+impl Settling {
+    /// Which of the three it is, without its numbers.
+    pub fn status(&self) -> SettlingStatus {
+        match self {
+            Settling::Settled { .. } => SettlingStatus::Settled,
+            Settling::NotSettled { .. } => SettlingStatus::NotSettled,
+            Settling::Chattering { .. } => SettlingStatus::Chattering,
+        }
+    }
+}
+
+/// [`Settling`] without its numbers, as the run records write it (`"settled"`, `"not_settled"`,
+/// `"chattering"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SettlingStatus {
+    Settled,
+    NotSettled,
+    Chattering,
+}
+
 /// Limit-to-limit elevator reversals inside the band that make a run [`Settling::Chattering`].
 pub const CHATTER_REVERSALS: usize = 3;
 

@@ -38,7 +38,7 @@ pub use error::SimError;
 pub(crate) use integrate::fixed_step as fixed_step_run;
 pub use integrate::{initial_vector, rk4_step, simulate, simulate_metrics, simulate_with};
 pub use metrics::{
-    CHATTER_REVERSALS, Metrics, MetricsAccumulator, MetricsSpec, Settling, evaluate,
+    CHATTER_REVERSALS, Metrics, MetricsAccumulator, MetricsSpec, Settling, SettlingStatus, evaluate,
 };
 pub use mode::TranslationMode;
 pub use regime::{Integration, Regime};

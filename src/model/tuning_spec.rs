@@ -77,7 +77,8 @@ pub struct RollTuningSpec {
 }
 
 /// What `tune-gains` minimises (`[tuning] objective`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Objective {
     /// The worst settling time after the disturbance steps (MODEL.md section 6), the default.
     #[default]
@@ -93,6 +94,12 @@ impl Objective {
             Objective::Settling => "settling",
             Objective::Sea => "sea",
         }
+    }
+}
+
+impl std::fmt::Display for Objective {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.pad(self.name())
     }
 }
 

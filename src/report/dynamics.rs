@@ -5,6 +5,7 @@ use super::document::Document;
 use super::tables;
 use crate::analysis::ScenarioRun;
 use crate::figures::{Series, pitch_and_elevator, pitch_and_elevator_caption};
+use crate::model::TranslationMode;
 use crate::problem::Problem;
 
 /// Span of the close-up drawn beside a long figure, s.
@@ -153,9 +154,9 @@ pub fn limit_lines(limit_deg: f64, t_end: f64) -> [Series; 2] {
 }
 
 fn label_of(r: &ScenarioRun) -> String {
-    if r.mode == "held" {
+    if r.mode == TranslationMode::Held {
         r.name.clone()
     } else {
-        format!("{} ({})", r.name, r.mode)
+        format!("{} ({})", r.name, r.mode.name())
     }
 }

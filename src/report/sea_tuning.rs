@@ -6,7 +6,7 @@
 use super::document::Document;
 use super::fmt::{f, ts};
 use crate::problem::Problem;
-use crate::tuning::{PlacementSea, SeaGainSet, SeaTuning};
+use crate::tuning::{GainSetLabel, PlacementSea, SeaGainSet, SeaTuning};
 
 /// Worst time-domain over worst spectral pitch RMS above which the linearised objective is
 /// said not to hold for an actuator.
@@ -211,10 +211,9 @@ fn actuator_table(doc: &mut Document, sea: &SeaTuning) {
 
 fn label(g: &SeaGainSet) -> &'static str {
     match g.label {
-        "paper" => "paper",
-        "settling" => "settling-tuned",
-        "sea" => "sea-tuned",
-        other => other,
+        GainSetLabel::Paper => "paper",
+        GainSetLabel::Settling => "settling-tuned",
+        GainSetLabel::Sea => "sea-tuned",
     }
 }
 
@@ -233,7 +232,10 @@ fn conclusion(p: &Problem, sea: &SeaTuning) -> String {
         label(best),
         f(best.worst_spectral_pitch_rms_deg, 3)
     );
-    if let Some(settling) = sea.gain_sets.iter().find(|g| g.label == "settling")
+    if let Some(settling) = sea
+        .gain_sets
+        .iter()
+        .find(|g| g.label == GainSetLabel::Settling)
         && settling.label != best.label
     {
         text.push_str(&format!(

@@ -5,6 +5,7 @@
 use super::fmt::{f, ts};
 use super::tables::{TableData, settling_text, with_integration_notes};
 use crate::analysis::{RollResponse, SixDofRun, Stability6Summary};
+use crate::dynamics::SettlingStatus;
 
 /// One row per run.
 pub fn six_dof_table(runs: &[SixDofRun]) -> TableData {
@@ -62,7 +63,7 @@ pub fn six_dof_table(runs: &[SixDofRun]) -> TableData {
 /// The roll settling cell: the time, "not settled" or "chattering".
 pub fn roll_settling_text(r: &RollResponse) -> String {
     match r.settling_status {
-        "chattering" => "chattering".into(),
+        SettlingStatus::Chattering => "chattering".into(),
         _ => ts(r.settling_time_s),
     }
 }

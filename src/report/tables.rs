@@ -4,8 +4,9 @@
 use super::fmt::{f, iv, ts};
 use crate::analysis::{
     CableSummary, ConditionSummary, IntegrationSummary, MetricsSummary, MotionSummary, PlaceReport,
-    ScenarioRun, SeaRunSummary, StabilitySummary, TowReport,
+    ScenarioRun, SeaRunSummary, StabilitySummary, StepVerdict, TowReport,
 };
+use crate::dynamics::SettlingStatus;
 use crate::placement::{AreaResult, MaxMarginResult};
 use crate::tuning::{RollTuneReport, TuneReport};
 
@@ -339,7 +340,7 @@ pub fn scenarios_table(runs: &[ScenarioRun]) -> TableData {
                 let m = &r.metrics;
                 let mut row = vec![
                     r.name.clone(),
-                    r.mode.to_string(),
+                    r.mode.name().to_string(),
                     f(r.r_cx_m, 5),
                     f(r.x_g_m, 3),
                     f(r.horizon_s, 0),
@@ -404,10 +405,10 @@ pub fn stability_cells(s: &StabilitySummary) -> [String; 4] {
 /// The settling cell: the time, "not settled", or "chattering" with its reversals.
 pub fn settling_text(m: &MetricsSummary) -> String {
     match m.settling_status {
-        "chattering" if m.elevator_reversals > 0 => {
+        SettlingStatus::Chattering if m.elevator_reversals > 0 => {
             format!("chattering ({} reversals)", m.elevator_reversals)
         }
-        "chattering" => "chattering".into(),
+        SettlingStatus::Chattering => "chattering".into(),
         _ => ts(m.settling_time_s),
     }
 }
@@ -441,13 +442,13 @@ pub fn integration_note(i: &IntegrationSummary) -> String {
             verdict,
             ..
         } => match *verdict {
-            "too_stiff" => format!(
+            StepVerdict::TooStiff => format!(
                 "TOO STIFF for dt (|λ|·dt = {z:.1} at the {estimated_at}): reduce --dt or drop --fixed-step"
             ),
-            "coarse" => format!(
+            StepVerdict::Coarse => format!(
                 "dt too coarse (|λ|·dt = {z:.2} at the {estimated_at}): expect visible error, drop --fixed-step"
             ),
-            _ => String::new(),
+            StepVerdict::Fine => String::new(),
         },
         IntegrationSummary::Adaptive { .. } => String::new(),
     }

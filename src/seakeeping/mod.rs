@@ -16,7 +16,7 @@ mod steady;
 pub use coupled::{Coupled, Scratch, SeaSample, earth_velocity, ix};
 pub use linear::{Condensed, LinearTow, Response, SpectralRms, TowfishBlock, components};
 pub use run::{
-    CableObserver, CableRecorder, CableRunError, CableRunResult, CableRunSetup, CableRunStatus,
-    SLACK_FOR_GOOD_S, STABLE_RATE_STEP, SeaMetrics, run_cable, start,
+    CableObserver, CableRecorder, CableRunError, CableRunOutcome, CableRunResult, CableRunSetup,
+    CableRunStatus, SLACK_FOR_GOOD_S, STABLE_RATE_STEP, SeaMetrics, run_cable, start,
 };
 pub use steady::{SteadyTow, earth_from_body, steady_tow};

@@ -60,11 +60,38 @@ pub enum CableRunStatus {
 }
 
 impl CableRunStatus {
-    pub fn as_str(&self) -> &'static str {
+    /// How it ended, without the times.
+    pub fn outcome(&self) -> CableRunOutcome {
         match self {
-            CableRunStatus::Completed => "ok",
-            CableRunStatus::SlackForGood { .. } => "slack",
+            CableRunStatus::Completed => CableRunOutcome::Ok,
+            CableRunStatus::SlackForGood { .. } => CableRunOutcome::Slack,
         }
+    }
+}
+
+/// [`CableRunStatus`] without its times, as the run records write it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CableRunOutcome {
+    /// The whole horizon was run.
+    Ok,
+    /// The cable went slack for good and the run stopped.
+    Slack,
+}
+
+impl CableRunOutcome {
+    /// The word `--json` writes.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            CableRunOutcome::Ok => "ok",
+            CableRunOutcome::Slack => "slack",
+        }
+    }
+}
+
+impl std::fmt::Display for CableRunOutcome {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.pad(self.as_str())
     }
 }
 

@@ -24,9 +24,9 @@ pub use scenarios::{
     tuning_scenarios,
 };
 pub use sea::{
-    PlacementSea, SeaCase, SeaCheck, SeaGainSet, SeaLoop, SeaObjective, SeaPerformance,
-    SeaStateWorst, SeaTuning, check_case, design_sea, placement_sea, sea_gain_set, sea_loops,
-    sea_scenario_name,
+    GainSetLabel, PlacementSea, SeaCase, SeaCheck, SeaCheckStatus, SeaGainSet, SeaLoop,
+    SeaObjective, SeaPerformance, SeaStateWorst, SeaTuning, check_case, design_sea, placement_sea,
+    sea_gain_set, sea_loops, sea_scenario_name,
 };
 pub use search::{Progress, SearchOutcome, Silent, progress_steps, search};
 
@@ -106,8 +106,8 @@ pub struct GainsReport {
 /// The answer of [`tune`].
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct TuneReport {
-    /// Which objective chose `tuned`: "settling" or "sea".
-    pub objective: &'static str,
+    /// Which objective chose `tuned`.
+    pub objective: Objective,
     pub seed: u64,
     pub scenario_count: usize,
     /// The paper's (the file's) and the tuned gains over the step scenarios.
@@ -302,7 +302,7 @@ pub fn tune_with(
     let paper = gains_report(&scenarios, &base, &[base.kp, base.kd, base.ki], spec.band)?;
     let settled = gains_report(&scenarios, &base, &found.gains, spec.band)?;
     let mut report = TuneReport {
-        objective: Objective::Settling.name(),
+        objective: Objective::Settling,
         seed: spec.seed,
         scenario_count: scenarios.len(),
         paper,
@@ -338,9 +338,17 @@ pub fn tune_with(
         let g_paper = [base.kp, base.kd, base.ki];
         let g_settling = [report.tuned.kp, report.tuned.kd, report.tuned.ki];
         let gain_sets = vec![
-            sea_gain_set("paper", &loops, &base, &g_paper, &report.paper, true, &done)?,
             sea_gain_set(
-                "settling",
+                GainSetLabel::Paper,
+                &loops,
+                &base,
+                &g_paper,
+                &report.paper,
+                true,
+                &done,
+            )?,
+            sea_gain_set(
+                GainSetLabel::Settling,
                 &loops,
                 &base,
                 &g_settling,
@@ -348,7 +356,15 @@ pub fn tune_with(
                 true,
                 &done,
             )?,
-            sea_gain_set("sea", &loops, &base, &found.gains, &sea_steps, true, &done)?,
+            sea_gain_set(
+                GainSetLabel::Sea,
+                &loops,
+                &base,
+                &found.gains,
+                &sea_steps,
+                true,
+                &done,
+            )?,
         ];
         let feasible = found.cost < INFEASIBLE;
         let mut violations = model.violations(&gain_sets[2], &sea_steps);
@@ -386,7 +402,7 @@ pub fn tune_with(
                 .collect(),
         });
         if objective == Objective::Sea {
-            report.objective = Objective::Sea.name();
+            report.objective = Objective::Sea;
             report.tuned = sea_steps;
         }
     }

@@ -8,16 +8,14 @@ use super::{SeaLoop, blocks, cases, spectral};
 use crate::analysis::ramp_of;
 use crate::model::Controller;
 use crate::sea::{HeaveTrack, ShipMotion};
-use crate::seakeeping::{CableRunError, run_cable};
+use crate::seakeeping::{CableRunError, CableRunOutcome, run_cable};
 use crate::tuning::cost::{Gains, controller_with};
 use crate::tuning::{GainsReport, TuneError};
 
 /// A time-domain run of one sea scenario (MODEL.md section 10, nonlinear), with units.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SeaCheck {
-    /// "ok", "slack" (the cable went slack for good and the run stopped), or "non-finite" (the
-    /// run diverged; every number is then NaN, null in JSON).
-    pub status: &'static str,
+    pub status: SeaCheckStatus,
     pub pitch_rms_deg: f64,
     pub pitch_max_deviation_deg: f64,
     pub depth_rms_m: f64,
@@ -25,6 +23,58 @@ pub struct SeaCheck {
     pub saturated_time_s: f64,
     pub stalled_time_s: f64,
     pub slack_time_s: f64,
+}
+
+/// How a [`SeaCheck`] run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SeaCheckStatus {
+    /// The whole horizon was run.
+    Ok,
+    /// The cable went slack for good and the run stopped.
+    Slack,
+    /// The run diverged; every number is then NaN, null in JSON.
+    #[serde(rename = "non-finite")]
+    NonFinite,
+}
+
+/// Which gains a [`SeaGainSet`] holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum GainSetLabel {
+    /// The file's `[controller]`.
+    Paper,
+    /// The settling objective's answer.
+    Settling,
+    /// The sea objective's answer.
+    Sea,
+}
+
+impl GainSetLabel {
+    /// The word `--json` writes.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            GainSetLabel::Paper => "paper",
+            GainSetLabel::Settling => "settling",
+            GainSetLabel::Sea => "sea",
+        }
+    }
+}
+
+impl std::fmt::Display for GainSetLabel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.pad(self.as_str())
+    }
+}
+
+impl From<crate::model::Objective> for GainSetLabel {
+    /// The gain set an objective chose.
+    fn from(o: crate::model::Objective) -> Self {
+        match o {
+            crate::model::Objective::Settling => GainSetLabel::Settling,
+            crate::model::Objective::Sea => GainSetLabel::Sea,
+        }
+    }
 }
 
 /// One gain set in one sea scenario.
@@ -60,8 +110,7 @@ pub struct SeaStateWorst {
 /// One gain set judged by both objectives.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SeaGainSet {
-    /// "paper", "settling" (the settling objective's answer) or "sea".
-    pub label: &'static str,
+    pub label: GainSetLabel,
     pub kp: f64,
     pub kd: f64,
     pub ki: f64,
@@ -121,7 +170,7 @@ pub fn check_case(l: &SeaLoop, k: usize, controller: &Controller) -> Result<SeaC
         // A gain set that diverges in this sea is an outcome of the check, not a failure.
         Err(CableRunError::NonFinite { .. }) => {
             return Ok(SeaCheck {
-                status: "non-finite",
+                status: SeaCheckStatus::NonFinite,
                 pitch_rms_deg: f64::NAN,
                 pitch_max_deviation_deg: f64::NAN,
                 depth_rms_m: f64::NAN,
@@ -140,7 +189,10 @@ pub fn check_case(l: &SeaLoop, k: usize, controller: &Controller) -> Result<SeaC
     };
     let m = r.metrics;
     Ok(SeaCheck {
-        status: r.status.as_str(),
+        status: match r.status.outcome() {
+            CableRunOutcome::Ok => SeaCheckStatus::Ok,
+            CableRunOutcome::Slack => SeaCheckStatus::Slack,
+        },
         pitch_rms_deg: m.pitch_rms.to_degrees(),
         pitch_max_deviation_deg: m.pitch_max_deviation.to_degrees(),
         depth_rms_m: m.depth_rms,
@@ -154,7 +206,7 @@ pub fn check_case(l: &SeaLoop, k: usize, controller: &Controller) -> Result<SeaC
 /// Gain set `g` over the sea loops: spectral values and, when `check`, the time-domain runs
 /// (in parallel; `done` is called after each).
 pub fn sea_gain_set(
-    label: &'static str,
+    label: GainSetLabel,
     loops: &[SeaLoop],
     base: &Controller,
     g: &Gains,

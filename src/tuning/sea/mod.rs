@@ -20,7 +20,8 @@ mod objective;
 mod placement;
 
 pub use check::{
-    SeaCheck, SeaGainSet, SeaPerformance, SeaStateWorst, SeaTuning, check_case, sea_gain_set,
+    GainSetLabel, SeaCheck, SeaCheckStatus, SeaGainSet, SeaPerformance, SeaStateWorst, SeaTuning,
+    check_case, sea_gain_set,
 };
 pub use objective::SeaObjective;
 pub use placement::{PlacementSea, design_sea, placement_sea};
