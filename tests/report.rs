@@ -208,7 +208,7 @@ fn foil_capacity_table_gives_model_section_8_numbers() {
     let table = towfish_opt::analysis::place(&p, None).unwrap();
     let linear = towfish_opt::analysis::place(&paper_linear_problem(&p), None).unwrap();
     let t = foil_capacity_table(&table, &linear);
-    let col = |name: &str| t.header.iter().position(|h| *h == name).unwrap();
+    let col = |name: &str| t.header().iter().position(|h| h == name).unwrap();
     let (u, lin, tab, stall) = (
         col("u [m/s]"),
         col("linear M_e,max [N·m]"),
@@ -221,7 +221,7 @@ fn foil_capacity_table_gives_model_section_8_numbers() {
         ("1.50", 77.47, 323.14, 10.0),
         ("2.00", 144.86, 574.46, 11.0),
     ] {
-        let rows: Vec<&Vec<String>> = t.rows.iter().filter(|r| r[u] == speed).collect();
+        let rows: Vec<&Vec<String>> = t.rows().iter().filter(|r| r[u] == speed).collect();
         assert!(!rows.is_empty(), "a condition at {speed} m/s");
         // The cells carry two decimals: at 2.0 m/s 144.855 prints as 144.85 (MODEL.md, from
         // C_L 0.8321, prints 144.86; tests/foil_tables.rs), 0.01 away up to float rounding.
@@ -546,7 +546,7 @@ fn a_foreign_directory_is_refused_before_the_report_is_computed() {
 }
 
 #[test]
-fn every_shared_table_has_as_many_cells_as_header_columns() {
+fn foil_and_stall_columns_appear_only_with_a_foil_table() {
     use towfish_opt::report::tables::*;
     let p = kim2020();
     let placed = towfish_opt::analysis::place(&p, None).unwrap();
@@ -570,32 +570,16 @@ fn every_shared_table_has_as_many_cells_as_header_columns() {
         .into_iter()
         .map(|r| r.unwrap())
         .collect();
-    // The foil columns appear in every row of the variable-width tables.
-    assert!(capacity_table(&naca).header.contains(&"α_s [deg]"));
-    assert!(case_table(&naca).header.contains(&"δ_u [deg]"));
-    assert!(
-        scenarios_table(&naca_runs)
-            .header
-            .contains(&"past stall [s]")
-    );
-    for t in [
-        capacity_table(&naca),
-        limits_table(&naca),
-        case_table(&naca),
-        scenarios_table(&naca_runs),
-        capacity_table(&placed),
-        limits_table(&placed),
-        case_table(&placed),
-        margins_table(&placed.max_margin, &placed.conditions),
-        area_table(&placed),
-        scenarios_table(&runs),
-        foil_capacity_table(&naca, &naca_linear),
-    ] {
-        assert!(!t.rows.is_empty());
-        for r in &t.rows {
-            assert_eq!(r.len(), t.header.len(), "{:?}", t.header);
-        }
-    }
+    // Every row has a cell per column by construction (`report::columns`); what can still go
+    // wrong is which columns a table chooses.
+    let has = |t: TableData, head: &str| t.header().iter().any(|h| h == head);
+    assert!(has(capacity_table(&naca), "α_s [deg]"));
+    assert!(!has(capacity_table(&placed), "α_s [deg]"));
+    assert!(has(case_table(&naca), "δ_u [deg]"));
+    assert!(!has(case_table(&placed), "δ_u [deg]"));
+    assert!(has(scenarios_table(&naca_runs), "past stall [s]"));
+    assert!(!has(scenarios_table(&runs), "past stall [s]"));
+    assert!(has(foil_capacity_table(&naca, &naca_linear), "α_s [deg]"));
 }
 
 #[test]

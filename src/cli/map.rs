@@ -13,6 +13,7 @@ use towfish_opt::paths::OutputKind;
 use super::progress::Bar;
 use super::table::Table;
 use super::{CliError, Outcome, load_problem};
+use towfish_opt::report::tables::Columns;
 
 #[derive(Args, Debug)]
 pub struct MapArgs {
@@ -244,38 +245,24 @@ fn render(m: &DesignMap) -> String {
         c.unholdable,
         c.failed,
     );
-    let row = |label: &str, q: &MapPoint| {
-        vec![
-            label.to_string(),
-            format!("{:.5}", q.r_cx_m),
-            format!("{:.5}", q.x_g_m),
-            format!("{:.2}", q.margin_nm),
-            value_cell(q),
+    let mut rows = Vec::new();
+    if let Some(b) = &m.best {
+        rows.push(("best point", b));
+    }
+    rows.push(("max margin", &m.max_margin));
+    let columns = Columns::<(&str, &MapPoint)>::new()
+        .col("placement", |(label, _)| label.to_string())
+        .col("r_cx [m]", |(_, q)| format!("{:.5}", q.r_cx_m))
+        .col("x_g [m]", |(_, q)| format!("{:.5}", q.x_g_m))
+        .col("margin [N·m]", |(_, q)| format!("{:.2}", q.margin_nm))
+        .col(what, |(_, q)| value_cell(q))
+        .col("worst in", |(_, q)| {
             q.failure
                 .clone()
                 .or_else(|| q.scenario.clone())
-                .unwrap_or_default(),
-        ]
-    };
-    let mut rows = Vec::new();
-    if let Some(b) = &m.best {
-        rows.push(row("best point", b));
-    }
-    rows.push(row("max margin", &m.max_margin));
-    out.push_str(
-        &Table::new(
-            vec![
-                "placement".into(),
-                "r_cx [m]".into(),
-                "x_g [m]".into(),
-                "margin [N·m]".into(),
-                what.into(),
-                "worst in".into(),
-            ],
-            rows,
-        )
-        .render(),
-    );
+                .unwrap_or_default()
+        });
+    out.push_str(&Table::from_data(columns.table(rows)).render());
     let mut values: Vec<f64> = m.points.iter().filter_map(|q| q.value).collect();
     let edges = decile_edges(&mut values);
     out.push_str(&format!(

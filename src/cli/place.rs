@@ -9,7 +9,7 @@ use towfish_opt::tuning::{PlacementSea, placement_sea};
 
 use super::table::Table;
 use super::{CliError, Outcome, bounded_flag, load_problem};
-use towfish_opt::report::tables;
+use towfish_opt::report::tables::{self, Columns};
 
 #[derive(Args, Debug)]
 pub struct PlaceArgs {
@@ -134,39 +134,44 @@ fn render_sea(rows: &[PlacementSea]) -> String {
             states.push(&r.sea_state);
         }
     }
-    let mut header = vec!["design".to_string(), "r_cx [m]".into(), "x_g [m]".into()];
-    for s in &states {
-        header.push(format!("{s} θ_rms [deg]"));
-        header.push(format!("{s} worst in"));
-    }
-    let mut table = Vec::new();
+    // One row per design: its records, consecutive in `rows`.
+    let mut designs: Vec<Vec<&PlacementSea>> = Vec::new();
     for r in rows {
-        if table
-            .last()
-            .is_none_or(|(d, _): &(&str, Vec<String>)| *d != r.design)
-        {
-            let head = vec![
-                r.design.clone(),
-                format!("{:.5}", r.r_cx_m),
-                format!("{:.5}", r.x_g_m),
-            ];
-            table.push((r.design.as_str(), head));
+        match designs.last_mut() {
+            Some(d) if d[0].design == r.design => d.push(r),
+            _ => designs.push(vec![r]),
         }
-        let row = &mut table.last_mut().expect("pushed").1;
-        match (r.spectral_pitch_rms_deg, &r.worst_scenario) {
-            (Some(rms), Some(s)) => {
-                row.push(format!("{rms:.4}"));
-                row.push(s.clone());
-            }
-            _ => {
-                row.push("—".into());
-                row.push(r.short_failure().unwrap_or_else(|| "failed".into()));
-            }
-        }
+    }
+    let mut columns = Columns::<Vec<&PlacementSea>>::new()
+        .col("design", |d| d[0].design.clone())
+        .col("r_cx [m]", |d| format!("{:.5}", d[0].r_cx_m))
+        .col("x_g [m]", |d| format!("{:.5}", d[0].x_g_m));
+    fn of<'a>(d: &[&'a PlacementSea], state: &str) -> Option<&'a PlacementSea> {
+        d.iter().find(|r| r.sea_state == state).copied()
+    }
+    for s in &states {
+        columns = columns
+            .col(format!("{s} θ_rms [deg]"), move |d| match of(d, s) {
+                Some(PlacementSea {
+                    spectral_pitch_rms_deg: Some(rms),
+                    worst_scenario: Some(_),
+                    ..
+                }) => format!("{rms:.4}"),
+                _ => "—".into(),
+            })
+            .col(format!("{s} worst in"), move |d| match of(d, s) {
+                Some(PlacementSea {
+                    spectral_pitch_rms_deg: Some(_),
+                    worst_scenario: Some(w),
+                    ..
+                }) => w.clone(),
+                Some(r) => r.short_failure().unwrap_or_else(|| "failed".into()),
+                None => "failed".into(),
+            });
     }
     let mut out = format!(
         "\n6. Sea states (MODEL.md section 10): worst spectral pitch RMS over the tuning conditions and actuators, the file's gains\n{}",
-        Table::new(header, table.into_iter().map(|(_, r)| r).collect()).render()
+        Table::from_data(columns.table(designs)).render()
     );
     // Each failure in full, once, with the designs it stops.
     let mut failures: Vec<(&str, Vec<&str>)> = Vec::new();

@@ -1,12 +1,11 @@
 //! Plain-text tables for the terminal.
 
+use towfish_opt::report::tables::TableData;
+
 /// A table of right-aligned columns under a header; the first column is left-aligned. A
 /// header's unit ("u [m/s]") goes on a second header line under its name, so a column is as
 /// wide as its widest value or name, not name and unit together.
-pub struct Table {
-    header: Vec<String>,
-    rows: Vec<Vec<String>>,
-}
+pub struct Table(TableData);
 
 /// "u [m/s]" → ("u", "[m/s]"); a header without a trailing unit keeps an empty unit.
 pub fn split_unit(h: &str) -> (&str, &str) {
@@ -17,23 +16,16 @@ pub fn split_unit(h: &str) -> (&str, &str) {
 }
 
 impl Table {
-    /// A table with the shared header and rows of [`towfish_opt::report::tables`].
-    pub fn from_data(t: towfish_opt::report::tables::TableData) -> Self {
-        Self {
-            header: t.header.iter().map(|s| s.to_string()).collect(),
-            rows: t.rows,
-        }
-    }
-
-    /// A table of `header` (units as in [`split_unit`]) and `rows`.
-    pub fn new(header: Vec<String>, rows: Vec<Vec<String>>) -> Self {
-        Self { header, rows }
+    /// A table of a [`TableData`] (units in its header as in [`split_unit`]).
+    pub fn from_data(t: TableData) -> Self {
+        Self(t)
     }
 
     pub fn render(&self) -> String {
-        let n = self.header.len();
+        let n = self.0.header().len();
         let (names, units): (Vec<String>, Vec<String>) = self
-            .header
+            .0
+            .header()
             .iter()
             .map(|h| {
                 let (name, unit) = split_unit(h);
@@ -42,7 +34,7 @@ impl Table {
             .unzip();
         let with_units = units.iter().any(|u| !u.is_empty());
         let mut w = vec![0; n];
-        for r in [&names, &units].into_iter().chain(&self.rows) {
+        for r in [&names, &units].into_iter().chain(self.0.rows()) {
             for (i, c) in r.iter().enumerate().take(n) {
                 w[i] = w[i].max(c.chars().count());
             }
@@ -74,7 +66,7 @@ impl Table {
                 .join("  "),
         );
         out.push('\n');
-        for r in &self.rows {
+        for r in self.0.rows() {
             out.push_str(&line(r));
             out.push('\n');
         }
@@ -85,13 +77,17 @@ impl Table {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use towfish_opt::report::tables::Columns;
 
     #[test]
     fn units_go_on_a_second_header_line() {
-        let t = Table {
-            header: vec!["condition".into(), "u [m/s]".into(), "C_L,u".into()],
-            rows: vec![vec!["nominal".into(), "1.50".into(), "0.5".into()]],
-        };
+        let t = Table::from_data(
+            Columns::<()>::new()
+                .col("condition", |_| "nominal".into())
+                .col("u [m/s]", |_| "1.50".into())
+                .col("C_L,u", |_| "0.5".into())
+                .table([()]),
+        );
         let text = t.render();
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(lines[0], "condition      u  C_L,u");

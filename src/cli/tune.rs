@@ -15,7 +15,7 @@ use towfish_opt::tuning::{
 use super::progress::Bar;
 use super::table::Table;
 use super::{CliError, Outcome, load_problem_text};
-use towfish_opt::report::tables;
+use towfish_opt::report::tables::{self, Column, Columns};
 
 #[derive(Args, Debug)]
 pub struct TuneArgs {
@@ -264,57 +264,46 @@ fn render_sea(s: &SeaTuning, objective: Objective) -> String {
             out.push_str(&format!("  {v}\n"));
         }
     }
-    let header = [
-        "gains",
-        "K_p",
-        "K_d",
-        "K_i",
-        "worst t_s [s]",
-        "worst θ spec [deg]",
-        "worst θ time [deg]",
-    ]
-    .map(String::from)
-    .to_vec();
-    let mut rows = Vec::new();
-    for g in &s.gain_sets {
-        rows.push(vec![
-            label(g, objective),
-            format!("{:.4}", g.kp),
-            format!("{:.4}", g.kd),
-            format!("{:.4}", g.ki),
+    let gains = || Columns::<&SeaGainSet>::new().col("gains", move |g| label(g, objective));
+    let worst = gains()
+        .col("K_p", |g| format!("{:.4}", g.kp))
+        .col("K_d", |g| format!("{:.4}", g.kd))
+        .col("K_i", |g| format!("{:.4}", g.ki))
+        .col("worst t_s [s]", |g| {
             g.worst_settling_time_s
-                .map_or("not settled".into(), |t| format!("{t:.3}")),
-            format!("{:.4}", g.worst_spectral_pitch_rms_deg),
-            opt(g.worst_check_pitch_rms_deg, 4),
-        ]);
-    }
-    out.push_str(&Table::new(header, rows).render());
+                .map_or("not settled".into(), |t| format!("{t:.3}"))
+        })
+        .col("worst θ spec [deg]", |g| {
+            format!("{:.4}", g.worst_spectral_pitch_rms_deg)
+        })
+        .col("worst θ time [deg]", |g| {
+            opt(g.worst_check_pitch_rms_deg, 4)
+        });
+    out.push_str(&Table::from_data(worst.table(&s.gain_sets)).render());
     for (chunk, names) in s.sea_states.chunks(SEA_STATES_PER_TABLE).enumerate() {
-        let mut header = vec!["gains".to_string()];
-        for n in names {
-            header.push(format!("{n} θ spec [deg]"));
-            header.push(format!("{n} θ time [deg]"));
-            header.push(format!("{n} δ rate [deg/s]"));
-            header.push(format!("{n} sat. [s]"));
-        }
-        let mut rows = Vec::new();
-        for g in &s.gain_sets {
-            let mut row = vec![label(g, objective)];
-            for w in g
-                .sea_states
-                .iter()
-                .skip(chunk * SEA_STATES_PER_TABLE)
-                .take(names.len())
-            {
-                row.push(format!("{:.4}", w.spectral_pitch_rms_deg));
-                row.push(opt(w.check_pitch_rms_deg, 4));
-                row.push(opt(w.check_elevator_rate_rms_degps, 3));
-                row.push(opt(w.check_saturated_time_s, 2));
-            }
-            rows.push(row);
+        let mut columns = gains();
+        for (k, n) in names.iter().enumerate() {
+            let i = chunk * SEA_STATES_PER_TABLE + k;
+            columns = columns.cols(Column::group(
+                [
+                    format!("{n} θ spec [deg]").as_str(),
+                    &format!("{n} θ time [deg]"),
+                    &format!("{n} δ rate [deg/s]"),
+                    &format!("{n} sat. [s]"),
+                ],
+                move |g: &&SeaGainSet| match g.sea_states.get(i) {
+                    Some(w) => [
+                        format!("{:.4}", w.spectral_pitch_rms_deg),
+                        opt(w.check_pitch_rms_deg, 4),
+                        opt(w.check_elevator_rate_rms_degps, 3),
+                        opt(w.check_saturated_time_s, 2),
+                    ],
+                    None => std::array::from_fn(|_| "-".into()),
+                },
+            ));
         }
         out.push('\n');
-        out.push_str(&Table::new(header, rows).render());
+        out.push_str(&Table::from_data(columns.table(&s.gain_sets)).render());
     }
     out
 }

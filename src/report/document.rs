@@ -3,6 +3,8 @@
 
 use std::fmt::Write;
 
+use super::columns::TableData;
+
 /// One block of a report.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Block {
@@ -13,10 +15,7 @@ pub enum Block {
     Paragraph(String),
     /// A bulleted list.
     List(Vec<String>),
-    Table {
-        header: Vec<String>,
-        rows: Vec<Vec<String>>,
-    },
+    Table(TableData),
     /// An SVG figure stored as `file` beside the Markdown.
     Figure {
         file: String,
@@ -48,18 +47,8 @@ impl Document {
         self.blocks.push(Block::List(items));
     }
 
-    pub fn table(&mut self, header: &[&str], rows: Vec<Vec<String>>) {
-        self.blocks.push(Block::Table {
-            header: header.iter().map(|s| s.to_string()).collect(),
-            rows,
-        });
-    }
-
-    pub fn table_data(&mut self, t: super::tables::TableData) {
-        self.blocks.push(Block::Table {
-            header: t.header.iter().map(|s| s.to_string()).collect(),
-            rows: t.rows,
-        });
+    pub fn table(&mut self, t: TableData) {
+        self.blocks.push(Block::Table(t));
     }
 
     pub fn figure(&mut self, file: impl Into<String>, svg: String, caption: impl Into<String>) {
@@ -99,7 +88,8 @@ impl Document {
                         let _ = writeln!(out, "- {i}");
                     }
                 }
-                Block::Table { header, rows } => {
+                Block::Table(t) => {
+                    let (header, rows) = (t.header(), t.rows());
                     let _ = writeln!(
                         out,
                         "| {} |",
@@ -161,7 +151,8 @@ impl Document {
                     }
                     out.push_str("</ul>\n");
                 }
-                Block::Table { header, rows } => {
+                Block::Table(t) => {
+                    let (header, rows) = (t.header(), t.rows());
                     out.push_str("<div class=\"table\"><table>\n<thead><tr>");
                     for h in header {
                         let _ = write!(out, "<th>{}</th>", header_cell(h));

@@ -44,7 +44,7 @@ pub fn scenarios_section(
         p.simulation.dt,
         p.simulation.band.to_degrees()
     ));
-    doc.table_data(tables::scenarios_table(runs));
+    doc.table(tables::scenarios_table(runs));
     let limit = p.elevators.delta_max.to_degrees();
     let lost = |r: &&ScenarioRun| {
         matches!(

@@ -69,7 +69,7 @@ pub fn foil_section(
         foil_figure(&curves)?,
         foil_figure_caption(&curves),
     );
-    doc.table_data(tables::foil_capacity_table(placed, &linear));
+    doc.table(tables::foil_capacity_table(placed, &linear));
     let opts = RegionMapOptions {
         compare: Some(RegionComparison {
             label: "all held (linear foil)".into(),

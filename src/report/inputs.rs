@@ -2,6 +2,8 @@
 
 use super::document::Document;
 use super::fmt::f;
+use super::tables::{Column, Columns};
+use crate::model::OperatingCondition;
 use crate::problem::Problem;
 
 pub fn inputs_section(doc: &mut Document, p: &Problem, sha256: &str) {
@@ -17,7 +19,7 @@ pub fn inputs_section(doc: &mut Document, p: &Problem, sha256: &str) {
     let e = &p.elevators;
     let k = &p.controller;
     let row = |name: &str, sym: &str, value: String, unit: &str| {
-        vec![name.to_string(), sym.to_string(), value, unit.to_string()]
+        [name.to_string(), sym.to_string(), value, unit.to_string()]
     };
     let mut rows = vec![
         row("mass", "m", f(v.mass, 2), "kg"),
@@ -134,29 +136,23 @@ pub fn inputs_section(doc: &mut Document, p: &Problem, sha256: &str) {
         "m",
     ));
     rows.push(row("required margin", "", f(b.required_margin, 1), "N·m"));
-    doc.table(&["quantity", "symbol", "value", "unit"], rows);
+    doc.table(
+        Columns::<[String; 4]>::new()
+            .cols(Column::group(
+                ["quantity", "symbol", "value", "unit"],
+                |r: &[String; 4]| r.clone(),
+            ))
+            .table(rows),
+    );
     doc.heading(2, "Operating envelope");
     doc.table(
-        &[
-            "condition",
-            "u [m/s]",
-            "f_cx [N]",
-            "f_cz [N]",
-            "θ_d [deg]",
-            "M_d [N·m]",
-        ],
-        p.envelope
-            .iter()
-            .map(|c| {
-                vec![
-                    c.name.clone(),
-                    f(c.speed, 2),
-                    f(c.f_cx, 1),
-                    f(c.f_cz, 1),
-                    f(c.pitch_target.to_degrees(), 1),
-                    f(c.disturbance, 1),
-                ]
-            })
-            .collect(),
+        Columns::<&OperatingCondition>::new()
+            .col("condition", |c| c.name.clone())
+            .col("u [m/s]", |c| f(c.speed, 2))
+            .col("f_cx [N]", |c| f(c.f_cx, 1))
+            .col("f_cz [N]", |c| f(c.f_cz, 1))
+            .col("θ_d [deg]", |c| f(c.pitch_target.to_degrees(), 1))
+            .col("M_d [N·m]", |c| f(c.disturbance, 1))
+            .table(&p.envelope),
     );
 }

@@ -4,6 +4,7 @@
 //! map's points, when the problem is tuned) and `roll_response.csv` (the Roll section's runs). The directory is replaced
 //! atomically: a failed run leaves the previous report as it was.
 
+pub mod columns;
 pub mod design_map;
 mod document;
 mod dynamics;

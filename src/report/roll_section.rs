@@ -6,7 +6,8 @@ use std::fmt::Write;
 use super::ReportError;
 use super::document::Document;
 use super::fmt::{f, ts};
-use super::roll::{HEADING, RollReport};
+use super::roll::{HEADING, ReserveRow, RollCase, RollModeSummary, RollReport};
+use super::tables::Columns;
 use crate::figures::{
     roll_elevators, roll_elevators_caption, roll_response, roll_response_caption,
 };
@@ -92,62 +93,33 @@ pub fn roll_section(doc: &mut Document, r: &RollReport) -> Result<(), ReportErro
 
 /// The two tables and the two figures.
 fn cases_part(doc: &mut Document, r: &RollReport) -> Result<(), ReportError> {
+    let mode = |cell: fn(&RollModeSummary) -> f64| {
+        move |c: &&RollCase| c.roll_mode.map_or("-".into(), |m| f(cell(&m), 3))
+    };
     doc.table(
-        &[
-            "case",
-            "roll gains (K_pφ, K_dφ, K_iφ)",
-            "roll ω_n [rad/s]",
-            "ζ",
-            "ω_d [rad/s]",
-            "max Re λ [1/s]",
-            "stable",
-        ],
-        r.cases
-            .iter()
-            .map(|c| {
-                let (wn, z, wd) = c
-                    .roll_mode
-                    .map_or(("-".into(), "-".into(), "-".into()), |m| {
-                        (
-                            f(m.natural_frequency_radps, 3),
-                            f(m.damping_ratio, 3),
-                            f(m.damped_frequency_radps, 3),
-                        )
-                    });
-                vec![
-                    c.label.clone(),
-                    gains_text(&c.roll_gains),
-                    wn,
-                    z,
-                    wd,
-                    f(c.max_real_per_s, 4),
-                    if c.stable { "yes" } else { "no" }.into(),
-                ]
+        Columns::<&RollCase>::new()
+            .col("case", |c| c.label.clone())
+            .col("roll gains (K_pφ, K_dφ, K_iφ)", |c| {
+                gains_text(&c.roll_gains)
             })
-            .collect(),
+            .col("roll ω_n [rad/s]", mode(|m| m.natural_frequency_radps))
+            .col("ζ", mode(|m| m.damping_ratio))
+            .col("ω_d [rad/s]", mode(|m| m.damped_frequency_radps))
+            .col("max Re λ [1/s]", |c| f(c.max_real_per_s, 4))
+            .col("stable", |c| if c.stable { "yes" } else { "no" }.into())
+            .table(&r.cases),
     );
     doc.table(
-        &[
-            "case",
-            "peak φ [deg]",
-            "final φ [deg]",
-            "t_s [s]",
-            "RMS φ [deg]",
-            "max |δ_l − δ_r| [deg]",
-        ],
-        r.cases
-            .iter()
-            .map(|c| {
-                vec![
-                    c.label.clone(),
-                    f(c.peak_heel_deg, 3),
-                    f(c.final_heel_deg, 3),
-                    ts(c.settling_time_s),
-                    f(c.rms_heel_deg, 3),
-                    f(c.max_elevator_split_deg, 3),
-                ]
+        Columns::<&RollCase>::new()
+            .col("case", |c| c.label.clone())
+            .col("peak φ [deg]", |c| f(c.peak_heel_deg, 3))
+            .col("final φ [deg]", |c| f(c.final_heel_deg, 3))
+            .col("t_s [s]", |c| ts(c.settling_time_s))
+            .col("RMS φ [deg]", |c| f(c.rms_heel_deg, 3))
+            .col("max |δ_l − δ_r| [deg]", |c| {
+                f(c.max_elevator_split_deg, 3)
             })
-            .collect(),
+            .table(&r.cases),
     );
     let runs: Vec<(&str, &[Sample6])> = r
         .cases
@@ -215,26 +187,15 @@ fn reserve_part(doc: &mut Document, r: &RollReport) {
         )
     });
     doc.table(
-        &[
-            "condition",
-            "M_e,max [N·m]",
-            "given up [N·m]",
-            "left for pitch [N·m]",
-            "given up [%]",
-        ],
-        res.conditions
-            .iter()
-            .zip(&share)
-            .map(|(c, pct)| {
-                vec![
-                    c.condition.clone(),
-                    f(c.capacity_nm, 3),
-                    f(c.given_up_nm, 3),
-                    f(c.capacity_nm - c.given_up_nm, 3),
-                    f(*pct, 1),
-                ]
+        Columns::<(&ReserveRow, &f64)>::new()
+            .col("condition", |(c, _)| c.condition.clone())
+            .col("M_e,max [N·m]", |(c, _)| f(c.capacity_nm, 3))
+            .col("given up [N·m]", |(c, _)| f(c.given_up_nm, 3))
+            .col("left for pitch [N·m]", |(c, _)| {
+                f(c.capacity_nm - c.given_up_nm, 3)
             })
-            .collect(),
+            .col("given up [%]", |(_, pct)| f(**pct, 1))
+            .table(res.conditions.iter().zip(&share)),
     );
 }
 

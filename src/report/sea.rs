@@ -63,7 +63,7 @@ pub fn sea_section(doc: &mut Document, p: &Problem) -> Result<Vec<SeaRunSummary>
         f(r0.integration.substep_s * 1e3, 2),
         r0.integration.dt_s,
     ));
-    doc.table_data(tables::sea_table(&summaries, true));
+    doc.table(tables::sea_table(&summaries, true));
     doc.para(conclusion(&summaries));
 
     let groups = height_groups(&specs, &summaries);

@@ -5,8 +5,9 @@
 
 use super::document::Document;
 use super::fmt::{f, ts};
+use super::tables::Columns;
 use crate::problem::Problem;
-use crate::tuning::{GainSetLabel, PlacementSea, SeaGainSet, SeaTuning};
+use crate::tuning::{GainSetLabel, PlacementSea, SeaGainSet, SeaStateWorst, SeaTuning};
 
 /// Worst time-domain over worst spectral pitch RMS above which the linearised objective is
 /// said not to hold for an actuator.
@@ -78,67 +79,47 @@ pub fn sea_tuning_section(doc: &mut Document, p: &Problem, sea: &SeaTuning, eval
 
 /// The gains, their worst step settling time and worst spectral pitch RMS per sea state.
 fn gains_table(doc: &mut Document, sea: &SeaTuning) {
-    let mut header: Vec<String> = [
-        "gains",
-        "K_p [deg/deg]",
-        "K_d [deg/(deg/s)]",
-        "K_i [deg/(deg·s)]",
-        "worst t_s [s]",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
-    header.extend(sea.sea_states.iter().map(|n| format!("{n} spectral [deg]")));
-    let rows = sea
-        .gain_sets
-        .iter()
-        .map(|g| {
-            let mut row = vec![
-                label(g).to_string(),
-                f(g.kp, 4),
-                f(g.kd, 4),
-                f(g.ki, 4),
-                ts(g.worst_settling_time_s),
-            ];
-            row.extend(g.sea_states.iter().map(|s| f(s.spectral_pitch_rms_deg, 3)));
-            row
-        })
-        .collect();
-    let header: Vec<&str> = header.iter().map(String::as_str).collect();
-    doc.table(&header, rows);
+    let mut columns = Columns::<&SeaGainSet>::new()
+        .col("gains", |g| label(g).to_string())
+        .col("K_p [deg/deg]", |g| f(g.kp, 4))
+        .col("K_d [deg/(deg/s)]", |g| f(g.kd, 4))
+        .col("K_i [deg/(deg·s)]", |g| f(g.ki, 4))
+        .col("worst t_s [s]", |g| ts(g.worst_settling_time_s));
+    for (i, n) in sea.sea_states.iter().enumerate() {
+        columns = columns.col(format!("{n} spectral [deg]"), move |g| {
+            g.sea_states
+                .get(i)
+                .map_or("-".into(), |s| f(s.spectral_pitch_rms_deg, 3))
+        });
+    }
+    doc.table(columns.table(&sea.gain_sets));
 }
 
 /// Per gain set and sea state: the spectral and the time-domain worst values.
 fn check_table(doc: &mut Document, sea: &SeaTuning) {
     let opt = |x: Option<f64>, d: usize| x.map_or_else(|| "-".to_string(), |v| f(v, d));
-    let rows = sea
-        .gain_sets
-        .iter()
-        .flat_map(|g| {
-            g.sea_states.iter().map(move |s| {
-                vec![
-                    label(g).to_string(),
-                    s.sea_state.clone(),
-                    f(s.spectral_pitch_rms_deg, 3),
-                    opt(s.check_pitch_rms_deg, 3),
-                    opt(s.check_elevator_rate_rms_degps, 2),
-                    opt(s.check_saturated_time_s, 1),
-                    opt(s.check_stalled_time_s, 1),
-                ]
-            })
-        })
-        .collect();
     doc.table(
-        &[
-            "gains",
-            "sea state",
-            "spectral θ RMS [deg]",
-            "time-domain θ RMS [deg]",
-            "δ̇ RMS [deg/s]",
-            "saturated [s]",
-            "stalled [s]",
-        ],
-        rows,
+        Columns::<(&SeaGainSet, &SeaStateWorst)>::new()
+            .col("gains", |(g, _)| label(g).to_string())
+            .col("sea state", |(_, s)| s.sea_state.clone())
+            .col("spectral θ RMS [deg]", |(_, s)| {
+                f(s.spectral_pitch_rms_deg, 3)
+            })
+            .col("time-domain θ RMS [deg]", move |(_, s)| {
+                opt(s.check_pitch_rms_deg, 3)
+            })
+            .col("δ̇ RMS [deg/s]", move |(_, s)| {
+                opt(s.check_elevator_rate_rms_degps, 2)
+            })
+            .col("saturated [s]", move |(_, s)| {
+                opt(s.check_saturated_time_s, 1)
+            })
+            .col("stalled [s]", move |(_, s)| opt(s.check_stalled_time_s, 1))
+            .table(
+                sea.gain_sets
+                    .iter()
+                    .flat_map(|g| g.sea_states.iter().map(move |s| (g, s))),
+            ),
     );
 }
 
@@ -187,26 +168,19 @@ fn worst_for(g: &SeaGainSet, a: &str, state: Option<&str>) -> (f64, Option<f64>,
 /// Worst pitch RMS per gain set and actuator variant, spectral and time domain.
 fn actuator_table(doc: &mut Document, sea: &SeaTuning) {
     let acts = actuators(sea);
-    let mut header = vec!["gains".to_string()];
+    let mut columns = Columns::<&SeaGainSet>::new().col("gains", |g| label(g).to_string());
     for a in &acts {
-        header.push(format!("{a}, spectral [deg]"));
-        header.push(format!("{a}, time domain [deg]"));
+        columns = columns
+            .col(format!("{a}, spectral [deg]"), move |g| {
+                f(worst_for(g, a, None).0, 3)
+            })
+            .col(format!("{a}, time domain [deg]"), move |g| {
+                worst_for(g, a, None)
+                    .1
+                    .map_or_else(|| "-".to_string(), |v| f(v, 3))
+            });
     }
-    let rows = sea
-        .gain_sets
-        .iter()
-        .map(|g| {
-            let mut row = vec![label(g).to_string()];
-            for a in &acts {
-                let (s, c, _) = worst_for(g, a, None);
-                row.push(f(s, 3));
-                row.push(c.map_or_else(|| "-".to_string(), |v| f(v, 3)));
-            }
-            row
-        })
-        .collect();
-    let header: Vec<&str> = header.iter().map(String::as_str).collect();
-    doc.table(&header, rows);
+    doc.table(columns.table(&sea.gain_sets));
 }
 
 fn label(g: &SeaGainSet) -> &'static str {
@@ -340,33 +314,28 @@ pub fn placement_sea_section(doc: &mut Document, rows: &[PlacementSea]) {
             designs.push(&r.design);
         }
     }
-    let mut header = vec![
-        "design".to_string(),
-        "r_cx [m]".to_string(),
-        "x_g [m]".to_string(),
-    ];
-    header.extend(states.iter().map(|s| format!("{s} θ RMS [deg]")));
-    let table = designs
-        .iter()
-        .map(|d| {
-            let of: Vec<&PlacementSea> = rows.iter().filter(|r| r.design == *d).collect();
-            let mut row = vec![d.to_string(), f(of[0].r_cx_m, 5), f(of[0].x_g_m, 5)];
-            row.extend(
-                states
-                    .iter()
-                    .map(|s| match of.iter().find(|r| r.sea_state == *s) {
-                        Some(r) => match r.spectral_pitch_rms_deg {
-                            Some(v) => f(v, 3),
-                            None => r.short_failure().unwrap_or_else(|| "-".into()),
-                        },
-                        None => "-".into(),
-                    }),
-            );
-            row
-        })
-        .collect();
-    let header: Vec<&str> = header.iter().map(String::as_str).collect();
-    doc.table(&header, table);
+    let mut columns = Columns::<(&str, Vec<&PlacementSea>)>::new()
+        .col("design", |(d, _)| d.to_string())
+        .col("r_cx [m]", |(_, of)| f(of[0].r_cx_m, 5))
+        .col("x_g [m]", |(_, of)| f(of[0].x_g_m, 5));
+    for s in &states {
+        columns = columns.col(format!("{s} θ RMS [deg]"), move |(_, of)| {
+            match of.iter().find(|r| r.sea_state == *s) {
+                Some(r) => match r.spectral_pitch_rms_deg {
+                    Some(v) => f(v, 3),
+                    None => r.short_failure().unwrap_or_else(|| "-".into()),
+                },
+                None => "-".into(),
+            }
+        });
+    }
+    doc.table(
+        columns.table(
+            designs
+                .iter()
+                .map(|d| (*d, rows.iter().filter(|r| r.design == *d).collect())),
+        ),
+    );
     doc.para(
         "The worst over the tuning conditions and actuators of the spectral pitch RMS of the linearised towfish–cable \
          loop with the problem's own gains, as `place --sea` prints it: where in the box the sea is gentlest on the \

@@ -3,61 +3,41 @@
 //! roll mode.
 
 use super::fmt::{f, ts};
-use super::tables::{TableData, settling_text, with_integration_notes};
+use super::tables::{Column, Columns, TableData, integration_column, settling_text};
 use crate::analysis::{RollResponse, SixDofRun, Stability6Summary};
 use crate::dynamics::SettlingStatus;
 
 /// One row per run.
 pub fn six_dof_table(runs: &[SixDofRun]) -> TableData {
-    let header = vec![
-        "scenario",
-        "r_cx [m]",
-        "x_g [m]",
-        "K_pφ",
-        "K_dφ [s]",
-        "K_iφ [1/s]",
-        "horizon [s]",
-        "t_s θ [s]",
-        "final θ [deg]",
-        "t_s φ [s]",
-        "peak |φ − φ_d| [deg]",
-        "final |φ| [deg]",
-        "φ RMS [deg]",
-        "final δ_l [deg]",
-        "final δ_r [deg]",
-        "linear loop",
-        "roll ω_n [rad/s]",
-        "roll ω_d [rad/s]",
-        "roll ζ",
-    ];
-    let rows = runs
-        .iter()
-        .map(|r| {
-            let mut row = vec![
-                r.name.clone(),
-                f(r.r_cx_m, 5),
-                f(r.x_g_m, 3),
-                f(r.roll_kp, 3),
-                f(r.roll_kd, 3),
-                f(r.roll_ki, 3),
-                f(r.horizon_s, 0),
-                settling_text(&r.metrics),
-                f(r.metrics.final_pitch_deg, 4),
-                roll_settling_text(&r.roll),
-                f(r.roll.peak_deviation_deg, 3),
-                f(r.roll.final_heel_deg, 4),
-                f(r.roll.rms_deg, 4),
-                f(r.final_left_elevator_deg, 2),
-                f(r.final_right_elevator_deg, 2),
-            ];
-            row.extend(roll_mode_cells(&r.stability));
-            row
+    Columns::<&SixDofRun>::new()
+        .col("scenario", |r| r.name.clone())
+        .col("r_cx [m]", |r| f(r.r_cx_m, 5))
+        .col("x_g [m]", |r| f(r.x_g_m, 3))
+        .col("K_pφ", |r| f(r.roll_kp, 3))
+        .col("K_dφ [s]", |r| f(r.roll_kd, 3))
+        .col("K_iφ [1/s]", |r| f(r.roll_ki, 3))
+        .col("horizon [s]", |r| f(r.horizon_s, 0))
+        .col("t_s θ [s]", |r| settling_text(&r.metrics))
+        .col("final θ [deg]", |r| f(r.metrics.final_pitch_deg, 4))
+        .col("t_s φ [s]", |r| roll_settling_text(&r.roll))
+        .col("peak |φ − φ_d| [deg]", |r| {
+            f(r.roll.peak_deviation_deg, 3)
         })
-        .collect();
-    with_integration_notes(
-        TableData { header, rows },
-        runs.iter().map(|r| &r.integration),
-    )
+        .col("final |φ| [deg]", |r| f(r.roll.final_heel_deg, 4))
+        .col("φ RMS [deg]", |r| f(r.roll.rms_deg, 4))
+        .col("final δ_l [deg]", |r| f(r.final_left_elevator_deg, 2))
+        .col("final δ_r [deg]", |r| f(r.final_right_elevator_deg, 2))
+        .cols(Column::group(
+            [
+                "linear loop",
+                "roll ω_n [rad/s]",
+                "roll ω_d [rad/s]",
+                "roll ζ",
+            ],
+            |r: &&SixDofRun| roll_mode_cells(&r.stability),
+        ))
+        .cols(integration_column(runs, |r| &r.integration))
+        .table(runs)
 }
 
 /// The roll settling cell: the time, "not settled" or "chattering".

@@ -4,10 +4,10 @@
 use super::ReportError;
 use super::document::Document;
 use super::fmt::f;
-use super::tables;
+use super::tables::{self, Columns};
 use crate::analysis::PlaceReport;
 use crate::figures::{region_map, region_map_caption};
-use crate::placement::PlacementStatus;
+use crate::placement::{MaxMarginResult, PlacementStatus};
 use crate::problem::Problem;
 
 pub fn limits_section(doc: &mut Document, r: &PlaceReport) {
@@ -16,13 +16,13 @@ pub fn limits_section(doc: &mut Document, r: &PlaceReport) {
         "Elevator capacity M_e,max = n·l_e·½ρsu²·C_Lδ·δ_max and the zero-elevator line at each condition's speed, tow \
          force, pitch target and disturbance (MODEL.md §3):",
     );
-    doc.table_data(tables::capacity_table(r));
+    doc.table(tables::capacity_table(r));
     doc.para(
         "The analytic limits of Kim et al. 2020, Eq. 7–9, generalised the same way (MODEL.md §3): the towing-point range \
          with CG = CB, the CG range with the towing point over CB, and the towing-point ranges at the placement box's CG \
          limits:",
     );
-    doc.table_data(tables::limits_table(r));
+    doc.table(tables::limits_table(r));
     if let Some(n) = r.conditions.first() {
         let weakest = r
             .conditions
@@ -52,7 +52,7 @@ pub fn case_section(doc: &mut Document, p: &Problem, r: &PlaceReport) {
     }
     doc.heading(1, "The named points and the eight cases");
     doc.para("Case letters as MODEL.md §4 reads Kim et al. 2020, Fig. 3. Margin = M_e,max − |M_trim + M_d|; negative means the elevators cannot hold the condition there.");
-    doc.table_data(tables::case_table(r));
+    doc.table(tables::case_table(r));
     let req = p.placement.required_margin;
     let mut lines = Vec::new();
     for pt in &r.points {
@@ -123,30 +123,19 @@ pub fn placement_section(doc: &mut Document, p: &Problem, r: &PlaceReport) {
         r.preferred.x_g
     ));
     doc.table(
-        &[
-            "status",
-            "r_cx [m]",
-            "x_g [m]",
-            "h_c [m]",
-            "z_g [m]",
-            "worst margin [N·m]",
-            "worst margin [deg]",
-            "best possible [N·m]",
-            "binding",
-        ],
-        vec![vec![
-            status_text(m.status).into(),
-            f(m.design.r_cx, 5),
-            f(m.design.x_g, 5),
-            f(m.design.h_c, 4),
-            f(m.design.z_g, 4),
-            f(m.worst_margin_nm, 2),
-            f(m.worst_margin_deg, 2),
-            f(m.best_margin_nm, 2),
-            m.binding.join(", "),
-        ]],
+        Columns::<&MaxMarginResult>::new()
+            .col("status", |m| status_text(m.status).into())
+            .col("r_cx [m]", |m| f(m.design.r_cx, 5))
+            .col("x_g [m]", |m| f(m.design.x_g, 5))
+            .col("h_c [m]", |m| f(m.design.h_c, 4))
+            .col("z_g [m]", |m| f(m.design.z_g, 4))
+            .col("worst margin [N·m]", |m| f(m.worst_margin_nm, 2))
+            .col("worst margin [deg]", |m| f(m.worst_margin_deg, 2))
+            .col("best possible [N·m]", |m| f(m.best_margin_nm, 2))
+            .col("binding", |m| m.binding.join(", "))
+            .table([m]),
     );
-    doc.table_data(tables::margins_table(m, &r.conditions));
+    doc.table(tables::margins_table(m, &r.conditions));
     let verdict = match m.status {
         PlacementStatus::Feasible => format!(
             "keeps every condition above the required {} N·m",
@@ -176,7 +165,7 @@ pub fn placement_section(doc: &mut Document, p: &Problem, r: &PlaceReport) {
     ));
 
     doc.heading(2, "Smallest elevator");
-    doc.table_data(tables::area_table(r));
+    doc.table(tables::area_table(r));
     let a = &r.minimum_area;
     let verb = if a.area_ratio <= 1.0 {
         "would still keep"

@@ -1,99 +1,60 @@
 //! The tables every output shares — the CLI's terminal tables and the report's — built once
 //! from the analyses' results, so the two can never disagree.
 
+pub use super::columns::{Column, Columns, TableData};
 use super::fmt::{f, iv, ts};
 use crate::analysis::{
-    CableSummary, ConditionSummary, IntegrationSummary, MetricsSummary, MotionSummary, PlaceReport,
-    ScenarioRun, SeaRunSummary, StabilitySummary, StepVerdict, TowReport,
+    CableSummary, CaseEntry, ConditionCable, ConditionSummary, FoilSummary, IntegrationSummary,
+    MetricsSummary, MotionSummary, PlaceReport, PointCases, RollEntry, ScenarioRun, SeaRunSummary,
+    StabilitySummary, StepVerdict, TowPoint, TowReport,
 };
 use crate::dynamics::SettlingStatus;
-use crate::placement::{AreaResult, MaxMarginResult};
-use crate::tuning::{RollTuneReport, TuneReport};
-
-/// A header and rows of cells.
-#[derive(Debug, Clone, PartialEq)]
-pub struct TableData {
-    pub header: Vec<&'static str>,
-    pub rows: Vec<Vec<String>>,
-}
+use crate::placement::{AreaResult, ConditionMargin, MaxMarginResult};
+use crate::tuning::{RollScenarioPerformance, RollTuneReport, ScenarioPerformance, TuneReport};
 
 /// Speed, forces, capacity and zero-elevator line per condition (MODEL.md §3); with a foil
 /// table also its Reynolds number, stall angle, usable deflection and lift (MODEL.md §8). The
 /// paper's analytic limits are [`limits_table`] (one table of both was too wide to read).
 pub fn capacity_table(r: &PlaceReport) -> TableData {
     let foil = r.conditions.iter().any(|c| c.foil.is_some());
-    let mut header = vec![
-        "condition",
-        "u [m/s]",
-        "f_cx [N]",
-        "θ_d [deg]",
-        "M_d [N·m]",
-        "M_e,max [N·m]",
-    ];
-    if foil {
-        header.extend(["Re", "α_s [deg]", "δ_u [deg]", "C_L,u"]);
-    }
-    header.push("zero-elevator r_cx [m]");
-    TableData {
-        header,
-        rows: r
-            .conditions
-            .iter()
-            .map(|c| {
-                let mut row = vec![
-                    c.name.clone(),
-                    f(c.speed_mps, 2),
-                    f(c.force_forward_n, 1),
-                    f(c.pitch_target_deg, 1),
-                    f(c.disturbance_nm, 1),
-                    f(c.capacity_nm, 3),
-                ];
-                match (&c.foil, foil) {
-                    (Some(s), _) => row.extend([
-                        f(s.reynolds, 0),
-                        f(s.stall_deg, 2),
-                        f(s.usable_deflection_deg, 2),
-                        f(s.usable_lift_coefficient, 4),
-                    ]),
-                    (None, true) => row.extend(["-".into(), "-".into(), "-".into(), "-".into()]),
-                    (None, false) => {}
-                }
-                row.push(format!(
-                    "{:.6} + {:.4}·x_g",
-                    c.zero_line_rcx_at_cg_cb_m, c.zero_line_slope
-                ));
-                row
-            })
-            .collect(),
-    }
+    let of_foil = |g: fn(&FoilSummary) -> String| {
+        move |c: &&ConditionSummary| c.foil.as_ref().map_or("-".into(), g)
+    };
+    Columns::<&ConditionSummary>::new()
+        .col("condition", |c| c.name.clone())
+        .col("u [m/s]", |c| f(c.speed_mps, 2))
+        .col("f_cx [N]", |c| f(c.force_forward_n, 1))
+        .col("θ_d [deg]", |c| f(c.pitch_target_deg, 1))
+        .col("M_d [N·m]", |c| f(c.disturbance_nm, 1))
+        .col("M_e,max [N·m]", |c| f(c.capacity_nm, 3))
+        .col_if(foil, "Re", of_foil(|s| f(s.reynolds, 0)))
+        .col_if(foil, "α_s [deg]", of_foil(|s| f(s.stall_deg, 2)))
+        .col_if(
+            foil,
+            "δ_u [deg]",
+            of_foil(|s| f(s.usable_deflection_deg, 2)),
+        )
+        .col_if(foil, "C_L,u", of_foil(|s| f(s.usable_lift_coefficient, 4)))
+        .col("zero-elevator r_cx [m]", |c| {
+            format!(
+                "{:.6} + {:.4}·x_g",
+                c.zero_line_rcx_at_cg_cb_m, c.zero_line_slope
+            )
+        })
+        .table(&r.conditions)
 }
 
 /// The paper's analytic limits per condition (Kim et al. 2020, Eq. 7–9, generalised in
 /// MODEL.md §3): the r_cx range with CG = CB, the x_g range with the towing point over CB,
 /// and the r_cx ranges at the placement box's CG limits.
 pub fn limits_table(r: &PlaceReport) -> TableData {
-    TableData {
-        header: vec![
-            "condition",
-            "r_cx at CG = CB [m]",
-            "x_g at r_cx = 0 [m]",
-            "r_cx at x_g,min [m]",
-            "r_cx at x_g,max [m]",
-        ],
-        rows: r
-            .conditions
-            .iter()
-            .map(|c| {
-                vec![
-                    c.name.clone(),
-                    iv(&c.rcx_at_cg_cb_m),
-                    iv(&c.xg_at_rcx_zero_m),
-                    iv(&c.rcx_at_xg_min_m),
-                    iv(&c.rcx_at_xg_max_m),
-                ]
-            })
-            .collect(),
-    }
+    Columns::<&ConditionSummary>::new()
+        .col("condition", |c| c.name.clone())
+        .col("r_cx at CG = CB [m]", |c| iv(&c.rcx_at_cg_cb_m))
+        .col("x_g at r_cx = 0 [m]", |c| iv(&c.xg_at_rcx_zero_m))
+        .col("r_cx at x_g,min [m]", |c| iv(&c.rcx_at_xg_min_m))
+        .col("r_cx at x_g,max [m]", |c| iv(&c.rcx_at_xg_max_m))
+        .table(&r.conditions)
 }
 
 /// Capacity per condition with the foil table (`table`) against the paper's linear foil
@@ -101,40 +62,22 @@ pub fn limits_table(r: &PlaceReport) -> TableData {
 /// usable deflection and lift, and the share of the linear capacity the table keeps
 /// (MODEL.md §8). Conditions are paired in order.
 pub fn foil_capacity_table(table: &PlaceReport, linear: &PlaceReport) -> TableData {
-    TableData {
-        header: vec![
-            "condition",
-            "u [m/s]",
-            "Re",
-            "linear M_e,max [N·m]",
-            "table M_e,max [N·m]",
-            "α_s [deg]",
-            "δ_u [deg]",
-            "C_L,u",
-            "table / linear",
-        ],
-        rows: table
-            .conditions
-            .iter()
-            .zip(&linear.conditions)
-            .map(|(t, l)| {
-                let foil = |g: fn(&crate::analysis::FoilSummary) -> f64, d| {
-                    t.foil.as_ref().map_or("-".into(), |s| f(g(s), d))
-                };
-                vec![
-                    t.name.clone(),
-                    f(t.speed_mps, 2),
-                    foil(|s| s.reynolds, 0),
-                    f(l.capacity_nm, 2),
-                    f(t.capacity_nm, 2),
-                    foil(|s| s.stall_deg, 2),
-                    foil(|s| s.usable_deflection_deg, 2),
-                    foil(|s| s.usable_lift_coefficient, 4),
-                    format!("{} %", f(100.0 * t.capacity_nm / l.capacity_nm, 1)),
-                ]
-            })
-            .collect(),
-    }
+    type Pair<'a> = (&'a ConditionSummary, &'a ConditionSummary);
+    let foil =
+        |g: fn(&FoilSummary) -> String| move |(t, _): &Pair| t.foil.as_ref().map_or("-".into(), g);
+    Columns::<Pair>::new()
+        .col("condition", |(t, _)| t.name.clone())
+        .col("u [m/s]", |(t, _)| f(t.speed_mps, 2))
+        .col("Re", foil(|s| f(s.reynolds, 0)))
+        .col("linear M_e,max [N·m]", |(_, l)| f(l.capacity_nm, 2))
+        .col("table M_e,max [N·m]", |(t, _)| f(t.capacity_nm, 2))
+        .col("α_s [deg]", foil(|s| f(s.stall_deg, 2)))
+        .col("δ_u [deg]", foil(|s| f(s.usable_deflection_deg, 2)))
+        .col("C_L,u", foil(|s| f(s.usable_lift_coefficient, 4)))
+        .col("table / linear", |(t, l)| {
+            format!("{} %", f(100.0 * t.capacity_nm / l.capacity_nm, 1))
+        })
+        .table(table.conditions.iter().zip(&linear.conditions))
 }
 
 /// The named points under every condition (MODEL.md §4); with a foil table δ_trim stands
@@ -144,44 +87,29 @@ pub fn case_table(r: &PlaceReport) -> TableData {
         .points
         .iter()
         .any(|p| p.entries.iter().any(|e| e.usable_deflection_deg.is_some()));
-    let mut rows = Vec::new();
-    for pt in &r.points {
-        for e in &pt.entries {
-            let mut row = vec![
-                pt.name.clone(),
-                format!("({})", pt.case),
-                f(pt.r_cx_m, 4),
-                f(pt.x_g_m, 4),
-                e.condition.clone(),
-                f(e.trim_moment_nm, 2),
-                f(e.trim_elevator_deg, 2),
-            ];
-            if foil {
-                row.push(e.usable_deflection_deg.map_or("-".into(), |du| f(du, 2)));
-            }
-            row.extend([f(e.margin_nm, 2), f(e.margin_deg, 2)]);
-            row.push(match (e.holds, e.usable_deflection_deg) {
-                (true, _) => "yes".into(),
-                (false, Some(_)) => "NO: beyond stall".into(),
-                (false, None) => "NO".into(),
-            });
-            rows.push(row);
-        }
-    }
-    let mut header = vec![
-        "point",
-        "case",
-        "r_cx [m]",
-        "x_g [m]",
-        "condition",
-        "M_trim [N·m]",
-        "δ_trim [deg]",
-    ];
-    if foil {
-        header.push("δ_u [deg]");
-    }
-    header.extend(["margin [N·m]", "margin [deg]", "holds"]);
-    TableData { header, rows }
+    Columns::<(&PointCases, &CaseEntry)>::new()
+        .col("point", |(pt, _)| pt.name.clone())
+        .col("case", |(pt, _)| format!("({})", pt.case))
+        .col("r_cx [m]", |(pt, _)| f(pt.r_cx_m, 4))
+        .col("x_g [m]", |(pt, _)| f(pt.x_g_m, 4))
+        .col("condition", |(_, e)| e.condition.clone())
+        .col("M_trim [N·m]", |(_, e)| f(e.trim_moment_nm, 2))
+        .col("δ_trim [deg]", |(_, e)| f(e.trim_elevator_deg, 2))
+        .col_if(foil, "δ_u [deg]", |(_, e)| {
+            e.usable_deflection_deg.map_or("-".into(), |du| f(du, 2))
+        })
+        .col("margin [N·m]", |(_, e)| f(e.margin_nm, 2))
+        .col("margin [deg]", |(_, e)| f(e.margin_deg, 2))
+        .col("holds", |(_, e)| match (e.holds, e.usable_deflection_deg) {
+            (true, _) => "yes".into(),
+            (false, Some(_)) => "NO: beyond stall".into(),
+            (false, None) => "NO".into(),
+        })
+        .table(
+            r.points
+                .iter()
+                .flat_map(|pt| pt.entries.iter().map(move |e| (pt, e))),
+        )
 }
 
 /// Each condition's margin at the max-margin point.
@@ -193,80 +121,54 @@ pub fn margins_table(m: &MaxMarginResult, conditions: &[ConditionSummary]) -> Ta
             .and_then(|c| c.cable.as_ref())
     };
     let cable = m.margins.iter().any(|c| cable_of(&c.condition).is_some());
-    let mut header = vec![
-        "condition",
-        "margin [N·m]",
-        "margin [deg]",
-        "δ_trim [deg]",
-        "best alone [N·m]",
-        "binding",
-    ];
-    if cable {
-        header.extend(["u [m/s]", "cable [m]", "depth [m]", "layback [m]"]);
-    }
-    let rows = m
-        .margins
-        .iter()
-        .map(|c| {
-            let mut row = vec![
-                c.condition.clone(),
-                f(c.margin_nm, 2),
-                f(c.margin_deg, 2),
-                f(c.trim_elevator_deg, 2),
-                f(c.best_alone_nm, 2),
-                if c.binding { "*".into() } else { String::new() },
-            ];
-            if cable {
-                let speed = conditions.iter().find(|k| k.name == c.condition);
-                row.push(speed.map_or("—".into(), |k| f(k.speed_mps, 3)));
-                match cable_of(&c.condition) {
-                    Some(k) => row.extend([f(k.length_m, 1), f(k.depth_m, 1), f(k.layback_m, 1)]),
-                    None => row.extend(["—".into(), "—".into(), "—".into()]),
-                }
-            }
-            row
+    let of_cable = |g: fn(&ConditionCable) -> f64| {
+        move |c: &&ConditionMargin| cable_of(&c.condition).map_or("—".into(), |k| f(g(k), 1))
+    };
+    Columns::<&ConditionMargin>::new()
+        .col("condition", |c| c.condition.clone())
+        .col("margin [N·m]", |c| f(c.margin_nm, 2))
+        .col("margin [deg]", |c| f(c.margin_deg, 2))
+        .col("δ_trim [deg]", |c| f(c.trim_elevator_deg, 2))
+        .col("best alone [N·m]", |c| f(c.best_alone_nm, 2))
+        .col("binding", |c| {
+            if c.binding { "*".into() } else { String::new() }
         })
-        .collect();
-    TableData { header, rows }
+        .col_if(cable, "u [m/s]", |c| {
+            let speed = conditions.iter().find(|k| k.name == c.condition);
+            speed.map_or("—".into(), |k| f(k.speed_mps, 3))
+        })
+        .col_if(cable, "cable [m]", of_cable(|k| k.length_m))
+        .col_if(cable, "depth [m]", of_cable(|k| k.depth_m))
+        .col_if(cable, "layback [m]", of_cable(|k| k.layback_m))
+        .table(&m.margins)
 }
 
 /// The smallest elevator: free in the box, then at each fixed placement.
 pub fn area_table(r: &PlaceReport) -> TableData {
-    let row = |name: String, a: &AreaResult| {
-        let d = a.placement.design;
-        vec![
-            name,
-            f(d.r_cx, 5),
-            f(d.x_g, 5),
-            f(d.h_c, 4),
-            f(d.z_g, 4),
-            f(a.area_m2, 6),
-            f(a.area_ratio, 3),
-            f(a.placement.worst_margin_nm, 2),
-        ]
+    let design = |g: fn(&crate::model::Design) -> f64, d| {
+        move |(_, a): &(String, &AreaResult)| f(g(&a.placement.design), d)
     };
-    let mut rows = vec![row("free in the box".into(), &r.minimum_area)];
+    let mut rows = vec![("free in the box".to_string(), &r.minimum_area)];
     for fa in &r.fixed_areas {
         let name = if fa.name == "given" {
             "fixed at the file's design".to_string()
         } else {
             format!("fixed at {}", fa.name)
         };
-        rows.push(row(name, &fa.minimum_area));
+        rows.push((name, &fa.minimum_area));
     }
-    TableData {
-        header: vec![
-            "placement",
-            "r_cx [m]",
-            "x_g [m]",
-            "h_c [m]",
-            "z_g [m]",
-            "area each [m²]",
-            "× current",
-            "worst margin [N·m]",
-        ],
-        rows,
-    }
+    Columns::<(String, &AreaResult)>::new()
+        .col("placement", |(name, _)| name.clone())
+        .col("r_cx [m]", design(|d| d.r_cx, 5))
+        .col("x_g [m]", design(|d| d.x_g, 5))
+        .col("h_c [m]", design(|d| d.h_c, 4))
+        .col("z_g [m]", design(|d| d.z_g, 4))
+        .col("area each [m²]", |(_, a)| f(a.area_m2, 6))
+        .col("× current", |(_, a)| f(a.area_ratio, 3))
+        .col("worst margin [N·m]", |(_, a)| {
+            f(a.placement.worst_margin_nm, 2)
+        })
+        .table(rows)
 }
 
 /// The roll statics per condition at the max-margin placement and the pitch capacity the roll
@@ -274,108 +176,60 @@ pub fn area_table(r: &PlaceReport) -> TableData {
 /// or not oscillatory (|ζ| ≥ 1).
 pub fn roll_table(r: &PlaceReport) -> TableData {
     let opt = |x: Option<f64>, decimals| x.map_or_else(|| "—".into(), |v| f(v, decimals));
-    let rows = r
-        .roll
-        .conditions
-        .iter()
-        .map(|e| {
-            let s = &e.statics;
-            vec![
-                s.condition.clone(),
-                f(s.stiffness, 2),
-                f(s.inertia, 3),
-                opt(s.natural_frequency, 3),
-                opt(e.natural_frequency_hz, 3),
-                opt(s.damping_ratio, 3),
-                opt(s.damped_frequency, 3),
-                f(e.capacity_given_up_nm, 2),
-            ]
+    Columns::<&RollEntry>::new()
+        .col("condition", |e| e.statics.condition.clone())
+        .col("K_φ [N·m/rad]", |e| f(e.statics.stiffness, 2))
+        .col("I_eff [kg·m²]", |e| f(e.statics.inertia, 3))
+        .col("ω_φ [rad/s]", move |e| {
+            opt(e.statics.natural_frequency, 3)
         })
-        .collect();
-    TableData {
-        header: vec![
-            "condition",
-            "K_φ [N·m/rad]",
-            "I_eff [kg·m²]",
-            "ω_φ [rad/s]",
-            "f_φ [Hz]",
-            "ζ",
-            "ω_d [rad/s]",
-            "reserve costs [N·m]",
-        ],
-        rows,
-    }
+        .col("f_φ [Hz]", move |e| opt(e.natural_frequency_hz, 3))
+        .col("ζ", move |e| opt(e.statics.damping_ratio, 3))
+        .col("ω_d [rad/s]", move |e| opt(e.statics.damped_frequency, 3))
+        .col("reserve costs [N·m]", |e| f(e.capacity_given_up_nm, 2))
+        .table(&r.roll.conditions)
 }
 
 /// Per-scenario metrics and linear stability (MODEL.md §6).
 pub fn scenarios_table(runs: &[ScenarioRun]) -> TableData {
     let stall = runs.iter().any(|r| r.metrics.stalled_time_s.is_some());
-    let mut header = vec![
-        "scenario",
-        "mode",
-        "r_cx [m]",
-        "x_g [m]",
-        "horizon [s]",
-        "t_s [s]",
-        "peak [deg]",
-        "final θ [deg]",
-        "IAE [deg·s]",
-        "saturated [s]",
-    ];
-    if stall {
-        header.push("past stall [s]");
-    }
-    header.extend([
-        "final δ [deg]",
-        "linear loop",
-        "decay [1/s]",
-        "ζ_min",
-        "ω at ζ_min [rad/s]",
-    ]);
-    let table = TableData {
-        header,
-        rows: runs
-            .iter()
-            .map(|r| {
-                let m = &r.metrics;
-                let mut row = vec![
-                    r.name.clone(),
-                    r.mode.name().to_string(),
-                    f(r.r_cx_m, 5),
-                    f(r.x_g_m, 3),
-                    f(r.horizon_s, 0),
-                    settling_text(m),
-                    f(m.peak_deviation_deg, 3),
-                    f(m.final_pitch_deg, 4),
-                    f(m.iae_deg_s, 2),
-                    f(m.saturated_time_s, 1),
-                ];
-                if stall {
-                    row.push(m.stalled_time_s.map_or("-".into(), |t| f(t, 1)));
-                }
-                row.push(f(m.final_elevator_deg, 2));
-                row.extend(stability_cells(&r.stability));
-                row
-            })
-            .collect(),
-    };
-    with_integration_notes(table, runs.iter().map(|r| &r.integration))
+    Columns::<&ScenarioRun>::new()
+        .col("scenario", |r| r.name.clone())
+        .col("mode", |r| r.mode.name().to_string())
+        .col("r_cx [m]", |r| f(r.r_cx_m, 5))
+        .col("x_g [m]", |r| f(r.x_g_m, 3))
+        .col("horizon [s]", |r| f(r.horizon_s, 0))
+        .col("t_s [s]", |r| settling_text(&r.metrics))
+        .col("peak [deg]", |r| f(r.metrics.peak_deviation_deg, 3))
+        .col("final θ [deg]", |r| f(r.metrics.final_pitch_deg, 4))
+        .col("IAE [deg·s]", |r| f(r.metrics.iae_deg_s, 2))
+        .col("saturated [s]", |r| f(r.metrics.saturated_time_s, 1))
+        .col_if(stall, "past stall [s]", |r| {
+            r.metrics.stalled_time_s.map_or("-".into(), |t| f(t, 1))
+        })
+        .col("final δ [deg]", |r| f(r.metrics.final_elevator_deg, 2))
+        .cols(stability_columns(|r: &&ScenarioRun| &r.stability))
+        .cols(integration_column(runs, |r| &r.integration))
+        .table(runs)
 }
 
-/// `t` with a last column, "fixed step", of each row's [`integration_note`] (rows and
-/// `integrations` in the same order) when any row has one.
-pub fn with_integration_notes<'a>(
-    mut t: TableData,
-    integrations: impl IntoIterator<Item = &'a IntegrationSummary>,
-) -> TableData {
-    let notes: Vec<String> = integrations.into_iter().map(integration_note).collect();
-    if notes.iter().any(|n| !n.is_empty()) {
-        t.header.push("fixed step");
-        for (row, note) in t.rows.iter_mut().zip(notes) {
-            row.push(note);
-        }
-    }
-    t
+/// A last column, "fixed step", of each row's [`integration_note`] when any of `rows` has
+/// one (`integration` gives a row's).
+pub fn integration_column<'a, T>(
+    rows: &[T],
+    integration: fn(&T) -> &IntegrationSummary,
+) -> Option<Column<'a, &'a T>> {
+    rows.iter()
+        .any(|r| !integration_note(integration(r)).is_empty())
+        .then(|| Column::new("fixed step", move |r: &&T| integration_note(integration(r))))
+}
+
+/// The linear-loop columns of a scenario row, the [`stability_cells`] of `stability`.
+pub fn stability_columns<'a, R: 'a>(stability: fn(&R) -> &StabilitySummary) -> [Column<'a, R>; 4] {
+    Column::group(
+        ["linear loop", "decay [1/s]", "ζ_min", "ω at ζ_min [rad/s]"],
+        move |r: &R| stability_cells(stability(r)),
+    )
 }
 
 /// The linear-loop cells of a scenario row: verdict, slowest decay rate, least damping ratio
@@ -457,38 +311,17 @@ pub fn integration_note(i: &IntegrationSummary) -> String {
 /// The paper's and the tuned gains, scenario by scenario.
 pub fn tuning_table(t: &TuneReport) -> TableData {
     let z = |x: Option<f64>| x.map_or("-".into(), |v| f(v, 3));
-    TableData {
-        header: vec![
-            "scenario",
-            "paper t_s [s]",
-            "paper peak [deg]",
-            "paper saturated [s]",
-            "paper ζ",
-            "tuned t_s [s]",
-            "tuned peak [deg]",
-            "tuned saturated [s]",
-            "tuned ζ",
-        ],
-        rows: t
-            .paper
-            .scenarios
-            .iter()
-            .zip(&t.tuned.scenarios)
-            .map(|(a, b)| {
-                vec![
-                    a.scenario.clone(),
-                    ts(a.settling_time_s),
-                    f(a.peak_deviation_deg, 3),
-                    f(a.saturated_time_s, 2),
-                    z(a.damping_ratio),
-                    ts(b.settling_time_s),
-                    f(b.peak_deviation_deg, 3),
-                    f(b.saturated_time_s, 2),
-                    z(b.damping_ratio),
-                ]
-            })
-            .collect(),
-    }
+    Columns::<(&ScenarioPerformance, &ScenarioPerformance)>::new()
+        .col("scenario", |(a, _)| a.scenario.clone())
+        .col("paper t_s [s]", |(a, _)| ts(a.settling_time_s))
+        .col("paper peak [deg]", |(a, _)| f(a.peak_deviation_deg, 3))
+        .col("paper saturated [s]", |(a, _)| f(a.saturated_time_s, 2))
+        .col("paper ζ", move |(a, _)| z(a.damping_ratio))
+        .col("tuned t_s [s]", |(_, b)| ts(b.settling_time_s))
+        .col("tuned peak [deg]", |(_, b)| f(b.peak_deviation_deg, 3))
+        .col("tuned saturated [s]", |(_, b)| f(b.saturated_time_s, 2))
+        .col("tuned ζ", move |(_, b)| z(b.damping_ratio))
+        .table(t.paper.scenarios.iter().zip(&t.tuned.scenarios))
 }
 
 /// The file's (the paper's: no roll control) and the tuned roll gains, roll scenario by roll
@@ -497,40 +330,18 @@ pub fn tuning_table(t: &TuneReport) -> TableData {
 pub fn roll_tuning_table(r: &RollTuneReport) -> TableData {
     let z = |x: Option<f64>| x.map_or("-".into(), |v| f(v, 3));
     let re = |x: Option<f64>| x.map_or("-".into(), |v| format!("{v:+.4}"));
-    TableData {
-        header: vec![
-            "scenario",
-            "paper t_s [s]",
-            "paper peak [deg]",
-            "paper final [deg]",
-            "paper roll ζ",
-            "tuned t_s [s]",
-            "tuned peak [deg]",
-            "tuned final [deg]",
-            "tuned roll ζ",
-            "tuned max Re λ [1/s]",
-        ],
-        rows: r
-            .paper
-            .scenarios
-            .iter()
-            .zip(&r.tuned.scenarios)
-            .map(|(a, b)| {
-                vec![
-                    a.scenario.clone(),
-                    ts(a.settling_time_s),
-                    f(a.peak_heel_deg, 3),
-                    f(a.final_heel_deg, 3),
-                    z(a.roll_damping_ratio),
-                    ts(b.settling_time_s),
-                    f(b.peak_heel_deg, 3),
-                    f(b.final_heel_deg, 3),
-                    z(b.roll_damping_ratio),
-                    re(b.max_real_per_s),
-                ]
-            })
-            .collect(),
-    }
+    Columns::<(&RollScenarioPerformance, &RollScenarioPerformance)>::new()
+        .col("scenario", |(a, _)| a.scenario.clone())
+        .col("paper t_s [s]", |(a, _)| ts(a.settling_time_s))
+        .col("paper peak [deg]", |(a, _)| f(a.peak_heel_deg, 3))
+        .col("paper final [deg]", |(a, _)| f(a.final_heel_deg, 3))
+        .col("paper roll ζ", move |(a, _)| z(a.roll_damping_ratio))
+        .col("tuned t_s [s]", |(_, b)| ts(b.settling_time_s))
+        .col("tuned peak [deg]", |(_, b)| f(b.peak_heel_deg, 3))
+        .col("tuned final [deg]", |(_, b)| f(b.final_heel_deg, 3))
+        .col("tuned roll ζ", move |(_, b)| z(b.roll_damping_ratio))
+        .col("tuned max Re λ [1/s]", move |(_, b)| re(b.max_real_per_s))
+        .table(r.paper.scenarios.iter().zip(&r.tuned.scenarios))
 }
 
 /// The cable in one line: "d = 0.017 m, w = 8.5022 N/m in water, C_n = 1.5 (on d), C_t = 0.01
@@ -558,57 +369,29 @@ pub fn cable_text(c: &CableSummary) -> String {
 pub fn tow_table(r: &TowReport) -> TableData {
     let sf = r.points.iter().any(|p| p.safety_factor.is_some());
     let stretch = r.cable.axial_stiffness_n.is_some();
-    let mut header = vec![
-        "conditions",
-        "speed [m/s]",
-        "f_cx [N]",
-        "cable [m]",
-        "depth [m]",
-        "layback [m]",
-        "T top [N]",
-        "φ top [deg]",
-        "φ towfish [deg]",
-        "φ_c [deg]",
-    ];
-    if stretch {
-        header.push("stretch [m]");
-    }
-    if sf {
-        header.push("safety factor");
-    }
-    header.push("status");
-    let rows = r
-        .points
-        .iter()
-        .map(|p| {
-            let conditions = if p.conditions.is_empty() {
+    Columns::<&TowPoint>::new()
+        .col("conditions", |p| {
+            if p.conditions.is_empty() {
                 "—".to_string()
             } else {
                 p.conditions.join(", ")
-            };
-            let mut row = vec![
-                conditions,
-                f(p.speed_mps, 3),
-                f(p.force_forward_n, 1),
-                f(p.length_m, 2),
-                f(p.depth_m, 2),
-                f(p.layback_m, 2),
-                f(p.top_tension_n, 0),
-                f(p.top_angle_deg, 2),
-                f(p.towfish_angle_deg, 2),
-                f(p.critical_angle_deg, 2),
-            ];
-            if stretch {
-                row.push(f(p.stretch_m, 3));
             }
-            if sf {
-                row.push(p.safety_factor.map_or("—".into(), |s| f(s, 2)));
-            }
-            row.push(p.status.as_str().replace('_', " "));
-            row
         })
-        .collect();
-    TableData { header, rows }
+        .col("speed [m/s]", |p| f(p.speed_mps, 3))
+        .col("f_cx [N]", |p| f(p.force_forward_n, 1))
+        .col("cable [m]", |p| f(p.length_m, 2))
+        .col("depth [m]", |p| f(p.depth_m, 2))
+        .col("layback [m]", |p| f(p.layback_m, 2))
+        .col("T top [N]", |p| f(p.top_tension_n, 0))
+        .col("φ top [deg]", |p| f(p.top_angle_deg, 2))
+        .col("φ towfish [deg]", |p| f(p.towfish_angle_deg, 2))
+        .col("φ_c [deg]", |p| f(p.critical_angle_deg, 2))
+        .col_if(stretch, "stretch [m]", |p| f(p.stretch_m, 3))
+        .col_if(sf, "safety factor", |p| {
+            p.safety_factor.map_or("—".into(), |s| f(s, 2))
+        })
+        .col("status", |p| p.status.as_str().replace('_', " "))
+        .table(&r.points)
 }
 
 /// A cable run's ship motion in a few words: "calm", "1.00 m, 8.0 s" (regular heave amplitude
@@ -648,58 +431,46 @@ pub fn realised_height_text(m: &MotionSummary) -> String {
 /// warm-up, tension ranges at both ends, slack, saturation and stall times, status. With
 /// `realised`, a column of the realised H_m0 after the motion.
 pub fn sea_table(runs: &[SeaRunSummary], realised: bool) -> TableData {
-    let mut header = vec!["scenario", "motion"];
-    if realised {
-        header.push("H_m0 [m]");
+    fn range(lo: f64, hi: f64) -> String {
+        format!("{}–{}", f(lo, 0), f(hi, 0))
     }
-    header.extend([
-        "U [m/s]",
-        "L [m]",
-        "N",
-        "θ RMS [deg]",
-        "max |θ − θ_d| [deg]",
-        "depth [m]",
-        "depth RMS [m]",
-        "T towfish [N]",
-        "T ship [N]",
-        "slack [s]",
-        "saturated [s]",
-        "stalled [s]",
-        "status",
-    ]);
-    let range = |lo: f64, hi: f64| format!("{}–{}", f(lo, 0), f(hi, 0));
-    let rows = runs
-        .iter()
-        .map(|r| {
-            let mut row = vec![r.scenario.clone(), motion_text(&r.motion)];
-            if realised {
-                row.push(realised_height_text(&r.motion));
+    // A run that stopped before its warm-up ended has no statistics.
+    let stat = |head: &'static str, cell: fn(&SeaRunSummary) -> String| {
+        Column::new(head, move |r: &&SeaRunSummary| {
+            if r.analysed_s == 0.0 {
+                "—".into()
+            } else {
+                cell(r)
             }
-            row.extend([
-                f(r.speed_mps, 2),
-                f(r.cable_length_m, 0),
-                r.segments.to_string(),
-            ]);
-            // A run that stopped before its warm-up ended has no statistics.
-            let none = r.analysed_s == 0.0;
-            let stats = [
-                f(r.pitch_rms_deg, 3),
-                f(r.pitch_max_deviation_deg, 2),
-                f(r.depth_mean_m, 2),
-                f(r.depth_rms_m, 3),
-                range(r.towfish_tension_min_n, r.towfish_tension_max_n),
-                range(r.ship_tension_min_n, r.ship_tension_max_n),
-                f(r.slack_time_s, 1),
-                f(r.saturated_time_s, 1),
-                f(r.stalled_time_s, 1),
-            ];
-            row.extend(stats.into_iter().map(|c| if none { "—".into() } else { c }));
-            row.push(match r.stopped_s {
-                Some(t) => format!("slack at {} s", f(t, 1)),
-                None => r.status.to_string(),
-            });
-            row
         })
-        .collect();
-    TableData { header, rows }
+    };
+    Columns::<&SeaRunSummary>::new()
+        .col("scenario", |r| r.scenario.clone())
+        .col("motion", |r| motion_text(&r.motion))
+        .col_if(realised, "H_m0 [m]", |r| realised_height_text(&r.motion))
+        .col("U [m/s]", |r| f(r.speed_mps, 2))
+        .col("L [m]", |r| f(r.cable_length_m, 0))
+        .col("N", |r| r.segments.to_string())
+        .cols([
+            stat("θ RMS [deg]", |r| f(r.pitch_rms_deg, 3)),
+            stat("max |θ − θ_d| [deg]", |r| {
+                f(r.pitch_max_deviation_deg, 2)
+            }),
+            stat("depth [m]", |r| f(r.depth_mean_m, 2)),
+            stat("depth RMS [m]", |r| f(r.depth_rms_m, 3)),
+            stat("T towfish [N]", |r| {
+                range(r.towfish_tension_min_n, r.towfish_tension_max_n)
+            }),
+            stat("T ship [N]", |r| {
+                range(r.ship_tension_min_n, r.ship_tension_max_n)
+            }),
+            stat("slack [s]", |r| f(r.slack_time_s, 1)),
+            stat("saturated [s]", |r| f(r.saturated_time_s, 1)),
+            stat("stalled [s]", |r| f(r.stalled_time_s, 1)),
+        ])
+        .col("status", |r| match r.stopped_s {
+            Some(t) => format!("slack at {} s", f(t, 1)),
+            None => r.status.to_string(),
+        })
+        .table(runs)
 }

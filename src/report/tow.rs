@@ -4,7 +4,7 @@
 use super::ReportError;
 use super::document::Document;
 use super::fmt::f;
-use super::tables;
+use super::tables::{self, Columns};
 use crate::analysis::{
     CableSummary, LengthForDepthAt, TowError, TowReport, TowRequest, TowSpeed, envelope_speeds,
     length_for_depth_at, speed_at, tow, tow_chart,
@@ -60,26 +60,17 @@ pub fn tow_section(doc: &mut Document, p: &Problem) -> Result<Option<TowReport>,
     // The chart as a manual's table: depth / layback per cable length and speed.
     let rows_at: Vec<f64> = (1..=6).map(|i| reach * i as f64 / 6.0).collect();
     let grid = tow_chart(p, cable, &speeds, &rows_at).map_err(TowError::from)?;
-    let mut header = vec!["cable out [m]".to_string()];
-    header.extend(
-        speeds
-            .iter()
-            .map(|s| format!("depth / layback at {} m/s [m]", speed_text(s.speed))),
-    );
-    let rows: Vec<Vec<String>> = rows_at
-        .iter()
-        .enumerate()
-        .map(|(j, l)| {
-            std::iter::once(f(*l, 0))
-                .chain(grid.iter().map(|c| {
-                    let t = c.tops[j];
-                    format!("{} / {}", f(t.depth, 1), f(t.layback, 1))
-                }))
-                .collect()
-        })
-        .collect();
-    let header: Vec<&str> = header.iter().map(String::as_str).collect();
-    doc.table(&header, rows);
+    let mut columns = Columns::<(usize, &f64)>::new().col("cable out [m]", |(_, l)| f(**l, 0));
+    for (s, c) in speeds.iter().zip(&grid) {
+        columns = columns.col(
+            format!("depth / layback at {} m/s [m]", speed_text(s.speed)),
+            move |(j, _)| {
+                let t = c.tops[*j];
+                format!("{} / {}", f(t.depth, 1), f(t.layback, 1))
+            },
+        );
+    }
+    doc.table(columns.table(rows_at.iter().enumerate()));
 
     let design = speed_at(p, p.tow.speed);
     // Half, once and twice the cable out (within the chart), else a quarter, half and all of it.
@@ -124,7 +115,7 @@ pub fn tow_section(doc: &mut Document, p: &Problem) -> Result<Option<TowReport>,
          status `overloaded` when the top tension exceeds the breaking load):"
             .to_string(),
     );
-    doc.table_data(tables::tow_table(&report));
+    doc.table(tables::tow_table(&report));
     doc.para(conclusion(p, &report)?);
     Ok(Some(report))
 }

@@ -3,13 +3,15 @@
 use super::ReportError;
 use super::document::Document;
 use super::fmt::{f, ts};
+use super::tables::Columns;
+use crate::analysis::ScenarioRun;
 use crate::dynamics::{SimError, simulate};
 use crate::figures::{
     Series, YScale, convergence, convergence_caption, pitch_and_elevator,
     pitch_and_elevator_caption,
 };
 use crate::problem::Problem;
-use crate::tuning::{TuneReport, TuneScenario, controller_with};
+use crate::tuning::{GainsReport, TuneReport, TuneScenario, controller_with};
 
 /// Time span of the response figure, s.
 const RESPONSE_SPAN_S: f64 = 20.0;
@@ -45,29 +47,18 @@ pub fn tuning_section(
         t.simulations
     ));
     doc.table(
-        &[
-            "gains",
-            "K_p [deg/deg]",
-            "K_d [deg/(deg/s)]",
-            "K_i [deg/(deg·s)]",
-            "settled",
-            "worst t_s [s]",
-        ],
-        [("paper", &t.paper), ("tuned", &t.tuned)]
-            .iter()
-            .map(|(n, g)| {
-                vec![
-                    n.to_string(),
-                    f(g.kp, 4),
-                    f(g.kd, 4),
-                    f(g.ki, 4),
-                    format!("{} of {}", g.settled, g.scenarios.len()),
-                    ts(g.worst_settling_time_s),
-                ]
+        Columns::<(&str, &GainsReport)>::new()
+            .col("gains", |(n, _)| n.to_string())
+            .col("K_p [deg/deg]", |(_, g)| f(g.kp, 4))
+            .col("K_d [deg/(deg/s)]", |(_, g)| f(g.kd, 4))
+            .col("K_i [deg/(deg·s)]", |(_, g)| f(g.ki, 4))
+            .col("settled", |(_, g)| {
+                format!("{} of {}", g.settled, g.scenarios.len())
             })
-            .collect(),
+            .col("worst t_s [s]", |(_, g)| ts(g.worst_settling_time_s))
+            .table([("paper", &t.paper), ("tuned", &t.tuned)]),
     );
-    doc.table_data(super::tables::tuning_table(t));
+    doc.table(super::tables::tuning_table(t));
     let worst = t.tuned.scenarios.iter().max_by(|a, b| {
         a.settling_time_s
             .unwrap_or(f64::INFINITY)
@@ -209,43 +200,36 @@ fn response_figure(
 }
 
 /// The problem's own scenarios before and after tuning (paper's gains, then the tuned ones).
-pub fn retuned_section(
-    doc: &mut Document,
-    pairs: &[(crate::analysis::ScenarioRun, crate::analysis::ScenarioRun)],
-) {
+pub fn retuned_section(doc: &mut Document, pairs: &[(ScenarioRun, ScenarioRun)]) {
     if pairs.is_empty() {
         return;
     }
     doc.heading(2, "The problem's scenarios with the tuned gains");
-    let rows = pairs
-        .iter()
-        .map(|(a, b)| {
-            vec![
-                a.name.clone(),
-                ts(a.metrics.settling_time_s),
-                ts(b.metrics.settling_time_s),
-                f(a.metrics.peak_deviation_deg, 3),
-                f(b.metrics.peak_deviation_deg, 3),
-                f(a.metrics.final_pitch_deg, 4),
-                f(b.metrics.final_pitch_deg, 4),
-                f(a.metrics.final_elevator_deg, 2),
-                f(b.metrics.final_elevator_deg, 2),
-            ]
-        })
-        .collect();
+    type Pair<'a> = &'a (ScenarioRun, ScenarioRun);
     doc.table(
-        &[
-            "scenario",
-            "paper t_s [s]",
-            "tuned t_s [s]",
-            "paper peak [deg]",
-            "tuned peak [deg]",
-            "paper final θ [deg]",
-            "tuned final θ [deg]",
-            "paper final δ [deg]",
-            "tuned final δ [deg]",
-        ],
-        rows,
+        Columns::<Pair>::new()
+            .col("scenario", |(a, _)| a.name.clone())
+            .col("paper t_s [s]", |(a, _)| ts(a.metrics.settling_time_s))
+            .col("tuned t_s [s]", |(_, b)| ts(b.metrics.settling_time_s))
+            .col("paper peak [deg]", |(a, _)| {
+                f(a.metrics.peak_deviation_deg, 3)
+            })
+            .col("tuned peak [deg]", |(_, b)| {
+                f(b.metrics.peak_deviation_deg, 3)
+            })
+            .col("paper final θ [deg]", |(a, _)| {
+                f(a.metrics.final_pitch_deg, 4)
+            })
+            .col("tuned final θ [deg]", |(_, b)| {
+                f(b.metrics.final_pitch_deg, 4)
+            })
+            .col("paper final δ [deg]", |(a, _)| {
+                f(a.metrics.final_elevator_deg, 2)
+            })
+            .col("tuned final δ [deg]", |(_, b)| {
+                f(b.metrics.final_elevator_deg, 2)
+            })
+            .table(pairs),
     );
     let settled = |k: usize| {
         pairs
