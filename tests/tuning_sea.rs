@@ -73,7 +73,7 @@ fn sea_tuned_gains_beat_the_settling_tuned_ones_in_the_spectrum_and_the_time_dom
     for g in &r.sea.as_ref().unwrap().gain_sets {
         println!(
             "{:8} ({:.3}, {:.3}, {:.3}): t_s {:?}, spectral {:.4}°, time domain {:?}°",
-            g.label,
+            g.label.as_str(),
             g.kp,
             g.kd,
             g.ki,

@@ -132,12 +132,6 @@ impl EstimatedAt {
     }
 }
 
-impl std::fmt::Display for EstimatedAt {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.pad(self.as_str())
-    }
-}
-
 /// How well a fixed step resolves the loop's fastest mode.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]

@@ -244,9 +244,10 @@ fn render_sea(s: &SeaTuning, objective: Objective) -> String {
         join_num(&s.cable_lengths_m)
     };
     let seeds: Vec<String> = s.check_seeds.iter().map(u64::to_string).collect();
+    let name = objective.name();
     let mut out = format!(
         "\nSea states (MODEL.md §10): {} sea scenarios (designs × conditions × sea states × actuators) in {}\n\
-         on {lengths} m of cable ({} segments); the sea gains {} t_s ≤ {} s. Answer ({objective} objective): the {objective} gains (*).\n\
+         on {lengths} m of cable ({} segments); the sea gains {} t_s ≤ {} s. Answer ({name} objective): the {name} gains (*).\n\
          θ spec: spectral pitch RMS of the linearised loop (the sea search's measure); θ time, δ rate (RMS elevator rate)\n\
          and sat. (time saturated): the time-domain check, {} s runs analysed after their first {} s, seeds {}.\n",
         s.scenario_count,
@@ -311,9 +312,9 @@ fn render_sea(s: &SeaTuning, objective: Objective) -> String {
 /// A gain set's label, marked when it is the answer.
 fn label(g: &SeaGainSet, objective: Objective) -> String {
     if g.label == GainSetLabel::from(objective) {
-        format!("{} *", g.label)
+        format!("{} *", g.label.as_str())
     } else {
-        g.label.to_string()
+        g.label.as_str().to_string()
     }
 }
 

@@ -97,12 +97,6 @@ impl Objective {
     }
 }
 
-impl std::fmt::Display for Objective {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.pad(self.name())
-    }
-}
-
 /// The sea-state set and constraints of the sea objective.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SeaTuningSpec {

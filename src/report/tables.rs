@@ -295,14 +295,14 @@ pub fn integration_note(i: &IntegrationSummary) -> String {
             estimated_at,
             verdict,
             ..
-        } => match *verdict {
-            StepVerdict::TooStiff => format!(
+        } => match (*verdict, estimated_at.as_str()) {
+            (StepVerdict::TooStiff, estimated_at) => format!(
                 "TOO STIFF for dt (|λ|·dt = {z:.1} at the {estimated_at}): reduce --dt or drop --fixed-step"
             ),
-            StepVerdict::Coarse => format!(
+            (StepVerdict::Coarse, estimated_at) => format!(
                 "dt too coarse (|λ|·dt = {z:.2} at the {estimated_at}): expect visible error, drop --fixed-step"
             ),
-            StepVerdict::Fine => String::new(),
+            (StepVerdict::Fine, _) => String::new(),
         },
         IntegrationSummary::Adaptive { .. } => String::new(),
     }
@@ -470,7 +470,7 @@ pub fn sea_table(runs: &[SeaRunSummary], realised: bool) -> TableData {
         ])
         .col("status", |r| match r.stopped_s {
             Some(t) => format!("slack at {} s", f(t, 1)),
-            None => r.status.to_string(),
+            None => r.status.as_str().to_string(),
         })
         .table(runs)
 }

@@ -3,8 +3,8 @@
 use super::ReportError;
 use super::document::Document;
 use super::fmt::{f, ts};
-use super::tables::Columns;
-use crate::analysis::ScenarioRun;
+use super::tables::{Column, Columns};
+use crate::analysis::{MetricsSummary, ScenarioRun};
 use crate::dynamics::{SimError, simulate};
 use crate::figures::{
     Series, YScale, convergence, convergence_caption, pitch_and_elevator,
@@ -206,29 +206,24 @@ pub fn retuned_section(doc: &mut Document, pairs: &[(ScenarioRun, ScenarioRun)])
     }
     doc.heading(2, "The problem's scenarios with the tuned gains");
     type Pair<'a> = &'a (ScenarioRun, ScenarioRun);
+    // "paper <what>" then "tuned <what>": `cell` of the paper's run, then of the tuned one.
+    let both = |what: &str, cell: fn(&MetricsSummary) -> String| {
+        [
+            Column::new(format!("paper {what}"), move |(a, _): &Pair| {
+                cell(&a.metrics)
+            }),
+            Column::new(format!("tuned {what}"), move |(_, b): &Pair| {
+                cell(&b.metrics)
+            }),
+        ]
+    };
     doc.table(
         Columns::<Pair>::new()
             .col("scenario", |(a, _)| a.name.clone())
-            .col("paper t_s [s]", |(a, _)| ts(a.metrics.settling_time_s))
-            .col("tuned t_s [s]", |(_, b)| ts(b.metrics.settling_time_s))
-            .col("paper peak [deg]", |(a, _)| {
-                f(a.metrics.peak_deviation_deg, 3)
-            })
-            .col("tuned peak [deg]", |(_, b)| {
-                f(b.metrics.peak_deviation_deg, 3)
-            })
-            .col("paper final θ [deg]", |(a, _)| {
-                f(a.metrics.final_pitch_deg, 4)
-            })
-            .col("tuned final θ [deg]", |(_, b)| {
-                f(b.metrics.final_pitch_deg, 4)
-            })
-            .col("paper final δ [deg]", |(a, _)| {
-                f(a.metrics.final_elevator_deg, 2)
-            })
-            .col("tuned final δ [deg]", |(_, b)| {
-                f(b.metrics.final_elevator_deg, 2)
-            })
+            .cols(both("t_s [s]", |m| ts(m.settling_time_s)))
+            .cols(both("peak [deg]", |m| f(m.peak_deviation_deg, 3)))
+            .cols(both("final θ [deg]", |m| f(m.final_pitch_deg, 4)))
+            .cols(both("final δ [deg]", |m| f(m.final_elevator_deg, 2)))
             .table(pairs),
     );
     let settled = |k: usize| {

@@ -89,12 +89,6 @@ impl CableRunOutcome {
     }
 }
 
-impl std::fmt::Display for CableRunOutcome {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.pad(self.as_str())
-    }
-}
-
 /// The metrics of a cable run over t ≥ warm-up (MODEL.md section 10), SI. Each grid sample
 /// after the warm-up counts for dt. A run that stopped (slack) before its warm-up ended is
 /// measured from t = 0, and says so with `warmup` = 0: every field is finite.

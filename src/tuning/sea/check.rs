@@ -61,12 +61,6 @@ impl GainSetLabel {
     }
 }
 
-impl std::fmt::Display for GainSetLabel {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.pad(self.as_str())
-    }
-}
-
 impl From<crate::model::Objective> for GainSetLabel {
     /// The gain set an objective chose.
     fn from(o: crate::model::Objective) -> Self {
