@@ -5,7 +5,9 @@
 
 use serde::Serialize;
 
+use crate::dynamics::SettlingStatus;
 use crate::model::{ScenarioKind, TranslationMode};
+use crate::seakeeping::CableRunOutcome;
 
 /// The kind of a run, as the problem file's `mode` names it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -69,9 +71,26 @@ pub struct RunHeader {
     /// runs).
     #[serde(rename = "mode")]
     pub kind: RunKind,
-    /// How the run ended: for a pitch-plane or 6-DOF run θ's settling status ("settled",
-    /// "not_settled" or "chattering"), for a cable run "ok" or "slack" (slack for good: the
-    /// run stopped).
+    /// How the run ended.
     #[serde(skip)]
-    pub status: &'static str,
+    pub status: RunStatus,
+}
+
+/// How a run ended: for a pitch-plane or 6-DOF run θ's settling status, for a cable run
+/// whether the cable stayed taut. Serialised as the inner status's name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(untagged)]
+pub enum RunStatus {
+    Settling(SettlingStatus),
+    Cable(CableRunOutcome),
+}
+
+impl RunStatus {
+    /// The status's name in JSON and tables ("settled", …, "ok", "slack").
+    pub fn as_str(self) -> &'static str {
+        match self {
+            RunStatus::Settling(s) => s.as_str(),
+            RunStatus::Cable(s) => s.as_str(),
+        }
+    }
 }

@@ -33,8 +33,8 @@ pub use selection::{
     ByKind, OverrideError, RunnableError, check_runnable, names, override_scenarios,
 };
 pub use simulate::{
-    COARSE_STEP, IntegrationSummary, MetricsSummary, ModeSummary, RunOptions, STIFF_STEP,
-    ScenarioRun, StabilitySummary, run_scenario, run_scenarios, setup_of,
+    COARSE_STEP, EstimatedAt, IntegrationSummary, MetricsSummary, ModeSummary, RunOptions,
+    STIFF_STEP, ScenarioRun, StabilitySummary, StepVerdict, run_scenario, run_scenarios, setup_of,
 };
 pub use six_dof::{
     RollModeSummary, RollResponse, SixDofRun, Stability6Summary, run_six_dof_scenario,

@@ -6,7 +6,7 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::header::{RunHeader, RunKind};
+use super::header::{RunHeader, RunKind, RunStatus};
 use super::simulate::setup_of;
 use crate::cable::{LumpedLine, Vec2};
 use crate::model::{MotionSpec, ScenarioKind, ScenarioSpec};
@@ -298,7 +298,7 @@ impl Serialize for SeaRunSummary {
         m.serialize_field("speed_mps", &self.speed_mps)?;
         m.serialize_field("cable_length_m", &self.cable_length_m)?;
         m.serialize_field("segments", &self.segments)?;
-        m.serialize_field("status", self.header.status)?;
+        m.serialize_field("status", &self.header.status)?;
         m.serialize_field("stopped_s", &self.stopped_s)?;
         m.serialize_field("warmup_s", &self.warmup_s)?;
         m.serialize_field("analysed_s", &self.analysed_s)?;
@@ -328,7 +328,7 @@ impl SeaRunSummary {
                 name: r.scenario.clone(),
                 description: r.description.clone(),
                 kind: RunKind::Cable,
-                status: r.status.as_str(),
+                status: RunStatus::Cable(r.status.outcome()),
             },
             motion: r.motion.clone(),
             speed_mps: r.speed,

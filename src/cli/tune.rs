@@ -8,15 +8,15 @@ use towfish_opt::model::Objective;
 use towfish_opt::paths::OutputKind;
 use towfish_opt::problem::with_gains;
 use towfish_opt::tuning::{
-    GainsReport, RollTuneReport, SeaGainSet, SeaTuning, TuneError, TuneReport, roll_progress_steps,
-    tune_gains,
+    GainSetLabel, GainsReport, RollTuneReport, SeaGainSet, SeaTuning, TuneError, TuneReport,
+    roll_progress_steps, tune_gains,
 };
 
 use super::args::{OutputArgs, ProblemArg, QuietArg, RunArgs};
 use super::progress::Bar;
 use super::table::Table;
 use super::{CliError, Outcome, load_problem_text};
-use towfish_opt::report::tables;
+use towfish_opt::report::tables::{self, Column, Columns};
 
 #[derive(Args, Debug)]
 #[command(mut_arg("seed", |a| a.help("Seed of the particle swarm (default: the file's tuning.seed)")))]
@@ -108,7 +108,7 @@ pub fn run(a: TuneArgs) -> Result<Outcome, CliError> {
     // A sea answer that misses a constraint (no gains of the box meet them all) is a negative
     // answer, like tuned gains that leave a step unsettled.
     let sea_infeasible =
-        report.objective == "sea" && report.sea.as_ref().is_some_and(|s| !s.feasible);
+        report.objective == Objective::Sea && report.sea.as_ref().is_some_and(|s| !s.feasible);
     // So are roll gains that miss a constraint or leave a roll step unsettled.
     let roll_negative = report
         .roll
@@ -237,7 +237,7 @@ fn worst_roll(g: &towfish_opt::tuning::RollGainsReport) -> String {
 const SEA_STATES_PER_TABLE: usize = 3;
 
 /// The sea comparison: the gain sets' worst cases, then their worst per sea state.
-fn render_sea(s: &SeaTuning, objective: &str) -> String {
+fn render_sea(s: &SeaTuning, objective: Objective) -> String {
     let lengths = if s.cable_lengths_m.windows(2).all(|w| w[0] == w[1]) {
         s.cable_lengths_m
             .first()
@@ -246,9 +246,10 @@ fn render_sea(s: &SeaTuning, objective: &str) -> String {
         join_num(&s.cable_lengths_m)
     };
     let seeds: Vec<String> = s.check_seeds.iter().map(u64::to_string).collect();
+    let name = objective.name();
     let mut out = format!(
         "\nSea states (MODEL.md §10): {} sea scenarios (designs × conditions × sea states × actuators) in {}\n\
-         on {lengths} m of cable ({} segments); the sea gains {} t_s ≤ {} s. Answer ({objective} objective): the {objective} gains (*).\n\
+         on {lengths} m of cable ({} segments); the sea gains {} t_s ≤ {} s. Answer ({name} objective): the {name} gains (*).\n\
          θ spec: spectral pitch RMS of the linearised loop (the sea search's measure); θ time, δ rate (RMS elevator rate)\n\
          and sat. (time saturated): the time-domain check, {} s runs analysed after their first {} s, seeds {}.\n",
         s.scenario_count,
@@ -266,67 +267,56 @@ fn render_sea(s: &SeaTuning, objective: &str) -> String {
             out.push_str(&format!("  {v}\n"));
         }
     }
-    let header = [
-        "gains",
-        "K_p",
-        "K_d",
-        "K_i",
-        "worst t_s [s]",
-        "worst θ spec [deg]",
-        "worst θ time [deg]",
-    ]
-    .map(String::from)
-    .to_vec();
-    let mut rows = Vec::new();
-    for g in &s.gain_sets {
-        rows.push(vec![
-            label(g, objective),
-            format!("{:.4}", g.kp),
-            format!("{:.4}", g.kd),
-            format!("{:.4}", g.ki),
+    let gains = || Columns::<&SeaGainSet>::new().col("gains", move |g| label(g, objective));
+    let worst = gains()
+        .col("K_p", |g| format!("{:.4}", g.kp))
+        .col("K_d", |g| format!("{:.4}", g.kd))
+        .col("K_i", |g| format!("{:.4}", g.ki))
+        .col("worst t_s [s]", |g| {
             g.worst_settling_time_s
-                .map_or("not settled".into(), |t| format!("{t:.3}")),
-            format!("{:.4}", g.worst_spectral_pitch_rms_deg),
-            opt(g.worst_check_pitch_rms_deg, 4),
-        ]);
-    }
-    out.push_str(&Table::new(header, rows).render());
+                .map_or("not settled".into(), |t| format!("{t:.3}"))
+        })
+        .col("worst θ spec [deg]", |g| {
+            format!("{:.4}", g.worst_spectral_pitch_rms_deg)
+        })
+        .col("worst θ time [deg]", |g| {
+            opt(g.worst_check_pitch_rms_deg, 4)
+        });
+    out.push_str(&Table::from_data(worst.table(&s.gain_sets)).render());
     for (chunk, names) in s.sea_states.chunks(SEA_STATES_PER_TABLE).enumerate() {
-        let mut header = vec!["gains".to_string()];
-        for n in names {
-            header.push(format!("{n} θ spec [deg]"));
-            header.push(format!("{n} θ time [deg]"));
-            header.push(format!("{n} δ rate [deg/s]"));
-            header.push(format!("{n} sat. [s]"));
-        }
-        let mut rows = Vec::new();
-        for g in &s.gain_sets {
-            let mut row = vec![label(g, objective)];
-            for w in g
-                .sea_states
-                .iter()
-                .skip(chunk * SEA_STATES_PER_TABLE)
-                .take(names.len())
-            {
-                row.push(format!("{:.4}", w.spectral_pitch_rms_deg));
-                row.push(opt(w.check_pitch_rms_deg, 4));
-                row.push(opt(w.check_elevator_rate_rms_degps, 3));
-                row.push(opt(w.check_saturated_time_s, 2));
-            }
-            rows.push(row);
+        let mut columns = gains();
+        for (k, n) in names.iter().enumerate() {
+            let i = chunk * SEA_STATES_PER_TABLE + k;
+            columns = columns.cols(Column::group(
+                [
+                    format!("{n} θ spec [deg]").as_str(),
+                    &format!("{n} θ time [deg]"),
+                    &format!("{n} δ rate [deg/s]"),
+                    &format!("{n} sat. [s]"),
+                ],
+                move |g: &&SeaGainSet| match g.sea_states.get(i) {
+                    Some(w) => [
+                        format!("{:.4}", w.spectral_pitch_rms_deg),
+                        opt(w.check_pitch_rms_deg, 4),
+                        opt(w.check_elevator_rate_rms_degps, 3),
+                        opt(w.check_saturated_time_s, 2),
+                    ],
+                    None => std::array::from_fn(|_| "-".into()),
+                },
+            ));
         }
         out.push('\n');
-        out.push_str(&Table::new(header, rows).render());
+        out.push_str(&Table::from_data(columns.table(&s.gain_sets)).render());
     }
     out
 }
 
 /// A gain set's label, marked when it is the answer.
-fn label(g: &SeaGainSet, objective: &str) -> String {
-    if g.label == objective {
-        format!("{} *", g.label)
+fn label(g: &SeaGainSet, objective: Objective) -> String {
+    if g.label == GainSetLabel::from(objective) {
+        format!("{} *", g.label.as_str())
     } else {
-        g.label.to_string()
+        g.label.as_str().to_string()
     }
 }
 

@@ -39,7 +39,7 @@ pub(crate) use integrate::fixed_step as fixed_step_run;
 pub use integrate::{initial_vector, rk4_step, simulate, simulate_metrics, simulate_with};
 pub use metrics::{
     AngleChannel, CHATTER_REVERSALS, ChannelAccumulator, ChannelSample, Metrics,
-    MetricsAccumulator, MetricsSpec, Settling, evaluate,
+    MetricsAccumulator, MetricsSpec, Settling, SettlingStatus, evaluate,
 };
 pub use mode::TranslationMode;
 pub use regime::{Integration, Regime};

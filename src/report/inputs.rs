@@ -2,6 +2,8 @@
 
 use super::document::Document;
 use super::fmt::f;
+use super::tables::{Column, Columns};
+use crate::model::OperatingCondition;
 use crate::problem::Problem;
 use crate::problem::keys::{
     Key, controller as K, elevators as E, envelope as N, joined_name, placement as P, tow as T,
@@ -10,10 +12,10 @@ use crate::problem::keys::{
 
 /// A row of the inputs table for one or more keys of one unit: their name and symbols from
 /// the declarations (`added mass surge / heave`, `X_u̇ / Z_ẇ`), the value cell as given.
-fn keyed(keys: &[&Key], value: String) -> Vec<String> {
+fn keyed(keys: &[&Key], value: String) -> [String; 4] {
     debug_assert!(keys.iter().all(|k| k.unit == keys[0].unit));
     let symbols: Vec<&str> = keys.iter().map(|k| k.symbol).collect();
-    vec![
+    [
         joined_name(keys),
         symbols.join(" / "),
         value,
@@ -39,7 +41,7 @@ pub fn inputs_section(doc: &mut Document, p: &Problem, sha256: &str) {
     let e = &p.elevators;
     let k = &p.controller;
     let row = |name: &str, sym: &str, value: String, unit: &str| {
-        vec![name.to_string(), sym.to_string(), value, unit.to_string()]
+        [name.to_string(), sym.to_string(), value, unit.to_string()]
     };
     let mut rows = vec![
         keyed(&[&V::MASS_KG], f(v.mass, 2)),
@@ -118,29 +120,25 @@ pub fn inputs_section(doc: &mut Document, p: &Problem, sha256: &str) {
         format!("[{}, {}]", b.x_g.lo, b.x_g.hi),
     ));
     rows.push(keyed(&[&P::REQUIRED_MARGIN_NM], f(b.required_margin, 1)));
-    doc.table(&["quantity", "symbol", "value", "unit"], rows);
+    doc.table(
+        Columns::<[String; 4]>::new()
+            .cols(Column::group(
+                ["quantity", "symbol", "value", "unit"],
+                |r: &[String; 4]| r.clone(),
+            ))
+            .table(rows),
+    );
     doc.heading(2, "Operating envelope");
     doc.table(
-        &[
-            "condition",
-            &N::SPEED_MPS.head(),
-            &N::FORCE_FORWARD_N.head(),
-            &N::FORCE_UP_N.head(),
-            &N::PITCH_TARGET_DEG.head(),
-            &N::DISTURBANCE_NM.head(),
-        ],
-        p.envelope
-            .iter()
-            .map(|c| {
-                vec![
-                    c.name.clone(),
-                    f(c.speed, 2),
-                    f(c.f_cx, 1),
-                    f(c.f_cz, 1),
-                    f(c.pitch_target.to_degrees(), 1),
-                    f(c.disturbance, 1),
-                ]
+        Columns::<&OperatingCondition>::new()
+            .col("condition", |c| c.name.clone())
+            .col(N::SPEED_MPS.head(), |c| f(c.speed, 2))
+            .col(N::FORCE_FORWARD_N.head(), |c| f(c.f_cx, 1))
+            .col(N::FORCE_UP_N.head(), |c| f(c.f_cz, 1))
+            .col(N::PITCH_TARGET_DEG.head(), |c| {
+                f(c.pitch_target.to_degrees(), 1)
             })
-            .collect(),
+            .col(N::DISTURBANCE_NM.head(), |c| f(c.disturbance, 1))
+            .table(&p.envelope),
     );
 }
