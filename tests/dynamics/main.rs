@@ -1,0 +1,13 @@
+//! Integration tests of one area, in one binary (tests/README.md): `cargo test --release --test dynamics`.
+
+#[path = "../common/mod.rs"]
+mod common;
+
+mod accuracy_reference;
+mod batch;
+mod behaviour;
+mod paper;
+mod reference;
+mod stability;
+mod terms;
+mod trim;

@@ -1,0 +1,10 @@
+//! Integration tests of one area, in one binary (tests/README.md): `cargo test --release --test problem`.
+
+#[path = "../common/mod.rs"]
+mod common;
+
+mod foil_lookup;
+mod foil_problems;
+mod foil_tables;
+mod lateral;
+mod validation;

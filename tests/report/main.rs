@@ -1,0 +1,10 @@
+//! Integration tests of one area, in one binary (tests/README.md): `cargo test --release --test report`.
+
+#[path = "../common/mod.rs"]
+mod common;
+
+mod design_map;
+mod figure_legibility;
+mod report;
+mod roll;
+mod sea_tuning;
