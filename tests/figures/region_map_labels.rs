@@ -12,9 +12,11 @@ use std::collections::BTreeSet;
 use crate::common;
 use common::svg::{Element, elements};
 
+use towfish_opt::analysis::place;
+use towfish_opt::figures::region_map;
 use towfish_opt::problem::{self, KIM2020_TOML, Problem};
-use towfish_opt::report::generate;
-use towfish_opt::tuning::Silent;
+use towfish_opt::report::Document;
+use towfish_opt::report::foil::foil_section;
 
 type P = (f64, f64);
 
@@ -316,10 +318,17 @@ fn check_map(name: &str, svg: &str) -> Vec<String> {
     fail
 }
 
-fn report_figures(p: &Problem, text: &str) -> Vec<(String, String)> {
-    let r = generate(p, text, None, &Silent).expect("report generates");
-    r.document
-        .figures()
+/// The report's region maps of `p`, built as the report builds them without the rest of the
+/// report (its scenarios, tuning and sea runs): `region_map.svg` (src/report/statics.rs) and,
+/// when the elevators use a foil table, the foil section's `foil_region_map.svg`
+/// (src/report/foil.rs). tests/report checks the committed reports' figures byte for byte.
+fn report_figures(p: &Problem) -> Vec<(String, String)> {
+    let placed = place(p, None).expect("place runs");
+    let mut doc = Document::default();
+    let map = region_map(p, &placed).expect("region map draws");
+    doc.figure("region_map.svg", map, String::new());
+    foil_section(&mut doc, p, &placed).expect("foil section draws");
+    doc.figures()
         .into_iter()
         .filter(|(f, _)| f.contains("region_map"))
         .map(|(f, s)| (f.to_string(), s.to_string()))
@@ -370,7 +379,7 @@ fn assert_all(figs: &[(String, String)], what: &str) {
 #[test]
 fn kim2020_region_map_labels_every_contour_and_keeps_point_labels_off_lines() {
     let p = problem::kim2020();
-    let figs = report_figures(&p, KIM2020_TOML);
+    let figs = report_figures(&p);
     assert_all(&figs, "kim2020");
     let svg = &figs[0].1;
     // kim2020 is feasible: shaded region and contours, all three levels.
@@ -385,8 +394,8 @@ fn kim2020_region_map_labels_every_contour_and_keeps_point_labels_off_lines() {
 
 #[test]
 fn naca0018_maps_list_only_what_they_draw() {
-    let (p, text) = naca0018();
-    let figs = report_figures(&p, &text);
+    let (p, _) = naca0018();
+    let figs = report_figures(&p);
     assert_eq!(figs.len(), 2, "region_map.svg and foil_region_map.svg");
     assert_all(&figs, "naca0018");
     for (f, svg) in &figs {
@@ -412,17 +421,30 @@ fn naca0018_maps_list_only_what_they_draw() {
 
 #[test]
 fn edited_problem_map_keeps_its_labels_clear() {
-    let (p, text) = edited();
-    assert_all(&report_figures(&p, &text), "edited");
+    let (p, _) = edited();
+    assert_all(&report_figures(&p), "edited");
 }
 
 #[test]
 fn same_input_same_bytes() {
-    let p = problem::kim2020();
-    assert_eq!(
-        report_figures(&p, KIM2020_TOML),
-        report_figures(&p, KIM2020_TOML)
-    );
-    let (p, text) = naca0018();
-    assert_eq!(report_figures(&p, &text), report_figures(&p, &text));
+    let naca = naca0018().0;
+    for (p, dir) in [(problem::kim2020(), "kim2020"), (naca, "kim2020-naca0018")] {
+        let figs = report_figures(&p);
+        assert_eq!(figs, report_figures(&p), "{dir}");
+        // And they are the report's own: the committed report's files (which tests/report
+        // regenerates and compares byte for byte).
+        for (f, svg) in &figs {
+            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("results")
+                .join(dir)
+                .join("figures")
+                .join(f);
+            let committed = std::fs::read_to_string(&path).unwrap();
+            assert!(
+                *svg == committed,
+                "{dir}/{f} differs from {}",
+                path.display()
+            );
+        }
+    }
 }
