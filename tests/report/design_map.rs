@@ -3,24 +3,26 @@
 //! problem without `[tuning]` gets a sentence instead; `--map-grid` is validated.
 
 use crate::common;
+use crate::fresh;
 use common::*;
 use serde_json::Value;
 use towfish_opt::design_map::{
     DesignMap, MapMetric, MapOptions, PointStatus, design_map, status_name,
 };
 use towfish_opt::figures::{dynamic_map, dynamic_map_caption};
+use towfish_opt::problem::Problem;
 use towfish_opt::tuning::Silent;
 
 /// The grid the tests draw (the report's default is 61).
 const GRID: usize = 11;
 
-/// The settling map of kim2020 on `grid` with gains `g`, as the report draws it.
-fn settling_map(grid: usize, g: [f64; 3]) -> DesignMap {
+/// The settling map of `p` on `grid` with gains `g`, as the report draws it.
+fn settling_map(p: &Problem, grid: usize, g: [f64; 3]) -> DesignMap {
     let opts = MapOptions {
         grid,
         metric: MapMetric::Settling,
     };
-    design_map(&kim2020(), &opts, g, "tuned", &Silent).expect("the map draws")
+    design_map(p, &opts, g, "tuned", &Silent).expect("the map draws")
 }
 
 /// The start tags of class `class` in `svg`.
@@ -45,10 +47,15 @@ fn number_after(text: &str, key: &str) -> f64 {
 
 #[test]
 fn kim2020_report_has_the_dynamic_map_its_sentence_and_csv() {
+    // The cheap kim2020 (its own tuned gains; the map's scenarios on a 30 s horizon).
+    let text = fresh::small_kim2020();
+    let (_p, path) = temp_problem(&text);
+    let p = towfish_opt::problem::load(&path).unwrap();
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("r");
     let run = cli(&[
         "report",
+        path.to_str().unwrap(),
         "--map-grid",
         &GRID.to_string(),
         "--out",
@@ -60,7 +67,7 @@ fn kim2020_report_has_the_dynamic_map_its_sentence_and_csv() {
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     let tuned = &summary["tuning"]["tuned"];
     let g = ["kp", "kd", "ki"].map(|k| tuned[k].as_f64().unwrap());
-    let m = settling_map(GRID, g);
+    let m = settling_map(&p, GRID, g);
 
     // summary.json: the compact map, the tuned gains, no points.
     let s = &summary["design_map"];
@@ -93,7 +100,15 @@ fn kim2020_report_has_the_dynamic_map_its_sentence_and_csv() {
     assert_close("max-margin r_cx", mm.r_cx_m, 0.04462, 1e-5);
     assert_close("max-margin x_g", mm.x_g_m, 0.03184, 1e-5);
     assert_close("max-margin margin", mm.margin_nm, 155.81, 0.01);
-    assert_close("max-margin settling", mm.value.unwrap(), 1.8255, 1e-3);
+    // With kim2020's own tuned gains (its report, the committed one's twin) the max-margin
+    // point settles in 1.8255 s.
+    let kim: Value = serde_json::from_str(
+        &std::fs::read_to_string(fresh::kim2020().dir.join("summary.json")).unwrap(),
+    )
+    .unwrap();
+    let kim_g = ["kp", "kd", "ki"].map(|k| kim["tuning"]["tuned"][k].as_f64().unwrap());
+    let kim_mm = settling_map(&kim2020(), 2, kim_g).max_margin;
+    assert_close("max-margin settling", kim_mm.value.unwrap(), 1.8255, 1e-3);
     assert_eq!(
         m.counts.ok + m.counts.infeasible,
         GRID * GRID,
@@ -244,7 +259,7 @@ fn kim2020_report_has_the_dynamic_map_its_sentence_and_csv() {
 
 #[test]
 fn a_problem_without_tuning_gets_a_sentence_and_no_map() {
-    let text = towfish_opt::problem::KIM2020_TOML;
+    let text = fresh::small_kim2020();
     let (from, to) = (
         text.find("\n[tuning]").unwrap(),
         text.find("\n[simulation]").unwrap(),
@@ -304,7 +319,7 @@ fn dynamic_map_figure_has_a_cell_per_point_and_both_markers() {
     // The paper's gains on a 7 × 7 grid: a few dozen runs.
     let p = kim2020();
     let g = [p.controller.kp, p.controller.kd, p.controller.ki];
-    let m = settling_map(7, g);
+    let m = settling_map(&p, 7, g);
     let svg = dynamic_map(&p, &m).expect("the figure draws");
     assert_eq!(svg, dynamic_map(&p, &m).unwrap(), "deterministic");
     let els = common::svg::elements(&svg);

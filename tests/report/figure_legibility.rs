@@ -4,11 +4,10 @@
 //! ±δ_max limit lines share one neutral style, and the same input gives the same bytes.
 
 use crate::common;
+use crate::fresh;
 use common::svg::{Element, elements};
+use std::path::Path;
 use towfish_opt::figures::{Series, pitch_and_elevator, time_series};
-use towfish_opt::problem::{KIM2020_TOML, kim2020, load};
-use towfish_opt::report::generate;
-use towfish_opt::tuning::Silent;
 
 #[derive(Debug, Clone, Copy)]
 struct Rect {
@@ -193,21 +192,30 @@ fn covered(svg: &str) -> Vec<String> {
     hits
 }
 
-/// Every figure of the reports of the built-in problem and problems/kim2020-naca0018.toml.
+/// The figures of the report in `report`, named `dir/file`, in file-name order.
+fn figures_of(report: &Path, dir: &str) -> Vec<(String, String)> {
+    let mut names: Vec<String> = std::fs::read_dir(report.join("figures"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+        .into_iter()
+        .map(|name| {
+            let svg = std::fs::read_to_string(report.join("figures").join(&name)).unwrap();
+            (format!("{dir}/{name}"), svg)
+        })
+        .collect()
+}
+
+/// Every figure of the reports of the built-in problem and problems/kim2020-naca0018.toml,
+/// generated once for this binary (tests/report/fresh.rs) and shared with the staleness tests.
 fn report_figures() -> Vec<(String, String)> {
-    let mut out = Vec::new();
-    let kim = generate(&kim2020(), KIM2020_TOML, None, &Silent).expect("kim2020 report");
-    for (name, svg) in kim.document.figures() {
-        out.push((format!("kim2020/{name}"), svg.to_string()));
-    }
-    let path =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/kim2020-naca0018.toml");
-    let text = std::fs::read_to_string(&path).unwrap();
-    let p = load(&path).unwrap();
-    let naca = generate(&p, &text, None, &Silent).expect("naca0018 report");
-    for (name, svg) in naca.document.figures() {
-        out.push((format!("kim2020-naca0018/{name}"), svg.to_string()));
-    }
+    let mut out = figures_of(&fresh::kim2020().dir, "kim2020");
+    out.extend(figures_of(
+        &fresh::kim2020_naca0018().dir,
+        "kim2020-naca0018",
+    ));
     out
 }
 
@@ -370,7 +378,25 @@ fn limit_lines_share_one_neutral_style_and_one_legend_entry() {
     );
 }
 
+/// The committed report's figures, named like `report_figures`'.
+fn committed_figures() -> Vec<(String, String)> {
+    let results = Path::new(env!("CARGO_MANIFEST_DIR")).join("results");
+    let mut out = figures_of(&results.join("kim2020"), "kim2020");
+    out.extend(figures_of(
+        &results.join("kim2020-naca0018"),
+        "kim2020-naca0018",
+    ));
+    out
+}
+
 #[test]
 fn report_figures_are_deterministic() {
-    assert_eq!(report_figures(), report_figures());
+    // Two generations of the same input, the committed one and today's (two processes, any
+    // machine and thread count), give the same bytes.
+    let (now, then) = (report_figures(), committed_figures());
+    assert!(now.len() >= 20, "{} figures", now.len());
+    assert!(
+        now == then,
+        "today's figures differ from the committed ones"
+    );
 }

@@ -5,6 +5,7 @@ mod common;
 
 mod design_map;
 mod figure_legibility;
+mod fresh;
 mod report;
 mod roll;
 mod sea_tuning;

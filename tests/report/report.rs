@@ -3,6 +3,7 @@
 //! the paper's linear foil, and a failed or refused run leaves the previous report intact.
 
 use crate::common;
+use crate::fresh::{self, Fresh};
 use common::*;
 use serde_json::Value;
 
@@ -57,25 +58,22 @@ fn committed(file: &str) -> String {
     committed_in("kim2020", file)
 }
 
-/// Runs `report` on `problem` (a path relative to the crate; the built-in problem when `None`)
-/// into a fresh directory, expects exit code `code`, and checks the fresh report against the
-/// committed results/`dir`: summary.json number by number, report.md, report.html, the CSVs
+/// Checks the report of `problem` (a path relative to the crate; the built-in problem when
+/// `None`) made now, `fresh`, against the committed results/`dir`: exit code `code`, summary.json number by number, report.md, report.html, the CSVs
 /// and every figure byte for byte (output is deterministic, so any change in a table, a sentence or a
 /// figure shows here), and the same figure names. Returns the fresh summary.
-fn assert_committed_report_is_fresh(problem: Option<&str>, dir: &str, code: i32) -> Value {
+fn assert_committed_report_is_fresh(
+    fresh: &Fresh,
+    problem: Option<&str>,
+    dir: &str,
+    code: i32,
+) -> Value {
     let regenerate = match problem {
         None => "cargo run --release -- report".to_string(),
         Some(p) => format!("cargo run --release -- report {p}"),
     };
-    let tmp = tempfile::tempdir().unwrap();
-    let out = tmp.path().join(dir);
-    let mut args = vec!["report".to_string()];
-    if let Some(p) = problem {
-        args.push(format!("{}/{p}", env!("CARGO_MANIFEST_DIR")));
-    }
-    args.extend(["--out".into(), out.to_str().unwrap().into()]);
-    let run = cli(&args.iter().map(String::as_str).collect::<Vec<_>>());
-    assert_eq!(run.status.code(), Some(code), "{}", stderr(&run));
+    let (out, run) = (&fresh.dir, &fresh.run);
+    assert_eq!(run.status.code(), Some(code), "{}", stderr(run));
     let now: Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     let then: Value = serde_json::from_str(&committed_in(dir, "summary.json")).unwrap();
@@ -116,13 +114,13 @@ fn assert_committed_report_is_fresh(problem: Option<&str>, dir: &str, code: i32)
     let results = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("results")
         .join(dir);
-    assert_eq!(figs(&out), figs(&results), "the same figures, same names");
+    assert_eq!(figs(out), figs(&results), "the same figures, same names");
     now
 }
 
 #[test]
 fn committed_kim2020_results_are_not_stale() {
-    let now = assert_committed_report_is_fresh(None, "kim2020", 0);
+    let now = assert_committed_report_is_fresh(fresh::kim2020(), None, "kim2020", 0);
     // The paper's scenarios with the tuned gains: 11 of 13 settle, (f) + 50 N·m cannot.
     let tuned = now["scenarios_tuned"].as_array().unwrap();
     assert_eq!(
@@ -165,6 +163,7 @@ fn committed_kim2020_results_are_not_stale() {
 fn committed_kim2020_naca0018_results_are_not_stale() {
     // Exit 1: the envelope is infeasible with the table, and the report says why.
     assert_committed_report_is_fresh(
+        fresh::kim2020_naca0018(),
         Some("problems/kim2020-naca0018.toml"),
         "kim2020-naca0018",
         1,
@@ -317,12 +316,9 @@ fn a_directory_with_foreign_files_is_refused_and_left_alone() {
 fn a_failed_run_leaves_the_previous_report_intact() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("r");
-    assert_eq!(
-        cli(&["report", "--out", out.to_str().unwrap()])
-            .status
-            .code(),
-        Some(0)
-    );
+    let (_s, small) = temp_problem(&fresh::small_kim2020());
+    let run = report_into(&small, &out);
+    assert_eq!(run.status.code(), Some(0), "{}", stderr(&run));
     let before = std::fs::read(out.join("summary.json")).unwrap();
     // A scenario that cannot start from trim (r_cx = 0.2 m is beyond r_cx,max) fails the run
     // after the placement ran.
@@ -351,21 +347,25 @@ fn a_failed_run_leaves_the_previous_report_intact() {
 
 #[test]
 fn the_report_is_the_same_whatever_the_thread_count() {
+    // The cheap kim2020: the same sections, swarms, map and sea runs spread over the threads.
     let dir = tempfile::tempdir().unwrap();
+    let (_s, small) = temp_problem(&fresh::small_kim2020());
+    let small = small.to_str().unwrap();
     let (a, b) = (dir.path().join("a"), dir.path().join("b"));
-    assert_eq!(
-        cli(&["report", "--threads", "1", "--out", a.to_str().unwrap()])
-            .status
-            .code(),
-        Some(0)
-    );
-    assert_eq!(
-        cli(&["report", "--threads", "2", "--out", b.to_str().unwrap()])
-            .status
-            .code(),
-        Some(0)
-    );
-    for f in ["report.md", "report.html", "summary.json"] {
+    for (threads, out) in [("1", &a), ("2", &b)] {
+        let run = cli(&[
+            "report",
+            small,
+            "--threads",
+            threads,
+            "--map-grid",
+            "5",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(run.status.code(), Some(0), "{}", stderr(&run));
+    }
+    for f in ["report.md", "report.html", "summary.json", "design_map.csv"] {
         assert_eq!(
             std::fs::read(a.join(f)).unwrap(),
             std::fs::read(b.join(f)).unwrap(),
@@ -377,7 +377,12 @@ fn the_report_is_the_same_whatever_the_thread_count() {
 #[test]
 fn report_exits_1_and_still_writes_when_the_design_misses_its_requirements() {
     // A 200 N·m requirement cannot be met at 1.2 m/s: the placement is below it.
-    let text = kim2020_edited("required_margin_nm = 50.0", "required_margin_nm = 200.0");
+    let small = fresh::small_kim2020();
+    let edit = |from: &str, to: &str| {
+        assert!(small.contains(from), "{from}");
+        small.replacen(from, to, 1)
+    };
+    let text = edit("required_margin_nm = 50.0", "required_margin_nm = 200.0");
     let (_d, path) = temp_problem(&text);
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("r");
@@ -401,7 +406,7 @@ fn report_exits_1_and_still_writes_when_the_design_misses_its_requirements() {
     );
     // Elevators too small to hold a disturbance the tuning asks for: the tuning is refused, the
     // rest of the report written.
-    let text = kim2020_edited("area_m2 = 0.025", "area_m2 = 0.005");
+    let text = edit("area_m2 = 0.025", "area_m2 = 0.005");
     let (_d2, path) = temp_problem(&text);
     let out2 = dir.path().join("r2");
     let run = report_into(&path, &out2);
