@@ -223,7 +223,7 @@ fn foil_capacity_table_gives_model_section_8_numbers() {
         let rows: Vec<&Vec<String>> = t.rows.iter().filter(|r| r[u] == speed).collect();
         assert!(!rows.is_empty(), "a condition at {speed} m/s");
         // The cells carry two decimals: at 2.0 m/s 144.855 prints as 144.85 (MODEL.md, from
-        // C_L 0.8321, prints 144.86; tests/foil_tables.rs), 0.01 away up to float rounding.
+        // C_L 0.8321, prints 144.86; tests/problem/foil_tables.rs), 0.01 away up to float rounding.
         let tol = 0.01 + 1e-9;
         for r in rows {
             let num = |i: usize| r[i].parse::<f64>().unwrap();

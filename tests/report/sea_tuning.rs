@@ -1,5 +1,5 @@
 //! The report's sea comparison of the gain sets and the per-placement spectral pitch RMS, read
-//! from the committed kim2020 results (tests/report.rs checks that they are fresh).
+//! from the committed kim2020 results (tests/report/report.rs checks that they are fresh).
 
 use serde_json::Value;
 

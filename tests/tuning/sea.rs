@@ -250,7 +250,7 @@ fn the_settling_objective_is_untouched_by_the_sea_set() {
     .unwrap();
     assert_eq!(plain.objective, "settling");
     assert!(plain.sea.is_none());
-    // Today's answer (tests/tuning.rs asserts its properties).
+    // Today's answer (tests/tuning/pitch.rs asserts its properties).
     for (got, want) in [
         (plain.tuned.kp, 11.3358),
         (plain.tuned.kd, 3.0537),
@@ -258,7 +258,7 @@ fn the_settling_objective_is_untouched_by_the_sea_set() {
     ] {
         assert!((got - want).abs() < 5e-5, "{got} vs {want}");
     }
-    // Today's worst settling time (1.826 s, tests/tuning.rs asserts < 5 s).
+    // Today's worst settling time (1.826 s, tests/tuning/pitch.rs asserts < 5 s).
     let t = plain
         .tuned
         .worst_settling_time_s
