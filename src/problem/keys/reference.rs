@@ -12,8 +12,8 @@ pub const REFERENCE_END: &str = "<!-- END GENERATED KEY REFERENCE -->";
 /// The Markdown key reference: one table per problem-file table, a row per key.
 pub fn reference() -> String {
     let mut out = String::from(
-        "Generated from `src/problem/keys/` (`TOWFISH_BLESS=1 cargo test --release --test \
-         problem_key_reference` rewrites it). Every key below is checked against its bound; a \
+        "Generated from `src/problem/keys/` (`TOWFISH_BLESS=1 cargo test --release --test problem \
+         key_reference` rewrites it). Every key below is checked against its bound; a \
          value outside is bad input naming the key (exit 2).\n",
     );
     for (heading, keys) in TABLES {
