@@ -59,15 +59,45 @@ def test_tune_without_tuning_section_is_bad_input(kim):
         tf.tune_gains(tf.Problem.from_dict(d))
 
 
-def test_report_writes_the_cli_report(kim, tmp_path):
-    r = tf.report(kim, out=tmp_path / "py", threads=2)
-    assert r.unmet_requirements == [] and r.figures > 0
+def _small_report_problem_text() -> str:
+    """kim2020 with small swarms and short horizons (tests/report/fresh.rs's small_kim2020): the
+    report's plumbing at a fraction of the full tune's cost. The committed results are checked
+    against the full problem by the Rust suite (tests/report)."""
+    text = (REPO / "problems" / "kim2020.toml").read_text()
+    for old, new in [
+        ("particles = 24\n", "particles = 4\n"),
+        ("iterations = 25\n", "iterations = 2\n"),
+        ("polish_iterations = 40\n", "polish_iterations = 3\n"),
+        (
+            "seed = 2020\n",
+            "seed = 2020\nhorizon_s = 30.0\nsegments = 10\n"
+            "roll_particles = 4\nroll_iterations = 2\nroll_polish_iterations = 3\n",
+        ),
+        ('sea_states = ["ss3", "ss4"]', 'sea_states = ["ss3"]'),
+        ("check_horizon_s = 400.0", "check_horizon_s = 70.0"),
+        ("horizon_s = 1500.0", "horizon_s = 60.0"),
+        ("horizon_s = 660.0", "horizon_s = 70.0"),
+    ]:
+        assert old in text, old
+        text = text.replace(old, new)
+    return text
+
+
+def test_report_writes_the_cli_report(tmp_path):
+    text = _small_report_problem_text()
+    path = tmp_path / "small.toml"
+    path.write_text(text)
+    p = tf.Problem.from_toml(text, str(path), str(tmp_path))
+    r = tf.report(p, out=tmp_path / "py", threads=2)
+    assert r.figures > 0
     for name in ("report.html", "report.md", "summary.json"):
         assert (tmp_path / "py" / name).is_file()
-    subprocess.run(
-        [str(CLI), "report", "--out", str(tmp_path / "cli"), "--threads", "2"],
-        check=True, capture_output=True, cwd=REPO,
+    done = subprocess.run(
+        [str(CLI), "report", str(path), "--out", str(tmp_path / "cli"), "--threads", "2"],
+        capture_output=True, cwd=REPO,
     )
+    # The same verdict as the library's: 0 when every requirement is met, 1 when not.
+    assert done.returncode == (0 if r.unmet_requirements == [] else 1), done.stderr
     want = json.loads((tmp_path / "cli" / "summary.json").read_text())
     assert_same(r.summary.to_dict(), want)
     assert (tmp_path / "py" / "report.md").read_text() == (
