@@ -1,9 +1,10 @@
 //! The cable-run keys of a `[[scenario]]` (`mode = "cable"`, MODEL.md section 10): the ship's
 //! heave (a sea state or a regular heave), the cable out, its segments and the warm-up.
 
-use super::bounds::{self as b, Num};
+use super::bounds::Num;
 use super::checker::Checker;
 use super::file::{CableFile, DEFAULT_SEGMENTS, DEFAULT_WARMUP_S, ModeFile, ScenarioFile};
+use super::keys::{heave as H, scenario as K};
 use crate::model::{CableGiven, CableRunSpec, MotionSpec, OperatingCondition};
 use crate::sea::SeaState;
 
@@ -51,8 +52,8 @@ pub(super) fn validate_cable_run(
         condition_length.or(ctx.cable.and_then(|f| f.length_m)),
     ) {
         (Some(l), _) => {
-            let at = format!("{key}.cable_length_m");
-            let l = c.bounded(&at, l, &b::CABLE_LENGTH_M);
+            let at = format!("{key}.{}", K::CABLE_LENGTH_M.leaf());
+            let l = c.key_at(key, &K::CABLE_LENGTH_M, l);
             if let Some(max) = ctx.cable.and_then(|f| f.max_length_m) {
                 super::cable::within_winch(c, &at, l, max);
             }
@@ -63,7 +64,7 @@ pub(super) fn validate_cable_run(
         (None, None) => {
             if ctx.cable.is_some() {
                 c.fail(
-                    format!("{key}.cable_length_m"),
+                    format!("{key}.{}", K::CABLE_LENGTH_M.leaf()),
                     "(none)",
                     "a cable run needs cable_length_m here or length_m in [cable]",
                 );
@@ -71,13 +72,9 @@ pub(super) fn validate_cable_run(
             f64::NAN
         }
     };
-    let segments = c.integer(
-        &format!("{key}.segments"),
-        s.segments.unwrap_or(DEFAULT_SEGMENTS),
-        b::SEGMENTS,
-    ) as usize;
+    let segments = c.int_key_at(key, &K::SEGMENTS, s.segments.unwrap_or(DEFAULT_SEGMENTS)) as usize;
     let warmup = c.check(
-        &format!("{key}.warmup_s"),
+        &format!("{key}.{}", K::WARMUP_S.leaf()),
         s.warmup_s.unwrap_or(DEFAULT_WARMUP_S),
         |w| w >= 0.0 && w < horizon,
         &format!(
@@ -150,18 +147,13 @@ fn motion(c: &mut Checker, key: &str, s: &ScenarioFile, seas: &[SeaState]) -> Mo
             names_sea_state(c, &format!("{key}.sea_state"), name, seas);
             MotionSpec::SeaState(name.clone())
         }
-        (None, Some(h)) => MotionSpec::Regular {
-            amplitude: c.bounded(
-                &format!("{key}.heave.amplitude_m"),
-                h.amplitude_m,
-                &b::HEAVE_AMPLITUDE_M,
-            ),
-            period: c.bounded(
-                &format!("{key}.heave.period_s"),
-                h.period_s,
-                &b::WAVE_PERIOD_S,
-            ),
-        },
+        (None, Some(h)) => {
+            let at = format!("{key}.heave");
+            MotionSpec::Regular {
+                amplitude: c.key_at(&at, &H::AMPLITUDE_M, h.amplitude_m),
+                period: c.key_at(&at, &H::PERIOD_S, h.period_s),
+            }
+        }
         (None, None) => MotionSpec::Calm,
     }
 }
@@ -172,11 +164,11 @@ fn only_with_cable_mode(c: &mut Checker, key: &str, s: &ScenarioFile) {
         ("sea_state", s.sea_state.as_ref().map(|n| format!("{n:?}"))),
         ("heave", s.heave.as_ref().map(|_| "{..}".to_string())),
         (
-            "cable_length_m",
+            K::CABLE_LENGTH_M.leaf(),
             s.cable_length_m.map(|v| Num(v).to_string()),
         ),
-        ("segments", s.segments.map(|v| v.to_string())),
-        ("warmup_s", s.warmup_s.map(|v| Num(v).to_string())),
+        (K::SEGMENTS.leaf(), s.segments.map(|v| v.to_string())),
+        (K::WARMUP_S.leaf(), s.warmup_s.map(|v| Num(v).to_string())),
     ];
     for (name, value) in given {
         if let Some(v) = value {

@@ -13,6 +13,7 @@ pub(super) mod d {
     use super::defaults;
     use super::keys::{cable as c, sea_state as s, tow as t, tuning as u, vehicle as v};
     use super::keys::{controller as k, elevators as e, envelope as n, placement as p};
+    use super::keys::{disturbances as sd, side_forces as sf};
     defaults! {
         cg_x_m: f64 = v::CG_X_M;
         cg_z_m: f64 = v::CG_Z_M;
@@ -52,6 +53,8 @@ pub(super) mod d {
         roll_particles: i64 = u::ROLL_PARTICLES;
         roll_iterations: i64 = u::ROLL_ITERATIONS;
         roll_polish_iterations: i64 = u::ROLL_POLISH_ITERATIONS;
+        step_start_s: f64 = sd::START_S;
+        force_step_start_s: f64 = sf::START_S;
     }
 }
 
@@ -417,7 +420,7 @@ pub enum InitialFile {
 #[serde(deny_unknown_fields)]
 pub struct StepFile {
     pub moment_nm: f64,
-    #[serde(default)]
+    #[serde(default = "d::step_start_s")]
     pub start_s: f64,
 }
 
@@ -426,7 +429,7 @@ pub struct StepFile {
 #[serde(deny_unknown_fields)]
 pub struct ForceStepFile {
     pub force_n: f64,
-    #[serde(default)]
+    #[serde(default = "d::force_step_start_s")]
     pub start_s: f64,
 }
 
@@ -504,9 +507,9 @@ pub struct ScenarioFile {
 }
 
 /// Default number of cable segments of a cable run (and of the sea objective's).
-pub const DEFAULT_SEGMENTS: i64 = keys::tuning::SEGMENTS.int_default();
+pub const DEFAULT_SEGMENTS: i64 = keys::scenario::SEGMENTS.int_default();
 /// Default warm-up of a cable run before its statistics start, s.
-pub const DEFAULT_WARMUP_S: f64 = 60.0;
+pub const DEFAULT_WARMUP_S: f64 = keys::scenario::WARMUP_S.real_default();
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -1,8 +1,8 @@
 //! Validation of `[[scenario]]` entries: closed-loop runs named in the problem file.
 
-use super::bounds as b;
 use super::checker::{Checker, entry_key};
 use super::file::{InitialFile, ModeFile, ScenarioFile};
+use super::keys::{disturbances as D, scenario as K};
 use super::validate::validate_actuator;
 use crate::model::*;
 
@@ -52,19 +52,19 @@ pub(super) fn validate_scenarios(
             },
         };
         let design = Design {
-            r_cx: s.point_x_m.map_or(ctx.base.r_cx, |v| {
-                c.bounded(&format!("{key}.point_x_m"), v, &b::POSITION_M)
-            }),
-            x_g: s.cg_x_m.map_or(ctx.base.x_g, |v| {
-                c.bounded(&format!("{key}.cg_x_m"), v, &b::POSITION_M)
-            }),
+            r_cx: s
+                .point_x_m
+                .map_or(ctx.base.r_cx, |v| c.key_at(&key, &K::POINT_X_M, v)),
+            x_g: s
+                .cg_x_m
+                .map_or(ctx.base.x_g, |v| c.key_at(&key, &K::CG_X_M, v)),
             ..ctx.base
         };
         let dt = ctx.simulation.dt;
-        let horizon = s.horizon_s.map_or(ctx.simulation.horizon, |v| {
-            c.bounded(&format!("{key}.horizon_s"), v, &b::HORIZON_S)
-        });
-        c.whole_steps(&format!("{key}.horizon_s"), horizon, dt);
+        let horizon = s
+            .horizon_s
+            .map_or(ctx.simulation.horizon, |v| c.key_at(&key, &K::HORIZON_S, v));
+        c.whole_steps(&format!("{key}.{}", K::HORIZON_S.leaf()), horizon, dt);
         let disturbances = match &s.disturbances {
             None if condition.disturbance != 0.0 => vec![DisturbanceStep {
                 magnitude: condition.disturbance,
@@ -77,13 +77,9 @@ pub(super) fn validate_scenarios(
                 .map(|(j, d)| {
                     let dk = format!("{key}.disturbances[{j}]");
                     DisturbanceStep {
-                        magnitude: c.bounded(
-                            &format!("{dk}.moment_nm"),
-                            d.moment_nm,
-                            &b::MOMENT_NM,
-                        ),
+                        magnitude: c.key_at(&dk, &D::MOMENT_NM, d.moment_nm),
                         start: c.check(
-                            &format!("{dk}.start_s"),
+                            &format!("{dk}.{}", D::START_S.leaf()),
                             d.start_s,
                             |t| t >= 0.0 && t < horizon,
                             "must be in [0, horizon_s)",
@@ -93,15 +89,15 @@ pub(super) fn validate_scenarios(
                 .collect(),
         };
         let controller = Controller {
-            kp: s.kp.map_or(ctx.controller.kp, |v| {
-                c.bounded(&format!("{key}.kp"), v, &b::GAIN)
-            }),
-            kd: s.kd.map_or(ctx.controller.kd, |v| {
-                c.bounded(&format!("{key}.kd"), v, &b::GAIN)
-            }),
-            ki: s.ki.map_or(ctx.controller.ki, |v| {
-                c.bounded(&format!("{key}.ki"), v, &b::GAIN)
-            }),
+            kp: s
+                .kp
+                .map_or(ctx.controller.kp, |v| c.key_at(&key, &K::KP, v)),
+            kd: s
+                .kd
+                .map_or(ctx.controller.kd, |v| c.key_at(&key, &K::KD, v)),
+            ki: s
+                .ki
+                .map_or(ctx.controller.ki, |v| c.key_at(&key, &K::KI, v)),
             anti_windup: s.anti_windup.unwrap_or(ctx.controller.anti_windup),
         };
         let actuator = s.actuator.as_ref().map_or_else(

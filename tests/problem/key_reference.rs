@@ -31,6 +31,8 @@ fn reference_lists_every_declared_key_with_its_bound_and_default() {
     let r = keys::reference();
     assert!(r.contains("| `mass_kg` | kg | required | [0.1, 1e7] | m | Mass m of the towfish. |"));
     assert!(r.contains("| `cg_x_m` | m | 0 m | [-100, 100] | x_g |"));
+    assert!(r.contains("| `segments` |  | 40 | [2, 1000] |  | Cable run only: "));
+    assert!(r.contains("| `amplitude_m` | m | required | [0, 30] |  |"));
     let rows = r.lines().filter(|l| l.starts_with("| `")).count();
     let declared: usize = keys::TABLES.iter().map(|(_, k)| k.len()).sum();
     assert_eq!(rows, declared);
@@ -77,7 +79,11 @@ fn fields_of(table: &str) -> Vec<String> {
     let text = towfish_opt::problem::KIM2020_TOML;
     let header = format!("\n[{table}]");
     let line_end = |at: usize| at + text[at..].find('\n').map_or(text.len() - at, |e| e + 1);
-    let text = if let Some(at) = text
+    let text = if let Some((parent, _)) = table.trim_matches(['[', ']']).split_once('.') {
+        // A sub-table (`[scenario.heave]`, `[[scenario.disturbances]]`): in a fresh entry of
+        // its parent array of tables.
+        format!("{text}\n[[{parent}]]\nname = \"zz\"\n[{table}]\nzz_unknown = 1\n")
+    } else if let Some(at) = text
         .find(&format!("{header}\n"))
         .or(text.find(&format!("{header} ")))
     {
@@ -116,6 +122,16 @@ const NOT_NUMERIC: &[&str] = &[
     "mode",
     "objective",
     "sea_states",
+    "description",
+    "condition",
+    "initial",
+    "figures",
+    "sea_state",
+    "heave",
+    "disturbances",
+    "roll_moments",
+    "yaw_moments",
+    "side_forces",
 ];
 
 #[test]

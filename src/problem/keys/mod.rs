@@ -11,12 +11,14 @@
 mod body;
 mod design;
 mod reference;
+mod runs;
 mod search;
 mod tether;
 
 pub use body::{actuator, controller, elevators, fins, tow, vehicle, water};
 pub use design::{envelope, placement, point, simulation};
 pub use reference::{REFERENCE_BEGIN, REFERENCE_END, joined_name, reference};
+pub use runs::{disturbances, heave, roll_moments, scenario, side_forces, yaw_moments};
 pub use search::tuning;
 pub use tether::{cable, sea_state};
 
@@ -230,4 +232,10 @@ pub const TABLES: &[(&str, &[&Key])] = &[
     ("[tuning]", tuning::ALL),
     ("[cable]", cable::ALL),
     ("[[sea_state]]", sea_state::ALL),
+    ("[[scenario]]", scenario::ALL),
+    ("[[scenario.disturbances]]", disturbances::ALL),
+    ("[scenario.heave]", heave::ALL),
+    ("[[scenario.roll_moments]]", roll_moments::ALL),
+    ("[[scenario.yaw_moments]]", yaw_moments::ALL),
+    ("[[scenario.side_forces]]", side_forces::ALL),
 ];
