@@ -59,12 +59,21 @@ def test_tune_without_tuning_section_is_bad_input(kim):
         tf.tune_gains(tf.Problem.from_dict(d))
 
 
+def _kim2020_edited(edits, count: int = -1) -> str:
+    """problems/kim2020.toml with each (old, new) replaced (`count` times, every one by default);
+    an edit whose text is not there fails the test rather than silently testing kim2020."""
+    text = (REPO / "problems" / "kim2020.toml").read_text()
+    for old, new in edits:
+        assert old in text, old
+        text = text.replace(old, new, count)
+    return text
+
+
 def _small_report_problem_text() -> str:
     """kim2020 with small swarms and short horizons (tests/report/fresh.rs's small_kim2020): the
     report's plumbing at a fraction of the full tune's cost. The committed results are checked
     against the full problem by the Rust suite (tests/report)."""
-    text = (REPO / "problems" / "kim2020.toml").read_text()
-    for old, new in [
+    return _kim2020_edited([
         ("particles = 24\n", "particles = 4\n"),
         ("iterations = 25\n", "iterations = 2\n"),
         ("polish_iterations = 40\n", "polish_iterations = 3\n"),
@@ -77,10 +86,7 @@ def _small_report_problem_text() -> str:
         ("check_horizon_s = 400.0", "check_horizon_s = 70.0"),
         ("horizon_s = 1500.0", "horizon_s = 60.0"),
         ("horizon_s = 660.0", "horizon_s = 70.0"),
-    ]:
-        assert old in text, old
-        text = text.replace(old, new)
-    return text
+    ])
 
 
 def test_report_writes_the_cli_report(tmp_path):
@@ -114,8 +120,7 @@ def test_report_refuses_a_foreign_directory(kim, tmp_path):
 
 def _reduced_sea_problem_text() -> str:
     """kim2020 with a small sea tuning set: design (c) at 2 m/s, ss3, a short swarm."""
-    text = (REPO / "problems" / "kim2020.toml").read_text()
-    for old, new in [
+    return _kim2020_edited([
         ('points = ["c", "h"]', 'points = ["c"]'),
         ("include_max_margin = true", "include_max_margin = false"),
         ('conditions = ["slow", "fast"]', 'conditions = ["fast"]'),
@@ -124,10 +129,7 @@ def _reduced_sea_problem_text() -> str:
         ("polish_iterations = 40", "polish_iterations = 4"),
         ('sea_states = ["ss3", "ss4"]', 'sea_states = ["ss3"]'),
         ("check_horizon_s = 400.0", "check_horizon_s = 100.0"),
-    ]:
-        assert old in text, old
-        text = text.replace(old, new, 1)
-    return text
+    ], count=1)
 
 
 def test_tune_gains_sea_objective_equals_cli(tmp_path):

@@ -94,6 +94,12 @@ impl Checker {
         self.bounded(&format!("{at}.{}", k.leaf()), v, k.bound())
     }
 
+    /// An optional key `k` of the entry at `at`: checked when given, else `inherited` (the
+    /// value the entry takes from the problem when it leaves the key out).
+    pub(super) fn key_at_or(&mut self, at: &str, k: &Key, v: Option<f64>, inherited: f64) -> f64 {
+        v.map_or(inherited, |v| self.key_at(at, k, v))
+    }
+
     /// Integer key `k` inside its range; returns it clamped into range.
     pub(super) fn int_key(&mut self, k: &Key, v: i64) -> i64 {
         self.integer(k.path, v, k.int_range())

@@ -52,18 +52,12 @@ pub(super) fn validate_scenarios(
             },
         };
         let design = Design {
-            r_cx: s
-                .point_x_m
-                .map_or(ctx.base.r_cx, |v| c.key_at(&key, &K::POINT_X_M, v)),
-            x_g: s
-                .cg_x_m
-                .map_or(ctx.base.x_g, |v| c.key_at(&key, &K::CG_X_M, v)),
+            r_cx: c.key_at_or(&key, &K::POINT_X_M, s.point_x_m, ctx.base.r_cx),
+            x_g: c.key_at_or(&key, &K::CG_X_M, s.cg_x_m, ctx.base.x_g),
             ..ctx.base
         };
         let dt = ctx.simulation.dt;
-        let horizon = s
-            .horizon_s
-            .map_or(ctx.simulation.horizon, |v| c.key_at(&key, &K::HORIZON_S, v));
+        let horizon = c.key_at_or(&key, &K::HORIZON_S, s.horizon_s, ctx.simulation.horizon);
         c.whole_steps(&format!("{key}.{}", K::HORIZON_S.leaf()), horizon, dt);
         let disturbances = match &s.disturbances {
             None if condition.disturbance != 0.0 => vec![DisturbanceStep {
@@ -89,15 +83,9 @@ pub(super) fn validate_scenarios(
                 .collect(),
         };
         let controller = Controller {
-            kp: s
-                .kp
-                .map_or(ctx.controller.kp, |v| c.key_at(&key, &K::KP, v)),
-            kd: s
-                .kd
-                .map_or(ctx.controller.kd, |v| c.key_at(&key, &K::KD, v)),
-            ki: s
-                .ki
-                .map_or(ctx.controller.ki, |v| c.key_at(&key, &K::KI, v)),
+            kp: c.key_at_or(&key, &K::KP, s.kp, ctx.controller.kp),
+            kd: c.key_at_or(&key, &K::KD, s.kd, ctx.controller.kd),
+            ki: c.key_at_or(&key, &K::KI, s.ki, ctx.controller.ki),
             anti_windup: s.anti_windup.unwrap_or(ctx.controller.anti_windup),
         };
         let actuator = s.actuator.as_ref().map_or_else(

@@ -21,7 +21,7 @@ pub(super) fn validate_six_dof(
     }
     let before = c.errors.len();
     // Unset: the declared default (no lateral offset, no roll target).
-    let mut value = |k: &Key, v: Option<f64>| v.map_or(k.real_default(), |x| c.key_at(key, k, x));
+    let mut value = |k: &Key, v: Option<f64>| c.key_at_or(key, k, v, k.real_default());
     let mut spec = SixDofSpec {
         initial_roll: value(&K::INITIAL_ROLL_DEG, s.initial_roll_deg).to_radians(),
         initial_yaw: value(&K::INITIAL_YAW_DEG, s.initial_yaw_deg).to_radians(),
