@@ -8,6 +8,7 @@ mod elevators;
 mod lateral;
 mod mass_matrix;
 mod placement_spec;
+mod requirements;
 mod scenario;
 mod six_dof_spec;
 mod tow;
@@ -21,6 +22,7 @@ pub use elevators::{ElevatorFoil, Elevators, UsableLift};
 pub use lateral::{KIM2020_ELEVATOR_OFFSET_M, Lateral, RollController, roll_fin_damping};
 pub use mass_matrix::{MassMatrixError, check_mass_matrix};
 pub use placement_spec::{Interval, PlacementSpec};
+pub use requirements::{DEFAULT_SEEDS, Requirements, SeaStateLimit};
 pub use scenario::{
     CableRunSpec, DisturbanceStep, MAX_STEPS, MotionSpec, ScenarioKind, ScenarioSpec,
     SimulationDefaults, TranslationMode,

@@ -71,6 +71,8 @@ pub struct Problem {
     pub cable: Option<crate::cable::Cable>,
     /// `[[sea_state]]` entries, the irregular seas cable runs name (MODEL.md section 10).
     pub sea_states: Vec<crate::sea::SeaState>,
+    /// `[requirements]` (all optional), what `design` verifies.
+    pub requirements: crate::model::Requirements,
 }
 
 impl Problem {

@@ -206,6 +206,7 @@ pub fn validate(
         foil_source,
         cable,
         sea_states,
+        requirements: crate::model::Requirements::default(),
     })
 }
 
