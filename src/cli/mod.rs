@@ -1,6 +1,7 @@
 //! Flags, dispatch, exit codes. No physics here.
 
 mod args;
+mod design;
 mod map;
 mod place;
 mod progress;
@@ -61,6 +62,9 @@ enum Command {
     /// The dynamic design map: worst settling time (or pitch RMS) at every point of the
     /// placement box with one gain set.
     Map(map::MapArgs),
+    /// One recommended towfish (placement, elevator area, gains, roll gains) verified against
+    /// the problem's [requirements], with a verdict table; exit 1 when it misses any.
+    Design(design::DesignArgs),
 }
 
 /// How a successful run ended.
@@ -119,6 +123,8 @@ pub enum CliError {
     Tow(#[from] towfish_opt::analysis::TowError),
     #[error(transparent)]
     Map(#[from] towfish_opt::design_map::MapError),
+    #[error(transparent)]
+    Design(#[from] towfish_opt::design::DesignError),
     #[error("cannot write {path}: {source}")]
     Output {
         path: String,
@@ -155,6 +161,7 @@ impl CliError {
             }
             CliError::Tow(_) | CliError::Report(ReportError::Tow(_)) => exit::SOLVER_FAILURE,
             CliError::Map(e) | CliError::Report(ReportError::Map(e)) => map_exit(e),
+            CliError::Design(e) => design_exit(e),
         })
     }
 }
@@ -183,6 +190,19 @@ fn cable_exit(e: &towfish_opt::seakeeping::CableRunError) -> u8 {
         CableRunError::Sim(s) => sim_exit(s),
         CableRunError::Invalid(_) => exit::BAD_INPUT,
         CableRunError::Cable(_) | CableRunError::NonFinite { .. } => exit::SOLVER_FAILURE,
+    }
+}
+
+/// Exit code of a design error: as the analysis it came from.
+fn design_exit(e: &towfish_opt::design::DesignError) -> u8 {
+    use towfish_opt::design::DesignError;
+    match e {
+        DesignError::Placement(_) => exit::SOLVER_FAILURE,
+        DesignError::Tune(e) => tune_exit(e),
+        DesignError::Tow(e) if tow::is_bad_input(e) => exit::BAD_INPUT,
+        DesignError::Tow(_) => exit::SOLVER_FAILURE,
+        DesignError::Map(e) => map_exit(e),
+        DesignError::Edit(_) => exit::BAD_INPUT,
     }
 }
 
@@ -321,5 +341,6 @@ pub fn run(cli: Cli) -> Result<Outcome, CliError> {
         Command::Report(a) => report::run(a),
         Command::Tow(a) => tow::run(a),
         Command::Map(a) => map::run(a),
+        Command::Design(a) => design::run(a),
     }
 }

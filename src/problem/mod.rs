@@ -20,7 +20,7 @@ mod tuning_roll;
 mod validate;
 
 pub use checker::FieldError;
-pub use edit::with_gains;
+pub use edit::{with_gains, with_values};
 pub use file::{
     DEFAULT_BAND_DEG, DEFAULT_DENSITY_KGPM3, DEFAULT_DT_S, DEFAULT_HORIZON_S,
     DEFAULT_MARGIN_TOLERANCE_NM,

@@ -5,6 +5,7 @@
 //! atomically: a failed run leaves the previous report as it was.
 
 pub mod columns;
+pub mod design;
 pub mod design_map;
 mod document;
 mod dynamics;

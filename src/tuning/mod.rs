@@ -20,7 +20,7 @@ pub use gains_report::{
     AngleLoop, GainsReport, Linearised, Pitch, Roll, ScenarioPerformance, settled_and_worst,
 };
 pub use roll::{
-    RollGainsReport, RollScenario, RollScenarioPerformance, RollTuneReport, roll_progress_steps,
+    RollGainsReport, RollScenario, RollScenarioPerformance, RollTuneReport, roll_gains_report, roll_progress_steps,
     roll_scenarios, tune_roll, tune_roll_with,
 };
 pub use scenarios::{
@@ -29,7 +29,7 @@ pub use scenarios::{
 };
 pub use sea::{
     GainSetLabel, PlacementSea, SeaCase, SeaCheck, SeaCheckStatus, SeaGainSet, SeaLoop,
-    SeaObjective, SeaPerformance, SeaStateWorst, SeaTuning, check_case, design_sea, placement_sea,
+    SeaObjective, SeaPerformance, SeaStateWorst, SeaTuning, check_case, check_realisation, design_sea, placement_sea,
     sea_gain_set, sea_loops, sea_scenario_name,
 };
 pub use search::{Progress, SearchOutcome, Silent, progress_steps, search};

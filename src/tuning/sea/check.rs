@@ -150,9 +150,20 @@ pub struct SeaTuning {
 
 /// Run sea case `k` of `l` in the time domain under `controller`.
 pub fn check_case(l: &SeaLoop, k: usize, controller: &Controller) -> Result<SeaCheck, TuneError> {
+    check_realisation(l, &l.seas[k].realisation, &l.scenario(k), controller)
+}
+
+/// Run loop `l` in the time domain under `controller` on the ship heave of `realisation`
+/// (one seed of one of its sea states; `scenario` names it in an error).
+pub fn check_realisation(
+    l: &SeaLoop,
+    realisation: &crate::sea::Realisation,
+    scenario: &str,
+    controller: &Controller,
+) -> Result<SeaCheck, TuneError> {
     let mut setup = l.setup.clone();
     setup.sim.controller = controller.clone();
-    let motion = ShipMotion::Irregular(l.seas[k].realisation.clone());
+    let motion = ShipMotion::Irregular(realisation.clone());
     let track = HeaveTrack::new(
         &motion,
         setup.sim.dt,
@@ -176,7 +187,7 @@ pub fn check_case(l: &SeaLoop, k: usize, controller: &Controller) -> Result<SeaC
         }
         Err(source) => {
             return Err(TuneError::Sea {
-                scenario: l.scenario(k),
+                scenario: scenario.to_string(),
                 source,
             });
         }

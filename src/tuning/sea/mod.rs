@@ -21,7 +21,7 @@ mod placement;
 
 pub use check::{
     GainSetLabel, SeaCheck, SeaCheckStatus, SeaGainSet, SeaPerformance, SeaStateWorst, SeaTuning,
-    check_case, sea_gain_set,
+    check_case, check_realisation, sea_gain_set,
 };
 pub use objective::SeaObjective;
 pub use placement::{PlacementSea, design_sea, placement_sea};
