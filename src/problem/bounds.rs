@@ -257,3 +257,25 @@ pub const RAO_GAIN: Bound = Bound::closed(0.0, 100.0, "");
 pub const HEAVE_AMPLITUDE_M: Bound = Bound::closed(0.0, 30.0, "m");
 /// Segments of a cable run's lumped-mass cable.
 pub const SEGMENTS: (i64, i64) = (2, 1000);
+/// A required settling time, s.
+pub const REQUIRED_TIME_S: Bound = Bound {
+    lo_open: true,
+    ..Bound::closed(0.0, 1e6, "s")
+};
+/// A required pitch or heel limit (RMS or peak), deg.
+pub const REQUIRED_ANGLE_DEG: Bound = Bound {
+    lo_open: true,
+    ..Bound::closed(0.0, 90.0, "deg")
+};
+/// A required RMS elevator rate, deg/s.
+pub const REQUIRED_RATE_DEGPS: Bound = Bound {
+    lo_open: true,
+    ..Bound::closed(0.0, 1e6, "deg/s")
+};
+/// A required cable safety factor (breaking load over the largest top tension).
+pub const SAFETY_FACTOR: Bound = Bound {
+    lo_open: true,
+    ..Bound::closed(1.0, 1e3, "")
+};
+/// Sea realisations the sea requirements are judged over.
+pub const SEEDS: (i64, i64) = (1, 64);

@@ -25,7 +25,6 @@ pub(super) mod d {
         roll_kp: f64 = k::ROLL_KP;
         roll_kd: f64 = k::ROLL_KD;
         roll_ki: f64 = k::ROLL_KI;
-        required_margin_nm: f64 = p::REQUIRED_MARGIN_NM;
         margin_tolerance_nm: f64 = p::MARGIN_TOLERANCE_NM;
         roll_reserve_deg: f64 = p::ROLL_RESERVE_DEG;
         pitch_target_deg: f64 = n::PITCH_TARGET_DEG;
@@ -94,6 +93,8 @@ pub struct ProblemFile {
     pub cable: Option<CableFile>,
     #[serde(default, deserialize_with = "tables")]
     pub sea_state: Vec<SeaStateFile>,
+    #[serde(default, deserialize_with = "table")]
+    pub requirements: super::requirements::RequirementsFile,
 }
 
 /// `[[sea_state]]`: an irregular sea at the ship (MODEL.md section 10).
@@ -301,8 +302,9 @@ pub struct ActuatorFile {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PlacementFile {
-    #[serde(default = "d::required_margin_nm")]
-    pub required_margin_nm: f64,
+    /// Unset: `requirements.margin_nm` (its alias), else the key's default.
+    #[serde(default)]
+    pub required_margin_nm: Option<f64>,
     /// `[lo, hi]` ranges are read as any-length arrays so that the validator can name the key
     /// when the length is wrong (serde's `[f64; 2]` silently ignores extra elements).
     pub point_x_range_m: Vec<f64>,

@@ -11,6 +11,7 @@ mod foil;
 pub mod keys;
 mod lateral;
 mod mass;
+mod requirements;
 mod scenario;
 mod sea;
 mod six_dof_run;

@@ -103,7 +103,7 @@ pub fn validate(
     let actuator = validate_actuator(&mut c, "actuator", &f.actuator);
     let lateral = super::lateral::validate_lateral(&mut c, &f);
 
-    let placement = validate_placement(&mut c, &f.placement, &tow, &vehicle, max_defl);
+    let mut placement = validate_placement(&mut c, &f.placement, &tow, &vehicle, max_defl);
     let cable = f
         .cable
         .as_ref()
@@ -164,6 +164,22 @@ pub fn validate(
         super::tuning::validate_tuning(&mut c, t, &envelope, &points, &simulation, &ctx.cables)
     });
 
+    let requirements = super::requirements::validate_requirements(
+        &mut c,
+        &f.requirements,
+        &super::requirements::Context {
+            tuning: tuning.as_ref(),
+            cable: f.cable.as_ref(),
+            sea_states: &sea_states,
+            lateral_offset: f.elevators.lateral_offset_m,
+            placement_margin: f.placement.required_margin_nm,
+        },
+    );
+    // `margin_nm` and its alias `placement.required_margin_nm` set both.
+    if let Some(m) = requirements.margin {
+        placement.required_margin = m;
+    }
+
     // Cross-key checks need every value they combine to be valid on its own.
     if c.errors.is_empty() {
         super::mass::check_mass_matrices(
@@ -206,7 +222,7 @@ pub fn validate(
         foil_source,
         cable,
         sea_states,
-        requirements: crate::model::Requirements::default(),
+        requirements,
     })
 }
 
@@ -302,7 +318,11 @@ fn validate_placement(
         ),
     };
     PlacementSpec {
-        required_margin: c.key(&P::REQUIRED_MARGIN_NM, p.required_margin_nm),
+        required_margin: c.key(
+            &P::REQUIRED_MARGIN_NM,
+            p.required_margin_nm
+                .unwrap_or(P::REQUIRED_MARGIN_NM.real_default()),
+        ),
         r_cx,
         x_g,
         h_c,

@@ -11,6 +11,7 @@
 mod body;
 mod design;
 mod reference;
+pub mod requirements;
 mod runs;
 mod search;
 mod tether;
@@ -232,6 +233,7 @@ pub const TABLES: &[(&str, &[&Key])] = &[
     ("[tuning]", tuning::ALL),
     ("[cable]", cable::ALL),
     ("[[sea_state]]", sea_state::ALL),
+    ("[requirements]", requirements::ALL),
     ("[[scenario]]", scenario::ALL),
     ("[[scenario.disturbances]]", disturbances::ALL),
     ("[scenario.heave]", heave::ALL),
