@@ -9,4 +9,5 @@ mod foil_problems;
 mod foil_tables;
 mod key_reference;
 mod lateral;
+mod requirements;
 mod validation;
