@@ -20,7 +20,8 @@ pub struct Requirements {
     /// Worst step settling time over the tuning set, s.
     pub settling: Option<f64>,
     /// Pitch RMS per sea state (a single number applies to every sea state of the tuning set's
-    /// sea set), judged on nonlinear cable runs over [`Requirements::seeds`] realisations.
+    /// sea set), judged on nonlinear cable runs over [`Requirements::seeds`] realisations; in
+    /// the order of the tuning set's sea states (`tuning.sea_states`).
     pub pitch_rms: Vec<SeaStateLimit>,
     /// Realisations (seeds) of each sea state the sea requirements are judged over.
     pub seeds: usize,

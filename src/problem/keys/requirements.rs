@@ -29,7 +29,7 @@ pub const PEAK_PITCH_DEG: Key =
     Key::real("requirements.peak_pitch_deg", b::REQUIRED_ANGLE_DEG, "deg")
         .unset("no limit")
         .shown("required peak pitch", "")
-        .doc("Largest |θ − θ_d| in the sea runs (needs a sea set).");
+        .doc("Largest absolute pitch error θ − θ_d in the sea runs (needs a sea set).");
 pub const ELEVATOR_RATE_RMS_DEGPS: Key = Key::real(
     "requirements.elevator_rate_rms_degps",
     b::REQUIRED_RATE_DEGPS,
@@ -42,7 +42,7 @@ pub const HEEL_DEG: Key = Key::real("requirements.heel_deg", b::REQUIRED_ANGLE_D
     .unset("no limit")
     .shown("required heel", "")
     .doc(
-        "Largest |φ| after the tuning set's roll steps, 6-DOF (needs `[tuning]` and \
+        "Largest absolute heel φ after the tuning set's roll steps, 6-DOF (needs `[tuning]` and \
          elevators.lateral_offset_m > 0).",
     );
 pub const HEADING_STABLE: Key = Key::flag("requirements.heading_stable", true)
