@@ -559,12 +559,12 @@ fn roll_step(
         return Ok((roll, source, None));
     }
     let heading = req.heading_stable.unwrap_or(true);
-    let mut p_roll = on_design(q);
+    let mut p_roll = on_design(q, design);
     if let Some(s) = p_roll.tuning.as_mut() {
         s.roll.loop_stable = heading;
     }
     let seed = seed.unwrap_or_else(|| q.tuning.as_ref().map_or(0, |s| s.seed));
-    let tuned = tune_roll_with(&p_roll, Some(design), pitch, seed, progress)?;
+    let tuned = tune_roll_with(&p_roll, None, pitch, seed, progress)?;
     let tg = tuned.tuned.gains();
     let tuned_roll = RollController {
         kp: tg[0],

@@ -57,13 +57,22 @@ pub fn mean_and_standard_error(x: &[f64]) -> (f64, f64) {
     (mean, (var / n).sqrt())
 }
 
-/// The problem with its tuning set reduced to one design (the max-margin slot holding it), so
-/// that the tuning set's scenario builders give that design's scenarios.
-pub fn on_design(p: &Problem) -> Problem {
+/// The problem with its tuning set reduced to `design` alone (a `[[point]]` named
+/// [`DESIGN_NAME`], the towing-point height and CG depth its own), so that the tuning set's
+/// scenario builders give that design's scenarios, named `design/…`.
+pub fn on_design(p: &Problem, design: Design) -> Problem {
     let mut q = p.clone();
+    q.tow.h_c = design.h_c;
+    q.vehicle.z_g = design.z_g;
+    q.points.retain(|pt| pt.name != DESIGN_NAME);
+    q.points.push(crate::problem::NamedPoint {
+        name: DESIGN_NAME.into(),
+        r_cx: design.r_cx,
+        x_g: design.x_g,
+    });
     if let Some(spec) = q.tuning.as_mut() {
-        spec.include_max_margin = true;
-        spec.points.clear();
+        spec.include_max_margin = false;
+        spec.points = vec![DESIGN_NAME.into()];
     }
     q
 }
@@ -153,10 +162,10 @@ fn settling_verdict(c: &Candidate, limit: f64) -> Result<Verdict, DesignError> {
 /// sea state of the sea set over `requirements.seeds` realisations (the sea state's seed, then
 /// the next ones), on the full lumped-mass cable with the nonlinear towfish.
 pub fn sea_runs(c: &Candidate) -> Result<Vec<SeaRuns>, DesignError> {
-    let p = on_design(c.problem);
+    let p = on_design(c.problem, c.design);
     let spec = p.tuning.as_ref().ok_or(TuneError::NoSpec)?;
     let sea = spec.sea.as_ref().ok_or(TuneError::NoSeaSet)?;
-    let loops: Vec<SeaLoop> = sea_loops(&p, spec, sea, Some(c.design))?;
+    let loops: Vec<SeaLoop> = sea_loops(&p, spec, sea, None)?;
     let seeds = p.requirements.seeds as u64;
     let mut jobs = Vec::new();
     for (i, l) in loops.iter().enumerate() {
@@ -323,9 +332,9 @@ pub fn sea_verdicts(p: &Problem, runs: &[SeaRuns]) -> Vec<Verdict> {
 
 /// Heel after the tuning set's roll steps and the stability of every linearised 6-DOF loop.
 fn roll_verdicts(c: &Candidate, roll_on: bool) -> Result<Vec<Verdict>, DesignError> {
-    let p = on_design(c.problem);
+    let p = on_design(c.problem, c.design);
     let spec = p.tuning.as_ref().ok_or(TuneError::NoSpec)?;
-    let scenarios = roll_scenarios(&p, spec, Some(c.design), &c.pitch)?;
+    let scenarios = roll_scenarios(&p, spec, None, &c.pitch)?;
     let g = c.roll.map_or([0.0; 3], |r| [r.kp, r.kd, r.ki]);
     let rep = roll_gains_report(&scenarios, &g, spec.band)?;
     let control = if roll_on {
