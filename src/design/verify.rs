@@ -150,10 +150,15 @@ fn settling_verdict(c: &Candidate, limit: f64) -> Result<Verdict, DesignError> {
         "s",
         decided,
         format!(
-            "{} of {} step scenarios settled into ±{:.2}° (conditions × disturbances × actuators of [tuning], from trim)",
+            "{} of {} step scenarios settled into ±{:.2}° (conditions × disturbances × actuators of [tuning], from trim){}",
             rep.settled,
             rep.scenarios.len(),
-            spec.band.to_degrees()
+            spec.band.to_degrees(),
+            if rep.worst_settling_time_s == Some(0.0) {
+                "; 0 s: no step moved the pitch out of the band"
+            } else {
+                ""
+            }
         ),
     ))
 }
