@@ -161,7 +161,7 @@ impl CliError {
             }
             CliError::Tow(_) | CliError::Report(ReportError::Tow(_)) => exit::SOLVER_FAILURE,
             CliError::Map(e) | CliError::Report(ReportError::Map(e)) => map_exit(e),
-            CliError::Design(e) => design_exit(e),
+            CliError::Design(e) | CliError::Report(ReportError::Design(e)) => design_exit(e),
         })
     }
 }
@@ -203,6 +203,7 @@ fn design_exit(e: &towfish_opt::design::DesignError) -> u8 {
         DesignError::Tow(_) => exit::SOLVER_FAILURE,
         DesignError::Map(e) => map_exit(e),
         DesignError::Edit(_) => exit::BAD_INPUT,
+        DesignError::Simulation { source, .. } => sim_exit(source),
     }
 }
 

@@ -19,11 +19,14 @@
 //! Nothing is recommended that fails its own checks: the record's `meets_requirements` is
 //! computed from the verdicts, and the report and the CLI only render the record.
 
+pub mod exhibits;
 mod pipeline;
 pub mod record;
+pub mod roll;
 pub mod verify;
 mod write;
 
+pub use exhibits::{Exhibits, exhibits};
 pub use pipeline::{AREA_STEP_M2, DesignOptions, Designed, design};
 pub use record::{
     Configuration, DesignRecord, GainCandidate, GainsSource, PidGains, RequirementKind,
@@ -43,6 +46,11 @@ pub enum DesignError {
     Tow(#[from] crate::analysis::TowError),
     #[error("dynamic map: {0}")]
     Map(#[from] crate::design_map::MapError),
+    #[error("scenario {scenario}: {source}")]
+    Simulation {
+        scenario: String,
+        source: crate::dynamics::SimError,
+    },
     #[error("writing the design into the problem file: {0}")]
     Edit(String),
 }

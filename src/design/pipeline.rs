@@ -284,7 +284,7 @@ pub fn design(
         .unwrap_or_else(|| vec!["the file's [actuator]".to_string()]);
     let record = DesignRecord {
         problem: p.name.clone(),
-        problem_sha256: crate::report::sha256_hex(source),
+        problem_sha256: super::record::sha256_hex(source),
         tool_version: env!("CARGO_PKG_VERSION").into(),
         seed: tune.as_ref().map(|t| t.seed),
         steps,

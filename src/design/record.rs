@@ -3,6 +3,15 @@
 //! (`design --json`, `report --from`), in the problem file's units (mm are the report's).
 
 use serde::{Deserialize, Serialize};
+use sha2::{Digest, Sha256};
+
+/// SHA-256 of the problem file's text, hex.
+pub fn sha256_hex(text: &str) -> String {
+    Sha256::digest(text.as_bytes())
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
+}
 
 /// PID gains in the problem file's units (deg/deg, deg/(deg/s), deg/(deg·s)).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

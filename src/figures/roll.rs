@@ -29,13 +29,37 @@ pub fn roll_response(runs: &[(&str, &[Sample6])]) -> Result<String, FigureError>
 }
 
 /// Caption for [`roll_response`].
-pub fn roll_response_caption(labels: &[&str]) -> String {
+pub fn roll_response_caption(cases: &[RollOutcome]) -> String {
+    let each: Vec<String> = cases
+        .iter()
+        .map(|c| {
+            format!(
+                "{}: ends at {:.3}°, {}",
+                c.label,
+                c.final_heel_deg,
+                if c.settled {
+                    format!("settled within ±{}°", c.band_deg)
+                } else {
+                    format!("not settled within ±{}°", c.band_deg)
+                }
+            )
+        })
+        .collect();
     format!(
-        "{ROLL_RESPONSE_TITLE}: roll angle φ [deg] (starboard down positive) against time t [s] for {}. \
-         Without roll control the heel settles where the roll stiffness balances the moment; \
-         with it, it returns to 0.",
-        labels.join("; ")
+        "{ROLL_RESPONSE_TITLE}: roll angle φ [deg] (starboard down positive) against time t [s]. {}.",
+        each.join("; ")
     )
+}
+
+/// What one run of the roll figure did, for its caption (computed from the run).
+#[derive(Debug, Clone, Copy)]
+pub struct RollOutcome<'a> {
+    pub label: &'a str,
+    /// φ at the horizon, deg.
+    pub final_heel_deg: f64,
+    /// Into the band about the roll target for the rest of the run.
+    pub settled: bool,
+    pub band_deg: f64,
 }
 
 /// The elevators' angles δ_l and δ_r [deg] against t [s], 800×500 px: per run one solid line

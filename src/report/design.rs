@@ -151,11 +151,20 @@ pub fn configuration_table(r: &DesignRecord) -> TableData {
         .table(&rows)
 }
 
+/// `text` with its first letter capitalised.
+pub fn sentence(text: &str) -> String {
+    let mut c = text.chars();
+    match c.next() {
+        Some(f) => f.to_uppercase().chain(c).collect(),
+        None => String::new(),
+    }
+}
+
 /// The pipeline's steps as list items.
 pub fn step_items(r: &DesignRecord) -> Vec<String> {
     r.steps
         .iter()
-        .map(|s| format!("**{}**: {}. {}.", s.step.words(), s.outcome, s.reason))
+        .map(|s| format!("**{}**: {}. {}.", s.step.words(), s.outcome, sentence(&s.reason)))
         .collect()
 }
 

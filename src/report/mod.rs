@@ -12,7 +12,7 @@ mod dynamics;
 mod fmt;
 pub mod foil;
 mod inputs;
-pub mod roll;
+pub use crate::design::roll;
 mod roll_section;
 mod sea;
 mod sea_tuning;
@@ -27,20 +27,16 @@ pub use document::{Block, Document};
 use std::path::Path;
 
 use serde::Serialize;
-use sha2::{Digest, Sha256};
 
-use crate::analysis::{PlaceReport, RunOptions, ScenarioRun, place, run_scenarios};
+use crate::analysis::{PlaceReport, ScenarioRun};
+use crate::design::{DesignOptions, Designed, Exhibits, design, exhibits};
 use crate::dynamics::SimError;
 use crate::figures::FigureError;
-use crate::model::ScenarioSpec;
 use crate::placement::PlacementError;
 use crate::problem::Problem;
-use crate::tuning::{
-    PlacementSea, Progress, TuneError, TuneReport, placement_sea, tune, tune_with, tuning_scenarios,
-};
+use crate::tuning::{PlacementSea, Progress, TuneError, TuneReport};
 
-/// Sample interval of the stored trajectories drawn in the report, s.
-pub const SAMPLE_INTERVAL_S: f64 = 0.1;
+pub use crate::design::exhibits::SAMPLE_INTERVAL_S;
 
 /// Files a report directory holds; anything else in it means it is not ours to replace.
 pub const REPORT_FILES: [&str; 6] = [
@@ -71,6 +67,8 @@ pub enum ReportError {
     Tow(#[from] crate::analysis::TowError),
     #[error("dynamic map: {0}")]
     Map(#[from] crate::design_map::MapError),
+    #[error(transparent)]
+    Design(#[from] crate::design::DesignError),
     #[error(
         "{path} holds {entry}, which a report does not write: refusing to replace it (choose another --out)"
     )]
@@ -87,6 +85,8 @@ pub enum ReportError {
 /// The key numbers of a report, as `summary.json`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
+    /// `towfish-opt design`'s record: the recommended configuration and its verdicts.
+    pub design: crate::design::DesignRecord,
     pub problem: String,
     pub problem_sha256: String,
     pub tool_version: String,
@@ -121,7 +121,7 @@ impl Summary {
     /// tuning (when asked for) ran and its gains settle every scenario, and every tow point is
     /// within the cable's breaking load, and no cable run stopped for a slack cable.
     pub fn meets_requirements(&self) -> bool {
-        self.unmet_requirements().is_empty()
+        self.design.meets_requirements && self.unmet_requirements().is_empty()
     }
 
     /// One line per requirement the design misses (empty when it meets them all): the
@@ -129,7 +129,20 @@ impl Summary {
     /// and tow points over the cable's breaking load.
     pub fn unmet_requirements(&self) -> Vec<String> {
         use crate::placement::PlacementStatus;
-        let mut out = Vec::new();
+        let mut out: Vec<String> = self
+            .design
+            .failures()
+            .map(|v| {
+                format!(
+                    "{}: {} against {} {} (decided by {})",
+                    v.quantity,
+                    design::value_text(v),
+                    v.sense.symbol(),
+                    design::number(v.limit, &v.unit),
+                    v.decided_by
+                )
+            })
+            .collect();
         let m = &self.place.max_margin;
         let required = self.place.required_margin_nm;
         match m.status {
@@ -216,13 +229,7 @@ impl Default for ReportOptions {
     }
 }
 
-/// SHA-256 of the problem file's text, hex.
-pub fn sha256_hex(text: &str) -> String {
-    Sha256::digest(text.as_bytes())
-        .iter()
-        .map(|b| format!("{b:02x}"))
-        .collect()
-}
+pub use crate::design::record::sha256_hex;
 
 /// Run every analysis of `p` (whose file text is `source`) and lay out the report, with the
 /// default dynamic-map grid.
@@ -239,107 +246,30 @@ pub fn generate(
     generate_with(p, source, &opts, progress)
 }
 
-/// [`generate`] with options (the tuning seed, the dynamic map's grid size).
+/// [`generate`] with options (the tuning seed, the dynamic map's grid size): `towfish-opt
+/// design` on `p`, then its exhibits, then the layout of both ([`render`]).
 pub fn generate_with(
     p: &Problem,
     source: &str,
     options: &ReportOptions,
     progress: &dyn Progress,
 ) -> Result<Report, ReportError> {
-    let seed = options.seed;
-    let sha = sha256_hex(source);
-    let placed = place(p, None)?;
-    let opts = RunOptions {
-        band: p.simulation.band,
-        sample_interval: Some(SAMPLE_INTERVAL_S),
-        integrator: Default::default(),
+    let opts = DesignOptions {
+        seed: options.seed,
+        map_grid: options.map_grid,
     };
-    // The constant-tow-force scenarios; the cable runs are the sea-state section's, the 6-DOF
-    // runs (MODEL.md §11) are not in the report yet.
-    let scenarios: Vec<ScenarioSpec> = p
-        .scenarios
-        .iter()
-        .filter(|s| s.is_pitch_plane())
-        .cloned()
-        .collect();
-    let runs: Vec<ScenarioRun> = run_scenarios(p, &scenarios, &opts)
-        .into_iter()
-        .zip(&scenarios)
-        .map(|(r, s)| {
-            r.map_err(|source| ReportError::Simulation {
-                scenario: s.name.clone(),
-                source,
-            })
-        })
-        .collect::<Result<_, _>>()?;
-    // A tuning set that no gains can settle (a design cannot hold a disturbance or its trim) is
-    // reported as such; the rest of the report is still written.
-    let (tuned, tuning_refused) = match &p.tuning {
-        Some(spec) => {
-            let mm = Some(placed.max_margin.design);
-            // With a sea set the report also compares the gains in the sea states.
-            let tuned = if spec.sea.is_some() {
-                tune_with(p, mm, seed, spec.objective, true, progress)
-            } else {
-                tune(p, mm, seed, progress)
-            };
-            match tuned {
-                Ok(report) => (Some((report, tuning_scenarios(p, spec, mm)?)), None),
-                Err(e @ TuneError::StaticallyInfeasible { .. }) => (None, Some(e.to_string())),
-                Err(e) => return Err(e.into()),
-            }
-        }
-        None => (None, None),
-    };
-    let placements_sea: Vec<PlacementSea> = match &p.tuning {
-        Some(spec) if spec.sea.is_some() => placement_sea(p, placed.max_margin.design)?,
-        _ => Vec::new(),
-    };
-    // The problem's own scenarios (those that use the file's controller) again with the tuned
-    // gains: what tuning buys in the paper's cases.
-    let retuned: Vec<(ScenarioRun, ScenarioRun)> = match &tuned {
-        Some((t, _)) => {
-            let mine: Vec<(usize, ScenarioSpec)> = scenarios
-                .iter()
-                .enumerate()
-                .filter(|(_, s)| s.controller == p.controller)
-                .map(|(i, s)| {
-                    let mut s = s.clone();
-                    s.controller = crate::tuning::controller_with(
-                        &p.controller,
-                        &[t.tuned.kp, t.tuned.kd, t.tuned.ki],
-                    );
-                    (i, s)
-                })
-                .collect();
-            let specs: Vec<ScenarioSpec> = mine.iter().map(|(_, s)| s.clone()).collect();
-            let table_only = RunOptions {
-                sample_interval: None,
-                ..opts
-            };
-            run_scenarios(p, &specs, &table_only)
-                .into_iter()
-                .zip(&mine)
-                .map(|(r, (i, s))| {
-                    let mut before = runs[*i].clone();
-                    before.trajectory = None;
-                    r.map(|after| (before, after))
-                        .map_err(|source| ReportError::Simulation {
-                            scenario: s.name.clone(),
-                            source,
-                        })
-                })
-                .collect::<Result<_, _>>()?
-        }
-        None => Vec::new(),
-    };
-    // The dynamic map with the tuned gains: drawn next to the region map.
-    let map = design_map::report_map(
-        p,
-        tuned.as_ref().map(|(t, _)| t),
-        tuning_refused.as_deref(),
-        options.map_grid,
-    )?;
+    let d = design(p, source, &opts, progress)?;
+    let ex = exhibits(p, &d, options.map_grid)?;
+    render(p, &d, ex)
+}
+
+/// Lay out design `d` of the file's problem `p` and its exhibits `ex`: the recommended design
+/// first, a table of contents, then every analysis, each saying what configuration it shows.
+/// Computes nothing but the tow and sea sections' own runs of the file's cable.
+pub fn render(p: &Problem, d: &Designed, ex: Exhibits) -> Result<Report, ReportError> {
+    let rec = &d.record;
+    let sized = &ex.sized;
+    let placed = d.place.clone();
     let mut doc = Document {
         title: format!("Towfish design report: {}", p.name),
         blocks: Vec::new(),
@@ -350,76 +280,52 @@ pub fn generate_with(
         env!("CARGO_PKG_VERSION"),
         p.name
     ));
-    inputs::inputs_section(&mut doc, p, &sha);
+    design::design_box(&mut doc, rec);
+    inputs::inputs_section(&mut doc, p, &rec.problem_sha256);
     statics::limits_section(&mut doc, &placed);
-    statics::case_section(&mut doc, p, &placed);
-    statics::region_section(&mut doc, p, &placed)?;
-    design_map::design_map_section(&mut doc, p, &map)?;
-    statics::placement_section(&mut doc, p, &placed);
-    foil::foil_section(&mut doc, p, &placed)?;
-    dynamics::scenarios_section(&mut doc, p, &runs)?;
-    if let Some((t, scenarios)) = &tuned {
-        tuning::tuning_section(&mut doc, p, t, scenarios)?;
-        tuning::retuned_section(&mut doc, &retuned);
+    statics::case_section(&mut doc, sized, &placed);
+    statics::region_section(&mut doc, sized, &placed)?;
+    design_map::design_map_section(&mut doc, sized, &ex.map)?;
+    statics::placement_section(&mut doc, sized, &placed);
+    foil::foil_section(&mut doc, sized, &placed)?;
+    dynamics::scenarios_section(&mut doc, sized, &ex.scenarios)?;
+    if let Some((t, scenarios)) = &ex.tuning {
+        tuning::tuning_section(&mut doc, sized, t, scenarios)?;
+        doc.para(format!(
+            "**Recommended pitch gains:** ({}, {}, {}), {} (see the recommended design above, which judges them).",
+            fmt::f(rec.configuration.gains.kp, 4),
+            fmt::f(rec.configuration.gains.kd, 4),
+            fmt::f(rec.configuration.gains.ki, 4),
+            rec.configuration.gains_source.words()
+        ));
+        tuning::retuned_section(&mut doc, &ex.retuned);
         if let Some(sea) = &t.sea {
-            sea_tuning::sea_tuning_section(&mut doc, p, sea, t.evaluations);
+            sea_tuning::sea_tuning_section(&mut doc, sized, sea, t.evaluations);
         }
-    } else if let Some(reason) = &tuning_refused {
+    } else if let Some(reason) = &d.tuning_refused {
         doc.heading(1, "PID gains tuned for settling time");
         doc.para(format!("**Not tuned.** {reason}."));
     }
-    let map = map.ok();
-    sea_tuning::placement_sea_section(&mut doc, &placements_sea);
-    // The roll gains of case (b): tuned after the pitch gains (with them held) whenever the
-    // elevators have roll authority and the pitch gains were tuned; else the file's, if any.
-    let roll_tune = match &tuned {
-        Some((t, _)) if p.lateral.elevator_offset > 0.0 => {
-            let pitch = crate::tuning::controller_with(
-                &p.controller,
-                &[t.tuned.kp, t.tuned.kd, t.tuned.ki],
-            );
-            Some(crate::tuning::tune_roll_with(
-                p,
-                Some(placed.max_margin.design),
-                &pitch,
-                t.seed,
-                progress,
-            )?)
-        }
-        _ => None,
-    };
-    let (roll_gains, roll_source) = match &roll_tune {
-        Some(r) if r.feasible => (Some(r.tuned.controller()), "tuned roll gains".to_string()),
-        Some(r) => (
-            Some(r.tuned.controller()),
-            format!(
-                "the roll tune's least-violating gains (no gains of the box meet every constraint: {})",
-                r.violations.first().map_or("", String::as_str)
-            ),
-        ),
-        None => (
-            (!p.lateral.roll.is_off()).then_some(p.lateral.roll),
-            "file's roll gains".to_string(),
-        ),
-    };
-    let roll = roll::roll_report(p, placed.max_margin.design, roll_gains, &roll_source)?;
-    roll::roll_section(&mut doc, &roll)?;
-    let tow = tow::tow_section(&mut doc, p)?;
-    let sea = sea::sea_section(&mut doc, p)?;
+    sea_tuning::placement_sea_section(&mut doc, &ex.placement_sea);
+    roll_section::roll_section(&mut doc, &ex.roll)?;
+    let tow = tow::tow_section(&mut doc, sized)?;
+    let sea = sea::sea_section(&mut doc, sized)?;
+    let map = ex.map.ok();
     let summary = Summary {
+        design: rec.clone(),
         problem: p.name.clone(),
-        problem_sha256: sha,
+        problem_sha256: rec.problem_sha256.clone(),
         tool_version: env!("CARGO_PKG_VERSION").into(),
         place: placed,
-        scenarios: runs,
-        tuning: tuned.map(|(t, _)| t),
-        tuning_refused,
-        scenarios_tuned: retuned.into_iter().map(|(_, a)| a).collect(),
+        scenarios: ex.scenarios,
+        tuning: ex.tuning.map(|(t, _)| t),
+        tuning_refused: d.tuning_refused.clone(),
+        scenarios_tuned: ex.retuned.into_iter().map(|(_, a)| a).collect(),
         tow,
         sea,
-        placement_sea: placements_sea,
+        placement_sea: ex.placement_sea,
         design_map: map.as_ref().map(design_map::MapSummary::of),
-        roll,
+        roll: ex.roll,
     };
     Ok(Report {
         document: doc,

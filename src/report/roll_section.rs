@@ -9,7 +9,7 @@ use super::fmt::{f, ts};
 use super::roll::{HEADING, ReserveRow, RollCase, RollModeSummary, RollReport};
 use super::tables::Columns;
 use crate::figures::{
-    roll_elevators, roll_elevators_caption, roll_response, roll_response_caption,
+    RollOutcome, roll_elevators, roll_elevators_caption, roll_response, roll_response_caption,
 };
 use crate::six_dof::Sample6;
 
@@ -30,12 +30,13 @@ pub fn roll_section(doc: &mut Document, r: &RollReport) -> Result<(), ReportErro
     doc.heading(1, HEADING);
     let d = &r.design;
     doc.para(format!(
-        "The towfish in six degrees of freedom (MODEL.md §11) at the max-margin placement (r_cx {} m, x_g {} m) and \
-         the `{}` condition, with the file's pitch PID and actuator: from trim, a {} N·m rolling-moment step \
-         (starboard down) at t = {} s, {} s in all. Settling: into |φ| ≤ {}° for the rest of the run, from the step.",
-        f(d.r_cx, 4),
-        f(d.x_g, 4),
+        "The towfish in six degrees of freedom (MODEL.md §11) at the recommended placement (r_cx {} mm, x_g {} mm) and \
+         the `{}` condition, with the recommended pitch gains {} and the file's actuator: from trim, a {} N·m rolling-moment step \
+         (starboard down; the first of `[tuning] roll_disturbances_nm`) at t = {} s, {} s in all. Settling: into |φ| ≤ {}° for the rest of the run, from the step.",
+        f(d.r_cx * 1e3, 1),
+        f(d.x_g * 1e3, 1),
         r.condition,
+        gains_text(&r.pitch_gains),
         f(r.roll_moment_nm, 0),
         f(r.step_start_s, 0),
         f(r.horizon_s, 0),
@@ -72,11 +73,11 @@ pub fn roll_section(doc: &mut Document, r: &RollReport) -> Result<(), ReportErro
         format!(
             "The elevators sit y_e = {} m either side of the centreline, so a difference between them rolls the towfish: \
              a roll PID δ_a = K_pφ(φ_d − φ) − K_dφ p + K_iφ ∫(φ_d − φ) dt sets them apart, δ_r = sat(δ_s + δ_a), \
-             δ_l = sat(δ_s − δ_a). Case (a) is the paper's: roll gains 0, both elevators follow the pitch command. {}",
+             δ_l = sat(δ_s − δ_a). Case (a) has no roll control (the paper's: roll gains 0, both elevators follow the pitch command). {}",
             f(r.elevator_offset_m, 3),
             match r.cases.get(1) {
                 Some(b) => format!("Case {} has the roll gains {}.", b.label, gains_text(&b.roll_gains)),
-                None => "No roll gains are given (all 0): only case (a) is shown.".into(),
+                None => "The design recommends no roll control: only case (a) is shown.".into(),
             }
         )
     });
@@ -130,7 +131,17 @@ fn cases_part(doc: &mut Document, r: &RollReport) -> Result<(), ReportError> {
     doc.figure(
         "roll_response.svg",
         roll_response(&runs)?,
-        roll_response_caption(&labels),
+        roll_response_caption(
+            &r.cases
+                .iter()
+                .map(|c| RollOutcome {
+                    label: &c.label,
+                    final_heel_deg: c.final_heel_deg,
+                    settled: c.settling_time_s.is_some(),
+                    band_deg: r.band_deg,
+                })
+                .collect::<Vec<_>>(),
+        ),
     );
     doc.figure(
         "roll_elevators.svg",

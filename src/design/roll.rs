@@ -3,14 +3,13 @@
 //! has it (no roll control: both elevators follow the pitch command) and (b) with roll gains;
 //! the roll stiffness, the linearised loop's roll mode, the heel numbers, the figures, and the
 //! pitch capacity a roll reserve gives up. Every number comes from [`crate::six_dof`] and
-//! [`crate::statics`]; this module only runs them (the layout is `roll_section`).
+//! [`crate::statics`]; this module only runs them (the layout is the report's `roll_section`).
 
 use std::fmt::Write;
 
 use serde::Serialize;
 
-use super::ReportError;
-pub use super::roll_section::roll_section;
+use super::DesignError;
 use crate::dynamics::{InitialState, MetricsSpec, Observer, Recorder, SimError, SimSetup};
 use crate::model::{Design, RollController};
 use crate::problem::Problem;
@@ -22,8 +21,6 @@ use crate::statics::{capacity_given_up, roll_stiffness};
 
 /// The report's heading of the section.
 pub const HEADING: &str = "Roll";
-/// The rolling-moment step K (starboard down positive), N·m.
-pub const ROLL_MOMENT_NM: f64 = 20.0;
 /// When the step starts, s.
 pub const STEP_START_S: f64 = 1.0;
 /// Simulated time, s.
@@ -34,7 +31,7 @@ pub const SAMPLE_INTERVAL_S: f64 = 0.02;
 /// The reserve whose cost is shown when the problem keeps none, deg.
 pub const EXAMPLE_RESERVE_DEG: f64 = 5.0;
 /// The label of case (a).
-pub const PAPER_LABEL: &str = "(a) paper's, no roll control";
+pub const PAPER_LABEL: &str = "(a) no roll control";
 
 /// The roll mode of a linearised loop (MODEL.md section 11).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -107,6 +104,8 @@ pub struct RollReport {
     /// y_e ≠ 0: a difference δ_r − δ_l rolls the towfish.
     pub roll_authority: bool,
     pub roll_moment_nm: f64,
+    /// The pitch gains of the runs (K_p, K_d, K_i), the problem file's units.
+    pub pitch_gains: [f64; 3],
     pub step_start_s: f64,
     pub horizon_s: f64,
     /// Settling band on |φ|, deg.
@@ -132,16 +131,17 @@ impl Observer<Sample6> for SplitMax {
     }
 }
 
-/// The section's run with roll gains `gains`: the nominal condition, the file's pitch PID and
-/// actuator, from trim, [`ROLL_MOMENT_NM`] from [`STEP_START_S`], [`HORIZON_S`].
-pub fn roll_setup(p: &Problem, design: Design, gains: RollController) -> SixDofSetup {
+/// The section's run with roll gains `gains`: the nominal condition, the problem's pitch PID
+/// and actuator, from trim, a rolling-moment step of `moment` N·m from [`STEP_START_S`],
+/// [`HORIZON_S`].
+pub fn roll_setup(p: &Problem, design: Design, gains: RollController, moment: f64) -> SixDofSetup {
     let mut base = SimSetup::nominal(p, design)
         .with_initial(InitialState::Trim)
         .with_horizon(HORIZON_S);
     base.output_interval = Some(SAMPLE_INTERVAL_S);
     SixDofSetup::new(base, p.lateral.clone())
         .with_roll_gains(gains)
-        .with_roll_moment(ROLL_MOMENT_NM, STEP_START_S)
+        .with_roll_moment(moment, STEP_START_S)
 }
 
 fn run_case(
@@ -149,8 +149,9 @@ fn run_case(
     design: Design,
     label: String,
     gains: RollController,
+    moment: f64,
 ) -> Result<RollCase, SimError> {
-    let setup = roll_setup(p, design, gains);
+    let setup = roll_setup(p, design, gains, moment);
     let spec = MetricsSpec {
         band: p.simulation.band,
         ..MetricsSpec::default()
@@ -217,34 +218,48 @@ fn reserve_of(p: &Problem) -> RollReserve {
     }
 }
 
-/// The section's runs and numbers for `design` (the report's max-margin placement): case (a)
-/// always, case (b) with `tuned` labelled "(b) `gains_source`" when given and the elevators
-/// have roll authority. `Err` only when an integrator fails; a run that cannot be set up
-/// (no roll inertia, no trim) is `not_simulated`.
+/// The section's runs and numbers for `design` (the recommended placement, `p` the problem
+/// with the recommended pitch gains): case (a) without roll control always, case (b) with
+/// `tuned` labelled "(b) `gains_source`" when given and the elevators have roll authority,
+/// both under the rolling-moment step `moment` (N·m: the file's first roll step; `None`: the
+/// file states none, nothing is run). `Err` only when an integrator fails; a run that cannot
+/// be set up (no roll inertia, no trim) is `not_simulated`.
 pub fn roll_report(
     p: &Problem,
     design: Design,
     tuned: Option<RollController>,
     gains_source: &str,
-) -> Result<RollReport, ReportError> {
+    moment: Option<f64>,
+) -> Result<RollReport, DesignError> {
     let cond = &p.envelope[0];
     let authority = p.lateral.elevator_offset != 0.0;
     let mut wanted = vec![(PAPER_LABEL.to_string(), RollController::default())];
     if let (true, Some(g)) = (authority, tuned) {
         wanted.push((format!("(b) {gains_source}"), g));
     }
-    let runs: Result<Vec<RollCase>, SimError> = wanted
-        .into_iter()
-        .map(|(label, g)| run_case(p, design, label, g))
-        .collect();
-    let (cases, not_simulated) = match runs {
-        Ok(c) => (c, None),
-        Err(e) if is_refusal(&e) => (Vec::new(), Some(e.to_string())),
-        Err(source) => {
-            return Err(ReportError::Simulation {
-                scenario: "roll".into(),
-                source,
-            });
+    let (cases, not_simulated) = match moment {
+        None => (
+            Vec::new(),
+            Some(
+                "the problem states no rolling-moment step ([tuning] roll_disturbances_nm), so none is run"
+                    .to_string(),
+            ),
+        ),
+        Some(k) => {
+            let runs: Result<Vec<RollCase>, SimError> = wanted
+                .into_iter()
+                .map(|(label, g)| run_case(p, design, label, g, k))
+                .collect();
+            match runs {
+                Ok(c) => (c, None),
+                Err(e) if is_refusal(&e) => (Vec::new(), Some(e.to_string())),
+                Err(source) => {
+                    return Err(DesignError::Simulation {
+                        scenario: "roll".into(),
+                        source,
+                    });
+                }
+            }
         }
     };
     Ok(RollReport {
@@ -252,7 +267,8 @@ pub fn roll_report(
         design,
         elevator_offset_m: p.lateral.elevator_offset,
         roll_authority: authority,
-        roll_moment_nm: ROLL_MOMENT_NM,
+        roll_moment_nm: moment.unwrap_or(0.0),
+        pitch_gains: [p.controller.kp, p.controller.kd, p.controller.ki],
         step_start_s: STEP_START_S,
         horizon_s: HORIZON_S,
         band_deg: p.simulation.band.to_degrees(),
