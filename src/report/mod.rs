@@ -281,23 +281,60 @@ pub fn render(p: &Problem, d: &Designed, ex: Exhibits) -> Result<Report, ReportE
         p.name
     ));
     design::design_box(&mut doc, rec);
+    let c = &rec.configuration;
+    let gains = format!(
+        "({}, {}, {})",
+        fmt::f(c.gains.kp, 4),
+        fmt::f(c.gains.kd, 4),
+        fmt::f(c.gains.ki, 4)
+    );
+    let area = if c.elevator_area_m2 == c.file_elevator_area_m2 {
+        format!("the file's elevators ({} m² each)", fmt::f(c.elevator_area_m2, 4))
+    } else {
+        format!(
+            "the elevators as the design sized them ({} m² each; the file's are {} m²)",
+            fmt::f(c.elevator_area_m2, 4),
+            fmt::f(c.file_elevator_area_m2, 4)
+        )
+    };
+    let mut at = doc.blocks.len();
     inputs::inputs_section(&mut doc, p, &rec.problem_sha256);
+    shows(&mut doc, &mut at, "the problem file as given.".into());
     statics::limits_section(&mut doc, &placed);
+    shows(&mut doc, &mut at, format!("{area} at every envelope condition; statics, no gains."));
     statics::case_section(&mut doc, sized, &placed);
+    shows(&mut doc, &mut at, format!("the file's `[[point]]`s with {area}; statics, no gains."));
     statics::region_section(&mut doc, sized, &placed)?;
+    shows(&mut doc, &mut at, format!("every placement of the box with {area}; statics, no gains."));
     design_map::design_map_section(&mut doc, sized, &ex.map)?;
+    shows(
+        &mut doc,
+        &mut at,
+        format!(
+            "the recommended gains {gains} ({}) at every placement of the box, over the tuning set's conditions × disturbances × actuators, with {area}.",
+            c.gains_source.words()
+        ),
+    );
     statics::placement_section(&mut doc, sized, &placed);
+    shows(&mut doc, &mut at, format!("the max-margin placement of {area} (the recommended placement is {} mm, {} mm).", fmt::f(c.point_x_m * 1e3, 1), fmt::f(c.cg_x_m * 1e3, 1)));
     foil::foil_section(&mut doc, sized, &placed)?;
+    shows(&mut doc, &mut at, format!("the elevator section of {area}."));
     dynamics::scenarios_section(&mut doc, sized, &ex.scenarios)?;
+    shows(
+        &mut doc,
+        &mut at,
+        "the file's own `[[scenario]]`s as written (each its own placement, the file's gains and actuator unless it sets its own, the disturbance it names): the paper's cases, not the recommended design.".into(),
+    );
     if let Some((t, scenarios)) = &ex.tuning {
         tuning::tuning_section(&mut doc, sized, t, scenarios)?;
-        doc.para(format!(
-            "**Recommended pitch gains:** ({}, {}, {}), {} (see the recommended design above, which judges them).",
-            fmt::f(rec.configuration.gains.kp, 4),
-            fmt::f(rec.configuration.gains.kd, 4),
-            fmt::f(rec.configuration.gains.ki, 4),
-            rec.configuration.gains_source.words()
-        ));
+        shows(
+            &mut doc,
+            &mut at,
+            format!(
+                "the file's gains and the tune's answer over the tuning set (its designs × conditions × disturbance steps × actuators), {area}. The recommended gains are {gains}, {}: the recommended design above judges them.",
+                c.gains_source.words()
+            ),
+        );
         tuning::retuned_section(&mut doc, &ex.retuned);
         if let Some(sea) = &t.sea {
             sea_tuning::sea_tuning_section(&mut doc, sized, sea, t.evaluations);
@@ -308,8 +345,11 @@ pub fn render(p: &Problem, d: &Designed, ex: Exhibits) -> Result<Report, ReportE
     }
     sea_tuning::placement_sea_section(&mut doc, &ex.placement_sea);
     roll_section::roll_section(&mut doc, &ex.roll)?;
+    at = doc.blocks.len();
     let tow = tow::tow_section(&mut doc, sized)?;
+    shows(&mut doc, &mut at, "the file's cable at every envelope speed and tow force (the tow depends on them, not on placement or gains).".into());
     let sea = sea::sea_section(&mut doc, sized)?;
+    shows(&mut doc, &mut at, "the file's cable scenarios as written (their own placement and gains, the file's actuator): not the recommended design, which the verdict table judges in the sea states.".into());
     let map = ex.map.ok();
     let summary = Summary {
         design: rec.clone(),
@@ -332,6 +372,19 @@ pub fn render(p: &Problem, d: &Designed, ex: Exhibits) -> Result<Report, ReportE
         summary,
         design_map: map,
     })
+}
+
+/// After the first heading at or after block `*at`, a line saying what configuration the
+/// section shows; `*at` then moves past the section's blocks.
+fn shows(doc: &mut Document, at: &mut usize, text: String) {
+    if let Some(i) = doc.blocks[*at..]
+        .iter()
+        .position(|b| matches!(b, Block::Heading { .. }))
+    {
+        doc.blocks
+            .insert(*at + i + 1, Block::Paragraph(format!("*Shows:* {text}")));
+    }
+    *at = doc.blocks.len();
 }
 
 /// Whether `dir` may be replaced by a report: absent, or a directory holding nothing but what a
