@@ -99,7 +99,8 @@ pub fn exhibits(p: &Problem, d: &Designed, map_grid: usize) -> Result<Exhibits, 
             .map(|(r, (i, s))| {
                 let mut before = scenarios[*i].clone();
                 before.trajectory = None;
-                r.map(|after| (before, after)).map_err(|e| simulation(&s.name, e))
+                r.map(|after| (before, after))
+                    .map_err(|e| simulation(&s.name, e))
             })
             .collect::<Result<_, _>>()?
     } else {
@@ -147,7 +148,9 @@ pub fn exhibits(p: &Problem, d: &Designed, map_grid: usize) -> Result<Exhibits, 
     let roll_source = match c.roll_source {
         super::RollSource::None => "",
         super::RollSource::File => "the file's roll gains",
-        super::RollSource::TunedLoopStable => "recommended roll gains (roll tune, every loop stable)",
+        super::RollSource::TunedLoopStable => {
+            "recommended roll gains (roll tune, every loop stable)"
+        }
         super::RollSource::TunedRollMode => "recommended roll gains (roll tune, roll mode stable)",
     };
     let roll_gains = c.roll_gains.map(|g| crate::model::RollController {

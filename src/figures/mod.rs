@@ -44,8 +44,8 @@ pub use region::{
     region_map_caption, region_map_with,
 };
 pub use roll::{
-    ROLL_ELEVATORS_TITLE, ROLL_RESPONSE_TITLE, roll_elevators, roll_elevators_caption,
-    RollOutcome, roll_response, roll_response_caption,
+    ROLL_ELEVATORS_TITLE, ROLL_RESPONSE_TITLE, RollOutcome, roll_elevators, roll_elevators_caption,
+    roll_response, roll_response_caption,
 };
 pub use sea::{cable_snapshots, pitch_rms_against_height, sea_time_series};
 pub use series::{LineStyle, Series, decimate};

@@ -289,7 +289,10 @@ pub fn render(p: &Problem, d: &Designed, ex: Exhibits) -> Result<Report, ReportE
         fmt::f(c.gains.ki, 4)
     );
     let area = if c.elevator_area_m2 == c.file_elevator_area_m2 {
-        format!("the file's elevators ({} m² each)", fmt::f(c.elevator_area_m2, 4))
+        format!(
+            "the file's elevators ({} m² each)",
+            fmt::f(c.elevator_area_m2, 4)
+        )
     } else {
         format!(
             "the elevators as the design sized them ({} m² each; the file's are {} m²)",
@@ -301,11 +304,23 @@ pub fn render(p: &Problem, d: &Designed, ex: Exhibits) -> Result<Report, ReportE
     inputs::inputs_section(&mut doc, p, &rec.problem_sha256);
     shows(&mut doc, &mut at, "the problem file as given.".into());
     statics::limits_section(&mut doc, &placed);
-    shows(&mut doc, &mut at, format!("{area} at every envelope condition; statics, no gains."));
+    shows(
+        &mut doc,
+        &mut at,
+        format!("{area} at every envelope condition; statics, no gains."),
+    );
     statics::case_section(&mut doc, sized, &placed);
-    shows(&mut doc, &mut at, format!("the file's `[[point]]`s with {area}; statics, no gains."));
+    shows(
+        &mut doc,
+        &mut at,
+        format!("the file's `[[point]]`s with {area}; statics, no gains."),
+    );
     statics::region_section(&mut doc, sized, &placed)?;
-    shows(&mut doc, &mut at, format!("every placement of the box with {area}; statics, no gains."));
+    shows(
+        &mut doc,
+        &mut at,
+        format!("every placement of the box with {area}; statics, no gains."),
+    );
     design_map::design_map_section(&mut doc, sized, &ex.map)?;
     shows(
         &mut doc,
@@ -316,9 +331,21 @@ pub fn render(p: &Problem, d: &Designed, ex: Exhibits) -> Result<Report, ReportE
         ),
     );
     statics::placement_section(&mut doc, sized, &placed);
-    shows(&mut doc, &mut at, format!("the max-margin placement of {area} (the recommended placement is {} mm, {} mm).", fmt::f(c.point_x_m * 1e3, 1), fmt::f(c.cg_x_m * 1e3, 1)));
+    shows(
+        &mut doc,
+        &mut at,
+        format!(
+            "the max-margin placement of {area} (the recommended placement is {} mm, {} mm).",
+            fmt::f(c.point_x_m * 1e3, 1),
+            fmt::f(c.cg_x_m * 1e3, 1)
+        ),
+    );
     foil::foil_section(&mut doc, sized, &placed)?;
-    shows(&mut doc, &mut at, format!("the elevator section of {area}."));
+    shows(
+        &mut doc,
+        &mut at,
+        format!("the elevator section of {area}."),
+    );
     dynamics::scenarios_section(&mut doc, sized, &ex.scenarios)?;
     shows(
         &mut doc,
