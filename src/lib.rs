@@ -23,8 +23,8 @@
 pub mod analysis;
 pub mod atomic;
 pub mod cable;
-pub mod design_map;
 pub mod design;
+pub mod design_map;
 pub mod dopri;
 pub mod dynamics;
 pub mod figures;

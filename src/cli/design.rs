@@ -82,7 +82,12 @@ fn render(r: &DesignRecord) -> String {
     out.push('\n');
     out.push_str("steps:\n");
     for s in &r.steps {
-        out.push_str(&format!("  {}: {}. {}.\n", s.step.words(), s.outcome, s.reason));
+        out.push_str(&format!(
+            "  {}: {}. {}.\n",
+            s.step.words(),
+            s.outcome,
+            s.reason
+        ));
     }
     if !r.risks.is_empty() {
         out.push_str("known risks:\n");

@@ -26,8 +26,8 @@ mod write;
 
 pub use pipeline::{AREA_STEP_M2, DesignOptions, Designed, design};
 pub use record::{
-    Configuration, DesignRecord, GainCandidate, GainsSource, PidGains, RequirementKind,
-    RollSource, Sense, Step, StepKind, Verdict,
+    Configuration, DesignRecord, GainCandidate, GainsSource, PidGains, RequirementKind, RollSource,
+    Sense, Step, StepKind, Verdict,
 };
 pub use verify::{Candidate, SeaRuns, mean_and_standard_error, on_design, verify, worst_margin};
 pub use write::written_design;

@@ -1,11 +1,11 @@
 //! The design pipeline's steps (see the module doc of [`super`]).
 
+use super::DesignError;
 use super::record::{
     Configuration, DesignRecord, GainCandidate, GainsSource, PidGains, RollSource, Step, StepKind,
     Verdict,
 };
 use super::verify::{Candidate, on_design, verify, worst_margin};
-use super::DesignError;
 use crate::analysis::{PlaceReport, place};
 use crate::design_map::{DesignMap, MapMetric, MapOptions, design_map};
 use crate::model::{Controller, Design, RollController};
@@ -146,7 +146,14 @@ pub fn design(
         }),
         Some(spec) => {
             let compare_sea = req.needs_sea_runs() && spec.sea.is_some();
-            match tune_with(&q, Some(chosen), opts.seed, spec.objective, compare_sea, progress) {
+            match tune_with(
+                &q,
+                Some(chosen),
+                opts.seed,
+                spec.objective,
+                compare_sea,
+                progress,
+            ) {
                 Ok(t) => {
                     candidates = gain_candidates(&q, &t);
                     let best = candidates
@@ -221,7 +228,8 @@ pub fn design(
     }
     let pitch = controller_with(&q.controller, &gains.array());
     // 4. roll.
-    let (roll, roll_source, roll_tune) = roll_step(&q, chosen, &pitch, opts.seed, progress, &mut steps)?;
+    let (roll, roll_source, roll_tune) =
+        roll_step(&q, chosen, &pitch, opts.seed, progress, &mut steps)?;
     // 5. verification.
     q.tow.r_cx = chosen.r_cx;
     q.vehicle.x_g = chosen.x_g;
@@ -339,7 +347,8 @@ fn candidate<'a>(
 /// Worst settling time of the tuning set's step scenarios at `c`'s design.
 fn settling_of(c: &Candidate) -> Result<Option<f64>, DesignError> {
     let spec = c.problem.tuning.as_ref().ok_or(TuneError::NoSpec)?;
-    let s = crate::tuning::design_scenarios(c.problem, spec, super::verify::DESIGN_NAME, &c.design)?;
+    let s =
+        crate::tuning::design_scenarios(c.problem, spec, super::verify::DESIGN_NAME, &c.design)?;
     let g = [c.pitch.kp, c.pitch.kd, c.pitch.ki];
     Ok(crate::tuning::gains_report(&s, &c.pitch, &g, spec.band)?.worst_settling_time_s)
 }
@@ -403,7 +412,10 @@ fn gain_candidates(q: &Problem, t: &TuneReport) -> Vec<GainCandidate> {
                     .reduce(f64::max);
                 let l = l.to_degrees();
                 miss(
-                    format!("peak pitch {} > {l}°", v.map_or("n/a".into(), |v| format!("{v:.3}°"))),
+                    format!(
+                        "peak pitch {} > {l}°",
+                        v.map_or("n/a".into(), |v| format!("{v:.3}°"))
+                    ),
                     v,
                     l,
                 );
@@ -430,7 +442,11 @@ fn gain_candidates(q: &Problem, t: &TuneReport) -> Vec<GainCandidate> {
     let mut out = Vec::new();
     match &t.sea {
         Some(sea) => {
-            for label in [GainSetLabel::Sea, GainSetLabel::Settling, GainSetLabel::Paper] {
+            for label in [
+                GainSetLabel::Sea,
+                GainSetLabel::Settling,
+                GainSetLabel::Paper,
+            ] {
                 if let Some(set) = sea.gain_sets.iter().find(|g| g.label == label) {
                     let (screen_failures, screen_shortfall) =
                         screen(set.worst_settling_time_s, set.settled, set.steps, Some(set));
@@ -456,12 +472,8 @@ fn gain_candidates(q: &Problem, t: &TuneReport) -> Vec<GainCandidate> {
                 (GainsSource::SettlingTune, &t.tuned),
                 (GainsSource::File, &t.paper),
             ] {
-                let (screen_failures, screen_shortfall) = screen(
-                    g.worst_settling_time_s,
-                    g.settled,
-                    g.scenarios.len(),
-                    None,
-                );
+                let (screen_failures, screen_shortfall) =
+                    screen(g.worst_settling_time_s, g.settled, g.scenarios.len(), None);
                 out.push(GainCandidate {
                     source,
                     gains: PidGains {
@@ -547,7 +559,10 @@ fn roll_step(
                 outcome: if file.is_off() {
                     "no roll control".into()
                 } else {
-                    format!("the file's roll gains ({}, {}, {})", file.kp, file.kd, file.ki)
+                    format!(
+                        "the file's roll gains ({}, {}, {})",
+                        file.kp, file.kd, file.ki
+                    )
                 },
                 reason: if q.lateral.elevator_offset <= 0.0 {
                     "the elevators have no lateral offset: no roll authority".into()
@@ -596,7 +611,8 @@ fn roll_step(
                 format!(
                     "{} {}",
                     v.quantity,
-                    v.value.map_or("n/a".into(), |x| format!("{x:.4} {}", v.unit))
+                    v.value
+                        .map_or("n/a".into(), |x| format!("{x:.4} {}", v.unit))
                 )
             })
             .collect();
@@ -662,7 +678,9 @@ fn risks(q: &Problem, verdicts: &[Verdict], roll: Option<RollController>) -> Vec
         out.push("no sea requirement is stated: the towfish's pitch in waves is not judged".into());
     }
     if roll.is_none_or(|r| r.is_off()) && !judged(super::RequirementKind::HeadingStable) {
-        out.push("heading stability is not judged (no roll control, heading_stable not stated)".into());
+        out.push(
+            "heading stability is not judged (no roll control, heading_stable not stated)".into(),
+        );
     }
     if !judged(super::RequirementKind::Heel) && q.lateral.elevator_offset > 0.0 {
         out.push("heel after a rolling moment is not judged (no heel_deg)".into());

@@ -140,7 +140,9 @@ fn settling_verdict(c: &Candidate, limit: f64) -> Result<Verdict, DesignError> {
             .unwrap_or(f64::INFINITY)
             .total_cmp(&b.settling_time_s.unwrap_or(f64::INFINITY))
     });
-    let decided = unsettled.or(worst).map_or(String::new(), |s| s.scenario.clone());
+    let decided = unsettled
+        .or(worst)
+        .map_or(String::new(), |s| s.scenario.clone());
     Ok(Verdict::judge(
         RequirementKind::Settling,
         "worst step settling time",
@@ -263,7 +265,10 @@ pub fn sea_verdicts(p: &Problem, runs: &[SeaRuns]) -> Vec<Verdict> {
     };
     let mut out = Vec::new();
     for lim in &r.pitch_rms {
-        let sets: Vec<&SeaRuns> = runs.iter().filter(|s| s.sea_state == lim.sea_state).collect();
+        let sets: Vec<&SeaRuns> = runs
+            .iter()
+            .filter(|s| s.sea_state == lim.sea_state)
+            .collect();
         let rows = sets
             .iter()
             .map(|s| {
@@ -289,9 +294,10 @@ pub fn sea_verdicts(p: &Problem, runs: &[SeaRuns]) -> Vec<Verdict> {
         let rows = runs
             .iter()
             .flat_map(|s| {
-                s.peak_pitch_deg.iter().zip(&s.seeds).map(|(&v, seed)| {
-                    (v, format!("{} seed {seed}", s.scenario), String::new())
-                })
+                s.peak_pitch_deg
+                    .iter()
+                    .zip(&s.seeds)
+                    .map(|(&v, seed)| (v, format!("{} seed {seed}", s.scenario), String::new()))
             })
             .collect();
         if let Some((v, who, _)) = worst_of(rows) {

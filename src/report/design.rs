@@ -79,10 +79,16 @@ pub fn value_text(v: &Verdict) -> String {
 /// The verdict table: requirement, value, limit, pass/fail, margin, the run that decided it.
 pub fn verdict_table(r: &DesignRecord) -> TableData {
     Columns::<&Verdict>::new()
-        .col("requirement", |v| format!("{} (`{}`)", v.quantity, v.requirement.key()))
+        .col("requirement", |v| {
+            format!("{} (`{}`)", v.quantity, v.requirement.key())
+        })
         .col("value", |v| value_text(v))
-        .col("limit", |v| format!("{} {}", v.sense.symbol(), number(v.limit, &v.unit)))
-        .col("verdict", |v| if v.pass { "PASS".into() } else { "FAIL".into() })
+        .col("limit", |v| {
+            format!("{} {}", v.sense.symbol(), number(v.limit, &v.unit))
+        })
+        .col("verdict", |v| {
+            if v.pass { "PASS".into() } else { "FAIL".into() }
+        })
         .col("margin", |v| {
             v.margin
                 .filter(|m| m.is_finite())
@@ -99,10 +105,22 @@ pub fn verdict_table(r: &DesignRecord) -> TableData {
 pub fn configuration_table(r: &DesignRecord) -> TableData {
     let c = &r.configuration;
     let mut rows: Vec<(String, String)> = vec![
-        ("towing point r_cx (forward of CB)".into(), format!("{:.1} mm", c.point_x_m * 1e3)),
-        ("towing point h_c (above CB)".into(), format!("{:.1} mm", c.point_height_m * 1e3)),
-        ("CG x_g (forward of CB)".into(), format!("{:.1} mm", c.cg_x_m * 1e3)),
-        ("CG z_g (below CB)".into(), format!("{:.1} mm", c.cg_z_m * 1e3)),
+        (
+            "towing point r_cx (forward of CB)".into(),
+            format!("{:.1} mm", c.point_x_m * 1e3),
+        ),
+        (
+            "towing point h_c (above CB)".into(),
+            format!("{:.1} mm", c.point_height_m * 1e3),
+        ),
+        (
+            "CG x_g (forward of CB)".into(),
+            format!("{:.1} mm", c.cg_x_m * 1e3),
+        ),
+        (
+            "CG z_g (below CB)".into(),
+            format!("{:.1} mm", c.cg_z_m * 1e3),
+        ),
         (
             "elevator area (each)".into(),
             if c.elevator_area_m2 == c.file_elevator_area_m2 {

@@ -4,6 +4,7 @@
 //! map's points, when the problem is tuned) and `roll_response.csv` (the Roll section's runs). The directory is replaced
 //! atomically: a failed run leaves the previous report as it was.
 
+mod anchors;
 pub mod columns;
 pub mod design;
 pub mod design_map;
@@ -22,7 +23,7 @@ pub mod tables;
 mod tow;
 mod tuning;
 
-pub use document::{Block, Document};
+pub use document::{Block, Document, slug};
 
 use std::path::Path;
 

@@ -20,8 +20,8 @@ pub use gains_report::{
     AngleLoop, GainsReport, Linearised, Pitch, Roll, ScenarioPerformance, settled_and_worst,
 };
 pub use roll::{
-    RollGainsReport, RollScenario, RollScenarioPerformance, RollTuneReport, roll_gains_report, roll_progress_steps,
-    roll_scenarios, tune_roll, tune_roll_with,
+    RollGainsReport, RollScenario, RollScenarioPerformance, RollTuneReport, roll_gains_report,
+    roll_progress_steps, roll_scenarios, tune_roll, tune_roll_with,
 };
 pub use scenarios::{
     Scenario, TuneScenario, design_scenarios, scenario_name, tuning_condition, tuning_designs,
@@ -29,8 +29,8 @@ pub use scenarios::{
 };
 pub use sea::{
     GainSetLabel, PlacementSea, SeaCase, SeaCheck, SeaCheckStatus, SeaGainSet, SeaLoop,
-    SeaObjective, SeaPerformance, SeaStateWorst, SeaTuning, check_case, check_realisation, design_sea, placement_sea,
-    sea_gain_set, sea_loops, sea_scenario_name,
+    SeaObjective, SeaPerformance, SeaStateWorst, SeaTuning, check_case, check_realisation,
+    design_sea, placement_sea, sea_gain_set, sea_loops, sea_scenario_name,
 };
 pub use search::{Progress, SearchOutcome, Silent, progress_steps, search};
 
