@@ -5,6 +5,7 @@ mod common;
 
 mod columns;
 mod design_map;
+mod document_blocks;
 mod figure_legibility;
 mod fresh;
 mod report;
