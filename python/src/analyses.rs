@@ -1,9 +1,11 @@
-//! `place`, `tune_gains`, `report`, `tow`: the CLI's library calls, returning its JSON.
+//! `place`, `tune_gains`, `report`, `tow`, `design_map`, `design`: the CLI's library calls,
+//! returning its JSON.
 
 use std::path::PathBuf;
 
 use pyo3::prelude::*;
 use towfish_opt::analysis::{TowRequest, place as place_all, tow as tow_all};
+use towfish_opt::design::{DesignOptions, design as design_all};
 use towfish_opt::design_map::{
     DEFAULT_GRID, MapGains, MapMetric, MapOptions, design_map as map_of, resolve_gains,
 };
@@ -231,4 +233,26 @@ pub fn design_map(
         })
         .map_err(|e| errors::map(&e))?;
     Ok((json(&map), map.best.is_some()))
+}
+
+/// `design --json` on a pool of `threads`, without the GIL.
+/// The record's `problem_sha256` is of the text the problem was read from, as the CLI's.
+#[pyfunction]
+#[pyo3(signature = (problem, seed = None, threads = None))]
+pub fn design(
+    py: Python<'_>,
+    problem: &Bound<'_, NativeProblem>,
+    seed: Option<u64>,
+    threads: Option<usize>,
+) -> PyResult<String> {
+    let np = problem.get();
+    let opts = DesignOptions {
+        seed,
+        map_grid: DEFAULT_GRID,
+    };
+    let pool = pool(threads)?;
+    let d = py
+        .allow_threads(|| pool.install(|| design_all(&np.problem, &np.text, &opts, &Silent)))
+        .map_err(|e| errors::design(&e))?;
+    Ok(json(&d.record))
 }

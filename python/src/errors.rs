@@ -156,3 +156,16 @@ pub fn map(e: &towfish_opt::design_map::MapError) -> PyErr {
         }
     }
 }
+
+/// A design error: as the analysis it came from (the CLI's exit codes); a failed edit of the
+/// problem text is bad input.
+pub fn design(e: &towfish_opt::design::DesignError) -> PyErr {
+    use towfish_opt::design::DesignError;
+    match e {
+        DesignError::Placement(_) => SolverError::new_err(e.to_string()),
+        DesignError::Tune(t) => tune(t),
+        DesignError::Tow(t) => tow(t),
+        DesignError::Map(m) => map(m),
+        DesignError::Edit(_) => bad_input(e.to_string(), Vec::new()),
+    }
+}

@@ -124,6 +124,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(analyses::report, m)?)?;
     m.add_function(wrap_pyfunction!(analyses::tow, m)?)?;
     m.add_function(wrap_pyfunction!(analyses::design_map, m)?)?;
+    m.add_function(wrap_pyfunction!(analyses::design, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     m.add("TowfishError", py.get_type::<errors::TowfishError>())?;
     m.add("ProblemError", py.get_type::<errors::ProblemError>())?;

@@ -8,7 +8,8 @@ use pyo3::types::PyDict;
 use rayon::prelude::*;
 use towfish_opt::analysis::{
     ByKind, GridField, ModeOverride, RunOptions, RunnableError, ScenarioOverrides, ScenarioRun,
-    SeaRun, SeaRunOptions, SeaRunSummary, check_runnable, run_cable_scenarios_each, run_scenario, select_scenarios,
+    SeaRun, SeaRunOptions, SeaRunSummary, check_runnable, run_cable_scenarios_each, run_scenario,
+    select_scenarios,
 };
 use towfish_opt::dynamics::Integrator;
 use towfish_opt::model::{DisturbanceStep, ScenarioSpec, TranslationMode};

@@ -25,6 +25,7 @@ __all__ = [
     "TuneReport",
     "TowReport",
     "DesignMap",
+    "DesignRecord",
     "ReportResult",
     "place",
     "simulate",
@@ -32,6 +33,7 @@ __all__ = [
     "report",
     "tow",
     "design_map",
+    "design",
     "TowfishError",
     "ProblemError",
     "SolverError",
@@ -207,6 +209,18 @@ class DesignMap(Record):
         return np.array(v, dtype=np.float64).reshape(n, n)
 
 
+class DesignRecord(Record):
+    """``design --json``: the recommended towfish. ``steps`` (step, outcome, reason),
+    ``gain_candidates`` (source, gains, screen_failures, screen_shortfall), ``configuration``
+    (point_x_m, cg_x_m, point_height_m, cg_z_m, elevator_area_m2, file_elevator_area_m2,
+    fin_area_m2, gains, gains_source, actuators, roll_gains, roll_source), ``verdicts``
+    (requirement, quantity, value, limit, sense, unit, pass, margin, decided_by, detail; read
+    ``pass`` as ``v["pass"]``, a keyword in Python), ``meets_requirements`` (every verdict
+    passes) and ``risks``."""
+
+    meets_requirements: bool
+
+
 class ReportResult(Record):
     """``report``: ``summary`` (the report's summary.json), ``unmet_requirements`` (empty
     when the design meets them), ``figures`` (count) and ``out`` (the directory)."""
@@ -318,6 +332,18 @@ def design_map(
     data = json.loads(text)
     data["has_best"] = has_best
     return DesignMap(data)
+
+
+def design(
+    problem: Problem, seed: Optional[int] = None, threads: Optional[int] = None
+) -> DesignRecord:
+    """One recommended towfish that meets the problem's ``[requirements]`` (``towfish-opt
+    design``): placement, elevators resized when needed, gains screened, roll gains, then every
+    requirement judged on it with the nonlinear models, on ``threads`` workers (default: all
+    cores; the answer is the same for any number) with the GIL released. ``seed`` overrides the
+    tuning seed. A requirement missed is a verdict (``meets_requirements`` False), not an
+    exception."""
+    return DesignRecord(json.loads(_native.design(problem._native, seed, threads)))
 
 
 def tow(

@@ -241,6 +241,26 @@ class DesignMap(Record):
     @property
     def values(self) -> FloatArray: ...
 
+class DesignRecord(Record):
+    """`design --json`: problem, problem_sha256 (of the problem's text), tool_version, seed,
+    steps (step, outcome, reason), gain_candidates (source, gains, screen_failures,
+    screen_shortfall), configuration (point_x_m, cg_x_m, point_height_m, cg_z_m,
+    elevator_area_m2, file_elevator_area_m2, fin_area_m2, gains {kp, kd, ki}, gains_source,
+    actuators, roll_gains, roll_source), verdicts (requirement, quantity, value, limit, sense,
+    unit, pass, margin, decided_by, detail; `pass` read as v["pass"]), meets_requirements
+    (every verdict passes), risks."""
+
+    problem: str
+    problem_sha256: str
+    tool_version: str
+    seed: Optional[int]
+    steps: List[Record]
+    gain_candidates: List[Record]
+    configuration: Record
+    verdicts: List[Record]
+    meets_requirements: bool
+    risks: List[str]
+
 class ReportResult(Record):
     """What `report` wrote: summary (summary.json), unmet_requirements, figures, out."""
 
@@ -313,6 +333,12 @@ def design_map(
 ) -> DesignMap:
     """The dynamic design map: worst settling time (or pitch RMS) at every grid point."""
     ...
+
+def design(
+    problem: Problem, seed: Optional[int] = None, threads: Optional[int] = None
+) -> DesignRecord:
+    """The recommended towfish for the problem's [requirements], every requirement judged on
+    it; on `threads` workers (the same answer for any number), GIL released."""
 
 def tow(
     problem: Problem,

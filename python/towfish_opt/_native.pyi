@@ -57,6 +57,9 @@ def design_map(
     seed: Optional[int] = None,
     threads: Optional[int] = None,
 ) -> Tuple[str, bool]: ...
+def design(
+    problem: NativeProblem, seed: Optional[int] = None, threads: Optional[int] = None
+) -> str: ...
 def tow(
     problem: NativeProblem,
     speeds_mps: List[float] = ...,
