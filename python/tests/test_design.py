@@ -11,23 +11,12 @@ from test_tune_report import _small_report_problem_text
 VERDICT_FIELDS = {"requirement", "value", "limit", "pass", "margin", "decided_by"}
 
 
-def _small_design_problem_text() -> str:
-    """The report tests' reduced kim2020 (small swarms, short horizons) with its requirements
-    cut to one sea state and one seed: the whole design in about 2 CPU-s."""
-    text = _small_report_problem_text()
-    for old, new in (
-        ("pitch_rms_deg = { ss3 = 0.5, ss4 = 1.0 }", "pitch_rms_deg = { ss3 = 0.5 }"),
-        ("seeds = 4\n", "seeds = 1\n"),
-    ):
-        assert old in text, old
-        text = text.replace(old, new)
-    return text
-
-
 @pytest.fixture(scope="module")
 def small(tmp_path_factory):
+    """The report tests' reduced kim2020 (small swarms, short horizons, the sea requirement in
+    ss3 over one seed): the whole design in about 1.5 CPU-s."""
     path = tmp_path_factory.mktemp("design") / "small.toml"
-    path.write_text(_small_design_problem_text())
+    path.write_text(_small_report_problem_text())
     return path
 
 

@@ -59,5 +59,8 @@ def test_tow_bad_input(kim):
     d.pop("sea_state", None)
     for k in ("sea_states", "max_settling_s", "check_horizon_s"):  # the sea objective's keys
         d["tuning"].pop(k, None)
+    # ... and the requirements judged on the cable (sea runs, the tow table).
+    for k in ("pitch_rms_deg", "seeds", "cable_safety_factor", "design_depth_m", "max_cable_m"):
+        d["requirements"].pop(k, None)
     with pytest.raises(tf.ProblemError, match="no \\[cable\\]"):
         tf.tow(tf.Problem.from_dict(d))

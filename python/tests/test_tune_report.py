@@ -70,8 +70,9 @@ def _kim2020_edited(edits, count: int = -1) -> str:
 
 
 def _small_report_problem_text() -> str:
-    """kim2020 with small swarms and short horizons (tests/report/fresh.rs's small_kim2020): the
-    report's plumbing at a fraction of the full tune's cost. The committed results are checked
+    """kim2020 with small swarms and short horizons (tests/report/fresh.rs's small_kim2020), its
+    sea requirement in ss3 alone over one seed: the report's (and design's) plumbing at a
+    fraction of the full tune's cost. The committed results are checked
     against the full problem by the Rust suite (tests/report)."""
     return _kim2020_edited([
         ("particles = 24\n", "particles = 4\n"),
@@ -83,6 +84,8 @@ def _small_report_problem_text() -> str:
             "roll_particles = 4\nroll_iterations = 2\nroll_polish_iterations = 3\n",
         ),
         ('sea_states = ["ss3", "ss4"]', 'sea_states = ["ss3"]'),
+        ("pitch_rms_deg = { ss3 = 0.5, ss4 = 1.0 }", "pitch_rms_deg = { ss3 = 0.5 }"),
+        ("seeds = 4\n", "seeds = 1\n"),
         ("check_horizon_s = 400.0", "check_horizon_s = 70.0"),
         ("horizon_s = 1500.0", "horizon_s = 60.0"),
         ("horizon_s = 660.0", "horizon_s = 70.0"),
@@ -128,6 +131,7 @@ def _reduced_sea_problem_text() -> str:
         ("iterations = 25", "iterations = 3"),
         ("polish_iterations = 40", "polish_iterations = 4"),
         ('sea_states = ["ss3", "ss4"]', 'sea_states = ["ss3"]'),
+        ("pitch_rms_deg = { ss3 = 0.5, ss4 = 1.0 }", "pitch_rms_deg = { ss3 = 0.5 }"),
         ("check_horizon_s = 400.0", "check_horizon_s = 100.0"),
     ], count=1)
 
