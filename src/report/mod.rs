@@ -281,7 +281,8 @@ pub fn render(p: &Problem, d: &Designed, ex: Exhibits) -> Result<Report, ReportE
         env!("CARGO_PKG_VERSION"),
         p.name
     ));
-    design::design_box(&mut doc, rec);
+    doc.boxed(|b| design::design_box(b, rec));
+    doc.contents();
     let c = &rec.configuration;
     let gains = format!(
         "({}, {}, {})",
