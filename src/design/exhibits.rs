@@ -22,8 +22,10 @@ pub const SAMPLE_INTERVAL_S: f64 = 0.1;
 /// What the report draws besides the record.
 #[derive(Debug, Clone)]
 pub struct Exhibits {
-    /// The file's elevators as the design sized them: every exhibit's problem but the roll's.
+    /// The file's elevators as the design sized them: the dynamic exhibits' problem.
     pub sized: Problem,
+    /// `place` on the file's problem as given (its elevators): the static sections'.
+    pub file_place: crate::analysis::PlaceReport,
     /// The file's pitch-plane scenarios, as the file gives them.
     pub scenarios: Vec<ScenarioRun>,
     /// The tune and its scenario set.
@@ -160,6 +162,7 @@ pub fn exhibits(p: &Problem, d: &Designed, map_grid: usize) -> Result<Exhibits, 
     });
     let roll = roll_report(&d.problem, design, roll_gains, roll_source, moment)?;
     Ok(Exhibits {
+        file_place: crate::analysis::place(p, None)?,
         sized,
         scenarios,
         tuning,

@@ -14,7 +14,7 @@ mod fmt;
 pub mod foil;
 mod inputs;
 pub use crate::design::roll;
-mod roll_section;
+pub mod roll_section;
 mod sea;
 mod sea_tuning;
 pub mod six_dof_tables;
@@ -270,7 +270,7 @@ pub fn generate_with(
 pub fn render(p: &Problem, d: &Designed, ex: Exhibits) -> Result<Report, ReportError> {
     let rec = &d.record;
     let sized = &ex.sized;
-    let placed = d.place.clone();
+    let placed = ex.file_place.clone();
     let mut doc = Document {
         title: format!("Towfish design report: {}", p.name),
         blocks: Vec::new(),
@@ -290,11 +290,20 @@ pub fn render(p: &Problem, d: &Designed, ex: Exhibits) -> Result<Report, ReportE
         fmt::f(c.gains.kd, 4),
         fmt::f(c.gains.ki, 4)
     );
+    let file_area = format!(
+        "the file's elevators ({} m² each{})",
+        fmt::f(c.file_elevator_area_m2, 4),
+        if c.elevator_area_m2 == c.file_elevator_area_m2 {
+            String::new()
+        } else {
+            format!(
+                "; the design resizes them to {} m²",
+                fmt::f(c.elevator_area_m2, 4)
+            )
+        }
+    );
     let area = if c.elevator_area_m2 == c.file_elevator_area_m2 {
-        format!(
-            "the file's elevators ({} m² each)",
-            fmt::f(c.elevator_area_m2, 4)
-        )
+        file_area.clone()
     } else {
         format!(
             "the elevators as the design sized them ({} m² each; the file's are {} m²)",

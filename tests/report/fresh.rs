@@ -66,6 +66,11 @@ pub fn small_kim2020() -> String {
         ),
         ("sea_states = [\"ss3\", \"ss4\"]", "sea_states = [\"ss3\"]"),
         ("check_horizon_s = 400.0", "check_horizon_s = 70.0"),
+        (
+            "pitch_rms_deg = { ss3 = 0.5, ss4 = 1.0 }",
+            "pitch_rms_deg = { ss3 = 0.5 }",
+        ),
+        ("seeds = 4\n", "seeds = 1\n"),
         ("horizon_s = 1500.0", "horizon_s = 60.0"),
         ("horizon_s = 660.0", "horizon_s = 70.0"),
     ] {

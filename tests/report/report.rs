@@ -120,7 +120,9 @@ fn assert_committed_report_is_fresh(
 
 #[test]
 fn committed_kim2020_results_are_not_stale() {
-    let now = assert_committed_report_is_fresh(fresh::kim2020(), None, "kim2020", 0);
+    // kim2020 misses its requirements (exit 1: settling, pitch RMS, heel; issue 26 is the
+    // actuator-aware sea tune that would change that).
+    let now = assert_committed_report_is_fresh(fresh::kim2020(), None, "kim2020", 1);
     // The paper's scenarios with the tuned gains: 11 of 13 settle, (f) + 50 N·m cannot.
     let tuned = now["scenarios_tuned"].as_array().unwrap();
     assert_eq!(
@@ -161,12 +163,13 @@ fn committed_kim2020_results_are_not_stale() {
 
 #[test]
 fn committed_kim2020_naca0018_results_are_not_stale() {
-    // Exit 1: the envelope is infeasible with the table, and the report says why.
+    // Exit 0: the envelope is infeasible with the file's elevators (the static and foil
+    // sections say so, on the file's elevators), and the design resizes them to 0.055 m².
     assert_committed_report_is_fresh(
         fresh::kim2020_naca0018(),
         Some("problems/kim2020-naca0018.toml"),
         "kim2020-naca0018",
-        1,
+        0,
     );
     let md = committed_in("kim2020-naca0018", "report.md");
     let at = |h: &str| md.find(h).unwrap_or_else(|| panic!("report.md lacks {h}"));

@@ -9,9 +9,8 @@ use common::*;
 use towfish_opt::model::{Design, Lateral, RollController};
 use towfish_opt::problem::Problem;
 use towfish_opt::report::Document;
-use towfish_opt::report::roll::{
-    PAPER_LABEL, RollReport, roll_csv, roll_report, roll_section, roll_setup,
-};
+use towfish_opt::report::roll::{PAPER_LABEL, RollReport, roll_csv, roll_report, roll_setup};
+use towfish_opt::report::roll_section::roll_section;
 use towfish_opt::six_dof::simulate6;
 use towfish_opt::statics::Balance;
 
@@ -22,6 +21,8 @@ const GAINS: RollController = RollController {
     ki: 1.0,
 };
 const SOURCE: &str = "tuned roll gains";
+/// The rolling-moment step of the MODEL.md section 11 check, N·m.
+const MOMENT_NM: f64 = 20.0;
 
 /// kim2020 with the elevators y_e = 0.35 m off the centreline (MODEL.md section 11's defaults).
 fn kim2020_offset() -> Problem {
@@ -40,7 +41,7 @@ fn max_margin(p: &Problem) -> Design {
 
 /// The section of `p` with roll gains `tuned`, and its document.
 fn section(p: &Problem, tuned: Option<RollController>) -> (RollReport, Document) {
-    let r = roll_report(p, max_margin(p), tuned, SOURCE).unwrap();
+    let r = roll_report(p, max_margin(p), tuned, SOURCE, Some(MOMENT_NM)).unwrap();
     let mut doc = Document::default();
     roll_section(&mut doc, &r).unwrap();
     (r, doc)
@@ -89,8 +90,8 @@ fn kim2020_with_offset_elevators_heels_without_roll_control_and_returns_with_gai
         "## Roll",
         "K_φ = z_g W + h_c f_cz = 490.0 N·m/rad",
         "heels the towfish by 2.339°",
-        "| (a) paper's, no roll control | (0, 0, 0) | 9.037 | 0.273 | 8.693 |",
-        "| (a) paper's, no roll control | 3.297 | 2.384 | not settled |",
+        "| (a) no roll control | (0, 0, 0) | 9.037 | 0.273 | 8.693 |",
+        "| (a) no roll control | 3.297 | 2.384 | not settled |",
         "| (b) tuned roll gains | 1.449 | 0.061 | 23.49 |",
         "With roll gains (2, 0.5, 1) the heel returns within ±0.10° in 23.49 s after the step",
         "has an unstable mode, though (max Re λ = 0.0040 1/s",
@@ -121,7 +122,7 @@ fn the_reserve_gives_up_what_the_capacity_at_the_reduced_deflection_loses() {
     for (mut p, reserve_deg) in [(kim2020(), 3.0_f64), (kim2020_naca0018(), 4.0)] {
         // None: the section costs a 5° reserve and says the problem keeps none.
         p.placement.roll_reserve = 0.0;
-        let r = roll_report(&p, max_margin(&p), None, SOURCE).unwrap();
+        let r = roll_report(&p, max_margin(&p), None, SOURCE, Some(MOMENT_NM)).unwrap();
         assert_eq!((r.reserve.reserve_deg, r.reserve.shown_deg), (0.0, 5.0));
         let mut doc = Document::default();
         roll_section(&mut doc, &r).unwrap();
@@ -130,7 +131,7 @@ fn the_reserve_gives_up_what_the_capacity_at_the_reduced_deflection_loses() {
                 .contains("The problem keeps no roll reserve (δ_a,res = 0, the paper's case)")
         );
         p.placement.roll_reserve = reserve_deg.to_radians();
-        let r = roll_report(&p, max_margin(&p), None, SOURCE).unwrap();
+        let r = roll_report(&p, max_margin(&p), None, SOURCE, Some(MOMENT_NM)).unwrap();
         assert_close("reserve", r.reserve.shown_deg, reserve_deg, 1e-12);
         for (b, row) in Balance::of_envelope(&p).iter().zip(&r.reserve.conditions) {
             assert_eq!(row.condition, b.name);
@@ -158,7 +159,7 @@ fn the_reserve_gives_up_what_the_capacity_at_the_reduced_deflection_loses() {
     // The linear foil gives up δ_a,res/δ_max of its capacity: 3/30 of 323.136 N·m.
     let mut p = kim2020();
     p.placement.roll_reserve = 3f64.to_radians();
-    let r = roll_report(&p, max_margin(&p), None, SOURCE).unwrap();
+    let r = roll_report(&p, max_margin(&p), None, SOURCE, Some(MOMENT_NM)).unwrap();
     assert_close(
         "nominal",
         r.reserve.conditions[0].given_up_nm,
@@ -220,7 +221,7 @@ fn figures_and_csv_carry_the_runs_and_are_deterministic() {
     assert_close("a φ end", last[1], r.cases[0].final_heel_deg, 1e-6);
     assert_close("b φ end", last[4], r.cases[1].final_heel_deg, 1e-6);
     // The stored samples are simulate6's own.
-    let traj = simulate6(&roll_setup(&p, max_margin(&p), GAINS)).unwrap();
+    let traj = simulate6(&roll_setup(&p, max_margin(&p), GAINS, MOMENT_NM)).unwrap();
     assert_eq!(traj.samples, r.cases[1].samples);
 }
 
@@ -238,12 +239,25 @@ fn committed_kim2020_report_has_the_roll_section_its_summary_and_csv() {
     assert!(md[roll..].contains("figures/roll_response.svg"));
     assert!(dir.join("figures/roll_response.svg").exists());
     assert!(dir.join("figures/roll_elevators.svg").exists());
-    // summary.json's roll is the section's: case (a) as the library computes it for the file.
-    let p = kim2020();
+    // summary.json's roll is the section's: case (a) as the library computes it for the file's
+    // first roll step (15 N·m) at the recommended placement with the recommended pitch gains.
+    let mut p = kim2020();
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
     let s = &summary["roll"];
-    let r = roll_report(&p, max_margin(&p), None, SOURCE).unwrap();
+    let g = &summary["design"]["configuration"]["gains"];
+    p.controller.kp = g["kp"].as_f64().unwrap();
+    p.controller.kd = g["kd"].as_f64().unwrap();
+    p.controller.ki = g["ki"].as_f64().unwrap();
+    let first = p.tuning.as_ref().unwrap().roll.disturbances[0];
+    assert_eq!(first, 15.0);
+    assert_close("step", s["roll_moment_nm"].as_f64().unwrap(), first, 0.0);
+    let c = &summary["design"]["configuration"];
+    let design = p.design_at(
+        c["point_x_m"].as_f64().unwrap(),
+        c["cg_x_m"].as_f64().unwrap(),
+    );
+    let r = roll_report(&p, design, None, SOURCE, Some(first)).unwrap();
     assert_eq!(
         s["roll_authority"].as_bool().unwrap(),
         p.lateral.elevator_offset != 0.0
@@ -277,4 +291,46 @@ fn committed_kim2020_report_has_the_roll_section_its_summary_and_csv() {
     let columns = 1 + 3 * s["cases"].as_array().unwrap().len();
     assert!(csv.lines().all(|l| l.split(',').count() == columns));
     assert_eq!(csv.lines().count(), 1 + 1501);
+}
+
+#[test]
+fn without_a_roll_step_in_the_file_nothing_is_run_and_the_section_says_why() {
+    let p = kim2020_offset();
+    let r = roll_report(&p, max_margin(&p), Some(GAINS), SOURCE, None).unwrap();
+    assert!(r.cases.is_empty());
+    let why = r.not_simulated.as_deref().unwrap();
+    assert!(why.contains("roll_disturbances_nm"), "{why}");
+    let mut doc = Document::default();
+    roll_section(&mut doc, &r).unwrap();
+    assert!(doc.figures().is_empty());
+}
+
+#[test]
+fn the_roll_figure_caption_says_what_each_run_did() {
+    // Without roll control the heel stays (2.3 deg of static heel under 20 N·m): the caption
+    // must not say it returns to 0.
+    let p = kim2020_offset();
+    let (r, doc) = section(&p, Some(GAINS));
+    let caption = doc
+        .blocks
+        .iter()
+        .find_map(|b| match b {
+            towfish_opt::report::Block::Figure { file, caption, .. }
+                if file == "roll_response.svg" =>
+            {
+                Some(caption.clone())
+            }
+            _ => None,
+        })
+        .unwrap();
+    let a = &r.cases[0];
+    assert!(a.settling_time_s.is_none() && a.final_heel_deg.abs() > 2.0);
+    assert!(
+        caption.contains(&format!(
+            "{PAPER_LABEL}: ends at {:.3}°, not settled",
+            a.final_heel_deg
+        )),
+        "{caption}"
+    );
+    assert!(!caption.contains("returns to 0"), "{caption}");
 }
