@@ -30,8 +30,10 @@ pub struct Exhibits {
     pub scenarios: Vec<ScenarioRun>,
     /// The tune and its scenario set.
     pub tuning: Option<(TuneReport, Vec<TuneScenario>)>,
-    /// The file's scenarios that use the file's controller, before and with the recommended
-    /// gains (when they differ from the file's).
+    /// The tune's answer (`None` without a tune): the retuned scenarios and the dynamic map
+    /// run with it, whether or not the design recommends it (the report says which it does).
+    pub tuned_gains: Option<[f64; 3]>,
+    /// The file's scenarios that use the file's controller, before and with the tune's gains.
     pub retuned: Vec<(ScenarioRun, ScenarioRun)>,
     /// `place --sea` at the recommended placement with the file's gains, with a sea set.
     pub placement_sea: Vec<PlacementSea>,
@@ -77,9 +79,11 @@ pub fn exhibits(p: &Problem, d: &Designed, map_grid: usize) -> Result<Exhibits, 
         }
         _ => None,
     };
-    let gains = c.gains.array();
-    let file = [p.controller.kp, p.controller.kd, p.controller.ki];
-    let retuned = if gains != file {
+    let tuned_gains = d
+        .tune
+        .as_ref()
+        .map(|t| [t.tuned.kp, t.tuned.kd, t.tuned.ki]);
+    let retuned = if let Some(gains) = tuned_gains {
         let mine: Vec<(usize, ScenarioSpec)> = specs
             .iter()
             .enumerate()
@@ -113,6 +117,9 @@ pub fn exhibits(p: &Problem, d: &Designed, map_grid: usize) -> Result<Exhibits, 
         _ => Vec::new(),
     };
     let map = match (&sized.tuning, &d.tuning_refused) {
+        (Some(_), None) if tuned_gains.is_none() => Err(
+            "**No dynamic map.** The tuning did not run, so there are no tuned gains to map.".to_string(),
+        ),
         (None, _) => Err(
             "**No dynamic map.** The problem has no `[tuning]` section: without a scenario set there is nothing to map."
                 .to_string(),
@@ -125,8 +132,8 @@ pub fn exhibits(p: &Problem, d: &Designed, map_grid: usize) -> Result<Exhibits, 
                 grid: map_grid,
                 metric: MapMetric::Settling,
             };
-            let source = if gains == file { "paper" } else { "tuned" };
-            match design_map(&sized, &opts, gains, source, &Silent) {
+            let gains = tuned_gains.expect("checked above");
+            match design_map(&sized, &opts, gains, "tuned", &Silent) {
                 Ok(m) => Ok(m),
                 Err(MapError::Grid(e @ GridError::EmptyBox { .. })) => {
                     Err(format!("**No dynamic map.** {e}."))
@@ -135,7 +142,7 @@ pub fn exhibits(p: &Problem, d: &Designed, map_grid: usize) -> Result<Exhibits, 
                     Err(format!("**No dynamic map.** {e}."))
                 }
                 Err(e @ MapError::BadGain { .. }) => Err(format!(
-                    "**No dynamic map.** The recommended gains cannot be mapped: {e}."
+                    "**No dynamic map.** The tuned gains cannot be mapped: {e}."
                 )),
                 Err(e) => return Err(e.into()),
             }
@@ -167,6 +174,7 @@ pub fn exhibits(p: &Problem, d: &Designed, map_grid: usize) -> Result<Exhibits, 
         scenarios,
         tuning,
         retuned,
+        tuned_gains,
         placement_sea,
         map,
         roll,

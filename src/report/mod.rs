@@ -311,57 +311,67 @@ pub fn render(p: &Problem, d: &Designed, ex: Exhibits) -> Result<Report, ReportE
             fmt::f(c.file_elevator_area_m2, 4)
         )
     };
+    let tuned = ex.tuned_gains.map_or(String::new(), |g| {
+        format!(
+            "the tune's gains ({}, {}, {})",
+            fmt::f(g[0], 4),
+            fmt::f(g[1], 4),
+            fmt::f(g[2], 4)
+        )
+    });
+    let tuned_words = match ex.tuned_gains {
+        Some(g) if g == c.gains.array() => format!("{tuned} (the recommended gains)"),
+        Some(_) => format!(
+            "{tuned}, not the recommended gains {gains} ({}): the recommended design above says why",
+            c.gains_source.words()
+        ),
+        None => String::new(),
+    };
+    let statics_shows = |what: &str| format!("{what} with {file_area}; statics, no gains.");
     let mut at = doc.blocks.len();
     inputs::inputs_section(&mut doc, p, &rec.problem_sha256);
     shows(&mut doc, &mut at, "the problem file as given.".into());
     statics::limits_section(&mut doc, &placed);
+    shows(&mut doc, &mut at, statics_shows("every envelope condition"));
+    statics::case_section(&mut doc, p, &placed);
+    shows(&mut doc, &mut at, statics_shows("the file's `[[point]]`s"));
+    statics::region_section(&mut doc, p, &placed)?;
     shows(
         &mut doc,
         &mut at,
-        format!("{area} at every envelope condition; statics, no gains."),
-    );
-    statics::case_section(&mut doc, sized, &placed);
-    shows(
-        &mut doc,
-        &mut at,
-        format!("the file's `[[point]]`s with {area}; statics, no gains."),
-    );
-    statics::region_section(&mut doc, sized, &placed)?;
-    shows(
-        &mut doc,
-        &mut at,
-        format!("every placement of the box with {area}; statics, no gains."),
+        statics_shows("every placement of the box"),
     );
     design_map::design_map_section(&mut doc, sized, &ex.map)?;
     shows(
         &mut doc,
         &mut at,
         format!(
-            "the recommended gains {gains} ({}) at every placement of the box, over the tuning set's conditions × disturbances × actuators, with {area}.",
-            c.gains_source.words()
+            "{tuned_words} at every placement of the box, over the tuning set's conditions × disturbances × actuators, with {area}."
         ),
     );
-    statics::placement_section(&mut doc, sized, &placed);
+    statics::placement_section(&mut doc, p, &placed);
     shows(
         &mut doc,
         &mut at,
         format!(
-            "the max-margin placement of {area} (the recommended placement is {} mm, {} mm).",
+            "the max-margin placement of {file_area}; the recommended placement is r_cx {} mm, x_g {} mm.",
             fmt::f(c.point_x_m * 1e3, 1),
             fmt::f(c.cg_x_m * 1e3, 1)
         ),
     );
-    foil::foil_section(&mut doc, sized, &placed)?;
+    foil::foil_section(&mut doc, p, &placed)?;
     shows(
         &mut doc,
         &mut at,
-        format!("the elevator section of {area}."),
+        format!("the elevator section of {file_area}."),
     );
     dynamics::scenarios_section(&mut doc, sized, &ex.scenarios)?;
     shows(
         &mut doc,
         &mut at,
-        "the file's own `[[scenario]]`s as written (each its own placement, the file's gains and actuator unless it sets its own, the disturbance it names): the paper's cases, not the recommended design.".into(),
+        format!(
+            "the file's own `[[scenario]]`s as written (each its own placement, the file's gains and actuator unless it sets its own, the disturbance it names) with {area}: the paper's cases, not the recommended design."
+        ),
     );
     if let Some((t, scenarios)) = &ex.tuning {
         tuning::tuning_section(&mut doc, sized, t, scenarios)?;
@@ -369,25 +379,51 @@ pub fn render(p: &Problem, d: &Designed, ex: Exhibits) -> Result<Report, ReportE
             &mut doc,
             &mut at,
             format!(
-                "the file's gains and the tune's answer over the tuning set (its designs × conditions × disturbance steps × actuators), {area}. The recommended gains are {gains}, {}: the recommended design above judges them.",
-                c.gains_source.words()
+                "the file's gains and {tuned_words}, over the tuning set (its designs × conditions × disturbance steps × actuators) with {area}."
             ),
         );
         tuning::retuned_section(&mut doc, &ex.retuned);
+        shows(
+            &mut doc,
+            &mut at,
+            format!("the file's own scenarios again with {tuned_words}."),
+        );
         if let Some(sea) = &t.sea {
             sea_tuning::sea_tuning_section(&mut doc, sized, sea, t.evaluations);
+            shows(
+                &mut doc,
+                &mut at,
+                format!(
+                    "the file's gains, the settling tune's and the sea tune's over the tuning set's designs in its sea states, each with every tuning actuator and one seed per sea state; the recommended gains are {gains} ({}).",
+                    c.gains_source.words()
+                ),
+            );
         }
     } else if let Some(reason) = &d.tuning_refused {
         doc.heading(1, "PID gains tuned for settling time");
         doc.para(format!("**Not tuned.** {reason}."));
     }
+    at = doc.blocks.len();
     sea_tuning::placement_sea_section(&mut doc, &ex.placement_sea);
+    shows(
+        &mut doc,
+        &mut at,
+        "every placement's spectral pitch RMS with the file's gains (linearised loop).".into(),
+    );
     roll_section::roll_section(&mut doc, &ex.roll)?;
     at = doc.blocks.len();
-    let tow = tow::tow_section(&mut doc, sized)?;
-    shows(&mut doc, &mut at, "the file's cable at every envelope speed and tow force (the tow depends on them, not on placement or gains).".into());
+    let tow = tow::tow_section(&mut doc, p)?;
+    shows(
+        &mut doc,
+        &mut at,
+        "the file's cable at every envelope speed and tow force (the tow depends on them, not on placement or gains).".into(),
+    );
     let sea = sea::sea_section(&mut doc, sized)?;
-    shows(&mut doc, &mut at, "the file's cable scenarios as written (their own placement and gains, the file's actuator): not the recommended design, which the verdict table judges in the sea states.".into());
+    shows(
+        &mut doc,
+        &mut at,
+        "the file's cable scenarios as written (their own placement and gains, the file's actuator): not the recommended design, which the verdict table judges in the sea states.".into(),
+    );
     let map = ex.map.ok();
     let summary = Summary {
         design: rec.clone(),

@@ -61,7 +61,8 @@ fn kim2020_report_has_the_dynamic_map_its_sentence_and_csv() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert_eq!(run.status.code(), Some(0), "{}", stderr(&run));
+    // The small kim2020 misses its requirements: exit 1, the report written.
+    assert_eq!(run.status.code(), Some(1), "{}", stderr(&run));
     assert!(stdout(&run).contains("design_map.csv"), "{}", stdout(&run));
     let summary: Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();

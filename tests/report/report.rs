@@ -321,7 +321,8 @@ fn a_failed_run_leaves_the_previous_report_intact() {
     let out = dir.path().join("r");
     let (_s, small) = temp_problem(&fresh::small_kim2020());
     let run = report_into(&small, &out);
-    assert_eq!(run.status.code(), Some(0), "{}", stderr(&run));
+    // Written, though the small kim2020 misses its requirements (exit 1).
+    assert_eq!(run.status.code(), Some(1), "{}", stderr(&run));
     let before = std::fs::read(out.join("summary.json")).unwrap();
     // A scenario that cannot start from trim (r_cx = 0.2 m is beyond r_cx,max) fails the run
     // after the placement ran.
@@ -366,7 +367,8 @@ fn the_report_is_the_same_whatever_the_thread_count() {
             "--out",
             out.to_str().unwrap(),
         ]);
-        assert_eq!(run.status.code(), Some(0), "{}", stderr(&run));
+        // The small kim2020 misses its requirements: exit 1, the report written.
+        assert_eq!(run.status.code(), Some(1), "{}", stderr(&run));
     }
     for f in ["report.md", "report.html", "summary.json", "design_map.csv"] {
         assert_eq!(
@@ -399,7 +401,7 @@ fn report_exits_1_and_still_writes_when_the_design_misses_its_requirements() {
     // And so does the command, then where to read it.
     let said = stdout(&run);
     assert!(
-        said.contains("the design misses its requirements (exit 1):\n  placement: BELOW REQUIRED MARGIN: the best placement keeps"),
+        said.contains("\n  placement: BELOW REQUIRED MARGIN: the best placement keeps"),
         "{said}"
     );
     assert!(said.contains("200 N·m required"), "{said}");
