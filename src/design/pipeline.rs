@@ -579,7 +579,20 @@ fn roll_step(
         s.roll.loop_stable = heading;
     }
     let seed = seed.unwrap_or_else(|| q.tuning.as_ref().map_or(0, |s| s.seed));
-    let tuned = tune_roll_with(&p_roll, None, pitch, seed, progress)?;
+    let tuned = match tune_roll_with(&p_roll, None, pitch, seed, progress) {
+        Ok(t) => t,
+        // A roll run the integrator cannot finish (a loop too stiff for it) ends the roll
+        // tune, not the design: no roll control, and the step says why.
+        Err(e @ TuneError::Simulation { .. }) => {
+            steps.push(Step {
+                step: StepKind::Roll,
+                outcome: "no roll control".into(),
+                reason: format!("the roll tune could not finish: {e}"),
+            });
+            return Ok((None, RollSource::None, None));
+        }
+        Err(e) => return Err(e.into()),
+    };
     let tg = tuned.tuned.gains();
     let tuned_roll = RollController {
         kp: tg[0],
@@ -601,8 +614,22 @@ fn roll_step(
         })
     };
     let shortfall = |v: &[Verdict]| v.iter().map(Verdict::shortfall).sum::<f64>();
-    let with = verdicts_with(Some(tuned_roll))?;
     let without = verdicts_with(None)?;
+    let with = match verdicts_with(Some(tuned_roll)) {
+        Ok(v) => v,
+        Err(DesignError::Tune(e @ TuneError::Simulation { .. })) => {
+            steps.push(Step {
+                step: StepKind::Roll,
+                outcome: "no roll control".into(),
+                reason: format!(
+                    "the tuned roll gains ({:.4}, {:.4}, {:.4}) give a run the integrator cannot finish ({e})",
+                    tuned_roll.kp, tuned_roll.kd, tuned_roll.ki
+                ),
+            });
+            return Ok((None, RollSource::None, Some(tuned)));
+        }
+        Err(e) => return Err(e),
+    };
     let words = |v: &[Verdict]| {
         let f: Vec<String> = v
             .iter()

@@ -118,18 +118,16 @@ pub struct Summary {
 }
 
 impl Summary {
-    /// The design meets its requirements: the placement keeps the required margin, the
-    /// tuning (when asked for) ran and its gains settle every scenario, and every tow point is
-    /// within the cable's breaking load, and no cable run stopped for a slack cable.
+    /// The design meets its requirements (every verdict of the record passes) and nothing of
+    /// [`Summary::unmet_requirements`] is left.
     pub fn meets_requirements(&self) -> bool {
         self.design.meets_requirements && self.unmet_requirements().is_empty()
     }
 
-    /// One line per requirement the design misses (empty when it meets them all): the
-    /// placement's status, a refused tuning set or tuned gains that leave scenarios unsettled,
-    /// and tow points over the cable's breaking load.
+    /// One line per requirement the design misses (empty when it meets them all): the design
+    /// record's failed verdicts, a refused tuning set, tow points over the cable's breaking
+    /// load and the file's cable runs that stopped for a slack cable.
     pub fn unmet_requirements(&self) -> Vec<String> {
-        use crate::placement::PlacementStatus;
         let mut out: Vec<String> = self
             .design
             .failures()
@@ -144,36 +142,8 @@ impl Summary {
                 )
             })
             .collect();
-        let m = &self.place.max_margin;
-        let required = self.place.required_margin_nm;
-        match m.status {
-            PlacementStatus::Feasible => {}
-            PlacementStatus::BelowRequiredMargin => out.push(format!(
-                "placement: BELOW REQUIRED MARGIN: the best placement keeps {:.1} N·m, {} N·m required (binding: {})",
-                m.worst_margin_nm,
-                required,
-                m.binding.join(", ")
-            )),
-            PlacementStatus::Infeasible => out.push(format!(
-                "placement: INFEASIBLE: no placement in the box holds {}",
-                if m.unmeetable.is_empty() {
-                    format!("every condition at once (binding: {})", m.binding.join(", "))
-                } else {
-                    format!("{} anywhere", m.unmeetable.join(", "))
-                }
-            )),
-        }
         if let Some(reason) = &self.tuning_refused {
             out.push(format!("tuning: refused: {reason}"));
-        }
-        if let Some(t) = &self.tuning
-            && t.tuned.worst_settling_time_s.is_none()
-        {
-            out.push(format!(
-                "tuning: the tuned gains settle {} of {} tuning scenarios",
-                t.tuned.settled,
-                t.tuned.scenarios.len()
-            ));
         }
         if let Some(tow) = &self.tow {
             for pt in tow

@@ -381,7 +381,9 @@ fn the_report_is_the_same_whatever_the_thread_count() {
 
 #[test]
 fn report_exits_1_and_still_writes_when_the_design_misses_its_requirements() {
-    // A 200 N·m requirement cannot be met at 1.2 m/s: the placement is below it.
+    // A 200 N·m margin the file's elevators cannot keep at 1.2 m/s: the static sections say so
+    // (on the file's elevators), the design resizes the elevators to keep it, and the report
+    // is written though the design misses another requirement (the heel: exit 1).
     let small = fresh::small_kim2020();
     let edit = |from: &str, to: &str| {
         assert!(small.contains(from), "{from}");
@@ -398,19 +400,34 @@ fn report_exits_1_and_still_writes_when_the_design_misses_its_requirements() {
         md.contains("not all with the required 200 N·m"),
         "the report says why"
     );
+    assert!(
+        md.contains("**elevators**: elevators resized 0.0250 → "),
+        "the design resizes them"
+    );
+    let summary: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let margin = summary["design"]["verdicts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|v| v["requirement"] == "margin")
+        .unwrap();
+    assert_eq!(margin["limit"].as_f64(), Some(200.0));
+    assert_eq!(margin["pass"].as_bool(), Some(true), "{margin}");
     // And so does the command, then where to read it.
     let said = stdout(&run);
     assert!(
-        said.contains("\n  placement: BELOW REQUIRED MARGIN: the best placement keeps"),
+        said.contains(
+            "the design misses its requirements (exit 1):\n  largest |φ| after the roll steps"
+        ),
         "{said}"
     );
-    assert!(said.contains("200 N·m required"), "{said}");
     assert!(
         said.ends_with(&format!("open {}\n", out.join("report.html").display())),
         "{said}"
     );
-    // Elevators too small to hold a disturbance the tuning asks for: the tuning is refused, the
-    // rest of the report written.
+    // Elevators too small to hold a disturbance the tuning asks for: the static sections say
+    // what the file's cannot hold, the design resizes them, the rest of the report written.
     let text = edit("area_m2 = 0.025", "area_m2 = 0.005");
     let (_d2, path) = temp_problem(&text);
     let out2 = dir.path().join("r2");
@@ -418,17 +435,16 @@ fn report_exits_1_and_still_writes_when_the_design_misses_its_requirements() {
     assert_eq!(run.status.code(), Some(1), "{}", stderr(&run));
     let md = std::fs::read_to_string(out2.join("report.md")).unwrap();
     assert!(
-        md.contains("**Not tuned.**") && md.contains("statically infeasible"),
-        "tuning refusal reported"
-    );
-    assert!(
         md.contains("cannot hold"),
         "placement verdict names what cannot be held"
+    );
+    assert!(
+        md.contains("**elevators**: elevators resized 0.0050 → "),
+        "the design resizes them"
     );
     let said = stdout(&run);
     assert!(
         said.contains("the design misses its requirements (exit 1):")
-            && said.contains("\n  tuning: refused: scenario ")
             && said.contains(&format!("open {}", out2.join("report.html").display())),
         "{said}"
     );
