@@ -44,7 +44,15 @@ pub fn run(a: DesignArgs) -> Result<Outcome, CliError> {
             out,
             OutputKind::File,
         )?;
-        // The copy must be a valid problem where it is written: found out before any work.
+        // The copy must land in a directory that exists and be a valid problem there: both
+        // found out before any work (a design takes up to a minute).
+        if base(out).is_some_and(|d| !d.is_dir()) {
+            return Err(CliError::BadFlag {
+                flag: "--write-design",
+                value: out.display().to_string(),
+                reason: "its directory does not exist".into(),
+            });
+        }
         towfish_opt::problem::with_values(&text, &[], base(out).as_deref()).map_err(|e| {
             CliError::BadFlag {
                 flag: "--write-design",
