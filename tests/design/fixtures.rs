@@ -1,0 +1,141 @@
+//! The designs this binary checks, each made once per run (`OnceLock`): kim2020 (about 50 CPU-s:
+//! its settling requirement searches the 61 × 61 dynamic map) and kim2020-naca0018 (about 2), made
+//! in-process so the record is the pipeline's own (no JSON round trip of its floats), with the
+//! problem file `written_design` makes of each and that file parsed. Helpers to add runs to a
+//! written file in its own TOML and to read a verdict's scenario name.
+
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+use towfish_opt::design::{DesignOptions, DesignRecord, RequirementKind, Verdict, design};
+use towfish_opt::model::{Actuator, ActuatorVariant, TuningSpec};
+use towfish_opt::problem::{KIM2020_TOML, Problem, parse_at};
+use towfish_opt::tuning::Silent;
+
+/// A design and the problem file it wrote.
+pub struct Made {
+    pub record: DesignRecord,
+    /// `written_design(text, &record, None)`.
+    pub written: String,
+    /// `written`, parsed.
+    pub problem: Problem,
+}
+
+/// The problems directory (foil tables are looked up from it).
+pub fn problems_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("problems")
+}
+
+/// Design `text` (a file of problems/) with the CLI's defaults and write the design into it.
+pub fn make(text: &str, name: &str) -> Made {
+    let base = problems_dir();
+    let p = parse_at(text, name, Some(&base)).expect("the problem parses");
+    let d = design(&p, text, &DesignOptions::default(), &Silent).expect("design runs");
+    let written = towfish_opt::design::written_design(text, &d.record, None)
+        .expect("the design writes into the file");
+    let problem =
+        parse_at(&written, "written design", Some(&base)).expect("the written file parses");
+    Made {
+        record: d.record,
+        written,
+        problem,
+    }
+}
+
+/// The built-in kim2020's design.
+pub fn kim2020() -> &'static Made {
+    static M: OnceLock<Made> = OnceLock::new();
+    M.get_or_init(|| make(KIM2020_TOML, "kim2020.toml"))
+}
+
+/// problems/kim2020-naca0018.toml's text.
+pub fn naca0018_text() -> String {
+    std::fs::read_to_string(problems_dir().join("kim2020-naca0018.toml")).expect("read naca0018")
+}
+
+/// problems/kim2020-naca0018.toml's design.
+pub fn naca0018() -> &'static Made {
+    static M: OnceLock<Made> = OnceLock::new();
+    M.get_or_init(|| make(&naca0018_text(), "kim2020-naca0018.toml"))
+}
+
+/// The verdicts of `kind` in `r`.
+pub fn verdicts(r: &DesignRecord, kind: RequirementKind) -> Vec<&Verdict> {
+    r.verdicts
+        .iter()
+        .filter(|v| v.requirement == kind)
+        .collect()
+}
+
+/// The one verdict of `kind` in `r`.
+#[track_caller]
+pub fn the(r: &DesignRecord, kind: RequirementKind) -> &Verdict {
+    let v = verdicts(r, kind);
+    assert_eq!(v.len(), 1, "one {kind:?} verdict in {:?}", r.verdicts);
+    v[0]
+}
+
+/// A float as TOML (always with a decimal point; Rust's shortest round-trip digits).
+pub fn num(x: f64) -> String {
+    let s = format!("{x}");
+    if s.contains('.') || s.contains('e') || s.contains("inf") || s.contains("NaN") {
+        s
+    } else {
+        format!("{s}.0")
+    }
+}
+
+/// A scenario's `actuator = { … }` in the file's units (deg/s).
+pub fn actuator_toml(a: &Actuator) -> String {
+    let mut keys = Vec::new();
+    if let Some(t) = a.time_constant {
+        keys.push(format!("time_constant_s = {}", num(t)));
+    }
+    if let Some(r) = a.rate_limit {
+        keys.push(format!("rate_limit_degps = {}", num(r.to_degrees())));
+    }
+    format!("{{ {} }}", keys.join(", "))
+}
+
+/// `text` with `blocks` (TOML tables) appended, parsed.
+pub fn with_blocks(text: &str, blocks: &[String]) -> Problem {
+    let mut t = text.to_string();
+    for b in blocks {
+        t.push('\n');
+        t.push_str(b);
+    }
+    parse_at(&t, "written design with runs", Some(&problems_dir()))
+        .unwrap_or_else(|e| panic!("the written file with the runs parses: {e}"))
+}
+
+/// The tuning set's actuator `name`.
+#[track_caller]
+pub fn variant<'a>(spec: &'a TuningSpec, name: &str) -> &'a ActuatorVariant {
+    spec.actuators
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no tuning actuator {name:?}"))
+}
+
+/// A tuning-set scenario name `design/condition/X/actuator` (X a disturbance or a sea state)
+/// split into (condition, X, actuator); a trailing ` seed N` is cut.
+#[track_caller]
+pub fn split_name(name: &str) -> (String, String, String) {
+    let name = name.split(" seed ").next().unwrap_or(name);
+    let parts: Vec<&str> = name.split('/').collect();
+    assert_eq!(parts.len(), 4, "scenario name {name:?}");
+    assert_eq!(
+        parts[0], "design",
+        "the design's scenarios are named design/…"
+    );
+    (parts[1].into(), parts[2].into(), parts[3].into())
+}
+
+/// |a − b| ≤ tol·max(1, |b|), with a message.
+#[track_caller]
+pub fn assert_rel(what: &str, got: f64, want: f64, tol: f64) {
+    assert!(
+        (got - want).abs() <= tol * want.abs().max(1.0),
+        "{what}: re-evaluated {got}, verdict {want} (tolerance {tol} relative)"
+    );
+}
