@@ -1,6 +1,6 @@
 //! The designs this binary checks, each made once per run (`OnceLock`): kim2020 (about 50 CPU-s:
-//! its settling requirement searches the 61 × 61 dynamic map) and kim2020-naca0018 (about 2), made
-//! in-process so the record is the pipeline's own (no JSON round trip of its floats), with the
+//! its settling requirement searches the 61 × 61 dynamic map), kim2020-naca0018 (about 2) and
+//! two small kim2020 variants asking for heading stability (about 1 each), made in-process so the record is the pipeline's own (no JSON round trip of its floats), with the
 //! problem file `written_design` makes of each and that file parsed. Helpers to add runs to a
 //! written file in its own TOML and to read a verdict's scenario name.
 
@@ -57,6 +57,66 @@ pub fn naca0018_text() -> String {
 pub fn naca0018() -> &'static Made {
     static M: OnceLock<Made> = OnceLock::new();
     M.get_or_init(|| make(&naca0018_text(), "kim2020-naca0018.toml"))
+}
+
+/// kim2020's file with `[requirements]` replaced by `requirements` (TOML lines), the pitch
+/// and roll swarms cut to 4 particles for 2 iterations and 3 polish steps, and then each of
+/// `edits` (from, to) made once.
+pub fn small_kim2020(requirements: &str, edits: &[(&str, &str)]) -> String {
+    let start = KIM2020_TOML
+        .find("\n[requirements]\n")
+        .expect("[requirements]");
+    let end = KIM2020_TOML
+        .find("\n[[tuning.actuator]]")
+        .expect("[[tuning.actuator]]");
+    let mut text = format!(
+        "{}\n[requirements]\n{requirements}{}",
+        &KIM2020_TOML[..start],
+        &KIM2020_TOML[end..]
+    );
+    let swarms = [
+        ("particles = 24\n", "particles = 4\n"),
+        ("iterations = 25\n", "iterations = 2\n"),
+        ("polish_iterations = 40\n", "polish_iterations = 3\n"),
+    ];
+    for (from, to) in swarms.iter().chain(edits) {
+        assert!(text.contains(from), "kim2020 has {from:?}");
+        text = text.replacen(from, to, 1);
+    }
+    text
+}
+
+/// The roll tune's roll-mode-only gains of kim2020's report (Roll section, case (b)): they
+/// damp the roll mode but leave a slow heading mode unstable (max Re λ +0.0041 1/s there).
+pub const ROLL_MODE_ONLY_GAINS: [f64; 3] = [1.6656, 0.4908, 19.9987];
+
+/// [`small_kim2020`] asking for `heading_stable = true` and settling within 30 s (the small
+/// swarm's gains settle kim2020's ±50 N·m steps in about 3 s, so no dynamic map is searched),
+/// with `roll` written into `[controller]` (`roll_kp`, …). `[tuning] roll` stays off: the
+/// pipeline keeps the file's roll gains. About 1 CPU-s a design.
+fn heading_variant(roll: Option<[f64; 3]>) -> Made {
+    let mut text = small_kim2020("heading_stable = true\nsettling_s = 30.0\n", &[]);
+    if let Some(g) = roll {
+        let edits = [
+            ("controller", "roll_kp", Some(g[0])),
+            ("controller", "roll_kd", Some(g[1])),
+            ("controller", "roll_ki", Some(g[2])),
+        ];
+        text = towfish_opt::problem::with_values(&text, &edits, None).expect("roll gains");
+    }
+    make(&text, "kim2020 heading variant")
+}
+
+/// The heading variant with [`ROLL_MODE_ONLY_GAINS`].
+pub fn with_roll_gains() -> &'static Made {
+    static M: OnceLock<Made> = OnceLock::new();
+    M.get_or_init(|| heading_variant(Some(ROLL_MODE_ONLY_GAINS)))
+}
+
+/// The heading variant without roll control.
+pub fn without_roll_control() -> &'static Made {
+    static M: OnceLock<Made> = OnceLock::new();
+    M.get_or_init(|| heading_variant(None))
 }
 
 /// The verdicts of `kind` in `r`.

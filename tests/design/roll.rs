@@ -8,11 +8,12 @@ use towfish_opt::analysis::{RunOptions, run_six_dof_scenario, six_dof_setup_of};
 use towfish_opt::design::{DesignRecord, RequirementKind, RollSource, Sense};
 use towfish_opt::dynamics::Integrator;
 use towfish_opt::model::ScenarioSpec;
-use towfish_opt::problem::{KIM2020_TOML, Problem};
+use towfish_opt::problem::Problem;
 use towfish_opt::six_dof::analyse_stability6;
 
 use crate::fixtures::{
-    Made, actuator_toml, kim2020, make, num, the, variant, verdicts, with_blocks,
+    Made, ROLL_MODE_ONLY_GAINS, actuator_toml, kim2020, num, the, variant, verdicts, with_blocks,
+    with_roll_gains, without_roll_control,
 };
 
 /// The written file of `m` with the roll steps as 6-DOF scenarios, and their names as the
@@ -88,6 +89,12 @@ fn check_heading(m: &Made) -> Option<f64> {
             (Some(a), Some(b)) => assert!((a - b).abs() <= 1e-12, "max Re λ {a}, verdict {b}"),
             (a, b) => panic!("max Re λ {a:?}, verdict {b:?}"),
         }
+        println!(
+            "{}: heading verdict {:?} 1/s ({}), re-linearised {re:?}",
+            m.record.problem,
+            v.value,
+            if v.pass { "pass" } else { "fail" }
+        );
         let stable = re.is_some_and(|r| r < 0.0);
         assert_eq!(v.pass, stable, "pass ⇔ max Re λ < 0: {v:?}");
         if !stable {
@@ -117,6 +124,10 @@ fn kim2020_heel_verdict_matches_six_dof_runs_of_the_roll_steps_on_the_written_de
         })
         .collect();
     let worst = heels.iter().map(|h| h.1).fold(f64::NEG_INFINITY, f64::max);
+    println!(
+        "kim2020: heel verdict {:?} deg; 6-DOF runs {heels:?}",
+        v.value
+    );
     // The same 6-DOF runs (integrator, step, set-up): to 1e-9 deg.
     let value = v.value.expect("a heel");
     assert!(
@@ -136,69 +147,43 @@ fn kim2020_heel_verdict_matches_six_dof_runs_of_the_roll_steps_on_the_written_de
     assert!(!v.pass && worst > 2.0, "{worst}");
 }
 
-/// kim2020 with `heading_stable = true` its only requirement, small swarms, and `controller`
-/// edits (`roll_kp`, …) applied; `[tuning] roll` stays off, so the pipeline keeps the file's
-/// roll gains.
-fn heading_variant(roll: Option<[f64; 3]>) -> Made {
-    let start = KIM2020_TOML
-        .find("\n[requirements]\n")
-        .expect("[requirements]");
-    let end = KIM2020_TOML
-        .find("\n[[tuning.actuator]]")
-        .expect("[[tuning.actuator]]");
-    let mut text = format!(
-        "{}\n[requirements]\nheading_stable = true\n{}",
-        &KIM2020_TOML[..start],
-        &KIM2020_TOML[end..]
-    );
-    for (from, to) in [
-        ("particles = 24\n", "particles = 4\n"),
-        ("iterations = 25\n", "iterations = 2\n"),
-        ("polish_iterations = 40\n", "polish_iterations = 3\n"),
-    ] {
-        assert!(text.contains(from), "kim2020 has {from:?}");
-        text = text.replacen(from, to, 1);
-    }
-    if let Some(g) = roll {
-        let edits = [
-            ("controller", "roll_kp", Some(g[0])),
-            ("controller", "roll_kd", Some(g[1])),
-            ("controller", "roll_ki", Some(g[2])),
-        ];
-        text = towfish_opt::problem::with_values(&text, &edits, None).expect("roll gains");
-    }
-    make(&text, "kim2020 heading variant")
-}
-
 fn roll_gains_of(r: &DesignRecord) -> Option<[f64; 3]> {
     r.configuration.roll_gains.map(|g| g.array())
 }
 
 #[test]
-fn kim2020_record_never_passes_heading_stable_with_an_unstable_loop() {
-    // kim2020 states no heading_stable and has no roll control: no verdict, or one that holds.
+fn kim2020_record_judges_heading_stable_only_with_roll_control_or_when_stated() {
+    // kim2020 states no heading_stable and the design has no roll control: no verdict, and the
+    // record says so among its risks; a verdict there would be checked like any other.
     let m = kim2020();
-    if let Some(re) = check_heading(m) {
-        println!("kim2020: max Re λ {re}");
-    }
+    assert_eq!(m.record.configuration.roll_source, RollSource::None);
+    assert_eq!(m.problem.requirements.heading_stable, None);
+    assert!(verdicts(&m.record, RequirementKind::HeadingStable).is_empty());
+    assert!(
+        m.record
+            .risks
+            .iter()
+            .any(|r| r.starts_with("heading stability is not judged")),
+        "{:?}",
+        m.record.risks
+    );
+    assert_eq!(check_heading(m), None);
 }
 
 #[test]
 fn roll_mode_only_gains_fail_heading_stable_and_no_roll_control_passes_it() {
-    // The roll tune's roll-mode-only gains of kim2020's report (Roll section, case (b)): they
-    // damp the roll mode but leave a slow heading mode unstable (max Re λ +0.0041 1/s there).
-    let tuned = [1.6656, 0.4908, 19.9987];
-    let with = heading_variant(Some(tuned));
+    let with = with_roll_gains();
     assert_eq!(with.record.configuration.roll_source, RollSource::File);
     assert_eq!(
         roll_gains_of(&with.record),
-        Some(tuned),
+        Some(ROLL_MODE_ONLY_GAINS),
         "the file's roll gains kept"
     );
-    let re_with = check_heading(&with).expect("a heading_stable verdict");
-    let without = heading_variant(None);
+    let re_with = check_heading(with).expect("a heading_stable verdict");
+    let without = without_roll_control();
     assert_eq!(without.record.configuration.roll_source, RollSource::None);
-    let re_without = check_heading(&without).expect("a heading_stable verdict");
+    let re_without = check_heading(without).expect("a heading_stable verdict");
+    println!("heading: max Re λ {re_with:+.6} 1/s with roll gains, {re_without:+.6} 1/s without");
     // Both outcomes occur: the heading mode is unstable with the roll loop and stable without.
     assert!(
         re_with > 0.0 && re_with < 0.05,

@@ -78,6 +78,10 @@ fn kim2020_pitch_rms_verdicts_match_cable_runs_of_the_deciding_scenario_on_the_w
             })
             .collect();
         let value = mean_plus_two_se(&rms);
+        println!(
+            "{}: pitch RMS {rms:?} deg over seeds {base_seed}.., mean + 2 SE {value}, verdict {:?}",
+            v.decided_by, v.value
+        );
         // The same runs (set-up, seeds, grid, integrator) and the same statistics: to 1e-9.
         let verdict = v.value.expect("a finite pitch RMS");
         assert!(

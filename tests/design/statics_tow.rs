@@ -56,6 +56,14 @@ fn check_margin(m: &Made) {
         .min_by(|a, b| a.margin_nm.total_cmp(&b.margin_nm))
         .expect("entries");
     let v = the(&m.record, RequirementKind::Margin);
+    println!(
+        "{}: margin case table {} N·m ({}), verdict {:?} N·m; max-margin LP {} N·m",
+        m.record.problem,
+        worst.margin_nm,
+        worst.condition,
+        v.value,
+        report.max_margin.worst_margin_nm
+    );
     // The same M_e,max − |M_trim| of each condition: to rounding.
     assert_rel(
         "worst margin, N·m",
@@ -127,6 +135,7 @@ fn kim2020_cable_safety_factor_matches_the_tow_table_of_the_written_design() {
         .max_by(|a, b| a.top_tension_n.total_cmp(&b.top_tension_n))
         .expect("tow points");
     let sf = breaking / worst.top_tension_n;
+    println!("kim2020: safety factor {sf} (tow), verdict {:?}", v.value);
     assert_rel("safety factor", sf, v.value.expect("a value"), 1e-12);
     assert!(
         v.decided_by
@@ -161,6 +170,10 @@ fn kim2020_cable_for_the_design_depth_matches_tow_with_that_depth() {
         .iter()
         .max_by(|a, b| a.length_m.total_cmp(&b.length_m))
         .unwrap();
+    println!(
+        "kim2020: cable for {depth} m {} m at {} m/s (tow --depth), verdict {:?}",
+        worst.length_m, worst.speed_mps, v.value
+    );
     // The same length-for-depth solve at each envelope speed: to rounding.
     assert_rel(
         "cable for the depth, m",

@@ -7,10 +7,16 @@ use towfish_opt::design::{RequirementKind, Sense};
 use towfish_opt::dynamics::Integrator;
 use towfish_opt::model::TranslationMode;
 
-use crate::fixtures::{Made, actuator_toml, kim2020, naca0018, num, the, variant, with_blocks};
+use crate::fixtures::{
+    Made, actuator_toml, kim2020, naca0018, num, the, variant, with_blocks, without_roll_control,
+};
 
-/// Each step scenario's name (as the tuning set names it) and settling time, s.
-fn step_runs(m: &Made) -> Vec<(String, Option<f64>)> {
+/// One step run: its name as the tuning set names it, its settling time (s) and its peak
+/// |θ − θ_d| (deg).
+type StepRun = (String, Option<f64>, f64);
+
+/// The step scenarios of `m`'s tuning set run on its written file.
+fn step_runs(m: &Made) -> Vec<StepRun> {
     let spec = m.problem.tuning.as_ref().expect("[tuning]");
     let mode = match spec.mode {
         TranslationMode::Held => "held",
@@ -63,15 +69,27 @@ fn step_runs(m: &Made) -> Vec<(String, Option<f64>)> {
         .zip(names)
         .map(|(r, name)| {
             let r = r.unwrap_or_else(|e| panic!("{name}: {e}"));
-            (name, r.metrics.settling_time_s)
+            (
+                name,
+                r.metrics.settling_time_s,
+                r.metrics.peak_deviation_deg,
+            )
         })
         .collect()
 }
 
 /// The settling verdict of `m` against its re-run steps.
-fn check_settling(m: &Made) -> Vec<(String, Option<f64>)> {
+fn check_settling(m: &Made) -> Vec<StepRun> {
     let runs = step_runs(m);
     let v = the(&m.record, RequirementKind::Settling);
+    println!(
+        "{}: settling verdict {:?} s; re-run {:?}",
+        m.record.problem,
+        v.value,
+        runs.iter()
+            .map(|r| (r.0.as_str(), r.1, r.2))
+            .collect::<Vec<_>>()
+    );
     let settled = runs.iter().filter(|r| r.1.is_some()).count();
     let worst = (settled == runs.len()).then(|| {
         runs.iter()
@@ -119,10 +137,30 @@ fn kim2020_settling_verdict_matches_the_step_scenarios_run_on_the_written_design
 
 #[test]
 fn naca0018_settling_verdict_matches_the_step_scenarios_run_on_the_written_design() {
-    let runs = check_settling(naca0018());
+    let m = naca0018();
+    let runs = check_settling(m);
     assert_eq!(runs.len(), 8);
+    // 0 s: the tuned gains (K_p ≈ 25) on the resized elevators hold every ±20 N·m step
+    // inside the ±0.1° band from the start.
+    let band = m.problem.tuning.as_ref().unwrap().band.to_degrees();
     assert!(
-        runs.iter().all(|r| r.1.is_some_and(|t| t <= 5.0)),
+        runs.iter().all(|r| r.1 == Some(0.0) && r.2 < band),
         "{runs:?}"
+    );
+}
+
+#[test]
+fn small_kim2020_settling_verdict_matches_the_step_scenarios_run_on_the_written_design() {
+    // A settling time that is neither 0 nor never: the small swarm's tuned gains.
+    let m = without_roll_control();
+    let runs = check_settling(m);
+    assert_eq!(runs.len(), 8);
+    let v = the(&m.record, RequirementKind::Settling)
+        .value
+        .expect("settles");
+    assert!(v > 0.5 && v < 30.0, "{v}");
+    assert!(
+        runs.iter().any(|r| r.2 > 0.1),
+        "the steps leave the band: {runs:?}"
     );
 }

@@ -3,41 +3,25 @@
 //! the CLI. It exits 1, names the requirement, and prints the best value found.
 
 use towfish_opt::design::{DesignRecord, RequirementKind};
-use towfish_opt::problem::KIM2020_TOML;
 use towfish_opt::report::design::value_text;
 
 use crate::common::{cli, stdout, temp_problem};
-use crate::fixtures::the;
+use crate::fixtures::{small_kim2020, the};
 
 /// kim2020 with `[requirements]` a pitch RMS of `limit_deg` in ss3 (the only sea state of the
 /// sea set) over one seed, and every costly setting cut.
 fn pitch_rms_only(limit_deg: f64) -> String {
-    let start = KIM2020_TOML
-        .find("\n[requirements]\n")
-        .expect("[requirements]");
-    let end = KIM2020_TOML
-        .find("\n[[tuning.actuator]]")
-        .expect("[[tuning.actuator]]");
-    let mut text = format!(
-        "{}\n[requirements]\npitch_rms_deg = {limit_deg:?}\nseeds = 1\n{}",
-        &KIM2020_TOML[..start],
-        &KIM2020_TOML[end..]
-    );
-    for (from, to) in [
-        ("particles = 24\n", "particles = 4\n"),
-        ("iterations = 25\n", "iterations = 2\n"),
-        ("polish_iterations = 40\n", "polish_iterations = 3\n"),
-        (
-            "seed = 2020\n",
-            "seed = 2020\nhorizon_s = 30.0\nsegments = 10\n",
-        ),
-        ("sea_states = [\"ss3\", \"ss4\"]", "sea_states = [\"ss3\"]"),
-        ("check_horizon_s = 400.0", "check_horizon_s = 70.0"),
-    ] {
-        assert!(text.contains(from), "kim2020 has {from:?}");
-        text = text.replacen(from, to, 1);
-    }
-    text
+    small_kim2020(
+        &format!("pitch_rms_deg = {limit_deg:?}\nseeds = 1\n"),
+        &[
+            (
+                "seed = 2020\n",
+                "seed = 2020\nhorizon_s = 30.0\nsegments = 10\n",
+            ),
+            ("sea_states = [\"ss3\", \"ss4\"]", "sea_states = [\"ss3\"]"),
+            ("check_horizon_s = 400.0", "check_horizon_s = 70.0"),
+        ],
+    )
 }
 
 #[test]
