@@ -222,8 +222,8 @@ fn reserve_of(p: &Problem) -> RollReserve {
 /// with the recommended pitch gains): case (a) without roll control always, case (b) with
 /// `tuned` labelled "(b) `gains_source`" when given and the elevators have roll authority,
 /// both under the rolling-moment step `moment` (N·m: the file's first roll step; `None`: the
-/// file states none, nothing is run). `Err` only when an integrator fails; a run that cannot
-/// be set up (no roll inertia, no trim) is `not_simulated`.
+/// file states none, nothing is run). A run that cannot be set up (no roll inertia, no trim)
+/// or that the integrator cannot finish is `not_simulated`, with the reason.
 pub fn roll_report(
     p: &Problem,
     design: Design,
@@ -253,12 +253,12 @@ pub fn roll_report(
             match runs {
                 Ok(c) => (c, None),
                 Err(e) if is_refusal(&e) => (Vec::new(), Some(e.to_string())),
-                Err(source) => {
-                    return Err(DesignError::Simulation {
-                        scenario: "roll".into(),
-                        source,
-                    });
-                }
+                // A run the integrator cannot finish (a loop too stiff for it) is the
+                // configuration's answer, said in the section.
+                Err(e) => (
+                    Vec::new(),
+                    Some(format!("a run did not finish, so none is shown: {e}")),
+                ),
             }
         }
     };

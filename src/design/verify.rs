@@ -46,6 +46,19 @@ pub struct SeaRuns {
     pub incomplete: usize,
 }
 
+/// Whether a run failed for want of the integrator (too many or too small steps, a state gone
+/// non-finite): the configuration's answer (the requirement fails), not the tool's error.
+fn unfinished(e: &crate::dynamics::SimError) -> bool {
+    use crate::dynamics::SimError;
+    matches!(
+        e,
+        SimError::TooManySteps { .. }
+            | SimError::StepSizeTooSmall { .. }
+            | SimError::NonFinite { .. }
+            | SimError::NonFiniteRate { .. }
+    )
+}
+
 /// Mean and standard error of the mean of `x` (0 for a single value).
 pub fn mean_and_standard_error(x: &[f64]) -> (f64, f64) {
     let n = x.len() as f64;
@@ -133,7 +146,22 @@ fn settling_verdict(c: &Candidate, limit: f64) -> Result<Verdict, DesignError> {
     let spec = p.tuning.as_ref().ok_or(TuneError::NoSpec)?;
     let scenarios = design_scenarios(p, spec, DESIGN_NAME, &c.design)?;
     let g = [c.pitch.kp, c.pitch.kd, c.pitch.ki];
-    let rep = gains_report(&scenarios, &c.pitch, &g, spec.band)?;
+    let rep = match gains_report(&scenarios, &c.pitch, &g, spec.band) {
+        Ok(r) => r,
+        Err(TuneError::Simulation { scenario, source }) if unfinished(&source) => {
+            return Ok(Verdict::judge(
+                RequirementKind::Settling,
+                "worst step settling time",
+                None,
+                limit,
+                Sense::AtMost,
+                "s",
+                scenario,
+                format!("the run did not finish: {source}"),
+            ));
+        }
+        Err(e) => return Err(e.into()),
+    };
     let unsettled = rep.scenarios.iter().find(|s| s.settling_time_s.is_none());
     let worst = rep.scenarios.iter().max_by(|a, b| {
         a.settling_time_s
@@ -347,7 +375,39 @@ fn roll_verdicts(c: &Candidate, roll_on: bool) -> Result<Vec<Verdict>, DesignErr
     let spec = p.tuning.as_ref().ok_or(TuneError::NoSpec)?;
     let scenarios = roll_scenarios(&p, spec, None, &c.pitch)?;
     let g = c.roll.map_or([0.0; 3], |r| [r.kp, r.kd, r.ki]);
-    let rep = roll_gains_report(&scenarios, &g, spec.band)?;
+    let rep = match roll_gains_report(&scenarios, &g, spec.band) {
+        Ok(r) => r,
+        Err(TuneError::Simulation { scenario, source }) if unfinished(&source) => {
+            let why = format!("the run did not finish: {source}");
+            let mut out = Vec::new();
+            if let Some(limit) = p.requirements.heel {
+                out.push(Verdict::judge(
+                    RequirementKind::Heel,
+                    "largest |φ| after the roll steps",
+                    None,
+                    limit.to_degrees(),
+                    Sense::AtMost,
+                    "deg",
+                    scenario.clone(),
+                    why.clone(),
+                ));
+            }
+            if p.requirements.heading_stable_required(roll_on) {
+                out.push(Verdict::judge(
+                    RequirementKind::HeadingStable,
+                    "largest Re λ of the linearised 6-DOF loops",
+                    None,
+                    0.0,
+                    Sense::Below,
+                    "1/s",
+                    scenario,
+                    why,
+                ));
+            }
+            return Ok(out);
+        }
+        Err(e) => return Err(e.into()),
+    };
     let control = if roll_on {
         format!("roll gains ({}, {}, {})", g[0], g[1], g[2])
     } else {

@@ -4,6 +4,7 @@
 mod common;
 
 mod columns;
+mod design;
 mod design_map;
 mod document_blocks;
 mod figure_legibility;

@@ -7,7 +7,7 @@ use towfish_opt::design::{RequirementKind, Sense};
 use towfish_opt::dynamics::Integrator;
 use towfish_opt::model::TranslationMode;
 
-use crate::fixtures::{
+use super::fixtures::{
     Made, actuator_toml, kim2020, naca0018, num, the, variant, with_blocks, without_roll_control,
 };
 

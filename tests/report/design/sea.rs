@@ -9,7 +9,7 @@ use rayon::prelude::*;
 use towfish_opt::analysis::{SeaRunOptions, run_cable_scenario};
 use towfish_opt::design::{RequirementKind, Sense};
 
-use crate::fixtures::{actuator_toml, kim2020, num, split_name, variant, verdicts, with_blocks};
+use super::fixtures::{actuator_toml, kim2020, num, split_name, variant, verdicts, with_blocks};
 
 /// Mean + 2 standard errors (sample standard deviation over √n), computed here.
 fn mean_plus_two_se(x: &[f64]) -> f64 {

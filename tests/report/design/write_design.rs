@@ -8,7 +8,7 @@ use towfish_opt::design::{DesignRecord, RequirementKind};
 use towfish_opt::problem::{KIM2020_TOML, parse_at};
 
 use crate::common::{cli, stderr, stdout};
-use crate::fixtures::{naca0018, problems_dir};
+use super::fixtures::{naca0018, problems_dir};
 
 fn record_of(o: &std::process::Output) -> DesignRecord {
     serde_json::from_str(&stdout(o)).unwrap_or_else(|e| panic!("--json is the record: {e}"))
@@ -123,4 +123,11 @@ fn write_design_into_a_missing_directory_is_refused_before_any_work() {
     );
     assert!(!missing.exists(), "nothing written");
     assert!(took < Duration::from_secs(10), "refused after {took:?}");
+}
+
+#[test]
+fn the_reports_design_record_is_the_design_the_library_makes() {
+    // The report renders the design it ran: its summary.json's record, read back, equals the
+    // pipeline's own in-process record field by field (every f64 to the bit).
+    assert_eq!(naca0018().record, super::fixtures::naca0018_in_process());
 }

@@ -5,7 +5,7 @@
 use towfish_opt::analysis::{TowRequest, TowStatus, place, tow};
 use towfish_opt::design::{RequirementKind, Sense};
 
-use crate::fixtures::{Made, assert_rel, kim2020, naca0018, num, the, verdicts, with_blocks};
+use super::fixtures::{Made, assert_rel, kim2020, naca0018, num, the, verdicts, with_blocks};
 
 /// The written file is the record's configuration (positions and gains as f64, exactly).
 fn assert_written_is_the_configuration(m: &Made) {

@@ -1,7 +1,8 @@
-//! The designs this binary checks, each made once per run (`OnceLock`): kim2020 (about 50 CPU-s:
-//! its settling requirement searches the 61 × 61 dynamic map), kim2020-naca0018 (about 2) and
-//! two small kim2020 variants asking for heading stability (about 1 each), made in-process so the record is the pipeline's own (no JSON round trip of its floats), with the
-//! problem file `written_design` makes of each and that file parsed. Helpers to add runs to a
+//! The designs these tests check: kim2020's and kim2020-naca0018's read from the fresh
+//! reports' `summary.json` (the report renders the design it ran; JSON keeps every f64 exactly)
+//! and two small kim2020 variants asking for heading stability (about 1 CPU-s each, made
+//! in-process once per run, `OnceLock`), each with the problem file `written_design` makes of
+//! it and that file parsed. Helpers to add runs to a
 //! written file in its own TOML and to read a verdict's scenario name.
 
 use std::path::{Path, PathBuf};
@@ -42,10 +43,30 @@ pub fn make(text: &str, name: &str) -> Made {
     }
 }
 
-/// The built-in kim2020's design.
+/// The design in a fresh report's `summary.json`, with the problem file `text` written from it.
+fn of_report(fresh: &crate::fresh::Fresh, text: &str) -> Made {
+    let summary: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(fresh.dir.join("summary.json")).expect("summary.json"),
+    )
+    .expect("summary.json parses");
+    let record: DesignRecord =
+        serde_json::from_value(summary["design"].clone()).expect("the design record reads back");
+    let base = problems_dir();
+    let written = towfish_opt::design::written_design(text, &record, None)
+        .expect("the design writes into the file");
+    let problem =
+        parse_at(&written, "written design", Some(&base)).expect("the written file parses");
+    Made {
+        record,
+        written,
+        problem,
+    }
+}
+
+/// The built-in kim2020's design: the fresh report's.
 pub fn kim2020() -> &'static Made {
     static M: OnceLock<Made> = OnceLock::new();
-    M.get_or_init(|| make(KIM2020_TOML, "kim2020.toml"))
+    M.get_or_init(|| of_report(crate::fresh::kim2020(), KIM2020_TOML))
 }
 
 /// problems/kim2020-naca0018.toml's text.
@@ -53,10 +74,21 @@ pub fn naca0018_text() -> String {
     std::fs::read_to_string(problems_dir().join("kim2020-naca0018.toml")).expect("read naca0018")
 }
 
-/// problems/kim2020-naca0018.toml's design.
+/// problems/kim2020-naca0018.toml's design: the fresh report's.
 pub fn naca0018() -> &'static Made {
     static M: OnceLock<Made> = OnceLock::new();
-    M.get_or_init(|| make(&naca0018_text(), "kim2020-naca0018.toml"))
+    M.get_or_init(|| of_report(crate::fresh::kim2020_naca0018(), &naca0018_text()))
+}
+
+/// The design the library makes in-process of `text` (a problem of problems/) equals what
+/// [`of_report`] read: checked on the cheap naca0018.
+pub fn naca0018_in_process() -> DesignRecord {
+    let base = problems_dir();
+    let text = naca0018_text();
+    let p = parse_at(&text, "kim2020-naca0018.toml", Some(&base)).expect("the problem parses");
+    design(&p, &text, &DesignOptions::default(), &Silent)
+        .expect("design runs")
+        .record
 }
 
 /// kim2020's file with `[requirements]` replaced by `requirements` (TOML lines), the pitch

@@ -11,7 +11,7 @@ use towfish_opt::model::ScenarioSpec;
 use towfish_opt::problem::Problem;
 use towfish_opt::six_dof::analyse_stability6;
 
-use crate::fixtures::{
+use super::fixtures::{
     Made, ROLL_MODE_ONLY_GAINS, actuator_toml, kim2020, num, the, variant, verdicts, with_blocks,
     with_roll_gains, without_roll_control,
 };
