@@ -134,7 +134,7 @@ fn builtin_cable_weight_in_water_follows_from_its_mass() {
     assert_eq!(c.tangential_drag_coefficient, 0.01);
     assert_eq!(c.length, Some(300.0));
     assert_eq!((c.axial_stiffness, c.max_length), (Some(2.0e7), None));
-    assert_eq!(c.breaking_load, None);
+    assert_eq!(c.breaking_load, Some(178_000.0));
     // The dynamic cable's defaults (MODEL.md section 10).
     assert_eq!(c.mass_per_length, 1.1);
     assert_eq!(c.added_mass_coefficient, 1.0);

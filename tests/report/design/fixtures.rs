@@ -95,17 +95,11 @@ pub fn naca0018_in_process() -> DesignRecord {
 /// and roll swarms cut to 4 particles for 2 iterations and 3 polish steps, and then each of
 /// `edits` (from, to) made once.
 pub fn small_kim2020(requirements: &str, edits: &[(&str, &str)]) -> String {
+    // [requirements] is kim2020's last table.
     let start = KIM2020_TOML
         .find("\n[requirements]\n")
         .expect("[requirements]");
-    let end = KIM2020_TOML
-        .find("\n[[tuning.actuator]]")
-        .expect("[[tuning.actuator]]");
-    let mut text = format!(
-        "{}\n[requirements]\n{requirements}{}",
-        &KIM2020_TOML[..start],
-        &KIM2020_TOML[end..]
-    );
+    let mut text = format!("{}\n[requirements]\n{requirements}", &KIM2020_TOML[..start]);
     let swarms = [
         ("particles = 24\n", "particles = 4\n"),
         ("iterations = 25\n", "iterations = 2\n"),
