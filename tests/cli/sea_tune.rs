@@ -33,6 +33,10 @@ fn reduced() -> String {
         ("polish_iterations = 40", "polish_iterations = 5"),
         ("check_horizon_s = 400.0", "check_horizon_s = 120.0"),
         ("sea_states = [\"ss3\", \"ss4\"]", "sea_states = [\"ss3\"]"),
+        (
+            "pitch_rms_deg = { ss3 = 0.5, ss4 = 1.0 }",
+            "pitch_rms_deg = { ss3 = 0.5 }",
+        ),
     ])
 }
 

@@ -25,13 +25,14 @@ fn default_run_tows_each_envelope_speed_at_the_cables_length() {
     for (row, name) in rows.iter().zip(names) {
         assert!(row.starts_with(name), "{row}");
     }
-    // From the right: status, stretch (the cable has an EA), φ_c, φ towfish, φ top, T top,
-    // layback, depth, cable out.
-    let cells: Vec<&str> = rows[1].split_whitespace().rev().take(9).collect();
+    // From the right: status, safety factor (the cable has a breaking load: 178 kN / 4337 N),
+    // stretch (the cable has an EA), φ_c, φ towfish, φ top, T top, layback, depth, cable out.
+    let cells: Vec<&str> = rows[1].split_whitespace().rev().take(10).collect();
     assert_eq!(
         cells,
         [
-            "ok", "0.052", "30.04", "87.31", "33.32", "4337", "200.77", "211.08", "300.00"
+            "ok", "41.04", "0.052", "30.04", "87.31", "33.32", "4337", "200.77", "211.08",
+            "300.00"
         ]
     );
 }
@@ -55,7 +56,8 @@ fn json_schema_and_values_of_the_builtin_cable() {
             .for_each(|k| assert!(num(p, k).is_finite(), "{k}"));
         assert_eq!(p["status"], "ok");
         assert_eq!(p["length_m"], 300.0);
-        assert_eq!(p["safety_factor"], Value::Null);
+        // kim2020's cable breaks at 178 kN.
+        close(p, "safety_factor", 178_000.0 / num(p, "top_tension_n"), 1e-12);
         assert_eq!(p.get("note"), None);
         let (f_cx, f_cz) = (num(p, "force_forward_n"), num(p, "force_up_n"));
         close(p, "towfish_angle_deg", f_cz.atan2(f_cx).to_degrees(), 1e-9);

@@ -37,6 +37,28 @@ pub fn kim2020_edited(from: &str, to: &str) -> String {
     KIM2020_TOML.replacen(from, to, 1)
 }
 
+/// The paper's problem file text without its `[requirements]` (its last table) and without the
+/// cable's breaking load (which only its safety-factor requirement needs): the file as it was
+/// before `design`, for tests of other tables that edit it freely.
+pub fn kim2020_bare() -> String {
+    let cut = KIM2020_TOML
+        .find("\n# What a survey towfish must achieve")
+        .expect("kim2020.toml ends with [requirements]");
+    let text = KIM2020_TOML[..cut].to_string() + "\n";
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("breaking_load_n ="))
+        .expect("kim2020.toml has a breaking load");
+    text.replacen(&format!("{line}\n"), "", 1)
+}
+
+/// [`kim2020_bare`] with one substring replaced (must occur).
+pub fn bare_edited(from: &str, to: &str) -> String {
+    let text = kim2020_bare();
+    assert!(text.contains(from), "fixture edit: {from:?} not in kim2020.toml");
+    text.replacen(from, to, 1)
+}
+
 /// kim2020 without a sea set: no [[sea_state]]s, no cable scenarios, no sea keys in [tuning].
 pub fn kim2020_without_sea() -> String {
     let cut = KIM2020_TOML

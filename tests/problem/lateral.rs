@@ -25,7 +25,7 @@ fn kim2020_with(anchor: &str, added: &str) -> String {
         .lines()
         .find(|l| l.starts_with(anchor))
         .unwrap_or_else(|| panic!("fixture: no line starting {anchor:?}"));
-    kim2020_edited(line, &format!("{line}\n{added}"))
+    bare_edited(line, &format!("{line}\n{added}"))
 }
 
 /// The elevators' roll damping of kim2020 at offset `y_e`, from MODEL.md §11's formula with
@@ -74,8 +74,8 @@ fn kim2020_lateral_takes_the_model_section_11_symmetry_defaults() {
 
 #[test]
 fn the_elevator_offset_changes_no_three_dof_result() {
-    let with = kim2020();
-    let without = parsed(&kim2020_edited("lateral_offset_m = 0.35", "# no offset"));
+    let with = parsed(&kim2020_bare());
+    let without = parsed(&bare_edited("lateral_offset_m = 0.35", "# no offset"));
     assert_eq!(without.lateral.elevator_offset, 0.0);
     assert_eq!(without.lateral.k_p, 0.0, "no offset, no roll damping");
     let (mut a, b) = (with.clone(), without);
@@ -163,7 +163,7 @@ fn each_lateral_key_overrides_its_default() {
 #[test]
 fn unset_coefficients_follow_the_keys_they_default_from() {
     // K_p,roll scales with y_e^2; the fins follow the elevators; I_x follows the diameter.
-    let text = kim2020_edited("lateral_offset_m = 0.35", "lateral_offset_m = 0.5")
+    let text = bare_edited("lateral_offset_m = 0.35", "lateral_offset_m = 0.5")
         .replace("area_m2 = 0.025", "area_m2 = 0.03")
         .replace("lever_arm_m = 1.7 ", "lever_arm_m = 1.6 ")
         .replace("diameter_m = 0.4", "diameter_m = 0.5");
@@ -184,7 +184,7 @@ fn unset_coefficients_follow_the_keys_they_default_from() {
     );
     close(l.k_p, -72.605, 1e-3, "K_p, kg m^2/s");
     // Only one fin key given: the other keeps its default.
-    let l = parsed(&kim2020_edited(
+    let l = parsed(&bare_edited(
         "\n[controller]",
         "\n[fins]\nlever_arm_m = 2.0\n\n[controller]",
     ))
@@ -192,7 +192,7 @@ fn unset_coefficients_follow_the_keys_they_default_from() {
     close(l.fin_area, 0.05, TOL, "s_v default");
     close(l.fin_lever, 2.0, TOL, "l_v given");
     // No fins at all is allowed.
-    let l = parsed(&kim2020_edited(
+    let l = parsed(&bare_edited(
         "\n[controller]",
         "\n[fins]\narea_m2 = 0.0\n\n[controller]",
     ))
@@ -202,7 +202,7 @@ fn unset_coefficients_follow_the_keys_they_default_from() {
 
 #[test]
 fn roll_inertia_is_zero_without_the_diameter_or_its_key() {
-    let no_diameter = kim2020_edited("diameter_m = 0.4\n", "");
+    let no_diameter = bare_edited("diameter_m = 0.4\n", "");
     assert_eq!(parsed(&no_diameter).lateral.inertia_x, 0.0);
     let given = no_diameter.replace("cg_z_m = 0.0", "cg_z_m = 0.0\ninertia_roll_kgm2 = 5.5");
     close(parsed(&given).lateral.inertia_x, 5.5, 0.0, "I_x given");
@@ -240,7 +240,7 @@ fn bad_lateral_values_are_rejected_naming_the_key() {
     let controller = |line: &str| kim2020_with("anti_windup", line);
     let placement = |line: &str| kim2020_with("margin_tolerance_nm", line);
     let fins = |line: &str| {
-        kim2020_edited(
+        bare_edited(
             "\n[controller]",
             &format!("\n[fins]\n{line}\n\n[controller]"),
         )
@@ -287,7 +287,7 @@ fn bad_lateral_values_are_rejected_naming_the_key() {
             "must be in [-100, 100] m",
         ),
         (
-            kim2020_edited("lateral_offset_m = 0.35", "lateral_offset_m = -0.35"),
+            bare_edited("lateral_offset_m = 0.35", "lateral_offset_m = -0.35"),
             "elevators.lateral_offset_m = -0.35",
             "must be in [0, 100] m",
         ),
@@ -328,7 +328,7 @@ fn a_roll_gain_without_an_elevator_offset_is_rejected_naming_the_gain() {
     const NO_AUTHORITY: &str =
         "needs elevators.lateral_offset_m > 0 (the elevators have no roll authority)";
     for offset in ["# no offset", "lateral_offset_m = 0.0"] {
-        let text = kim2020_edited("lateral_offset_m = 0.35", offset).replace(
+        let text = bare_edited("lateral_offset_m = 0.35", offset).replace(
             "anti_windup = false",
             "anti_windup = false\nroll_kp = 2.0\nroll_ki = 0.1",
         );
@@ -343,14 +343,14 @@ fn a_roll_gain_without_an_elevator_offset_is_rejected_naming_the_gain() {
         );
     }
     // Zero gains need no offset (the paper's case).
-    let text = kim2020_edited("lateral_offset_m = 0.35", "# no offset")
+    let text = bare_edited("lateral_offset_m = 0.35", "# no offset")
         .replace("anti_windup = false", "anti_windup = false\nroll_kp = 0.0");
     assert!(parsed(&text).lateral.roll.is_off());
 }
 
 #[test]
 fn reserve_just_below_the_deflection_limit_is_accepted() {
-    let text = kim2020_edited(
+    let text = bare_edited(
         "margin_tolerance_nm = 1.0",
         "margin_tolerance_nm = 1.0\nroll_reserve_deg = 29.5",
     );
@@ -364,7 +364,7 @@ fn reserve_just_below_the_deflection_limit_is_accepted() {
 
 #[test]
 fn unknown_fins_key_is_a_syntax_error_naming_it() {
-    let text = kim2020_edited("\n[controller]", "\n[fins]\nspan_m = 0.3\n\n[controller]");
+    let text = bare_edited("\n[controller]", "\n[fins]\nspan_m = 0.3\n\n[controller]");
     match problem::parse(&text, "problem.toml") {
         Err(ProblemError::Syntax { key, message, .. }) => {
             assert_eq!(key.as_deref(), Some("fins.span_m"));

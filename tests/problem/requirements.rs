@@ -4,9 +4,9 @@
 
 use crate::common;
 use common::validation::{errors_of, parsed, rejected_with};
-use common::{kim2020_edited, kim2020_without_sea};
+use common::{bare_edited as kim2020_edited, kim2020_bare, kim2020_without_sea};
 use towfish_opt::model::{DEFAULT_SEEDS, SeaStateLimit};
-use towfish_opt::problem::{self, KIM2020_TOML, ProblemError};
+use towfish_opt::problem::{self, ProblemError};
 
 const TOL: f64 = 1e-12;
 
@@ -17,7 +17,7 @@ fn with_requirements(text: &str, body: &str) -> String {
 
 /// kim2020 with `[requirements]` of `body`.
 fn kim(body: &str) -> String {
-    with_requirements(KIM2020_TOML, body)
+    with_requirements(&kim2020_bare(), body)
 }
 
 /// kim2020 without `[placement] required_margin_nm` (the alias of `margin_nm`).
@@ -27,13 +27,14 @@ fn kim2020_without_placement_margin() -> String {
 
 /// kim2020 without `[tuning]` (and its `[[tuning.actuator]]`s).
 fn kim2020_without_tuning() -> String {
-    let from = KIM2020_TOML
+    let bare = kim2020_bare();
+    let from = bare
         .find("# tune-gains: the worst case")
         .expect("kim2020.toml has [tuning]");
-    let to = KIM2020_TOML
+    let to = bare
         .find("\n[simulation]")
         .expect("kim2020.toml has [simulation]");
-    format!("{}{}", &KIM2020_TOML[..from], &KIM2020_TOML[to..])
+    format!("{}{}", &bare[..from], &bare[to..])
 }
 
 /// kim2020 without `[cable]`, sea states and cable runs.
@@ -133,7 +134,7 @@ fn margin_nm_and_placement_required_margin_nm_set_each_other() {
     close(p.requirements.margin.expect("margin"), 70.0, "margin, N·m");
     close(p.placement.required_margin, 70.0, "placement margin, N·m");
     // The placement's alone (kim2020 as shipped: 50 N·m) is the requirement.
-    let p = parsed(KIM2020_TOML);
+    let p = parsed(&kim2020_bare());
     close(p.requirements.margin.expect("margin"), 50.0, "margin, N·m");
     close(p.placement.required_margin, 50.0, "placement margin, N·m");
     // Both, equal: accepted.
@@ -250,19 +251,19 @@ fn each_requirement_the_problem_cannot_judge_is_refused_naming_its_key() {
             "lateral_offset_m > 0",
         ),
         (
-            KIM2020_TOML,
+            &kim2020_bare(),
             "cable_safety_factor = 3",
             "requirements.cable_safety_factor = 3:",
             "cable.breaking_load_n",
         ),
         (
-            KIM2020_TOML,
+            &kim2020_bare(),
             "design_depth_m = 100",
             "requirements.max_cable_m = unset:",
             "with design_depth_m = 100",
         ),
         (
-            KIM2020_TOML,
+            &kim2020_bare(),
             "max_cable_m = 400",
             "requirements.design_depth_m = unset:",
             "with max_cable_m = 400",
@@ -274,7 +275,7 @@ fn each_requirement_the_problem_cannot_judge_is_refused_naming_its_key() {
             "[cable]",
         ),
         (
-            KIM2020_TOML,
+            &kim2020_bare(),
             "design_depth_m = 100\nmax_cable_m = 50",
             "requirements.max_cable_m = 50:",
             "at least design_depth_m = 100",

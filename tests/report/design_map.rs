@@ -261,6 +261,8 @@ fn kim2020_report_has_the_dynamic_map_its_sentence_and_csv() {
 #[test]
 fn a_problem_without_tuning_gets_a_sentence_and_no_map() {
     let text = fresh::small_kim2020();
+    // Without [tuning] and the [requirements] (kim2020's last table) judged on it.
+    let text = &text[..text.find("\n# What a survey towfish must achieve").unwrap()];
     let (from, to) = (
         text.find("\n[tuning]").unwrap(),
         text.find("\n[simulation]").unwrap(),

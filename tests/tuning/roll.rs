@@ -163,7 +163,7 @@ fn default_fins_heading_mode_leaves_no_feasible_roll_gains_unless_only_roll_is_c
 
 #[test]
 fn elevators_without_lateral_offset_are_refused_naming_the_key() {
-    let centred = kim2020_edited("lateral_offset_m = 0.35", "lateral_offset_m = 0.0");
+    let centred = bare_edited("lateral_offset_m = 0.35", "lateral_offset_m = 0.0");
     let p = towfish_opt::problem::parse(&centred, "p.toml").unwrap();
     assert_eq!(p.lateral.elevator_offset, 0.0);
     let e = tune_roll(&p, &pitch(), 1, &Silent).expect_err("no roll authority");

@@ -11,7 +11,7 @@ use towfish_opt::problem::{self, ProblemError};
 
 /// kim2020 with these keys added to `[tuning]`.
 fn with_tuning(keys: &str) -> String {
-    tuning_of(problem::KIM2020_TOML, keys)
+    tuning_of(&kim2020_bare(), keys)
 }
 
 /// kim2020 up to the comment that starts `from` (what follows is dropped).
