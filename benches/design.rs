@@ -26,9 +26,7 @@ fn bench_design(c: &mut Criterion) {
     let spec = p.tuning.as_ref().expect("[tuning]");
     let mut g = c.benchmark_group("design_kim2020");
     g.sample_size(10);
-    g.bench_function("placement", |b| {
-        b.iter(|| place(&p, None).expect("place"))
-    });
+    g.bench_function("placement", |b| b.iter(|| place(&p, None).expect("place")));
     g.bench_function("gains_tune_with_sea_comparison", |b| {
         b.iter(|| {
             pool.install(|| tune_with(&p, Some(design_point), None, spec.objective, true, &Silent))

@@ -31,8 +31,7 @@ fn default_run_tows_each_envelope_speed_at_the_cables_length() {
     assert_eq!(
         cells,
         [
-            "ok", "41.04", "0.052", "30.04", "87.31", "33.32", "4337", "200.77", "211.08",
-            "300.00"
+            "ok", "41.04", "0.052", "30.04", "87.31", "33.32", "4337", "200.77", "211.08", "300.00"
         ]
     );
 }
@@ -57,7 +56,12 @@ fn json_schema_and_values_of_the_builtin_cable() {
         assert_eq!(p["status"], "ok");
         assert_eq!(p["length_m"], 300.0);
         // kim2020's cable breaks at 178 kN.
-        close(p, "safety_factor", 178_000.0 / num(p, "top_tension_n"), 1e-12);
+        close(
+            p,
+            "safety_factor",
+            178_000.0 / num(p, "top_tension_n"),
+            1e-12,
+        );
         assert_eq!(p.get("note"), None);
         let (f_cx, f_cz) = (num(p, "force_forward_n"), num(p, "force_up_n"));
         close(p, "towfish_angle_deg", f_cz.atan2(f_cx).to_degrees(), 1e-9);

@@ -55,7 +55,10 @@ pub fn kim2020_bare() -> String {
 /// [`kim2020_bare`] with one substring replaced (must occur).
 pub fn bare_edited(from: &str, to: &str) -> String {
     let text = kim2020_bare();
-    assert!(text.contains(from), "fixture edit: {from:?} not in kim2020.toml");
+    assert!(
+        text.contains(from),
+        "fixture edit: {from:?} not in kim2020.toml"
+    );
     text.replacen(from, to, 1)
 }
 

@@ -301,8 +301,7 @@ pub const CLASSES: &[Class] = &[
         must_reject: true,
         edit: Edit::Lines(|rng, text, lines| {
             // `requirements.pitch_rms_deg` takes a number or a table of them: either is valid.
-            let (i, line, (s, e)) =
-                key_line(rng, text, lines, |_, k, _| k != "pitch_rms_deg")?;
+            let (i, line, (s, e)) = key_line(rng, text, lines, |_, k, _| k != "pitch_rms_deg")?;
             let others: Vec<&str> = ["1.5", "\"oops\"", "[1.0, 2.0]", "{ x = 1.0 }", "true"]
                 .into_iter()
                 .filter(|r| kind(r) != kind(&line[s..e]))

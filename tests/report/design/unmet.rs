@@ -5,8 +5,8 @@
 use towfish_opt::design::{DesignRecord, RequirementKind};
 use towfish_opt::report::design::value_text;
 
-use crate::common::{cli, stdout, temp_problem};
 use super::fixtures::{small_kim2020, the};
+use crate::common::{cli, stdout, temp_problem};
 
 /// kim2020 with `[requirements]` a pitch RMS of `limit_deg` in ss3 (the only sea state of the
 /// sea set) over one seed, and every costly setting cut.

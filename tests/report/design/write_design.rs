@@ -7,8 +7,8 @@ use std::time::{Duration, Instant};
 use towfish_opt::design::{DesignRecord, RequirementKind};
 use towfish_opt::problem::{KIM2020_TOML, parse_at};
 
-use crate::common::{cli, stderr, stdout};
 use super::fixtures::{naca0018, problems_dir};
+use crate::common::{cli, stderr, stdout};
 
 fn record_of(o: &std::process::Output) -> DesignRecord {
     serde_json::from_str(&stdout(o)).unwrap_or_else(|e| panic!("--json is the record: {e}"))
