@@ -404,33 +404,30 @@ fn gain_candidates(q: &Problem, t: &TuneReport) -> Vec<GainCandidate> {
                     l,
                 );
             }
-            if let Some(l) = req.peak_pitch {
-                let v = set
-                    .sea_states
-                    .iter()
-                    .filter_map(|s| s.check_pitch_max_deviation_deg)
-                    .reduce(f64::max);
+            // The worst over the sea states of a check's value, against a limit (rad, rad/s).
+            type Of = fn(&crate::tuning::SeaStateWorst) -> Option<f64>;
+            let worst: [(&str, Option<f64>, Of, &str); 2] = [
+                (
+                    "peak pitch",
+                    req.peak_pitch,
+                    |s| s.check_pitch_max_deviation_deg,
+                    "°",
+                ),
+                (
+                    "elevator rate RMS",
+                    req.elevator_rate_rms,
+                    |s| s.check_elevator_rate_rms_degps,
+                    "°/s",
+                ),
+            ];
+            for (what, limit, of, unit) in worst {
+                let Some(l) = limit else { continue };
+                let v = set.sea_states.iter().filter_map(of).reduce(f64::max);
                 let l = l.to_degrees();
                 miss(
                     format!(
-                        "peak pitch {} > {l}°",
-                        v.map_or("n/a".into(), |v| format!("{v:.3}°"))
-                    ),
-                    v,
-                    l,
-                );
-            }
-            if let Some(l) = req.elevator_rate_rms {
-                let v = set
-                    .sea_states
-                    .iter()
-                    .filter_map(|s| s.check_elevator_rate_rms_degps)
-                    .reduce(f64::max);
-                let l = l.to_degrees();
-                miss(
-                    format!(
-                        "elevator rate RMS {} > {l}°/s",
-                        v.map_or("n/a".into(), |v| format!("{v:.3}°/s"))
+                        "{what} {} > {l}{unit}",
+                        v.map_or("n/a".into(), |v| format!("{v:.3}{unit}"))
                     ),
                     v,
                     l,
