@@ -142,6 +142,7 @@ pub fn report(e: &ReportError) -> PyErr {
             bad_input(e.to_string(), Vec::new())
         }
         ReportError::Map(m) => map(m),
+        ReportError::Design(d) => design(d),
     }
 }
 
@@ -167,5 +168,6 @@ pub fn design(e: &towfish_opt::design::DesignError) -> PyErr {
         DesignError::Tow(t) => tow(t),
         DesignError::Map(m) => map(m),
         DesignError::Edit(_) => bad_input(e.to_string(), Vec::new()),
+        DesignError::Simulation { scenario, source } => sim(scenario, source),
     }
 }

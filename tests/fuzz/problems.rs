@@ -5,6 +5,7 @@
 //! reject (classes marked `must_reject`); no NaN or infinity in any output number. The
 //! generator is in `fuzz/mutations.rs`.
 
+use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::time::Instant;
@@ -141,20 +142,30 @@ fn mutated_problem_files_never_panic_pass_as_valid_or_give_nan() {
     let mut tally: BTreeMap<&str, Tally> = BTreeMap::new();
     let mut failures = Vec::new();
     let mut error_kinds: BTreeMap<String, (usize, Vec<String>)> = BTreeMap::new();
+    // The cases are drawn in order from the one seeded generator, run in parallel (each on its
+    // own file), then tallied in order: the same cases and report on any thread count.
+    let mut jobs = Vec::new();
     for case in 0..CASES {
         let class = &CLASSES[case % CLASSES.len()];
         let (base, text, lines) = &bases[(case / CLASSES.len()) % bases.len()];
         let Some(mutated) = class.apply(&mut rng, text, lines) else {
             continue;
         };
+        jobs.push((case, class, *base, *text, mutated));
+    }
+    let outcomes: Vec<_> = jobs
+        .par_iter()
+        .map(|(.., mutated)| catch_unwind(AssertUnwindSafe(|| run_case(mutated))))
+        .collect();
+    for ((case, class, base, text, mutated), outcome) in jobs.iter().zip(outcomes) {
         let t = tally.entry(class.name).or_default();
         t.cases += 1;
         let what = format!(
             "case {case} ({}, from {base}: {})",
             class.name,
-            first_change(text, &mutated)
+            first_change(text, mutated)
         );
-        match catch_unwind(AssertUnwindSafe(|| run_case(&mutated))) {
+        match outcome {
             Err(_) => failures.push(format!("{what}: panicked on\n{mutated}")),
             Ok(o) => {
                 t.accepted += o.accepted as usize;

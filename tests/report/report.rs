@@ -393,7 +393,18 @@ fn report_exits_1_and_still_writes_when_the_design_misses_its_requirements() {
     let (_d, path) = temp_problem(&text);
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("r");
-    let run = report_into(&path, &out);
+    // A 5 × 5 dynamic map: the map is not what this test is about.
+    let small_map = |path: &std::path::Path, out: &std::path::Path| {
+        cli(&[
+            "report",
+            path.to_str().unwrap(),
+            "--map-grid",
+            "5",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+    };
+    let run = small_map(&path, &out);
     assert_eq!(run.status.code(), Some(1), "{}", stderr(&run));
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(
@@ -431,7 +442,7 @@ fn report_exits_1_and_still_writes_when_the_design_misses_its_requirements() {
     let text = edit("area_m2 = 0.025", "area_m2 = 0.005");
     let (_d2, path) = temp_problem(&text);
     let out2 = dir.path().join("r2");
-    let run = report_into(&path, &out2);
+    let run = small_map(&path, &out2);
     assert_eq!(run.status.code(), Some(1), "{}", stderr(&run));
     let md = std::fs::read_to_string(out2.join("report.md")).unwrap();
     assert!(

@@ -2,7 +2,6 @@
 //! parses and `design` on it gives the same verdicts; kim2020-naca0018, about 2 CPU-s a run),
 //! and the refusals before any work (timed on kim2020, whose design takes about a minute).
 
-
 use towfish_opt::design::{DesignRecord, RequirementKind};
 use towfish_opt::problem::{KIM2020_TOML, parse_at};
 
