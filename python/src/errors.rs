@@ -169,5 +169,8 @@ pub fn design(e: &towfish_opt::design::DesignError) -> PyErr {
         DesignError::Map(m) => map(m),
         DesignError::Edit(_) => bad_input(e.to_string(), Vec::new()),
         DesignError::Simulation { scenario, source } => sim(scenario, source),
+        DesignError::OtherProblem { .. } | DesignError::OtherVersion { .. } => {
+            bad_input(e.to_string(), Vec::new())
+        }
     }
 }

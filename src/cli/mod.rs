@@ -204,6 +204,7 @@ fn design_exit(e: &towfish_opt::design::DesignError) -> u8 {
         DesignError::Map(e) => map_exit(e),
         DesignError::Edit(_) => exit::BAD_INPUT,
         DesignError::Simulation { source, .. } => sim_exit(source),
+        DesignError::OtherProblem { .. } | DesignError::OtherVersion { .. } => exit::BAD_INPUT,
     }
 }
 

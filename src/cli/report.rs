@@ -3,9 +3,10 @@
 use std::path::PathBuf;
 
 use clap::Args;
+use towfish_opt::design::DesignRecord;
 use towfish_opt::design_map::{DEFAULT_GRID, Grid, GridError};
 use towfish_opt::paths::OutputKind;
-use towfish_opt::report::{ReportOptions, check_destination, generate_with, write};
+use towfish_opt::report::{ReportOptions, check_destination, generate_from, generate_with, write};
 use towfish_opt::tuning::Silent;
 
 use super::args::{ProblemArg, RunArgs};
@@ -24,6 +25,11 @@ pub struct ReportArgs {
     out: Option<PathBuf>,
     #[command(flatten)]
     run: RunArgs,
+    /// Render this design record (`design --json`, or a report's `summary.json` `design`)
+    /// instead of running the design: its answer as it is, the illustrating analyses
+    /// recomputed for its configuration. PROBLEM must be the file it was made from.
+    #[arg(long, value_name = "DESIGN.json", conflicts_with = "seed")]
+    from: Option<PathBuf>,
     /// Points per axis of the dynamic map (the tuned gains over the placement box).
     #[arg(long, value_name = "N", default_value_t = DEFAULT_GRID, allow_negative_numbers = true,
           value_parser = super::whole_number::<usize, 0>)]
@@ -36,6 +42,24 @@ fn check_map_grid(p: &towfish_opt::problem::Problem, n: usize) -> Result<(), Cli
         Err(GridError::Size { n }) => Err(super::map::grid_flag("--map-grid", n)),
         _ => Ok(()),
     }
+}
+
+/// The design record in `path`: a `design --json` document, or a `summary.json` holding one
+/// under `design`.
+fn read_record(path: &std::path::Path) -> Result<DesignRecord, CliError> {
+    let bad = |reason: String| CliError::BadFlag {
+        flag: "--from",
+        value: path.display().to_string(),
+        reason,
+    };
+    let text = std::fs::read_to_string(path).map_err(|e| bad(e.to_string()))?;
+    let v: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| bad(format!("not JSON: {e}")))?;
+    let v = match v.get("design") {
+        Some(d) if v.get("problem_sha256").is_some() && v.get("verdicts").is_none() => d.clone(),
+        _ => v,
+    };
+    serde_json::from_value(v).map_err(|e| bad(format!("not a design record: {e}")))
 }
 
 pub fn run(a: ReportArgs) -> Result<Outcome, CliError> {
@@ -51,7 +75,13 @@ pub fn run(a: ReportArgs) -> Result<Outcome, CliError> {
         seed: a.run.seed,
         map_grid: a.map_grid,
     };
-    let report = pool.install(|| generate_with(&p, &source, &options, &Silent))?;
+    let report = match &a.from {
+        None => pool.install(|| generate_with(&p, &source, &options, &Silent))?,
+        Some(path) => {
+            let record = read_record(path)?;
+            pool.install(|| generate_from(&p, &source, &record, a.map_grid, &Silent))?
+        }
+    };
     write(&report, &dir)?;
     println!(
         "wrote {}/report.html, report.md, summary.json{}{} and {} figures",

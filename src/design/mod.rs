@@ -22,6 +22,7 @@
 pub mod exhibits;
 mod pipeline;
 pub mod record;
+mod replay;
 pub mod roll;
 pub mod verify;
 mod write;
@@ -32,6 +33,7 @@ pub use record::{
     Configuration, DesignRecord, GainCandidate, GainsSource, PidGains, RequirementKind, RollSource,
     Sense, Step, StepKind, Verdict,
 };
+pub use replay::replay;
 pub use verify::{Candidate, SeaRuns, mean_and_standard_error, on_design, verify, worst_margin};
 pub use write::written_design;
 
@@ -51,6 +53,14 @@ pub enum DesignError {
         scenario: String,
         source: crate::dynamics::SimError,
     },
+    #[error(
+        "the design record was made from another problem file (its SHA-256 {record}, this file's {file}): give the problem it was made from"
+    )]
+    OtherProblem { record: String, file: String },
+    #[error(
+        "the design record was made by towfish-opt {record}, this is {tool}: run `design` again"
+    )]
+    OtherVersion { record: String, tool: String },
     #[error("writing the design into the problem file: {0}")]
     Edit(String),
 }

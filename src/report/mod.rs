@@ -234,6 +234,22 @@ pub fn generate_with(
     render(p, &d, ex)
 }
 
+/// The report of design record `record` (`design --json`, `summary.json`'s `design`) of
+/// problem `p` (file text `source`): the record's answer as it is, its exhibits recomputed for
+/// its configuration ([`crate::design::replay`]); the same report as [`generate_with`] gave
+/// when it made the record.
+pub fn generate_from(
+    p: &Problem,
+    source: &str,
+    record: &crate::design::DesignRecord,
+    map_grid: usize,
+    progress: &dyn Progress,
+) -> Result<Report, ReportError> {
+    let d = crate::design::replay(p, source, record, progress)?;
+    let ex = exhibits(p, &d, map_grid)?;
+    render(p, &d, ex)
+}
+
 /// Lay out design `d` of the file's problem `p` and its exhibits `ex`: the recommended design
 /// first, a table of contents, then every analysis, each saying what configuration it shows.
 /// Computes nothing but the tow and sea sections' own runs of the file's cable.

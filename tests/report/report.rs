@@ -325,10 +325,10 @@ fn a_failed_run_leaves_the_previous_report_intact() {
     assert_eq!(run.status.code(), Some(1), "{}", stderr(&run));
     let before = std::fs::read(out.join("summary.json")).unwrap();
     // A scenario that cannot start from trim (r_cx = 0.2 m is beyond r_cx,max) fails the run
-    // after the placement ran.
+    // after the design ran (on the small kim2020: the full one's design costs ~100 CPU-s).
     let text = format!(
         "{}\n[[scenario]]\nname = \"beyond\"\npoint_x_m = 0.2\ninitial = \"trim\"\n",
-        towfish_opt::problem::KIM2020_TOML
+        fresh::small_kim2020()
     );
     let (_d, path) = temp_problem(&text);
     let run = report_into(&path, &out);

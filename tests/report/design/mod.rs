@@ -4,6 +4,7 @@
 //! the report renders the design it ran), so the expensive designs run once for the binary.
 
 mod fixtures;
+mod from_record;
 mod roll;
 mod sea;
 mod statics_tow;
