@@ -167,7 +167,13 @@ pub fn exhibits(p: &Problem, d: &Designed, map_grid: usize) -> Result<Exhibits, 
         kd: g.kd,
         ki: g.ki,
     });
-    let roll = roll_report(&d.problem, design, roll_gains, roll_source, moment)?;
+    let mut roll = roll_report(&d.problem, design, roll_gains, roll_source, moment)?;
+    roll.configuration = if d.record.meets_requirements {
+        "recommended"
+    } else {
+        "closest design's"
+    }
+    .into();
     Ok(Exhibits {
         file_place: crate::analysis::place(p, None)?,
         sized,

@@ -106,6 +106,9 @@ pub struct RollReport {
     pub roll_moment_nm: f64,
     /// The pitch gains of the runs (K_p, K_d, K_i), the problem file's units.
     pub pitch_gains: [f64; 3],
+    /// What the report calls the configuration run ("recommended", "closest design's"; "given"
+    /// unless the design's exhibits set it).
+    pub configuration: String,
     pub step_start_s: f64,
     pub horizon_s: f64,
     /// Settling band on |φ|, deg.
@@ -269,6 +272,7 @@ pub fn roll_report(
         roll_authority: authority,
         roll_moment_nm: moment.unwrap_or(0.0),
         pitch_gains: [p.controller.kp, p.controller.kd, p.controller.ki],
+        configuration: "given".into(),
         step_start_s: STEP_START_S,
         horizon_s: HORIZON_S,
         band_deg: p.simulation.band.to_degrees(),

@@ -15,6 +15,16 @@ pub fn box_title(r: &DesignRecord) -> &'static str {
     }
 }
 
+/// What the report calls the configuration it arrived at: "recommended" only when every
+/// verdict passes, else "closest design's".
+pub fn chosen_word(r: &DesignRecord) -> &'static str {
+    if r.meets_requirements {
+        "recommended"
+    } else {
+        "closest design's"
+    }
+}
+
 /// One line that says the answer.
 pub fn answer_line(r: &DesignRecord) -> String {
     let n = r.verdicts.len();

@@ -270,6 +270,7 @@ pub fn render(p: &Problem, d: &Designed, ex: Exhibits) -> Result<Report, ReportE
     doc.boxed(|b| design::design_box(b, rec));
     doc.contents();
     let c = &rec.configuration;
+    let chosen = design::chosen_word(rec);
     let gains = format!(
         "({}, {}, {})",
         fmt::f(c.gains.kp, 4),
@@ -306,9 +307,9 @@ pub fn render(p: &Problem, d: &Designed, ex: Exhibits) -> Result<Report, ReportE
         )
     });
     let tuned_words = match ex.tuned_gains {
-        Some(g) if g == c.gains.array() => format!("{tuned} (the recommended gains)"),
+        Some(g) if g == c.gains.array() => format!("{tuned} (the {chosen} gains)"),
         Some(_) => format!(
-            "{tuned}, not the recommended gains {gains} ({}): the recommended design above says why",
+            "{tuned}, not the {chosen} gains {gains} ({}): the design above says why",
             c.gains_source.words()
         ),
         None => String::new(),
@@ -340,7 +341,7 @@ pub fn render(p: &Problem, d: &Designed, ex: Exhibits) -> Result<Report, ReportE
         &mut doc,
         &mut at,
         format!(
-            "the max-margin placement of {file_area}; the recommended placement is r_cx {} mm, x_g {} mm.",
+            "the max-margin placement of {file_area}; the {chosen} placement is r_cx {} mm, x_g {} mm.",
             fmt::f(c.point_x_m * 1e3, 1),
             fmt::f(c.cg_x_m * 1e3, 1)
         ),
@@ -356,7 +357,7 @@ pub fn render(p: &Problem, d: &Designed, ex: Exhibits) -> Result<Report, ReportE
         &mut doc,
         &mut at,
         format!(
-            "the file's own `[[scenario]]`s as written (each its own placement, the file's gains and actuator unless it sets its own, the disturbance it names) with {area}: the paper's cases, not the recommended design."
+            "the file's own `[[scenario]]`s as written (each its own placement, the file's gains and actuator unless it sets its own, the disturbance it names) with {area}: the paper's cases, not the {chosen} design."
         ),
     );
     if let Some((t, scenarios)) = &ex.tuning {
@@ -380,7 +381,7 @@ pub fn render(p: &Problem, d: &Designed, ex: Exhibits) -> Result<Report, ReportE
                 &mut doc,
                 &mut at,
                 format!(
-                    "the file's gains, the settling tune's and the sea tune's over the tuning set's designs in its sea states, each with every tuning actuator and one seed per sea state; the recommended gains are {gains} ({}).",
+                    "the file's gains, the settling tune's and the sea tune's over the tuning set's designs in its sea states, each with every tuning actuator and one seed per sea state; the {chosen} gains are {gains} ({}).",
                     c.gains_source.words()
                 ),
             );
@@ -408,7 +409,9 @@ pub fn render(p: &Problem, d: &Designed, ex: Exhibits) -> Result<Report, ReportE
     shows(
         &mut doc,
         &mut at,
-        "the file's cable scenarios as written (their own placement and gains, the file's actuator): not the recommended design, which the verdict table judges in the sea states.".into(),
+        format!(
+            "the file's cable scenarios as written (their own placement and gains, the file's actuator): not the {chosen} design, which the verdict table judges in the sea states."
+        ),
     );
     let map = ex.map.ok();
     let summary = Summary {

@@ -30,12 +30,14 @@ pub fn roll_section(doc: &mut Document, r: &RollReport) -> Result<(), ReportErro
     doc.heading(1, HEADING);
     let d = &r.design;
     doc.para(format!(
-        "The towfish in six degrees of freedom (MODEL.md §11) at the recommended placement (r_cx {} mm, x_g {} mm) and \
-         the `{}` condition, with the recommended pitch gains {} and the file's actuator: from trim, a {} N·m rolling-moment step \
+        "The towfish in six degrees of freedom (MODEL.md §11) at the {} placement (r_cx {} mm, x_g {} mm) and \
+         the `{}` condition, with the {} pitch gains {} and the file's actuator: from trim, a {} N·m rolling-moment step \
          (starboard down; the first of `[tuning] roll_disturbances_nm`) at t = {} s, {} s in all. Settling: into |φ| ≤ {}° for the rest of the run, from the step.",
+        r.configuration,
         f(d.r_cx * 1e3, 1),
         f(d.x_g * 1e3, 1),
         r.condition,
+        r.configuration,
         gains_text(&r.pitch_gains),
         f(r.roll_moment_nm, 0),
         f(r.step_start_s, 0),
@@ -77,7 +79,7 @@ pub fn roll_section(doc: &mut Document, r: &RollReport) -> Result<(), ReportErro
             f(r.elevator_offset_m, 3),
             match r.cases.get(1) {
                 Some(b) => format!("Case {} has the roll gains {}.", b.label, gains_text(&b.roll_gains)),
-                None => "The design recommends no roll control: only case (a) is shown.".into(),
+                None => "The design has no roll control: only case (a) is shown.".into(),
             }
         )
     });
