@@ -55,7 +55,13 @@ pub fn exhibits(p: &Problem, d: &Designed, map_grid: usize) -> Result<Exhibits, 
     let mut sized = p.clone();
     sized.elevators.area = c.elevator_area_m2;
     sized.lateral.fin_area = c.fin_area_m2;
-    let design = sized.design_at(c.point_x_m, c.cg_x_m);
+    // The whole design point (a placement box may move h_c and z_g too).
+    let design = crate::model::Design {
+        r_cx: c.point_x_m,
+        x_g: c.cg_x_m,
+        h_c: c.point_height_m,
+        z_g: c.cg_z_m,
+    };
     let opts = RunOptions {
         band: sized.simulation.band,
         sample_interval: Some(SAMPLE_INTERVAL_S),

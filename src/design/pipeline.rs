@@ -231,8 +231,11 @@ pub fn design(
     let (roll, roll_source, roll_tune) =
         roll_step(&q, chosen, &pitch, opts.seed, progress, &mut steps)?;
     // 5. verification.
+    // The whole design point: a placement box may move h_c and z_g too.
     q.tow.r_cx = chosen.r_cx;
     q.vehicle.x_g = chosen.x_g;
+    q.tow.h_c = chosen.h_c;
+    q.vehicle.z_g = chosen.z_g;
     q.controller = pitch.clone();
     if let Some(r) = roll {
         q.lateral.roll = r;

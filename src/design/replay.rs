@@ -56,6 +56,8 @@ pub fn replay(
     }
     q.tow.r_cx = c.point_x_m;
     q.vehicle.x_g = c.cg_x_m;
+    q.tow.h_c = c.point_height_m;
+    q.vehicle.z_g = c.cg_z_m;
     q.controller = controller_with(&q.controller, &c.gains.array());
     if let Some(g) = c.roll_gains {
         q.lateral.roll = crate::model::RollController {

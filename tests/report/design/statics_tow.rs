@@ -217,3 +217,38 @@ fn every_verdict_kind_is_re_evaluated() {
     assert_eq!(verdicts(k, PitchRms).len(), 2);
     assert_eq!(naca0018().record.verdicts.len(), 2);
 }
+
+#[test]
+fn a_placement_box_that_moves_the_towing_point_height_carries_it_through() {
+    // With h_c free in [0.1, 0.3] m the max-margin point has its own towing-point height: the
+    // configuration, the design's problem (what verification and the roll exhibit run) and
+    // the roll exhibit must all use it, not the file's 0.2 m.
+    use towfish_opt::design::{DesignOptions, design, exhibits};
+    let text = super::fixtures::small_kim2020(
+        "",
+        &[(
+            "cg_x_range_m = [-0.08, 0.08]      # CG travel from ballast (x_g)",
+            "cg_x_range_m = [-0.08, 0.08]\npoint_height_range_m = [0.1, 0.3]\npreferred_point_height_m = 0.3",
+        )],
+    );
+    let p =
+        towfish_opt::problem::parse_at(&text, "h_c free", Some(&super::fixtures::problems_dir()))
+            .expect("parses");
+    let placed = place(&p, None).unwrap().max_margin.design;
+    assert!(
+        (placed.h_c - p.tow.h_c).abs() > 1e-3,
+        "the box moves h_c: {} vs the file's {}",
+        placed.h_c,
+        p.tow.h_c
+    );
+    let opts = DesignOptions {
+        seed: None,
+        map_grid: 5,
+    };
+    let d = design(&p, &text, &opts, &towfish_opt::tuning::Silent).expect("design");
+    let c = &d.record.configuration;
+    assert_eq!(c.point_height_m, placed.h_c);
+    assert_eq!(d.problem.tow.h_c, placed.h_c);
+    let ex = exhibits(&p, &d, 5).expect("exhibits");
+    assert_eq!(ex.roll.design.h_c, placed.h_c);
+}
