@@ -21,8 +21,8 @@ pub struct ClosedLoop {
     density: f64,
     /// u₀, m/s.
     pub(crate) speed: f64,
-    f_cx: f64,
-    f_cz: f64,
+    pub(crate) f_cx: f64,
+    pub(crate) f_cz: f64,
     pub(crate) theta_d: f64,
     pub(crate) controller: Controller,
     pub(crate) actuator: ActuatorLaw,
@@ -107,6 +107,21 @@ impl ClosedLoop {
             mode: s.mode,
             m_inv,
             foil: RunFoil::new(&s.elevators, &s.water, s.speed, s.mode.surge_free()),
+        })
+    }
+
+    /// The same loop with `extra` added to its (free-mode) mass matrix, kg, kg·m, kg·m²: inertia
+    /// that moves with the towfish (a condensed cable's, MODEL.md §10.1). `None` if the
+    /// sum is singular.
+    pub fn with_added_mass(&self, extra: &Matrix3<f64>) -> Option<Self> {
+        let m = super::terms::mass_matrix(&self.vehicle, &self.design) + extra;
+        let m_inv = match self.mode {
+            TranslationMode::Free => m.try_inverse()?,
+            _ => return None,
+        };
+        Some(Self {
+            m_inv,
+            ..self.clone()
         })
     }
 

@@ -27,7 +27,8 @@ mod trajectory;
 mod trim;
 
 pub use adaptive::Switched;
-pub(crate) use adaptive::{Tolerance, run as adaptive_run, step_budget};
+pub use adaptive::Tolerance;
+pub(crate) use adaptive::{run as adaptive_run, step_budget};
 pub use batch::{LANES, simulate_metrics_batch};
 pub use closed_loop::ClosedLoop;
 pub(crate) use closed_loop::RunFoil;
@@ -42,7 +43,7 @@ pub use metrics::{
     MetricsAccumulator, MetricsSpec, Settling, SettlingStatus, evaluate,
 };
 pub use mode::TranslationMode;
-pub use regime::{Integration, Regime};
+pub use regime::{Integration, Regime, SWITCHES};
 pub use setup::{Grid, InitialState, Integrator, SimSetup};
 pub use stability::{Eigenmode, Stability, analyse_stability, analyse_stability_at, max_rate_at};
 pub use state::{State, StateVector, idx};

@@ -180,6 +180,19 @@ impl ClosedLoop {
     /// disturbance `m_d`). Entering or leaving saturation with the clamp about to act may
     /// start a slide ([`Integration::Sliding`]).
     pub fn after_switch(&self, x: &StateVector, m_d: f64, regime: &Regime, which: usize) -> Regime {
+        self.after_switch_towed(x, m_d, regime, which, (self.f_cx, self.f_cz))
+    }
+
+    /// [`ClosedLoop::after_switch`] under the earth-frame tow force `tow` (forward, up), N,
+    /// instead of the setup's constant one: the towfish on a cable.
+    pub fn after_switch_towed(
+        &self,
+        x: &StateVector,
+        m_d: f64,
+        regime: &Regime,
+        which: usize,
+        tow: (f64, f64),
+    ) -> Regime {
         let mut r = *regime;
         let error = self.theta_d - x[idx::THETA];
         match which {
@@ -190,7 +203,7 @@ impl ClosedLoop {
                 } else {
                     Integration::Running
                 };
-                if r.integration == Integration::Clamped && self.pushed_back(x, m_d, &r) {
+                if r.integration == Integration::Clamped && self.pushed_back(x, m_d, &r, tow) {
                     r.integration = Integration::Sliding;
                 }
             }
@@ -201,7 +214,7 @@ impl ClosedLoop {
                 let mut sliding = r;
                 sliding.saturation = regime.saturation;
                 sliding.integration = Integration::Sliding;
-                if was_clamped && self.pushed_back(x, m_d, &sliding) {
+                if was_clamped && self.pushed_back(x, m_d, &sliding, tow) {
                     r = sliding;
                 }
             }
@@ -237,13 +250,13 @@ impl ClosedLoop {
     /// Whether, at the limit (|δ_cmd| = δ_max) in `sliding`'s saturation, the clamped side
     /// pushes the command back inside while the running side pushes it out: the condition for
     /// a slide (needs K_i > 0, else the integral does not move the command).
-    fn pushed_back(&self, x: &StateVector, m_d: f64, sliding: &Regime) -> bool {
+    fn pushed_back(&self, x: &StateVector, m_d: f64, sliding: &Regime, tow: (f64, f64)) -> bool {
         if self.controller.ki <= 0.0 {
             return false;
         }
         let mut probe = *sliding;
         probe.integration = Integration::Sliding;
-        let q_dot = self.derivative_in(x, m_d, &probe)[idx::Q];
+        let q_dot = self.derivative_towed(x, m_d, &probe, tow)[idx::Q];
         let g = self.switching(x, &probe, q_dot);
         g[switch::INTEGRATION] > 0.0 && g[switch::SLIDE_EXIT] > 0.0
     }

@@ -237,4 +237,24 @@ impl HeaveTrack {
         let zd = h00 * p0[1] + h * h10 * p0[2] + h01 * p1[1] + h * h11 * p1[2];
         (z, zd)
     }
+
+    /// (ζ, ζ̇, ζ̈) at `t`: [`Self::at`] and the derivative of its ζ̇, m/s².
+    pub fn with_acceleration(&self, t: f64) -> (f64, f64, f64) {
+        let (z, zd) = self.at(t);
+        let last = self.points.len() - 1;
+        let x = (t / self.dt).clamp(0.0, last as f64);
+        let k = (x as usize).min(last - 1);
+        let s = x - k as f64;
+        let (p0, p1) = (self.points[k], self.points[k + 1]);
+        let s2 = s * s;
+        let (d00, d10, d01, d11) = (
+            6.0 * s2 - 6.0 * s,
+            3.0 * s2 - 4.0 * s + 1.0,
+            6.0 * s - 6.0 * s2,
+            3.0 * s2 - 2.0 * s,
+        );
+        let h = self.dt;
+        let zdd = (d00 * p0[1] + h * d10 * p0[2] + d01 * p1[1] + h * d11 * p1[2]) / h;
+        (z, zd, zdd)
+    }
 }

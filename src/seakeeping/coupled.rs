@@ -69,6 +69,21 @@ pub fn earth_velocity(u: f64, w: f64, theta: f64) -> Vec2 {
     [c * u + s * w, -s * u + c * w]
 }
 
+/// The towing point (r_cx, −h_c in body axes) of `design` in the moving earth frame, m, and
+/// its velocity, m/s, from a state `y` laid out as [`ix`] (towfish u, w, q, θ, …, ξ, z): the
+/// CO plus R(θ)·r_p, and v_CO + q·dR/dθ·r_p (MODEL.md §1's rotation).
+pub fn towing_point(d: &crate::model::Design, y: &[f64]) -> (Vec2, Vec2) {
+    let (xb, zb) = (d.r_cx, -d.h_c);
+    let theta = y[ix::THETA];
+    let (s, c) = theta.sin_cos();
+    let q = y[ix::Q];
+    let v = earth_velocity(y[ix::U], y[ix::W], theta);
+    (
+        [y[ix::XI] + c * xb + s * zb, y[ix::Z] - s * xb + c * zb],
+        [v[0] + q * (-s * xb + c * zb), v[1] + q * (-c * xb - s * zb)],
+    )
+}
+
 impl Coupled {
     /// State length: 8 towfish states and 4 per inner node.
     pub fn len(&self) -> usize {
@@ -80,19 +95,9 @@ impl Coupled {
         false
     }
 
-    /// The towing point (r_cx, −h_c in body axes) in the moving earth frame, m, and its
-    /// velocity, m/s: the CO plus R(θ)·r_p, and v_CO + q·dR/dθ·r_p (MODEL.md §1's rotation).
+    /// The towing point in the moving earth frame and its velocity ([`towing_point`]).
     pub fn towing_point(&self, y: &[f64]) -> (Vec2, Vec2) {
-        let d = self.sys.design();
-        let (xb, zb) = (d.r_cx, -d.h_c);
-        let theta = y[ix::THETA];
-        let (s, c) = theta.sin_cos();
-        let q = y[ix::Q];
-        let v = earth_velocity(y[ix::U], y[ix::W], theta);
-        (
-            [y[ix::XI] + c * xb + s * zb, y[ix::Z] - s * xb + c * zb],
-            [v[0] + q * (-s * xb + c * zb), v[1] + q * (-c * xb - s * zb)],
-        )
+        towing_point(self.sys.design(), y)
     }
 
     /// Node positions and velocities into `sc`, then the line's forces.

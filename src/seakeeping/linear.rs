@@ -10,7 +10,7 @@
 //! only through node 1: so the inner nodes are eliminated from the ship down to node 1
 //! (block-tridiagonal elimination, 4×4 blocks) once per frequency, leaving an 8×8 complex
 //! system for the towfish per frequency. The controller enters only the towfish's rows, so a
-//! gain search re-solves only that small system ([`Condensed::response`]).
+//! gain search re-solves only that small system ([`Eliminated::response`]).
 //!
 //! Statistics: for ζ = Σ a_i cos(ω_e,i t + ε_i) (a sea state's components, [`Realisation`])
 //! the linear response's long-time mean square is Σ a_i²/2 |ŷ(ω_e,i)|² whatever the phases
@@ -237,7 +237,7 @@ impl LinearTow {
     }
 
     /// The cable eliminated at `omegas` (rad/s, ≥ 0): what the towfish sees of it.
-    pub fn condense(&self, omegas: &[f64]) -> Condensed {
+    pub fn eliminate(&self, omegas: &[f64]) -> Eliminated {
         let m = self.diag.len();
         let b = |i: usize, w: f64| C::new(self.heave_input[0][i], w * self.heave_input[1][i]);
         let entries = omegas
@@ -278,7 +278,7 @@ impl LinearTow {
                 }
             })
             .collect();
-        Condensed { entries }
+        Eliminated { entries }
     }
 
     /// Eigen-analysis of the whole linearised loop (towfish, controller and cable) with the
@@ -323,9 +323,9 @@ struct Frequency {
     b_f: SVector<C, F>,
 }
 
-/// The cable eliminated at a list of frequencies ([`LinearTow::condense`]).
+/// The cable eliminated at a list of frequencies ([`LinearTow::eliminate`]).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Condensed {
+pub struct Eliminated {
     entries: Vec<Frequency>,
 }
 
@@ -355,7 +355,7 @@ pub struct SpectralRms {
     pub elevator_rate: f64,
 }
 
-impl Condensed {
+impl Eliminated {
     /// The frequencies, rad/s.
     pub fn omegas(&self) -> Vec<f64> {
         self.entries.iter().map(|e| e.omega).collect()

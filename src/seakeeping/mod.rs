@@ -8,13 +8,17 @@
 //! Above [`crate::dynamics`] and [`crate::cable`]; [`crate::analysis`] builds its runs from
 //! a problem's scenarios.
 
+mod condensed;
+mod condensed_run;
 mod coupled;
 mod linear;
 mod run;
 mod steady;
 
-pub use coupled::{Coupled, Scratch, SeaSample, earth_velocity, ix};
-pub use linear::{Condensed, LinearTow, Response, SpectralRms, TowfishBlock, components};
+pub use condensed::{CondensedCable, Mode, band_of};
+pub use condensed_run::{STATE_SIZES, TOLERANCE as CONDENSED_TOLERANCE, run_condensed};
+pub use coupled::{Coupled, Scratch, SeaSample, earth_velocity, ix, towing_point};
+pub use linear::{Eliminated, LinearTow, Response, SpectralRms, TowfishBlock, components};
 pub use run::{
     CableObserver, CableRecorder, CableRunError, CableRunOutcome, CableRunResult, CableRunSetup,
     CableRunStatus, SLACK_FOR_GOOD_S, STABLE_RATE_STEP, SeaMetrics, run_cable, start,

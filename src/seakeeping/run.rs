@@ -334,6 +334,80 @@ impl Sums {
     }
 }
 
+/// A run's grid samples reduced to its metrics and status (MODEL.md section 10): the sums
+/// after the warm-up and from t = 0, the elevator rate between samples, and the stop after
+/// [`SLACK_FOR_GOOD_S`] of continuous slack. Shared by the lumped and the condensed run.
+#[derive(Debug, Clone)]
+pub(super) struct Tally {
+    dt: f64,
+    warmup: f64,
+    theta_d: f64,
+    delta_max: f64,
+    stall: Option<f64>,
+    sums: Sums,
+    /// From t = 0, for a run that stops (slack) before its warm-up ends.
+    whole: Sums,
+    slack_since: Option<f64>,
+    last_delta: Option<f64>,
+    status: CableRunStatus,
+}
+
+impl Tally {
+    pub(super) fn new(setup: &CableRunSetup, dt: f64) -> Self {
+        Self {
+            dt,
+            warmup: setup.warmup,
+            theta_d: setup.sim.pitch_target,
+            delta_max: setup.sim.elevators.delta_max,
+            stall: setup
+                .sim
+                .elevators
+                .usable(setup.sim.speed, setup.sim.water.kinematic_viscosity)
+                .ok()
+                .and_then(|u| u.stall),
+            sums: Sums::new(),
+            whole: Sums::new(),
+            slack_since: None,
+            last_delta: None,
+            status: CableRunStatus::Completed,
+        }
+    }
+
+    /// Takes the next grid sample; `false` once the run should stop (slack for good).
+    pub(super) fn take(&mut self, s: &SeaSample) -> bool {
+        let t = s.towfish.t;
+        let rate = self.last_delta.map(|d| (s.towfish.delta - d) / self.dt);
+        self.last_delta = Some(s.towfish.delta);
+        let (theta_d, delta_max, stall) = (self.theta_d, self.delta_max, self.stall);
+        self.whole.add(s, rate, theta_d, delta_max, stall);
+        if t >= self.warmup - 1e-9 * self.dt {
+            self.sums.add(s, rate, theta_d, delta_max, stall);
+        }
+        self.slack_since = match (s.slack_segments > 0, self.slack_since) {
+            (false, _) => None,
+            (true, None) => Some(t),
+            (true, since) => since,
+        };
+        if let Some(since) = self.slack_since
+            && t - since >= SLACK_FOR_GOOD_S
+        {
+            self.status = CableRunStatus::SlackForGood { since, stopped: t };
+            return false;
+        }
+        true
+    }
+
+    /// How the run ended and its metrics (from t = 0 if it stopped before its warm-up ended).
+    pub(super) fn finish(&self) -> (CableRunStatus, SeaMetrics) {
+        let metrics = if self.sums.n > 0 {
+            self.sums.finish(self.dt, self.warmup)
+        } else {
+            self.whole.finish(self.dt, 0.0)
+        };
+        (self.status, metrics)
+    }
+}
+
 /// Runs `setup` with the ship's tow-point heave `ship(t) = (ζ, ζ̇)` (up), handing every grid
 /// sample to `observer`.
 pub fn run_cable<O: CableObserver>(
@@ -365,22 +439,9 @@ pub fn run_cable<O: CableObserver>(
         )));
     }
     let h = dt / sub as f64;
-    let theta_d = setup.sim.pitch_target;
-    let delta_max = setup.sim.elevators.delta_max;
-    let stall = setup
-        .sim
-        .elevators
-        .usable(setup.sim.speed, setup.sim.water.kinematic_viscosity)
-        .ok()
-        .and_then(|u| u.stall);
+    let mut tally = Tally::new(setup, dt);
     let mut sc = Scratch::default();
     let mut rk = Rk4::new(y.len());
-    let mut sums = Sums::new();
-    // From t = 0, for a run that stops (slack) before its warm-up ends.
-    let mut whole = Sums::new();
-    let mut slack_since: Option<f64> = None;
-    let mut last_delta: Option<f64> = None;
-    let mut status = CableRunStatus::Completed;
     for k in 0..=grid.steps {
         let t = k as f64 * dt;
         if k > 0 {
@@ -396,31 +457,14 @@ pub fn run_cable<O: CableObserver>(
         }
         let s = coupled.sample(t, ship(t), &y, &mut sc);
         observer.observe(k, &s, &sc.r);
-        let rate = last_delta.map(|d| (s.towfish.delta - d) / dt);
-        last_delta = Some(s.towfish.delta);
-        whole.add(&s, rate, theta_d, delta_max, stall);
-        if t >= setup.warmup - 1e-9 * dt {
-            sums.add(&s, rate, theta_d, delta_max, stall);
-        }
-        slack_since = match (s.slack_segments > 0, slack_since) {
-            (false, _) => None,
-            (true, None) => Some(t),
-            (true, since) => since,
-        };
-        if let Some(since) = slack_since
-            && t - since >= SLACK_FOR_GOOD_S
-        {
-            status = CableRunStatus::SlackForGood { since, stopped: t };
+        if !tally.take(&s) {
             break;
         }
     }
+    let (status, metrics) = tally.finish();
     Ok(CableRunResult {
         status,
-        metrics: if sums.n > 0 {
-            sums.finish(dt, setup.warmup)
-        } else {
-            whole.finish(dt, 0.0)
-        },
+        metrics,
         steady,
         substeps: sub,
         substep: h,

@@ -29,7 +29,7 @@ fn dense(lin: &LinearTow, omega: f64) -> (Complex<f64>, Complex<f64>) {
 }
 
 #[test]
-fn the_condensed_cable_gives_the_dense_solution() {
+fn the_eliminated_cable_gives_the_dense_solution() {
     let setup = scenario_setup("sea_ss4");
     let lin = LinearTow::new(&setup).unwrap();
     let scale = lin.jacobian().iter().fold(0.0_f64, |m, x| m.max(x.abs()));
@@ -37,7 +37,7 @@ fn the_condensed_cable_gives_the_dense_solution() {
     assert!(lin.outside_pattern() <= 1e-12 * scale);
     let block = lin.towfish_block(&setup.sim.controller);
     let omegas = [0.05, 0.3, 0.785, 1.3, 3.0];
-    let resp = lin.condense(&omegas).response(&block);
+    let resp = lin.eliminate(&omegas).response(&block);
     for (r, &w) in resp.iter().zip(&omegas) {
         let (theta, z) = dense(&lin, w);
         println!(
@@ -72,7 +72,7 @@ fn spectral_rms_agrees_with_the_time_domain_runs() {
         let lin = LinearTow::new(&setup).unwrap();
         let (w, a) = components(&r);
         let block = lin.towfish_block(&setup.sim.controller);
-        let rms = lin.condense(&w).rms(&block, &a);
+        let rms = lin.eliminate(&w).rms(&block, &a);
         assert!(lin.max_real_part(&block).unwrap() < 0.0);
         let run = run_cable_scenario(
             &p,
@@ -167,7 +167,7 @@ fn following_seas_fold_negative_encounter_frequencies() {
     let (w, a) = components(&r);
     assert!(w.iter().all(|w| *w >= 0.0));
     let rms = lin
-        .condense(&w)
+        .eliminate(&w)
         .rms(&lin.towfish_block(&setup.sim.controller), &a);
     let track = HeaveTrack::new(
         &ShipMotion::Irregular(r),

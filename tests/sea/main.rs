@@ -3,6 +3,7 @@
 #[path = "../common/mod.rs"]
 mod common;
 
+mod condensed;
 mod linear;
 mod problem;
 mod runs;

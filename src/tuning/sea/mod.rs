@@ -36,16 +36,16 @@ use crate::model::{Controller, Design, SeaTuningSpec, TuningSpec};
 use crate::problem::Problem;
 use crate::sea::Realisation;
 use crate::seakeeping::{
-    CableRunSetup, Condensed, LinearTow, STABLE_RATE_STEP, SpectralRms, TowfishBlock, components,
+    CableRunSetup, Eliminated, LinearTow, STABLE_RATE_STEP, SpectralRms, TowfishBlock, components,
 };
 
-/// One sea state met by a sea loop: its realisation and the cable condensed at its
+/// One sea state met by a sea loop: its realisation and the cable eliminated at its
 /// encounter frequencies.
 #[derive(Debug, Clone)]
 pub struct SeaCase {
     pub sea_state: String,
     pub realisation: Realisation,
-    pub condensed: Condensed,
+    pub eliminated: Eliminated,
 }
 
 /// One towfish on its cable: a design at a condition with an actuator, linearised about its
@@ -133,7 +133,7 @@ pub fn sea_loops(
                     let (omegas, _) = components(&realisation);
                     SeaCase {
                         sea_state: s.name.clone(),
-                        condensed: linear.condense(&omegas),
+                        eliminated: linear.eliminate(&omegas),
                         realisation,
                     }
                 })
@@ -172,7 +172,7 @@ pub(super) fn spectral(loops: &[SeaLoop], blocks: &[TowfishBlock]) -> Vec<Spectr
         .par_iter()
         .map(|&(i, k)| {
             let c = &loops[i].seas[k];
-            c.condensed.rms(&blocks[i], &c.realisation.amplitude)
+            c.eliminated.rms(&blocks[i], &c.realisation.amplitude)
         })
         .collect()
 }
