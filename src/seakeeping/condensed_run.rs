@@ -25,11 +25,10 @@ const T: usize = 8;
 const Z0: usize = 9;
 /// State lengths the run is compiled for (9 + r at most).
 pub const STATE_SIZES: [usize; 4] = [25, 41, 73, 137];
-/// The condensed run's default tolerances: relative 10⁻⁷ and absolute 10⁻⁹ (rad, m, N of
-/// the reduced states). Halving both changes kim2020's ss4 pitch RMS by under 10⁻⁴ relative
-/// (tests/sea/condensed.rs).
+/// The condensed run's tolerances: relative 10⁻⁶ and absolute 10⁻⁹ (rad, m, N of the reduced
+/// states); 10⁻⁷ changes kim2020's ss4 pitch RMS by under 10⁻⁴ relative.
 pub const TOLERANCE: Tolerance = Tolerance {
-    rtol: 1e-7,
+    rtol: 1e-6,
     atol: 1e-9,
 };
 
@@ -209,24 +208,6 @@ pub fn run_condensed<O: CableObserver>(
         ($n:literal) => {{
             let mut x = SVector::<f64, $n>::zeros();
             x.as_mut_slice()[..Z0 - 1].copy_from_slice(&y[..Z0 - 1]);
-            if std::env::var_os("TOWFISH_DEBUG_EIG").is_some() {
-                let reg = <Loop<_> as Switched<$n>>::regime_at(&lp, &x);
-                let nn = need;
-                let mut jac = vec![0.0; nn * nn];
-                for j in 0..nn {
-                    let h = 1e-6 * x[j].abs().max(1.0);
-                    let mut xp = x; xp[j] += h;
-                    let mut xm = x; xm[j] -= h;
-                    let fp = <Loop<_> as Switched<$n>>::derivative_in(&lp, &xp, 0.0, &reg);
-                    let fm = <Loop<_> as Switched<$n>>::derivative_in(&lp, &xm, 0.0, &reg);
-                    for i in 0..nn { jac[i * nn + j] = (fp[i] - fm[i]) / (2.0 * h); }
-                }
-                let m = faer::Mat::<f64>::from_fn(nn, nn, |i, j| jac[i * nn + j]);
-                let mut ev: Vec<_> = m.eigenvalues().unwrap().into_iter().map(|l| (l.re, l.im)).collect();
-                ev.sort_by(|a, b| (b.0.hypot(b.1)).total_cmp(&a.0.hypot(a.1)));
-                eprintln!("fastest coupled eigenvalues: {:?}", &ev[..6]);
-                eprintln!("slowest/unstable: {:?}", ev.iter().filter(|l| l.0 > -0.01).collect::<Vec<_>>());
-            }
             run(&lp, x, disturbances, grid, tol, budget, &mut watch)
         }};
     }
@@ -245,11 +226,7 @@ pub fn run_condensed<O: CableObserver>(
         }
     };
     match ran {
-        Ok(steps) => {
-            if std::env::var_os("TOWFISH_DEBUG_CONDENSED").is_some() {
-                eprintln!("condensed run: r {} N {need} steps {steps}", cable.order);
-            }
-        }
+        Ok(_) => {}
         Err(SimError::NonFinite { time, .. } | SimError::NonFiniteRate { time, .. }) => {
             return Err(CableRunError::NonFinite { time });
         }
