@@ -183,6 +183,10 @@ pub struct CableRunSpec {
     pub segments: usize,
     /// Time before statistics start, s (< the horizon).
     pub warmup: f64,
+    /// Realisations of its sea state (1 unless the motion is a sea state): the sea state's
+    /// seed and the next ones, with random amplitudes when more than one
+    /// ([`crate::sea::Amplitudes::Random`]), their statistics given as mean ± standard error.
+    pub seeds: usize,
 }
 
 /// The ship's tow-point heave a cable run asks for.

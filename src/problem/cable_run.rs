@@ -1,5 +1,6 @@
 //! The cable-run keys of a `[[scenario]]` (`mode = "cable"`, MODEL.md section 10): the ship's
-//! heave (a sea state or a regular heave), the cable out, its segments and the warm-up.
+//! heave (a sea state or a regular heave), the cable out, its segments, the warm-up and the
+//! number of sea realisations.
 
 use super::bounds::Num;
 use super::checker::Checker;
@@ -87,11 +88,20 @@ pub(super) fn validate_cable_run(
             }
         ),
     );
+    let seeds = c.int_key_at(key, &K::SEEDS, s.seeds.unwrap_or(K::SEEDS.int_default())) as usize;
+    if seeds > 1 && !matches!(motion, MotionSpec::SeaState(_)) {
+        c.fail(
+            format!("{key}.{}", K::SEEDS.leaf()),
+            seeds,
+            "needs sea_state: only a sea state's realisations have seeds",
+        );
+    }
     (c.errors.len() == before).then_some(CableRunSpec {
         motion,
         cable_length,
         segments,
         warmup,
+        seeds,
     })
 }
 
@@ -160,7 +170,7 @@ fn motion(c: &mut Checker, key: &str, s: &ScenarioFile, seas: &[SeaState]) -> Mo
 
 /// The cable-run keys of a scenario that is not a cable run: each an error naming it.
 fn only_with_cable_mode(c: &mut Checker, key: &str, s: &ScenarioFile) {
-    let given: [(&str, Option<String>); 5] = [
+    let given: [(&str, Option<String>); 6] = [
         ("sea_state", s.sea_state.as_ref().map(|n| format!("{n:?}"))),
         ("heave", s.heave.as_ref().map(|_| "{..}".to_string())),
         (
@@ -169,6 +179,7 @@ fn only_with_cable_mode(c: &mut Checker, key: &str, s: &ScenarioFile) {
         ),
         (K::SEGMENTS.leaf(), s.segments.map(|v| v.to_string())),
         (K::WARMUP_S.leaf(), s.warmup_s.map(|v| Num(v).to_string())),
+        (K::SEEDS.leaf(), s.seeds.map(|v| v.to_string())),
     ];
     for (name, value) in given {
         if let Some(v) = value {

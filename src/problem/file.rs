@@ -29,7 +29,6 @@ pub(super) mod d {
         roll_reserve_deg: f64 = p::ROLL_RESERVE_DEG;
         pitch_target_deg: f64 = n::PITCH_TARGET_DEG;
         disturbance_nm: f64 = n::DISTURBANCE_NM;
-        gamma: f64 = s::GAMMA;
         heading_deg: f64 = s::HEADING_DEG;
         components: i64 = s::COMPONENTS;
         sea_seed: i64 = s::SEED;
@@ -104,17 +103,67 @@ pub struct SeaStateFile {
     pub name: String,
     pub significant_height_m: f64,
     pub peak_period_s: f64,
-    #[serde(default = "d::gamma")]
-    pub gamma: f64,
+    #[serde(default)]
+    pub gamma: GammaFile,
     #[serde(default = "d::heading_deg")]
     pub heading_deg: f64,
     #[serde(default = "d::components")]
     pub components: i64,
     #[serde(default = "d::sea_seed")]
     pub seed: i64,
+    #[serde(default)]
+    pub amplitudes: AmplitudesFile,
     /// Rows `[omega_radps, gain]`, read as any-length arrays so a short row is named.
     #[serde(default)]
     pub rao: Option<Vec<Vec<f64>>>,
+}
+
+/// `[[sea_state]] gamma`: the peak factor as a number, or a rule's name (`"dnv"`), checked
+/// when the sea state is converted.
+#[derive(Debug, Clone, PartialEq)]
+pub enum GammaFile {
+    Number(f64),
+    Rule(String),
+}
+
+impl Default for GammaFile {
+    fn default() -> Self {
+        GammaFile::Number(keys::sea_state::GAMMA.real_default())
+    }
+}
+
+impl<'de> Deserialize<'de> for GammaFile {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Either;
+        impl serde::de::Visitor<'_> for Either {
+            type Value = GammaFile;
+            fn expecting(&self, out: &mut std::fmt::Formatter) -> std::fmt::Result {
+                out.write_str("a number (the peak factor) or \"dnv\"")
+            }
+            fn visit_f64<E>(self, v: f64) -> Result<GammaFile, E> {
+                Ok(GammaFile::Number(v))
+            }
+            fn visit_i64<E>(self, v: i64) -> Result<GammaFile, E> {
+                Ok(GammaFile::Number(v as f64))
+            }
+            fn visit_u64<E>(self, v: u64) -> Result<GammaFile, E> {
+                Ok(GammaFile::Number(v as f64))
+            }
+            fn visit_str<E>(self, v: &str) -> Result<GammaFile, E> {
+                Ok(GammaFile::Rule(v.to_string()))
+            }
+        }
+        d.deserialize_any(Either)
+    }
+}
+
+/// `[[sea_state]] amplitudes`.
+#[derive(Debug, Clone, Copy, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum AmplitudesFile {
+    #[default]
+    Deterministic,
+    Random,
 }
 
 /// A scenario's regular ship heave, `heave = { amplitude_m, period_s }`.
@@ -479,6 +528,8 @@ pub struct ScenarioFile {
     pub segments: Option<i64>,
     #[serde(default)]
     pub warmup_s: Option<f64>,
+    #[serde(default)]
+    pub seeds: Option<i64>,
     /// 6-DOF runs (`mode = "6dof"`) only, MODEL.md section 11: the lateral initial state ...
     #[serde(default)]
     pub initial_roll_deg: Option<f64>,

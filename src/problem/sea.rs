@@ -2,9 +2,9 @@
 
 use super::bounds::{self as b, Num};
 use super::checker::{Checker, entry_key};
-use super::file::SeaStateFile;
+use super::file::{AmplitudesFile, GammaFile, SeaStateFile};
 use super::keys::sea_state as K;
-use crate::sea::{RaoTable, SeaState};
+use crate::sea::{Amplitudes, GammaRule, RaoTable, SeaState, dnv_peak_factor};
 use crate::units::deg_to_rad;
 
 /// The sea states, checked: names unique and not empty, every value in its bounds, RAO rows
@@ -23,14 +23,22 @@ pub(super) fn validate_sea_states(c: &mut Checker, entries: &[SeaStateFile]) -> 
                 "duplicate sea_state name",
             );
         }
+        let significant_height = c.key_at(&key, &K::SIGNIFICANT_HEIGHT_M, s.significant_height_m);
+        let peak_period = c.key_at(&key, &K::PEAK_PERIOD_S, s.peak_period_s);
+        let (gamma, gamma_rule) = gamma(c, &key, &s.gamma, significant_height, peak_period);
         out.push(SeaState {
             name: s.name.clone(),
-            significant_height: c.key_at(&key, &K::SIGNIFICANT_HEIGHT_M, s.significant_height_m),
-            peak_period: c.key_at(&key, &K::PEAK_PERIOD_S, s.peak_period_s),
-            gamma: c.key_at(&key, &K::GAMMA, s.gamma),
+            significant_height,
+            peak_period,
+            gamma,
+            gamma_rule,
             heading: deg_to_rad(c.key_at(&key, &K::HEADING_DEG, s.heading_deg)),
             components: c.int_key_at(&key, &K::COMPONENTS, s.components) as usize,
             seed: c.int_key_at(&key, &K::SEED, s.seed) as u64,
+            amplitudes: match s.amplitudes {
+                AmplitudesFile::Deterministic => Amplitudes::Deterministic,
+                AmplitudesFile::Random => Amplitudes::Random,
+            },
             rao: s
                 .rao
                 .as_ref()
@@ -38,6 +46,26 @@ pub(super) fn validate_sea_states(c: &mut Checker, entries: &[SeaStateFile]) -> 
         });
     }
     out
+}
+
+/// The sea state's γ at `key` and its rule: a number inside its bound, or `"dnv"`
+/// ([`dnv_peak_factor`] of H_s and T_p); any other word refused naming the key.
+fn gamma(c: &mut Checker, key: &str, g: &GammaFile, hs: f64, tp: f64) -> (f64, GammaRule) {
+    match g {
+        GammaFile::Number(v) => (c.key_at(key, &K::GAMMA, *v), GammaRule::Given),
+        GammaFile::Rule(w) if w == "dnv" => (dnv_peak_factor(hs, tp), GammaRule::Dnv),
+        GammaFile::Rule(w) => {
+            c.fail(
+                format!("{key}.{}", K::GAMMA.leaf()),
+                format!("{w:?}"),
+                &format!(
+                    "must be a number in {} or \"dnv\" (DNV-RP-C205's rule from T_p/√H_s)",
+                    K::GAMMA.bound()
+                ),
+            );
+            (f64::NAN, GammaRule::Given)
+        }
+    }
 }
 
 /// An RAO table `[[omega_radps, gain], ...]` at `key`; `None` (and a message naming the row)

@@ -2,7 +2,7 @@
 //! state (MODEL.md section 10), and [`HeaveTrack`], its precomputed fast path for integrators.
 
 use super::encounter::encounter_frequency;
-use super::sea_state::SeaState;
+use super::sea_state::{Amplitudes, SeaState};
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
 use std::f64::consts::{PI, TAU};
@@ -10,7 +10,8 @@ use std::f64::consts::{PI, TAU};
 /// One realisation of a sea state at the tow point: ζ(t) = Σ a_i cos(ω_e,i t + ε_i).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Realisation {
-    /// a_i = √(2 S(ω_i) |RAO(ω_i)|² Δω), m.
+    /// a_i, m: √(2 S(ω_i) |RAO(ω_i)|² Δω) with deterministic amplitudes, that times
+    /// √(−ln(1 − v_i)) (Rayleigh) with random ones.
     pub amplitude: Vec<f64>,
     /// ω_e,i, the encounter frequencies, rad/s.
     pub omega_e: Vec<f64>,
@@ -19,16 +20,28 @@ pub struct Realisation {
 }
 
 impl Realisation {
-    /// The realisation of `sea` met by a ship at `speed` m/s (MODEL.md section 10): amplitudes
-    /// from the spectrum and RAO on the sea state's grid, encounter frequencies for its
-    /// heading, phases ε_i = 2π·u_i with u_i the top 53 bits of successive `next_u64` of
-    /// `ChaCha8Rng::seed_from_u64(seed)` over 2⁵³ (the same numbers on every platform).
+    /// The realisation of `sea` met by a ship at `speed` m/s (MODEL.md section 10), with the
+    /// sea state's own seed and amplitude mode: [`Self::for_seed`].
     pub fn new(sea: &SeaState, speed: f64) -> Self {
+        Self::for_seed(sea, speed, sea.seed, sea.amplitudes)
+    }
+
+    /// The realisation of `sea` at `speed` m/s for `seed` with `amplitudes` (seed statistics
+    /// ask for [`Amplitudes::Random`] whatever the sea state says): amplitudes from the
+    /// spectrum and RAO on the sea state's grid, encounter frequencies for its heading.
+    /// `ChaCha8Rng::seed_from_u64(seed)` gives u_1, u_2, …, each the top 53 bits of a
+    /// `next_u64` over 2⁵³ (the same numbers on every platform): the phases are ε_i = 2π·u_i
+    /// from the first n, whatever the amplitude mode; random amplitudes scale each
+    /// deterministic one by √(−ln(1 − u_{n+i})) from the next n. Then |a_i e^{iε_i}|² / 2 is
+    /// S|RAO|²Δω times an Exp(1) variable and the phase uniform and independent of it: the
+    /// real and imaginary parts of a_i e^{iε_i} are independent N(0, S|RAO|²Δω).
+    pub fn for_seed(sea: &SeaState, speed: f64, seed: u64, amplitudes: Amplitudes) -> Self {
         let spectrum = sea.spectrum();
         let dw = sea.delta_omega();
         let omegas = sea.frequencies();
-        let mut rng = ChaCha8Rng::seed_from_u64(sea.seed);
-        let amplitude = omegas
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mut uniform = move || (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
+        let mut amplitude: Vec<f64> = omegas
             .iter()
             .map(|&w| {
                 let gain = sea.rao_gain(w);
@@ -39,10 +52,12 @@ impl Realisation {
             .iter()
             .map(|&w| encounter_frequency(w, speed, sea.heading))
             .collect();
-        let phase = omegas
-            .iter()
-            .map(|_| (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64) * TAU)
-            .collect();
+        let phase = omegas.iter().map(|_| uniform() * TAU).collect();
+        if amplitudes == Amplitudes::Random {
+            for a in &mut amplitude {
+                *a *= (-(1.0 - uniform()).ln()).sqrt();
+            }
+        }
         Self {
             amplitude,
             omega_e,
@@ -68,7 +83,8 @@ impl Realisation {
         out
     }
 
-    /// The variance of ζ, Σ a_i²/2, m² (= Σ S(ω_i)|RAO(ω_i)|² Δω).
+    /// The variance of ζ, Σ a_i²/2, m² (= Σ S(ω_i)|RAO(ω_i)|² Δω with deterministic
+    /// amplitudes; its expectation with random ones).
     pub fn variance(&self) -> f64 {
         self.amplitude.iter().map(|a| a * a / 2.0).sum()
     }

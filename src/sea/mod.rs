@@ -17,8 +17,10 @@ pub use encounter::encounter_frequency;
 pub use heave::{HeaveTrack, RESYNC_POINTS, Realisation, ShipMotion, amplitude_ramp, ramped};
 pub use rao::{RaoError, RaoTable};
 pub use sea_state::{
-    BAND_HIGH_PEAKS, BAND_LOW_PEAKS, DEFAULT_COMPONENTS, DEFAULT_GAMMA, DEFAULT_HEADING, SeaState,
+    Amplitudes, BAND_HIGH_PEAKS, BAND_LOW_PEAKS, DEFAULT_COMPONENTS, DEFAULT_GAMMA,
+    DEFAULT_HEADING, GammaRule, SeaState,
 };
 pub use spectrum::{
-    Jonswap, jonswap, jonswap_variance_factor, peak_enhancement, pierson_moskowitz,
+    DNV_STEEP_K, DNV_SWELL_K, Jonswap, dnv_peak_factor, jonswap, jonswap_variance_factor,
+    peak_enhancement, pierson_moskowitz,
 };

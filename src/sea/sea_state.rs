@@ -15,6 +15,31 @@ pub const BAND_LOW_PEAKS: f64 = 0.5;
 /// High end of the frequency band, as a multiple of ω_p.
 pub const BAND_HIGH_PEAKS: f64 = 4.5;
 
+/// How a realisation's component amplitudes are drawn (MODEL.md section 10).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Amplitudes {
+    /// a_i = √(2 S(ω_i) |RAO(ω_i)|² Δω), the phases alone random: every realisation has the
+    /// grid's variance Σ a_i²/2 exactly, so records scatter from seed to seed less than a real
+    /// sea's (a 600 s record's heave variance by 0.6–3.6 % for kim2020's sea states, against
+    /// about 8 % for a Gaussian sea).
+    #[default]
+    Deterministic,
+    /// Rayleigh amplitudes: each component a_i e^{iε_i} complex Gaussian, its real and
+    /// imaginary parts independent N(0, S(ω_i) |RAO(ω_i)|² Δω), so the record is a Gaussian
+    /// process with the spectrum as its mean, as a real sea is. For seed statistics.
+    Random,
+}
+
+/// Where a sea state's peak factor γ comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum GammaRule {
+    /// The number the problem file gives (or [`DEFAULT_GAMMA`]).
+    #[default]
+    Given,
+    /// DNV-RP-C205's rule from T_p/√H_s ([`super::spectrum::dnv_peak_factor`]).
+    Dnv,
+}
+
 /// An irregular sea state, SI (MODEL.md section 10).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SeaState {
@@ -23,14 +48,18 @@ pub struct SeaState {
     pub significant_height: f64,
     /// T_p, s.
     pub peak_period: f64,
-    /// JONSWAP peak factor γ (1 is Pierson–Moskowitz).
+    /// JONSWAP peak factor γ (1 is Pierson–Moskowitz), the value used whatever its rule.
     pub gamma: f64,
+    /// Where γ came from.
+    pub gamma_rule: GammaRule,
     /// β, rad: direction of the waves relative to the ship's course (π head seas).
     pub heading: f64,
     /// Number of wave components n.
     pub components: usize,
-    /// Seed of the component phases.
+    /// Seed of the component phases (and, with random amplitudes, their amplitudes).
     pub seed: u64,
+    /// How the amplitudes of its realisations are drawn.
+    pub amplitudes: Amplitudes,
     /// The tow point's heave RAO; `None`: gain 1, the tow point follows the waves.
     pub rao: Option<RaoTable>,
 }

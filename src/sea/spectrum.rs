@@ -47,6 +47,26 @@ pub fn jonswap_variance_factor(gamma: f64) -> f64 {
     simpson(integrand, 0.0, 1.25, 4_000) + simpson(integrand, 1.25, 60.0, 24_000)
 }
 
+/// DNV-RP-C205's peak factor γ for a sea state of significant height `hs` m and peak period
+/// `tp` s (DNV-RP-C205 (2010) section 3.5.5.5), a function of k = T_p/√H_s (s/√m): γ = 5 for
+/// k ≤ 3.6, γ = exp(5.75 − 1.15 k) for 3.6 < k < 5, γ = 1 (Pierson–Moskowitz) for k ≥ 5.
+/// Continuous but for the rounding at k = 3.6 (exp(1.61) = 5.003).
+pub fn dnv_peak_factor(hs: f64, tp: f64) -> f64 {
+    let k = tp / hs.sqrt();
+    if k <= DNV_STEEP_K {
+        5.0
+    } else if k < DNV_SWELL_K {
+        (5.75 - 1.15 * k).exp()
+    } else {
+        1.0
+    }
+}
+
+/// T_p/√H_s, s/√m, at and below which [`dnv_peak_factor`] is 5.
+pub const DNV_STEEP_K: f64 = 3.6;
+/// T_p/√H_s, s/√m, from which [`dnv_peak_factor`] is 1.
+pub const DNV_SWELL_K: f64 = 5.0;
+
 /// Composite Simpson's rule of `f` on [a, b] with `n` (even) intervals.
 fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64, n: usize) -> f64 {
     let h = (b - a) / n as f64;

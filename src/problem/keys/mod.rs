@@ -34,6 +34,8 @@ pub enum Range {
     Int(i64, i64),
     /// Anything of its type (a flag).
     Any,
+    /// One of these words (a string key: `amplitudes = "random"`).
+    Choice(&'static [&'static str]),
 }
 
 /// What a key is when the file leaves it out.
@@ -47,6 +49,8 @@ pub enum Default {
     Int(i64),
     Reals(&'static [f64]),
     Flag(bool),
+    /// A word of a [`Range::Choice`] key.
+    Word(&'static str),
 }
 
 /// One problem-file key.
@@ -94,6 +98,15 @@ impl Key {
         Self {
             range: Range::Any,
             default: Default::Flag(default),
+            ..Self::real(path, Bound::closed(0.0, 0.0, ""), "")
+        }
+    }
+
+    /// A string key taking one of `words`, the first its default.
+    pub const fn choice(path: &'static str, words: &'static [&'static str]) -> Self {
+        Self {
+            range: Range::Choice(words),
+            default: Default::Word(words[0]),
             ..Self::real(path, Bound::closed(0.0, 0.0, ""), "")
         }
     }

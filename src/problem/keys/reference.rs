@@ -56,6 +56,7 @@ fn default_text(k: &Key) -> String {
                 .join(", ")
         )),
         Default::Flag(x) => x.to_string(),
+        Default::Word(w) => format!("`\"{w}\"`"),
     }
 }
 
@@ -64,6 +65,11 @@ fn range_text(k: &Key) -> String {
         Range::Real(b) => interval(&b),
         Range::Int(lo, hi) => format!("[{lo}, {hi}]"),
         Range::Any => String::new(),
+        Range::Choice(words) => words
+            .iter()
+            .map(|w| format!("`\"{w}\"`"))
+            .collect::<Vec<_>>()
+            .join(", "),
     }
 }
 

@@ -46,6 +46,13 @@ pub mod scenario {
         .or(Real(60.0))
         .shown("warm-up", "")
         .doc("Cable run only: time before the statistics start; below horizon_s.");
+    pub const SEEDS: Key = Key::int("scenario.seeds", b::SEEDS)
+        .or(Int(1))
+        .shown("sea realisations", "")
+        .doc(
+            "Cable run in a sea_state only: realisations (seeds seed, seed + 1, …, random \
+             amplitudes when > 1); statistics as mean ± standard error.",
+        );
     pub const INITIAL_ROLL_DEG: Key =
         Key::real("scenario.initial_roll_deg", b::ROLL_ANGLE_DEG, "deg")
             .or(Real(0.0))
@@ -104,6 +111,7 @@ pub mod scenario {
         &CABLE_LENGTH_M,
         &SEGMENTS,
         &WARMUP_S,
+        &SEEDS,
         &INITIAL_ROLL_DEG,
         &INITIAL_YAW_DEG,
         &INITIAL_ROLL_RATE_DEGPS,

@@ -105,7 +105,10 @@ pub mod sea_state {
     pub const GAMMA: Key = Key::real("sea_state.gamma", b::JONSWAP_GAMMA, "")
         .or(Real(crate::sea::DEFAULT_GAMMA))
         .shown("peak factor", "γ")
-        .doc("JONSWAP peak factor (1: Pierson–Moskowitz).");
+        .doc(
+            "JONSWAP peak factor (1: Pierson–Moskowitz), or `\"dnv\"`: DNV-RP-C205's rule from \
+             k = T_p/√H_s (5 for k ≤ 3.6, exp(5.75 − 1.15 k) below 5, 1 from 5).",
+        );
     pub const HEADING_DEG: Key = Key::real("sea_state.heading_deg", b::HEADING_DEG, "deg")
         .or(Real(180.0))
         .shown("wave heading", "β")
@@ -118,6 +121,12 @@ pub mod sea_state {
         .or(Int(0))
         .shown("phase seed", "")
         .doc("Seed of the components' phases (ChaCha8: the same on every machine).");
+    pub const AMPLITUDES: Key = Key::choice("sea_state.amplitudes", &["deterministic", "random"])
+        .shown("component amplitudes", "")
+        .doc(
+            "`\"deterministic\"`: a_i = √(2SΔω), the phases alone random; `\"random\"`: \
+             Rayleigh amplitudes (complex Gaussian components), from the same seed.",
+        );
 
     pub const ALL: &[&Key] = &[
         &SIGNIFICANT_HEIGHT_M,
@@ -126,5 +135,6 @@ pub mod sea_state {
         &HEADING_DEG,
         &COMPONENTS,
         &SEED,
+        &AMPLITUDES,
     ];
 }
