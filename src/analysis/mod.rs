@@ -8,6 +8,7 @@ mod overrides;
 mod place;
 mod roll;
 mod sea;
+mod sea_seeds;
 mod selection;
 mod simulate;
 mod six_dof;
@@ -26,9 +27,11 @@ pub use place::{
 pub use roll::{RollEntry, RollSummary, roll_summary};
 pub use sea::{
     CABLE_CSV_HEADER, CableIntegrationSummary, MotionSummary, SEA_CSV_HEADER, SeaRun,
-    SeaRunOptions, SeaRunSummary, SteadySummary, cable_csv, cable_scenarios, cable_setup, ramp_of,
-    run_cable_scenario, run_cable_scenarios, run_cable_scenarios_each, sea_csv, ship_motion,
+    SeaRunOptions, SeaRunSummary, SpreadSummary, SteadySummary, cable_csv, cable_scenarios,
+    cable_setup, ramp_of, run_cable_scenario, run_cable_scenarios, run_cable_scenarios_each,
+    sea_csv, ship_motion, ship_motion_of_seed,
 };
+pub use sea_seeds::{SeedRun, SeedSpread, mean_and_standard_error, pooled};
 pub use selection::{
     ByKind, OverrideError, RunnableError, check_runnable, names, override_scenarios,
 };

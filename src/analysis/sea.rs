@@ -1,17 +1,19 @@
 //! Cable runs (MODEL.md section 10): a problem's `mode = "cable"` scenarios, each the towfish
 //! on the lumped-mass cable behind its ship, the ship's tow point heaving in calm water, a
-//! regular heave or a `[[sea_state]]`'s realisation. Runs in parallel (rayon), results in the
-//! problem's order, bit-identical for any thread count (each run is sequential and seeded).
+//! regular heave or a `[[sea_state]]`'s realisation — or, with `seeds = N`, N of them, pooled
+//! ([`super::sea_seeds`]). Runs in parallel (rayon), results in the problem's order,
+//! bit-identical for any thread count (each run is sequential and seeded).
 
 use rayon::prelude::*;
 use serde::Serialize;
 
 use super::header::{RunHeader, RunKind, RunStatus};
+use super::sea_seeds::{SeedRun, SeedSpread, pooled};
 use super::simulate::setup_of;
 use crate::cable::{LumpedLine, Vec2};
 use crate::model::{MotionSpec, ScenarioKind, ScenarioSpec};
 use crate::problem::Problem;
-use crate::sea::{HeaveTrack, Realisation, ShipMotion};
+use crate::sea::{Amplitudes, GammaRule, HeaveTrack, Realisation, ShipMotion};
 use crate::seakeeping::{
     CableRecorder, CableRunError, CableRunSetup, CableRunStatus, STABLE_RATE_STEP, SeaMetrics,
     SeaSample, run_cable,
@@ -48,11 +50,19 @@ pub enum MotionSummary {
         name: String,
         significant_height_m: f64,
         peak_period_s: f64,
+        /// The γ used.
         gamma: f64,
+        /// `"dnv"` when γ is DNV-RP-C205's (absent when the file gives it).
+        #[serde(skip_serializing_if = "Option::is_none")]
+        gamma_rule: Option<&'static str>,
         heading_deg: f64,
         components: usize,
+        /// The seed of the realisation (the first of a seed-statistics run).
         seed: u64,
-        /// 4√(Σ a²/2) of the realisation (the RAO and the grid's band included), m.
+        /// `"random"` for Rayleigh amplitudes (absent for deterministic ones).
+        #[serde(skip_serializing_if = "Option::is_none")]
+        amplitudes: Option<&'static str>,
+        /// 4√(Σ a²/2) of the (first) realisation (the RAO and the grid's band included), m.
         realised_height_m: f64,
         /// The record repeats after this time, s.
         repeat_period_s: f64,
@@ -70,8 +80,12 @@ pub struct SeaRun {
     /// L, m, and N.
     pub cable_length: f64,
     pub segments: usize,
+    /// The run's status (of several seeds: the first that stopped for slack, else completed).
     pub status: CableRunStatus,
+    /// Its metrics (of several seeds: pooled, each a mean over the seeds, [`pooled`]).
     pub metrics: SeaMetrics,
+    /// Of several seeds: each realisation's run and the standard errors of the means.
+    pub seeds: Option<(Vec<SeedRun>, SeedSpread)>,
     /// The towfish's steady tow force (forward, up), N, and elevator angle, rad, at the start.
     pub steady_force: (f64, f64),
     pub steady_delta: f64,
@@ -80,14 +94,29 @@ pub struct SeaRun {
     pub substep: f64,
     /// Grid interval, s.
     pub dt: f64,
+    /// The first realisation's samples.
     pub samples: Vec<SeaSample>,
     /// (t, node positions: ξ forward of the ship's mean tow point, z down), m.
     pub snapshots: Vec<(f64, Vec<Vec2>)>,
 }
 
 /// The ship's motion of scenario `s` of `p` at speed `speed` (a sea state's realisation is
-/// seen at its encounter frequencies).
+/// seen at its encounter frequencies): its first realisation, [`ship_motion_of_seed`] 0.
 pub fn ship_motion(p: &Problem, s: &ScenarioSpec, speed: f64) -> (ShipMotion, MotionSummary) {
+    ship_motion_of_seed(p, s, speed, 0)
+}
+
+/// The ship's motion of the `j`-th realisation of scenario `s` of `p` at speed `speed`: its sea
+/// state's with seed `seed + j`, with the sea state's amplitudes for a one-seed scenario and
+/// random amplitudes for a seed-statistics one (`seeds` > 1: statistics over deterministic
+/// amplitudes understate the scatter of real records). Calm water and a regular heave have
+/// one realisation whatever `j`.
+pub fn ship_motion_of_seed(
+    p: &Problem,
+    s: &ScenarioSpec,
+    speed: f64,
+    j: usize,
+) -> (ShipMotion, MotionSummary) {
     let ScenarioKind::Cable(run) = &s.kind else {
         return (ShipMotion::Calm, MotionSummary::Calm);
     };
@@ -109,15 +138,29 @@ pub fn ship_motion(p: &Problem, s: &ScenarioSpec, speed: f64) -> (ShipMotion, Mo
                 .iter()
                 .find(|x| &x.name == name)
                 .expect("validated: the scenario's sea_state names a [[sea_state]]");
-            let r = Realisation::new(sea, speed);
+            let amplitudes = if run.seeds > 1 {
+                Amplitudes::Random
+            } else {
+                sea.amplitudes
+            };
+            let seed = sea.seed.wrapping_add(j as u64);
+            let r = Realisation::for_seed(sea, speed, seed, amplitudes);
             let summary = MotionSummary::SeaState {
                 name: sea.name.clone(),
                 significant_height_m: sea.significant_height,
                 peak_period_s: sea.peak_period,
                 gamma: sea.gamma,
+                gamma_rule: match sea.gamma_rule {
+                    GammaRule::Given => None,
+                    GammaRule::Dnv => Some("dnv"),
+                },
                 heading_deg: sea.heading.to_degrees(),
                 components: sea.components,
-                seed: sea.seed,
+                seed,
+                amplitudes: match amplitudes {
+                    Amplitudes::Deterministic => None,
+                    Amplitudes::Random => Some("random"),
+                },
                 realised_height_m: 4.0 * r.variance().sqrt(),
                 repeat_period_s: sea.repeat_period(),
             };
@@ -163,14 +206,87 @@ pub fn cable_setup(p: &Problem, s: &ScenarioSpec) -> Result<CableRunSetup, Cable
     })
 }
 
-/// Runs cable scenario `s` of `p`.
+/// Runs cable scenario `s` of `p`: its realisations (one unless `seeds` > 1) in parallel, the
+/// first keeping what `opts` asks for.
 pub fn run_cable_scenario(
     p: &Problem,
     s: &ScenarioSpec,
     opts: SeaRunOptions,
 ) -> Result<SeaRun, CableRunError> {
     let setup = cable_setup(p, s)?;
-    let (motion, summary) = ship_motion(p, s, setup.sim.speed);
+    let seeds = s.cable_run().map_or(1, |r| r.seeds.max(1));
+    let mut runs: Vec<Result<Realised, CableRunError>> = (0..seeds)
+        .into_par_iter()
+        .map(|j| {
+            let kept = if j == 0 {
+                opts
+            } else {
+                SeaRunOptions {
+                    stride: 0,
+                    snapshot_stride: 0,
+                }
+            };
+            run_realisation(p, s, &setup, j, kept)
+        })
+        .collect();
+    let rest: Vec<Realised> = runs.drain(1..).collect::<Result<_, _>>()?;
+    let first = runs.pop().expect("one run per seed")?;
+    let r = &first.result;
+    let seed_of = |m: &MotionSummary| match m {
+        MotionSummary::SeaState { seed, .. } => *seed,
+        _ => 0,
+    };
+    let (status, metrics, spread) = if rest.is_empty() {
+        (r.status, r.metrics, None)
+    } else {
+        let each: Vec<SeedRun> = std::iter::once(&first)
+            .chain(&rest)
+            .map(|x| SeedRun {
+                seed: seed_of(&x.summary),
+                status: x.result.status,
+                metrics: x.result.metrics,
+            })
+            .collect();
+        let (metrics, status, spread) = pooled(&each);
+        (status, metrics, Some((each, spread)))
+    };
+    Ok(SeaRun {
+        scenario: s.name.clone(),
+        description: s.description.clone(),
+        motion: first.summary.clone(),
+        speed: setup.sim.speed,
+        cable_length: setup.line.segment_length * setup.line.segments as f64,
+        segments: setup.line.segments,
+        status,
+        metrics,
+        seeds: spread,
+        steady_force: (r.steady.f_cx, r.steady.f_cz),
+        steady_delta: r.steady.delta,
+        substeps: r.substeps,
+        substep: r.substep,
+        dt: setup.sim.dt,
+        samples: first.samples,
+        snapshots: first.snapshots,
+    })
+}
+
+/// One realisation's run: its result, its motion's summary and what it kept.
+struct Realised {
+    result: crate::seakeeping::CableRunResult,
+    summary: MotionSummary,
+    samples: Vec<SeaSample>,
+    snapshots: Vec<(f64, Vec<Vec2>)>,
+}
+
+/// Runs the `j`-th realisation of cable scenario `s` of `p` on `setup`.
+fn run_realisation(
+    p: &Problem,
+    s: &ScenarioSpec,
+    setup: &CableRunSetup,
+    j: usize,
+    opts: SeaRunOptions,
+) -> Result<Realised, CableRunError> {
+    let (motion, summary) = ship_motion_of_seed(p, s, setup.sim.speed, j);
     let track = HeaveTrack::new(
         &motion,
         setup.sim.dt,
@@ -185,21 +301,10 @@ pub fn run_cable_scenario(
     if opts.stride == 0 {
         rec.stride = usize::MAX;
     }
-    let r = run_cable(&setup, &|t| track.at(t), &mut rec)?;
-    Ok(SeaRun {
-        scenario: s.name.clone(),
-        description: s.description.clone(),
-        motion: summary,
-        speed: setup.sim.speed,
-        cable_length: setup.line.segment_length * setup.line.segments as f64,
-        segments: setup.line.segments,
-        status: r.status,
-        metrics: r.metrics,
-        steady_force: (r.steady.f_cx, r.steady.f_cz),
-        steady_delta: r.steady.delta,
-        substeps: r.substeps,
-        substep: r.substep,
-        dt: setup.sim.dt,
+    let result = run_cable(setup, &|t| track.at(t), &mut rec)?;
+    Ok(Realised {
+        result,
+        summary,
         samples: if opts.stride == 0 {
             Vec::new()
         } else {
@@ -268,6 +373,8 @@ pub struct SeaRunSummary {
     pub stopped_s: Option<f64>,
     pub warmup_s: f64,
     pub analysed_s: f64,
+    /// Of a seed-statistics run: the seeds and the standard errors of the means below.
+    pub spread: Option<SpreadSummary>,
     pub pitch_rms_deg: f64,
     pub pitch_max_deviation_deg: f64,
     pub depth_mean_m: f64,
@@ -283,6 +390,31 @@ pub struct SeaRunSummary {
     pub stalled_time_s: f64,
     pub steady: SteadySummary,
     pub integration: CableIntegrationSummary,
+}
+
+/// The standard errors of a seed-statistics run's means, with units in the names.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpreadSummary {
+    /// How many seeds (the sea state's seed and the next ones).
+    pub seeds: usize,
+    pub pitch_rms_se_deg: f64,
+    pub pitch_max_deviation_se_deg: f64,
+    pub depth_rms_se_m: f64,
+    pub elevator_rate_rms_se_degps: f64,
+    pub saturated_time_se_s: f64,
+}
+
+impl SpreadSummary {
+    pub fn of(count: usize, s: &SeedSpread) -> Self {
+        Self {
+            seeds: count,
+            pitch_rms_se_deg: s.pitch_rms.to_degrees(),
+            pitch_max_deviation_se_deg: s.pitch_max_deviation.to_degrees(),
+            depth_rms_se_m: s.depth_rms,
+            elevator_rate_rms_se_degps: s.elevator_rate_rms.to_degrees(),
+            saturated_time_se_s: s.saturated_time,
+        }
+    }
 }
 
 /// By hand, to keep the bytes the cable runs' JSON had before the shared [`RunHeader`]: the
@@ -302,17 +434,36 @@ impl Serialize for SeaRunSummary {
         m.serialize_field("stopped_s", &self.stopped_s)?;
         m.serialize_field("warmup_s", &self.warmup_s)?;
         m.serialize_field("analysed_s", &self.analysed_s)?;
+        let se = self.spread.as_ref();
+        if let Some(x) = se {
+            m.serialize_field("seeds", &x.seeds)?;
+        }
         m.serialize_field("pitch_rms_deg", &self.pitch_rms_deg)?;
+        if let Some(x) = se {
+            m.serialize_field("pitch_rms_se_deg", &x.pitch_rms_se_deg)?;
+        }
         m.serialize_field("pitch_max_deviation_deg", &self.pitch_max_deviation_deg)?;
+        if let Some(x) = se {
+            m.serialize_field("pitch_max_deviation_se_deg", &x.pitch_max_deviation_se_deg)?;
+        }
         m.serialize_field("depth_mean_m", &self.depth_mean_m)?;
         m.serialize_field("depth_rms_m", &self.depth_rms_m)?;
+        if let Some(x) = se {
+            m.serialize_field("depth_rms_se_m", &x.depth_rms_se_m)?;
+        }
         m.serialize_field("towfish_tension_min_n", &self.towfish_tension_min_n)?;
         m.serialize_field("towfish_tension_max_n", &self.towfish_tension_max_n)?;
         m.serialize_field("ship_tension_min_n", &self.ship_tension_min_n)?;
         m.serialize_field("ship_tension_max_n", &self.ship_tension_max_n)?;
         m.serialize_field("slack_time_s", &self.slack_time_s)?;
         m.serialize_field("elevator_rate_rms_degps", &self.elevator_rate_rms_degps)?;
+        if let Some(x) = se {
+            m.serialize_field("elevator_rate_rms_se_degps", &x.elevator_rate_rms_se_degps)?;
+        }
         m.serialize_field("saturated_time_s", &self.saturated_time_s)?;
+        if let Some(x) = se {
+            m.serialize_field("saturated_time_se_s", &x.saturated_time_se_s)?;
+        }
         m.serialize_field("stalled_time_s", &self.stalled_time_s)?;
         m.serialize_field("steady", &self.steady)?;
         m.serialize_field("integration", &self.integration)?;
@@ -340,6 +491,10 @@ impl SeaRunSummary {
             },
             warmup_s: m.warmup,
             analysed_s: m.analysed,
+            spread: r
+                .seeds
+                .as_ref()
+                .map(|(each, s)| SpreadSummary::of(each.len(), s)),
             pitch_rms_deg: m.pitch_rms.to_degrees(),
             pitch_max_deviation_deg: m.pitch_max_deviation.to_degrees(),
             depth_mean_m: m.depth_mean,

@@ -496,8 +496,13 @@ fn render_all(runs: &[ScenarioRun], sea: &[SeaRunSummary], six: &[SixDofRun]) ->
     }
     if !sea.is_empty() {
         let warmup = sea.first().map_or(0.0, |r| r.warmup_s);
+        let seeds = if sea.iter().any(|r| r.spread.is_some()) {
+            " A run over several seeds (the sea state's seed and the next ones, random amplitudes) gives each statistic as mean ± standard error over them, its tensions the range over all of them; its CSV rows are the first seed's."
+        } else {
+            ""
+        };
         parts.push(format!(
-            "Cable runs (MODEL.md §10): statistics after the warm-up ({warmup} s); tensions min–max at the towfish's towing point and the ship's tow point.\n{}",
+            "Cable runs (MODEL.md §10): statistics after the warm-up ({warmup} s); tensions min–max at the towfish's towing point and the ship's tow point.{seeds}\n{}",
             Table::from_data(tables::sea_table(sea, false)).render()
         ));
     }

@@ -395,7 +395,8 @@ pub fn tow_table(r: &TowReport) -> TableData {
 }
 
 /// A cable run's ship motion in a few words: "calm", "1.00 m, 8.0 s" (regular heave amplitude
-/// and period), "ss4 H_s 1.88 m T_p 8.8 s" (a sea state).
+/// and period), "ss4 H_s 1.88 m T_p 8.8 s" (a sea state; "… γ 1.00 (DNV)" when its γ is
+/// DNV-RP-C205's).
 pub fn motion_text(m: &MotionSummary) -> String {
     match m {
         MotionSummary::Calm => "calm".into(),
@@ -407,11 +408,17 @@ pub fn motion_text(m: &MotionSummary) -> String {
             name,
             significant_height_m,
             peak_period_s,
+            gamma,
+            gamma_rule,
             ..
         } => format!(
-            "{name} H_s {} m T_p {} s",
+            "{name} H_s {} m T_p {} s{}",
             f(*significant_height_m, 2),
-            f(*peak_period_s, 1)
+            f(*peak_period_s, 1),
+            match gamma_rule {
+                Some(_) => format!(" γ {} (DNV)", f(*gamma, 2)),
+                None => String::new(),
+            }
         ),
     }
 }
@@ -444,6 +451,14 @@ pub fn sea_table(runs: &[SeaRunSummary], realised: bool) -> TableData {
             }
         })
     };
+    // A seed-statistics run's mean ± its standard error.
+    fn pm(mean: f64, se: Option<f64>, digits: usize) -> String {
+        match se {
+            Some(e) => format!("{} ± {}", f(mean, digits), f(e, digits)),
+            None => f(mean, digits),
+        }
+    }
+    let seeded = runs.iter().any(|r| r.spread.is_some());
     Columns::<&SeaRunSummary>::new()
         .col("scenario", |r| r.header.name.clone())
         .col("motion", |r| motion_text(&r.motion))
@@ -451,13 +466,32 @@ pub fn sea_table(runs: &[SeaRunSummary], realised: bool) -> TableData {
         .col("U [m/s]", |r| f(r.speed_mps, 2))
         .col("L [m]", |r| f(r.cable_length_m, 0))
         .col("N", |r| r.segments.to_string())
+        .col_if(seeded, "seeds", |r| {
+            r.spread.as_ref().map_or(1, |s| s.seeds).to_string()
+        })
         .cols([
-            stat("θ RMS [deg]", |r| f(r.pitch_rms_deg, 3)),
+            stat("θ RMS [deg]", |r| {
+                pm(
+                    r.pitch_rms_deg,
+                    r.spread.as_ref().map(|s| s.pitch_rms_se_deg),
+                    3,
+                )
+            }),
             stat("max |θ − θ_d| [deg]", |r| {
-                f(r.pitch_max_deviation_deg, 2)
+                pm(
+                    r.pitch_max_deviation_deg,
+                    r.spread.as_ref().map(|s| s.pitch_max_deviation_se_deg),
+                    2,
+                )
             }),
             stat("depth [m]", |r| f(r.depth_mean_m, 2)),
-            stat("depth RMS [m]", |r| f(r.depth_rms_m, 3)),
+            stat("depth RMS [m]", |r| {
+                pm(
+                    r.depth_rms_m,
+                    r.spread.as_ref().map(|s| s.depth_rms_se_m),
+                    3,
+                )
+            }),
             stat("T towfish [N]", |r| {
                 range(r.towfish_tension_min_n, r.towfish_tension_max_n)
             }),
@@ -465,7 +499,13 @@ pub fn sea_table(runs: &[SeaRunSummary], realised: bool) -> TableData {
                 range(r.ship_tension_min_n, r.ship_tension_max_n)
             }),
             stat("slack [s]", |r| f(r.slack_time_s, 1)),
-            stat("saturated [s]", |r| f(r.saturated_time_s, 1)),
+            stat("saturated [s]", |r| {
+                pm(
+                    r.saturated_time_s,
+                    r.spread.as_ref().map(|s| s.saturated_time_se_s),
+                    1,
+                )
+            }),
             stat("stalled [s]", |r| f(r.stalled_time_s, 1)),
         ])
         .col("status", |r| match r.stopped_s {

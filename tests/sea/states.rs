@@ -4,8 +4,9 @@
 
 use std::f64::consts::{PI, TAU};
 use towfish_opt::sea::{
-    HeaveTrack, Jonswap, RaoError, RaoTable, Realisation, SeaState, ShipMotion, amplitude_ramp,
-    encounter_frequency, jonswap, jonswap_variance_factor, pierson_moskowitz, ramped,
+    Amplitudes, GammaRule, HeaveTrack, Jonswap, RaoError, RaoTable, Realisation, SeaState,
+    ShipMotion, amplitude_ramp, encounter_frequency, jonswap, jonswap_variance_factor,
+    pierson_moskowitz, ramped,
 };
 
 /// A sea state of the design's kind: head seas, 200 components.
@@ -15,9 +16,11 @@ fn sea(hs: f64, tp: f64, gamma: f64, seed: u64) -> SeaState {
         significant_height: hs,
         peak_period: tp,
         gamma,
+        gamma_rule: GammaRule::Given,
         heading: PI,
         components: 200,
         seed,
+        amplitudes: Amplitudes::Deterministic,
         rao: None,
     }
 }
