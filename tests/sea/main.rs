@@ -7,3 +7,4 @@ mod linear;
 mod problem;
 mod runs;
 mod states;
+mod statistics;
