@@ -59,16 +59,8 @@ fn unfinished(e: &crate::dynamics::SimError) -> bool {
     )
 }
 
-/// Mean and standard error of the mean of `x` (0 for a single value).
-pub fn mean_and_standard_error(x: &[f64]) -> (f64, f64) {
-    let n = x.len() as f64;
-    let mean = x.iter().sum::<f64>() / n;
-    if x.len() < 2 {
-        return (mean, 0.0);
-    }
-    let var = x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0);
-    (mean, (var / n).sqrt())
-}
+/// Mean and standard error of the mean of `x` (0 for a single value): the cable runs' own.
+pub use crate::analysis::mean_and_standard_error;
 
 /// The problem with its tuning set reduced to `design` alone (a `[[point]]` named
 /// [`DESIGN_NAME`], the towing-point height and CG depth its own), so that the tuning set's

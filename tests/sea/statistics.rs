@@ -196,6 +196,21 @@ fn monte_carlo_scatter(sea: &SeaState, speed: f64, mode: Amplitudes) -> (f64, f6
     (se * (seeds as f64).sqrt() / m0, mean / m0)
 }
 
+/// The Monte Carlo scatter of `mode` within 15 % of `want` (relative, 1 sd over m₀), its mean
+/// within 3 standard errors of m₀.
+#[track_caller]
+fn assert_scatter(what: &str, sea: &SeaState, speed: f64, mode: Amplitudes, want: f64) {
+    let (sd, mean) = monte_carlo_scatter(sea, speed, mode);
+    assert!(
+        (sd / want - 1.0).abs() < 0.15,
+        "{what}: scatter {sd}, analytic {want}"
+    );
+    assert!(
+        (mean - 1.0).abs() < 3.0 * want / 200f64.sqrt(),
+        "{what}: mean variance {mean} of m0"
+    );
+}
+
 /// The seed-to-seed scatter of a 600 s record's heave variance in kim2020's ss4 at 1.5 m/s
 /// (tow-point RAO included). A Gaussian sea's is 17.0 % (1 sd; 8.5 % of the heave RMS, half
 /// of it). With kim2020's 200 components the encounter grid repeats after ~390 s, less than
@@ -217,21 +232,14 @@ fn random_amplitudes_scatter_as_a_gaussian_sea_and_deterministic_ones_much_less(
     let (rel_gauss, rel_det) = (var_gauss.sqrt() / m0, var_det.sqrt() / m0);
     assert_close("200 random components", rel_gauss, 0.2267, 0.001);
     assert_close("200 deterministic components", rel_det, 0.0598, 0.001);
-    let seeds = 200.0f64;
-    for (mode, want) in [
-        (Amplitudes::Random, rel_gauss),
-        (Amplitudes::Deterministic, rel_det),
-    ] {
-        let (sd, mean) = monte_carlo_scatter(&sea, speed, mode);
-        assert!(
-            (sd / want - 1.0).abs() < 0.15,
-            "{mode:?}: scatter {sd}, analytic {want}"
-        );
-        assert!(
-            (mean - 1.0).abs() < 3.0 * want / seeds.sqrt(),
-            "{mode:?}: mean variance {mean} of m0"
-        );
-    }
+    assert_scatter("200 random", &sea, speed, Amplitudes::Random, rel_gauss);
+    assert_scatter(
+        "200 deterministic",
+        &sea,
+        speed,
+        Amplitudes::Deterministic,
+        rel_det,
+    );
     // A grid that does not repeat within the record: random amplitudes are the Gaussian sea.
     let fine = SeaState {
         components: 400,
@@ -240,15 +248,7 @@ fn random_amplitudes_scatter_as_a_gaussian_sea_and_deterministic_ones_much_less(
     let (var_fine, _) = analytic_variance_of_variance(&Realisation::new(&fine, speed));
     let rel_fine = var_fine.sqrt() / Realisation::new(&fine, speed).variance();
     assert_close("400 random components", rel_fine, gaussian, 0.01 * gaussian);
-    let (sd, mean) = monte_carlo_scatter(&fine, speed, Amplitudes::Random);
-    assert!(
-        (sd / gaussian - 1.0).abs() < 0.15,
-        "400 components: scatter {sd}, Gaussian {gaussian}"
-    );
-    assert!(
-        (mean - 1.0).abs() < 3.0 * gaussian / seeds.sqrt(),
-        "mean {mean}"
-    );
+    assert_scatter("400 random", &fine, speed, Amplitudes::Random, gaussian);
 }
 
 #[test]
@@ -456,19 +456,24 @@ fn a_cable_run_over_three_seeds_reports_the_mean_and_its_standard_error() {
     assert_close("se", s, (7.0f64 / 3.0 / 3.0).sqrt(), 1e-15);
 }
 
+/// `simulate FILE --scenario short --json`.
+fn short_json(path: &std::path::Path) -> std::process::Output {
+    cli(&[
+        "simulate",
+        path.to_str().unwrap(),
+        "--scenario",
+        "short",
+        "--json",
+    ])
+}
+
 /// Through the binary: the JSON of a three-seed run has `seeds` and the standard errors, the
 /// sea state says its amplitudes are random and its γ DNV's; a one-seed run's JSON has none of
 /// these keys (today's bytes).
 #[test]
 fn simulate_json_gives_seeds_and_standard_errors_only_for_seed_statistics() {
     let (_d, path) = temp_problem(&short_ss4_run(Some(3), "gamma = \"dnv\"\n"));
-    let out = cli(&[
-        "simulate",
-        path.to_str().unwrap(),
-        "--scenario",
-        "short",
-        "--json",
-    ]);
+    let out = short_json(&path);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let doc: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
     let run = &doc["cable_runs"][0];
@@ -493,13 +498,7 @@ fn simulate_json_gives_seeds_and_standard_errors_only_for_seed_statistics() {
     assert!(table.contains("γ 1.00 (DNV)"), "{table}");
 
     let (_d, path) = temp_problem(&short_ss4_run(None, ""));
-    let out = cli(&[
-        "simulate",
-        path.to_str().unwrap(),
-        "--scenario",
-        "short",
-        "--json",
-    ]);
+    let out = short_json(&path);
     let text = stdout(&out);
     for key in ["\"seeds\"", "_se_", "\"amplitudes\"", "\"gamma_rule\""] {
         assert!(!text.contains(key), "{key} in a one-seed run's JSON");
