@@ -143,7 +143,10 @@ class Run(Record):
 
 class CableRun(Record):
     """A cable run (mode = "cable", MODEL.md §10): `simulate --json` cable_runs[i]; statistics
-    over t ≥ warmup_s; the sea samples as arrays (float64; slack_segments int64)."""
+    over t ≥ warmup_s; the sea samples as arrays (float64; slack_segments int64). A run over
+    several seeds (the scenario's seeds > 1) gives the means over them and has the keys seeds,
+    pitch_rms_se_deg, pitch_max_deviation_se_deg, depth_rms_se_m, elevator_rate_rms_se_degps
+    and saturated_time_se_s too (keys()); a one-seed run has none of them."""
 
     scenario: str
     description: str
