@@ -8,3 +8,4 @@ mod linear;
 mod problem;
 mod runs;
 mod states;
+mod statistics;
