@@ -41,6 +41,8 @@ pub struct ScenarioOverrides {
     pub rate_limit: Option<f64>,
     pub horizon: Option<f64>,
     pub dt: Option<f64>,
+    /// The cable of the cable runs (the others ignore it).
+    pub cable_model: Option<crate::model::CableModel>,
 }
 
 impl ScenarioOverrides {
@@ -49,7 +51,9 @@ impl ScenarioOverrides {
         s.design.r_cx = self.r_cx.unwrap_or(s.design.r_cx);
         s.design.x_g = self.x_g.unwrap_or(s.design.x_g);
         match &mut s.kind {
-            ScenarioKind::Cable(_) => {}
+            ScenarioKind::Cable(run) => {
+                run.cable_model = self.cable_model.unwrap_or(run.cable_model);
+            }
             kind => {
                 match self.mode {
                     Some(ModeOverride::SixDof) if !matches!(kind, ScenarioKind::SixDof(_)) => {

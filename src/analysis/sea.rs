@@ -14,9 +14,10 @@ use crate::cable::{LumpedLine, Vec2};
 use crate::model::{MotionSpec, ScenarioKind, ScenarioSpec};
 use crate::problem::Problem;
 use crate::sea::{Amplitudes, GammaRule, HeaveTrack, Realisation, ShipMotion};
+use crate::model::CableModel;
 use crate::seakeeping::{
-    CableRecorder, CableRunError, CableRunSetup, CableRunStatus, STABLE_RATE_STEP, SeaMetrics,
-    SeaSample, run_cable,
+    CONDENSED_TOLERANCE, CableRecorder, CableRunError, CableRunSetup, CableRunStatus,
+    CondensedCable, STABLE_RATE_STEP, SeaMetrics, SeaSample, band_of, run_cable, run_condensed,
 };
 
 /// What to keep of each run.
@@ -86,6 +87,8 @@ pub struct SeaRun {
     pub metrics: SeaMetrics,
     /// Of several seeds: each realisation's run and the standard errors of the means.
     pub seeds: Option<(Vec<SeedRun>, SeedSpread)>,
+    /// The condensed cable it ran on (`cable_model = "condensed"`; `None`: the lumped line).
+    pub condensed: Option<CondensedSummary>,
     /// The towfish's steady tow force (forward, up), N, and elevator angle, rad, at the start.
     pub steady_force: (f64, f64),
     pub steady_delta: f64,
@@ -215,6 +218,13 @@ pub fn run_cable_scenario(
 ) -> Result<SeaRun, CableRunError> {
     let setup = cable_setup(p, s)?;
     let seeds = s.cable_run().map_or(1, |r| r.seeds.max(1));
+    let condensed = match s.cable_run().map(|r| r.cable_model) {
+        Some(CableModel::Condensed) => {
+            let (motion, _) = ship_motion_of_seed(p, s, setup.sim.speed, 0);
+            Some(CondensedCable::new(&setup, condensed_band(&motion))?)
+        }
+        _ => None,
+    };
     let mut runs: Vec<Result<Realised, CableRunError>> = (0..seeds)
         .into_par_iter()
         .map(|j| {
@@ -226,7 +236,7 @@ pub fn run_cable_scenario(
                     snapshot_stride: 0,
                 }
             };
-            run_realisation(p, s, &setup, j, kept)
+            run_realisation(p, s, &setup, condensed.as_ref(), j, kept)
         })
         .collect();
     let rest: Vec<Realised> = runs.drain(1..).collect::<Result<_, _>>()?;
@@ -260,6 +270,7 @@ pub fn run_cable_scenario(
         status,
         metrics,
         seeds: spread,
+        condensed: condensed.as_ref().map(CondensedSummary::of),
         steady_force: (r.steady.f_cx, r.steady.f_cz),
         steady_delta: r.steady.delta,
         substeps: r.substeps,
@@ -278,11 +289,13 @@ struct Realised {
     snapshots: Vec<(f64, Vec<Vec2>)>,
 }
 
-/// Runs the `j`-th realisation of cable scenario `s` of `p` on `setup`.
+/// Runs the `j`-th realisation of cable scenario `s` of `p` on `setup`, on the lumped line
+/// or on `condensed`.
 fn run_realisation(
     p: &Problem,
     s: &ScenarioSpec,
     setup: &CableRunSetup,
+    condensed: Option<&CondensedCable>,
     j: usize,
     opts: SeaRunOptions,
 ) -> Result<Realised, CableRunError> {
@@ -301,7 +314,16 @@ fn run_realisation(
     if opts.stride == 0 {
         rec.stride = usize::MAX;
     }
-    let result = run_cable(setup, &|t| track.at(t), &mut rec)?;
+    let result = match condensed {
+        None => run_cable(setup, &|t| track.at(t), &mut rec)?,
+        Some(c) => run_condensed(
+            setup,
+            c,
+            &|t| track.with_acceleration(t),
+            CONDENSED_TOLERANCE,
+            &mut rec,
+        )?,
+    };
     Ok(Realised {
         result,
         summary,
@@ -341,6 +363,49 @@ pub fn run_cable_scenarios_each(
         .collect()
 }
 
+/// The condensed cable of a run (MODEL.md §10.1), with units.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CondensedSummary {
+    /// r, the reduced cable's states, and the lumped line's 4(N − 1).
+    pub order: usize,
+    pub full_order: usize,
+    /// The band the order was chosen over, rad/s.
+    pub band_radps: f64,
+    /// The largest relative error of the towing-point force's frequency response over the
+    /// band (each physical input: towing point x, z, ship heave), and the smallest any number
+    /// of the slow modes reaches.
+    pub frequency_error: f64,
+    pub frequency_error_floor: f64,
+    /// The fastest kept mode's |λ|, 1/s.
+    pub fastest_kept_per_s: f64,
+}
+
+impl CondensedSummary {
+    pub fn of(c: &CondensedCable) -> Self {
+        Self {
+            order: c.order,
+            full_order: c.full_order,
+            band_radps: c.band,
+            frequency_error: c.frequency_error,
+            frequency_error_floor: c.frequency_error_floor,
+            fastest_kept_per_s: c.fastest_kept,
+        }
+    }
+}
+
+/// MODEL.md §10.1's band of a ship motion: 3× its highest encounter frequency, rad/s (calm
+/// water: [`CALM_BAND_RADPS`]).
+pub fn condensed_band(motion: &ShipMotion) -> f64 {
+    match motion {
+        ShipMotion::Irregular(r) => band_of(&r.omega_e, &r.amplitude).unwrap_or(CALM_BAND_RADPS),
+        ShipMotion::Regular { period, .. } => 3.0 * std::f64::consts::TAU / period,
+        ShipMotion::Calm => CALM_BAND_RADPS,
+    }
+}
+
+/// The band a calm-water condensed run's order is chosen over, rad/s (3× a 6 s wave's).
+pub const CALM_BAND_RADPS: f64 = 3.0 * std::f64::consts::TAU / 6.0;
+
 /// The towfish's steady tow at the start of a run, for reports.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SteadySummary {
@@ -375,6 +440,8 @@ pub struct SeaRunSummary {
     pub analysed_s: f64,
     /// Of a seed-statistics run: the seeds and the standard errors of the means below.
     pub spread: Option<SpreadSummary>,
+    /// Of a run on the condensed cable (absent from the JSON for the lumped line).
+    pub condensed: Option<CondensedSummary>,
     pub pitch_rms_deg: f64,
     pub pitch_max_deviation_deg: f64,
     pub depth_mean_m: f64,
@@ -467,6 +534,10 @@ impl Serialize for SeaRunSummary {
         m.serialize_field("stalled_time_s", &self.stalled_time_s)?;
         m.serialize_field("steady", &self.steady)?;
         m.serialize_field("integration", &self.integration)?;
+        if let Some(c) = &self.condensed {
+            m.serialize_field("cable_model", CableModel::Condensed.as_str())?;
+            m.serialize_field("condensed", c)?;
+        }
         m.end()
     }
 }
@@ -512,8 +583,9 @@ impl SeaRunSummary {
                 force_up_n: r.steady_force.1,
                 elevator_deg: r.steady_delta.to_degrees(),
             },
+            condensed: r.condensed.clone(),
             integration: CableIntegrationSummary {
-                method: "rk4",
+                method: if r.condensed.is_some() { "dopri5" } else { "rk4" },
                 substeps_per_dt: r.substeps,
                 substep_s: r.substep,
                 dt_s: r.dt,

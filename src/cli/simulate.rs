@@ -34,6 +34,15 @@ enum ModeArg {
     SixDof,
 }
 
+/// `--cable-model`.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum CableModelArg {
+    /// MODEL.md §10's nonlinear lumped-mass line.
+    Lumped,
+    /// §10.1's reduced linear cable about the steady tow (the towfish nonlinear).
+    Condensed,
+}
+
 #[derive(Clone, Copy, Debug, ValueEnum)]
 enum InitialArg {
     Zero,
@@ -84,6 +93,10 @@ pub struct SimulateArgs {
     /// Horizon, s.
     #[arg(long, value_name = "S", allow_hyphen_values = true)]
     horizon: Option<f64>,
+    /// The cable of the cable runs (mode = "cable"): the lumped-mass line, or its condensed
+    /// reduction (MODEL.md §10.1; the scenario's cable_model when omitted).
+    #[arg(long, value_enum, value_name = "MODEL")]
+    cable_model: Option<CableModelArg>,
     /// Sample grid step, s (metrics and CSV rows; the step itself with --fixed-step).
     #[arg(long, value_name = "S", allow_hyphen_values = true)]
     dt: Option<f64>,
@@ -228,6 +241,10 @@ fn overrides(a: &SimulateArgs) -> Result<ScenarioOverrides, CliError> {
         rate_limit: checked("--rate-limit", a.rate_limit, false)?.map(f64::to_radians),
         horizon: checked("--horizon", a.horizon, false)?,
         dt: checked("--dt", a.dt, false)?,
+        cable_model: a.cable_model.map(|m| match m {
+            CableModelArg::Lumped => towfish_opt::model::CableModel::Lumped,
+            CableModelArg::Condensed => towfish_opt::model::CableModel::Condensed,
+        }),
     })
 }
 
@@ -501,8 +518,25 @@ fn render_all(runs: &[ScenarioRun], sea: &[SeaRunSummary], six: &[SixDofRun]) ->
         } else {
             ""
         };
+        let condensed: String = sea
+            .iter()
+            .filter_map(|r| {
+                r.condensed.as_ref().map(|c| {
+                    format!(
+                        "\n{} on the condensed cable (MODEL.md §10.1): r = {} of {} states, fastest kept mode {:.1} 1/s; towing-point force response within {:.1} % of the lumped line's over 0–{:.2} rad/s (the best the slow modes reach: {:.1} %).",
+                        r.header.name,
+                        c.order,
+                        c.full_order,
+                        c.fastest_kept_per_s,
+                        100.0 * c.frequency_error,
+                        c.band_radps,
+                        100.0 * c.frequency_error_floor
+                    )
+                })
+            })
+            .collect();
         parts.push(format!(
-            "Cable runs (MODEL.md §10): statistics after the warm-up ({warmup} s); tensions min–max at the towfish's towing point and the ship's tow point.{seeds}\n{}",
+            "Cable runs (MODEL.md §10): statistics after the warm-up ({warmup} s); tensions min–max at the towfish's towing point and the ship's tow point.{seeds}{condensed}\n{}",
             Table::from_data(tables::sea_table(sea, false)).render()
         ));
     }

@@ -187,6 +187,30 @@ pub struct CableRunSpec {
     /// seed and the next ones, with random amplitudes when more than one
     /// ([`crate::sea::Amplitudes::Random`]), their statistics given as mean ± standard error.
     pub seeds: usize,
+    /// Which cable carries the towfish: the full lumped-mass line (MODEL.md §10) or the
+    /// condensed one (§10.1).
+    pub cable_model: CableModel,
+}
+
+/// The cable of a cable run (`cable_model`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CableModel {
+    /// MODEL.md §10's nonlinear lumped-mass line, every node integrated.
+    #[default]
+    Lumped,
+    /// §10.1's reduced linear cable about the steady tow (r states), the towfish nonlinear.
+    Condensed,
+}
+
+impl CableModel {
+    /// The word the files and `--json` use.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            CableModel::Lumped => "lumped",
+            CableModel::Condensed => "condensed",
+        }
+    }
 }
 
 /// The ship's tow-point heave a cable run asks for.

@@ -102,6 +102,7 @@ pub(super) fn validate_cable_run(
         segments,
         warmup,
         seeds,
+        cable_model: s.cable_model.unwrap_or_default(),
     })
 }
 
@@ -170,7 +171,7 @@ fn motion(c: &mut Checker, key: &str, s: &ScenarioFile, seas: &[SeaState]) -> Mo
 
 /// The cable-run keys of a scenario that is not a cable run: each an error naming it.
 fn only_with_cable_mode(c: &mut Checker, key: &str, s: &ScenarioFile) {
-    let given: [(&str, Option<String>); 6] = [
+    let given: [(&str, Option<String>); 7] = [
         ("sea_state", s.sea_state.as_ref().map(|n| format!("{n:?}"))),
         ("heave", s.heave.as_ref().map(|_| "{..}".to_string())),
         (
@@ -180,6 +181,10 @@ fn only_with_cable_mode(c: &mut Checker, key: &str, s: &ScenarioFile) {
         (K::SEGMENTS.leaf(), s.segments.map(|v| v.to_string())),
         (K::WARMUP_S.leaf(), s.warmup_s.map(|v| Num(v).to_string())),
         (K::SEEDS.leaf(), s.seeds.map(|v| v.to_string())),
+        (
+            K::CABLE_MODEL.leaf(),
+            s.cable_model.map(|m| format!("{:?}", m.as_str())),
+        ),
     ];
     for (name, value) in given {
         if let Some(v) = value {

@@ -530,6 +530,8 @@ pub struct ScenarioFile {
     pub warmup_s: Option<f64>,
     #[serde(default)]
     pub seeds: Option<i64>,
+    #[serde(default)]
+    pub cable_model: Option<crate::model::CableModel>,
     /// 6-DOF runs (`mode = "6dof"`) only, MODEL.md section 11: the lateral initial state ...
     #[serde(default)]
     pub initial_roll_deg: Option<f64>,

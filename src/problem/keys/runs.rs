@@ -53,6 +53,12 @@ pub mod scenario {
             "Cable run in a sea_state only: realisations (seeds seed, seed + 1, …, random \
              amplitudes when > 1); statistics as mean ± standard error.",
         );
+    pub const CABLE_MODEL: Key = Key::choice("scenario.cable_model", &["lumped", "condensed"])
+        .shown("cable model", "")
+        .doc(
+            "Cable run only: `\"lumped\"` the nonlinear lumped-mass line (MODEL.md §10), \
+             `\"condensed\"` its reduction about the steady tow (§10.1, r states, ~30× faster).",
+        );
     pub const INITIAL_ROLL_DEG: Key =
         Key::real("scenario.initial_roll_deg", b::ROLL_ANGLE_DEG, "deg")
             .or(Real(0.0))
@@ -112,6 +118,7 @@ pub mod scenario {
         &SEGMENTS,
         &WARMUP_S,
         &SEEDS,
+        &CABLE_MODEL,
         &INITIAL_ROLL_DEG,
         &INITIAL_YAW_DEG,
         &INITIAL_ROLL_RATE_DEGPS,
