@@ -30,5 +30,7 @@ pub use scenario::{
 };
 pub use six_dof_spec::{LateralStep, SixDofSpec};
 pub use tow::Tow;
-pub use tuning_spec::{ActuatorVariant, Objective, RollTuningSpec, SeaTuningSpec, TuningSpec};
+pub use tuning_spec::{
+    ActuatorVariant, Objective, RollTuningSpec, SeaEvaluation, SeaTuningSpec, TuningSpec,
+};
 pub use vehicle::{Vehicle, Water};

@@ -116,4 +116,22 @@ pub struct SeaTuningSpec {
     /// The time-domain check of the gain sets: record length and warm-up, s.
     pub check_horizon: f64,
     pub check_warmup: f64,
+    /// How candidates are judged: the spectral RMS alone, or nonlinear runs on the condensed
+    /// cable after the screened spectral search (MODEL.md §10.1).
+    pub evaluation: SeaEvaluation,
+    /// Time-domain: realisations per sea scenario (random amplitudes, the sea state's seed and
+    /// the next ones, the same for every candidate).
+    pub seeds: usize,
+    /// Time-domain: a run saturated or rate-limited longer than this fraction of its analysed
+    /// time has departed.
+    pub max_saturated_fraction: f64,
+}
+
+/// `[tuning] sea_evaluation`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SeaEvaluation {
+    #[default]
+    TimeDomain,
+    Spectral,
 }

@@ -627,6 +627,12 @@ pub struct TuningFile {
     pub check_horizon_s: Option<f64>,
     #[serde(default)]
     pub check_warmup_s: Option<f64>,
+    #[serde(default)]
+    pub sea_evaluation: Option<crate::model::SeaEvaluation>,
+    #[serde(default)]
+    pub sea_seeds: Option<i64>,
+    #[serde(default)]
+    pub max_saturated_fraction: Option<f64>,
     /// The roll loop's keys (MODEL.md section 11), flat (`roll = true`, `roll_kp_range = …`)
     /// or as a `[tuning.roll]` table (`enabled`, `kp_range`, …); each unset takes its default
     /// (see `tuning_roll::RollKeys`).

@@ -449,6 +449,16 @@ fn validate_sea(
         rate_limit_sigmas,
         check_horizon,
         check_warmup,
+        evaluation: t.sea_evaluation.unwrap_or_default(),
+        seeds: c.int_key(
+            &K::SEA_SEEDS,
+            t.sea_seeds.unwrap_or(K::SEA_SEEDS.int_default()),
+        ) as usize,
+        max_saturated_fraction: c.key(
+            &K::MAX_SATURATED_FRACTION,
+            t.max_saturated_fraction
+                .unwrap_or(K::MAX_SATURATED_FRACTION.real_default()),
+        ),
     })
 }
 

@@ -120,7 +120,14 @@ pub struct SeaMetrics {
     pub saturated_time: f64,
     /// Time with |δ| past the foil's stall at U (0 for the linear foil), s.
     pub stalled_time: f64,
+    /// Time with the elevator moving at its actuator's rate limit (|δ_k − δ_{k−1}|/dt at
+    /// [`RATE_LIMITED_SHARE`] of it or more; 0 without a rate limit), s.
+    pub rate_limited_time: f64,
 }
+
+/// A grid interval whose elevator moved at this share of the rate limit or more counts as
+/// rate-limited.
+pub const RATE_LIMITED_SHARE: f64 = 0.99;
 
 /// What a run hands its observer.
 pub trait CableObserver {
@@ -255,6 +262,7 @@ struct Sums {
     slack: usize,
     saturated: usize,
     stalled: usize,
+    rate_limited: usize,
     /// Σ δ̇² and how many samples had a predecessor.
     rate2: f64,
     rates: usize,
@@ -274,6 +282,7 @@ impl Sums {
             slack: 0,
             saturated: 0,
             stalled: 0,
+            rate_limited: 0,
             rate2: 0.0,
             rates: 0,
         }
@@ -287,10 +296,13 @@ impl Sums {
         theta_d: f64,
         delta_max: f64,
         stall: Option<f64>,
+        rate_limit: Option<f64>,
     ) {
         if let Some(r) = rate {
             self.rate2 += r * r;
             self.rates += 1;
+            self.rate_limited +=
+                usize::from(rate_limit.is_some_and(|l| r.abs() >= RATE_LIMITED_SHARE * l));
         }
         let e = s.towfish.theta - theta_d;
         self.n += 1;
@@ -330,6 +342,7 @@ impl Sums {
             elevator_rate_rms: (self.rate2 / self.rates.max(1) as f64).sqrt(),
             saturated_time: self.saturated as f64 * dt,
             stalled_time: self.stalled as f64 * dt,
+            rate_limited_time: self.rate_limited as f64 * dt,
         }
     }
 }
@@ -344,6 +357,7 @@ pub(super) struct Tally {
     theta_d: f64,
     delta_max: f64,
     stall: Option<f64>,
+    rate_limit: Option<f64>,
     sums: Sums,
     /// From t = 0, for a run that stops (slack) before its warm-up ends.
     whole: Sums,
@@ -365,6 +379,11 @@ impl Tally {
                 .usable(setup.sim.speed, setup.sim.water.kinematic_viscosity)
                 .ok()
                 .and_then(|u| u.stall),
+            rate_limit: setup
+                .sim
+                .actuator
+                .rate_limit
+                .filter(|_| setup.sim.actuator.time_constant.is_some_and(|t| t > 0.0)),
             sums: Sums::new(),
             whole: Sums::new(),
             slack_since: None,
@@ -378,10 +397,11 @@ impl Tally {
         let t = s.towfish.t;
         let rate = self.last_delta.map(|d| (s.towfish.delta - d) / self.dt);
         self.last_delta = Some(s.towfish.delta);
-        let (theta_d, delta_max, stall) = (self.theta_d, self.delta_max, self.stall);
-        self.whole.add(s, rate, theta_d, delta_max, stall);
+        let (theta_d, delta_max, stall, lim) =
+            (self.theta_d, self.delta_max, self.stall, self.rate_limit);
+        self.whole.add(s, rate, theta_d, delta_max, stall, lim);
         if t >= self.warmup - 1e-9 * self.dt {
-            self.sums.add(s, rate, theta_d, delta_max, stall);
+            self.sums.add(s, rate, theta_d, delta_max, stall, lim);
         }
         self.slack_since = match (s.slack_segments > 0, self.slack_since) {
             (false, _) => None,

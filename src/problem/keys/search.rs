@@ -81,6 +81,25 @@ pub mod tuning {
     )
     .or(Real(60.0))
     .doc("Sea objective: warm-up of the check before its statistics; below check_horizon_s.");
+    pub const SEA_EVALUATION: Key =
+        Key::choice("tuning.sea_evaluation", &["time-domain", "spectral"]).doc(
+            "Sea objective: `\"time-domain\"` judges the screened spectral search's best \
+             candidates on nonlinear runs on the condensed cable (MODEL.md §10.1); \
+             `\"spectral\"` keeps the linearised loop's spectral RMS alone.",
+        );
+    pub const SEA_SEEDS: Key = Key::int("tuning.sea_seeds", b::SEEDS)
+        .or(Int(4))
+        .doc("Sea objective, time-domain: realisations per sea scenario (random amplitudes).");
+    pub const MAX_SATURATED_FRACTION: Key = Key::real(
+        "tuning.max_saturated_fraction",
+        Bound::closed(0.0, 1.0, ""),
+        "",
+    )
+    .or(Real(0.05))
+    .doc(
+        "Sea objective, time-domain: a run whose elevator is saturated or rate-limited more \
+         than this fraction of its analysed time has departed (infeasible).",
+    );
     pub const ROLL: Key = Key::flag("tuning.roll", false)
         .doc("Also tune the roll PID (MODEL.md §11; `tune-gains --roll` turns it on too).");
     pub const ROLL_KP_RANGE: Key = Key::real("tuning.roll_kp_range", b::GAIN, "deg/deg")
@@ -133,6 +152,9 @@ pub mod tuning {
         &RATE_LIMIT_SIGMAS,
         &CHECK_HORIZON_S,
         &CHECK_WARMUP_S,
+        &SEA_EVALUATION,
+        &SEA_SEEDS,
+        &MAX_SATURATED_FRACTION,
         &ROLL,
         &ROLL_KP_RANGE,
         &ROLL_KD_RANGE,
