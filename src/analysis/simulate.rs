@@ -170,8 +170,12 @@ pub struct MetricsSummary {
     /// t_s − t_d, s; `None` when θ did not settle within the horizon.
     pub settling_time_s: Option<f64>,
     /// Chattering: θ in the band, the elevator slamming between its limits (see
-    /// [`crate::dynamics::Settling::Chattering`]).
+    /// [`crate::dynamics::Settling::Chattering`]). Departed and switch_chatter: the run ended
+    /// early at `ended_s`, a departure ([`crate::dynamics::EarlyEnd`]).
     pub settling_status: SettlingStatus,
+    /// When a run that ended early ended, s (absent for a run to its horizon).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ended_s: Option<f64>,
     /// Limit-to-limit elevator reversals while θ was in the band at the end.
     pub elevator_reversals: usize,
     pub band_deg: f64,
@@ -194,6 +198,7 @@ impl MetricsSummary {
         Self {
             settling_time_s: m.settling_time().map(|t| t - m.from),
             settling_status: m.settling.status(),
+            ended_s: m.settling.ended_early(),
             elevator_reversals: m.elevator_reversals,
             band_deg: m.band.to_degrees(),
             measured_from_s: m.from,

@@ -6,12 +6,19 @@
 //! goes on. Disturbance starts are landed on exactly. Samples on the dt grid come from the
 //! dense output, so the grid does not limit the step.
 //!
+//! Two things end a run early with an answer rather than an error ([`EarlyEnd`], handed to the
+//! observer): a state the model does not describe ([`Switched::departed`]: the towfish moving
+//! backwards through the water), and switches piling up at one instant (more than
+//! [`PILED_SWITCHES`] within [`PILE_SPAN`]: a sliding motion no regime holds, on which the
+//! driver would otherwise spend its whole step budget moving time by rounding).
+//!
 //! A run is a resumable [`Machine`]: it says which trial step it wants and takes the step once
 //! computed. [`run`] computes each with the scalar step; the batch ([`super::batch`]) computes
 //! the steps of several machines together, so both paths share this one driver.
 
 use super::closed_loop::ClosedLoop;
 use super::disturbance::{disturbance_at, next_break};
+use super::early_end::{EarlyEnd, PILE_SPAN, PILED_SWITCHES};
 use super::error::SimError;
 use super::regime::Regime;
 use super::setup::Grid;
@@ -68,6 +75,9 @@ pub trait Switched<const N: usize> {
     ) -> Self::Regime;
     /// The sample at time `t`.
     fn sample(&self, t: f64, x: &SVector<f64, N>, load: Self::Load) -> Self::Sample;
+    /// Whether `x` is outside what the model describes, so that the run ends there
+    /// ([`EarlyEnd::Departed`]): the towfish's speed through the water u ≤ 0.
+    fn departed(&self, x: &SVector<f64, N>) -> bool;
     /// The pitch-plane state an error reports.
     fn reported_state(x: &SVector<f64, N>) -> State;
 }
@@ -106,6 +116,11 @@ impl Switched<6> for ClosedLoop {
     #[inline(always)]
     fn sample(&self, t: f64, x: &StateVector, m_d: f64) -> Sample {
         ClosedLoop::sample(self, t, x, m_d)
+    }
+    /// Only a free surge can reverse (u is held at u₀ otherwise).
+    #[inline(always)]
+    fn departed(&self, x: &StateVector) -> bool {
+        self.mode.surge_free() && x[idx::U] <= 0.0
     }
     fn reported_state(x: &StateVector) -> State {
         State::from_vector(x)
@@ -191,7 +206,11 @@ pub(crate) struct Machine<'a, const N: usize, P: Switched<N>> {
     /// Dormand–Prince steps tried.
     pub(crate) tried: usize,
     switches_here: usize,
-    /// The observer wants no more samples.
+    /// Where the current pile of switches began, s, and how many it holds (see
+    /// [`PILED_SWITCHES`]).
+    pile_start: f64,
+    piled: usize,
+    /// The observer wants no more samples, or the run ended early.
     stopped: bool,
     /// The trial wanted: its size and where it lands (`t_stop`), if it does.
     h_try: f64,
@@ -231,6 +250,8 @@ impl<'a, const N: usize, P: Switched<N>> Machine<'a, N, P> {
             next_k: 1,
             tried: 0,
             switches_here: 0,
+            pile_start: 0.0,
+            piled: 0,
             stopped: false,
             h_try: 0.0,
             t_stop: horizon,
@@ -310,6 +331,7 @@ impl<'a, const N: usize, P: Switched<N>> Machine<'a, N, P> {
             self.regime = sys.after_switch(&self.x, m_d, &self.regime, j);
             self.f = sys.derivative_in(&self.x, m_d, &self.regime);
             self.switches_here += 1;
+            self.pile_up(observer);
             return Ok(());
         }
         let landed = if self.landing { self.t_stop } else { t + h_try };
@@ -331,6 +353,10 @@ impl<'a, const N: usize, P: Switched<N>> Machine<'a, N, P> {
         self.x = accepted.x;
         self.f = accepted.f;
         self.t = t_end;
+        if sys.departed(&self.x) {
+            self.end_early(EarlyEnd::Departed { time: t_end }, observer);
+            return Ok(());
+        }
         if switch.is_none() {
             self.h = if self.landing {
                 self.h.max(h_try * factor)
@@ -347,6 +373,9 @@ impl<'a, const N: usize, P: Switched<N>> Machine<'a, N, P> {
         if let Some(j) = switch {
             self.regime = sys.after_switch(&self.x, m_d, &self.regime, j);
             self.switches_here += 1;
+            if self.pile_up(observer) {
+                return Ok(());
+            }
         }
         if self.t >= self.t_stop && self.t_stop < self.horizon {
             self.m_d = P::load_at(self.disturbances, self.t);
@@ -357,6 +386,31 @@ impl<'a, const N: usize, P: Switched<N>> Machine<'a, N, P> {
             self.f = sys.derivative_in(&self.x, self.m_d, &self.regime);
         }
         Ok(())
+    }
+
+    /// Counts a switch at the current time; ends the run ([`EarlyEnd::SwitchChatter`]) and
+    /// says so when it makes more than [`PILED_SWITCHES`] within [`PILE_SPAN`].
+    fn pile_up<O: Observer<P::Sample>>(&mut self, observer: &mut O) -> bool {
+        if self.t - self.pile_start > PILE_SPAN * self.t.abs().max(1.0) {
+            self.pile_start = self.t;
+            self.piled = 0;
+        }
+        self.piled += 1;
+        if self.piled <= PILED_SWITCHES {
+            return false;
+        }
+        let end = EarlyEnd::SwitchChatter {
+            time: self.pile_start,
+            switches: self.piled,
+        };
+        self.end_early(end, observer);
+        true
+    }
+
+    /// Ends the run before its horizon, telling `observer` why.
+    fn end_early<O: Observer<P::Sample>>(&mut self, end: EarlyEnd, observer: &mut O) {
+        self.stopped = true;
+        observer.end_early(end);
     }
 
     /// The earliest switch inside `trial`, if any, as (fraction of the step, switch). A

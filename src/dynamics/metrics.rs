@@ -4,6 +4,7 @@
 //! same settling, peak, IAE, saturation and RMS code ([`ChannelAccumulator`]).
 
 use super::disturbance::last_start;
+use super::early_end::EarlyEnd;
 use super::setup::SimSetup;
 use super::state::State;
 use super::trajectory::{Observer, Sample, Trajectory};
@@ -45,6 +46,12 @@ pub enum Settling {
     /// between +δ_max and −δ_max (`reversals` times after `since`), a bang-bang limit cycle
     /// (a fixed step too coarse for the gains, or a real one). Not settled.
     Chattering { since: f64, reversals: usize },
+    /// The run ended at `time` with the towfish moving backwards through the water, u ≤ 0
+    /// ([`EarlyEnd::Departed`]): a departure. Not settled, and no feasible answer.
+    Departed { time: f64 },
+    /// The run ended at `time` on piled-up regime switches ([`EarlyEnd::SwitchChatter`]): a
+    /// departure. Not settled, and no feasible answer.
+    SwitchChatter { time: f64, switches: usize },
 }
 
 impl Settling {
@@ -54,28 +61,65 @@ impl Settling {
             Settling::Settled { .. } => SettlingStatus::Settled,
             Settling::NotSettled { .. } => SettlingStatus::NotSettled,
             Settling::Chattering { .. } => SettlingStatus::Chattering,
+            Settling::Departed { .. } => SettlingStatus::Departed,
+            Settling::SwitchChatter { .. } => SettlingStatus::SwitchChatter,
+        }
+    }
+
+    /// The run ended before its horizon ([`EarlyEnd`]), and when, s: a departure, which a
+    /// tuner ranks infeasible.
+    pub fn ended_early(&self) -> Option<f64> {
+        match *self {
+            Settling::Departed { time } | Settling::SwitchChatter { time, .. } => Some(time),
+            _ => None,
+        }
+    }
+}
+
+impl From<EarlyEnd> for Settling {
+    fn from(end: EarlyEnd) -> Self {
+        match end {
+            EarlyEnd::Departed { time } => Settling::Departed { time },
+            EarlyEnd::SwitchChatter { time, switches } => {
+                Settling::SwitchChatter { time, switches }
+            }
         }
     }
 }
 
 /// [`Settling`] without its numbers, as the run records write it (`"settled"`, `"not_settled"`,
-/// `"chattering"`).
+/// `"chattering"`, `"departed"`, `"switch_chatter"`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SettlingStatus {
     Settled,
     NotSettled,
     Chattering,
+    /// Ended early, the towfish moving backwards through the water (u ≤ 0).
+    Departed,
+    /// Ended early on regime switches piled up at one instant.
+    SwitchChatter,
 }
 
 impl SettlingStatus {
-    /// The JSON name (`"settled"`, `"not_settled"`, `"chattering"`).
+    /// The JSON name (`"settled"`, `"not_settled"`, `"chattering"`, `"departed"`,
+    /// `"switch_chatter"`).
     pub fn as_str(self) -> &'static str {
         match self {
             SettlingStatus::Settled => "settled",
             SettlingStatus::NotSettled => "not_settled",
             SettlingStatus::Chattering => "chattering",
+            SettlingStatus::Departed => "departed",
+            SettlingStatus::SwitchChatter => "switch_chatter",
         }
+    }
+
+    /// A departure: the run ended before its horizon (u ≤ 0, or piled-up switches).
+    pub fn is_departure(self) -> bool {
+        matches!(
+            self,
+            SettlingStatus::Departed | SettlingStatus::SwitchChatter
+        )
     }
 }
 
@@ -197,13 +241,17 @@ impl Metrics {
     pub fn settling_time(&self) -> Option<f64> {
         match self.settling {
             Settling::Settled { time } => Some(time),
-            Settling::NotSettled { .. } | Settling::Chattering { .. } => None,
+            Settling::NotSettled { .. }
+            | Settling::Chattering { .. }
+            | Settling::Departed { .. }
+            | Settling::SwitchChatter { .. } => None,
         }
     }
 
     /// A total order for a tuner: t_s − t_from when settled; otherwise (horizon − t_from) ·
     /// (1 + tail deviation / band), always worse than any settled run (a chattering run
-    /// counts its tail deviation as at least the band).
+    /// counts its tail deviation as at least the band; a run that ended early, whose horizon
+    /// is where it ended, as twice the band — the tuners rank those infeasible anyway).
     pub fn settling_cost(&self) -> f64 {
         let span = (self.horizon - self.from).max(0.0);
         match self.settling {
@@ -213,6 +261,9 @@ impl Metrics {
             } => span * (1.0 + tail_max_deviation / self.band),
             Settling::Chattering { .. } => {
                 span * (1.0 + self.tail_max_deviation.max(self.band) / self.band)
+            }
+            Settling::Departed { .. } | Settling::SwitchChatter { .. } => {
+                span * (1.0 + self.tail_max_deviation.max(2.0 * self.band) / self.band)
             }
         }
     }
@@ -240,6 +291,8 @@ pub struct ChannelAccumulator {
     reversals: usize,
     saturated_in_band: f64,
     prev: Option<ChannelSample>,
+    /// Why the run ended before its horizon, if it did.
+    ended: Option<EarlyEnd>,
 }
 
 impl ChannelAccumulator {
@@ -263,6 +316,7 @@ impl ChannelAccumulator {
             reversals: 0,
             saturated_in_band: 0.0,
             prev: None,
+            ended: None,
         }
     }
 
@@ -270,13 +324,14 @@ impl ChannelAccumulator {
     pub fn finish(&self) -> Metrics {
         let last = self.prev.unwrap_or_default();
         let settled = self.candidate.filter(|&t| t < last.t);
-        let settling = match settled {
-            Some(since) if self.reversals >= CHATTER_REVERSALS => Settling::Chattering {
+        let settling = match (self.ended, settled) {
+            (Some(end), _) => Settling::from(end),
+            (None, Some(since)) if self.reversals >= CHATTER_REVERSALS => Settling::Chattering {
                 since,
                 reversals: self.reversals,
             },
-            Some(time) => Settling::Settled { time },
-            None => Settling::NotSettled {
+            (None, Some(time)) => Settling::Settled { time },
+            (None, None) => Settling::NotSettled {
                 last_outside: self.last_outside.unwrap_or(last.t),
                 tail_max_deviation: self.tail_max,
             },
@@ -391,6 +446,10 @@ impl Observer<ChannelSample> for ChannelAccumulator {
     fn observe_break(&mut self, s: &ChannelSample) {
         self.see(s);
     }
+
+    fn end_early(&mut self, end: EarlyEnd) {
+        self.ended = Some(end);
+    }
 }
 
 /// The pitch-plane run's metrics: its θ channel ([`AngleChannel::pitch`]) and its end state.
@@ -428,6 +487,10 @@ impl Observer for MetricsAccumulator {
     fn observe_break(&mut self, s: &Sample) {
         self.theta.observe_break(&s.into());
         self.last = Some(*s);
+    }
+
+    fn end_early(&mut self, end: EarlyEnd) {
+        self.theta.end_early(end);
     }
 }
 

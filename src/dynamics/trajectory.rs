@@ -52,6 +52,10 @@ pub trait Observer<S = Sample> {
     fn keep_going(&self) -> bool {
         true
     }
+
+    /// The driver ended the run before its horizon (after the last sample observed), for the
+    /// reason `end`: the run's answer, not an error (see [`super::EarlyEnd`]).
+    fn end_early(&mut self, _end: super::EarlyEnd) {}
 }
 
 impl<S, A: Observer<S>, B: Observer<S>> Observer<S> for (A, B) {
@@ -67,6 +71,11 @@ impl<S, A: Observer<S>, B: Observer<S>> Observer<S> for (A, B) {
 
     fn keep_going(&self) -> bool {
         self.0.keep_going() && self.1.keep_going()
+    }
+
+    fn end_early(&mut self, end: super::EarlyEnd) {
+        self.0.end_early(end);
+        self.1.end_early(end);
     }
 }
 
@@ -87,6 +96,12 @@ impl<S, O: Observer<S>> Observer<S> for Option<O> {
 
     fn keep_going(&self) -> bool {
         self.as_ref().is_none_or(O::keep_going)
+    }
+
+    fn end_early(&mut self, end: super::EarlyEnd) {
+        if let Some(o) = self {
+            o.end_early(end);
+        }
     }
 }
 

@@ -44,6 +44,7 @@ pub fn six_dof_table(runs: &[SixDofRun]) -> TableData {
 pub fn roll_settling_text(r: &RollResponse) -> String {
     match r.settling_status {
         SettlingStatus::Chattering => "chattering".into(),
+        s if s.is_departure() => s.as_str().into(),
         _ => ts(r.settling_time_s),
     }
 }

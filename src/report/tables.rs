@@ -256,13 +256,15 @@ pub fn stability_cells(s: &StabilitySummary) -> [String; 4] {
     }
 }
 
-/// The settling cell: the time, "not settled", or "chattering" with its reversals.
+/// The settling cell: the time, "not settled", "chattering" with its reversals, or a
+/// departure with the time the run ended.
 pub fn settling_text(m: &MetricsSummary) -> String {
-    match m.settling_status {
-        SettlingStatus::Chattering if m.elevator_reversals > 0 => {
+    match (m.settling_status, m.ended_s) {
+        (SettlingStatus::Chattering, _) if m.elevator_reversals > 0 => {
             format!("chattering ({} reversals)", m.elevator_reversals)
         }
-        SettlingStatus::Chattering => "chattering".into(),
+        (SettlingStatus::Chattering, _) => "chattering".into(),
+        (s, Some(t)) if s.is_departure() => format!("{} at {t:.2} s", s.as_str()),
         _ => ts(m.settling_time_s),
     }
 }

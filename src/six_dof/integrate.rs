@@ -55,6 +55,9 @@ impl Switched<DIM> for ClosedLoop6 {
     fn sample(&self, t: f64, x: &StateVector6, load: Wrench) -> Sample6 {
         ClosedLoop6::sample(self, t, x, &load)
     }
+    fn departed(&self, x: &StateVector6) -> bool {
+        x[idx::U] <= 0.0
+    }
     fn reported_state(x: &StateVector6) -> State {
         pitch_plane_state(x)
     }

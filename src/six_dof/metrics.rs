@@ -101,6 +101,11 @@ impl Observer<Sample6> for MetricsAccumulator6 {
         self.pitch.observe_break(&(&s.pitch_plane()).into());
         self.roll.observe_break(&roll_sample(s));
     }
+
+    fn end_early(&mut self, end: crate::dynamics::EarlyEnd) {
+        self.pitch.end_early(end);
+        self.roll.end_early(end);
+    }
 }
 
 /// Runs the setup and returns its metrics, without storing the trajectory.

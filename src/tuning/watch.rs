@@ -7,6 +7,10 @@ use crate::dynamics::{Metrics, Observer, Sample};
 
 use super::cost::{OSCILLATION_SWINGS, feasible_cost, infeasible_cost};
 
+/// The violation of a departed run (as much as a failed run's: [`infeasible_cost`] caps
+/// violations at 1e3).
+pub(crate) const DEPARTURE_VIOLATION: f64 = 1e3;
+
 #[derive(Debug, Clone)]
 pub(crate) struct Watch {
     target: f64,
@@ -63,13 +67,18 @@ impl Watch {
     }
 
     /// The run's cost from the metrics of the watched angle: a lower bound above the bar
-    /// (and no metrics) when pruned; infeasible when it never settles and keeps swinging
-    /// band to band; else [`feasible_cost`].
+    /// (and no metrics) when pruned; infeasible when the run departed (ended early, see
+    /// [`crate::dynamics::EarlyEnd`]) or never settles and keeps swinging band to band; else
+    /// [`feasible_cost`].
     pub(crate) fn cost(&self, m: impl FnOnce() -> Metrics) -> (f64, Option<Metrics>) {
         if let Some(lower) = self.pruned_at {
             return (lower, None);
         }
         let m = m();
+        // A departure (the run ended early: u ≤ 0, or piled-up switches) is no answer.
+        if m.settling.ended_early().is_some() {
+            return (infeasible_cost(0, DEPARTURE_VIOLATION), Some(m));
+        }
         if m.settling_time().is_none() && self.swings >= OSCILLATION_SWINGS {
             return (infeasible_cost(0, f64::from(self.swings)), Some(m));
         }
