@@ -59,22 +59,29 @@ pub fn initial_vector(setup: &SimSetup, sys: &ClosedLoop) -> Result<StateVector,
 /// until the observer no longer wants to [`Observer::keep_going`]. Allocation-free per
 /// step. A non-finite state stops the run with [`SimError::NonFinite`].
 pub fn simulate_with<O: Observer>(setup: &SimSetup, observer: &mut O) -> Result<(), SimError> {
+    simulate_counting(setup, observer).map(|_| ())
+}
+
+/// [`simulate_with`], returning how many steps the integrator tried: Dormand–Prince trials
+/// (accepted and rejected) with the default adaptive integrator, 0 with fixed-step RK4 (its
+/// steps are the grid's).
+pub fn simulate_counting<O: Observer>(
+    setup: &SimSetup,
+    observer: &mut O,
+) -> Result<usize, SimError> {
     let (grid, sys, x) = prepare(setup)?;
     let steps = setup.disturbances.as_slice();
     match setup.integrator {
-        Integrator::DormandPrince { rtol, atol } => {
-            adaptive::run(
-                &sys,
-                x,
-                steps,
-                grid,
-                Tolerance { rtol, atol },
-                adaptive::step_budget(grid.steps),
-                observer,
-            )?;
-            Ok(())
-        }
-        Integrator::Rk4 => fixed_step(&sys, x, steps, grid.dt, grid.steps, observer),
+        Integrator::DormandPrince { rtol, atol } => adaptive::run(
+            &sys,
+            x,
+            steps,
+            grid,
+            Tolerance { rtol, atol },
+            adaptive::step_budget(grid.steps),
+            observer,
+        ),
+        Integrator::Rk4 => fixed_step(&sys, x, steps, grid.dt, grid.steps, observer).map(|_| 0),
     }
 }
 

@@ -38,7 +38,9 @@ pub use disturbance::{DisturbanceStep, disturbance_at, last_start};
 pub use early_end::{EarlyEnd, PILE_SPAN, PILED_SWITCHES};
 pub use error::SimError;
 pub(crate) use integrate::fixed_step as fixed_step_run;
-pub use integrate::{initial_vector, rk4_step, simulate, simulate_metrics, simulate_with};
+pub use integrate::{
+    initial_vector, rk4_step, simulate, simulate_counting, simulate_metrics, simulate_with,
+};
 pub use metrics::{
     AngleChannel, CHATTER_REVERSALS, ChannelAccumulator, ChannelSample, Metrics,
     MetricsAccumulator, MetricsSpec, Settling, SettlingStatus, evaluate,

@@ -128,24 +128,32 @@ pub fn simulate6_with<O: Observer<Sample6>>(
     setup: &SixDofSetup,
     observer: &mut O,
 ) -> Result<(), SimError> {
+    simulate6_counting(setup, observer).map(|_| ())
+}
+
+/// [`simulate6_with`], returning how many steps the integrator tried (as
+/// [`crate::dynamics::simulate_counting`]: Dormand–Prince trials, 0 with fixed-step RK4).
+pub fn simulate6_counting<O: Observer<Sample6>>(
+    setup: &SixDofSetup,
+    observer: &mut O,
+) -> Result<usize, SimError> {
     let grid = setup.base.grid()?;
     let sys = ClosedLoop6::new(setup)?;
     let x = initial_vector6(setup)?;
     let steps = setup.steps();
     match setup.base.integrator {
-        Integrator::DormandPrince { rtol, atol } => {
-            adaptive_run(
-                &sys,
-                x,
-                &steps,
-                grid,
-                Tolerance { rtol, atol },
-                step_budget(grid.steps),
-                observer,
-            )?;
-            Ok(())
+        Integrator::DormandPrince { rtol, atol } => adaptive_run(
+            &sys,
+            x,
+            &steps,
+            grid,
+            Tolerance { rtol, atol },
+            step_budget(grid.steps),
+            observer,
+        ),
+        Integrator::Rk4 => {
+            fixed_step_run(&sys, x, &steps, grid.dt, grid.steps, observer).map(|_| 0)
         }
-        Integrator::Rk4 => fixed_step_run(&sys, x, &steps, grid.dt, grid.steps, observer),
     }
 }
 

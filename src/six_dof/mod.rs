@@ -21,7 +21,8 @@ pub mod terms;
 
 pub use closed_loop::{ClosedLoop6, Trig, roll_command};
 pub use integrate::{
-    from_pitch_plane, initial_vector6, pitch_plane_state, simulate6, simulate6_with,
+    from_pitch_plane, initial_vector6, pitch_plane_state, simulate6, simulate6_counting,
+    simulate6_with,
 };
 pub use metrics::{Metrics6, MetricsAccumulator6, simulate6_metrics};
 pub use regime::{ElevatorRegime, Regime6, SWITCHES, switch};

@@ -21,7 +21,7 @@ pub use gains_report::{
 };
 pub use roll::{
     RollGainsReport, RollScenario, RollScenarioPerformance, RollTuneReport, roll_gains_report,
-    roll_progress_steps, roll_scenarios, tune_roll, tune_roll_with,
+    roll_progress_steps, roll_scenario_cost, roll_scenarios, tune_roll, tune_roll_with,
 };
 pub use scenarios::{
     Scenario, TuneScenario, design_scenarios, scenario_name, tuning_condition, tuning_designs,

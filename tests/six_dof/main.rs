@@ -3,5 +3,6 @@
 #[path = "../common/mod.rs"]
 mod common;
 
+mod early_end;
 mod model;
 mod scenarios;
