@@ -76,7 +76,7 @@ pub trait Switched<const N: usize> {
     /// The sample at time `t`.
     fn sample(&self, t: f64, x: &SVector<f64, N>, load: Self::Load) -> Self::Sample;
     /// Whether `x` is outside what the model describes, so that the run ends there
-    /// ([`EarlyEnd::Departed`]): the towfish's speed through the water u ≤ 0.
+    /// ([`EarlyEnd::Departed`]): a towfish towed forward moving backwards through the water.
     fn departed(&self, x: &SVector<f64, N>) -> bool;
     /// The pitch-plane state an error reports.
     fn reported_state(x: &SVector<f64, N>) -> State;
@@ -117,10 +117,11 @@ impl Switched<6> for ClosedLoop {
     fn sample(&self, t: f64, x: &StateVector, m_d: f64) -> Sample {
         ClosedLoop::sample(self, t, x, m_d)
     }
-    /// Only a free surge can reverse (u is held at u₀ otherwise).
+    /// Never: the pitch plane's right-hand side stays smooth through u = 0 (its foil force
+    /// goes with u², it has no fins), so a reversing run goes on to its horizon.
     #[inline(always)]
-    fn departed(&self, x: &StateVector) -> bool {
-        self.mode.surge_free() && x[idx::U] <= 0.0
+    fn departed(&self, _x: &StateVector) -> bool {
+        false
     }
     fn reported_state(x: &StateVector) -> State {
         State::from_vector(x)

@@ -7,10 +7,11 @@
 /// How a run ended before its horizon.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum EarlyEnd {
-    /// The towfish's speed through the water u fell to zero or below at `time` (s): it was
-    /// turned about or dragged backwards. The foil, fin and tow models of MODEL.md sections 5
-    /// and 11 hold for forward flow only (the fins' incidence atan2(v − l_v r, u) jumps by 2π
-    /// across v = l_v r once u < 0), so the run ends there.
+    /// A six-degree-of-freedom towfish towed forward (f_cx > 0) was moving backwards through
+    /// the water, u ≤ 0, at `time` (s): its tow turned it about. The fins' incidence
+    /// atan2(v − l_v r, u) of MODEL.md section 11 jumps by 2π across v = l_v r once u < 0,
+    /// and the state would slide along that cut with steps of 1e-10 s, so the run ends
+    /// there. (The pitch plane is smooth through u = 0 and never departs this way.)
     Departed { time: f64 },
     /// More than [`PILED_SWITCHES`] regime switches fell within [`PILE_SPAN`] of `time` (s):
     /// the state slides along a switching surface (a Filippov motion) that no regime of the

@@ -55,8 +55,11 @@ impl Switched<DIM> for ClosedLoop6 {
     fn sample(&self, t: f64, x: &StateVector6, load: Wrench) -> Sample6 {
         ClosedLoop6::sample(self, t, x, &load)
     }
+    /// Towed forward (f_cx > 0) and moving backwards through the water (u ≤ 0): turned about
+    /// by its tow. The fins' incidence atan2(v − l_v r, u) jumps by 2π across v = l_v r once
+    /// u < 0, on which the state would slide with steps of 1e-10 s.
     fn departed(&self, x: &StateVector6) -> bool {
-        x[idx::U] <= 0.0
+        self.tow.0 > 0.0 && x[idx::U] <= 0.0
     }
     fn reported_state(x: &StateVector6) -> State {
         pitch_plane_state(x)

@@ -6,6 +6,7 @@ mod common;
 mod accuracy_reference;
 mod batch;
 mod behaviour;
+mod early_end;
 mod paper;
 mod reference;
 mod stability;
