@@ -1,5 +1,5 @@
-//! Pitch-plane runs and the early ends of the adaptive driver (MODEL.md section 7, "Runs that
-//! end early"). Issue 26's stiff gains with a rate-limited actuator (K_p 32.4, K_d 28.3, K_i
+//! Pitch-plane runs and the early ends of the adaptive driver (docs/MODEL.md, note N2, "Runs
+//! that end early"). Issue 26's stiff gains with a rate-limited actuator (K_p 32.4, K_d 28.3, K_i
 //! 8.1, T_a 0.041 s, 20 °/s) on kim2020's (c) with a 50 N·m step depart into a rate-limited
 //! oscillation; in the pitch plane the rate limit's clip is continuous, so its switches are
 //! plain crossings and the run goes to its horizon in a bounded number of steps (no such run

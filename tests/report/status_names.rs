@@ -18,6 +18,8 @@ fn statuses_serialise_to_their_former_strings() {
         (json(SettlingStatus::Settled), "settled"),
         (json(SettlingStatus::NotSettled), "not_settled"),
         (json(SettlingStatus::Chattering), "chattering"),
+        (json(SettlingStatus::Departed), "departed"),
+        (json(SettlingStatus::SwitchChatter), "switch_chatter"),
         (json(StepVerdict::Fine), "fine"),
         (json(StepVerdict::Coarse), "coarse"),
         (json(StepVerdict::TooStiff), "too_stiff"),

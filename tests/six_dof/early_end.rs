@@ -1,6 +1,6 @@
 //! Runs that once exhausted the adaptive driver's step budget (exit 3, "too stiff") end early
-//! with an answer (MODEL.md section 7, "Runs that end early"): r014 of issue 26
-//! (tests/data/chatter_6dof.toml) departs — the towfish turned about, u ≤ 0 — and a slide of
+//! with an answer (docs/MODEL.md, note N2, "Runs that end early"): r014 of issue 26
+//! (tests/data/chatter_6dof.toml) departs — the towfish turned about, u ≤ 0 under a forward tow — and a slide of
 //! one elevator's command on its limit under the clamp, which no 6-DOF regime holds, ends as
 //! switch chatter. Both in a bounded number of steps, both infeasible to the roll tuner.
 
