@@ -118,7 +118,11 @@ class Run(Record):
     integration: Record
     settling_time_s: Optional[float]
     """After the last disturbance step, s; None when not settled."""
-    settling_status: Literal["settled", "not_settled", "chattering"]
+    settling_status: Literal[
+        "settled", "not_settled", "chattering", "departed", "switch_chatter"
+    ]
+    """departed / switch_chatter: the run ended early (a departure), its metrics then carry
+    ended_s, the time it ended, s (docs/MODEL.md note N2, "Runs that end early")."""
     elevator_reversals: int
     band_deg: float
     measured_from_s: float

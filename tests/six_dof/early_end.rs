@@ -4,6 +4,7 @@
 //! one elevator's command on its limit under the clamp, which no 6-DOF regime holds, ends as
 //! switch chatter. Both in a bounded number of steps, both infeasible to the roll tuner.
 
+use crate::common;
 use towfish_opt::analysis::{RunOptions, run_six_dof_scenario, six_dof_setup_of};
 use towfish_opt::dynamics::{MetricsSpec, PILED_SWITCHES, Recorder, Settling, SettlingStatus};
 use towfish_opt::model::Actuator;
@@ -133,4 +134,21 @@ fn the_roll_tuner_ranks_departed_and_chattering_runs_infeasible() {
         assert!(cost >= INFEASIBLE, "cost {cost}");
         assert!(m.unwrap().settling.ended_early().is_some());
     }
+}
+
+#[test]
+fn simulate_prints_r014_departed_and_exits_0() {
+    let path = format!(
+        "{}/tests/data/chatter_6dof.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let out = common::cli(&["simulate", &path, "--scenario", "r014"]);
+    assert_eq!(out.status.code(), Some(0), "{}", common::stderr(&out));
+    let table = common::stdout(&out);
+    assert!(table.contains("departed at 32.32 s"), "{table}");
+    let json = common::cli(&["simulate", &path, "--scenario", "r014", "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
+    let m = &v["six_dof_runs"][0]["metrics"];
+    assert_eq!(m["settling_status"], "departed");
+    assert!((m["ended_s"].as_f64().unwrap() - 32.32).abs() < 0.01, "{m}");
 }
