@@ -14,6 +14,7 @@ mod batch;
 mod closed_loop;
 mod control;
 mod disturbance;
+mod early_end;
 mod error;
 mod integrate;
 mod metrics;
@@ -35,9 +36,12 @@ pub(crate) use closed_loop::RunFoil;
 pub use control::{ActuatorLaw, pid_command, saturate, saturated_on};
 pub(crate) use control::{command_rate_without_integral, sliding_integral_rate};
 pub use disturbance::{DisturbanceStep, disturbance_at, last_start};
+pub use early_end::{EarlyEnd, PILE_SPAN, PILED_SWITCHES};
 pub use error::SimError;
 pub(crate) use integrate::fixed_step as fixed_step_run;
-pub use integrate::{initial_vector, rk4_step, simulate, simulate_metrics, simulate_with};
+pub use integrate::{
+    initial_vector, rk4_step, simulate, simulate_counting, simulate_metrics, simulate_with,
+};
 pub use metrics::{
     AngleChannel, CHATTER_REVERSALS, ChannelAccumulator, ChannelSample, Metrics,
     MetricsAccumulator, MetricsSpec, Settling, SettlingStatus, evaluate,

@@ -135,6 +135,10 @@ impl<const N: usize, H: Fn(f64) -> (f64, f64, f64)> Switched<N> for Loop<'_, H> 
             heave: (self.heave)(t).0,
         }
     }
+    /// Never: a pitch-plane towfish on the cable cannot turn back (MODEL.md §10).
+    fn departed(&self, _: &SVector<f64, N>) -> bool {
+        false
+    }
     fn reported_state(x: &SVector<f64, N>) -> State {
         State::from_vector(&six(x))
     }

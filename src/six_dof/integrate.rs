@@ -55,6 +55,12 @@ impl Switched<DIM> for ClosedLoop6 {
     fn sample(&self, t: f64, x: &StateVector6, load: Wrench) -> Sample6 {
         ClosedLoop6::sample(self, t, x, &load)
     }
+    /// Towed forward (f_cx > 0) and moving backwards through the water (u ≤ 0): turned about
+    /// by its tow. The fins' incidence atan2(v − l_v r, u) jumps by 2π across v = l_v r once
+    /// u < 0, on which the state would slide with steps of 1e-10 s.
+    fn departed(&self, x: &StateVector6) -> bool {
+        self.tow.0 > 0.0 && x[idx::U] <= 0.0
+    }
     fn reported_state(x: &StateVector6) -> State {
         pitch_plane_state(x)
     }
@@ -125,24 +131,32 @@ pub fn simulate6_with<O: Observer<Sample6>>(
     setup: &SixDofSetup,
     observer: &mut O,
 ) -> Result<(), SimError> {
+    simulate6_counting(setup, observer).map(|_| ())
+}
+
+/// [`simulate6_with`], returning how many steps the integrator tried (as
+/// [`crate::dynamics::simulate_counting`]: Dormand–Prince trials, 0 with fixed-step RK4).
+pub fn simulate6_counting<O: Observer<Sample6>>(
+    setup: &SixDofSetup,
+    observer: &mut O,
+) -> Result<usize, SimError> {
     let grid = setup.base.grid()?;
     let sys = ClosedLoop6::new(setup)?;
     let x = initial_vector6(setup)?;
     let steps = setup.steps();
     match setup.base.integrator {
-        Integrator::DormandPrince { rtol, atol } => {
-            adaptive_run(
-                &sys,
-                x,
-                &steps,
-                grid,
-                Tolerance { rtol, atol },
-                step_budget(grid.steps),
-                observer,
-            )?;
-            Ok(())
+        Integrator::DormandPrince { rtol, atol } => adaptive_run(
+            &sys,
+            x,
+            &steps,
+            grid,
+            Tolerance { rtol, atol },
+            step_budget(grid.steps),
+            observer,
+        ),
+        Integrator::Rk4 => {
+            fixed_step_run(&sys, x, &steps, grid.dt, grid.steps, observer).map(|_| 0)
         }
-        Integrator::Rk4 => fixed_step_run(&sys, x, &steps, grid.dt, grid.steps, observer),
     }
 }
 
