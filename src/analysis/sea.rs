@@ -557,7 +557,8 @@ impl SeaRunSummary {
             cable_length_m: r.cable_length,
             segments: r.segments,
             stopped_s: match r.status {
-                CableRunStatus::SlackForGood { stopped, .. } => Some(stopped),
+                CableRunStatus::SlackForGood { stopped, .. }
+                | CableRunStatus::Chattering { stopped } => Some(stopped),
                 CableRunStatus::Completed => None,
             },
             warmup_s: m.warmup,

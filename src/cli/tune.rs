@@ -261,6 +261,10 @@ fn render_sea(s: &SeaTuning, objective: Objective) -> String {
         s.check_warmup_s,
         seeds.join(", "),
     );
+    if let Some(t) = &s.time_domain {
+        out.push_str(&super::table::wrap(&t.sentence(), 100));
+        out.push('\n');
+    }
     if !s.feasible {
         out.push_str("INFEASIBLE: no gains of the box meet every sea constraint; the sea gains miss least:\n");
         for v in &s.violations {

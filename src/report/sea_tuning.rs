@@ -67,6 +67,9 @@ pub fn sea_tuning_section(doc: &mut Document, p: &Problem, sea: &SeaTuning, eval
     gains_table(doc, sea);
     check_table(doc, sea);
     actuator_table(doc, sea);
+    if let Some(t) = &sea.time_domain {
+        doc.para(t.sentence());
+    }
     if !sea.feasible {
         doc.para(format!(
             "**Infeasible.** No gains of the box meet every sea constraint; the sea-tuned gains \

@@ -159,6 +159,10 @@ impl<O: CableObserver> Observer<SeaSample> for Watch<'_, O> {
     fn keep_going(&self) -> bool {
         self.go
     }
+    fn end_early(&mut self, _: crate::dynamics::EarlyEnd) {
+        let t = self.tally.last_time();
+        self.tally.chattered(t);
+    }
 }
 
 /// Runs `setup` on the condensed cable `cable` (built for `setup`'s steady tow, any

@@ -57,6 +57,10 @@ pub enum CableRunStatus {
     /// Some segment went slack at `since` s and the cable had a slack segment at every sample
     /// for [`SLACK_FOR_GOOD_S`]: the run stopped at `stopped` s.
     SlackForGood { since: f64, stopped: f64 },
+    /// The run's switches piled up at one instant (the adaptive driver's
+    /// [`crate::dynamics::EarlyEnd::SwitchChatter`], a condensed run only): stopped at
+    /// `stopped` s, counted as a departure.
+    Chattering { stopped: f64 },
 }
 
 impl CableRunStatus {
@@ -65,6 +69,7 @@ impl CableRunStatus {
         match self {
             CableRunStatus::Completed => CableRunOutcome::Ok,
             CableRunStatus::SlackForGood { .. } => CableRunOutcome::Slack,
+            CableRunStatus::Chattering { .. } => CableRunOutcome::Chattering,
         }
     }
 }
@@ -77,6 +82,8 @@ pub enum CableRunOutcome {
     Ok,
     /// The cable went slack for good and the run stopped.
     Slack,
+    /// The loop's switches piled up at one instant and the run stopped.
+    Chattering,
 }
 
 impl CableRunOutcome {
@@ -85,6 +92,7 @@ impl CableRunOutcome {
         match self {
             CableRunOutcome::Ok => "ok",
             CableRunOutcome::Slack => "slack",
+            CableRunOutcome::Chattering => "chattering",
         }
     }
 }
@@ -364,6 +372,8 @@ pub(super) struct Tally {
     slack_since: Option<f64>,
     last_delta: Option<f64>,
     status: CableRunStatus,
+    /// The last sample's time, s.
+    last_t: f64,
 }
 
 impl Tally {
@@ -389,12 +399,19 @@ impl Tally {
             slack_since: None,
             last_delta: None,
             status: CableRunStatus::Completed,
+            last_t: 0.0,
         }
+    }
+
+    /// The last sample's time, s.
+    pub(super) fn last_time(&self) -> f64 {
+        self.last_t
     }
 
     /// Takes the next grid sample; `false` once the run should stop (slack for good).
     pub(super) fn take(&mut self, s: &SeaSample) -> bool {
         let t = s.towfish.t;
+        self.last_t = t;
         let rate = self.last_delta.map(|d| (s.towfish.delta - d) / self.dt);
         self.last_delta = Some(s.towfish.delta);
         let (theta_d, delta_max, stall, lim) =
@@ -415,6 +432,11 @@ impl Tally {
             return false;
         }
         true
+    }
+
+    /// The run was ended by the integrator at `t` (switches piling up).
+    pub(super) fn chattered(&mut self, t: f64) {
+        self.status = CableRunStatus::Chattering { stopped: t };
     }
 
     /// How the run ended and its metrics (from t = 0 if it stopped before its warm-up ended).

@@ -28,7 +28,9 @@ pub use scenarios::{
     tuning_scenarios,
 };
 pub use sea::{
-    GainSetLabel, PlacementSea, SeaCase, SeaCheck, SeaCheckStatus, SeaGainSet, SeaLoop,
+    GainSetLabel, JUDGED, Judged, JudgedCandidate, PlacementSea, SCREEN_SIGMAS, ScenarioJudgement,
+    SeaCase, SeaCheck, SeaCheckStatus, SeaGainSet, SeaLoop, TimeDomain, TimeDomainJudgement,
+    TimeDomainSummary, judge_candidates,
     SeaObjective, SeaPerformance, SeaStateWorst, SeaTuning, check_case, check_realisation,
     design_sea, placement_sea, sea_gain_set, sea_loops, sea_scenario_name,
 };
@@ -273,19 +275,46 @@ pub fn tune_with(
     if objective == Objective::Sea || compare_sea {
         let sea = spec.sea.clone().ok_or(TuneError::NoSeaSet)?;
         let loops = sea_loops(p, &spec, &sea, max_margin)?;
+        let time_domain = sea.evaluation == crate::model::SeaEvaluation::TimeDomain;
+        let record = std::sync::Mutex::new(Vec::new());
         let model = SeaObjective {
             steps: &scenarios,
             loops: &loops,
             spec: &spec,
             sea: &sea,
             base: &base,
+            screen: time_domain,
+            record: time_domain.then_some(&record),
         };
         let offset = progress_steps(&spec);
         let shifted = sea::After {
             inner: progress,
             offset,
         };
-        let found = search(&model, &spec, &shifted)?;
+        let mut found = search(&model, &spec, &shifted)?;
+        let judged = if time_domain {
+            let plain = SeaObjective {
+                screen: false,
+                record: None,
+                ..model
+            };
+            let g_settling = report.tuned.gains();
+            let j = sea::judge_candidates(
+                p,
+                &loops,
+                &sea,
+                &base,
+                &plain,
+                std::mem::take(&mut *record.lock().expect("lock")),
+                &found,
+                [[base.kp, base.kd, base.ki], g_settling],
+            )?;
+            found.gains = j.chosen;
+            found.cost = if j.feasible { j.cost } else { INFEASIBLE };
+            Some(j)
+        } else {
+            None
+        };
         let sea_steps = gains_report(&scenarios, &base, &found.gains, spec.band)?;
         let checked = AtomicU64::new(0);
         let done = || {
@@ -323,8 +352,27 @@ pub fn tune_with(
                 &done,
             )?,
         ];
+        let mut gain_sets = gain_sets;
+        if let Some(j) = &judged {
+            for s in &mut gain_sets {
+                s.time_domain = j.of(&[s.kp, s.kd, s.ki]).cloned();
+            }
+        }
         let feasible = found.cost < INFEASIBLE;
         let mut violations = model.violations(&gain_sets[2], &sea_steps);
+        if let Some(t) = gain_sets[2].time_domain.as_ref() {
+            for s in t.scenarios.iter().filter(|s| s.departed_runs > 0) {
+                violations.push(format!(
+                    "departure: {} departs in {} of {} condensed runs (elevator saturated or \
+                     rate-limited up to {:.0} % of the time > max_saturated_fraction {:.0} %)",
+                    s.scenario,
+                    s.departed_runs,
+                    sea.seeds,
+                    100.0 * s.worst_saturated_fraction,
+                    100.0 * sea.max_saturated_fraction
+                ));
+            }
+        }
         if !feasible && violations.is_empty() {
             violations.push(
                 "oscillation: a step scenario keeps swinging band to band (a sustained \
@@ -347,6 +395,8 @@ pub fn tune_with(
                 .iter()
                 .filter_map(|n| p.sea_states.iter().find(|s| &s.name == n).map(|s| s.seed))
                 .collect(),
+            evaluation: sea.evaluation,
+            time_domain: judged.map(|j| j.summary),
             feasible,
             violations: if feasible { Vec::new() } else { violations },
             gain_sets,

@@ -33,6 +33,8 @@ pub enum SeaCheckStatus {
     Ok,
     /// The cable went slack for good and the run stopped.
     Slack,
+    /// The loop's switches piled up and the run stopped (a departure).
+    Chattering,
     /// The run diverged; every number is then NaN, null in JSON.
     #[serde(rename = "non-finite")]
     NonFinite,
@@ -119,6 +121,10 @@ pub struct SeaGainSet {
     pub worst_check_pitch_rms_deg: Option<f64>,
     pub sea_states: Vec<SeaStateWorst>,
     pub scenarios: Vec<SeaPerformance>,
+    /// Its time-domain judgement on the condensed cable over the seeds (with
+    /// `sea_evaluation = "time-domain"`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub time_domain: Option<super::TimeDomainJudgement>,
 }
 
 /// The sea objective's answer and the gain sets compared by it.
@@ -135,6 +141,10 @@ pub struct SeaTuning {
     pub check_warmup_s: f64,
     /// The seeds of the sea states' realisations the check ran on.
     pub check_seeds: Vec<u64>,
+    /// How candidates were judged, and the time-domain judgement (`None` when spectral).
+    pub evaluation: crate::model::SeaEvaluation,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub time_domain: Option<super::TimeDomainSummary>,
     /// Whether the sea-tuned gains meet every constraint; if not, what they miss (the search
     /// then returns the gains that miss least: no gains of the box meet them all).
     pub feasible: bool,
@@ -197,6 +207,7 @@ pub fn check_realisation(
         status: match r.status.outcome() {
             CableRunOutcome::Ok => SeaCheckStatus::Ok,
             CableRunOutcome::Slack => SeaCheckStatus::Slack,
+            CableRunOutcome::Chattering => SeaCheckStatus::Chattering,
         },
         pitch_rms_deg: m.pitch_rms.to_degrees(),
         pitch_max_deviation_deg: m.pitch_max_deviation.to_degrees(),
@@ -319,5 +330,6 @@ pub fn sea_gain_set(
             .and_then(max),
         sea_states,
         scenarios,
+        time_domain: None,
     })
 }

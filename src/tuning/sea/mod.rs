@@ -16,6 +16,7 @@
 //! **check**: every gain set compared (the paper's, the settling-tuned, the sea-tuned) run in
 //! the time domain on the same seeded realisation of each sea state ([`sea_gain_set`]).
 mod check;
+mod judge;
 mod objective;
 mod placement;
 
@@ -23,7 +24,11 @@ pub use check::{
     GainSetLabel, SeaCheck, SeaCheckStatus, SeaGainSet, SeaPerformance, SeaStateWorst, SeaTuning,
     check_case, check_realisation, sea_gain_set,
 };
-pub use objective::SeaObjective;
+pub use judge::{
+    JUDGED, Judged, JudgedCandidate, ScenarioJudgement, TimeDomain, TimeDomainJudgement,
+    RateAnswer, TimeDomainSummary, judge_candidates, minimum_rate_limit,
+};
+pub use objective::{SCREEN_SIGMAS, SeaObjective};
 pub use placement::{PlacementSea, design_sea, placement_sea};
 
 use rayon::prelude::*;

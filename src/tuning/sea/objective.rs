@@ -1,6 +1,8 @@
 //! The sea objective as the gain search sees it: the worst spectral pitch RMS, pruned against
 //! the incumbent, then the constraints in order of cost (module [`super`]).
 
+use std::sync::Mutex;
+
 use rayon::prelude::*;
 
 use super::{SeaGainSet, SeaLoop, blocks, spectral};
@@ -18,7 +20,17 @@ pub struct SeaObjective<'a> {
     pub spec: &'a TuningSpec,
     pub sea: &'a SeaTuningSpec,
     pub base: &'a Controller,
+    /// The time-domain screen (`sea_evaluation = "time-domain"`): a candidate whose linearised
+    /// elevator rate at [`SCREEN_SIGMAS`] σ exceeds a rate limit, or whose trim plus that many σ
+    /// of deflection reaches δ_max, is infeasible before any run.
+    pub screen: bool,
+    /// Every candidate that meets all constraints, with its cost (for the time-domain
+    /// judgement of the best few).
+    pub record: Option<&'a Mutex<Vec<(f64, Gains)>>>,
 }
+
+/// σ of the linearised loop's Gaussian elevator motion the screen asks to fit the actuator.
+pub const SCREEN_SIGMAS: f64 = 3.0;
 
 impl SeaObjective<'_> {
     /// The RMS elevator rate each sea scenario may have, rad/s (loop by loop, as
@@ -100,6 +112,12 @@ impl CostModel for SeaObjective<'_> {
         if v > 0.0 {
             return fail(v, 0);
         }
+        if self.screen {
+            let v = self.screen_violation(&rms);
+            if v > 0.0 {
+                return fail(v, 0);
+            }
+        }
         let max = self.sea.max_settling;
         let steps = evaluate(self.steps, self.spec, self.base, g, max, 0);
         if steps.cost >= INFEASIBLE {
@@ -125,6 +143,9 @@ impl CostModel for SeaObjective<'_> {
         if unstable > 0.0 {
             return fail(unstable, steps.simulations);
         }
+        if let Some(r) = self.record {
+            r.lock().expect("lock").push((cost, *g));
+        }
         Evaluation {
             cost,
             worst,
@@ -135,6 +156,27 @@ impl CostModel for SeaObjective<'_> {
 }
 
 impl SeaObjective<'_> {
+    /// How far the linearised sea loops' elevator motion at [`SCREEN_SIGMAS`] σ is beyond the
+    /// actuator (its rate limit, δ_max less the trim), summed relative excess (0: inside).
+    pub fn screen_violation(&self, rms: &[crate::seakeeping::SpectralRms]) -> f64 {
+        let per_case = super::cases(self.loops);
+        per_case
+            .iter()
+            .zip(rms)
+            .map(|(&(i, _), r)| {
+                let sim = &self.loops[i].setup.sim;
+                let rate = sim
+                    .actuator
+                    .rate_limit
+                    .filter(|_| sim.actuator.time_constant.is_some_and(|t| t > 0.0))
+                    .map_or(0.0, |l| (SCREEN_SIGMAS * r.elevator_rate / l - 1.0).max(0.0));
+                let room = sim.elevators.delta_max - self.loops[i].linear.steady.delta.abs();
+                let deflection = (SCREEN_SIGMAS * r.elevator / room.max(1e-9) - 1.0).max(0.0);
+                rate + deflection
+            })
+            .sum()
+    }
+
     /// What gain set `g` (its step report `steps`) misses of the constraints, in words
     /// (empty: it meets them all).
     pub fn violations(&self, g: &SeaGainSet, steps: &GainsReport) -> Vec<String> {
