@@ -32,8 +32,10 @@ fn statuses_serialise_to_their_former_strings() {
         (json(SeaCheckStatus::Ok), "ok"),
         (json(SeaCheckStatus::Slack), "slack"),
         (json(SeaCheckStatus::NonFinite), "non-finite"),
+        (json(SeaCheckStatus::Chattering), "chattering"),
         (json(CableRunOutcome::Ok), "ok"),
         (json(CableRunOutcome::Slack), "slack"),
+        (json(CableRunOutcome::Chattering), "chattering"),
         (json(GainSetLabel::Paper), "paper"),
         (json(GainSetLabel::Settling), "settling"),
         (json(GainSetLabel::Sea), "sea"),
@@ -66,7 +68,11 @@ fn text_names_agree_with_the_json_ones() {
     ] {
         assert_eq!(json(s), format!("\"{}\"", s.as_str()));
     }
-    for s in [CableRunOutcome::Ok, CableRunOutcome::Slack] {
+    for s in [
+        CableRunOutcome::Ok,
+        CableRunOutcome::Slack,
+        CableRunOutcome::Chattering,
+    ] {
         assert_eq!(json(s), format!("\"{}\"", s.as_str()));
     }
     for s in [Objective::Settling, Objective::Sea] {
