@@ -26,10 +26,10 @@ pub use place::{
 };
 pub use roll::{RollEntry, RollSummary, roll_summary};
 pub use sea::{
-    CABLE_CSV_HEADER, CALM_BAND_RADPS, CableIntegrationSummary, CondensedSummary, MotionSummary, SEA_CSV_HEADER, SeaRun,
-    SeaRunOptions, SeaRunSummary, SpreadSummary, SteadySummary, cable_csv, cable_scenarios,
-    cable_setup, ramp_of, run_cable_scenario, run_cable_scenarios, run_cable_scenarios_each,
-    condensed_band, sea_csv, ship_motion, ship_motion_of_seed,
+    CABLE_CSV_HEADER, CALM_BAND_RADPS, CableIntegrationSummary, CondensedSummary, MotionSummary,
+    SEA_CSV_HEADER, SeaRun, SeaRunOptions, SeaRunSummary, SpreadSummary, SteadySummary, cable_csv,
+    cable_scenarios, cable_setup, condensed_band, ramp_of, run_cable_scenario, run_cable_scenarios,
+    run_cable_scenarios_each, sea_csv, ship_motion, ship_motion_of_seed,
 };
 pub use sea_seeds::{SeedRun, SeedSpread, mean_and_standard_error, pooled};
 pub use selection::{

@@ -11,10 +11,10 @@ use super::header::{RunHeader, RunKind, RunStatus};
 use super::sea_seeds::{SeedRun, SeedSpread, pooled};
 use super::simulate::setup_of;
 use crate::cable::{LumpedLine, Vec2};
+use crate::model::CableModel;
 use crate::model::{MotionSpec, ScenarioKind, ScenarioSpec};
 use crate::problem::Problem;
 use crate::sea::{Amplitudes, GammaRule, HeaveTrack, Realisation, ShipMotion};
-use crate::model::CableModel;
 use crate::seakeeping::{
     CONDENSED_TOLERANCE, CableRecorder, CableRunError, CableRunSetup, CableRunStatus,
     CondensedCable, STABLE_RATE_STEP, SeaMetrics, SeaSample, band_of, run_cable, run_condensed,
@@ -586,7 +586,11 @@ impl SeaRunSummary {
             },
             condensed: r.condensed.clone(),
             integration: CableIntegrationSummary {
-                method: if r.condensed.is_some() { "dopri5" } else { "rk4" },
+                method: if r.condensed.is_some() {
+                    "dopri5"
+                } else {
+                    "rk4"
+                },
                 substeps_per_dt: r.substeps,
                 substep_s: r.substep,
                 dt_s: r.dt,

@@ -74,6 +74,26 @@ impl Table {
     }
 }
 
+/// `text` broken at spaces into lines of at most `width` characters (a longer word on a line
+/// of its own).
+pub fn wrap(text: &str, width: usize) -> String {
+    let mut out = String::new();
+    let mut line = 0;
+    for word in text.split_whitespace() {
+        let n = word.chars().count();
+        if line > 0 && line + 1 + n > width {
+            out.push('\n');
+            line = 0;
+        } else if line > 0 {
+            out.push(' ');
+            line += 1;
+        }
+        out.push_str(word);
+        line += n;
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -96,24 +116,4 @@ mod tests {
         assert_eq!(split_unit("θ_d [deg]"), ("θ_d", "[deg]"));
         assert_eq!(split_unit("table / linear"), ("table / linear", ""));
     }
-}
-
-/// `text` broken at spaces into lines of at most `width` characters (a longer word on a line
-/// of its own).
-pub fn wrap(text: &str, width: usize) -> String {
-    let mut out = String::new();
-    let mut line = 0;
-    for word in text.split_whitespace() {
-        let n = word.chars().count();
-        if line > 0 && line + 1 + n > width {
-            out.push('\n');
-            line = 0;
-        } else if line > 0 {
-            out.push(' ');
-            line += 1;
-        }
-        out.push_str(word);
-        line += n;
-    }
-    out
 }

@@ -24,8 +24,7 @@ pub use mass_matrix::{MassMatrixError, check_mass_matrix};
 pub use placement_spec::{Interval, PlacementSpec};
 pub use requirements::{DEFAULT_SEEDS, Requirements, SeaStateLimit};
 pub use scenario::{
-    CableModel,
-    CableRunSpec, DisturbanceStep, MAX_STEPS, MotionSpec, ScenarioKind, ScenarioSpec,
+    CableModel, CableRunSpec, DisturbanceStep, MAX_STEPS, MotionSpec, ScenarioKind, ScenarioSpec,
     SimulationDefaults, TranslationMode,
 };
 pub use six_dof_spec::{LateralStep, SixDofSpec};

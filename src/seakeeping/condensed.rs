@@ -234,7 +234,10 @@ impl Linear {
                 s -= x * blk(k - 1, k);
                 rk -= x * r[k - 1];
             }
-            s_inv.push(s.try_inverse().unwrap_or_else(|| Matrix4::from_element(C::new(f64::NAN, 0.0))));
+            s_inv.push(
+                s.try_inverse()
+                    .unwrap_or_else(|| Matrix4::from_element(C::new(f64::NAN, 0.0))),
+            );
             r.push(rk);
         }
         let mut xs = vec![SMatrix::<C, 4, INPUTS>::zeros(); m];
@@ -338,11 +341,10 @@ fn modes_of(lin: &Linear) -> Result<Vec<Complexmode>, CableRunError> {
         C::new(z.re, z.im)
     });
     let b = DMatrix::<C>::from_fn(n, INPUTS, |i, j| C::from(lin.b[i][j]));
-    let wb = v
-        .clone()
-        .lu()
-        .solve(&b)
-        .ok_or_else(|| CableRunError::Invalid("the cable's eigenvectors are singular".into()))?;
+    let wb =
+        v.clone().lu().solve(&b).ok_or_else(|| {
+            CableRunError::Invalid("the cable's eigenvectors are singular".into())
+        })?;
     let mut out = Vec::new();
     for k in 0..n {
         let l = values[k];
@@ -438,7 +440,11 @@ impl CondensedCable {
             .iter()
             .map(|&w| physical(&lin.response(w), w))
             .collect();
-        let mut modes = if lin.n > 0 { modes_of(&lin)? } else { Vec::new() };
+        let mut modes = if lin.n > 0 {
+            modes_of(&lin)?
+        } else {
+            Vec::new()
+        };
         // Each mode's error when discarded (its dynamic part beyond its static value), relative
         // per input column and frequency: modes are kept in order of it, largest first.
         let discarded = |m: &Complexmode| -> f64 {
@@ -473,9 +479,9 @@ impl CondensedCable {
             })
             .collect();
         let stand_ins: Vec<_> = modes.iter().map(Complexmode::quasi_static).collect();
-        let (all0, all1) = stand_ins
-            .iter()
-            .fold((zero, zero), |(a0, a1), (s0, s1)| (add(a0, *s0), add(a1, *s1)));
+        let (all0, all1) = stand_ins.iter().fold((zero, zero), |(a0, a1), (s0, s1)| {
+            (add(a0, *s0), add(a1, *s1))
+        });
         let d = lin.d.map(|row| row.map(C::from));
         // The model with every mode discarded, then each kept mode's correction added.
         let mut approx_g: Vec<[[C; INPUTS]; OUTPUTS]> = omegas
@@ -490,6 +496,7 @@ impl CondensedCable {
         // The error after each kept mode (slowest-to-discard first), then the order: the
         // fewest within TOLERANCE of the best the slow modes reach.
         let mut errors = Vec::with_capacity(slow + 1);
+        #[allow(clippy::needless_range_loop)]
         for keep in 0..=slow {
             let approx: Vec<[[C; 3]; 2]> = approx_g
                 .iter()
@@ -497,8 +504,8 @@ impl CondensedCable {
                 .map(|(g, &w)| physical(g, w))
                 .collect();
             errors.push(relative_error(&exact, &approx));
-            if keep < slow {
-                for (g, a) in approx_g.iter_mut().zip(&at[keep]) {
+            if let Some(next) = at.get(keep).filter(|_| keep < slow) {
+                for (g, a) in approx_g.iter_mut().zip(next) {
                     *g = add(*g, *a);
                 }
             }
@@ -522,9 +529,8 @@ impl CondensedCable {
                 row[rate] += s1[o][pos].re;
             }
         }
-        let acceleration = std::array::from_fn(|o| {
-            std::array::from_fn(|j| s1[o][PHYSICAL[j].1].re)
-        });
+        let acceleration =
+            std::array::from_fn(|o| std::array::from_fn(|j| s1[o][PHYSICAL[j].1].re));
         let mut chosen: Vec<&Complexmode> = modes[..keep].iter().collect();
         chosen.sort_by(|p, q| p.lambda.norm().total_cmp(&q.lambda.norm()));
         let retained: Vec<Mode> = chosen.iter().map(|m| m.to_mode()).collect();

@@ -14,9 +14,9 @@ use nalgebra::SVector;
 use super::condensed::{CondensedCable, INPUTS};
 use super::coupled::{SeaSample, ix, towing_point};
 use super::run::{CableObserver, CableRunError, CableRunResult, CableRunSetup, Tally, start};
-use crate::dynamics::{Switched, Tolerance, adaptive_run as run, step_budget};
-use crate::dynamics::{Regime, SWITCHES};
 use crate::dynamics::{ClosedLoop, Observer, SimError, State, StateVector, disturbance_at};
+use crate::dynamics::{Regime, SWITCHES};
+use crate::dynamics::{Switched, Tolerance, adaptive_run as run, step_budget};
 use crate::model::DisturbanceStep;
 
 /// The time's place in the state.
@@ -97,7 +97,9 @@ impl<const N: usize, H: Fn(f64) -> (f64, f64, f64)> Switched<N> for Loop<'_, H> 
         let mut out = SVector::<f64, N>::zeros();
         let r = self.cable.order;
         let f = self.cable(x, &mut out.as_mut_slice()[Z0..Z0 + r]);
-        let d = self.sys.derivative_towed(&six(x), m_d, regime, (f[0], -f[1]));
+        let d = self
+            .sys
+            .derivative_towed(&six(x), m_d, regime, (f[0], -f[1]));
         out.as_mut_slice()[..6].copy_from_slice(d.as_slice());
         let v = super::coupled::earth_velocity(x[ix::U], x[ix::W], x[ix::THETA]);
         out[ix::XI] = v[0] - self.speed;

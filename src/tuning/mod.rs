@@ -28,11 +28,11 @@ pub use scenarios::{
     tuning_scenarios,
 };
 pub use sea::{
-    GainSetLabel, JUDGED, Judged, JudgedCandidate, PlacementSea, SCREEN_SIGMAS, ScenarioJudgement,
-    SeaCase, SeaCheck, SeaCheckStatus, SeaGainSet, SeaLoop, TimeDomain, TimeDomainJudgement,
-    TimeDomainSummary, judge_candidates,
-    SeaObjective, SeaPerformance, SeaStateWorst, SeaTuning, check_case, check_realisation,
-    design_sea, placement_sea, sea_gain_set, sea_loops, sea_scenario_name,
+    GainSetLabel, JUDGED, Judged, JudgedCandidate, PlacementSea, RateAnswer, SCREEN_SIGMAS,
+    ScenarioJudgement, SeaCase, SeaCheck, SeaCheckStatus, SeaGainSet, SeaLoop, SeaObjective,
+    SeaPerformance, SeaStateWorst, SeaTuning, TimeDomain, TimeDomainJudgement, TimeDomainSummary,
+    check_case, check_realisation, design_sea, judge_candidates, minimum_rate_limit, placement_sea,
+    sea_gain_set, sea_loops, sea_scenario_name,
 };
 pub use search::{Progress, SearchOutcome, Silent, progress_steps, search};
 

@@ -17,7 +17,11 @@ const HORIZON_S: f64 = 400.0;
 /// The set-up of kim2020's `sea_<state>` scenario over 400 s, its condensed cable and track.
 fn case(state: &str) -> (CableRunSetup, CondensedCable, HeaveTrack) {
     let p = common::kim2020();
-    let s = p.scenarios.iter().find(|s| s.name == format!("sea_{state}")).unwrap();
+    let s = p
+        .scenarios
+        .iter()
+        .find(|s| s.name == format!("sea_{state}"))
+        .unwrap();
     let mut setup = cable_setup(&p, s).unwrap();
     setup.sim.horizon = HORIZON_S;
     let (motion, _) = ship_motion(&p, s, setup.sim.speed);
@@ -49,8 +53,14 @@ fn both(
         s.sim.actuator.rate_limit = Some(20f64.to_radians());
     }
     let full = run_cable(&s, &|t| track.at(t), &mut ()).unwrap();
-    let fast = run_condensed(&s, cable, &|t| track.with_acceleration(t), CONDENSED_TOLERANCE, &mut ())
-        .unwrap();
+    let fast = run_condensed(
+        &s,
+        cable,
+        &|t| track.with_acceleration(t),
+        CONDENSED_TOLERANCE,
+        &mut (),
+    )
+    .unwrap();
     (full.metrics, fast.metrics)
 }
 
@@ -66,7 +76,13 @@ fn close(what: &str, full: f64, fast: f64, rel: f64, abs: f64) {
 /// towing point's tension range within 2 %.
 fn agrees(full: &SeaMetrics, fast: &SeaMetrics) {
     let d = f64::to_degrees;
-    close("pitch RMS", d(full.pitch_rms), d(fast.pitch_rms), 0.02, 0.02);
+    close(
+        "pitch RMS",
+        d(full.pitch_rms),
+        d(fast.pitch_rms),
+        0.02,
+        0.02,
+    );
     close(
         "max |θ − θ_d|",
         d(full.pitch_max_deviation),
@@ -81,7 +97,13 @@ fn agrees(full: &SeaMetrics, fast: &SeaMetrics) {
         0.02,
         0.02,
     );
-    close("saturated time", full.saturated_time, fast.saturated_time, 0.02, 0.5);
+    close(
+        "saturated time",
+        full.saturated_time,
+        fast.saturated_time,
+        0.02,
+        0.5,
+    );
     close(
         "tension range",
         full.towfish_tension_max - full.towfish_tension_min,
@@ -124,7 +146,13 @@ fn the_departure_in_ss5_is_reproduced() {
             m.pitch_rms.to_degrees()
         );
     }
-    close("departed pitch RMS", full.pitch_rms, fast.pitch_rms, 0.05, 0.0);
+    close(
+        "departed pitch RMS",
+        full.pitch_rms,
+        fast.pitch_rms,
+        0.05,
+        0.0,
+    );
 }
 
 #[test]
@@ -133,16 +161,20 @@ fn the_order_is_small_and_the_static_gain_exact() {
     // kim2020's 40-segment line (156 states) keeps 14 slow modes; the fastest kept is well below
     // the axial modes (≥ 48 rad/s), which are stood in for.
     assert_eq!(cable.full_order, 156);
+    assert!((10..=20).contains(&cable.order), "order {}", cable.order);
     assert!(
-        (10..=20).contains(&cable.order),
-        "order {}",
-        cable.order
+        cable.fastest_kept < 20.0,
+        "fastest kept {}",
+        cable.fastest_kept
     );
-    assert!(cable.fastest_kept < 20.0, "fastest kept {}", cable.fastest_kept);
     // The error over 3× the highest encounter frequency is the floor the slow modes reach
     // (within 1 % of it), set by the axial modes' second-order terms at the band's top.
     assert!(cable.frequency_error <= cable.frequency_error_floor + 0.01);
-    assert!(cable.frequency_error < 0.2, "error {}", cable.frequency_error);
+    assert!(
+        cable.frequency_error < 0.2,
+        "error {}",
+        cable.frequency_error
+    );
 }
 
 #[test]

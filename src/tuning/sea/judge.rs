@@ -11,7 +11,6 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use super::{SeaLoop, SeaObjective};
-use crate::tuning::cost::{CostModel, Gains, INFEASIBLE, controller_with};
 use crate::analysis::{mean_and_standard_error, ramp_of};
 use crate::model::{Controller, SeaTuningSpec};
 use crate::problem::Problem;
@@ -20,6 +19,7 @@ use crate::seakeeping::{
     CONDENSED_TOLERANCE, CableRunError, CableRunStatus, CondensedCable, band_of, run_condensed,
 };
 use crate::tuning::TuneError;
+use crate::tuning::cost::{CostModel, Gains, INFEASIBLE, controller_with};
 
 /// One sea scenario's condensed cable and its realisations' heave tracks.
 struct Case {
@@ -88,12 +88,11 @@ impl TimeDomain {
                     .expect("validated: tuning.sea_states name [[sea_state]]s");
                 let band = band_of(&c.realisation.omega_e, &c.realisation.amplitude)
                     .unwrap_or(crate::analysis::CALM_BAND_RADPS);
-                let cable = CondensedCable::new(&l.setup, band).map_err(|source| {
-                    TuneError::Sea {
+                let cable =
+                    CondensedCable::new(&l.setup, band).map_err(|source| TuneError::Sea {
                         scenario: l.scenario(k),
                         source,
-                    }
-                })?;
+                    })?;
                 let sim = &l.setup.sim;
                 let tracks = (0..sea.seeds as u64)
                     .map(|j| {
@@ -219,7 +218,9 @@ impl TimeDomain {
         let worst = scenarios
             .iter()
             .map(|s| s.pitch_rms_deg + 2.0 * s.pitch_rms_se_deg)
-            .fold(f64::NEG_INFINITY, |a, b| if b.is_nan() { f64::NAN } else { a.max(b) });
+            .fold(f64::NEG_INFINITY, |a, b| {
+                if b.is_nan() { f64::NAN } else { a.max(b) }
+            });
         Ok(TimeDomainJudgement {
             worst_pitch_rms_deg: worst,
             no_departure,
@@ -447,7 +448,10 @@ pub fn judge_candidates(
     others: [Gains; 2],
 ) -> Result<Judged, TuneError> {
     let td = TimeDomain::new(p, loops, sea)?;
-    record.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.partial_cmp(&b.1).expect("finite")));
+    record.sort_by(|a, b| {
+        a.0.total_cmp(&b.0)
+            .then(a.1.partial_cmp(&b.1).expect("finite"))
+    });
     let mut picked: Vec<(&'static str, Gains, Option<f64>)> = Vec::new();
     if found.cost < INFEASIBLE {
         picked.push(("search", found.gains, Some(found.cost)));
@@ -467,8 +471,8 @@ pub fn judge_candidates(
     }
     let mut candidates = Vec::with_capacity(picked.len());
     for (source, g, spectral) in picked {
-        let meets = spectral.is_some()
-            || constraints.evaluate(&g, f64::INFINITY, 0).cost < INFEASIBLE;
+        let meets =
+            spectral.is_some() || constraints.evaluate(&g, f64::INFINITY, 0).cost < INFEASIBLE;
         let judgement = td.judge(loops, &controller_with(base, &g))?;
         candidates.push(JudgedCandidate {
             source,
@@ -488,10 +492,9 @@ pub fn judge_candidates(
             .min_by(|a, b| cost(a.1).total_cmp(&cost(b.1)).then(a.0.cmp(&b.0)))
             .map(|(i, _)| i)
     };
-    let feasible_pick = best(
-        &|c| c.meets_constraints && c.judgement.no_departure,
-        &|c| c.judgement.cost(),
-    );
+    let feasible_pick = best(&|c| c.meets_constraints && c.judgement.no_departure, &|c| {
+        c.judgement.cost()
+    });
     let departed_runs = |c: &JudgedCandidate| -> usize {
         c.judgement.scenarios.iter().map(|s| s.departed_runs).sum()
     };

@@ -25,8 +25,8 @@ pub use check::{
     check_case, check_realisation, sea_gain_set,
 };
 pub use judge::{
-    JUDGED, Judged, JudgedCandidate, ScenarioJudgement, TimeDomain, TimeDomainJudgement,
-    RateAnswer, TimeDomainSummary, judge_candidates, minimum_rate_limit,
+    JUDGED, Judged, JudgedCandidate, RateAnswer, ScenarioJudgement, TimeDomain,
+    TimeDomainJudgement, TimeDomainSummary, judge_candidates, minimum_rate_limit,
 };
 pub use objective::{SCREEN_SIGMAS, SeaObjective};
 pub use placement::{PlacementSea, design_sea, placement_sea};

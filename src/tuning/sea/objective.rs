@@ -169,7 +169,9 @@ impl SeaObjective<'_> {
                     .actuator
                     .rate_limit
                     .filter(|_| sim.actuator.time_constant.is_some_and(|t| t > 0.0))
-                    .map_or(0.0, |l| (SCREEN_SIGMAS * r.elevator_rate / l - 1.0).max(0.0));
+                    .map_or(0.0, |l| {
+                        (SCREEN_SIGMAS * r.elevator_rate / l - 1.0).max(0.0)
+                    });
                 let room = sim.elevators.delta_max - self.loops[i].linear.steady.delta.abs();
                 let deflection = (SCREEN_SIGMAS * r.elevator / room.max(1e-9) - 1.0).max(0.0);
                 rate + deflection
