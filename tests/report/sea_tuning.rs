@@ -18,12 +18,17 @@ fn kim2020_report_compares_paper_settling_and_sea_gains_in_the_sea() {
     for row in ["| paper | 3.0000 |", "| settling-tuned |", "| sea-tuned |"] {
         assert!(section.contains(row), "the sea subsection lacks {row}");
     }
+    assert!(section.contains("**Conclusion.**"));
+    // Judged in the time domain (issue 26): no gains of the box keep the 5 s settling and run
+    // ss4 without a departure on the 20 °/s actuator; the answer says which actuator would do.
     assert!(
-        section.contains(
-            "**Conclusion.** The sea-tuned gains have the lowest worst spectral pitch RMS"
-        )
+        section.contains("Time-domain judgement (MODEL.md §10.1)"),
+        "{section}"
     );
-    assert!(section.contains("lower than the settling-tuned gains'"));
+    assert!(
+        section.contains("would need a ≥ 23°/s actuator"),
+        "{section}"
+    );
     // The rate-limited actuator's oscillation is named, not hidden.
     assert!(
         section.contains("The linearised objective does not hold for actuator realistic"),
@@ -60,8 +65,31 @@ fn kim2020_summary_has_the_sea_gain_sets_and_placement_sea() {
     // The tuned gains stay the file objective's (settling) answer.
     assert_eq!(s["tuning"]["objective"], "settling");
     assert_eq!(s["tuning"]["tuned"]["kp"], sets[1]["kp"]);
-    let spectral = |i: usize| sets[i]["worst_spectral_pitch_rms_deg"].as_f64().unwrap();
-    assert!(spectral(2) < spectral(1) && spectral(2) < spectral(0));
+    // The sea answer is the time-domain judgement's choice, and no judged gain set (the
+    // file's included) does better on its objective unless the answer is feasible.
+    let td = &s["tuning"]["sea"]["time_domain"];
+    let chosen = &td["candidates"][td["chosen"].as_u64().unwrap() as usize];
+    assert_eq!(sets[2]["kp"], chosen["kp"]);
+    let worst = |g: &Value| g["time_domain"]["worst_pitch_rms_deg"].as_f64().unwrap();
+    let departed = |g: &Value| -> u64 {
+        g["time_domain"]["scenarios"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x["departed_runs"].as_u64().unwrap())
+            .sum()
+    };
+    for g in &sets[..2] {
+        assert!(
+            departed(g) > departed(&sets[2])
+                || (departed(g) == departed(&sets[2]) && worst(g) >= worst(&sets[2])),
+            "{} is better than the answer",
+            g["label"]
+        );
+    }
+    assert_eq!(td["rate"]["answer"], "needs");
+    let rate = td["rate"]["rate_limit_degps"].as_f64().unwrap();
+    assert!(rate > 20.0 && rate <= 160.0, "needed rate {rate}");
     let placements = s["placement_sea"].as_array().expect("placement_sea");
     assert_eq!(placements.len(), 10, "5 designs × 2 sea states");
     let mm = &placements[0];

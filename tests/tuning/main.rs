@@ -9,3 +9,4 @@ mod roll;
 mod roll_table;
 mod sea;
 mod sea_problem;
+mod time_domain;

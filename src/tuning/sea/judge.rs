@@ -243,6 +243,7 @@ pub fn minimum_rate_limit(
     td: &TimeDomain,
     loops: &[SeaLoop],
     controller: &Controller,
+    departing: &(dyn Fn(usize) -> bool + Sync),
 ) -> Result<RateAnswer, TuneError> {
     let limited = |l: &SeaLoop| {
         l.setup.sim.actuator.rate_limit.is_some()
@@ -256,25 +257,33 @@ pub fn minimum_rate_limit(
     else {
         return Ok(RateAnswer::NoRateLimit);
     };
-    let keep = |i: usize| limited(&loops[i]);
-    let passes = |rate: f64| -> Result<bool, TuneError> {
+    // Bisection on the departing rate-limited loops alone (a faster actuator does not make a
+    // loop that keeps inside its limit depart), then one check of every rate-limited loop.
+    let keep = |i: usize| limited(&loops[i]) && departing(i);
+    let all = |i: usize| limited(&loops[i]);
+    let passes_on = |rate: f64, on: &(dyn Fn(usize) -> bool + Sync)| -> Result<bool, TuneError> {
         let mut at: Vec<SeaLoop> = loops.to_vec();
         for l in at.iter_mut().filter(|l| limited(l)) {
             l.setup.sim.actuator.rate_limit = Some(rate);
         }
-        Ok(td.judge_where(&at, controller, &keep)?.no_departure)
+        Ok(td.judge_where(&at, controller, on)?.no_departure)
     };
+    let passes = |rate: f64| passes_on(rate, &keep);
     // A departure with an ideal (or lag-only) actuator is saturation: no rate limit helps.
     let unlimited = td.judge_where(loops, controller, &|i| !limited(&loops[i]))?;
     if !unlimited.no_departure {
         return Ok(RateAnswer::Saturation);
     }
     let (mut lo, mut hi) = (base, RATE_SEARCH_FACTOR * base);
-    if passes(lo)? {
-        return Ok(RateAnswer::Needs(lo.to_degrees()));
+    if passes_on(lo, &all)? {
+        return Ok(RateAnswer::Needs {
+            rate_limit_degps: lo.to_degrees(),
+        });
     }
     if !passes(hi)? {
-        return Ok(RateAnswer::NotEnough(hi.to_degrees()));
+        return Ok(RateAnswer::NotEnough {
+            tried_degps: hi.to_degrees(),
+        });
     }
     while hi - lo > RATE_RESOLUTION {
         let mid = 0.5 * (lo + hi);
@@ -284,7 +293,15 @@ pub fn minimum_rate_limit(
             lo = mid;
         }
     }
-    Ok(RateAnswer::Needs(hi.to_degrees().ceil()))
+    let needed = hi.to_degrees().ceil();
+    if !passes_on(needed.to_radians(), &all)? {
+        return Ok(RateAnswer::NotEnough {
+            tried_degps: needed,
+        });
+    }
+    Ok(RateAnswer::Needs {
+        rate_limit_degps: needed,
+    })
 }
 
 /// What actuator rate limit would make the chosen gains run the sea without a departure.
@@ -294,9 +311,9 @@ pub enum RateAnswer {
     /// Feasible as it is.
     NotNeeded,
     /// At least this rate limit, deg/s.
-    Needs(f64),
+    Needs { rate_limit_degps: f64 },
     /// Not even this rate limit (the largest tried), deg/s.
-    NotEnough(f64),
+    NotEnough { tried_degps: f64 },
     /// A scenario without a rate limit departs already: saturation, not the rate.
     Saturation,
     /// No actuator of the tuning set has a rate limit.
@@ -345,11 +362,13 @@ impl TimeDomainSummary {
         let list = departing.join(", ");
         match self.rate {
             RateAnswer::NotNeeded | RateAnswer::NoRateLimit if departing.is_empty() => {}
-            RateAnswer::Needs(r) => s.push_str(&format!(
+            RateAnswer::Needs {
+                rate_limit_degps: r,
+            } => s.push_str(&format!(
                 " No candidate runs every sea scenario without a departure: {list} would need \
                  a ≥ {r:.0}°/s actuator."
             )),
-            RateAnswer::NotEnough(r) => s.push_str(&format!(
+            RateAnswer::NotEnough { tried_degps: r } => s.push_str(&format!(
                 " No candidate runs every sea scenario without a departure, and {list} depart \
                  even with a {r:.0}°/s actuator."
             )),
@@ -498,17 +517,35 @@ pub fn judge_candidates(
     let departed_runs = |c: &JudgedCandidate| -> usize {
         c.judgement.scenarios.iter().map(|s| s.departed_runs).sum()
     };
+    // None qualifies: the fewest departed runs, then one meeting the constraints, then the
+    // least worst pitch RMS — so no candidate judged (the file's gains included) does better
+    // on the objective than the answer.
     let chosen = feasible_pick
         .or_else(|| {
-            best(&|c| c.meets_constraints, &|c| {
-                departed_runs(c) as f64 * 1e6 + c.judgement.worst_pitch_rms_deg
+            best(&|_| true, &|c| {
+                departed_runs(c) as f64 * 1e6
+                    + if c.meets_constraints { 0.0 } else { 1e4 }
+                    + c.judgement.worst_pitch_rms_deg.min(1e3)
             })
         })
-        .or_else(|| best(&|_| true, &|c| departed_runs(c) as f64))
         .unwrap_or(0);
     let c = &candidates[chosen];
     let rate = if feasible_pick.is_none() {
-        minimum_rate_limit(&td, loops, &controller_with(base, &[c.kp, c.kd, c.ki]))?
+        let departing: Vec<&str> = c
+            .judgement
+            .scenarios
+            .iter()
+            .filter(|s| s.departed_runs > 0)
+            .map(|s| s.scenario.as_str())
+            .collect();
+        minimum_rate_limit(
+            &td,
+            loops,
+            &controller_with(base, &[c.kp, c.kd, c.ki]),
+            &|i| {
+                (0..loops[i].seas.len()).any(|k| departing.contains(&loops[i].scenario(k).as_str()))
+            },
+        )?
     } else {
         RateAnswer::NotNeeded
     };
