@@ -234,14 +234,19 @@ impl HeaveTrack {
         (self.points.len() - 1) as f64 * self.dt
     }
 
-    /// (ζ, ζ̇) at `t` s, m and m/s: cubic Hermite between grid points, ζ from (ζ, ζ̇) and ζ̇
-    /// from (ζ̇, ζ̈). `t` is clamped into [0, [`Self::end`]].
-    pub fn at(&self, t: f64) -> (f64, f64) {
+    /// The grid interval holding `t` (clamped into [0, [`Self::end`]]): the fraction s of it
+    /// and its two end points.
+    fn cell(&self, t: f64) -> (f64, [f64; 3], [f64; 3]) {
         let last = self.points.len() - 1;
         let x = (t / self.dt).clamp(0.0, last as f64);
         let k = (x as usize).min(last - 1);
-        let s = x - k as f64;
-        let (p0, p1) = (self.points[k], self.points[k + 1]);
+        (x - k as f64, self.points[k], self.points[k + 1])
+    }
+
+    /// (ζ, ζ̇) at `t` s, m and m/s: cubic Hermite between grid points, ζ from (ζ, ζ̇) and ζ̇
+    /// from (ζ̇, ζ̈). `t` is clamped into [0, [`Self::end`]].
+    pub fn at(&self, t: f64) -> (f64, f64) {
+        let (s, p0, p1) = self.cell(t);
         let s2 = s * s;
         let s3 = s2 * s;
         let h00 = 2.0 * s3 - 3.0 * s2 + 1.0;
@@ -257,11 +262,7 @@ impl HeaveTrack {
     /// (ζ, ζ̇, ζ̈) at `t`: [`Self::at`] and the derivative of its ζ̇, m/s².
     pub fn with_acceleration(&self, t: f64) -> (f64, f64, f64) {
         let (z, zd) = self.at(t);
-        let last = self.points.len() - 1;
-        let x = (t / self.dt).clamp(0.0, last as f64);
-        let k = (x as usize).min(last - 1);
-        let s = x - k as f64;
-        let (p0, p1) = (self.points[k], self.points[k + 1]);
+        let (s, p0, p1) = self.cell(t);
         let s2 = s * s;
         let (d00, d10, d01, d11) = (
             6.0 * s2 - 6.0 * s,

@@ -13,7 +13,9 @@ use nalgebra::SVector;
 
 use super::condensed::{CondensedCable, INPUTS};
 use super::coupled::{SeaSample, ix, towing_point};
-use super::run::{CableObserver, CableRunError, CableRunResult, CableRunSetup, Tally, start};
+use super::run::{
+    CableObserver, CableRunError, CableRunResult, CableRunSetup, Tally, checked_grid, start,
+};
 use crate::dynamics::{ClosedLoop, Observer, SimError, State, StateVector, disturbance_at};
 use crate::dynamics::{Regime, SWITCHES};
 use crate::dynamics::{Switched, Tolerance, adaptive_run as run, step_budget};
@@ -177,13 +179,7 @@ pub fn run_condensed<O: CableObserver>(
     tol: Tolerance,
     observer: &mut O,
 ) -> Result<CableRunResult, CableRunError> {
-    let grid = setup.sim.grid()?;
-    if !(setup.warmup >= 0.0 && setup.warmup < setup.sim.horizon) {
-        return Err(CableRunError::Invalid(format!(
-            "warmup_s = {} s must be in [0, horizon {} s) (the scenario's horizon_s or --horizon)",
-            setup.warmup, setup.sim.horizon
-        )));
-    }
+    let grid = checked_grid(setup)?;
     let (coupled, y, steady) = start(setup)?;
     if steady != cable.steady {
         return Err(CableRunError::Invalid(

@@ -450,13 +450,8 @@ impl Tally {
     }
 }
 
-/// Runs `setup` with the ship's tow-point heave `ship(t) = (ζ, ζ̇)` (up), handing every grid
-/// sample to `observer`.
-pub fn run_cable<O: CableObserver>(
-    setup: &CableRunSetup,
-    ship: &impl Fn(f64) -> (f64, f64),
-    observer: &mut O,
-) -> Result<CableRunResult, CableRunError> {
+/// The grid of `setup`, its warm-up checked against the horizon.
+pub(super) fn checked_grid(setup: &CableRunSetup) -> Result<crate::dynamics::Grid, CableRunError> {
     let grid = setup.sim.grid()?;
     if !(setup.warmup >= 0.0 && setup.warmup < setup.sim.horizon) {
         return Err(CableRunError::Invalid(format!(
@@ -464,6 +459,17 @@ pub fn run_cable<O: CableObserver>(
             setup.warmup, setup.sim.horizon
         )));
     }
+    Ok(grid)
+}
+
+/// Runs `setup` with the ship's tow-point heave `ship(t) = (ζ, ζ̇)` (up), handing every grid
+/// sample to `observer`.
+pub fn run_cable<O: CableObserver>(
+    setup: &CableRunSetup,
+    ship: &impl Fn(f64) -> (f64, f64),
+    observer: &mut O,
+) -> Result<CableRunResult, CableRunError> {
+    let grid = checked_grid(setup)?;
     let (coupled, mut y, steady) = start(setup)?;
     let dt = grid.dt;
     if !(setup.rate_step > 0.0 && setup.rate_step <= STABLE_RATE_STEP) {
