@@ -27,6 +27,8 @@ const T: usize = 8;
 const Z0: usize = 9;
 /// State lengths the run is compiled for (9 + r at most).
 pub const STATE_SIZES: [usize; 4] = [25, 41, 73, 137];
+/// The most reduced states a condensed run takes.
+const MAX_ORDER: usize = STATE_SIZES[3] - Z0;
 /// The condensed run's tolerances: relative 10⁻⁶ and absolute 10⁻⁹ (rad, m, N of the reduced
 /// states); 10⁻⁷ changes kim2020's ss4 pitch RMS by under 10⁻⁴ relative.
 pub const TOLERANCE: Tolerance = Tolerance {
@@ -72,7 +74,7 @@ impl<H: Fn(f64) -> (f64, f64, f64)> Loop<'_, H> {
 
     /// The tow force (forward, up) on the towfish at `x`, N.
     fn tow<const N: usize>(&self, x: &SVector<f64, N>) -> (f64, f64) {
-        let mut dz = [0.0; 137];
+        let mut dz = [0.0; MAX_ORDER];
         let f = self.cable(x, &mut dz[..self.cable.order]);
         (f[0], -f[1])
     }
@@ -122,7 +124,7 @@ impl<const N: usize, H: Fn(f64) -> (f64, f64, f64)> Switched<N> for Loop<'_, H> 
             .after_switch_towed(&six(x), m_d, regime, which, self.tow(x))
     }
     fn sample(&self, t: f64, x: &SVector<f64, N>, m_d: f64) -> SeaSample {
-        let mut dz = [0.0; 137];
+        let mut dz = [0.0; MAX_ORDER];
         let f = self.cable(x, &mut dz[..self.cable.order]);
         let d0 = self.cable.segment0;
         // The linear cable cannot go slack: a towing-point force that no longer pulls along
@@ -226,8 +228,7 @@ pub fn run_condensed<O: CableObserver>(
             return Err(CableRunError::Invalid(format!(
                 "the condensed cable keeps {} states, more than the {} a condensed run takes \
                  (use the lumped cable)",
-                cable.order,
-                STATE_SIZES[3] - Z0
+                cable.order, MAX_ORDER
             )));
         }
     };

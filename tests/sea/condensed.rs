@@ -156,7 +156,7 @@ fn the_departure_in_ss5_is_reproduced() {
 }
 
 #[test]
-fn the_order_is_small_and_the_static_gain_exact() {
+fn the_order_is_small_and_the_error_at_the_slow_modes_floor() {
     let (_, cable, _) = case("ss4");
     // kim2020's 40-segment line (156 states) keeps 14 slow modes; the fastest kept is well below
     // the axial modes (≥ 48 rad/s), which are stood in for.
